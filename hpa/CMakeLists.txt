@@ -1,0 +1,20 @@
+add_library(workcell_hpa
+  src/boundary.cc
+  src/grid.cc
+  src/hpa.cc
+  src/hpa_output.cc
+  src/json_writer.cc
+  src/kinematics.cc
+  src/performance_index.cc
+  src/polygon.cc
+  src/pose.cc
+  src/robot_model.cc
+  src/robot_model_loader.cc
+  src/sampler.cc
+  src/smoothing.cc)
+add_library(workcell::hpa ALIAS workcell_hpa)
+target_include_directories(workcell_hpa PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# Eigen types appear in the public headers; yaml-cpp stays inside the model loader.
+target_link_libraries(workcell_hpa PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Threads)
+target_compile_features(workcell_hpa PUBLIC cxx_std_20)

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "workcell/hpa/grid.h"
+#include "workcell/hpa/performance_index.h"
+#include "workcell/hpa/robot_model.h"
+#include "workcell/hpa/smoothing.h"
+
+namespace workcell::hpa {
+
+/// How thresholds h are given.
+enum class ThresholdMode {
+  kRelative,  ///< h is a fraction of the largest index value sampled (index_max), in (0, 1].
+  kAbsolute,  ///< h is in the index's own units (m^3 for Yoshikawa on a 6R arm).
+};
+std::string_view ToString(ThresholdMode mode);                          ///< "relative" | "absolute"
+std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s);  ///< inverse
+
+/// Settings of one HPA computation (Sections 2.2 to 2.5).
+struct HpaOptions {
+  /// Monte Carlo joint samples (Eq. 4).
+  std::int64_t samples = 2'000'000;
+  /// Thresholds h of Eq. 6, all served by one sampling pass (Fig. 6).
+  std::vector<double> thresholds = {0.5};
+  ThresholdMode threshold_mode = ThresholdMode::kRelative;
+  /// Grid cell side, dx = dz (m), Eq. 9.
+  double cell = 0.01;
+  /// N_l, the number of point lists of the smoothing (Section 2.5).
+  int lists = 100;
+  /// Seed of the counter-based generator; same seed, same result, for any thread count.
+  std::uint64_t seed = 1;
+  PerformanceIndex index = PerformanceIndex::kYoshikawa;
+  /// Worker threads; 0 means one per hardware core.
+  int threads = 0;
+  LineFit fit = LineFit::kTotalLeastSquares;
+
+  /// True when every field is usable; otherwise false with a message naming the option.
+  bool IsValid(std::string* error) const;
+};
+
+/// One closed loop of a profile.
+struct HpaLoop {
+  /// The boundary point array (Section 2.4), cell centres, (r, z) in metres.
+  std::vector<Eigen::Vector2d> rough;
+  /// The smoothed polygon (Section 2.5).
+  std::vector<Eigen::Vector2d> smoothed;
+  /// Area of the smoothed polygon (m^2).
+  double area_m2 = 0.0;
+  int lists = 0;    ///< lists used for this loop
+  int guarded = 0;  ///< intersections replaced by the parallel-line guard
+};
+
+/// The HPA of one threshold.
+struct HpaProfile {
+  double threshold = 0.0;  ///< as given (relative fraction or absolute value)
+  double h = 0.0;          ///< the absolute threshold applied to the index
+  /// Samples that fell into the profile's cells (every sample of a coloured cell counts; a
+  /// relative threshold is only known after sampling, and the grid keeps no point cloud).
+  std::int64_t points = 0;
+  int cells = 0;  ///< coloured cells
+  /// Loops, largest area first; several when rows without cells split the region, none when no
+  /// sample passes the threshold (an empty profile: a result, not an error).
+  std::vector<HpaLoop> loops;
+  double area_m2 = 0.0;  ///< sum of the loops' smoothed areas
+
+  bool empty() const { return loops.empty(); }
+};
+
+/// Everything one computation produced.
+struct HpaResult {
+  std::string robot;
+  HpaOptions options;  ///< with threads resolved
+  double index_max = 0.0;  ///< the largest index value sampled
+  PerformanceGrid grid;
+  std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
+};
+
+/// Called from the calling thread with samples done and total, a few times a second.
+using ProgressCallback = std::function<void(std::int64_t done, std::int64_t total)>;
+
+/// Samples the model's joint space (Eq. 4-5, reference kernel), bins every sample into the
+/// performance grid (Eq. 7-10), and extracts and smooths each threshold's boundary (Eq. 11-15)
+/// in the folded (r, z) plane.
+/// @throws InputError if the options are invalid or the model is not a 6R arm.
+HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
+                     const ProgressCallback& progress = {});
+
+/// Section 2.4-2.5 on one occupancy: sweeps, neighbour correction, boundary point arrays and
+/// smoothing, one loop per run of rows, largest area first.
+std::vector<HpaLoop> ExtractLoops(const Occupancy& occupancy, int lists, LineFit fit);
+
+/// An upper bound on the distance of the tool reference point from the base origin over all
+/// joint values: the sum of the chain's fixed translations (m).
+double ReachBound(const RobotModel& model);
+
+}  // namespace workcell::hpa

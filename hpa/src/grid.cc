@@ -1,0 +1,76 @@
+#include "workcell/hpa/grid.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "workcell/hpa/input_error.h"
+
+namespace workcell::hpa {
+
+PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
+  if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
+    throw InputError("grid: expected a cell size > 0 and a reach > 0, found cell " +
+                     std::to_string(cell) + " m, reach " + std::to_string(reach) + " m");
+  }
+  inv_cell_ = 1.0 / cell;
+  const double half_rows = std::ceil(reach / cell);
+  const double cells = 2.0 * (half_rows + 1.0) * (2.0 * half_rows);
+  if (cells > 2e8) {
+    throw InputError("--cell: " + std::to_string(cell) + " m gives " +
+                     std::to_string(static_cast<long long>(cells)) +
+                     " grid cells for a reach of " + std::to_string(reach) +
+                     " m; expected at most 200000000 (choose a larger cell)");
+  }
+  n_r_ = static_cast<int>(half_rows) + 1;
+  n_z_ = 2 * static_cast<int>(half_rows);
+  z0_ = -half_rows * cell;
+  const std::size_t size = 2 * static_cast<std::size_t>(n_r_) * n_z_;
+  count_.assign(size, 0);
+  max_index_.assign(size, -std::numeric_limits<double>::infinity());
+}
+
+void PerformanceGrid::Merge(const PerformanceGrid& other) {
+  for (std::size_t c = 0; c < count_.size(); ++c) {
+    count_[c] += other.count_[c];
+    max_index_[c] = std::max(max_index_[c], other.max_index_[c]);
+  }
+  dropped_ += other.dropped_;
+}
+
+double PerformanceGrid::folded_max_index(int i, int j) const {
+  return std::max(max_index(Half::kFront, i, j), max_index(Half::kBack, i, j));
+}
+
+int Occupancy::num_flagged() const {
+  return static_cast<int>(std::count(flag.begin(), flag.end(), std::uint8_t{1}));
+}
+
+Occupancy Threshold(const PerformanceGrid& grid, double h, ProfileSide side) {
+  Occupancy out;
+  out.n_r = grid.n_r();
+  out.n_z = grid.n_z();
+  out.cell = grid.cell();
+  out.r0 = 0.0;
+  out.z0 = grid.z0();
+  out.flag.assign(static_cast<std::size_t>(out.n_r) * out.n_z, 0);
+  for (int j = 0; j < out.n_z; ++j) {
+    for (int i = 0; i < out.n_r; ++i) {
+      double w = 0.0;
+      switch (side) {
+        case ProfileSide::kFolded:
+          w = grid.folded_max_index(i, j);
+          break;
+        case ProfileSide::kFront:
+          w = grid.max_index(Half::kFront, i, j);
+          break;
+        case ProfileSide::kBack:
+          w = grid.max_index(Half::kBack, i, j);
+          break;
+      }
+      out.flag[static_cast<std::size_t>(j) * out.n_r + i] = w > h ? 1 : 0;  // Eq. 6
+    }
+  }
+  return out;
+}
+
+}  // namespace workcell::hpa

@@ -1,0 +1,169 @@
+#include "workcell/hpa/hpa.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "workcell/hpa/boundary.h"
+#include "workcell/hpa/input_error.h"
+#include "workcell/hpa/polygon.h"
+#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/hpa/sampler.h"
+
+namespace workcell::hpa {
+namespace {
+
+// Samples per work unit. Fixed, so the work split never depends on the thread count (and the
+// per-sample generator makes even that irrelevant to the result).
+constexpr std::int64_t kBlockSize = 1 << 14;
+
+std::string Str(double v) {
+  std::string s = std::to_string(v);
+  return s;
+}
+
+}  // namespace
+
+std::string_view ToString(ThresholdMode mode) {
+  return mode == ThresholdMode::kRelative ? "relative" : "absolute";
+}
+
+std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s) {
+  if (s == "relative") return ThresholdMode::kRelative;
+  if (s == "absolute") return ThresholdMode::kAbsolute;
+  return std::nullopt;
+}
+
+bool HpaOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (samples < 1) return fail("samples: expected a count >= 1, found " + std::to_string(samples));
+  if (thresholds.empty()) return fail("threshold: expected at least one threshold, found none");
+  for (double h : thresholds) {
+    if (!std::isfinite(h) || h <= 0.0) {
+      return fail("threshold: expected values > 0, found " + Str(h));
+    }
+    if (threshold_mode == ThresholdMode::kRelative && h > 1.0) {
+      return fail("threshold: a relative threshold is a fraction of index_max in (0, 1], found " +
+                  Str(h) + " (use --threshold-mode absolute for index units)");
+    }
+  }
+  if (!std::isfinite(cell) || cell <= 0.0) {
+    return fail("cell: expected a cell size > 0 m, found " + Str(cell));
+  }
+  if (lists < 1) return fail("lists: expected N_l >= 1, found " + std::to_string(lists));
+  if (threads < 0) return fail("threads: expected >= 0 (0: all cores), found " +
+                               std::to_string(threads));
+  return true;
+}
+
+double ReachBound(const RobotModel& model) {
+  double reach = model.X_NF.translation().norm() + model.X_FT.translation().norm();
+  for (const RevoluteJoint& joint : model.joints) reach += joint.X_PJ.translation().norm();
+  return reach;
+}
+
+std::vector<HpaLoop> ExtractLoops(const Occupancy& occupancy, int lists, LineFit fit) {
+  std::vector<HpaLoop> loops;
+  for (std::vector<RowExtent>& run : SplitIntoRuns(SweepRows(occupancy))) {
+    CorrectNeighbours(&run);
+    HpaLoop loop;
+    loop.rough = BoundaryPointArray(run, occupancy);
+    const SmoothedBoundary smoothed = SmoothBoundary(loop.rough, lists, fit);
+    loop.smoothed = smoothed.polygon;
+    loop.lists = smoothed.lists;
+    loop.guarded = smoothed.guarded;
+    loop.area_m2 = std::abs(SignedArea(loop.smoothed));
+    loops.push_back(std::move(loop));
+  }
+  // Largest first; runs come bottom to top, so stable_sort keeps ties deterministic.
+  std::stable_sort(loops.begin(), loops.end(),
+                   [](const HpaLoop& a, const HpaLoop& b) { return a.area_m2 > b.area_m2; });
+  return loops;
+}
+
+HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
+                     const ProgressCallback& progress) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError(error);
+  RequireSixJoints(model);
+
+  HpaResult result;
+  result.robot = model.name;
+  result.options = options;
+  const int threads =
+      options.threads > 0 ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  result.options.threads = threads;
+
+  const double reach = ReachBound(model);
+  const PerformanceGrid empty_grid(options.cell, reach * (1.0 + 1e-9) + options.cell);
+
+  const std::int64_t n_blocks = (options.samples + kBlockSize - 1) / kBlockSize;
+  std::atomic<std::int64_t> next_block{0};
+  std::atomic<std::int64_t> done{0};
+  std::vector<PerformanceGrid> grids(threads, empty_grid);
+  std::vector<double> maxima(threads, 0.0);
+
+  auto worker = [&](int t) {
+    PerformanceGrid& grid = grids[t];
+    double& w_max = maxima[t];
+    KinematicsData data;
+    JointVector q;
+    for (std::int64_t b = next_block++; b < n_blocks; b = next_block++) {
+      const std::int64_t begin = b * kBlockSize;
+      const std::int64_t end = std::min(options.samples, begin + kBlockSize);
+      for (std::int64_t k = begin; k < end; ++k) {
+        SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
+        const SamplePoint s = EvaluateSample(model, options.index, q, &data);
+        grid.Add(s.p_BT.x(), s.p_BT.y(), s.p_BT.z(), s.index);
+        w_max = std::max(w_max, s.index);
+      }
+      done += end - begin;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  if (progress) {
+    while (done.load() < options.samples) {
+      progress(done.load(), options.samples);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    progress(options.samples, options.samples);
+  }
+  for (std::thread& thread : pool) thread.join();
+
+  result.grid = std::move(grids[0]);
+  result.index_max = maxima[0];
+  for (int t = 1; t < threads; ++t) {
+    result.grid.Merge(grids[t]);
+    result.index_max = std::max(result.index_max, maxima[t]);
+  }
+
+  for (double threshold : options.thresholds) {
+    HpaProfile profile;
+    profile.threshold = threshold;
+    profile.h = options.threshold_mode == ThresholdMode::kRelative ? threshold * result.index_max
+                                                                   : threshold;
+    const Occupancy occupancy = Threshold(result.grid, profile.h);
+    profile.cells = occupancy.num_flagged();
+    for (int j = 0; j < occupancy.n_z; ++j) {
+      for (int i = 0; i < occupancy.n_r; ++i) {
+        if (occupancy.at(i, j)) {
+          profile.points += result.grid.count(Half::kFront, i, j) +
+                            result.grid.count(Half::kBack, i, j);
+        }
+      }
+    }
+    profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
+    for (const HpaLoop& loop : profile.loops) profile.area_m2 += loop.area_m2;
+    result.profiles.push_back(std::move(profile));
+  }
+  return result;
+}
+
+}  // namespace workcell::hpa

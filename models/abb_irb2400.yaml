@@ -1,0 +1,16 @@
+# ABB IRB 2400/16, from its product specification (dimension drawing and axis working ranges):
+# joint 2 is 615 mm above the base and 100 mm ahead of axis 1, the upper arm is 705 mm, the
+# forearm is offset 135 mm and reaches 755 mm to the wrist centre, the flange is 85 mm beyond it.
+# Standard DH; at q = 0 the upper arm stands vertical and the forearm points forward (+x), as in
+# ABB's calibration position. Axis working ranges: 1 +-180, 2 -100/+110, 3 -60/+65, 4 +-200,
+# 5 +-120, 6 +-400 degrees. The reference point is the flange centre (no tool).
+name: ABB IRB 2400/16 (product specification)
+units: {length: mm, angle: deg}
+convention: standard_dh
+joints:
+  - {a: 100, alpha: -90, d: 615, offset: 0,   min: -180, max: 180}
+  - {a: 705, alpha: 0,   d: 0,   offset: -90, min: -100, max: 110}
+  - {a: 135, alpha: -90, d: 0,   offset: 0,   min: -60,  max: 65}
+  - {a: 0,   alpha: 90,  d: 755, offset: 0,   min: -200, max: 200}
+  - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -120, max: 120}
+  - {a: 0,   alpha: 0,   d: 85,  offset: 0,   min: -400, max: 400}

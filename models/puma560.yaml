@@ -1,0 +1,13 @@
+# Unimation PUMA 560, standard DH parameters of Armstrong, Khatib and Burdick (1986) as used by
+# the Robotics Toolbox (P. Corke, mdl_puma560), which also gives the joint limits below.
+# Reference: at qn = [0, 45, 180, 0, 45, 0] deg the Yoshikawa manipulability is 0.078617.
+name: Unimation PUMA 560 (standard DH, Robotics Toolbox)
+units: {length: m, angle: deg}
+convention: standard_dh
+joints:
+  - {a: 0,      alpha: 90,  d: 0,       offset: 0, min: -160, max: 160}
+  - {a: 0.4318, alpha: 0,   d: 0,       offset: 0, min: -45,  max: 225}
+  - {a: 0.0203, alpha: -90, d: 0.15005, offset: 0, min: -225, max: 45}
+  - {a: 0,      alpha: 90,  d: 0.4318,  offset: 0, min: -110, max: 170}
+  - {a: 0,      alpha: -90, d: 0,       offset: 0, min: -100, max: 100}
+  - {a: 0,      alpha: 0,   d: 0,       offset: 0, min: -266, max: 266}
