@@ -15,9 +15,10 @@ Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
 Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
   // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin p, R(2,1) = cos p sin r, R(2,2) = cos p cos r,
   // R(1,0) = sin y cos p, R(0,0) = cos y cos p.
-  const double sp = std::clamp(-R(2, 0), -1.0, 1.0);
-  const double pitch = std::asin(sp);
-  if (std::abs(sp) > 1.0 - 1e-12) {
+  // atan2 rather than asin keeps pitch accurate near +-pi/2.
+  const double cp = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), cp);
+  if (cp < 1e-12) {
     // Gimbal lock: only yaw - sign(p) roll is defined; put it all in yaw.
     const double yaw = std::atan2(-R(0, 1), R(1, 1));
     return {0.0, pitch, yaw};

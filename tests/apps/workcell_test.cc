@@ -1,0 +1,155 @@
+// End-to-end tests of the `workcell` command: exit codes, messages and files.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace workcell {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path ScratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("workcell_e2e_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `workcell ARGS` from the source directory, capturing stdout and stderr.
+RunResult RunWorkcell(const std::string& args) {
+  const fs::path dir = ScratchDir("capture");
+  const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && '" +
+                              WORKCELL_BINARY + "' " + args + " >'" + (dir / "out").string() +
+                              "' 2>'" + (dir / "err").string() + "' </dev/null";
+  const int status = std::system(command.c_str());
+  RunResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = Slurp(dir / "out");
+  result.err = Slurp(dir / "err");
+  return result;
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(WorkcellTest, HelpOnEveryCommand) {
+  for (const char* args : {"--help", "hpa --help", "fk --help"}) {
+    const RunResult r = RunWorkcell(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_TRUE(Has(r.out, "usage: workcell")) << args << ": " << r.out;
+  }
+  const RunResult none = RunWorkcell("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_TRUE(Has(none.err, "usage: workcell"));
+  const RunResult unknown = RunWorkcell("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(Has(unknown.err, "unknown command 'frobnicate'")) << unknown.err;
+}
+
+TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
+  const fs::path one = ScratchDir("hpa1"), two = ScratchDir("hpa2");
+  const std::string common =
+      "hpa models/motoman_mh12.yaml --samples 60000 --threshold 0.5,0.6 --cell 0.02 --lists 40 "
+      "--seed 2 --out ";
+  const RunResult r1 = RunWorkcell(common + one.string() + " --threads 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const RunResult r2 = RunWorkcell(common + two.string() + " --threads 2");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  for (const char* name : {"hpa.json", "hpa.svg", "boundary_h0.5.csv", "boundary_h0.6.csv"}) {
+    EXPECT_TRUE(fs::is_regular_file(one / name)) << name;
+    EXPECT_EQ(Slurp(one / name), Slurp(two / name)) << name;
+  }
+  const std::string json = Slurp(one / "hpa.json");
+  for (const char* key : {"\"robot\": \"Motoman MH12 (paper, Table 1)\"", "\"index\": \"yoshikawa\"",
+                          "\"threshold_mode\": \"relative\"", "\"index_max\": ", "\"samples\": 60000",
+                          "\"seed\": 2", "\"cell\": 0.02", "\"lists\": 40", "\"rough\": [",
+                          "\"smoothed\": [", "\"area_m2\": "}) {
+    EXPECT_TRUE(Has(json, key)) << key;
+  }
+  EXPECT_TRUE(Has(Slurp(one / "hpa.svg"), "<svg"));
+  EXPECT_TRUE(Has(Slurp(one / "boundary_h0.5.csv"), "loop,kind,index,r,z\n0,rough,0,"));
+  EXPECT_TRUE(Has(r1.err, "sampling"));  // progress on stderr
+  EXPECT_TRUE(Has(r1.out, "threshold"));  // summary table on stdout
+}
+
+TEST(WorkcellTest, EmptyProfileIsAResultWithExitZero) {
+  const fs::path out = ScratchDir("empty");
+  const RunResult r =
+      RunWorkcell("hpa models/puma560.yaml --samples 5000 --threshold 1 --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Has(r.err, "profile is empty")) << r.err;
+  EXPECT_TRUE(Has(Slurp(out / "hpa.json"), "\"status\": \"empty\""));
+}
+
+TEST(WorkcellTest, FkPrintsPumaReferenceValues) {
+  const RunResult r = RunWorkcell("fk models/puma560.yaml --joints 0,45,180,0,45,0 --deg");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Has(r.out, "\"yoshikawa\": 0.0786")) << r.out;
+  EXPECT_TRUE(Has(r.out, "\"X_BT\"") && Has(r.out, "\"jacobian\"") && Has(r.out, "\"rpy\""));
+  EXPECT_TRUE(Has(r.out, "\"inverse_condition\"") && Has(r.out, "\"min_singular\""));
+  // q3 = 180 deg lies outside the Toolbox's limits: a warning, not an error.
+  EXPECT_TRUE(Has(r.err, "outside its limits")) << r.err;
+  const RunResult radians = RunWorkcell("fk models/puma560.yaml --joints 0,0.785398163397,3.14159265359,"
+                                "0,0.785398163397,0");
+  EXPECT_TRUE(Has(radians.out, "\"yoshikawa\": 0.0786")) << radians.out;
+}
+
+TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const fs::path dir = ScratchDir("bad");
+  {
+    std::ofstream(dir / "bad.yaml") << "convention: modified_dh\njoints:\n  - {a: 0, alpha: 0, "
+                                       "d: 0, min: 10, max: -10}\n";
+  }
+  const Case cases[] = {
+      {"hpa", "expected one MODEL file"},
+      {"hpa models/nope.yaml", "models/nope.yaml: cannot open model file"},
+      {"hpa " + (dir / "bad.yaml").string(), "joints[0]: expected min <= max"},
+      {"hpa models/puma560.yaml --samples abc", "--samples: expected a whole number, found 'abc'"},
+      {"hpa models/puma560.yaml --samples 0", "--samples: expected a value >= 1"},
+      {"hpa models/puma560.yaml --threshold 0.5,x", "found 'x'"},
+      {"hpa models/puma560.yaml --threshold 2", "fraction of index_max"},
+      {"hpa models/puma560.yaml --cell -1", "--cell"},
+      {"hpa models/puma560.yaml --index foo", "--index: expected yoshikawa"},
+      {"hpa models/puma560.yaml --fit foo", "--fit: expected tls or ols"},
+      {"hpa models/puma560.yaml --threshold-mode foo", "--threshold-mode"},
+      {"hpa models/puma560.yaml --bogus 1", "unknown option --bogus"},
+      {"hpa models/puma560.yaml --threads", "--threads: expected N, found nothing"},
+      {"hpa models/puma560.yaml --samples 100 --quiet --out /proc/forbidden",
+       "cannot create output directory"},
+      {"fk models/puma560.yaml", "--joints: missing"},
+      {"fk models/puma560.yaml --joints 1,2,3", "expected 6 values"},
+      {"fk models/puma560.yaml --joints 1,2,3,4,5,nan", "found 'nan'"},
+  };
+  for (const Case& c : cases) {
+    const RunResult r = RunWorkcell(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_TRUE(Has(r.err, c.message)) << c.args << "\nstderr: " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace workcell

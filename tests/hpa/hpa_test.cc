@@ -1,0 +1,132 @@
+#include "workcell/hpa/hpa.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "test_models.h"
+#include "workcell/hpa/hpa_output.h"
+#include "workcell/hpa/input_error.h"
+#include "workcell/hpa/robot_model_loader.h"
+
+namespace workcell::hpa {
+namespace {
+
+HpaOptions SmallRun() {
+  HpaOptions options;
+  options.samples = 200000;
+  options.thresholds = {0.5, 0.6, 0.7};
+  options.cell = 0.02;
+  options.lists = 50;
+  options.seed = 3;
+  return options;
+}
+
+TEST(HpaTest, SameBytesForAnyThreadCount) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  HpaOptions options = SmallRun();
+  options.threads = 1;
+  const std::string one = HpaJson(ComputeHpa(model, options));
+  options.threads = 2;
+  const std::string two = HpaJson(ComputeHpa(model, options));
+  options.threads = 5;
+  const std::string five = HpaJson(ComputeHpa(model, options));
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, five);
+  options.seed = 4;
+  EXPECT_NE(one, HpaJson(ComputeHpa(model, options)));
+}
+
+TEST(HpaTest, ThresholdsShareOnePassAndNest) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  const HpaResult result = ComputeHpa(model, SmallRun());
+  ASSERT_EQ(result.profiles.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(result.profiles[k].h, result.options.thresholds[k] * result.index_max);
+  }
+  // Cells of a higher threshold are a subset of a lower one's: same grid, stricter filter.
+  for (std::size_t k = 1; k < 3; ++k) {
+    const Occupancy outer = Threshold(result.grid, result.profiles[k - 1].h);
+    const Occupancy inner = Threshold(result.grid, result.profiles[k].h);
+    for (std::size_t c = 0; c < inner.flag.size(); ++c) {
+      if (inner.flag[c]) {
+        EXPECT_TRUE(outer.flag[c]);
+      }
+    }
+    EXPECT_LT(result.profiles[k].cells, result.profiles[k - 1].cells);
+    EXPECT_LT(result.profiles[k].area_m2, result.profiles[k - 1].area_m2);
+  }
+}
+
+TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  HpaOptions options = SmallRun();
+  options.thresholds = {1.0};  // w > index_max holds for no sample
+  const HpaResult result = ComputeHpa(model, options);
+  ASSERT_EQ(result.profiles.size(), 1u);
+  EXPECT_TRUE(result.profiles[0].empty());
+  EXPECT_EQ(result.profiles[0].cells, 0);
+  EXPECT_EQ(result.profiles[0].area_m2, 0.0);
+  EXPECT_NE(HpaJson(result).find("\"status\": \"empty\""), std::string::npos);
+}
+
+TEST(HpaTest, AbsoluteThresholdIsInIndexUnits) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  HpaOptions options = SmallRun();
+  options.threshold_mode = ThresholdMode::kAbsolute;
+  options.thresholds = {0.25};
+  const HpaResult result = ComputeHpa(model, options);
+  EXPECT_EQ(result.profiles[0].h, 0.25);
+  options.threshold_mode = ThresholdMode::kRelative;
+  options.thresholds = {0.25 / result.index_max};
+  const HpaResult relative = ComputeHpa(model, options);
+  EXPECT_EQ(relative.profiles[0].cells, result.profiles[0].cells);
+}
+
+TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
+  struct Case {
+    void (*edit)(HpaOptions*);
+    const char* message;
+  };
+  const Case cases[] = {
+      {[](HpaOptions* o) { o->samples = 0; }, "samples"},
+      {[](HpaOptions* o) { o->thresholds = {}; }, "threshold"},
+      {[](HpaOptions* o) { o->thresholds = {1.5}; }, "fraction of index_max"},
+      {[](HpaOptions* o) { o->thresholds = {-0.1}; }, "threshold"},
+      {[](HpaOptions* o) { o->cell = 0.0; }, "cell"},
+      {[](HpaOptions* o) { o->lists = 0; }, "lists"},
+      {[](HpaOptions* o) { o->threads = -1; }, "threads"},
+  };
+  for (const Case& c : cases) {
+    HpaOptions options;
+    c.edit(&options);
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error));
+    EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  }
+  std::string error;
+  EXPECT_TRUE(HpaOptions().IsValid(&error)) << error;
+}
+
+TEST(HpaTest, RequiresASixJointArm) {
+  RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  model.joints.pop_back();
+  try {
+    ComputeHpa(model, SmallRun());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("found 5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(HpaTest, ReachBoundsEverySample) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  HpaOptions options = SmallRun();
+  const HpaResult result = ComputeHpa(model, options);
+  EXPECT_EQ(result.grid.dropped(), 0u);
+  // |(0.1, 0, 0.615)| + 0.705 + 0.135 + 0.755 + 0.085 (m): the fixed translations of the table.
+  EXPECT_NEAR(ReachBound(model), std::hypot(0.1, 0.615) + 0.705 + 0.135 + 0.755 + 0.085, 1e-12);
+}
+
+}  // namespace
+}  // namespace workcell::hpa

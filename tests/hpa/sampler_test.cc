@@ -1,0 +1,74 @@
+#include "workcell/hpa/sampler.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "test_models.h"
+#include "workcell/hpa/robot_model_loader.h"
+
+namespace workcell::hpa {
+namespace {
+
+TEST(SamplerTest, JointOneIsZeroAndTheOthersWithinTheirLimits) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  JointVector q;
+  for (std::uint64_t k = 0; k < 20000; ++k) {
+    SampleJoints(model, 1, k, &q);
+    ASSERT_EQ(q.size(), 6);
+    EXPECT_EQ(q[0], 0.0);  // Eq. 4
+    for (int l = 1; l < 6; ++l) {
+      EXPECT_GE(q[l], model.joints[l].q_min);
+      EXPECT_LT(q[l], model.joints[l].q_max);
+    }
+  }
+}
+
+TEST(SamplerTest, EachJointIsUniformOverItsRange) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const int n = 100000;
+  std::vector<double> mean(6, 0.0);
+  JointVector q;
+  for (int k = 0; k < n; ++k) {
+    SampleJoints(model, 9, k, &q);
+    for (int l = 0; l < 6; ++l) mean[l] += q[l] / n;
+  }
+  for (int l = 1; l < 6; ++l) {
+    const double lo = model.joints[l].q_min, hi = model.joints[l].q_max;
+    const double standard_error = (hi - lo) / std::sqrt(12.0 * n);
+    EXPECT_NEAR(mean[l], 0.5 * (lo + hi), 5 * standard_error) << "joint " << l + 1;
+  }
+}
+
+TEST(SamplerTest, SampleIsAPureFunctionOfSeedAndIndex) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  JointVector a, b, c;
+  SampleJoints(model, 5, 123456789, &a);
+  for (std::uint64_t k = 0; k < 100; ++k) SampleJoints(model, 5, k, &c);  // unrelated draws
+  SampleJoints(model, 5, 123456789, &b);
+  EXPECT_EQ(a, b);
+  SampleJoints(model, 6, 123456789, &c);
+  EXPECT_NE(a, c);
+  SampleJoints(model, 5, 123456790, &c);
+  EXPECT_NE(a, c);
+  // Indices beyond 2^32 use the counter's high word.
+  SampleJoints(model, 5, (std::uint64_t{1} << 32) + 123456789, &c);
+  EXPECT_NE(a, c);
+}
+
+TEST(SamplerTest, ReferenceKernelIsFkPlusJacobianIndex) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  KinematicsData data, check;
+  JointVector q;
+  SampleJoints(model, 3, 17, &q);
+  const SamplePoint s = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data);
+  ForwardKinematics(model, q, &check);
+  Jacobian J;
+  GeometricJacobian(model, check, &J);
+  EXPECT_EQ(s.p_BT, check.X_BT.translation());
+  EXPECT_EQ(s.index, EvaluateIndex(PerformanceIndex::kYoshikawa, J));
+  EXPECT_GT(s.index, 0.0);
+}
+
+}  // namespace
+}  // namespace workcell::hpa
