@@ -24,6 +24,7 @@ const std::vector<OptionSpec> kSpecs = {
     {"seed", "S", "seed of the counter-based generator (default 1)"},
     {"index", "NAME", "yoshikawa (default) | inverse_condition | min_singular"},
     {"fit", "NAME", "line fit of the smoothing: tls (default, orthogonal) | ols (Eq. 15)"},
+    {"kernel", "NAME", "sampling kernel: fast (default, SIMD) | reference (plain, one at a time)"},
     {"threads", "N", "worker threads (default 0: one per core); the result is the same"},
     {"out", "DIR", "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv"},
     {"quiet", "", "no progress bar"},
@@ -104,6 +105,14 @@ int RunHpa(const std::vector<std::string>& args) {
     if (!parsed) throw InputError("workcell hpa: --fit: expected tls or ols, found '" + *fit + "'");
     options.fit = *parsed;
   }
+  if (const auto kernel = a.get("kernel")) {
+    const auto parsed = hpa::SamplingKernelFromString(*kernel);
+    if (!parsed) {
+      throw InputError("workcell hpa: --kernel: expected fast or reference, found '" + *kernel +
+                       "'");
+    }
+    options.kernel = *parsed;
+  }
   std::string error;
   if (!options.IsValid(&error)) throw InputError("workcell hpa: --" + error);
   const std::string out = a.get("out").value_or(".");
@@ -117,9 +126,10 @@ int RunHpa(const std::vector<std::string>& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   hpa::WriteHpaOutputs(result, out);
 
-  std::fprintf(stderr, "%s: %lld samples in %.2f s on %d threads, index_max %s\n",
+  std::fprintf(stderr, "%s: %lld samples in %.3f s on %d threads (%s kernel), index_max %s\n",
                model.name.c_str(), static_cast<long long>(options.samples), seconds,
-               result.options.threads, FormatShortest(result.index_max).c_str());
+               result.options.threads, std::string(ToString(result.options.kernel)).c_str(),
+               FormatShortest(result.index_max).c_str());
   std::printf("%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area_m2", "loops",
               "status");
   for (const hpa::HpaProfile& p : result.profiles) {

@@ -1,5 +1,7 @@
 add_library(workcell_hpa
   src/boundary.cc
+  src/fast_kernel.cc
+  src/fast_kernel_lanes.cc
   src/grid.cc
   src/hpa.cc
   src/hpa_output.cc
@@ -18,3 +20,11 @@ target_include_directories(workcell_hpa PUBLIC
 # Eigen types appear in the public headers; yaml-cpp stays inside the model loader.
 target_link_libraries(workcell_hpa PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Threads)
 target_compile_features(workcell_hpa PUBLIC cxx_std_20)
+
+# The fast kernel's translation unit alone gets the vectorising flags (no -ffast-math anywhere).
+option(WORKCELL_NATIVE "Compile the fast sampling kernel for this machine's CPU (-march=native)" ON)
+set(workcell_kernel_flags -O3 -fopenmp-simd)
+if(WORKCELL_NATIVE)
+  list(APPEND workcell_kernel_flags -march=native)
+endif()
+set_source_files_properties(src/fast_kernel_lanes.cc PROPERTIES COMPILE_OPTIONS "${workcell_kernel_flags}")

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cmath>
 #include <thread>
 
 #include "workcell/hpa/boundary.h"
+#include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/input_error.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/hpa/robot_model_loader.h"
@@ -25,6 +28,16 @@ std::string Str(double v) {
 }
 
 }  // namespace
+
+std::string_view ToString(SamplingKernel kernel) {
+  return kernel == SamplingKernel::kFast ? "fast" : "reference";
+}
+
+std::optional<SamplingKernel> SamplingKernelFromString(std::string_view s) {
+  if (s == "fast") return SamplingKernel::kFast;
+  if (s == "reference") return SamplingKernel::kReference;
+  return std::nullopt;
+}
 
 std::string_view ToString(ThresholdMode mode) {
   return mode == ThresholdMode::kRelative ? "relative" : "absolute";
@@ -99,6 +112,10 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
       options.threads > 0 ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   result.options.threads = threads;
+  if (!FastKernel::Supports(options.index)) result.options.kernel = SamplingKernel::kReference;
+  const bool fast = result.options.kernel == SamplingKernel::kFast;
+  std::optional<FastKernel> fast_kernel;
+  if (fast) fast_kernel.emplace(model, options.index);
 
   const double reach = ReachBound(model);
   const PerformanceGrid empty_grid(options.cell, reach * (1.0 + 1e-9) + options.cell);
@@ -106,6 +123,9 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
   const std::int64_t n_blocks = (options.samples + kBlockSize - 1) / kBlockSize;
   std::atomic<std::int64_t> next_block{0};
   std::atomic<std::int64_t> done{0};
+  std::mutex finished_mutex;
+  std::condition_variable finished_cv;
+  int finished = 0;
   std::vector<PerformanceGrid> grids(threads, empty_grid);
   std::vector<double> maxima(threads, 0.0);
 
@@ -114,27 +134,44 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
     double& w_max = maxima[t];
     KinematicsData data;
     JointVector q;
+    SampleBlock block;
     for (std::int64_t b = next_block++; b < n_blocks; b = next_block++) {
       const std::int64_t begin = b * kBlockSize;
       const std::int64_t end = std::min(options.samples, begin + kBlockSize);
-      for (std::int64_t k = begin; k < end; ++k) {
-        SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
-        const SamplePoint s = EvaluateSample(model, options.index, q, &data);
-        grid.Add(s.p_BT.x(), s.p_BT.y(), s.p_BT.z(), s.index);
-        w_max = std::max(w_max, s.index);
+      if (fast) {
+        for (std::int64_t k = begin; k < end; k += kFastBlock) {
+          const int n = static_cast<int>(std::min<std::int64_t>(kFastBlock, end - k));
+          fast_kernel->Evaluate(options.seed, static_cast<std::uint64_t>(k), n, &block);
+          grid.AddPoints(block.x.data(), block.y.data(), block.z.data(), block.w.data(), n);
+          for (int l = 0; l < n; ++l) w_max = std::max(w_max, block.w[l]);
+        }
+      } else {
+        for (std::int64_t k = begin; k < end; ++k) {
+          SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
+          const SamplePoint s = EvaluateSample(model, options.index, q, &data);
+          grid.Add(s.p_BT.x(), s.p_BT.y(), s.p_BT.z(), s.index);
+          w_max = std::max(w_max, s.index);
+        }
       }
       done += end - begin;
     }
+    {
+      const std::lock_guard<std::mutex> lock(finished_mutex);
+      ++finished;
+    }
+    finished_cv.notify_all();
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
-  if (progress) {
-    while (done.load() < options.samples) {
-      progress(done.load(), options.samples);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  {
+    // Report progress every 100 ms until every worker has finished (woken at once when they do).
+    std::unique_lock<std::mutex> lock(finished_mutex);
+    while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
+                                 [&] { return finished == threads; })) {
+      if (progress) progress(done.load(), options.samples);
     }
-    progress(options.samples, options.samples);
   }
+  if (progress) progress(options.samples, options.samples);
   for (std::thread& thread : pool) thread.join();
 
   result.grid = std::move(grids[0]);

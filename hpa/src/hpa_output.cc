@@ -46,6 +46,7 @@ std::string HpaJson(const HpaResult& result) {
   json.Key("cell").Number(o.cell);
   json.Key("lists").Integer(o.lists);
   json.Key("fit").String(ToString(o.fit));
+  json.Key("kernel").String(ToString(o.kernel));
   json.Key("profiles").BeginArray();
   for (const HpaProfile& profile : result.profiles) {
     json.BeginObject();

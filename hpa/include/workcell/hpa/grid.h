@@ -45,6 +45,11 @@ class PerformanceGrid {
     if (w > max_index_[c]) max_index_[c] = w;
   }
 
+  /// Add() for n points given as structure of arrays.
+  void AddPoints(const double* x, const double* y, const double* z, const double* w, int n) {
+    for (int k = 0; k < n; ++k) Add(x[k], y[k], z[k], w[k]);
+  }
+
   /// Adds another grid of the same lattice (counts summed, maxima taken): exact and
   /// order-independent, so merging per-thread grids gives the same bytes for any thread count.
   void Merge(const PerformanceGrid& other);

@@ -24,6 +24,15 @@ enum class ThresholdMode {
 std::string_view ToString(ThresholdMode mode);                          ///< "relative" | "absolute"
 std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s);  ///< inverse
 
+/// Which implementation evaluates the samples. Both compute the same samples; they agree to
+/// rounding (index within 1e-9 relative, positions within 1e-12 m).
+enum class SamplingKernel {
+  kFast,       ///< FastKernel: SIMD blocks; Yoshikawa index only (others use the reference).
+  kReference,  ///< SampleJoints + EvaluateSample, one sample at a time: plain and readable.
+};
+std::string_view ToString(SamplingKernel kernel);                           ///< "fast" | "reference"
+std::optional<SamplingKernel> SamplingKernelFromString(std::string_view s);  ///< inverse
+
 /// Settings of one HPA computation (Sections 2.2 to 2.5).
 struct HpaOptions {
   /// Monte Carlo joint samples (Eq. 4).
@@ -41,6 +50,7 @@ struct HpaOptions {
   /// Worker threads; 0 means one per hardware core.
   int threads = 0;
   LineFit fit = LineFit::kTotalLeastSquares;
+  SamplingKernel kernel = SamplingKernel::kFast;
 
   /// True when every field is usable; otherwise false with a message naming the option.
   bool IsValid(std::string* error) const;
@@ -77,7 +87,7 @@ struct HpaProfile {
 /// Everything one computation produced.
 struct HpaResult {
   std::string robot;
-  HpaOptions options;  ///< with threads resolved
+  HpaOptions options;  ///< with threads resolved and the kernel actually used
   double index_max = 0.0;  ///< the largest index value sampled
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds

@@ -1,0 +1,44 @@
+#pragma once
+
+// Plain data shared by FastKernel and its vectorised lanes, which are compiled for the host CPU
+// in a translation unit of their own. Nothing here may include Eigen: its alignment and inline
+// code differ with -march=native, so Eigen objects must never cross into that unit.
+#include <array>
+#include <cstdint>
+
+namespace workcell::hpa {
+
+/// Samples per call of FastKernel::Evaluate.
+inline constexpr int kFastBlock = 64;
+
+/// Output of one block, structure of arrays: reference point (m, in B) and index per sample.
+struct SampleBlock {
+  alignas(64) std::array<double, kFastBlock> x;
+  alignas(64) std::array<double, kFastBlock> y;
+  alignas(64) std::array<double, kFastBlock> z;
+  alignas(64) std::array<double, kFastBlock> w;
+};
+
+/// The model, precomputed for the lanes (row-major 3x3 matrices, SI units).
+struct FastKernelConstants {
+  struct Joint {
+    double q_min = 0.0, q_span = 0.0, offset = 0.0;
+    std::array<double, 9> R_minus_C{};  // R - C, R = R_PJ, C = R a a^T
+    std::array<double, 9> C{};
+    std::array<double, 9> RA{};         // R [a]x
+    std::array<double, 3> t{};          // X_PJ translation
+    std::array<double, 3> Ra{};         // R a: the joint axis in P
+  };
+  std::array<Joint, 6> joints;
+  std::array<double, 9> R_B1{};  // joint 1's constant rotated frame (q1 = 0)
+  std::array<double, 3> t_B1{};
+  std::array<double, 3> z_B1{};  // joint 1's axis in B
+  std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
+};
+
+/// The vectorised lanes: samples first .. first + count - 1 of `seed` into `out`.
+/// `spherical_wrist` selects the one-minor determinant (axes 4, 5 through joint 6's origin).
+void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
+                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out);
+
+}  // namespace workcell::hpa

@@ -1,0 +1,85 @@
+// FastKernel's set-up: the model compiled into plain constants for the vectorised lanes of
+// fast_kernel_lanes.cc (which alone is compiled for the host CPU).
+#include "workcell/hpa/fast_kernel.h"
+
+#include <random>
+
+#include "workcell/hpa/input_error.h"
+#include "workcell/hpa/kinematics.h"
+#include "workcell/hpa/robot_model_loader.h"
+
+namespace workcell::hpa {
+namespace {
+
+void RowMajor(const Eigen::Matrix3d& M, std::array<double, 9>* out) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) (*out)[3 * r + c] = M(r, c);
+  }
+}
+
+}  // namespace
+
+FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index) {
+  RequireSixJoints(model);
+  if (!Supports(index)) {
+    throw InputError("fast kernel: computes the yoshikawa index only, asked for " +
+                     std::string(ToString(index)) + " (use the reference kernel)");
+  }
+  for (int j = 0; j < 6; ++j) {
+    const RevoluteJoint& joint = model.joints[j];
+    const Eigen::Matrix3d R = joint.X_PJ.linear();
+    const Eigen::Vector3d a = joint.axis_J.normalized();
+    Eigen::Matrix3d skew;
+    skew << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    const Eigen::Matrix3d C = R * a * a.transpose();
+    FastKernelConstants::Joint& jc = constants_.joints[j];
+    jc.q_min = joint.q_min;
+    jc.q_span = joint.q_max - joint.q_min;
+    jc.offset = joint.offset;
+    RowMajor(R - C, &jc.R_minus_C);
+    RowMajor(C, &jc.C);
+    RowMajor(R * skew, &jc.RA);
+    for (int e = 0; e < 3; ++e) {
+      jc.t[e] = joint.X_PJ.translation()[e];
+      jc.Ra[e] = (R * a)[e];
+    }
+  }
+  // Joint 1 at q1 = 0 (Eq. 4).
+  const RevoluteJoint& j1 = model.joints[0];
+  const Eigen::Matrix3d R_B1 =
+      j1.X_PJ.linear() * Eigen::AngleAxisd(j1.offset, j1.axis_J.normalized()).toRotationMatrix();
+  RowMajor(R_B1, &constants_.R_B1);
+  for (int e = 0; e < 3; ++e) {
+    constants_.t_B1[e] = j1.X_PJ.translation()[e];
+    constants_.z_B1[e] = (j1.X_PJ.linear() * j1.axis_J.normalized())[e];
+    constants_.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
+  }
+
+  // Spherical wrist: axes 4 and 5 pass through joint 6's origin at every configuration. Checked
+  // at random configurations with the reference kinematics.
+  std::mt19937_64 rng(12345);
+  KinematicsData data;
+  JointVector q(6);
+  double worst = 0.0, scale = 1.0;
+  for (const RevoluteJoint& joint : model.joints) scale += joint.X_PJ.translation().norm();
+  for (int trial = 0; trial < 32; ++trial) {
+    for (int j = 0; j < 6; ++j) {
+      std::uniform_real_distribution<double> dist(model.joints[j].q_min, model.joints[j].q_max);
+      q[j] = dist(rng);
+    }
+    ForwardKinematics(model, q, &data);
+    const Eigen::Vector3d p6 = data.X_BJ[5].translation();
+    for (int i = 3; i < 5; ++i) {
+      const Eigen::Vector3d z_i = data.X_BJ[i].linear() * model.joints[i].axis_J.normalized();
+      worst = std::max(worst, z_i.cross(p6 - data.X_BJ[i].translation()).norm());
+    }
+  }
+  spherical_wrist_ = worst < 1e-12 * scale;
+}
+
+void FastKernel::Evaluate(std::uint64_t seed, std::uint64_t first, int count,
+                          SampleBlock* out) const {
+  EvaluateFastLanes(constants_, spherical_wrist_, seed, first, count, out);
+}
+
+}  // namespace workcell::hpa
