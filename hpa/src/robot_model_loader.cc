@@ -203,7 +203,10 @@ RobotModel LoadRobotModel(const std::string& path) {
       in.RequireMap(links[i], key, {"radius"});
       const double radius =
           length * in.Number(in.Required(links[i], "radius", key + ".radius"), key + ".radius");
-      if (radius <= 0.0) in.Fail(links[i]["radius"], key + ".radius", "expected a radius > 0");
+      if (radius <= 0.0) {
+        in.Fail(links[i]["radius"], key + ".radius",
+                "expected a radius > 0, found " + ModelReader::Found(links[i]["radius"]));
+      }
       model.links.push_back({radius});
     }
   }
