@@ -1,1 +1,14 @@
-
+# Google Benchmark programs (not ctest tests): ns per sample of each kernel and whole-process
+# times, with ROS's KDL as the baseline when liborocos-kdl-dev is installed.
+add_executable(hpa_kernel_bench hpa_kernel_bench.cc)
+target_link_libraries(hpa_kernel_bench PRIVATE workcell::hpa benchmark::benchmark Threads::Threads)
+target_compile_definitions(hpa_kernel_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  target_include_directories(hpa_kernel_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(hpa_kernel_bench PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(hpa_kernel_bench PRIVATE WORKCELL_HAVE_KDL=1)
+  message(STATUS "KDL found: the kernel benchmark includes the KDL baseline")
+else()
+  message(STATUS "KDL not found: the kernel benchmark runs without the KDL baseline")
+endif()

@@ -1,6 +1,7 @@
 # One test program per source file, mirroring hpa/src and apps/.
 set(hpa_tests
   boundary
+  fast_kernel
   grid
   hpa
   json_writer

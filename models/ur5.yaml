@@ -1,0 +1,14 @@
+# Universal Robots UR5 (CB-series), standard DH parameters as published by Universal Robots
+# ("DH parameters for calculations of kinematics and dynamics"); every joint turns +-360 deg.
+# Its wrist is not spherical (d5, d6 offset the wrist axes), which exercises the generic
+# determinant of the fast kernel. The reference point is the tool flange.
+name: Universal Robots UR5 (standard DH, UR data)
+units: {length: m, angle: deg}
+convention: standard_dh
+joints:
+  - {a: 0,        alpha: 90,  d: 0.089159, offset: 0, min: -360, max: 360}
+  - {a: -0.425,   alpha: 0,   d: 0,        offset: 0, min: -360, max: 360}
+  - {a: -0.39225, alpha: 0,   d: 0,        offset: 0, min: -360, max: 360}
+  - {a: 0,        alpha: 90,  d: 0.10915,  offset: 0, min: -360, max: 360}
+  - {a: 0,        alpha: -90, d: 0.09465,  offset: 0, min: -360, max: 360}
+  - {a: 0,        alpha: 0,   d: 0.0823,   offset: 0, min: -360, max: 360}

@@ -1,0 +1,135 @@
+#include "workcell/hpa/fast_kernel.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_models.h"
+#include "workcell/hpa/hpa.h"
+#include "workcell/hpa/hpa_output.h"
+#include "workcell/hpa/input_error.h"
+#include "workcell/hpa/pose.h"
+#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/hpa/sampler.h"
+
+namespace workcell::hpa {
+namespace {
+
+const double kPositionTol = 1e-12;  // m
+const double kIndexRelTol = 1e-9;
+
+struct Worst {
+  double position = 0.0;
+  double index = 0.0;
+};
+
+// Largest deviations of the fast kernel from the reference kernel over `n` samples.
+Worst CompareKernels(const RobotModel& model, std::uint64_t seed, std::uint64_t first, int n) {
+  const FastKernel fast(model, PerformanceIndex::kYoshikawa);
+  SampleBlock block;
+  KinematicsData data;
+  JointVector q;
+  Worst worst;
+  for (int begin = 0; begin < n; begin += kFastBlock) {
+    const int count = std::min(kFastBlock, n - begin);
+    fast.Evaluate(seed, first + begin, count, &block);
+    for (int l = 0; l < count; ++l) {
+      SampleJoints(model, seed, first + begin + l, &q);
+      const SamplePoint ref = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data);
+      const Eigen::Vector3d p(block.x[l], block.y[l], block.z[l]);
+      worst.position = std::max(worst.position, (p - ref.p_BT).norm());
+      // Relative to the index, floored at 1e-6 m^3 (about 1e-6 of these arms' largest index):
+      // near a singularity |det J| is a difference of large terms, so both kernels carry an
+      // absolute rounding error there (seen: 1.9e-9 relative at w = 3.7e-8 m^3 on the IRB 2400).
+      worst.index = std::max(worst.index, std::abs(block.w[l] - ref.index) /
+                                              std::max(ref.index, 1e-6));
+    }
+  }
+  return worst;
+}
+
+TEST(FastKernelTest, MatchesTheReferenceKernelOnEveryShippedModel) {
+  for (const std::string& path : test::ShippedModels()) {
+    const RobotModel model = LoadRobotModel(path);
+    const Worst worst = CompareKernels(model, 1, 1000, 20000);
+    EXPECT_LT(worst.position, kPositionTol) << path;
+    EXPECT_LT(worst.index, kIndexRelTol) << path;
+  }
+}
+
+TEST(FastKernelTest, MatchesWithAToolAndWithCountersBeyond32Bits) {
+  RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  model.X_FT = PoseFromXyzRpy({0.03, -0.05, 0.21}, {0.2, 0.4, -1.0});
+  const Worst worst = CompareKernels(model, 0xfeedbeef12345678ull, (1ull << 32) - 100, 5000);
+  EXPECT_LT(worst.position, kPositionTol);
+  EXPECT_LT(worst.index, kIndexRelTol);
+}
+
+TEST(FastKernelTest, MatchesOnRandomChainsWithArbitraryAxes) {
+  // Generic 6R chains: random fixed transforms, axes in any direction, offsets, tools.
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> len(-0.4, 0.4), ang(-3.0, 3.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    RobotModel model;
+    model.name = "random";
+    model.joints.resize(6);
+    for (RevoluteJoint& joint : model.joints) {
+      joint.X_PJ = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+      joint.axis_J = Eigen::Vector3d(len(rng), len(rng), len(rng)).normalized();
+      joint.offset = ang(rng);
+      joint.q_min = -std::abs(ang(rng)) - 0.1;
+      joint.q_max = std::abs(ang(rng)) + 0.1;
+    }
+    model.X_NF = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    model.X_FT = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    EXPECT_FALSE(FastKernel(model, PerformanceIndex::kYoshikawa).spherical_wrist());
+    const Worst worst = CompareKernels(model, 7 + trial, 0, 2000);
+    EXPECT_LT(worst.position, kPositionTol) << "trial " << trial;
+    EXPECT_LT(worst.index, kIndexRelTol) << "trial " << trial;
+  }
+}
+
+TEST(FastKernelTest, DetectsSphericalWrists) {
+  auto spherical = [](const char* file) {
+    return FastKernel(LoadRobotModel(test::SourcePath(file)), PerformanceIndex::kYoshikawa)
+        .spherical_wrist();
+  };
+  EXPECT_TRUE(spherical("models/motoman_mh12.yaml"));
+  EXPECT_TRUE(spherical("models/puma560.yaml"));
+  EXPECT_TRUE(spherical("models/abb_irb2400.yaml"));
+  EXPECT_FALSE(spherical("models/ur5.yaml"));
+}
+
+TEST(FastKernelTest, RejectsWhatItCannotCompute) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  EXPECT_THROW(FastKernel(model, PerformanceIndex::kMinSingular), InputError);
+  RobotModel five = model;
+  five.joints.pop_back();
+  EXPECT_THROW(FastKernel(five, PerformanceIndex::kYoshikawa), InputError);
+}
+
+TEST(FastKernelTest, HpaWithEitherKernelAgrees) {
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/ur5.yaml"));
+  HpaOptions options;
+  options.samples = 100000;
+  options.cell = 0.02;
+  options.thresholds = {0.5, 0.7};
+  options.kernel = SamplingKernel::kFast;
+  const HpaResult fast = ComputeHpa(model, options);
+  options.kernel = SamplingKernel::kReference;
+  const HpaResult reference = ComputeHpa(model, options);
+  EXPECT_EQ(fast.options.kernel, SamplingKernel::kFast);
+  EXPECT_NEAR(fast.index_max, reference.index_max, kIndexRelTol * reference.index_max);
+  for (std::size_t k = 0; k < fast.profiles.size(); ++k) {
+    // A point within rounding of a cell edge may fall either way: allow a handful of cells.
+    EXPECT_NEAR(fast.profiles[k].cells, reference.profiles[k].cells, 3);
+  }
+  // An index the fast kernel does not compute falls back to the reference kernel.
+  options.kernel = SamplingKernel::kFast;
+  options.index = PerformanceIndex::kInverseCondition;
+  EXPECT_EQ(ComputeHpa(model, options).options.kernel, SamplingKernel::kReference);
+}
+
+}  // namespace
+}  // namespace workcell::hpa
