@@ -18,6 +18,7 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
+add_subdirectory(io)
 add_subdirectory(hpa)
 add_subdirectory(placement)
 add_subdirectory(apps)

@@ -3,7 +3,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/json_writer.h"
 #include "workcell/hpa/kinematics.h"
 #include "workcell/hpa/performance_index.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 
 namespace {
 

@@ -17,8 +17,8 @@ add_library(workcell_hpa
 add_library(workcell::hpa ALIAS workcell_hpa)
 target_include_directories(workcell_hpa PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Eigen types appear in the public headers; yaml-cpp stays inside the model loader.
-target_link_libraries(workcell_hpa PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Threads)
+# Eigen types appear in the public headers; YAML is read through workcell::io in the model loader.
+target_link_libraries(workcell_hpa PUBLIC Eigen3::Eigen workcell::io PRIVATE Threads::Threads)
 target_compile_features(workcell_hpa PUBLIC cxx_std_20)
 
 # The fast kernel's translation unit alone gets the vectorising flags (no -ffast-math anywhere).

@@ -2,7 +2,7 @@
 # Installs, with apt-get, whichever of workcell's Debian build dependencies are missing.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libnlopt-cxx-dev libfcl-dev
-          libassimp-dev libgtest-dev libbenchmark-dev liburdfdom-dev libdxflib-dev liborocos-kdl-dev)
+          libassimp-dev nlohmann-json3-dev pkg-config libgtest-dev libbenchmark-dev liburdfdom-dev libdxflib-dev liborocos-kdl-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

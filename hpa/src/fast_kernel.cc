@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/kinematics.h"
 #include "workcell/hpa/robot_model_loader.h"
 

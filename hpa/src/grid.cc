@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 
 namespace workcell::hpa {
 

@@ -10,7 +10,7 @@
 
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/fast_kernel.h"
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/hpa/robot_model_loader.h"
 #include "workcell/hpa/sampler.h"
@@ -197,6 +197,10 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
       }
     }
     profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
+    profile.front =
+        ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kFront), options.lists, options.fit);
+    profile.back =
+        ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kBack), options.lists, options.fit);
     for (const HpaLoop& loop : profile.loops) profile.area_m2 += loop.area_m2;
     result.profiles.push_back(std::move(profile));
   }

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/json_writer.h"
 
 namespace workcell::hpa {
@@ -20,6 +20,39 @@ void WritePoints(JsonWriter* json, const std::vector<Eigen::Vector2d>& points) {
   json->BeginArray();
   for (const Eigen::Vector2d& p : points) json->NumberRow({p.x(), p.y()}, kLengthDecimals);
   json->EndArray();
+}
+
+// status, loops, lists_used, rough, smoothed and, for a split region, other_loops: the largest
+// loop in rough/smoothed, the others (parts separated by rows without cells) after it.
+// `with_area` adds the loops' total smoothed area first (the profile itself writes its own).
+void WriteLoops(JsonWriter* json, const std::vector<HpaLoop>& loops, bool with_area) {
+  static const HpaLoop kNone;
+  const HpaLoop& main = loops.empty() ? kNone : loops.front();
+  if (with_area) {
+    double area = 0.0;
+    for (const HpaLoop& loop : loops) area += loop.area_m2;
+    json->Key("area_m2").Fixed(area, 9);
+  }
+  json->Key("status").String(loops.empty() ? "empty" : "ok");
+  json->Key("loops").Integer(static_cast<long long>(loops.size()));
+  json->Key("lists_used").Integer(main.lists);
+  json->Key("rough");
+  WritePoints(json, main.rough);
+  json->Key("smoothed");
+  WritePoints(json, main.smoothed);
+  if (loops.size() > 1) {
+    json->Key("other_loops").BeginArray();
+    for (std::size_t k = 1; k < loops.size(); ++k) {
+      json->BeginObject();
+      json->Key("area_m2").Fixed(loops[k].area_m2, 9);
+      json->Key("rough");
+      WritePoints(json, loops[k].rough);
+      json->Key("smoothed");
+      WritePoints(json, loops[k].smoothed);
+      json->EndObject();
+    }
+    json->EndArray();
+  }
 }
 
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
@@ -55,30 +88,13 @@ std::string HpaJson(const HpaResult& result) {
     json.Key("points").Integer(profile.points);
     json.Key("cells").Integer(profile.cells);
     json.Key("area_m2").Fixed(profile.area_m2, 9);
-    json.Key("status").String(profile.empty() ? "empty" : "ok");
-    json.Key("loops").Integer(static_cast<long long>(profile.loops.size()));
-    static const HpaLoop kNone;
-    const HpaLoop& main = profile.empty() ? kNone : profile.loops.front();
-    json.Key("lists_used").Integer(main.lists);
-    json.Key("rough");
-    WritePoints(&json, main.rough);
-    json.Key("smoothed");
-    WritePoints(&json, main.smoothed);
-    if (profile.loops.size() > 1) {
-      // The region split into parts separated by rows without cells: the largest part is above,
-      // the others follow, largest first.
-      json.Key("other_loops").BeginArray();
-      for (std::size_t k = 1; k < profile.loops.size(); ++k) {
-        json.BeginObject();
-        json.Key("area_m2").Fixed(profile.loops[k].area_m2, 9);
-        json.Key("rough");
-        WritePoints(&json, profile.loops[k].rough);
-        json.Key("smoothed");
-        WritePoints(&json, profile.loops[k].smoothed);
-        json.EndObject();
-      }
-      json.EndArray();
-    }
+    WriteLoops(&json, profile.loops, false);
+    json.Key("front").BeginObject();
+    WriteLoops(&json, profile.front, true);
+    json.EndObject();
+    json.Key("back").BeginObject();
+    WriteLoops(&json, profile.back, true);
+    json.EndObject();
     json.EndObject();
   }
   json.EndArray();

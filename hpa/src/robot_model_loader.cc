@@ -1,4 +1,4 @@
-// The only file of hpa/ that knows about YAML: model files are read here and converted to SI.
+// The only file of hpa/ that reads YAML (through workcell::io): model files are read here and converted to SI.
 #include "workcell/hpa/robot_model_loader.h"
 
 #include <cmath>
@@ -7,139 +7,28 @@
 #include <initializer_list>
 #include <string>
 
-#include <yaml-cpp/yaml.h>
-
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
+#include "workcell/io/yaml_reader.h"
 #include "workcell/hpa/pose.h"
 
 namespace workcell::hpa {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Reads one YAML document with every message prefixed by "file:line: key:".
-class ModelReader {
- public:
-  explicit ModelReader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
-                         const std::string& what) const {
-    std::string where = path_;
-    if (node.IsDefined() && node.Mark().line >= 0) {
-      where += ":" + std::to_string(node.Mark().line + 1);
-    }
-    throw InputError(where + ": " + (key.empty() ? "" : key + ": ") + what);
-  }
-
-  static std::string Found(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull()) return "nothing";
-    if (node.IsScalar()) return "'" + node.Scalar() + "'";
-    if (node.IsSequence()) return "a list";
-    return "a mapping";
-  }
-
-  void RequireMap(const YAML::Node& node, const std::string& key,
-                  std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap()) Fail(node, key, "expected a mapping, found " + Found(node));
-    for (const auto& entry : node) {
-      const std::string name = entry.first.Scalar();
-      bool known = false;
-      std::string list;
-      for (const char* a : allowed) {
-        known = known || name == a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
-      }
-      if (!known) {
-        Fail(entry.first, key.empty() ? name : key + "." + name,
-             "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node Required(const YAML::Node& map, const char* name, const std::string& key) const {
-    const YAML::Node node = map[name];
-    if (!node.IsDefined() || node.IsNull()) Fail(map, key, "missing required key");
-    return node;
-  }
-
-  double Number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) Fail(node, key, "expected a number, found " + Found(node));
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(node, key, "expected a number, found " + Found(node));
-    }
-    if (!std::isfinite(value)) Fail(node, key, "expected a finite number, found " + Found(node));
-    return value;
-  }
-
-  std::string Text(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) Fail(node, key, "expected a string, found " + Found(node));
-    return node.Scalar();
-  }
-
-  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& key, double scale) const {
-    if (!node.IsSequence() || node.size() != 3) {
-      Fail(node, key, "expected a list of 3 numbers, found " +
-                          (node.IsSequence() ? "a list of " + std::to_string(node.size())
-                                             : Found(node)));
-    }
-    Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) v[k] = scale * Number(node[k], key + "[" + std::to_string(k) + "]");
-    return v;
-  }
-
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-double LengthScale(const ModelReader& in, const YAML::Node& node) {
-  const std::string unit = in.Text(node, "units.length");
-  if (unit == "m") return 1.0;
-  if (unit == "mm") return 1e-3;
-  if (unit == "cm") return 1e-2;
-  in.Fail(node, "units.length", "expected one of m, cm, mm, found '" + unit + "'");
-}
-
-double AngleScale(const ModelReader& in, const YAML::Node& node) {
-  const std::string unit = in.Text(node, "units.angle");
-  if (unit == "deg") return kPi / 180.0;
-  if (unit == "rad") return 1.0;
-  in.Fail(node, "units.angle", "expected one of deg, rad, found '" + unit + "'");
-}
+using io::YamlReader;
 
 }  // namespace
 
 RobotModel LoadRobotModel(const std::string& path) {
-  const ModelReader in(path);
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError(path + ": cannot open model file (" +
-                     (std::filesystem::exists(path) ? "not a regular file" : "no such file") + ")");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": cannot read model file: " + e.what());
-  }
+  const YamlReader in(path, "model file");
+  const YAML::Node& root = in.root();
   if (!root.IsMap()) {
-    throw InputError(path + ": expected a mapping with keys name, units, convention, joints, found " +
-                     ModelReader::Found(root));
+    throw InputError(path + ": expected a mapping with keys name, units, convention, joints, " +
+                     "found " + YamlReader::Found(root));
   }
   in.RequireMap(root, "", {"name", "units", "convention", "joints", "tool", "links"});
-
-  double length = 1.0;        // metres by default
-  double angle = kPi / 180.0;  // degrees by default
-  if (const YAML::Node units = root["units"]; units.IsDefined()) {
-    in.RequireMap(units, "units", {"length", "angle"});
-    if (units["length"].IsDefined()) length = LengthScale(in, units["length"]);
-    if (units["angle"].IsDefined()) angle = AngleScale(in, units["angle"]);
-  }
+  const io::Units units = in.ReadUnits(root);
+  const double length = units.length;
+  const double angle = units.angle;
 
   const std::string convention_name =
       in.Text(in.Required(root, "convention", "convention"), "convention");
@@ -156,7 +45,7 @@ RobotModel LoadRobotModel(const std::string& path) {
   const YAML::Node joints = in.Required(root, "joints", "joints");
   if (!joints.IsSequence() || joints.size() == 0) {
     in.Fail(joints, "joints", "expected a non-empty list of joint rows, found " +
-                                  ModelReader::Found(joints));
+                                  YamlReader::Found(joints));
   }
   std::vector<DhRow> rows;
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -196,7 +85,7 @@ RobotModel LoadRobotModel(const std::string& path) {
               "expected a list of " + std::to_string(joints.size()) +
                   " capsules (one per moving link), found " +
                   (links.IsSequence() ? "a list of " + std::to_string(links.size())
-                                      : ModelReader::Found(links)));
+                                      : YamlReader::Found(links)));
     }
     for (std::size_t i = 0; i < links.size(); ++i) {
       const std::string key = "links[" + std::to_string(i) + "]";
@@ -205,7 +94,7 @@ RobotModel LoadRobotModel(const std::string& path) {
           length * in.Number(in.Required(links[i], "radius", key + ".radius"), key + ".radius");
       if (radius <= 0.0) {
         in.Fail(links[i]["radius"], key + ".radius",
-                "expected a radius > 0, found " + ModelReader::Found(links[i]["radius"]));
+                "expected a radius > 0, found " + YamlReader::Found(links[i]["radius"]));
       }
       model.links.push_back({radius});
     }

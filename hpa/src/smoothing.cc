@@ -32,8 +32,14 @@ Line2 FitLine(const std::vector<Eigen::Vector2d>& points, LineFit fit) {
   line.point = mean;
   if (fit == LineFit::kOrdinaryLeastSquares) {
     // Eq. 15: b = Sxz / Sxx, a = z_mean - b x_mean; the line through the mean with slope b.
-    line.direction = sxx > 0.0 ? Eigen::Vector2d(1.0, sxz / sxx).normalized()
-                               : Eigen::Vector2d::UnitY();
+    // "No spread in x" is decided on the x values themselves: when they are all equal but their
+    // mean is not representable, every x - x_mean is the same rounding residue, Sxx is tiny but
+    // positive, and Sxz / Sxx is a ratio of rounding errors (any slope at all).
+    const bool spread = std::any_of(points.begin(), points.end(), [&](const Eigen::Vector2d& p) {
+      return p.x() != points.front().x();
+    });
+    line.direction = spread && sxx > 0.0 ? Eigen::Vector2d(1.0, sxz / sxx).normalized()
+                                         : Eigen::Vector2d::UnitY();
     return line;
   }
   // Total least squares: the principal axis of the scatter matrix minimises the sum of squared

@@ -8,7 +8,7 @@
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_output.h"
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/pose.h"
 #include "workcell/hpa/robot_model_loader.h"
 #include "workcell/hpa/sampler.h"

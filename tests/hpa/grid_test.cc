@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 
 namespace workcell::hpa {
 namespace {
@@ -238,6 +238,22 @@ TEST(PerformanceGridTest, MergeIsIndependentOfSplitAndOrder) {
   nested.Merge(left);
   nested.Merge(right);
   ExpectSameGrid(one, nested);
+}
+
+TEST(PerformanceGridTest, AddPointsIsAddForEachPoint) {
+  const std::vector<Sample> samples = FixedSamples(3000);
+  std::vector<double> x, y, z, w;
+  for (const Sample& s : samples) {
+    x.push_back(s.x);
+    y.push_back(s.y);
+    z.push_back(s.z);
+    w.push_back(s.w);
+  }
+  PerformanceGrid one_by_one(0.1, 1.0), batched(0.1, 1.0);
+  for (const Sample& s : samples) one_by_one.Add(s.x, s.y, s.z, s.w);
+  batched.AddPoints(x.data(), y.data(), z.data(), w.data(), static_cast<int>(samples.size()));
+  EXPECT_GT(batched.dropped(), 0u);
+  ExpectSameGrid(one_by_one, batched);
 }
 
 TEST(PerformanceGridTest, ThresholdFlagsCellsWhoseMaximumStrictlyExceedsH) {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "workcell/hpa/input_error.h"
+#include "workcell/io/input_error.h"
 #include "workcell/hpa/pose.h"
 #include "workcell/hpa/robot_model.h"
 

@@ -80,6 +80,11 @@ struct HpaProfile {
   /// sample passes the threshold (an empty profile: a result, not an error).
   std::vector<HpaLoop> loops;
   double area_m2 = 0.0;  ///< sum of the loops' smoothed areas
+  /// The same threshold on the front half-plane alone (samples with x >= 0 at q1 = 0) and on the
+  /// back half-plane (x < 0: reached over or behind the base), as the revolved region needs when
+  /// joint 1 does not turn fully. Their union folded onto r >= 0 is `loops`.
+  std::vector<HpaLoop> front;
+  std::vector<HpaLoop> back;
 
   bool empty() const { return loops.empty(); }
 };

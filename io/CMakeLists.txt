@@ -1,0 +1,8 @@
+# File-format helpers shared by hpa and placement: the InputError type and the YAML reader that
+# turns every bad value into "FILE:LINE: KEY: expected ..., found ...".
+add_library(workcell_io src/yaml_reader.cc)
+add_library(workcell::io ALIAS workcell_io)
+target_include_directories(workcell_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(workcell_io PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_features(workcell_io PUBLIC cxx_std_20)
