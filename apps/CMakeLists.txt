@@ -1,6 +1,8 @@
 add_executable(workcell
   main.cc
+  check_command.cc
   cli.cc
   fk_command.cc
-  hpa_command.cc)
+  hpa_command.cc
+  progress_bar.cc)
 target_link_libraries(workcell PRIVATE workcell::hpa workcell::placement)

@@ -1,11 +1,10 @@
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "cli.h"
 #include "commands.h"
+#include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_output.h"
 #include "workcell/io/input_error.h"
@@ -28,33 +27,6 @@ const std::vector<OptionSpec> kSpecs = {
     {"threads", "N", "worker threads (default 0: one per core); the result is the same"},
     {"out", "DIR", "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv"},
     {"quiet", "", "no progress bar"},
-};
-
-// A progress bar on stderr: redrawn in place on a terminal, a line per quarter otherwise.
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0) {}
-
-  void operator()(std::int64_t done, std::int64_t total) {
-    if (!enabled_ || total <= 0) return;
-    const int percent = static_cast<int>(100 * done / total);
-    if (tty_) {
-      const int filled = percent * 40 / 100;
-      std::fprintf(stderr, "\rsampling [%s%s] %3d%% (%lld/%lld)", std::string(filled, '#').c_str(),
-                   std::string(40 - filled, '.').c_str(), percent, static_cast<long long>(done),
-                   static_cast<long long>(total));
-      if (done == total) std::fprintf(stderr, "\n");
-    } else if (percent / 25 > last_quarter_) {
-      last_quarter_ = percent / 25;
-      std::fprintf(stderr, "sampling: %d%% (%lld/%lld)\n", percent, static_cast<long long>(done),
-                   static_cast<long long>(total));
-    }
-  }
-
- private:
-  bool enabled_;
-  bool tty_;
-  int last_quarter_ = -1;
 };
 
 }  // namespace
@@ -118,7 +90,7 @@ int RunHpa(const std::vector<std::string>& args) {
   const std::string out = a.get("out").value_or(".");
 
   const hpa::RobotModel model = hpa::LoadRobotModel(a.positionals()[0]);
-  ProgressBar bar(!a.has("quiet"));
+  ProgressBar bar("sampling", !a.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   const hpa::HpaResult result = hpa::ComputeHpa(
       model, options, [&](std::int64_t done, std::int64_t total) { bar(done, total); });

@@ -18,6 +18,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  hpa MODEL   compute the HPA profile(s) of a 6R robot: hpa.json, hpa.svg, boundary CSVs\n"
     "  fk MODEL    forward kinematics, Jacobian and performance indices at one joint vector\n"
+    "  check SCENE do the scene's workpiece paths lie in the revolved HPA region?\n"
     "\n"
     "Run 'workcell COMMAND --help' for a command's options.\n";
 
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
     }
     if (command == "hpa") return workcell::cli::RunHpa(args);
     if (command == "fk") return workcell::cli::RunFk(args);
-    std::cerr << "workcell: unknown command '" << command << "' (expected hpa or fk)\n\n"
+    if (command == "check") return workcell::cli::RunCheck(args);
+    std::cerr << "workcell: unknown command '" << command << "' (expected hpa, fk or check)\n\n"
               << kUsage;
     return 2;
   } catch (const workcell::InputError& e) {

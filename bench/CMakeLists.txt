@@ -12,3 +12,7 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "KDL not found: the kernel benchmark runs without the KDL baseline")
 endif()
+
+add_executable(region_bench region_bench.cc)
+target_link_libraries(region_bench PRIVATE workcell::placement benchmark::benchmark)
+target_compile_definitions(region_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

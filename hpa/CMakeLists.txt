@@ -3,6 +3,7 @@ add_library(workcell_hpa
   src/fast_kernel.cc
   src/fast_kernel_lanes.cc
   src/grid.cc
+  src/hpa_frame.cc
   src/hpa.cc
   src/hpa_output.cc
   src/json_writer.cc

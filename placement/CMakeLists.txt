@@ -1,7 +1,21 @@
-# The region, scene loading, collision and optimisation stages build here on workcell::hpa.
-# FCL, assimp and NLopt will be PRIVATE dependencies: none of their types cross the headers.
-add_library(workcell_placement INTERFACE)
+# The region, scene loading, paths, meshes, collision and optimisation, built on workcell::hpa.
+# assimp, dxflib, yaml-cpp (and later FCL, NLopt) are PRIVATE: none of their types cross the
+# public headers.
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+
+add_library(workcell_placement
+  src/check.cc
+  src/hpa_file.cc
+  src/mesh.cc
+  src/paths.cc
+  src/region.cc
+  src/scene.cc)
 add_library(workcell::placement ALIAS workcell_placement)
-target_include_directories(workcell_placement INTERFACE
+target_include_directories(workcell_placement PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(workcell_placement INTERFACE workcell::hpa)
+target_link_libraries(workcell_placement
+  PUBLIC workcell::hpa
+  PRIVATE assimp::assimp PkgConfig::DXFLIB yaml-cpp nlohmann_json::nlohmann_json)

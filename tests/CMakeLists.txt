@@ -1,4 +1,5 @@
-# One test program per source file, mirroring hpa/src and apps/.
+# One test program per source file, mirroring the source tree, plus end-to-end tests of the
+# workcell command (apps/).
 set(hpa_tests
   boundary
   fast_kernel
@@ -7,7 +8,6 @@ set(hpa_tests
   json_writer
   kinematics
   mh12_reference
-  performance_index
   philox
   pose
   robot_model
@@ -15,9 +15,17 @@ set(hpa_tests
   sampler
   smoothing)
 foreach(name IN LISTS hpa_tests)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hpa/${name}_test.cc)
-    workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa)
-  endif()
+  workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa)
+endforeach()
+
+set(placement_tests
+  check
+  mesh
+  paths
+  region
+  scene)
+foreach(name IN LISTS placement_tests)
+  workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement)
 endforeach()
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::hpa)

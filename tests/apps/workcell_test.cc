@@ -114,6 +114,40 @@ TEST(WorkcellTest, FkPrintsPumaReferenceValues) {
   EXPECT_TRUE(Has(radians.out, "\"yoshikawa\": 0.0786")) << radians.out;
 }
 
+TEST(WorkcellTest, CheckOnTheSampleCellExitsZero) {
+  const fs::path out = ScratchDir("check_sample");
+  const RunResult r = RunWorkcell("check scenes/weld_bracket/scene.yaml --quiet --out " +
+                                  out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "every path point lies in the HPA region")) << r.out;
+  EXPECT_TRUE(Has(r.out, "seams.dxf:stitch")) << r.out;
+  EXPECT_TRUE(Has(r.out, "part.obj:seam_front")) << r.out;
+  const std::string json = Slurp(out / "check.json");
+  EXPECT_TRUE(Has(json, "\"inside\": true"));
+  EXPECT_TRUE(Has(json, "\"outside\": 0"));
+  EXPECT_TRUE(Has(Slurp(out / "check.svg"), "<svg"));
+}
+
+TEST(WorkcellTest, CheckWithPointsOutsideExitsOne) {
+  const fs::path dir = ScratchDir("check_outside");
+  // The MH12 at the origin: (1.0, 0, 0) lies in its HPA, (0.2, 0, 0) next to the base does not,
+  // nor does (-1.3, 0, 0) in joint 1's dead sector.
+  std::ofstream(dir / "probe.csv") << "x,y,z\n1.0,0,0\n1.0,0.002,0\n";
+  std::ofstream(dir / "near.csv") << "0.2,0,0\n0.2,0.002,0\n";
+  std::ofstream(dir / "behind.csv") << "-1.3,0,0\n-1.3,0.002,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: {samples: 300000}\n"
+      << "workpiece: {paths: [{file: probe.csv}, {file: near.csv}, {file: behind.csv}]}\n";
+  const RunResult r = RunWorkcell("check " + (dir / "scene.yaml").string() + " --quiet --out " +
+                                  (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "4 path point(s) lie outside")) << r.out;
+  const std::string json = Slurp(dir / "out" / "check.json");
+  EXPECT_TRUE(Has(json, "\"inside\": false"));
+  EXPECT_TRUE(Has(json, "\"outside\": 4"));
+}
+
 TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
   struct Case {
     std::string args;
@@ -141,6 +175,9 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {"hpa models/puma560.yaml --samples 100 --quiet --out /proc/forbidden",
        "cannot create output directory"},
       {"fk models/puma560.yaml", "--joints: missing"},
+      {"check", "expected one SCENE file"},
+      {"check scenes/nope.yaml", "scenes/nope.yaml: cannot open scene (no such file)"},
+      {"check models/puma560.yaml", "name: unknown key"},
       {"fk models/puma560.yaml --joints 1,2,3", "expected 6 values"},
       {"fk models/puma560.yaml --joints 1,2,3,4,5,nan", "found 'nan'"},
   };

@@ -1,0 +1,69 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli.h"
+#include "commands.h"
+#include "progress_bar.h"
+#include "workcell/io/input_error.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/scene.h"
+
+namespace workcell::cli {
+namespace {
+
+const std::vector<OptionSpec> kSpecs = {
+    {"out", "DIR", "output directory (default .): check.json, check.svg"},
+    {"quiet", "", "no progress bar"},
+};
+
+void Write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw InputError(path.string() + ": cannot write file");
+}
+
+}  // namespace
+
+int RunCheck(const std::vector<std::string>& args) {
+  if (WantsHelp(args)) {
+    std::cout << Usage(
+        "workcell check SCENE [--out DIR]",
+        "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
+        "lies in the robot's HPA region (the profile revolved about joint 1 within its limits).\n"
+        "Paths are densified to at most half an HPA cell between points. Writes check.json and\n"
+        "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.",
+        kSpecs);
+    return 0;
+  }
+  const Arguments a("check", kSpecs, args);
+  if (a.positionals().size() != 1) {
+    throw InputError("workcell check: expected one SCENE file, found " +
+                     std::to_string(a.positionals().size()) +
+                     " arguments (see workcell check --help)");
+  }
+  const placement::Scene scene = placement::LoadScene(a.positionals()[0]);
+  ProgressBar bar("HPA sampling", !a.has("quiet"));
+  const placement::HpaProfileSet profiles = placement::SceneProfiles(
+      scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
+  placement::CheckResult result =
+      placement::CheckPaths(region, scene.X_WB, scene.X_WP, scene.paths, 0.5 * profiles.cell);
+  result.scene = a.positionals()[0];
+
+  const std::filesystem::path out(a.get("out").value_or("."));
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out)) {
+    throw InputError(out.string() + ": cannot create output directory");
+  }
+  Write(out / "check.json", placement::CheckJson(result));
+  Write(out / "check.svg", placement::CheckSvg(result, region));
+  std::cout << placement::CheckSummary(result);
+  std::cout << "wrote " << (out / "check.json").string() << " and "
+            << (out / "check.svg").string() << "\n";
+  return result.inside ? 0 : 1;
+}
+
+}  // namespace workcell::cli

@@ -1,0 +1,37 @@
+#include "workcell/hpa/hpa_frame.h"
+
+#include "workcell/hpa/kinematics.h"
+
+namespace workcell::hpa {
+
+Eigen::Isometry3d HpaFrame(const RobotModel& model) {
+  constexpr double kTol = 1e-9;
+  if (model.joints.empty()) return Eigen::Isometry3d::Identity();
+  const RevoluteJoint& j1 = model.joints.front();
+  const Eigen::Vector3d z_H = (j1.X_PJ.linear() * j1.axis_J).normalized();
+  const Eigen::Vector3d p = j1.X_PJ.translation();
+  const Eigen::Vector3d origin = p - p.dot(z_H) * z_H;
+  if ((z_H - Eigen::Vector3d::UnitZ()).norm() < kTol && origin.norm() < kTol) {
+    return Eigen::Isometry3d::Identity();
+  }
+  // Towards the arm at q1 = 0: joint 2's origin, seen from the axis.
+  Eigen::Vector3d x_H = Eigen::Vector3d::Zero();
+  if (model.joints.size() > 1) {
+    JointVector q = JointVector::Zero(model.num_joints());
+    KinematicsData data;
+    ForwardKinematics(model, q, &data);
+    const Eigen::Vector3d d = data.X_BJ[1].translation() - origin;
+    x_H = d - d.dot(z_H) * z_H;
+  }
+  if (x_H.norm() < kTol) x_H = Eigen::Vector3d::UnitX() - z_H.x() * z_H;
+  if (x_H.norm() < kTol) x_H = Eigen::Vector3d::UnitY() - z_H.y() * z_H;
+  x_H.normalize();
+  Eigen::Isometry3d X_BH = Eigen::Isometry3d::Identity();
+  X_BH.linear().col(0) = x_H;
+  X_BH.linear().col(1) = z_H.cross(x_H);
+  X_BH.linear().col(2) = z_H;
+  X_BH.translation() = origin;
+  return X_BH;
+}
+
+}  // namespace workcell::hpa

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "workcell/hpa/hpa.h"
+#include "workcell/placement/hpa_file.h"
+#include "workcell/placement/region.h"
+#include "workcell/placement/scene.h"
+
+namespace workcell::placement {
+
+/// The scene's HPA profile set: read from its hpa.file, or computed with its settings
+/// (`progress` reports the sampling). Takes about 0.1 s for 2,000,000 samples, so nothing is
+/// cached. @throws InputError as the reader or ComputeHpa do.
+HpaProfileSet SceneProfiles(const Scene& scene, const hpa::ProgressCallback& progress = {});
+
+/// The revolved region of a profile set for the scene's robot (joint 1's limits).
+HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles);
+
+/// One checked path point.
+struct CheckedPoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< in the world (m)
+  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();  ///< in the robot base frame (m)
+  double r = 0.0, z = 0.0;  ///< HPA plane coordinates in B (m)
+  bool inside = false;
+  double margin = 0.0;  ///< signed distance into the region (m, positive inside)
+};
+
+struct CheckedPath {
+  std::string name;
+  std::vector<CheckedPoint> points;
+  int outside = 0;
+  double worst_margin = 0.0;
+};
+
+/// What `workcell check` reports.
+struct CheckResult {
+  std::string scene;
+  bool inside = true;
+  int points = 0;
+  int outside = 0;
+  double worst_margin = 0.0;
+  double spacing = 0.0;  ///< densification spacing used (m)
+  std::vector<CheckedPath> paths;
+};
+
+/// Densifies each path (at most `spacing` between points, vertices kept), maps its points
+/// p_W = X_WP p_P, p_B = X_WB^-1 p_W, and classifies them against the region.
+CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WB,
+                       const Eigen::Isometry3d& X_WP, const std::vector<Polyline>& paths,
+                       double spacing);
+
+/// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres).
+std::string CheckJson(const CheckResult& result);
+
+/// check.svg: the (r, z) profiles with every point projected, inside and outside told apart,
+/// and a top view of B with the reachable sectors.
+std::string CheckSvg(const CheckResult& result, const HpaRegion& region);
+
+/// A one-line-per-path summary table (points, outside, worst margin in mm).
+std::string CheckSummary(const CheckResult& result);
+
+}  // namespace workcell::placement

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "workcell/hpa/hpa.h"
+#include "workcell/placement/region.h"
+
+namespace workcell::placement {
+
+/// One threshold's profiles, as a region needs them.
+struct HpaProfileSet {
+  std::string robot;
+  double threshold = 0.0;
+  double h = 0.0;       ///< absolute threshold applied
+  double cell = 0.0;    ///< grid cell of the computation (m)
+  double index_max = 0.0;
+  Loops folded;  ///< the paper's profile (front and back folded onto r >= 0)
+  Loops front;
+  Loops back;
+};
+
+/// The smoothed polygons of loops, largest first.
+Loops SmoothedLoops(const std::vector<hpa::HpaLoop>& loops);
+
+/// The profile set of `threshold` from a computed result.
+/// @throws InputError when the result has no such threshold.
+HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshold);
+
+/// Reads the profile of `threshold` (as written in the file's "threshold") from an hpa.json.
+/// @throws InputError naming the file and key for a missing or unreadable file, invalid JSON,
+///         a missing key or wrong type, a threshold the file does not hold (the message lists the
+///         ones it does), or a file without front/back half-profiles.
+HpaProfileSet ReadHpaProfile(const std::string& path, double threshold);
+
+}  // namespace workcell::placement

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace workcell::placement {
+
+/// A triangle mesh in its own frame (m).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices, counter-clockwise outside
+};
+
+/// Reads every triangle of a mesh file through assimp (OBJ, STL ASCII and binary, COLLADA, PLY,
+/// ...), node transforms applied, lengths multiplied by `length_scale`. Line and point elements
+/// are ignored.
+/// @throws InputError naming the file for a missing or unreadable file, bytes that are no mesh
+///         (assimp may return an empty scene without an error), or a mesh without triangles.
+TriangleMesh LoadMesh(const std::string& path, double length_scale);
+
+}  // namespace workcell::placement

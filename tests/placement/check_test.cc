@@ -1,0 +1,171 @@
+#include "workcell/placement/check.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "workcell/hpa/hpa_output.h"
+#include "workcell/hpa/pose.h"
+#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/input_error.h"
+
+namespace workcell::placement {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// Probe points given in the base frame B by azimuth (deg), r and z (m), with what the MH12's
+// HPA at h = 0.5 says of them: at z = 0 the front profile spans r in about [0.73, 1.41], the back
+// profile (reached over the base) about [0.85, 1.07]; joint 1 turns within +-170 deg.
+struct Probe {
+  const char* name;
+  double azimuth_deg, r, z;
+  bool inside;
+};
+const Probe kProbes[] = {
+    {"front", 0, 1.0, 0.0, true},
+    {"front_side", 120, 1.2, 0.2, true},
+    {"dead_sector", 180, 1.3, 0.0, false},   // in the front profile, but joint 1 cannot turn there
+    {"dead_sector_edge", -176, 1.2, 0.0, false},
+    {"back_only", 180, 0.95, 0.0, true},     // only the back profile accepts it
+    {"too_close", 0, 0.3, 0.0, false},
+    {"too_high", 30, 1.0, 1.3, false},
+    {"too_far", -60, 1.7, 0.0, false},
+};
+
+class CheckTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / "workcell_check_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // Rotated and offset frames: the probes are written in P, so the check must undo both.
+    X_WB_ = hpa::PoseFromXyzRpy({0.5, 0.2, 0.45}, {0, 0, 90 * kDeg});
+    X_WP_ = hpa::PoseFromXyzRpy({1.2, -0.3, 0.6}, {10 * kDeg, 20 * kDeg, 30 * kDeg});
+    std::string paths;
+    for (const Probe& probe : kProbes) {
+      const Eigen::Vector3d p_B(probe.r * std::cos(probe.azimuth_deg * kDeg),
+                                probe.r * std::sin(probe.azimuth_deg * kDeg), probe.z);
+      // Two vertices 2 mm apart: both on the same side of every boundary.
+      std::ofstream csv(dir_ / (std::string(probe.name) + ".csv"));
+      for (double dz : {0.0, 0.002}) {
+        const Eigen::Vector3d p_P = X_WP_.inverse() * (X_WB_ * (p_B + Eigen::Vector3d(0, 0, dz)));
+        csv << p_P.x() << "," << p_P.y() << "," << p_P.z() << "\n";
+      }
+      paths += "    - {file: " + std::string(probe.name) + ".csv}\n";
+    }
+    const Eigen::Vector3d rpy_B = hpa::RpyFromRotation(X_WB_.linear()) / kDeg;
+    const Eigen::Vector3d rpy_P = hpa::RpyFromRotation(X_WP_.linear()) / kDeg;
+    std::ofstream(dir_ / "scene.yaml")
+        << "robot:\n  model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml\n"
+        << "  base: {xyz: [0.5, 0.2, 0.45], rpy: [" << rpy_B.x() << ", " << rpy_B.y() << ", "
+        << rpy_B.z() << "]}\n"
+        << "hpa: {threshold: 0.5, samples: 400000, cell: 0.01, seed: 1}\n"
+        << "workpiece:\n  paths:\n" << paths
+        << "  pose: {xyz: [1.2, -0.3, 0.6], rpy: [" << rpy_P.x() << ", " << rpy_P.y() << ", "
+        << rpy_P.z() << "]}\n";
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static fs::path dir_;
+  static Eigen::Isometry3d X_WB_, X_WP_;
+};
+fs::path CheckTest::dir_;
+Eigen::Isometry3d CheckTest::X_WB_, CheckTest::X_WP_;
+
+TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
+  const Scene scene = LoadScene((dir_ / "scene.yaml").string());
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  const CheckResult result = CheckPaths(region, scene.X_WB, scene.X_WP, scene.paths, 0.005);
+  ASSERT_EQ(result.paths.size(), std::size(kProbes));
+  int expected_outside = 0;
+  for (std::size_t k = 0; k < result.paths.size(); ++k) {
+    const Probe& probe = kProbes[k];
+    const CheckedPath& path = result.paths[k];
+    EXPECT_EQ(path.name, std::string(probe.name) + ".csv");
+    ASSERT_EQ(path.points.size(), 2u);
+    const CheckedPoint& point = path.points[0];
+    EXPECT_NEAR(point.r, probe.r, 1e-5) << probe.name;  // the CSV holds 6 significant digits
+    EXPECT_NEAR(point.z, probe.z, 1e-5) << probe.name;
+    EXPECT_EQ(point.inside, probe.inside) << probe.name << " margin " << point.margin;
+    EXPECT_EQ(point.margin > 0, probe.inside) << probe.name;
+    EXPECT_LT((point.p_W - scene.X_WB * point.p_B).norm(), 1e-12);
+    expected_outside += probe.inside ? 0 : 2;
+  }
+  EXPECT_EQ(result.outside, expected_outside);
+  EXPECT_FALSE(result.inside);
+  EXPECT_EQ(result.points, 2 * static_cast<int>(std::size(kProbes)));
+  const std::string json = CheckJson(result);
+  EXPECT_NE(json.find("\"inside\": false"), std::string::npos);
+  EXPECT_NE(json.find("\"p_W\": ["), std::string::npos);
+  EXPECT_NE(CheckSvg(result, region).find("<svg"), std::string::npos);
+}
+
+TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
+  // Both vertices inside the front profile at z = 0, but the straight segment between them
+  // passes close to the base (r < 0.5), outside the region.
+  const HpaRegion region({{{0.6, -0.5}, {1.4, -0.5}, {1.4, 0.5}, {0.6, 0.5}}}, {}, -kPi, kPi);
+  Polyline across;
+  across.name = "across";
+  across.points_P = {{1.0, -0.6, 0.0}, {-0.2, 0.9, 0.0}};
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  ASSERT_TRUE(region.Contains(across.points_P[0]));
+  ASSERT_TRUE(region.Contains(across.points_P[1]));
+  const CheckResult result = CheckPaths(region, I, I, {across}, 0.005);
+  EXPECT_GT(result.outside, 0);
+  EXPECT_GE(result.points, static_cast<int>(std::ceil((across.points_P[1] - across.points_P[0]).norm() / 0.005)));
+}
+
+TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
+  const hpa::RobotModel model =
+      hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  hpa::HpaOptions options;
+  options.samples = 400000;
+  options.thresholds = {0.5, 0.7};
+  const hpa::HpaResult result = hpa::ComputeHpa(model, options);
+  hpa::WriteHpaOutputs(result, (dir_ / "hpa_out").string());
+  const std::string file = (dir_ / "hpa_out" / "hpa.json").string();
+  for (double threshold : {0.5, 0.7}) {
+    const HpaProfileSet read = ReadHpaProfile(file, threshold);
+    const HpaProfileSet computed = ProfileSetFromResult(result, threshold);
+    ASSERT_EQ(read.front.size(), computed.front.size());
+    ASSERT_EQ(read.back.size(), computed.back.size());
+    for (std::size_t l = 0; l < read.front.size(); ++l) {
+      ASSERT_EQ(read.front[l].size(), computed.front[l].size());
+      for (std::size_t k = 0; k < read.front[l].size(); ++k) {
+        EXPECT_LT((read.front[l][k] - computed.front[l][k]).norm(), 1e-6);  // written to 1 um
+      }
+    }
+    EXPECT_EQ(read.cell, 0.01);
+    EXPECT_EQ(read.robot, model.name);
+  }
+  try {
+    ReadHpaProfile(file, 0.6);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no profile for threshold 0.6 (the file holds: 0.5, 0.7)"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir_ / "broken.json") << "{\"robot\": ";
+  EXPECT_THROW(ReadHpaProfile((dir_ / "broken.json").string(), 0.5), InputError);
+  std::ofstream(dir_ / "old.json")
+      << "{\"robot\": \"x\", \"cell\": 0.01, \"index_max\": 1, \"profiles\": [{\"threshold\": 0.5, "
+         "\"h\": 0.5, \"smoothed\": []}]}";
+  try {
+    ReadHpaProfile((dir_ / "old.json").string(), 0.5);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no front/back half-profiles"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
+}
+
+}  // namespace
+}  // namespace workcell::placement
