@@ -4,5 +4,6 @@ add_executable(workcell
   cli.cc
   fk_command.cc
   hpa_command.cc
+  place_command.cc
   progress_bar.cc)
 target_link_libraries(workcell PRIVATE workcell::hpa workcell::placement)

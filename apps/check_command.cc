@@ -49,7 +49,7 @@ int RunCheck(const std::vector<std::string>& args) {
       scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
   const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
   placement::CheckResult result =
-      placement::CheckPaths(region, scene.X_WB, scene.X_WP, scene.paths, 0.5 * profiles.cell);
+      placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
   result.scene = a.positionals()[0];
 
   const std::filesystem::path out(a.get("out").value_or("."));

@@ -19,6 +19,7 @@ constexpr const char* kUsage =
     "  hpa MODEL   compute the HPA profile(s) of a 6R robot: hpa.json, hpa.svg, boundary CSVs\n"
     "  fk MODEL    forward kinematics, Jacobian and performance indices at one joint vector\n"
     "  check SCENE do the scene's workpiece paths lie in the revolved HPA region?\n"
+    "  place SCENE place the workpiece or the robot base so that they do, without collisions\n"
     "\n"
     "Run 'workcell COMMAND --help' for a command's options.\n";
 
@@ -40,7 +41,9 @@ int main(int argc, char** argv) {
     if (command == "hpa") return workcell::cli::RunHpa(args);
     if (command == "fk") return workcell::cli::RunFk(args);
     if (command == "check") return workcell::cli::RunCheck(args);
-    std::cerr << "workcell: unknown command '" << command << "' (expected hpa, fk or check)\n\n"
+    if (command == "place") return workcell::cli::RunPlace(args);
+    std::cerr << "workcell: unknown command '" << command
+              << "' (expected hpa, fk, check or place)\n\n"
               << kUsage;
     return 2;
   } catch (const workcell::InputError& e) {

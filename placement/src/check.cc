@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/json_writer.h"
 #include "workcell/io/input_error.h"
 
@@ -35,13 +36,15 @@ HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles) {
   return HpaRegion(profiles.front, profiles.back, joint1.q_min, joint1.q_max);
 }
 
-CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WB,
+Eigen::Isometry3d SceneHpaPose(const Scene& scene) { return scene.X_WB * hpa::HpaFrame(scene.robot); }
+
+CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
                        const Eigen::Isometry3d& X_WP, const std::vector<Polyline>& paths,
                        double spacing) {
   CheckResult result;
   result.spacing = spacing;
   result.worst_margin = std::numeric_limits<double>::infinity();
-  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  const Eigen::Isometry3d X_HW = X_WH.inverse();
   for (const Polyline& polyline : paths) {
     CheckedPath path;
     path.name = polyline.name;
@@ -49,11 +52,11 @@ CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WB,
     for (const Eigen::Vector3d& p_P : Densify(polyline, spacing)) {
       CheckedPoint point;
       point.p_W = X_WP * p_P;
-      point.p_B = X_BW * point.p_W;
-      point.r = std::hypot(point.p_B.x(), point.p_B.y());
-      point.z = point.p_B.z();
-      point.margin = region.SignedDistance(point.p_B);
-      point.inside = region.Contains(point.p_B);
+      point.p_H = X_HW * point.p_W;
+      point.r = std::hypot(point.p_H.x(), point.p_H.y());
+      point.z = point.p_H.z();
+      point.margin = region.SignedDistance(point.p_H);
+      point.inside = region.Contains(point.p_H);
       path.outside += point.inside ? 0 : 1;
       path.worst_margin = std::min(path.worst_margin, point.margin);
       path.points.push_back(point);
@@ -121,7 +124,8 @@ std::string CheckSummary(const CheckResult& result) {
   return out;
 }
 
-std::string CheckSvg(const CheckResult& result, const HpaRegion& region) {
+std::string CheckSvg(const CheckResult& result, const HpaRegion& region,
+                     const std::vector<Outline>& outlines, const std::string& title) {
   auto num = [](double v) { return FormatFixed(v, 2); };
   // Extents of both views from the profiles and the points.
   double r_hi = region.max_r(), z_lo = 0.0, z_hi = 0.0;
@@ -139,6 +143,9 @@ std::string CheckSvg(const CheckResult& result, const HpaRegion& region) {
       z_lo = std::min(z_lo, p.z);
       z_hi = std::max(z_hi, p.z);
     }
+  }
+  for (const Outline& outline : outlines) {
+    for (const auto& v : outline.xy_H) r_hi = std::max(r_hi, v.norm());
   }
   r_hi += 0.1;
   z_lo -= 0.1;
@@ -158,10 +165,10 @@ std::string CheckSvg(const CheckResult& result, const HpaRegion& region) {
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\""
       << num(height) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << num(left) << "\" y=\"24\" font-size=\"15\">Path check: "
-      << JsonEscape(result.scene) << " (" << result.points << " points, " << result.outside
-      << " outside, worst margin " << FormatFixed(1000 * result.worst_margin, 1)
-      << " mm)</text>\n";
+      << "<text x=\"" << num(left) << "\" y=\"24\" font-size=\"15\">"
+      << JsonEscape(title.empty() ? "Path check: " + result.scene : title) << " ("
+      << result.points << " points, " << result.outside << " outside, worst margin "
+      << FormatFixed(1000 * result.worst_margin, 1) << " mm)</text>\n";
 
   auto loops_path = [&](const Loops& loops, const char* fill, const char* stroke) {
     for (const auto& loop : loops) {
@@ -193,13 +200,19 @@ std::string CheckSvg(const CheckResult& result, const HpaRegion& region) {
   wedge(region.front_sector(), front_r, "#2ca02c33");
   wedge(region.back_sector(), back_r, "#1f77b433");
   svg << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(cy) << "\" r=\"4\" fill=\"black\"/>\n";
+  for (const Outline& outline : outlines) {
+    svg << "<polygon fill=\"" << outline.colour << "\" fill-opacity=\"0.45\" stroke=\"#333\" "
+        << "points=\"";
+    for (const auto& v : outline.xy_H) svg << num(TX(v.x())) << "," << num(TY(v.y())) << " ";
+    svg << "\"><title>" << JsonEscape(outline.name) << "</title></polygon>\n";
+  }
 
   // Points in both views: inside green dots, outside red crosses.
   for (const CheckedPath& path : result.paths) {
     for (const CheckedPoint& p : path.points) {
       for (int view = 0; view < 2; ++view) {
-        const double x = view == 0 ? SX(p.r) : TX(p.p_B.x());
-        const double y = view == 0 ? SY(p.z) : TY(p.p_B.y());
+        const double x = view == 0 ? SX(p.r) : TX(p.p_H.x());
+        const double y = view == 0 ? SY(p.z) : TY(p.p_H.y());
         if (p.inside) {
           svg << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y)
               << "\" r=\"2.2\" fill=\"#1a7f1a\"/>\n";
@@ -229,7 +242,7 @@ std::string CheckSvg(const CheckResult& result, const HpaRegion& region) {
   svg << "<text x=\"" << num(left + panel / 2) << "\" y=\"" << num(top + panel + 34)
       << "\" text-anchor=\"middle\">side view: r [m] (distance from joint 1), z [m] up</text>\n"
       << "<text x=\"" << num(cx) << "\" y=\"" << num(top + panel + 34)
-      << "\" text-anchor=\"middle\">top view of the base frame: x right, y up (\u00b1"
+      << "\" text-anchor=\"middle\">top view of the HPA frame: x right, y up (\u00b1"
       << FormatFixed(r_hi, 2) << " m)</text>\n";
   const double ly = top + panel + 58;
   svg << "<rect x=\"" << num(left) << "\" y=\"" << num(ly - 10) << "\" width=\"14\" height=\"12\" "

@@ -82,6 +82,7 @@ HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshol
       set.folded = SmoothedLoops(profile.loops);
       set.front = SmoothedLoops(profile.front);
       set.back = SmoothedLoops(profile.back);
+      set.grid = result.grid;
       return set;
     }
     available += (available.empty() ? "" : ", ") + FormatShortest(profile.threshold);

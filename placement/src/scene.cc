@@ -280,7 +280,15 @@ class SceneReader {
   }
 
   void ReadPlacement(const YAML::Node& node, PlacementSettings* p) const {
-    in_.RequireMap(node, "placement", {"vary", "margin", "clearance", "objective"});
+    in_.RequireMap(node, "placement", {"vary", "margin", "clearance", "objective", "seed"});
+    if (node["seed"].IsDefined()) {
+      const double seed = in_.Number(node["seed"], "placement.seed");
+      if (seed < 0 || seed != std::floor(seed) || seed > 9e15) {
+        in_.Fail(node["seed"], "placement.seed", "expected a whole number >= 0, found " +
+                                                     YamlReader::Found(node["seed"]));
+      }
+      p->seed = static_cast<std::uint64_t>(seed);
+    }
     if (node["vary"].IsDefined()) {
       p->vary = in_.Text(node["vary"], "placement.vary");
       if (p->vary != "workpiece" && p->vary != "base" && p->vary != "both") {

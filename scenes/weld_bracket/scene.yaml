@@ -13,7 +13,7 @@ workpiece:
     - {file: seams.dxf}
     - {file: bead.csv}
   pose: {xyz: [1.0, 0.1, 0.35], rpy: [0, 0, 30]}
-  bounds: {x: [0.4, 1.6], y: [-0.8, 0.8], z: [0.2, 0.6], yaw: [-180, 180]}
+  bounds: {x: [0.6, 1.45], y: [-0.3, 0.3], z: [0.3, 0.6], yaw: [-180, 180]}
 obstacles:
   - {name: table, box: [1.2, 0.8, 0.05], pose: {xyz: [1.0, 0, 0.3]}}
   - {name: fence, box: [0.05, 2.0, 1.8], pose: {xyz: [1.9, 0, 0.9]}}

@@ -48,12 +48,12 @@ class CheckTest : public ::testing::Test {
     X_WP_ = hpa::PoseFromXyzRpy({1.2, -0.3, 0.6}, {10 * kDeg, 20 * kDeg, 30 * kDeg});
     std::string paths;
     for (const Probe& probe : kProbes) {
-      const Eigen::Vector3d p_B(probe.r * std::cos(probe.azimuth_deg * kDeg),
+      const Eigen::Vector3d p_H(probe.r * std::cos(probe.azimuth_deg * kDeg),
                                 probe.r * std::sin(probe.azimuth_deg * kDeg), probe.z);
       // Two vertices 2 mm apart: both on the same side of every boundary.
       std::ofstream csv(dir_ / (std::string(probe.name) + ".csv"));
       for (double dz : {0.0, 0.002}) {
-        const Eigen::Vector3d p_P = X_WP_.inverse() * (X_WB_ * (p_B + Eigen::Vector3d(0, 0, dz)));
+        const Eigen::Vector3d p_P = X_WP_.inverse() * (X_WB_ * (p_H + Eigen::Vector3d(0, 0, dz)));
         csv << p_P.x() << "," << p_P.y() << "," << p_P.z() << "\n";
       }
       paths += "    - {file: " + std::string(probe.name) + ".csv}\n";
@@ -81,7 +81,7 @@ TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
   const Scene scene = LoadScene((dir_ / "scene.yaml").string());
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
-  const CheckResult result = CheckPaths(region, scene.X_WB, scene.X_WP, scene.paths, 0.005);
+  const CheckResult result = CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
   ASSERT_EQ(result.paths.size(), std::size(kProbes));
   int expected_outside = 0;
   for (std::size_t k = 0; k < result.paths.size(); ++k) {
@@ -94,7 +94,7 @@ TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
     EXPECT_NEAR(point.z, probe.z, 1e-5) << probe.name;
     EXPECT_EQ(point.inside, probe.inside) << probe.name << " margin " << point.margin;
     EXPECT_EQ(point.margin > 0, probe.inside) << probe.name;
-    EXPECT_LT((point.p_W - scene.X_WB * point.p_B).norm(), 1e-12);
+    EXPECT_LT((point.p_W - scene.X_WB * point.p_H).norm(), 1e-12);
     expected_outside += probe.inside ? 0 : 2;
   }
   EXPECT_EQ(result.outside, expected_outside);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct HpaProfileSet {
   Loops folded;  ///< the paper's profile (front and back folded onto r >= 0)
   Loops front;
   Loops back;
+  /// The performance map (per cell the largest index value) when the HPA was computed here;
+  /// absent when read from an hpa.json, which does not store it.
+  std::optional<hpa::PerformanceGrid> grid;
 };
 
 /// The smoothed polygons of loops, largest first.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -50,6 +51,7 @@ struct PlacementSettings {
   double margin = 0.0;             ///< m
   double clearance = 0.0;          ///< m
   std::string objective = "max_margin";  ///< max_margin | max_index | min_displacement
+  std::uint64_t seed = 1;  ///< seed of the search's global phase
 };
 
 /// A work cell as its scene file describes it (design notes), in SI units, every path resolved

@@ -1,0 +1,82 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli.h"
+#include "commands.h"
+#include "progress_bar.h"
+#include "workcell/io/input_error.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/optimizer.h"
+#include "workcell/placement/placement_output.h"
+#include "workcell/placement/scene.h"
+
+namespace workcell::cli {
+namespace {
+
+const std::vector<OptionSpec> kSpecs = {
+    {"out", "DIR", "output directory (default .): placement.json, scene.placed.yaml, place.svg, "
+                   "cell.glb"},
+    {"seed", "S", "seed of the search (default: the scene's placement.seed, else 1)"},
+    {"quiet", "", "no progress bars"},
+};
+
+void Write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw InputError(path.string() + ": cannot write file");
+}
+
+}  // namespace
+
+int RunPlace(const std::vector<std::string>& args) {
+  if (WantsHelp(args)) {
+    std::cout << Usage(
+        "workcell place SCENE [--out DIR] [--seed S]",
+        "Places the workpiece and/or the robot base (the scene's placement.vary) within their\n"
+        "bounds so that every path point lies at least placement.margin inside the HPA region\n"
+        "and no two bodies (workpiece, obstacles, robot footprint) come closer than\n"
+        "placement.clearance, optimising placement.objective. Halton points over the bounds,\n"
+        "then NLopt's COBYLA from the best of them; FCL distances for the clearance.\n"
+        "Exit 0: a feasible placement was found; 1: none (placement.json says which constraint\n"
+        "fails by how much at the best point); 2: bad input.",
+        kSpecs);
+    return 0;
+  }
+  const Arguments a("place", kSpecs, args);
+  if (a.positionals().size() != 1) {
+    throw InputError("workcell place: expected one SCENE file, found " +
+                     std::to_string(a.positionals().size()) +
+                     " arguments (see workcell place --help)");
+  }
+  const std::string scene_path = a.positionals()[0];
+  const placement::Scene scene = placement::LoadScene(scene_path);
+  ProgressBar sampling("HPA sampling", !a.has("quiet"));
+  const placement::HpaProfileSet profiles = placement::SceneProfiles(
+      scene, [&](std::int64_t done, std::int64_t total) { sampling(done, total); });
+  const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
+  placement::PlacementOptions options;
+  options.seed = static_cast<std::uint64_t>(
+      a.GetInt("seed", static_cast<std::int64_t>(scene.placement.seed), 0));
+  ProgressBar searching("placement search", !a.has("quiet"));
+  const placement::PlacementResult result = placement::OptimizePlacement(
+      scene, region, profiles, options, [&](int done, int budget) { searching(done, budget); });
+
+  const std::filesystem::path out(a.get("out").value_or("."));
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out)) {
+    throw InputError(out.string() + ": cannot create output directory");
+  }
+  Write(out / "placement.json", placement::PlacementJson(result, scene_path));
+  Write(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
+  Write(out / "place.svg", placement::PlaceSvg(scene, result, region));
+  placement::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
+  std::cout << result.BriefReport() << "\n";
+  std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "
+            << "and cell.glb\n";
+  return result.feasible() ? 0 : 1;
+}
+
+}  // namespace workcell::cli

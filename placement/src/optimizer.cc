@@ -1,0 +1,426 @@
+// Placement search: Halton points over the bounds, then LN_COBYLA from the best of them (and
+// from the scene's own pose). The only file that knows NLopt.
+#include "workcell/placement/optimizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <random>
+
+#include <nlopt.hpp>
+
+#include "workcell/hpa/hpa_frame.h"
+#include "workcell/hpa/pose.h"
+#include "workcell/io/input_error.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/collision.h"
+
+namespace workcell::placement {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A constraint within this of its bound counts as met (m).
+constexpr double kFeasibilityTol = 1e-6;
+// In min_displacement, one radian of yaw weighs as much as half a metre.
+constexpr double kYawWeight = 0.5;
+// A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).
+constexpr double kPenalty = 1e3;
+
+enum class Var { kPx, kPy, kPz, kPyaw, kBx, kBy, kByaw };
+
+struct Variable {
+  Var which;
+  std::string name;
+  double lo = 0.0, hi = 0.0;
+  double initial = 0.0;  // the scene's own value (may lie outside the bounds)
+  bool angle = false;
+};
+
+double Yaw(const Eigen::Isometry3d& X) { return hpa::RpyFromRotation(X.linear()).z(); }
+
+Eigen::Isometry3d WithYaw(const Eigen::Isometry3d& X, double yaw) {
+  Eigen::Vector3d rpy = hpa::RpyFromRotation(X.linear());
+  rpy.z() = yaw;
+  Eigen::Isometry3d out = X;
+  out.linear() = hpa::RotationFromRpy(rpy);
+  return out;
+}
+
+// Halton radical inverse in `base`.
+double RadicalInverse(std::uint64_t n, int base) {
+  double inv = 1.0 / base, f = inv, x = 0.0;
+  while (n > 0) {
+    x += f * static_cast<double>(n % base);
+    n /= base;
+    f *= inv;
+  }
+  return x;
+}
+
+struct Evaluation {
+  double min_margin = -kInf;
+  double clearance = kInf;
+  std::string pair;
+  double min_index = 0.0;
+  double objective = kPenalty;
+  double g_margin = kPenalty;  // <= 0 when the margin constraint holds
+  double g_clearance = -kInf;  // <= 0 when the clearance constraint holds
+  double violation() const { return std::max(0.0, g_margin) + std::max(0.0, g_clearance); }
+  bool feasible() const {
+    return g_margin <= kFeasibilityTol && g_clearance <= kFeasibilityTol;
+  }
+};
+
+double Finite(double v) { return std::isfinite(v) ? v : kPenalty; }
+
+class Problem {
+ public:
+  Problem(const Scene& scene, const HpaRegion& region, const HpaProfileSet& profiles,
+          const PlacementOptions& options)
+      : scene_(scene),
+        region_(region),
+        table_(region, options.table_step > 0 ? options.table_step : 0.5 * profiles.cell),
+        collision_(scene),
+        X_BH_(hpa::HpaFrame(scene.robot)) {
+    table_error_ = 0.5 * (options.table_step > 0 ? options.table_step : 0.5 * profiles.cell);
+    const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
+    for (const Polyline& path : scene.paths) {
+      for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
+    }
+    const std::string& vary = scene.placement.vary;
+    if (vary == "workpiece" || vary == "both") {
+      const Bounds& b = scene.workpiece_bounds;
+      Add(Var::kPx, "workpiece.x", b.x, scene.X_WP.translation().x(), false);
+      Add(Var::kPy, "workpiece.y", b.y, scene.X_WP.translation().y(), false);
+      Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
+      Add(Var::kPyaw, "workpiece.yaw", b.yaw, Yaw(scene.X_WP), true);
+    }
+    if (vary == "base" || vary == "both") {
+      const Bounds& b = scene.robot_bounds;
+      Add(Var::kBx, "robot.x", b.x, scene.X_WB.translation().x(), false);
+      Add(Var::kBy, "robot.y", b.y, scene.X_WB.translation().y(), false);
+      Add(Var::kByaw, "robot.yaw", b.yaw, Yaw(scene.X_WB), true);
+    }
+    if (variables_.empty()) {
+      throw InputError(scene.path + ": placement.vary: " + vary +
+                       ": nothing to vary (give " +
+                       (vary == "base" ? std::string("robot.bounds") : "workpiece.bounds") +
+                       " with min < max for at least one of x, y" +
+                       (vary == "base" ? std::string("") : ", z") + ", yaw)");
+    }
+    if (scene.placement.objective == "max_index") {
+      if (!profiles.grid) {
+        throw InputError(scene.path + ": placement.objective: max_index needs the performance "
+                         "map, which an hpa.file does not hold: let the scene compute the HPA");
+      }
+      grid_ = &*profiles.grid;
+      index_max_ = profiles.index_max > 0 ? profiles.index_max : 1.0;
+    }
+  }
+
+  int dim() const { return static_cast<int>(variables_.size()); }
+  const std::vector<Variable>& variables() const { return variables_; }
+  int evaluations() const { return evaluations_; }
+  bool has_collision() const { return !collision_.empty(); }
+  double table_error() const { return table_error_; }
+
+  // Unit coordinates u in [0, 1]^dim to poses.
+  void Poses(const std::vector<double>& u, Eigen::Isometry3d* X_WP, Eigen::Isometry3d* X_WB) const {
+    *X_WP = scene_.X_WP;
+    *X_WB = scene_.X_WB;
+    for (int k = 0; k < dim(); ++k) {
+      const Variable& v = variables_[k];
+      const double value = v.lo + std::clamp(u[k], 0.0, 1.0) * (v.hi - v.lo);
+      switch (v.which) {
+        case Var::kPx: X_WP->translation().x() = value; break;
+        case Var::kPy: X_WP->translation().y() = value; break;
+        case Var::kPz: X_WP->translation().z() = value; break;
+        case Var::kPyaw: *X_WP = WithYaw(*X_WP, value); break;
+        case Var::kBx: X_WB->translation().x() = value; break;
+        case Var::kBy: X_WB->translation().y() = value; break;
+        case Var::kByaw: *X_WB = WithYaw(*X_WB, value); break;
+      }
+    }
+  }
+
+  // The scene's own pose in unit coordinates, clamped into the bounds.
+  std::vector<double> InitialUnit() const {
+    std::vector<double> u(dim());
+    for (int k = 0; k < dim(); ++k) {
+      const Variable& v = variables_[k];
+      u[k] = std::clamp((v.initial - v.lo) / (v.hi - v.lo), 0.0, 1.0);
+    }
+    return u;
+  }
+
+  Evaluation Evaluate(const std::vector<double>& u, bool exact = false) {
+    ++evaluations_;
+    Eigen::Isometry3d X_WP, X_WB;
+    Poses(u, &X_WP, &X_WB);
+    const Eigen::Isometry3d X_HP = (X_WB * X_BH_).inverse() * X_WP;
+    Evaluation e;
+    e.min_margin = kInf;
+    e.min_index = kInf;
+    for (const Eigen::Vector3d& p_P : points_P_) {
+      const Eigen::Vector3d p_H = X_HP * p_P;
+      e.min_margin = std::min(e.min_margin, exact ? region_.SignedDistance(p_H)
+                                                  : table_.SignedDistance(p_H));
+      if (grid_ != nullptr) e.min_index = std::min(e.min_index, IndexAt(p_H));
+    }
+    if (grid_ == nullptr) e.min_index = 0.0;
+    // The table may be off by up to about half its step: the search keeps that much in hand.
+    const double required = scene_.placement.margin + (exact ? 0.0 : table_error_);
+    e.g_margin = Finite(required - e.min_margin);
+    if (has_collision()) {
+      const Clearance c = collision_.Query(X_WP, X_WB);
+      e.clearance = c.distance;
+      e.pair = c.pair;
+      e.g_clearance = Finite(scene_.placement.clearance - c.distance);
+    } else {
+      e.g_clearance = -kPenalty;
+    }
+    const std::string& objective = scene_.placement.objective;
+    if (objective == "max_margin") {
+      e.objective = Finite(-e.min_margin);
+    } else if (objective == "max_index") {
+      e.objective = Finite(-e.min_index);
+    } else {
+      double sum = 0.0;
+      for (int k = 0; k < dim(); ++k) {
+        const Variable& v = variables_[k];
+        const double value = v.lo + std::clamp(u[k], 0.0, 1.0) * (v.hi - v.lo);
+        const double d = (value - v.initial) * (v.angle ? kYawWeight : 1.0);
+        sum += d * d;
+      }
+      e.objective = Finite(std::sqrt(sum));
+    }
+    return e;
+  }
+
+ private:
+  void Add(Var which, const std::string& name, const std::optional<std::pair<double, double>>& b,
+           double initial, bool angle) {
+    if (!b || !(b->second > b->first)) return;  // absent or equal bounds: fixed
+    variables_.push_back({which, name, b->first, b->second, initial, angle});
+  }
+
+  // The performance map (folded, per cell the largest index) bilinearly between cell centres,
+  // relative to index_max; cells without samples count as 0.
+  double IndexAt(const Eigen::Vector3d& p_H) const {
+    const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
+    const double fr = r / grid_->cell() - 0.5, fz = (p_H.z() - grid_->z0()) / grid_->cell() - 0.5;
+    const int i = static_cast<int>(std::floor(fr)), j = static_cast<int>(std::floor(fz));
+    auto at = [&](int ii, int jj) {
+      if (ii < 0 || jj < 0 || ii >= grid_->n_r() || jj >= grid_->n_z()) return 0.0;
+      return std::max(0.0, grid_->folded_max_index(ii, jj));
+    };
+    const double tr = fr - i, tz = fz - j;
+    const double bottom = at(i, j) + tr * (at(i + 1, j) - at(i, j));
+    const double top = at(i, j + 1) + tr * (at(i + 1, j + 1) - at(i, j + 1));
+    return (bottom + tz * (top - bottom)) / index_max_;
+  }
+
+  const Scene& scene_;
+  const HpaRegion& region_;
+  FastRegionDistance table_;
+  CollisionWorld collision_;
+  Eigen::Isometry3d X_BH_;
+  std::vector<Eigen::Vector3d> points_P_;
+  std::vector<Variable> variables_;
+  const hpa::PerformanceGrid* grid_ = nullptr;
+  double index_max_ = 1.0;
+  double table_error_ = 0.0;
+  int evaluations_ = 0;
+};
+
+// NLopt callbacks share one evaluation per point (objective and constraints ask for the same x).
+struct LocalContext {
+  Problem* problem;
+  std::vector<double> last_u;
+  Evaluation last;
+  std::string error;
+  const Evaluation& At(const std::vector<double>& u) {
+    if (u != last_u) {
+      last = problem->Evaluate(u);
+      last_u = u;
+    }
+    return last;
+  }
+};
+
+template <typename F>
+double Guarded(LocalContext* context, F f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    // NLopt would replace the message with "nlopt failure": keep ours, stop the run.
+    context->error = e.what();
+    throw nlopt::forced_stop();
+  }
+}
+
+double Objective(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+  auto* c = static_cast<LocalContext*>(data);
+  return Guarded(c, [&] { return c->At(u).objective; });
+}
+double MarginConstraint(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+  auto* c = static_cast<LocalContext*>(data);
+  return Guarded(c, [&] { return c->At(u).g_margin; });
+}
+double ClearanceConstraint(const std::vector<double>& u, std::vector<double>& /*grad*/,
+                           void* data) {
+  auto* c = static_cast<LocalContext*>(data);
+  return Guarded(c, [&] { return c->At(u).g_clearance; });
+}
+
+struct Candidate {
+  std::vector<double> u;
+  Evaluation e;
+};
+
+// Feasible before infeasible; then by objective, or by violation.
+bool Better(const Evaluation& a, const Evaluation& b) {
+  if (a.feasible() != b.feasible()) return a.feasible();
+  if (a.feasible()) return a.objective < b.objective;
+  return a.violation() < b.violation();
+}
+
+}  // namespace
+
+bool PlacementOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (global_samples < 1) return fail("global_samples: expected >= 1");
+  if (starts < 0) return fail("starts: expected >= 0");
+  if (local_evaluations < 1) return fail("local_evaluations: expected >= 1");
+  if (!(spacing >= 0.0) || !std::isfinite(spacing)) return fail("spacing: expected >= 0 m");
+  if (!(table_step >= 0.0) || !std::isfinite(table_step)) return fail("table_step: expected >= 0 m");
+  return true;
+}
+
+std::string PlacementResult::BriefReport() const {
+  char line[512];
+  if (feasible()) {
+    std::snprintf(line, sizeof line,
+                  "feasible: %s %.4g, min margin %.1f mm, min clearance %.1f mm (%s), %d "
+                  "evaluations, %.2f s",
+                  objective.c_str(), value, 1000 * min_margin, 1000 * min_clearance,
+                  clearance_pair.empty() ? "no bodies" : clearance_pair.c_str(), evaluations,
+                  seconds);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "infeasible: no placement found; at the best point %s is violated by %.1f mm "
+                  "(min margin %.1f mm, min clearance %.1f mm), %d evaluations, %.2f s",
+                  violated.c_str(), 1000 * violation, 1000 * min_margin, 1000 * min_clearance,
+                  evaluations, seconds);
+  }
+  return line;
+}
+
+PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
+                                  const HpaProfileSet& profiles, const PlacementOptions& options,
+                                  const PlacementProgress& progress) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("placement options: " + error);
+  const auto start = std::chrono::steady_clock::now();
+  Problem problem(scene, region, profiles, options);
+  const int n = problem.dim();
+  const int budget = options.global_samples + (options.starts + 1) * options.local_evaluations;
+
+  // Global phase: a Halton sequence, shifted by a seeded random vector (Cranley-Patterson).
+  static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17};
+  std::mt19937_64 rng(options.seed);
+  std::vector<double> shift(n);
+  for (double& s : shift) s = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  std::vector<Candidate> global;
+  for (int k = 0; k < options.global_samples; ++k) {
+    std::vector<double> u(n);
+    for (int d = 0; d < n; ++d) {
+      u[d] = std::fmod(RadicalInverse(static_cast<std::uint64_t>(k) + 1, kPrimes[d]) + shift[d], 1.0);
+    }
+    global.push_back({u, problem.Evaluate(u)});
+    if (progress && k % 64 == 0) progress(problem.evaluations(), budget);
+  }
+  std::stable_sort(global.begin(), global.end(),
+                   [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
+
+  // Local phase: COBYLA from the scene's own pose and from the best global points.
+  std::vector<std::vector<double>> starts = {problem.InitialUnit()};
+  for (int k = 0; k < options.starts && k < static_cast<int>(global.size()); ++k) {
+    starts.push_back(global[k].u);
+  }
+  std::vector<Candidate> refined = global;
+  for (const std::vector<double>& u0 : starts) {
+    LocalContext context{&problem, {}, {}, {}};
+    nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_min_objective(Objective, &context);
+    opt.add_inequality_constraint(MarginConstraint, &context, kFeasibilityTol);
+    if (problem.has_collision()) {
+      opt.add_inequality_constraint(ClearanceConstraint, &context, kFeasibilityTol);
+    }
+    opt.set_maxeval(options.local_evaluations);
+    opt.set_xtol_abs(1e-5);
+    opt.set_initial_step(std::vector<double>(n, 0.05));
+    std::vector<double> u = u0;
+    double f = 0.0;
+    try {
+      opt.optimize(u, f);
+    } catch (const nlopt::forced_stop&) {
+      throw InputError(context.error);
+    } catch (const nlopt::roundoff_limited&) {
+      // u holds the best point found.
+    } catch (const std::runtime_error& e) {
+      if (!context.error.empty()) throw InputError(context.error);
+      throw;
+    }
+    refined.push_back({u, problem.Evaluate(u)});
+    if (progress) progress(problem.evaluations(), budget);
+  }
+  std::stable_sort(refined.begin(), refined.end(),
+                   [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
+
+  // The answer is checked with the exact region distance; the tables only guided the search.
+  PlacementResult result;
+  result.objective = scene.placement.objective;
+  for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
+  std::optional<Candidate> chosen;
+  for (const Candidate& c : refined) {
+    Candidate exact{c.u, problem.Evaluate(c.u, /*exact=*/true)};
+    if (exact.e.feasible()) {
+      chosen = exact;
+      break;
+    }
+    if (!chosen || exact.e.violation() < chosen->e.violation()) chosen = exact;
+    if (!c.e.feasible()) break;  // the rest are no better
+  }
+  const Evaluation& e = chosen->e;
+  problem.Poses(chosen->u, &result.X_WP, &result.X_WB);
+  result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
+  result.value = result.objective == "max_margin"  ? e.min_margin
+                 : result.objective == "max_index" ? e.min_index
+                                                   : e.objective;
+  result.min_margin = e.min_margin;
+  result.min_clearance = problem.has_collision() ? e.clearance : kInf;
+  result.clearance_pair = e.pair;
+  result.min_index = e.min_index;
+  if (!result.feasible()) {
+    const double margin_violation = std::max(0.0, e.g_margin);
+    const double clearance_violation = std::max(0.0, e.g_clearance);
+    result.violated = margin_violation >= clearance_violation ? "margin" : "clearance (" + e.pair + ")";
+    result.violation = std::max(margin_violation, clearance_violation);
+  }
+  result.evaluations = problem.evaluations();
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress) progress(budget, budget);
+  return result;
+}
+
+}  // namespace workcell::placement

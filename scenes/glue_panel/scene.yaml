@@ -1,0 +1,24 @@
+# Dispensing a glue bead around a panel with an ABB IRB 2400, a conveyor beside the work table.
+# The panel may slide and turn on the table (x, y, yaw); the objective keeps the whole bead where
+# the arm's manipulability is highest (the performance map of the HPA).
+units: {length: m, angle: deg}
+robot:
+  model: ../../models/abb_irb2400.yaml
+  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  footprint: {cylinder: {radius: 0.35, height: 0.6}, xyz: [0, 0, 0.3]}
+hpa: {threshold: 0.5, samples: 2000000, cell: 0.01, lists: 100, seed: 1}
+workpiece:
+  mesh: panel.stl
+  paths:
+    - {file: bead.dxf}
+  pose: {xyz: [1.3, 0.4, 0.76], rpy: [0, 0, 0]}
+  bounds: {x: [0.6, 1.5], y: [-0.6, 0.6], yaw: [-90, 90]}
+obstacles:
+  - {name: table, box: [1.2, 1.4, 0.05], pose: {xyz: [1.05, 0, 0.72]}}
+  - {name: conveyor, box: [0.6, 3.0, 0.85], pose: {xyz: [1.95, 0, 0.425]}}
+placement:
+  vary: workpiece
+  margin: 0.02
+  clearance: 0.005
+  objective: max_index
+  seed: 1
