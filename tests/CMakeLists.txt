@@ -20,7 +20,9 @@ endforeach()
 
 set(placement_tests
   check
+  collision
   mesh
+  optimizer
   paths
   region
   scene)

@@ -148,6 +148,43 @@ TEST(WorkcellTest, CheckWithPointsOutsideExitsOne) {
   EXPECT_TRUE(Has(json, "\"outside\": 4"));
 }
 
+TEST(WorkcellTest, PlaceWritesItsFilesAndThePlacedSceneChecks) {
+  const fs::path out = ScratchDir("place_deburr");
+  const RunResult r = RunWorkcell("place scenes/deburr_casting/scene.yaml --quiet --out " +
+                                  out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "feasible: min_displacement")) << r.out;
+  const std::string json = Slurp(out / "placement.json");
+  for (const char* key : {"\"feasible\": true", "\"objective\": \"min_displacement\"", "\"X_WP\"",
+                          "\"X_WB\"", "\"min_margin\"", "\"min_clearance\"", "\"evaluations\"",
+                          "\"seconds\"", "\"robot.x\""}) {
+    EXPECT_TRUE(Has(json, key)) << key;
+  }
+  EXPECT_TRUE(Has(Slurp(out / "place.svg"), "<svg"));
+  EXPECT_EQ(Slurp(out / "cell.glb").substr(0, 4), "glTF");
+  const RunResult check = RunWorkcell("check " + (out / "scene.placed.yaml").string() +
+                                      " --quiet --out " + out.string());
+  EXPECT_EQ(check.exit_code, 0) << check.err << check.out;
+}
+
+TEST(WorkcellTest, PlaceWithoutAFeasiblePlacementExitsOne) {
+  const fs::path dir = ScratchDir("place_infeasible");
+  std::ofstream(dir / "seam.csv") << "0,0,0\n0.1,0,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: {samples: 300000}\n"
+      << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [3, 0, 0]}, "
+         "bounds: {x: [2.5, 3.5], y: [-0.5, 0.5]}}\n"
+      << "placement: {margin: 0.02}\n";
+  const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " --quiet --out " +
+                                  (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "infeasible: no placement found; at the best point margin")) << r.out;
+  const std::string json = Slurp(dir / "out" / "placement.json");
+  EXPECT_TRUE(Has(json, "\"feasible\": false"));
+  EXPECT_TRUE(Has(json, "\"violated\": \"margin\""));
+}
+
 TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
   struct Case {
     std::string args;
@@ -176,6 +213,9 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
        "cannot create output directory"},
       {"fk models/puma560.yaml", "--joints: missing"},
       {"check", "expected one SCENE file"},
+      {"place", "expected one SCENE file"},
+      {"place scenes/weld_bracket/scene.yaml --seed -1", "--seed: expected a value >= 0"},
+      {"place scenes/nope.yaml", "cannot open scene"},
       {"check scenes/nope.yaml", "scenes/nope.yaml: cannot open scene (no such file)"},
       {"check models/puma560.yaml", "name: unknown key"},
       {"fk models/puma560.yaml --joints 1,2,3", "expected 6 values"},

@@ -1,0 +1,231 @@
+#include "workcell/placement/optimizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "workcell/hpa/hpa_frame.h"
+#include "workcell/io/input_error.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/mesh.h"
+#include "workcell/placement/placement_output.h"
+
+namespace workcell::placement {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string SamplePath(const std::string& cell) {
+  return std::string(WORKCELL_SOURCE_DIR) + "/scenes/" + cell + "/scene.yaml";
+}
+
+// Independent clearance check, not FCL's: points on each body's surface (triangle vertices and
+// a barycentric lattice, 4 mm apart at most) against the boxes and cylinders of the other
+// bodies, measured with closed-form point-to-primitive distances.
+std::vector<Eigen::Vector3d> SurfacePoints(const TriangleMesh& mesh, const Eigen::Isometry3d& X) {
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Eigen::Vector3d a = X * mesh.vertices[t[0]], b = X * mesh.vertices[t[1]],
+                          c = X * mesh.vertices[t[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = std::max(1, static_cast<int>(std::ceil(longest / 0.004)));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        points.push_back(a + (b - a) * i / n + (c - a) * j / n);
+      }
+    }
+  }
+  return points;
+}
+
+TriangleMesh BoxMesh(const Eigen::Vector3d& size) {
+  TriangleMesh m;
+  const Eigen::Vector3d h = 0.5 * size;
+  for (int k = 0; k < 8; ++k) {
+    m.vertices.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
+  }
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.emplace_back(q[0], q[1], q[2]);
+    m.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  return m;
+}
+
+TriangleMesh CylinderMesh(double radius, double height) {
+  TriangleMesh m;
+  const int n = 360;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * 3.14159265358979323846 * k / n;
+      m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), (side - 0.5) * height);
+    }
+  }
+  m.vertices.emplace_back(0, 0, -0.5 * height);
+  m.vertices.emplace_back(0, 0, 0.5 * height);
+  for (int k = 0; k < n; ++k) {
+    const int a = k, b = (k + 1) % n;
+    m.triangles.emplace_back(a, b, n + b);
+    m.triangles.emplace_back(a, n + b, n + a);
+    m.triangles.emplace_back(2 * n, b, a);
+    m.triangles.emplace_back(2 * n + 1, n + a, n + b);
+  }
+  return m;
+}
+
+TriangleMesh ShapeMesh(const Shape& shape) {
+  if (shape.kind == Shape::Kind::kBox) return BoxMesh(shape.box_size);
+  if (shape.kind == Shape::Kind::kCylinder) return CylinderMesh(shape.radius, shape.height);
+  return LoadMesh(shape.mesh, shape.mesh_scale);
+}
+
+// Signed distance from p (in W) to a posed box or cylinder (negative inside).
+double DistanceToPrimitive(const Shape& shape, const Eigen::Isometry3d& X_W, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p = X_W.inverse() * p_W;
+  if (shape.kind == Shape::Kind::kBox) {
+    const Eigen::Vector3d q = p.cwiseAbs() - 0.5 * shape.box_size;
+    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+  }
+  const Eigen::Vector2d q(std::hypot(p.x(), p.y()) - shape.radius, std::abs(p.z()) - 0.5 * shape.height);
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+struct PlacedBody {
+  Shape shape;
+  Eigen::Isometry3d X_W;
+};
+
+double IndependentMinClearance(const Scene& scene, const PlacementResult& result) {
+  std::vector<std::pair<PlacedBody, PlacedBody>> pairs;
+  const PlacedBody workpiece{scene.workpiece_mesh, result.X_WP};
+  const PlacedBody footprint{scene.footprint, result.X_WB * scene.X_BF};
+  for (const Obstacle& o : scene.obstacles) {
+    if (workpiece.shape.kind != Shape::Kind::kNone) pairs.push_back({workpiece, {o.shape, o.X_WO}});
+    if (footprint.shape.kind != Shape::Kind::kNone) pairs.push_back({footprint, {o.shape, o.X_WO}});
+  }
+  if (workpiece.shape.kind != Shape::Kind::kNone && footprint.shape.kind != Shape::Kind::kNone) {
+    pairs.push_back({workpiece, footprint});
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : pairs) {
+    EXPECT_NE(b.shape.kind, Shape::Kind::kMesh) << "the sample cells' obstacles are primitives";
+    for (const Eigen::Vector3d& p : SurfacePoints(ShapeMesh(a.shape), a.X_W)) {
+      least = std::min(least, DistanceToPrimitive(b.shape, b.X_W, p));
+    }
+  }
+  return least;
+}
+
+class SampleCellTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
+  const Scene scene = LoadScene(SamplePath(GetParam()));
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  PlacementOptions options;
+  options.seed = scene.placement.seed;
+  const PlacementResult result = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(result.feasible()) << result.BriefReport();
+
+  // Margin, recomputed with the exact region distance at every densified path point.
+  const Eigen::Isometry3d X_HP = (result.X_WB * hpa::HpaFrame(scene.robot)).inverse() * result.X_WP;
+  double least_margin = std::numeric_limits<double>::infinity();
+  for (const Polyline& path : scene.paths) {
+    for (const Eigen::Vector3d& p : Densify(path, 0.5 * profiles.cell)) {
+      least_margin = std::min(least_margin, region.SignedDistance(X_HP * p));
+    }
+  }
+  EXPECT_GE(least_margin, scene.placement.margin) << GetParam();
+
+  // No overlap and the clearance kept, by surface sampling (4 mm lattice: allow 1 mm of it).
+  const double clearance = IndependentMinClearance(scene, result);
+  EXPECT_GT(clearance, 0.0) << GetParam();
+  EXPECT_GE(clearance, scene.placement.clearance - 1e-3) << GetParam();
+
+  // The same seed gives the same placement.
+  const PlacementResult again = OptimizePlacement(scene, region, profiles, options);
+  EXPECT_TRUE(again.X_WP.isApprox(result.X_WP, 0.0));
+  EXPECT_TRUE(again.X_WB.isApprox(result.X_WB, 0.0));
+  EXPECT_EQ(again.evaluations, result.evaluations);
+
+  // The placed scene loads from where it is written, and check finds every point inside.
+  const fs::path out = fs::temp_directory_path() / ("workcell_place_" + std::string(GetParam()));
+  fs::create_directories(out);
+  std::ofstream(out / "scene.placed.yaml") << PlacedSceneYaml(scene, result, out.string());
+  const Scene placed = LoadScene((out / "scene.placed.yaml").string());
+  EXPECT_TRUE(placed.X_WP.isApprox(result.X_WP, 1e-8));
+  EXPECT_TRUE(placed.X_WB.isApprox(result.X_WB, 1e-8));
+  const CheckResult check = CheckPaths(SceneRegion(placed, profiles), SceneHpaPose(placed),
+                                       placed.X_WP, placed.paths, 0.5 * profiles.cell);
+  EXPECT_TRUE(check.inside) << check.outside << " points outside";
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SampleCellTest,
+                         ::testing::Values("weld_bracket", "glue_panel", "deburr_casting"));
+
+TEST(OptimizerTest, StartsOutOfReachAndInCollisionAndStillFindsAPlacement) {
+  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  scene.X_WP.translation() = Eigen::Vector3d(3.0, 2.0, 0.31);  // far outside, and low
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  const PlacementResult result = OptimizePlacement(scene, region, profiles, PlacementOptions());
+  EXPECT_TRUE(result.feasible()) << result.BriefReport();
+  EXPECT_GE(result.min_margin, scene.placement.margin);
+}
+
+TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
+  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  // Bounds that keep the part 2.5 m or more from the robot: nothing can be reached.
+  scene.workpiece_bounds.x = std::make_pair(2.5, 3.0);
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  const PlacementResult result = OptimizePlacement(scene, region, profiles, PlacementOptions());
+  EXPECT_FALSE(result.feasible());
+  EXPECT_EQ(result.violated, "margin");
+  // The nearest a path point can come is about 2.5 - 0.15 - 1.42 m outside the front profile.
+  EXPECT_GT(result.violation, 0.5);
+  EXPECT_NE(result.BriefReport().find("infeasible"), std::string::npos);
+  EXPECT_NE(PlacementJson(result, "x").find("\"violated\": \"margin\""), std::string::npos);
+}
+
+TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {
+  Scene scene = LoadScene(SamplePath("deburr_casting"));
+  scene.placement.clearance = 0.05;  // the casting sits 20 mm above its fixture and cannot move
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  const PlacementResult result = OptimizePlacement(scene, region, profiles, PlacementOptions());
+  EXPECT_FALSE(result.feasible());
+  EXPECT_EQ(result.violated, "clearance (workpiece/fixture_stand)");
+  EXPECT_NEAR(result.violation, 0.03, 1e-3);
+}
+
+TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {
+  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  Scene fixed = scene;
+  fixed.workpiece_bounds = Bounds();
+  try {
+    OptimizePlacement(fixed, region, profiles, PlacementOptions());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to vary"), std::string::npos) << e.what();
+  }
+  Scene by_index = scene;
+  by_index.placement.objective = "max_index";
+  HpaProfileSet without_map = profiles;
+  without_map.grid.reset();
+  EXPECT_THROW(OptimizePlacement(by_index, region, without_map, PlacementOptions()), InputError);
+  PlacementOptions bad;
+  bad.global_samples = 0;
+  EXPECT_THROW(OptimizePlacement(scene, region, profiles, bad), InputError);
+}
+
+}  // namespace
+}  // namespace workcell::placement
