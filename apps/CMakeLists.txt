@@ -4,6 +4,7 @@ add_executable(workcell
   cli.cc
   fk_command.cc
   hpa_command.cc
+  output_files.cc
   place_command.cc
   progress_bar.cc)
 target_link_libraries(workcell PRIVATE workcell::hpa workcell::placement)

@@ -1,9 +1,9 @@
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli.h"
 #include "commands.h"
+#include "output_files.h"
 #include "progress_bar.h"
 #include "workcell/io/input_error.h"
 #include "workcell/placement/check.h"
@@ -16,13 +16,6 @@ const std::vector<OptionSpec> kSpecs = {
     {"out", "DIR", "output directory (default .): check.json, check.svg"},
     {"quiet", "", "no progress bar"},
 };
-
-void Write(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write file");
-}
 
 }  // namespace
 
@@ -52,14 +45,9 @@ int RunCheck(const std::vector<std::string>& args) {
       placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
   result.scene = a.positionals()[0];
 
-  const std::filesystem::path out(a.get("out").value_or("."));
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw InputError(out.string() + ": cannot create output directory");
-  }
-  Write(out / "check.json", placement::CheckJson(result));
-  Write(out / "check.svg", placement::CheckSvg(result, region));
+  const std::filesystem::path out = PrepareOutputDir(a.get("out").value_or("."));
+  WriteTextFile(out / "check.json", placement::CheckJson(result));
+  WriteTextFile(out / "check.svg", placement::CheckSvg(result, region));
   std::cout << placement::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
             << (out / "check.svg").string() << "\n";

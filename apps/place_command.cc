@@ -1,9 +1,9 @@
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli.h"
 #include "commands.h"
+#include "output_files.h"
 #include "progress_bar.h"
 #include "workcell/io/input_error.h"
 #include "workcell/placement/check.h"
@@ -20,13 +20,6 @@ const std::vector<OptionSpec> kSpecs = {
     {"seed", "S", "seed of the search (default: the scene's placement.seed, else 1)"},
     {"quiet", "", "no progress bars"},
 };
-
-void Write(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write file");
-}
 
 }  // namespace
 
@@ -63,15 +56,10 @@ int RunPlace(const std::vector<std::string>& args) {
   const placement::PlacementResult result = placement::OptimizePlacement(
       scene, region, profiles, options, [&](int done, int budget) { searching(done, budget); });
 
-  const std::filesystem::path out(a.get("out").value_or("."));
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw InputError(out.string() + ": cannot create output directory");
-  }
-  Write(out / "placement.json", placement::PlacementJson(result, scene_path));
-  Write(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
-  Write(out / "place.svg", placement::PlaceSvg(scene, result, region));
+  const std::filesystem::path out = PrepareOutputDir(a.get("out").value_or("."));
+  WriteTextFile(out / "placement.json", placement::PlacementJson(result, scene_path));
+  WriteTextFile(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
+  WriteTextFile(out / "place.svg", placement::PlaceSvg(scene, result, region));
   placement::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
   std::cout << result.BriefReport() << "\n";
   std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "

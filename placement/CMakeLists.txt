@@ -11,6 +11,7 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 add_library(workcell_placement
   src/check.cc
   src/collision.cc
+  src/file_util.cc
   src/hpa_file.cc
   src/mesh.cc
   src/optimizer.cc

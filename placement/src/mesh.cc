@@ -22,63 +22,18 @@
 #include <utility>
 #include <vector>
 
+#include "file_util.h"
 #include "workcell/io/input_error.h"
 
 namespace workcell::placement {
 namespace {
 
+using internal::AssimpFormats;
+using internal::CheckReadableFile;
+using internal::LowerExtension;
+using internal::ToEigen;
+
 namespace fs = std::filesystem;
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-/// Checks that `path` names a readable regular file, because assimp's messages for a missing
-/// file or a directory do not say which of the two it is.
-void CheckReadableFile(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    throw InputError(path + ": cannot open mesh file: no such file");
-  }
-  if (ec) throw InputError(path + ": cannot open mesh file: " + ec.message());
-  if (status.type() == fs::file_type::directory) {
-    throw InputError(path + ": expected a mesh file, found a directory");
-  }
-  if (status.type() != fs::file_type::regular) {
-    throw InputError(path + ": expected a mesh file, found a special file (not a regular file)");
-  }
-  if (!std::ifstream(path, std::ios::binary)) {
-    throw InputError(path + ": cannot open mesh file for reading (permissions?)");
-  }
-}
-
-/// "(.obj, .stl, ... and N more)": the common formats assimp reads here, for error messages.
-std::string AssimpFormats(const Assimp::Importer& importer) {
-  std::string all;
-  importer.GetExtensionList(all);
-  const auto total = static_cast<int>(std::count(all.begin(), all.end(), ';')) + 1;
-  std::string out;
-  int shown = 0;
-  for (const char* ext :
-       {".obj", ".stl", ".ply", ".dae", ".gltf", ".glb", ".fbx", ".3ds", ".off"}) {
-    if (!importer.IsExtensionSupported(ext)) continue;
-    out += (shown == 0 ? "" : ", ") + std::string(ext);
-    ++shown;
-  }
-  if (total > shown) out += " and " + std::to_string(total - shown) + " more";
-  return out;
-}
-
-Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
-  Eigen::Matrix4d out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
-      m.d4;
-  return out;
-}
 
 /// Hash of a vertex position, for merging equal positions across faces and meshes.
 struct PositionHash {
@@ -165,7 +120,7 @@ TriangleMesh LoadMesh(const std::string& path, double length_scale) {
                      "), found " +
                      (ext.empty() ? std::string("no extension") : "extension '" + ext + "'"));
   }
-  CheckReadableFile(path);
+  CheckReadableFile(path, "mesh file");
   // Keep a COLLADA file's own axes, as for OBJ and STL: the mesh frame is the file's frame.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =

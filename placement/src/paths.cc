@@ -28,10 +28,16 @@
 #include <utility>
 #include <vector>
 
+#include "file_util.h"
 #include "workcell/io/input_error.h"
 
 namespace workcell::placement {
 namespace {
+
+using internal::AssimpFormats;
+using internal::CheckReadableFile;
+using internal::LowerExtension;
+using internal::ToEigen;
 
 namespace fs = std::filesystem;
 
@@ -81,33 +87,6 @@ bool ParseInt(std::string_view text) {
   const char* const end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   return ec == std::errc() && ptr == end;
-}
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-/// Checks that `path` names a readable regular file before any library sees it: dxflib loops
-/// forever on a directory, and assimp's messages for these cases do not say what is wrong.
-void CheckReadableFile(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    throw InputError(path + ": cannot open path file: no such file");
-  }
-  if (ec) throw InputError(path + ": cannot open path file: " + ec.message());
-  if (status.type() == fs::file_type::directory) {
-    throw InputError(path + ": expected a path file, found a directory");
-  }
-  if (status.type() != fs::file_type::regular) {
-    throw InputError(path + ": expected a path file, found a special file (not a regular file)");
-  }
-  if (!std::ifstream(path, std::ios::binary)) {
-    throw InputError(path + ": cannot open path file for reading (permissions?)");
-  }
 }
 
 /// Drops the repeated first vertex of a polyline that is closed by repeating it, so that every
@@ -476,13 +455,6 @@ bool IsPlaceholderName(const std::string& name) {
   return name.empty() || name == "defaultobject" || name.front() == '<';
 }
 
-Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
-  Eigen::Matrix4d out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
-      m.d4;
-  return out;
-}
-
 struct Chain {
   std::vector<unsigned int> indices;
   bool closed = false;
@@ -604,23 +576,6 @@ std::vector<Polyline> LoadAssimp(Assimp::Importer& importer, const std::string& 
   return std::move(walk.polylines);
 }
 
-/// "(.obj, .stl, ... and N more)": the common formats assimp reads here, for error messages.
-std::string AssimpFormats(const Assimp::Importer& importer) {
-  std::string all;
-  importer.GetExtensionList(all);
-  const auto total = static_cast<int>(std::count(all.begin(), all.end(), ';')) + 1;
-  std::string out;
-  int shown = 0;
-  for (const char* ext :
-       {".obj", ".stl", ".ply", ".dae", ".gltf", ".glb", ".fbx", ".3ds", ".off"}) {
-    if (!importer.IsExtensionSupported(ext)) continue;
-    out += (shown == 0 ? "" : ", ") + std::string(ext);
-    ++shown;
-  }
-  if (total > shown) out += " and " + std::to_string(total - shown) + " more";
-  return out;
-}
-
 }  // namespace
 
 std::vector<Polyline> LoadPaths(const std::string& path, double length_scale) {
@@ -629,7 +584,7 @@ std::vector<Polyline> LoadPaths(const std::string& path, double length_scale) {
   }
   const std::string ext = LowerExtension(path);
   if (ext == ".csv" || ext == ".dxf") {
-    CheckReadableFile(path);
+    CheckReadableFile(path, "path file");
     return ext == ".csv" ? LoadCsv(path, length_scale) : LoadDxf(path, length_scale);
   }
   // The extension is checked before the file, so that a typo in it is reported as such.
@@ -639,7 +594,7 @@ std::vector<Polyline> LoadPaths(const std::string& path, double length_scale) {
                      AssimpFormats(importer) + "), found " +
                      (ext.empty() ? std::string("no extension") : "extension " + Quote(ext)));
   }
-  CheckReadableFile(path);
+  CheckReadableFile(path, "path file");
   return LoadAssimp(importer, path, length_scale);
 }
 
