@@ -163,6 +163,20 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   const CheckResult check = CheckPaths(SceneRegion(placed, profiles), SceneHpaPose(placed),
                                        placed.X_WP, placed.paths, 0.5 * profiles.cell);
   EXPECT_TRUE(check.inside) << check.outside << " points outside";
+
+  // The 3D cell reads back: every body and the revolved region, as triangles.
+  ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
+  const TriangleMesh cell = LoadMesh((out / "cell.glb").string(), 1.0);
+  std::size_t body_triangles = 0;
+  for (const Obstacle& o : scene.obstacles) body_triangles += ShapeMesh(o.shape).triangles.size();
+  EXPECT_GT(cell.triangles.size(), body_triangles + 1000);  // the region adds thousands
+  Eigen::Vector3d lo = cell.vertices[0], hi = cell.vertices[0];
+  for (const Eigen::Vector3d& v : cell.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  // The region reaches about 1.4 m around the base.
+  EXPECT_GT(hi.x() - lo.x(), 2.0);
   fs::remove_all(out);
 }
 
