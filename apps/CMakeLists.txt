@@ -5,6 +5,7 @@ add_executable(workcell
   fk_command.cc
   hpa_command.cc
   output_files.cc
+  model_options.cc
   place_command.cc
   progress_bar.cc)
 target_link_libraries(workcell PRIVATE workcell::hpa workcell::placement)

@@ -46,6 +46,7 @@ Arguments::Arguments(const std::string& command, const std::vector<OptionSpec>& 
       inline_value = args[++k];
     }
     values_[name] = *inline_value;
+    all_values_[name].push_back(*inline_value);
   }
 }
 
@@ -53,6 +54,11 @@ std::optional<std::string> Arguments::get(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Arguments::get_all(const std::string& name) const {
+  const auto it = all_values_.find(name);
+  return it == all_values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::optional<double> ParseDouble(const std::string& text) {

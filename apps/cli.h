@@ -23,7 +23,10 @@ class Arguments {
             const std::vector<std::string>& args);
 
   bool has(const std::string& name) const { return values_.count(name) > 0; }
+  /// The option's value; the last one when it was given several times.
   std::optional<std::string> get(const std::string& name) const;
+  /// Every value of a repeatable option, in command-line order (empty when not given).
+  std::vector<std::string> get_all(const std::string& name) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
   /// Option parsers: @throws InputError naming the option, what was expected and what was found.
@@ -35,6 +38,7 @@ class Arguments {
  private:
   std::string command_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> all_values_;
   std::vector<std::string> positionals_;
 };
 

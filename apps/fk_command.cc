@@ -3,6 +3,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "model_options.h"
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/json_writer.h"
 #include "workcell/hpa/kinematics.h"
@@ -15,21 +16,25 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-const std::vector<OptionSpec> kSpecs = {
+const std::vector<OptionSpec> kSpecs = WithModelOptions({
     {"joints", "q1,...,q6", "joint values, comma-separated (radians, or degrees with --deg)"},
     {"deg", "", "read --joints in degrees"},
-};
+});
 
 }  // namespace
 
 int RunFk(const std::vector<std::string>& args) {
   if (WantsHelp(args)) {
-    std::cout << Usage("workcell fk MODEL --joints q1,...,q6 [--deg]",
-                       "Prints, as JSON on stdout, the pose X_BT of the tool reference point in the "
-                       "base frame\n(xyz in m, rpy in deg), the 6x6 geometric Jacobian at that point "
-                       "(rows vx vy vz wx wy wz,\nSI units) and the performance indices. MODEL is a "
-                       "robot model file (models/*.yaml).",
-                       kSpecs);
+    std::cout << Usage(
+        "workcell fk MODEL --joints q1,...,q6 [--deg] [--base LINK] [--tip LINK]\n"
+        "                         [--package-path DIR]",
+        "Prints, as JSON on stdout, the pose X_BT of the tool reference point in the "
+        "base frame\n(xyz in m, rpy in deg), the 6x6 geometric Jacobian at that point "
+        "(rows vx vy vz wx wy wz,\nSI units) and the performance indices. MODEL is a "
+        "robot model file (models/*.yaml)\nor a URDF (.urdf): B is then the base "
+        "link's frame and T the tip link's frame, the joints\nthe URDF's revolute "
+        "joints from base to tip, in their own senses.",
+        kSpecs);
     return 0;
   }
   const Arguments a("fk", kSpecs, args);
@@ -38,7 +43,8 @@ int RunFk(const std::vector<std::string>& args) {
                      std::to_string(a.positionals().size()) + " arguments (see workcell fk --help)");
   }
   if (!a.has("joints")) throw InputError("workcell fk: --joints: missing (expected q1,...,q6)");
-  const hpa::RobotModel model = hpa::LoadRobotModel(a.positionals()[0]);
+  const hpa::RobotModel model =
+      hpa::LoadRobotModel(a.positionals()[0], ModelLoadOptionsFrom(a, "fk"));
   hpa::RequireSixJoints(model);
   const std::vector<double> values = a.GetDoubleList("joints", {});
   if (static_cast<int>(values.size()) != model.num_joints()) {

@@ -4,6 +4,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "model_options.h"
 #include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_output.h"
@@ -14,7 +15,7 @@
 namespace workcell::cli {
 namespace {
 
-const std::vector<OptionSpec> kSpecs = {
+const std::vector<OptionSpec> kSpecs = WithModelOptions({
     {"threshold", "h1,h2,..", "thresholds h of Eq. 6 (default 0.5); fractions of index_max"},
     {"threshold-mode", "MODE", "relative (default: h is a fraction of index_max) | absolute"},
     {"samples", "N", "Monte Carlo joint samples, Eq. 4 (default 2000000)"},
@@ -27,7 +28,7 @@ const std::vector<OptionSpec> kSpecs = {
     {"threads", "N", "worker threads (default 0: one per core); the result is the same"},
     {"out", "DIR", "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv"},
     {"quiet", "", "no progress bar"},
-};
+});
 
 }  // namespace
 
@@ -35,11 +36,16 @@ int RunHpa(const std::vector<std::string>& args) {
   if (WantsHelp(args)) {
     std::cout << Usage(
         "workcell hpa MODEL [--threshold 0.5,0.6,0.7] [--samples N] [--cell 0.01] [--lists 100]\n"
-        "                          [--seed S] [--index yoshikawa] [--threads N] [--out DIR]",
+        "                          [--seed S] [--index yoshikawa] [--threads N] [--out DIR]\n"
+        "                          [--base LINK] [--tip LINK] [--package-path DIR]",
         "Computes the High Performance Area of a 6R robot as in 'A Methodology to Determine the\n"
         "High Performance Area of 6R Industrial Robot': Monte Carlo joint samples with q1 = 0,\n"
         "a performance-index filter, the (r, z) grid, row-sweep boundary and least-squares\n"
-        "smoothing. Several thresholds share one sampling pass. MODEL is a robot model file.",
+        "smoothing. Several thresholds share one sampling pass. MODEL is a robot model file\n"
+        "(models/*.yaml, a DH table) or a URDF (.urdf: the chain from --base to --tip). (r, z)\n"
+        "are cylindrical coordinates about joint 1's axis; when that axis is not the base\n"
+        "frame's +z (a URDF's joint 1 turning about -z, say), hpa.json gives the frame used as\n"
+        "X_BH.",
         kSpecs);
     return 0;
   }
@@ -89,7 +95,8 @@ int RunHpa(const std::vector<std::string>& args) {
   if (!options.IsValid(&error)) throw InputError("workcell hpa: --" + error);
   const std::string out = a.get("out").value_or(".");
 
-  const hpa::RobotModel model = hpa::LoadRobotModel(a.positionals()[0]);
+  const hpa::RobotModel model =
+      hpa::LoadRobotModel(a.positionals()[0], ModelLoadOptionsFrom(a, "hpa"));
   ProgressBar bar("sampling", !a.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   const hpa::HpaResult result = hpa::ComputeHpa(

@@ -13,7 +13,8 @@ set(hpa_tests
   robot_model
   robot_model_loader
   sampler
-  smoothing)
+  smoothing
+  urdf_loader)
 foreach(name IN LISTS hpa_tests)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa)
 endforeach()

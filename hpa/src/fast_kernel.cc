@@ -5,6 +5,7 @@
 #include <random>
 
 #include "workcell/io/input_error.h"
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/kinematics.h"
 #include "workcell/hpa/robot_model_loader.h"
 
@@ -44,14 +45,25 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index) {
       jc.Ra[e] = (R * a)[e];
     }
   }
-  // Joint 1 at q1 = 0 (Eq. 4).
+  // Joint 1 at q1 = 0 (Eq. 4), in the HPA frame H: X_H1 = X_HB X_B1, so every point and axis
+  // the lanes compute is in H (|det J| does not change with the frame). For DH models H = B and
+  // the constants are used as they are, bit for bit.
   const RevoluteJoint& j1 = model.joints[0];
-  const Eigen::Matrix3d R_B1 =
+  Eigen::Matrix3d R_B1 =
       j1.X_PJ.linear() * Eigen::AngleAxisd(j1.offset, j1.axis_J.normalized()).toRotationMatrix();
+  Eigen::Vector3d t_B1 = j1.X_PJ.translation();
+  Eigen::Vector3d z_B1 = j1.X_PJ.linear() * j1.axis_J.normalized();
+  const Eigen::Isometry3d X_BH = HpaFrame(model);
+  if (X_BH.matrix() != Eigen::Matrix4d::Identity()) {
+    const Eigen::Isometry3d X_HB = X_BH.inverse();
+    R_B1 = X_HB.linear() * R_B1;
+    t_B1 = X_HB * t_B1;
+    z_B1 = X_HB.linear() * z_B1;
+  }
   RowMajor(R_B1, &constants_.R_B1);
   for (int e = 0; e < 3; ++e) {
-    constants_.t_B1[e] = j1.X_PJ.translation()[e];
-    constants_.z_B1[e] = (j1.X_PJ.linear() * j1.axis_J.normalized())[e];
+    constants_.t_B1[e] = t_B1[e];
+    constants_.z_B1[e] = z_B1[e];
     constants_.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
   }
 

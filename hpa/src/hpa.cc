@@ -10,6 +10,7 @@
 
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/fast_kernel.h"
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/hpa/robot_model_loader.h"
@@ -115,7 +116,12 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
   if (!FastKernel::Supports(options.index)) result.options.kernel = SamplingKernel::kReference;
   const bool fast = result.options.kernel == SamplingKernel::kFast;
   std::optional<FastKernel> fast_kernel;
-  if (fast) fast_kernel.emplace(model, options.index);
+  if (fast) fast_kernel.emplace(model, options.index);  // its points are in H already
+  // The HPA is about joint 1's axis: every reference point goes into the grid in H. The origin
+  // of H is the point of that axis nearest B's origin, so ReachBound still bounds |p_H|.
+  result.X_BH = HpaFrame(model);
+  const bool in_base_frame = result.X_BH.matrix() == Eigen::Matrix4d::Identity();
+  const Eigen::Isometry3d X_HB = result.X_BH.inverse();
 
   const double reach = ReachBound(model);
   const PerformanceGrid empty_grid(options.cell, reach * (1.0 + 1e-9) + options.cell);
@@ -149,7 +155,8 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
         for (std::int64_t k = begin; k < end; ++k) {
           SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
           const SamplePoint s = EvaluateSample(model, options.index, q, &data);
-          grid.Add(s.p_BT.x(), s.p_BT.y(), s.p_BT.z(), s.index);
+          const Eigen::Vector3d p_H = in_base_frame ? s.p_BT : Eigen::Vector3d(X_HB * s.p_BT);
+          grid.Add(p_H.x(), p_H.y(), p_H.z(), s.index);
           w_max = std::max(w_max, s.index);
         }
       }

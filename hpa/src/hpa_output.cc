@@ -9,12 +9,16 @@
 
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/json_writer.h"
+#include "workcell/hpa/pose.h"
 
 namespace workcell::hpa {
 namespace {
 
 // Coordinates are written to the micrometre: far below any cell size, and stable bytes.
 constexpr int kLengthDecimals = 6;
+// Angles of the HPA frame's pose, in degrees.
+constexpr int kAngleDecimals = 9;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 void WritePoints(JsonWriter* json, const std::vector<Eigen::Vector2d>& points) {
   json->BeginArray();
@@ -80,6 +84,19 @@ std::string HpaJson(const HpaResult& result) {
   json.Key("lists").Integer(o.lists);
   json.Key("fit").String(ToString(o.fit));
   json.Key("kernel").String(ToString(o.kernel));
+  if (result.X_BH.matrix() != Eigen::Matrix4d::Identity()) {
+    // The (r, z) plane is the HPA frame H's, not B's: say where H is (absent when H = B).
+    const Eigen::Vector3d xyz = result.X_BH.translation();
+    Eigen::Vector3d rpy = RpyFromRotation(result.X_BH.linear()) * kDegPerRad;
+    // Angles in (-180, 180]: a half turn reads 180 whatever the sign of a zero in the matrix.
+    for (int e = 0; e < 3; ++e) {
+      if (rpy[e] <= -180.0 + 1e-9) rpy[e] += 360.0;
+    }
+    json.Key("X_BH").BeginObject();
+    json.Key("xyz").NumberRow({xyz.x(), xyz.y(), xyz.z()}, kLengthDecimals + 3);
+    json.Key("rpy").NumberRow({rpy.x(), rpy.y(), rpy.z()}, kAngleDecimals);
+    json.EndObject();
+  }
   json.Key("profiles").BeginArray();
   for (const HpaProfile& profile : result.profiles) {
     json.BeginObject();

@@ -1,6 +1,9 @@
-// The only file of hpa/ that reads YAML (through workcell::io): model files are read here and converted to SI.
+// The only file of hpa/ that reads YAML (through workcell::io): model files are read here and
+// converted to SI. URDF files go to urdf_loader.cc.
 #include "workcell/hpa/robot_model_loader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,15 +13,21 @@
 #include "workcell/io/input_error.h"
 #include "workcell/io/yaml_reader.h"
 #include "workcell/hpa/pose.h"
+#include "workcell/hpa/urdf_loader.h"
 
 namespace workcell::hpa {
 namespace {
 
 using io::YamlReader;
 
-}  // namespace
+bool IsUrdfPath(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".urdf";
+}
 
-RobotModel LoadRobotModel(const std::string& path) {
+RobotModel LoadYamlModel(const std::string& path) {
   const YamlReader in(path, "model file");
   const YAML::Node& root = in.root();
   if (!root.IsMap()) {
@@ -100,6 +109,20 @@ RobotModel LoadRobotModel(const std::string& path) {
     }
   }
   return model;
+}
+
+}  // namespace
+
+RobotModel LoadRobotModel(const std::string& path, const ModelLoadOptions& options) {
+  if (IsUrdfPath(path)) return LoadUrdfModel(path, options);
+  if (!options.base_link.empty() || !options.tip_link.empty()) {
+    const std::string given =
+        options.base_link.empty() ? "--tip " + options.tip_link : "--base " + options.base_link;
+    throw InputError(path + ": " + given +
+                     ": base and tip links apply to URDF models (.urdf) only; a DH model file's "
+                     "chain is its joint table");
+  }
+  return LoadYamlModel(path);
 }
 
 void RequireSixJoints(const RobotModel& model) {

@@ -131,11 +131,27 @@ class SceneReader {
   }
 
   void ReadRobot(const YAML::Node& node, Scene* scene) const {
-    in_.RequireMap(node, "robot", {"model", "base", "footprint", "bounds"});
+    in_.RequireMap(node, "robot", {"model", "base", "footprint", "bounds", "base_link",
+                                   "tip_link", "package_path"});
     const YAML::Node model = in_.Required(node, "model", "robot.model");
     scene->model_path = Resolve(in_.path(), in_.Text(model, "robot.model"));
+    // URDF robots: which links bound the chain, and where package:// folders are.
+    hpa::ModelLoadOptions load;
+    if (node["base_link"].IsDefined()) load.base_link = in_.Text(node["base_link"], "robot.base_link");
+    if (node["tip_link"].IsDefined()) load.tip_link = in_.Text(node["tip_link"], "robot.tip_link");
+    if (const YAML::Node packages = node["package_path"]; packages.IsDefined()) {
+      if (packages.IsSequence()) {
+        for (std::size_t k = 0; k < packages.size(); ++k) {
+          load.package_paths.push_back(Resolve(
+              in_.path(), in_.Text(packages[k], "robot.package_path[" + std::to_string(k) + "]")));
+        }
+      } else {
+        load.package_paths.push_back(Resolve(in_.path(), in_.Text(packages, "robot.package_path")));
+      }
+    }
+    scene->model_options = load;
     try {
-      scene->robot = hpa::LoadRobotModel(scene->model_path);
+      scene->robot = hpa::LoadRobotModel(scene->model_path, load);
     } catch (const InputError& e) {
       in_.Fail(model, "robot.model", e.what());
     }
@@ -155,6 +171,14 @@ class SceneReader {
     }
     if (node["bounds"].IsDefined()) {
       scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
+    }
+    // Without a footprint a URDF robot brings its base link's collision mesh.
+    if (scene->footprint.kind == Shape::Kind::kNone && !scene->robot.base_meshes.empty()) {
+      const hpa::LinkMesh& mesh = scene->robot.base_meshes.front();
+      scene->footprint.kind = Shape::Kind::kMesh;
+      scene->footprint.mesh = mesh.file;
+      scene->footprint.mesh_scale = mesh.scale.x();
+      scene->X_BF = mesh.X_LM;
     }
   }
 

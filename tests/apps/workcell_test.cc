@@ -228,5 +228,41 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
   }
 }
 
+TEST(WorkcellTest, UrdfModelsThroughFkAndHpa) {
+  const std::string robots = WORKCELL_SHARED_DIR "/data/robots";
+  if (!fs::exists(robots)) GTEST_SKIP() << robots << " is absent: the URDFs are read from there";
+  const std::string kuka = robots + "/kuka_kr16_2/urdf/kr16_2.urdf";
+  // A1..A6 = 0, -90, 90, 0, 0, 0 deg: link arm up, arm forward; tool0 0.26 + 0.67 + 0.158 m out
+  // and 0.675 + 0.68 - 0.035 m up.
+  const RunResult fk = RunWorkcell("fk " + kuka + " --joints 0,-90,90,0,0,0 --deg");
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  EXPECT_TRUE(Has(fk.out, "\"robot\": \"kuka_kr16_2\"")) << fk.out;
+  EXPECT_TRUE(Has(fk.out, "\"xyz\": [1.088, 0, 1.32]")) << fk.out;
+  EXPECT_TRUE(Has(fk.out, "\"jacobian\"") && Has(fk.out, "\"yoshikawa\""));
+  // The chain cut at the wrist: link_6 is 0.158 m short of tool0.
+  const RunResult wrist = RunWorkcell("fk " + kuka + " --tip link_6 --joints 0,-90,90,0,0,0 --deg");
+  ASSERT_EQ(wrist.exit_code, 0) << wrist.err;
+  EXPECT_TRUE(Has(wrist.out, "\"xyz\": [0.93, 0, 1.32]")) << wrist.out;
+
+  const fs::path out = ScratchDir("hpa_urdf");
+  const RunResult hpa =
+      RunWorkcell("hpa " + kuka + " --samples 100000 --cell 0.02 --quiet --out " + out.string());
+  ASSERT_EQ(hpa.exit_code, 0) << hpa.err;
+  const std::string json = Slurp(out / "hpa.json");
+  EXPECT_TRUE(Has(json, "\"X_BH\": {")) << json.substr(0, 600);
+  EXPECT_TRUE(Has(json, "\"rpy\": [180, 0, 0]")) << json.substr(0, 600);
+  EXPECT_TRUE(Has(json, "\"status\": \"ok\""));
+
+  const RunResult unknown = RunWorkcell("fk " + kuka + " --tip hand --joints 0,0,0,0,0,0");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(Has(unknown.err, "tip (--tip) link 'hand' not found")) << unknown.err;
+  EXPECT_TRUE(Has(unknown.err, "'tool0'")) << unknown.err;
+  const RunResult yaml = RunWorkcell("hpa models/puma560.yaml --base base_link --samples 100");
+  EXPECT_EQ(yaml.exit_code, 2);
+  EXPECT_TRUE(Has(yaml.err, "apply to URDF models (.urdf) only")) << yaml.err;
+  const RunResult help = RunWorkcell("hpa --help");
+  EXPECT_TRUE(Has(help.out, "--package-path DIR")) << help.out;
+}
+
 }  // namespace
 }  // namespace workcell

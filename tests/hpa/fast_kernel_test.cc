@@ -1,12 +1,14 @@
 #include "workcell/hpa/fast_kernel.h"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/hpa_output.h"
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/pose.h"
@@ -24,9 +26,11 @@ struct Worst {
   double index = 0.0;
 };
 
-// Largest deviations of the fast kernel from the reference kernel over `n` samples.
+// Largest deviations of the fast kernel from the reference kernel over `n` samples. The fast
+// kernel's points are in the HPA frame H: the reference points are taken there, p_H = X_HB p_BT.
 Worst CompareKernels(const RobotModel& model, std::uint64_t seed, std::uint64_t first, int n) {
   const FastKernel fast(model, PerformanceIndex::kYoshikawa);
+  const Eigen::Isometry3d X_HB = HpaFrame(model).inverse();
   SampleBlock block;
   KinematicsData data;
   JointVector q;
@@ -38,7 +42,7 @@ Worst CompareKernels(const RobotModel& model, std::uint64_t seed, std::uint64_t 
       SampleJoints(model, seed, first + begin + l, &q);
       const SamplePoint ref = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data);
       const Eigen::Vector3d p(block.x[l], block.y[l], block.z[l]);
-      worst.position = std::max(worst.position, (p - ref.p_BT).norm());
+      worst.position = std::max(worst.position, (p - X_HB * ref.p_BT).norm());
       // Relative to the index, floored at 1e-6 m^3 (about 1e-6 of these arms' largest index):
       // near a singularity |det J| is a difference of large terms, so both kernels carry an
       // absolute rounding error there (seen: 1.9e-9 relative at w = 3.7e-8 m^3 on the IRB 2400).
@@ -87,6 +91,45 @@ TEST(FastKernelTest, MatchesOnRandomChainsWithArbitraryAxes) {
     const Worst worst = CompareKernels(model, 7 + trial, 0, 2000);
     EXPECT_LT(worst.position, kPositionTol) << "trial " << trial;
     EXPECT_LT(worst.index, kIndexRelTol) << "trial " << trial;
+  }
+}
+
+TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
+  const std::string robots = WORKCELL_SHARED_DIR "/data/robots";
+  if (!std::filesystem::exists(robots)) {
+    GTEST_SKIP() << robots << " is absent: the URDF models are read from there";
+  }
+  // The KUKA's and the MH12's joint 6 frames sit at the wrist centre (spherical-wrist form); the
+  // ABB's is the flange, 85 mm out along axis 6, so the general determinant is used there.
+  for (const auto& [file, spherical] : {std::pair{"/kuka_kr16_2/urdf/kr16_2.urdf", true},
+                                        std::pair{"/abb_irb2400/urdf/irb2400.urdf", false},
+                                        std::pair{"/motoman_mh12/urdf/mh12.urdf", true}}) {
+    const RobotModel model = LoadRobotModel(robots + file);
+    const Worst worst = CompareKernels(model, 3, 500, 20000);
+    EXPECT_LT(worst.position, kPositionTol) << file;
+    EXPECT_LT(worst.index, kIndexRelTol) << file;
+    EXPECT_EQ(FastKernel(model, PerformanceIndex::kYoshikawa).spherical_wrist(), spherical) << file;
+  }
+}
+
+TEST(FastKernelTest, WorksInTheHpaFrame) {
+  // The MH12 with its base frame turned upside down and moved sideways off joint 1's axis:
+  // joint 1 turns about -z_B, so H is not B, and in H the samples are the original's in B.
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  RobotModel turned = model;
+  const Eigen::Isometry3d X_BB0 = PoseFromXyzRpy({0.3, -0.2, 0.0}, {3.14159265358979323846, 0, 0});
+  turned.joints[0].X_PJ = X_BB0 * model.joints[0].X_PJ;
+  const Eigen::Isometry3d X_BH = HpaFrame(turned);
+  EXPECT_GT((X_BH.matrix() - Eigen::Matrix4d::Identity()).norm(), 1.0);
+  EXPECT_LT(CompareKernels(turned, 5, 0, 5000).position, kPositionTol);
+  SampleBlock original, in_h;
+  FastKernel(model, PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &original);
+  FastKernel(turned, PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &in_h);
+  for (int l = 0; l < kFastBlock; ++l) {
+    EXPECT_NEAR(in_h.x[l], original.x[l], 1e-12);
+    EXPECT_NEAR(in_h.y[l], original.y[l], 1e-12);
+    EXPECT_NEAR(in_h.z[l], original.z[l], 1e-12);
+    EXPECT_NEAR(in_h.w[l], original.w[l], 1e-12);
   }
 }
 

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "test_models.h"
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/hpa_output.h"
 #include "workcell/io/input_error.h"
+#include "workcell/hpa/pose.h"
 #include "workcell/hpa/robot_model_loader.h"
 
 namespace workcell::hpa {
@@ -126,6 +128,38 @@ TEST(HpaTest, ReachBoundsEverySample) {
   EXPECT_EQ(result.grid.dropped(), 0u);
   // |(0.1, 0, 0.615)| + 0.705 + 0.135 + 0.755 + 0.085 (m): the fixed translations of the table.
   EXPECT_NEAR(ReachBound(model), std::hypot(0.1, 0.615) + 0.705 + 0.135 + 0.755 + 0.085, 1e-12);
+}
+
+TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
+  // The MH12 with its base frame turned upside down and moved sideways: joint 1 turns about -z_B
+  // off B's origin. The HPA is taken in H (on joint 1's axis, z along it), so it is the original
+  // model's, with either kernel; hpa.json says where H is.
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  RobotModel turned = model;
+  turned.joints[0].X_PJ = PoseFromXyzRpy({0.3, -0.2, 0}, {M_PI, 0, 0}) * model.joints[0].X_PJ;
+  const Eigen::Isometry3d X_BH = HpaFrame(turned);
+  EXPECT_TRUE(X_BH.translation().isApprox(Eigen::Vector3d(0.3, -0.2, 0), 1e-12));
+  EXPECT_TRUE((X_BH.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ()));
+  for (SamplingKernel kernel : {SamplingKernel::kFast, SamplingKernel::kReference}) {
+    HpaOptions options = SmallRun();
+    options.samples = 50000;
+    options.kernel = kernel;
+    const HpaResult original = ComputeHpa(model, options);
+    const HpaResult in_h = ComputeHpa(turned, options);
+    EXPECT_TRUE(in_h.X_BH.isApprox(X_BH, 1e-15)) << ToString(kernel);
+    EXPECT_NEAR(in_h.index_max, original.index_max, 1e-9 * original.index_max);
+    for (std::size_t k = 0; k < original.profiles.size(); ++k) {
+      // Rounding may move a point on a cell edge: a handful of cells at most.
+      EXPECT_NEAR(in_h.profiles[k].cells, original.profiles[k].cells, 3) << ToString(kernel);
+      EXPECT_NEAR(in_h.profiles[k].area_m2, original.profiles[k].area_m2,
+                  0.01 * original.profiles[k].area_m2);
+    }
+    const std::string json = HpaJson(in_h);
+    EXPECT_NE(json.find("\"X_BH\": {"), std::string::npos);
+    EXPECT_NE(json.find("\"xyz\": [0.3, -0.2, 0]"), std::string::npos) << json.substr(0, 400);
+    EXPECT_NE(json.find("\"rpy\": [180, 0, 0]"), std::string::npos) << json.substr(0, 400);
+    EXPECT_EQ(HpaJson(original).find("X_BH"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -10,7 +10,8 @@
 namespace workcell::hpa {
 
 /// The fast sampling kernel: the same samples as SampleJoints + EvaluateSample (Eq. 4, 5, 3, 2),
-/// computed a block at a time with every lane in SIMD registers.
+/// computed a block at a time with every lane in SIMD registers, with the reference points in
+/// the HPA frame H = HpaFrame(model) (p_H = X_HB p_BT; H = B for DH models).
 ///
 /// What makes it fast, and why it stays exact to rounding:
 /// - The generator is Philox4x32-10 on the same counters, so the joint values are bit-identical.
@@ -33,7 +34,8 @@ class FastKernel {
   /// Whether the fast kernel computes `index` (only Yoshikawa).
   static bool Supports(PerformanceIndex index) { return index == PerformanceIndex::kYoshikawa; }
 
-  /// Evaluates samples first, ..., first + count - 1 (count <= kFastBlock) of seed `seed`.
+  /// Evaluates samples first, ..., first + count - 1 (count <= kFastBlock) of seed `seed`:
+  /// reference points in H (m), Yoshikawa index (m^3 for a 6R arm).
   void Evaluate(std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out) const;
 
   /// True when the spherical-wrist form (one minor pair) is used.

@@ -11,7 +11,8 @@ namespace workcell::hpa {
 /// Samples per call of FastKernel::Evaluate.
 inline constexpr int kFastBlock = 64;
 
-/// Output of one block, structure of arrays: reference point (m, in B) and index per sample.
+/// Output of one block, structure of arrays: reference point (m, in the HPA frame H) and index
+/// per sample.
 struct SampleBlock {
   alignas(64) std::array<double, kFastBlock> x;
   alignas(64) std::array<double, kFastBlock> y;
@@ -30,9 +31,11 @@ struct FastKernelConstants {
     std::array<double, 3> Ra{};         // R a: the joint axis in P
   };
   std::array<Joint, 6> joints;
-  std::array<double, 9> R_B1{};  // joint 1's constant rotated frame (q1 = 0)
+  // Joint 1's constant rotated frame (q1 = 0) in the HPA frame H (= B for DH models): the
+  // lanes work in H throughout.
+  std::array<double, 9> R_B1{};
   std::array<double, 3> t_B1{};
-  std::array<double, 3> z_B1{};  // joint 1's axis in B
+  std::array<double, 3> z_B1{};  // joint 1's axis in H
   std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
 };
 

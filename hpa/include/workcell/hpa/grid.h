@@ -9,8 +9,8 @@ namespace workcell::hpa {
 
 /// Which side of joint 1's axis a sample's reference point lies on, in the q1 = 0 plane.
 enum class Half : int {
-  kFront = 0,  ///< x_B >= 0
-  kBack = 1,   ///< x_B < 0: reached over or behind the base
+  kFront = 0,  ///< x_H >= 0 (H: the HPA frame, = B for DH models)
+  kBack = 1,   ///< x_H < 0: reached over or behind the base
 };
 
 /// The performance grid: the occupancy grid of Eq. 8-10 over the (r, z) plane, r = sqrt(x^2+y^2)
@@ -29,8 +29,9 @@ class PerformanceGrid {
   /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 200 million cells.
   PerformanceGrid(double cell, double reach);
 
-  /// Adds one sample: reference point (x, y, z) in B with index value w. Points outside the
-  /// lattice are counted in `dropped()` (cannot happen when reach bounds the workspace).
+  /// Adds one sample: reference point (x, y, z) in the HPA frame H with index value w. Points
+  /// outside the lattice are counted in `dropped()` (cannot happen when reach bounds the
+  /// workspace).
   void Add(double x, double y, double z, double w) {
     const double r = std::sqrt(x * x + y * y);
     const long i = static_cast<long>(std::floor(r * inv_cell_));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/performance_index.h"
@@ -80,7 +81,7 @@ struct HpaProfile {
   /// sample passes the threshold (an empty profile: a result, not an error).
   std::vector<HpaLoop> loops;
   double area_m2 = 0.0;  ///< sum of the loops' smoothed areas
-  /// The same threshold on the front half-plane alone (samples with x >= 0 at q1 = 0) and on the
+  /// The same threshold on the front half-plane alone (samples with x_H >= 0 at q1 = 0) and on the
   /// back half-plane (x < 0: reached over or behind the base), as the revolved region needs when
   /// joint 1 does not turn fully. Their union folded onto r >= 0 is `loops`.
   std::vector<HpaLoop> front;
@@ -94,6 +95,10 @@ struct HpaResult {
   std::string robot;
   HpaOptions options;  ///< with threads resolved and the kernel actually used
   double index_max = 0.0;  ///< the largest index value sampled
+  /// The HPA frame H in the robot's base frame B (HpaFrame): the grid's and the profiles'
+  /// (r, z) are H's cylindrical coordinates. Identity for DH models.
+  Eigen::Isometry3d X_BH = Eigen::Isometry3d::Identity();
+  /// The performance grid over H's (r, z) plane; front/back is x_H >= 0 / x_H < 0 at q1 = 0.
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
 };
@@ -101,9 +106,9 @@ struct HpaResult {
 /// Called from the calling thread with samples done and total, a few times a second.
 using ProgressCallback = std::function<void(std::int64_t done, std::int64_t total)>;
 
-/// Samples the model's joint space (Eq. 4-5, reference kernel), bins every sample into the
-/// performance grid (Eq. 7-10), and extracts and smooths each threshold's boundary (Eq. 11-15)
-/// in the folded (r, z) plane.
+/// Samples the model's joint space (Eq. 4-5), bins every sample's reference point, in the HPA
+/// frame H = HpaFrame(model) (p_H = X_HB p_BT), into the performance grid (Eq. 7-10), and
+/// extracts and smooths each threshold's boundary (Eq. 11-15) in the folded (r, z) plane of H.
 /// @throws InputError if the options are invalid or the model is not a 6R arm.
 HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
                      const ProgressCallback& progress = {});

@@ -7,7 +7,8 @@
 namespace workcell::hpa {
 
 /// hpa.json (schema in the design notes; lengths in metres, no timings or dates, so equal
-/// results give equal bytes).
+/// results give equal bytes). When the HPA frame H is not the base frame B (a URDF whose joint 1
+/// is not B's +z axis), a top-level "X_BH": {"xyz": [m], "rpy": [deg]} gives H's pose in B.
 std::string HpaJson(const HpaResult& result);
 
 /// One profile's boundaries as CSV: `loop,kind,index,r,z` rows, kind rough or smoothed (m).

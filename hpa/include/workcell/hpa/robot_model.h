@@ -29,8 +29,20 @@ struct LinkCapsule {
   double radius = 0.0;
 };
 
-/// A serial robot: base frame B (its z axis is joint 1's axis for DH models), joints from base
-/// to flange, the flange frame F after the last joint, and the tool reference point T.
+/// One collision mesh of a body, as plain data (hpa/ reads no mesh files: placement/ does).
+struct LinkMesh {
+  /// Absolute path of the mesh file (STL, COLLADA, ...), `package://` already resolved.
+  std::string file;
+  /// Pose of the mesh's own frame M in the body's frame (metres): the base frame B for
+  /// RobotModel::base_meshes, joint i's rotated frame for RobotModel::link_meshes[i].
+  Eigen::Isometry3d X_LM = Eigen::Isometry3d::Identity();
+  /// Per-axis scale applied to the mesh's vertices in M before X_LM (URDF <mesh scale>).
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+
+/// A serial robot: base frame B (its z axis is joint 1's axis for DH models; a URDF's base link
+/// frame otherwise), joints from base to flange, the flange frame F after the last joint, and the
+/// tool reference point T.
 ///   X_BT(q) = prod_i [X_PJ_i * Rot(axis_i, q_i + offset_i)] * X_NF * X_FT      (Eq. 5)
 struct RobotModel {
   std::string name;
@@ -43,6 +55,13 @@ struct RobotModel {
   Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();
   /// Optional collision capsules, one per moving link, or empty.
   std::vector<LinkCapsule> links;
+  /// Collision meshes of the base (URDF: the base link's and those of links fixed to it), poses
+  /// in B; empty for DH models. The robot's footprint in placement.
+  std::vector<LinkMesh> base_meshes;
+  /// Collision meshes of the moving bodies, empty for DH models, else one list per joint: entry
+  /// i holds the meshes of the links rigidly attached after joint i (URDF: its child link and
+  /// the links fixed to that), poses in joint i's rotated frame (KinematicsData::X_BJ[i]).
+  std::vector<std::vector<LinkMesh>> link_meshes;
 
   int num_joints() const { return static_cast<int>(joints.size()); }
 };

@@ -10,6 +10,7 @@
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/robot_model.h"
+#include "workcell/hpa/robot_model_loader.h"
 #include "workcell/placement/paths.h"
 
 namespace workcell::placement {
@@ -59,9 +60,12 @@ struct PlacementSettings {
 struct Scene {
   std::string path;  ///< the scene file
   std::string model_path;
+  hpa::ModelLoadOptions model_options;  ///< robot.base_link, tip_link, package_path (URDF)
   hpa::RobotModel robot;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  Shape footprint;  ///< in B, posed by X_BF
+  /// In B, posed by X_BF; for a URDF robot without robot.footprint, its base link's (first)
+  /// collision mesh.
+  Shape footprint;
   Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
   Bounds robot_bounds;
   SceneHpa hpa;
