@@ -20,7 +20,8 @@ void RowMajor(const Eigen::Matrix3d& M, std::array<double, 9>* out) {
 
 }  // namespace
 
-FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index) {
+FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
+                       bool allow_spherical_wrist) {
   RequireSixJoints(model);
   if (!Supports(index)) {
     throw InputError("fast kernel: computes the yoshikawa index only, asked for " +
@@ -86,7 +87,7 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index) {
       worst = std::max(worst, z_i.cross(p6 - data.X_BJ[i].translation()).norm());
     }
   }
-  spherical_wrist_ = worst < 1e-12 * scale;
+  spherical_wrist_ = allow_spherical_wrist && worst < 1e-12 * scale;
 }
 
 void FastKernel::Evaluate(std::uint64_t seed, std::uint64_t first, int count,

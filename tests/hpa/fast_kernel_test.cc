@@ -144,6 +144,30 @@ TEST(FastKernelTest, DetectsSphericalWrists) {
   EXPECT_FALSE(spherical("models/ur5.yaml"));
 }
 
+TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
+  // The one-minor form is a special path: it must give what the 10-minor expansion gives.
+  for (const char* file : {"models/motoman_mh12.yaml", "models/puma560.yaml",
+                           "models/abb_irb2400.yaml"}) {
+    const RobotModel model = LoadRobotModel(test::SourcePath(file));
+    const FastKernel special(model, PerformanceIndex::kYoshikawa);
+    const FastKernel general(model, PerformanceIndex::kYoshikawa, false);
+    ASSERT_TRUE(special.spherical_wrist()) << file;
+    ASSERT_FALSE(general.spherical_wrist()) << file;
+    SampleBlock a, b;
+    double worst = 0.0;
+    for (std::uint64_t first = 0; first < 20000; first += kFastBlock) {
+      special.Evaluate(5, first, kFastBlock, &a);
+      general.Evaluate(5, first, kFastBlock, &b);
+      for (int l = 0; l < kFastBlock; ++l) {
+        EXPECT_EQ(a.x[l], b.x[l]);
+        EXPECT_EQ(a.z[l], b.z[l]);
+        worst = std::max(worst, std::abs(a.w[l] - b.w[l]) / std::max(b.w[l], 1e-6));
+      }
+    }
+    EXPECT_LT(worst, kIndexRelTol) << file;
+  }
+}
+
 TEST(FastKernelTest, RejectsWhatItCannotCompute) {
   const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   EXPECT_THROW(FastKernel(model, PerformanceIndex::kMinSingular), InputError);

@@ -167,5 +167,38 @@ TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
   EXPECT_THROW(ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
 }
 
+TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
+  const fs::path robots = fs::path(WORKCELL_SHARED_DIR) / "data" / "robots";
+  if (!fs::exists(robots)) GTEST_SKIP() << "no " << robots << " (../shared is absent)";
+  const fs::path dir = fs::temp_directory_path() / "workcell_urdf_scene";
+  fs::create_directories(dir);
+  // The KUKA's joint 1 turns about -z: its HPA frame H is B turned half a turn about x, so a
+  // point placed through H must come out inside, and its mirror image in z must not.
+  std::ofstream(dir / "probe.csv") << "0,0,0\n0.002,0,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << (robots / "kuka_kr16_2/urdf/kr16_2.urdf").string() << "}\n"
+      << "hpa: {samples: 300000}\n"
+      << "workpiece: {paths: [{file: probe.csv}]}\n";
+  Scene scene = LoadScene((dir / "scene.yaml").string());
+  EXPECT_EQ(scene.footprint.kind, Shape::Kind::kMesh);
+  EXPECT_NE(scene.footprint.mesh.find("base_link"), std::string::npos) << scene.footprint.mesh;
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  ASSERT_FALSE(profiles.front.empty());
+  // The centroid of the front profile's vertices, at azimuth 0 in H.
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& v : profiles.front[0]) c += v;
+  c /= static_cast<double>(profiles.front[0].size());
+  ASSERT_TRUE(region.Contains({c.x(), 0.0, c.y()}));
+  const Eigen::Isometry3d X_WH = SceneHpaPose(scene);
+  EXPECT_LT((X_WH.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+  scene.X_WP = Eigen::Isometry3d::Identity();
+  scene.X_WP.translation() = X_WH * Eigen::Vector3d(c.x(), 0.0, c.y());
+  const CheckResult inside = CheckPaths(region, X_WH, scene.X_WP, scene.paths, 0.005);
+  EXPECT_TRUE(inside.inside);
+  EXPECT_NEAR(inside.paths[0].points[0].z, c.y(), 1e-9);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace workcell::placement

@@ -29,7 +29,9 @@ namespace workcell::hpa {
 class FastKernel {
  public:
   /// @throws InputError unless the model has 6 joints and `index` is Yoshikawa.
-  FastKernel(const RobotModel& model, PerformanceIndex index);
+  /// `allow_spherical_wrist` false forces the general 10-minor determinant even where the wrist
+  /// is spherical, so that tests can hold the special form to the general one.
+  FastKernel(const RobotModel& model, PerformanceIndex index, bool allow_spherical_wrist = true);
 
   /// Whether the fast kernel computes `index` (only Yoshikawa).
   static bool Supports(PerformanceIndex index) { return index == PerformanceIndex::kYoshikawa; }
