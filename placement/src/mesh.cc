@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/LU>  // determinant()
 #include <algorithm>
 #include <assimp/Importer.hpp>
@@ -109,6 +110,31 @@ struct MeshWalk {
 
 }  // namespace
 
+namespace {
+
+// COLLADA's <up_axis>, honoured as ROS does (robots are Z-up): a Y_UP file is turned so that its
+// +y becomes +z (a quarter turn about x), an X_UP file so that its +x becomes +z. assimp is told
+// to keep the file's axes (it would make everything Y-up), so this is the only rotation.
+Eigen::Matrix4d ColladaUpAxis(const std::string& path, const std::string& ext) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  if (ext != ".dae") return T;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t tag = head.find("<up_axis>");
+  if (tag == std::string::npos) return T;
+  const std::string axis = head.substr(tag + 9, 4);
+  if (axis == "Y_UP") {
+    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).matrix();
+  } else if (axis == "X_UP") {
+    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitY()).matrix();
+  }
+  return T;
+}
+
+}  // namespace
+
 TriangleMesh LoadMesh(const std::string& path, double length_scale) {
   if (!(length_scale > 0.0) || !std::isfinite(length_scale)) {
     throw std::invalid_argument("LoadMesh: length_scale must be finite and > 0");
@@ -121,7 +147,7 @@ TriangleMesh LoadMesh(const std::string& path, double length_scale) {
                      (ext.empty() ? std::string("no extension") : "extension '" + ext + "'"));
   }
   CheckReadableFile(path, "mesh file");
-  // Keep a COLLADA file's own axes, as for OBJ and STL: the mesh frame is the file's frame.
+  // COLLADA: assimp applies <unit> itself; the up axis is applied below (ColladaUpAxis).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
@@ -144,7 +170,7 @@ TriangleMesh LoadMesh(const std::string& path, double length_scale) {
     throw InputError(path + ": expected a mesh file with triangles, found no meshes");
   }
   MeshWalk walk{path, *scene, length_scale, {}, 0, {}};
-  walk.Walk(*scene->mRootNode, Eigen::Matrix4d::Identity());
+  walk.Walk(*scene->mRootNode, ColladaUpAxis(path, ext));
   if (walk.faces_read == 0) {
     throw InputError(path + ": expected triangles (faces), found none: the file has only " +
                      "line or point elements");

@@ -103,11 +103,12 @@ std::string BinaryStl(const std::string& header) {
 }
 
 /// A COLLADA file with one triangle under a node with `matrix` (row-major 4x4), in metres.
-std::string ColladaTriangle(const std::string& matrix, const std::string& unit = "1") {
+std::string ColladaTriangle(const std::string& matrix, const std::string& unit = "1",
+                            const std::string& up = "Z_UP") {
   return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="unit" meter=")" +
-         unit + R"("/><up_axis>Z_UP</up_axis></asset>
+         unit + R"("/><up_axis>)" + up + R"(</up_axis></asset>
   <library_geometries>
     <geometry id="tri-geom" name="tri">
       <mesh>
@@ -267,6 +268,24 @@ TEST_F(MeshTest, ColladaUnitIsAlreadyAppliedByAssimp) {
   const TriangleMesh mesh = LoadMesh(path, 1.0);
   ASSERT_EQ(mesh.vertices.size(), 3u);
   for (const Eigen::Vector3d& v : mesh.vertices) EXPECT_LE(v.norm(), 0.003);
+}
+
+TEST_F(MeshTest, ColladaUpAxisIsHonouredAsInRos) {
+  // The triangle (1,0,0) (2,0,0) (1,1,0): in a Y_UP file its +y is up, so (1,1,0) becomes
+  // (1,0,1); in an X_UP file +x is up, so (2,0,0) becomes (0,0,2).
+  const std::string identity = "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1";
+  const TriangleMesh y_up = LoadMesh(Write("y.dae", ColladaTriangle(identity, "1", "Y_UP")), 1.0);
+  const TriangleMesh x_up = LoadMesh(Write("x.dae", ColladaTriangle(identity, "1", "X_UP")), 1.0);
+  const TriangleMesh z_up = LoadMesh(Write("z.dae", ColladaTriangle(identity, "1", "Z_UP")), 1.0);
+  auto has = [](const TriangleMesh& m, const Eigen::Vector3d& p) {
+    for (const auto& v : m.vertices) {
+      if ((v - p).norm() < 1e-6) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has(y_up, {1, 0, 1}));
+  EXPECT_TRUE(has(x_up, {0, 0, 2}));
+  EXPECT_TRUE(has(z_up, {1, 1, 0}));
 }
 
 TEST_F(MeshTest, MissingFile) {
