@@ -31,19 +31,15 @@ int RunCheck(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a("check", kSpecs, args);
-  if (a.positionals().size() != 1) {
-    throw InputError("workcell check: expected one SCENE file, found " +
-                     std::to_string(a.positionals().size()) +
-                     " arguments (see workcell check --help)");
-  }
-  const placement::Scene scene = placement::LoadScene(a.positionals()[0]);
+  const std::string& input = a.OnlyPositional("SCENE");
+  const placement::Scene scene = placement::LoadScene(input);
   ProgressBar bar("HPA sampling", !a.has("quiet"));
   const placement::HpaProfileSet profiles = placement::SceneProfiles(
       scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
   const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
   placement::CheckResult result =
       placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
-  result.scene = a.positionals()[0];
+  result.scene = input;
 
   const std::filesystem::path out = PrepareOutputDir(a.get("out").value_or("."));
   WriteTextFile(out / "check.json", placement::CheckJson(result));

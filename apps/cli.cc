@@ -50,6 +50,15 @@ Arguments::Arguments(const std::string& command, const std::vector<OptionSpec>& 
   }
 }
 
+const std::string& Arguments::OnlyPositional(const std::string& what) const {
+  if (positionals_.size() != 1) {
+    throw InputError("workcell " + command_ + ": expected one " + what + " file, found " +
+                     std::to_string(positionals_.size()) + " arguments (see workcell " + command_ +
+                     " --help)");
+  }
+  return positionals_.front();
+}
+
 std::optional<std::string> Arguments::get(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;

@@ -28,6 +28,9 @@ class Arguments {
   /// Every value of a repeatable option, in command-line order (empty when not given).
   std::vector<std::string> get_all(const std::string& name) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
+  /// The one positional argument, `what` naming it ("MODEL", "SCENE").
+  /// @throws InputError when there are none or several.
+  const std::string& OnlyPositional(const std::string& what) const;
 
   /// Option parsers: @throws InputError naming the option, what was expected and what was found.
   double GetDouble(const std::string& name, double fallback) const;

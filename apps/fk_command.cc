@@ -38,13 +38,10 @@ int RunFk(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a("fk", kSpecs, args);
-  if (a.positionals().size() != 1) {
-    throw InputError("workcell fk: expected one MODEL file, found " +
-                     std::to_string(a.positionals().size()) + " arguments (see workcell fk --help)");
-  }
+  const std::string& input = a.OnlyPositional("MODEL");
   if (!a.has("joints")) throw InputError("workcell fk: --joints: missing (expected q1,...,q6)");
   const hpa::RobotModel model =
-      hpa::LoadRobotModel(a.positionals()[0], ModelLoadOptionsFrom(a, "fk"));
+      hpa::LoadRobotModel(input, ModelLoadOptionsFrom(a, "fk"));
   hpa::RequireSixJoints(model);
   const std::vector<double> values = a.GetDoubleList("joints", {});
   if (static_cast<int>(values.size()) != model.num_joints()) {

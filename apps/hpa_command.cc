@@ -50,11 +50,7 @@ int RunHpa(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a("hpa", kSpecs, args);
-  if (a.positionals().size() != 1) {
-    throw InputError("workcell hpa: expected one MODEL file, found " +
-                     std::to_string(a.positionals().size()) +
-                     " arguments (see workcell hpa --help)");
-  }
+  const std::string& input = a.OnlyPositional("MODEL");
   hpa::HpaOptions options;
   options.thresholds = a.GetDoubleList("threshold", options.thresholds);
   if (const auto mode = a.get("threshold-mode")) {
@@ -96,7 +92,7 @@ int RunHpa(const std::vector<std::string>& args) {
   const std::string out = a.get("out").value_or(".");
 
   const hpa::RobotModel model =
-      hpa::LoadRobotModel(a.positionals()[0], ModelLoadOptionsFrom(a, "hpa"));
+      hpa::LoadRobotModel(input, ModelLoadOptionsFrom(a, "hpa"));
   ProgressBar bar("sampling", !a.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   const hpa::HpaResult result = hpa::ComputeHpa(

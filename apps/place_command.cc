@@ -38,12 +38,8 @@ int RunPlace(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a("place", kSpecs, args);
-  if (a.positionals().size() != 1) {
-    throw InputError("workcell place: expected one SCENE file, found " +
-                     std::to_string(a.positionals().size()) +
-                     " arguments (see workcell place --help)");
-  }
-  const std::string scene_path = a.positionals()[0];
+  const std::string& input = a.OnlyPositional("SCENE");
+  const std::string scene_path = input;
   const placement::Scene scene = placement::LoadScene(scene_path);
   ProgressBar sampling("HPA sampling", !a.has("quiet"));
   const placement::HpaProfileSet profiles = placement::SceneProfiles(
