@@ -120,6 +120,7 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
   // The HPA is about joint 1's axis: every reference point goes into the grid in H. The origin
   // of H is the point of that axis nearest B's origin, so ReachBound still bounds |p_H|.
   result.X_BH = HpaFrame(model);
+  result.joint1_sense = Joint1Sense(model);
   const bool in_base_frame = result.X_BH.matrix() == Eigen::Matrix4d::Identity();
   const Eigen::Isometry3d X_HB = result.X_BH.inverse();
 

@@ -1,5 +1,7 @@
 #include "workcell/hpa/hpa_frame.h"
 
+#include <cmath>
+
 #include "workcell/hpa/kinematics.h"
 
 namespace workcell::hpa {
@@ -11,7 +13,8 @@ Eigen::Isometry3d HpaFrame(const RobotModel& model) {
   const Eigen::Vector3d z_H = (j1.X_PJ.linear() * j1.axis_J).normalized();
   const Eigen::Vector3d p = j1.X_PJ.translation();
   const Eigen::Vector3d origin = p - p.dot(z_H) * z_H;
-  if ((z_H - Eigen::Vector3d::UnitZ()).norm() < kTol && origin.norm() < kTol) {
+  // On B's z axis, up or down: B's own cylindrical coordinates (Joint1Sense gives the sense).
+  if (std::abs(std::abs(z_H.z()) - 1.0) < kTol && origin.norm() < kTol) {
     return Eigen::Isometry3d::Identity();
   }
   // Towards the arm at q1 = 0: joint 2's origin, seen from the axis.
@@ -32,6 +35,14 @@ Eigen::Isometry3d HpaFrame(const RobotModel& model) {
   X_BH.linear().col(2) = z_H;
   X_BH.translation() = origin;
   return X_BH;
+}
+
+int Joint1Sense(const RobotModel& model) {
+  if (model.joints.empty()) return 1;
+  const RevoluteJoint& j1 = model.joints.front();
+  const Eigen::Vector3d axis_B = j1.X_PJ.linear() * j1.axis_J;
+  const Eigen::Vector3d z_H = HpaFrame(model).linear().col(2);
+  return axis_B.dot(z_H) < 0.0 ? -1 : 1;
 }
 
 }  // namespace workcell::hpa

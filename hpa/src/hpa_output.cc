@@ -97,6 +97,10 @@ std::string HpaJson(const HpaResult& result) {
     json.Key("rpy").NumberRow({rpy.x(), rpy.y(), rpy.z()}, kAngleDecimals);
     json.EndObject();
   }
+  if (result.joint1_sense < 0) {
+    // Joint 1 turns about -z: the profiles reach the azimuths [-q1_max, -q1_min].
+    json.Key("joint1_sense").Integer(-1);
+  }
   json.Key("profiles").BeginArray();
   for (const HpaProfile& profile : result.profiles) {
     json.BeginObject();

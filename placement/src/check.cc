@@ -33,6 +33,10 @@ HpaProfileSet SceneProfiles(const Scene& scene, const hpa::ProgressCallback& pro
 
 HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles) {
   const hpa::RevoluteJoint& joint1 = scene.robot.joints.front();
+  // A joint 1 about -z of H turns the arm to -q1.
+  if (hpa::Joint1Sense(scene.robot) < 0) {
+    return HpaRegion(profiles.front, profiles.back, -joint1.q_max, -joint1.q_min);
+  }
   return HpaRegion(profiles.front, profiles.back, joint1.q_min, joint1.q_max);
 }
 

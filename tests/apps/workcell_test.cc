@@ -249,8 +249,9 @@ TEST(WorkcellTest, UrdfModelsThroughFkAndHpa) {
       RunWorkcell("hpa " + kuka + " --samples 100000 --cell 0.02 --quiet --out " + out.string());
   ASSERT_EQ(hpa.exit_code, 0) << hpa.err;
   const std::string json = Slurp(out / "hpa.json");
-  EXPECT_TRUE(Has(json, "\"X_BH\": {")) << json.substr(0, 600);
-  EXPECT_TRUE(Has(json, "\"rpy\": [180, 0, 0]")) << json.substr(0, 600);
+  // Joint 1 about -z on B's axis: B's own (r, z), joint 1's sense reversed.
+  EXPECT_FALSE(Has(json, "\"X_BH\"")) << json.substr(0, 600);
+  EXPECT_TRUE(Has(json, "\"joint1_sense\": -1")) << json.substr(0, 600);
   EXPECT_TRUE(Has(json, "\"status\": \"ok\""));
 
   const RunResult unknown = RunWorkcell("fk " + kuka + " --tip hand --joints 0,0,0,0,0,0");

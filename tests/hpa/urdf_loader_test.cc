@@ -310,18 +310,19 @@ TEST(UrdfLoaderTest, KukaHpaFromUrdfAndDhTableAgree) {
   RecordProperty("index_max_dh", Sci(dh.index_max));
   RecordProperty("index_max_rel_difference", Sci(std::abs(urdf.index_max / dh.index_max - 1)));
 
-  // Joint 1 turns about -z_B: H is B turned half a turn about x; the DH table's z is up (H = B).
-  const Eigen::Matrix3d R_half =
-      Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  EXPECT_TRUE(urdf.X_BH.linear().isApprox(R_half, 1e-12));
-  EXPECT_LT(urdf.X_BH.translation().norm(), 1e-12);
+  // Joint 1 turns about -z_B, on B's z axis: the HPA's (r, z) are B's own, as for the DH table
+  // (H = B for both), and only the sense of joint 1 differs.
+  EXPECT_TRUE(urdf.X_BH.matrix().isIdentity(0));
   EXPECT_TRUE(dh.X_BH.matrix().isIdentity(0));
+  EXPECT_EQ(urdf.joint1_sense, -1);
+  EXPECT_EQ(dh.joint1_sense, 1);
   const std::string json = HpaJson(urdf);
-  EXPECT_TRUE(Contains(json, "\"X_BH\""));
-  EXPECT_TRUE(Contains(json, "\"rpy\": [180, 0, 0]"));
+  EXPECT_FALSE(Contains(json, "\"X_BH\""));
+  EXPECT_TRUE(Contains(json, "\"joint1_sense\": -1"));
   EXPECT_FALSE(Contains(HpaJson(dh), "X_BH"));
+  EXPECT_FALSE(Contains(HpaJson(dh), "joint1_sense"));
 
-  // The same region, mirrored in z (H's z points down): heights and areas agree.
+  // The same region in the same (r, z) plane: heights and areas agree.
   ASSERT_FALSE(urdf.profiles[0].empty());
   ASSERT_FALSE(dh.profiles[0].empty());
   auto z_range = [](const HpaLoop& loop) {
@@ -334,8 +335,8 @@ TEST(UrdfLoaderTest, KukaHpaFromUrdfAndDhTableAgree) {
   };
   const auto [urdf_lo, urdf_hi] = z_range(urdf.profiles[0].loops[0]);
   const auto [dh_lo, dh_hi] = z_range(dh.profiles[0].loops[0]);
-  EXPECT_NEAR(urdf_lo, -dh_hi, 2 * options.cell);
-  EXPECT_NEAR(urdf_hi, -dh_lo, 2 * options.cell);
+  EXPECT_NEAR(urdf_lo, dh_lo, 2 * options.cell);
+  EXPECT_NEAR(urdf_hi, dh_hi, 2 * options.cell);
   EXPECT_NEAR(urdf.profiles[0].area_m2, dh.profiles[0].area_m2, 0.02 * dh.profiles[0].area_m2);
   // The front half-plane (x_H >= 0) is the side the arm points to at q1 = 0 in both.
   ASSERT_FALSE(urdf.profiles[0].front.empty());

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/hpa_output.h"
 #include "workcell/hpa/pose.h"
 #include "workcell/hpa/robot_model_loader.h"
@@ -167,13 +168,31 @@ TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
   EXPECT_THROW(ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
 }
 
+TEST(SceneRegionTest, AJointOneAboutMinusZTurnsTheArmTheOtherWay) {
+  // The MH12 with joint 1 about -z of its base (a half turn about x at B's origin) and limits
+  // [0, 90] deg: the arm reaches azimuths [-90, 0] deg.
+  Scene scene;
+  scene.robot = hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  scene.robot.joints[0].X_PJ = hpa::PoseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+  scene.robot.joints[0].q_min = 0.0;
+  scene.robot.joints[0].q_max = 90 * kDeg;
+  EXPECT_TRUE(hpa::HpaFrame(scene.robot).matrix().isIdentity(0));
+  EXPECT_EQ(hpa::Joint1Sense(scene.robot), -1);
+  HpaProfileSet profiles;
+  profiles.front = {{{1.0, -0.5}, {1.5, -0.5}, {1.5, 0.5}, {1.0, 0.5}}};
+  const HpaRegion region = SceneRegion(scene, profiles);
+  EXPECT_NEAR(region.front_sector().begin(), -90 * kDeg, 1e-12);
+  EXPECT_NEAR(region.front_sector().end(), 0.0, 1e-12);
+  EXPECT_TRUE(region.Contains({1.2 * std::cos(-45 * kDeg), 1.2 * std::sin(-45 * kDeg), 0}));
+  EXPECT_FALSE(region.Contains({1.2 * std::cos(45 * kDeg), 1.2 * std::sin(45 * kDeg), 0}));
+}
+
 TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
   const fs::path robots = fs::path(WORKCELL_SHARED_DIR) / "data" / "robots";
   if (!fs::exists(robots)) GTEST_SKIP() << "no " << robots << " (../shared is absent)";
   const fs::path dir = fs::temp_directory_path() / "workcell_urdf_scene";
   fs::create_directories(dir);
-  // The KUKA's joint 1 turns about -z: its HPA frame H is B turned half a turn about x, so a
-  // point placed through H must come out inside, and its mirror image in z must not.
+  // The KUKA's joint 1 turns about -z on B's axis: H = B and joint 1's sense is reversed.
   std::ofstream(dir / "probe.csv") << "0,0,0\n0.002,0,0\n";
   std::ofstream(dir / "scene.yaml")
       << "robot: {model: " << (robots / "kuka_kr16_2/urdf/kr16_2.urdf").string() << "}\n"
@@ -191,7 +210,8 @@ TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
   c /= static_cast<double>(profiles.front[0].size());
   ASSERT_TRUE(region.Contains({c.x(), 0.0, c.y()}));
   const Eigen::Isometry3d X_WH = SceneHpaPose(scene);
-  EXPECT_LT((X_WH.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+  EXPECT_TRUE(X_WH.isApprox(scene.X_WB, 1e-12));
+  EXPECT_EQ(hpa::Joint1Sense(scene.robot), -1);
   scene.X_WP = Eigen::Isometry3d::Identity();
   scene.X_WP.translation() = X_WH * Eigen::Vector3d(c.x(), 0.0, c.y());
   const CheckResult inside = CheckPaths(region, X_WH, scene.X_WP, scene.paths, 0.005);

@@ -98,6 +98,8 @@ struct HpaResult {
   /// The HPA frame H in the robot's base frame B (HpaFrame): the grid's and the profiles'
   /// (r, z) are H's cylindrical coordinates. Identity for DH models.
   Eigen::Isometry3d X_BH = Eigen::Isometry3d::Identity();
+  /// Joint1Sense: -1 when joint 1 turns the arm by -q1 about H's z (the KUKA), else +1.
+  int joint1_sense = 1;
   /// The performance grid over H's (r, z) plane; front/back is x_H >= 0 / x_H < 0 at q1 = 0.
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
