@@ -86,6 +86,7 @@ class Problem {
         collision_(scene),
         X_BH_(hpa::HpaFrame(scene.robot)) {
     table_error_ = 0.5 * (options.table_step > 0 ? options.table_step : 0.5 * profiles.cell);
+    allowance_ = options.boundary_allowance >= 0 ? options.boundary_allowance : 0.5 * profiles.cell;
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
     for (const Polyline& path : scene.paths) {
       for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
@@ -171,8 +172,9 @@ class Problem {
       if (grid_ != nullptr) e.min_index = std::min(e.min_index, IndexAt(p_H));
     }
     if (grid_ == nullptr) e.min_index = 0.0;
-    // The table may be off by up to about half its step: the search keeps that much in hand.
-    const double required = scene_.placement.margin + (exact ? 0.0 : table_error_);
+    // The boundary is known to about half a cell (allowance_), and the table may be off by up
+    // to about half its step: the search keeps both in hand, the exact check the first.
+    const double required = scene_.placement.margin + allowance_ + (exact ? 0.0 : table_error_);
     e.g_margin = Finite(required - e.min_margin);
     if (has_collision()) {
       const Clearance c = collision_.Query(X_WP, X_WB);
@@ -233,6 +235,7 @@ class Problem {
   const hpa::PerformanceGrid* grid_ = nullptr;
   double index_max_ = 1.0;
   double table_error_ = 0.0;
+  double allowance_ = 0.0;
   int evaluations_ = 0;
 };
 
@@ -300,6 +303,7 @@ bool PlacementOptions::IsValid(std::string* error) const {
   if (local_evaluations < 1) return fail("local_evaluations: expected >= 1");
   if (!(spacing >= 0.0) || !std::isfinite(spacing)) return fail("spacing: expected >= 0 m");
   if (!(table_step >= 0.0) || !std::isfinite(table_step)) return fail("table_step: expected >= 0 m");
+  if (!std::isfinite(boundary_allowance)) return fail("boundary_allowance: expected a finite length");
   return true;
 }
 

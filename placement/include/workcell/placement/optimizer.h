@@ -27,6 +27,9 @@ struct PlacementOptions {
   double spacing = 0.0;
   /// Lattice step of the region's distance tables (m); 0: half the HPA cell.
   double table_step = 0.0;
+  /// Margin added to placement.margin (m), because the HPA's boundary is known only to about
+  /// half a grid cell (the boundary runs through cell centres); negative: half the HPA cell.
+  double boundary_allowance = -1.0;
 
   bool IsValid(std::string* error) const;
 };
