@@ -2,7 +2,9 @@
 // fast_kernel_lanes.cc (which alone is compiled for the host CPU).
 #include "workcell/hpa/fast_kernel.h"
 
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
@@ -68,13 +70,19 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
     constants_.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
   }
 
-  // Spherical wrist: axes 4 and 5 pass through joint 6's origin at every configuration. Checked
-  // at random configurations with the reference kinematics.
+  // Spherical wrist: axes 4 and 5 meet axis 6 in one point p_6 + s z_6 at every configuration
+  // (s = 0 for DH wrists; a URDF may put joint 6's frame at the flange). s solves
+  // z_i x (p_6 + s z_6 - p_i) = 0 for i = 4, 5 in least squares over random configurations of
+  // the reference kinematics; the wrist is spherical when the residual vanishes.
   std::mt19937_64 rng(12345);
   KinematicsData data;
   JointVector q(6);
-  double worst = 0.0, scale = 1.0;
+  double scale = 1.0;
   for (const RevoluteJoint& joint : model.joints) scale += joint.X_PJ.translation().norm();
+  struct Term {
+    Eigen::Vector3d a, b;  // residual a + s b
+  };
+  std::vector<Term> terms;
   for (int trial = 0; trial < 32; ++trial) {
     for (int j = 0; j < 6; ++j) {
       std::uniform_real_distribution<double> dist(model.joints[j].q_min, model.joints[j].q_max);
@@ -82,12 +90,23 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
     }
     ForwardKinematics(model, q, &data);
     const Eigen::Vector3d p6 = data.X_BJ[5].translation();
+    const Eigen::Vector3d z6 = data.X_BJ[5].linear() * model.joints[5].axis_J.normalized();
     for (int i = 3; i < 5; ++i) {
       const Eigen::Vector3d z_i = data.X_BJ[i].linear() * model.joints[i].axis_J.normalized();
-      worst = std::max(worst, z_i.cross(p6 - data.X_BJ[i].translation()).norm());
+      terms.push_back({z_i.cross(p6 - data.X_BJ[i].translation()), z_i.cross(z6)});
     }
   }
+  double ab = 0.0, bb = 0.0;
+  for (const Term& t : terms) {
+    ab += t.a.dot(t.b);
+    bb += t.b.dot(t.b);
+  }
+  double s = bb > 0.0 ? -ab / bb : 0.0;
+  if (std::abs(s) < 1e-9 * scale) s = 0.0;  // at joint 6's origin (DH wrists): keep it exact
+  double worst = 0.0;
+  for (const Term& t : terms) worst = std::max(worst, (t.a + s * t.b).norm());
   spherical_wrist_ = allow_spherical_wrist && worst < 1e-12 * scale;
+  constants_.wrist_offset = spherical_wrist_ ? s : 0.0;
 }
 
 void FastKernel::Evaluate(std::uint64_t seed, std::uint64_t first, int count,

@@ -156,10 +156,13 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
     for (int e = 0; e < 9; ++e) R[e] = R_new[e];
   }
 
-  // Eq. 3 at the origin of joint 6's frame: v_i = z_i x (p_6 - p_i), and v_6 = 0.
+  // Eq. 3 at a point on axis 6, p_w = p_6 + s z_6 (the wrist centre, or joint 6's origin):
+  // v_i = z_i x (p_w - p_i), and v_6 = 0.
+  Vd p_w[3];
+  for (int e = 0; e < 3; ++e) p_w[e] = p[5][e] + kc.wrist_offset * z[5][e];
   Vd v[5][3];
   for (int i = 0; i < 5; ++i) {
-    const Vd d0 = p[5][0] - p[i][0], d1 = p[5][1] - p[i][1], d2 = p[5][2] - p[i][2];
+    const Vd d0 = p_w[0] - p[i][0], d1 = p_w[1] - p[i][1], d2 = p_w[2] - p[i][2];
     v[i][0] = z[i][1] * d2 - z[i][2] * d1;
     v[i][1] = z[i][2] * d0 - z[i][0] * d2;
     v[i][2] = z[i][0] * d1 - z[i][1] * d0;

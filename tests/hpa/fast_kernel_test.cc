@@ -99,16 +99,27 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
   if (!std::filesystem::exists(robots)) {
     GTEST_SKIP() << robots << " is absent: the URDF models are read from there";
   }
-  // The KUKA's and the MH12's joint 6 frames sit at the wrist centre (spherical-wrist form); the
-  // ABB's is the flange, 85 mm out along axis 6, so the general determinant is used there.
+  // The KUKA's and the MH12's joint 6 frames sit at the wrist centre; the ABB's is the flange,
+  // 85 mm out along axis 6, and its wrist centre is found on axis 6: all three are spherical.
   for (const auto& [file, spherical] : {std::pair{"/kuka_kr16_2/urdf/kr16_2.urdf", true},
-                                        std::pair{"/abb_irb2400/urdf/irb2400.urdf", false},
+                                        std::pair{"/abb_irb2400/urdf/irb2400.urdf", true},
                                         std::pair{"/motoman_mh12/urdf/mh12.urdf", true}}) {
     const RobotModel model = LoadRobotModel(robots + file);
     const Worst worst = CompareKernels(model, 3, 500, 20000);
     EXPECT_LT(worst.position, kPositionTol) << file;
     EXPECT_LT(worst.index, kIndexRelTol) << file;
     EXPECT_EQ(FastKernel(model, PerformanceIndex::kYoshikawa).spherical_wrist(), spherical) << file;
+    // And the wrist-centre form agrees with the general determinant at joint 6's origin.
+    const FastKernel special(model, PerformanceIndex::kYoshikawa);
+    const FastKernel general(model, PerformanceIndex::kYoshikawa, false);
+    SampleBlock a, b;
+    for (std::uint64_t first = 0; first < 4096; first += kFastBlock) {
+      special.Evaluate(3, first, kFastBlock, &a);
+      general.Evaluate(3, first, kFastBlock, &b);
+      for (int l = 0; l < kFastBlock; ++l) {
+        EXPECT_LT(std::abs(a.w[l] - b.w[l]), kIndexRelTol * std::max(b.w[l], 1e-6)) << file;
+      }
+    }
   }
 }
 

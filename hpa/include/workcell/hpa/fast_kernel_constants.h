@@ -37,6 +37,9 @@ struct FastKernelConstants {
   std::array<double, 3> t_B1{};
   std::array<double, 3> z_B1{};  // joint 1's axis in H
   std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
+  /// The Jacobian's reference point is p_6 + wrist_offset z_6 on axis 6 (m): the wrist centre
+  /// when axes 4 and 5 meet axis 6 there (a spherical wrist), else joint 6's origin (0).
+  double wrist_offset = 0.0;
 };
 
 /// The vectorised lanes: samples first .. first + count - 1 of `seed` into `out`.
