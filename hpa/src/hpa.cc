@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <cmath>
 #include <thread>
@@ -128,82 +129,105 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
   const PerformanceGrid empty_grid(options.cell, reach * (1.0 + 1e-9) + options.cell);
 
   const std::int64_t n_blocks = (options.samples + kBlockSize - 1) / kBlockSize;
-  std::atomic<std::int64_t> next_block{0};
+  const bool relative = options.threshold_mode == ThresholdMode::kRelative;
+  // A relative threshold is known only once index_max is: the filtered points of Eq. 6 are then
+  // counted in a second pass over the same samples (the generator reproduces them exactly).
+  const int passes = relative ? 2 : 1;
   std::atomic<std::int64_t> done{0};
-  std::mutex finished_mutex;
-  std::condition_variable finished_cv;
-  int finished = 0;
-  std::vector<PerformanceGrid> grids(threads, empty_grid);
-  std::vector<double> maxima(threads, 0.0);
 
-  auto worker = [&](int t) {
-    PerformanceGrid& grid = grids[t];
-    double& w_max = maxima[t];
-    KinematicsData data;
-    JointVector q;
-    SampleBlock block;
-    for (std::int64_t b = next_block++; b < n_blocks; b = next_block++) {
-      const std::int64_t begin = b * kBlockSize;
-      const std::int64_t end = std::min(options.samples, begin + kBlockSize);
-      if (fast) {
+  // One pass over every sample on `threads` workers: `sink(t, block, n)` gets each chunk of
+  // kFastBlock evaluated samples (reference points in H, index values) on worker t.
+  using Sink = std::function<void(int, const SampleBlock&, int)>;
+  auto run_pass = [&](const Sink& sink) {
+    std::atomic<std::int64_t> next_block{0};
+    std::mutex finished_mutex;
+    std::condition_variable finished_cv;
+    int finished = 0;
+    auto worker = [&](int t) {
+      KinematicsData data;
+      JointVector q;
+      SampleBlock block;
+      for (std::int64_t b = next_block++; b < n_blocks; b = next_block++) {
+        const std::int64_t begin = b * kBlockSize;
+        const std::int64_t end = std::min(options.samples, begin + kBlockSize);
         for (std::int64_t k = begin; k < end; k += kFastBlock) {
           const int n = static_cast<int>(std::min<std::int64_t>(kFastBlock, end - k));
-          fast_kernel->Evaluate(options.seed, static_cast<std::uint64_t>(k), n, &block);
-          grid.AddPoints(block.x.data(), block.y.data(), block.z.data(), block.w.data(), n);
-          for (int l = 0; l < n; ++l) w_max = std::max(w_max, block.w[l]);
+          if (fast) {
+            fast_kernel->Evaluate(options.seed, static_cast<std::uint64_t>(k), n, &block);
+          } else {
+            for (int l = 0; l < n; ++l) {
+              SampleJoints(model, options.seed, static_cast<std::uint64_t>(k + l), &q);
+              const SamplePoint s = EvaluateSample(model, options.index, q, &data);
+              const Eigen::Vector3d p_H =
+                  in_base_frame ? s.p_BT : Eigen::Vector3d(X_HB * s.p_BT);
+              block.x[l] = p_H.x();
+              block.y[l] = p_H.y();
+              block.z[l] = p_H.z();
+              block.w[l] = s.index;
+            }
+          }
+          sink(t, block, n);
         }
-      } else {
-        for (std::int64_t k = begin; k < end; ++k) {
-          SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
-          const SamplePoint s = EvaluateSample(model, options.index, q, &data);
-          const Eigen::Vector3d p_H = in_base_frame ? s.p_BT : Eigen::Vector3d(X_HB * s.p_BT);
-          grid.Add(p_H.x(), p_H.y(), p_H.z(), s.index);
-          w_max = std::max(w_max, s.index);
-        }
+        done += end - begin;
       }
-      done += end - begin;
-    }
+      {
+        const std::lock_guard<std::mutex> lock(finished_mutex);
+        ++finished;
+      }
+      finished_cv.notify_all();
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
     {
-      const std::lock_guard<std::mutex> lock(finished_mutex);
-      ++finished;
+      // Progress every 100 ms until every worker has finished (woken at once when they do).
+      std::unique_lock<std::mutex> lock(finished_mutex);
+      while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
+                                   [&] { return finished == threads; })) {
+        if (progress) progress(done.load(), passes * options.samples);
+      }
     }
-    finished_cv.notify_all();
+    for (std::thread& thread : pool) thread.join();
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
-  {
-    // Report progress every 100 ms until every worker has finished (woken at once when they do).
-    std::unique_lock<std::mutex> lock(finished_mutex);
-    while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
-                                 [&] { return finished == threads; })) {
-      if (progress) progress(done.load(), options.samples);
-    }
-  }
-  if (progress) progress(options.samples, options.samples);
-  for (std::thread& thread : pool) thread.join();
 
+  // Pass 1: the performance grid and index_max (and, for absolute thresholds, the counts).
+  const std::size_t n_thresholds = options.thresholds.size();
+  std::vector<PerformanceGrid> grids(threads, empty_grid);
+  std::vector<double> maxima(threads, 0.0);
+  std::vector<std::vector<std::int64_t>> counts(threads,
+                                                std::vector<std::int64_t>(n_thresholds, 0));
+  auto count = [&](int t, const SampleBlock& block, int n, const std::vector<double>& h) {
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      std::int64_t above = 0;
+      for (int l = 0; l < n; ++l) above += block.w[l] > h[k] ? 1 : 0;  // Eq. 6
+      counts[t][k] += above;
+    }
+  };
+  run_pass([&](int t, const SampleBlock& block, int n) {
+    grids[t].AddPoints(block.x.data(), block.y.data(), block.z.data(), block.w.data(), n);
+    for (int l = 0; l < n; ++l) maxima[t] = std::max(maxima[t], block.w[l]);
+    if (!relative) count(t, block, n, options.thresholds);
+  });
   result.grid = std::move(grids[0]);
   result.index_max = maxima[0];
   for (int t = 1; t < threads; ++t) {
     result.grid.Merge(grids[t]);
     result.index_max = std::max(result.index_max, maxima[t]);
   }
+  std::vector<double> h(n_thresholds);
+  for (std::size_t k = 0; k < n_thresholds; ++k) {
+    h[k] = relative ? options.thresholds[k] * result.index_max : options.thresholds[k];
+  }
+  // Pass 2 (relative thresholds): count the samples above each h.
+  if (relative) run_pass([&](int t, const SampleBlock& block, int n) { count(t, block, n, h); });
+  if (progress) progress(passes * options.samples, passes * options.samples);
 
-  for (double threshold : options.thresholds) {
+  for (std::size_t k = 0; k < n_thresholds; ++k) {
     HpaProfile profile;
-    profile.threshold = threshold;
-    profile.h = options.threshold_mode == ThresholdMode::kRelative ? threshold * result.index_max
-                                                                   : threshold;
+    profile.threshold = options.thresholds[k];
+    profile.h = h[k];
+    for (int t = 0; t < threads; ++t) profile.points += counts[t][k];
     const Occupancy occupancy = Threshold(result.grid, profile.h);
     profile.cells = occupancy.num_flagged();
-    for (int j = 0; j < occupancy.n_z; ++j) {
-      for (int i = 0; i < occupancy.n_r; ++i) {
-        if (occupancy.at(i, j)) {
-          profile.points += result.grid.count(Half::kFront, i, j) +
-                            result.grid.count(Half::kBack, i, j);
-        }
-      }
-    }
     profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
     profile.front =
         ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kFront), options.lists, options.fit);

@@ -1,5 +1,6 @@
 #include "workcell/hpa/hpa.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include "test_models.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/hpa_output.h"
+#include "workcell/hpa/sampler.h"
 #include "workcell/io/input_error.h"
 #include "workcell/hpa/pose.h"
 #include "workcell/hpa/robot_model_loader.h"
@@ -58,6 +60,40 @@ TEST(HpaTest, ThresholdsShareOnePassAndNest) {
     EXPECT_LT(result.profiles[k].cells, result.profiles[k - 1].cells);
     EXPECT_LT(result.profiles[k].area_m2, result.profiles[k - 1].area_m2);
   }
+}
+
+TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
+  // N of Eq. 8, counted here sample by sample with the reference kernel.
+  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  HpaOptions options = SmallRun();
+  options.samples = 30000;
+  KinematicsData data;
+  JointVector q;
+  std::vector<double> w(options.samples);
+  double w_max = 0.0;
+  for (std::int64_t k = 0; k < options.samples; ++k) {
+    SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
+    w[k] = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data).index;
+    w_max = std::max(w_max, w[k]);
+  }
+  for (SamplingKernel kernel : {SamplingKernel::kFast, SamplingKernel::kReference}) {
+    for (ThresholdMode mode : {ThresholdMode::kRelative, ThresholdMode::kAbsolute}) {
+      options.kernel = kernel;
+      options.threshold_mode = mode;
+      options.thresholds = mode == ThresholdMode::kRelative ? std::vector<double>{0.5, 0.7}
+                                                            : std::vector<double>{0.2, 0.3};
+      const HpaResult result = ComputeHpa(model, options);
+      for (std::size_t p = 0; p < result.profiles.size(); ++p) {
+        const double h = result.profiles[p].h;
+        const auto expected = std::count_if(w.begin(), w.end(), [&](double v) { return v > h; });
+        // The fast kernel's index may differ in the last bits: a sample exactly at h could flip.
+        EXPECT_NEAR(result.profiles[p].points, expected, kernel == SamplingKernel::kFast ? 1 : 0)
+            << ToString(kernel) << " " << ToString(mode) << " h " << h;
+        EXPECT_GT(expected, 0);
+      }
+    }
+  }
+  EXPECT_NEAR(ComputeHpa(model, options).index_max, w_max, 1e-9 * w_max);
 }
 
 TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {

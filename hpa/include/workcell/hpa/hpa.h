@@ -73,8 +73,8 @@ struct HpaLoop {
 struct HpaProfile {
   double threshold = 0.0;  ///< as given (relative fraction or absolute value)
   double h = 0.0;          ///< the absolute threshold applied to the index
-  /// Samples that fell into the profile's cells (every sample of a coloured cell counts; a
-  /// relative threshold is only known after sampling, and the grid keeps no point cloud).
+  /// N of Eq. 8: the samples whose index exceeds h (Eq. 6). For a relative threshold they are
+  /// counted in a second pass over the same samples, once index_max is known.
   std::int64_t points = 0;
   int cells = 0;  ///< coloured cells
   /// Loops, largest area first; several when rows without cells split the region, none when no
@@ -105,7 +105,8 @@ struct HpaResult {
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
 };
 
-/// Called from the calling thread with samples done and total, a few times a second.
+/// Called from the calling thread with samples done and total, a few times a second (relative
+/// thresholds take two passes over the samples: total is then twice their number).
 using ProgressCallback = std::function<void(std::int64_t done, std::int64_t total)>;
 
 /// Samples the model's joint space (Eq. 4-5), bins every sample's reference point, in the HPA
