@@ -4,7 +4,6 @@ add_executable(workcell
   cli.cc
   fk_command.cc
   hpa_command.cc
-  output_files.cc
   model_options.cc
   place_command.cc
   progress_bar.cc)

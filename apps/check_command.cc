@@ -3,9 +3,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "output_files.h"
 #include "progress_bar.h"
 #include "workcell/io/input_error.h"
+#include "workcell/io/output_files.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/scene.h"
 
@@ -41,9 +41,9 @@ int RunCheck(const std::vector<std::string>& args) {
       placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
   result.scene = input;
 
-  const std::filesystem::path out = PrepareOutputDir(a.get("out").value_or("."));
-  WriteTextFile(out / "check.json", placement::CheckJson(result));
-  WriteTextFile(out / "check.svg", placement::CheckSvg(result, region));
+  const std::filesystem::path out = io::PrepareOutputDir(a.get("out").value_or("."));
+  io::WriteTextFile(out / "check.json", placement::CheckJson(result));
+  io::WriteTextFile(out / "check.svg", placement::CheckSvg(result, region));
   std::cout << placement::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
             << (out / "check.svg").string() << "\n";

@@ -3,9 +3,9 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "output_files.h"
 #include "progress_bar.h"
 #include "workcell/io/input_error.h"
+#include "workcell/io/output_files.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/optimizer.h"
 #include "workcell/placement/placement_output.h"
@@ -52,10 +52,10 @@ int RunPlace(const std::vector<std::string>& args) {
   const placement::PlacementResult result = placement::OptimizePlacement(
       scene, region, profiles, options, [&](int done, int budget) { searching(done, budget); });
 
-  const std::filesystem::path out = PrepareOutputDir(a.get("out").value_or("."));
-  WriteTextFile(out / "placement.json", placement::PlacementJson(result, scene_path));
-  WriteTextFile(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
-  WriteTextFile(out / "place.svg", placement::PlaceSvg(scene, result, region));
+  const std::filesystem::path out = io::PrepareOutputDir(a.get("out").value_or("."));
+  io::WriteTextFile(out / "placement.json", placement::PlacementJson(result, scene_path));
+  io::WriteTextFile(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
+  io::WriteTextFile(out / "place.svg", placement::PlaceSvg(scene, result, region));
   placement::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
   std::cout << result.BriefReport() << "\n";
   std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "

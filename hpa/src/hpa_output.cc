@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "workcell/io/input_error.h"
+#include "workcell/io/output_files.h"
 #include "workcell/hpa/json_writer.h"
 #include "workcell/hpa/pose.h"
 
@@ -57,13 +57,6 @@ void WriteLoops(JsonWriter* json, const std::vector<HpaLoop>& loops, bool with_a
     }
     json->EndArray();
   }
-}
-
-void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write file");
 }
 
 }  // namespace
@@ -321,17 +314,11 @@ std::string HpaSvg(const HpaResult& result) {
 }
 
 void WriteHpaOutputs(const HpaResult& result, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError(dir + ": cannot create output directory" +
-                     (ec ? " (" + ec.message() + ")" : ""));
-  }
-  const std::filesystem::path out(dir);
-  WriteFile(out / "hpa.json", HpaJson(result));
-  WriteFile(out / "hpa.svg", HpaSvg(result));
+  const std::filesystem::path out = io::PrepareOutputDir(dir);
+  io::WriteTextFile(out / "hpa.json", HpaJson(result));
+  io::WriteTextFile(out / "hpa.svg", HpaSvg(result));
   for (const HpaProfile& profile : result.profiles) {
-    WriteFile(out / ("boundary_h" + ThresholdLabel(profile.threshold) + ".csv"),
+    io::WriteTextFile(out / ("boundary_h" + ThresholdLabel(profile.threshold) + ".csv"),
               BoundaryCsv(profile));
   }
 }

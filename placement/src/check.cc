@@ -198,11 +198,8 @@ std::string CheckSvg(const CheckResult& result, const HpaRegion& region,
         << (b - a > kPi ? 1 : 0) << " 0 " << num(TX(radius * std::cos(b))) << " "
         << num(TY(radius * std::sin(b))) << " Z\"/>\n";
   };
-  double front_r = 0.0, back_r = 0.0;
-  for (const auto& loop : region.front()) for (const auto& v : loop) front_r = std::max(front_r, v.x());
-  for (const auto& loop : region.back()) for (const auto& v : loop) back_r = std::max(back_r, v.x());
-  wedge(region.front_sector(), front_r, "#2ca02c33");
-  wedge(region.back_sector(), back_r, "#1f77b433");
+  wedge(region.front_sector(), MaxR(region.front()), "#2ca02c33");
+  wedge(region.back_sector(), MaxR(region.back()), "#1f77b433");
   svg << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(cy) << "\" r=\"4\" fill=\"black\"/>\n";
   for (const Outline& outline : outlines) {
     svg << "<polygon fill=\"" << outline.colour << "\" fill-opacity=\"0.45\" stroke=\"#333\" "

@@ -94,15 +94,15 @@ double HpaRegion::SignedDistance(const Eigen::Vector3d& p_B) const {
   return std::max(front, back);
 }
 
-double HpaRegion::max_r() const {
+double MaxR(const Loops& loops) {
   double r = 0.0;
-  for (const Loops* loops : {&front_, &back_}) {
-    for (const auto& loop : *loops) {
-      for (const auto& v : loop) r = std::max(r, v.x());
-    }
+  for (const auto& loop : loops) {
+    for (const auto& v : loop) r = std::max(r, v.x());
   }
   return r;
 }
+
+double HpaRegion::max_r() const { return std::max(MaxR(front_), MaxR(back_)); }
 
 FastRegionDistance::Table FastRegionDistance::Build(const Loops& loops, const Loops& both,
                                                     double step, double margin) {

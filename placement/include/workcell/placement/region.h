@@ -10,6 +10,9 @@ namespace workcell::placement {
 /// profile (several when rows without cells split it).
 using Loops = std::vector<std::vector<Eigen::Vector2d>>;
 
+/// Largest r of any vertex of `loops` (m); 0 for none.
+double MaxR(const Loops& loops);
+
 /// Signed Euclidean distance from `rz` to the union of `loops` in the (r, z) plane: positive
 /// inside (even-odd rule over all loops), negative outside, m. -infinity for no loops.
 double SignedDistanceToLoops(const Loops& loops, const Eigen::Vector2d& rz);

@@ -1,11 +1,11 @@
-#include "output_files.h"
+#include "workcell/io/output_files.h"
 
 #include <fstream>
 #include <system_error>
 
 #include "workcell/io/input_error.h"
 
-namespace workcell::cli {
+namespace workcell::io {
 
 std::filesystem::path PrepareOutputDir(const std::string& dir) {
   const std::filesystem::path out(dir);
@@ -25,4 +25,4 @@ void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw InputError(path.string() + ": cannot write file");
 }
 
-}  // namespace workcell::cli
+}  // namespace workcell::io
