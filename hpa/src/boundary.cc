@@ -51,8 +51,9 @@ void CorrectNeighbours(std::vector<RowExtent>* run) {
   for (std::size_t k = 1; k + 1 < swept.size(); ++k) {
     RowExtent& row = (*run)[k];
     row.first = Corrected(swept[k].first, swept[k - 1].first, swept[k + 1].first);  // Eq. 13
-    row.last = Corrected(swept[k].last, swept[k - 1].last, swept[k + 1].last);      // Eq. 14
-    if (row.first > row.last) std::swap(row.first, row.last);
+    // Eq. 14. first <= last still holds: each moves only to a neighbour's index, and a
+    // neighbour's first never exceeds its last.
+    row.last = Corrected(swept[k].last, swept[k - 1].last, swept[k + 1].last);
   }
 }
 
