@@ -11,16 +11,20 @@ endif()
 option(WORKCELL_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(WORKCELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 
-# One warning level for the whole tree, kept clean.
-add_compile_options(-Wall -Wextra -Wpedantic)
+# One warning level, set per target (workcell_warnings) so that consumers of the installed
+# package never inherit it.
+function(workcell_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
 
-add_subdirectory(io)
+add_subdirectory(common)
+add_subdirectory(robot)
 add_subdirectory(hpa)
 add_subdirectory(placement)
+add_subdirectory(io)
 add_subdirectory(apps)
 
 if(WORKCELL_BUILD_TESTS)

@@ -3,11 +3,13 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "cell.h"
 #include "progress_bar.h"
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 #include "workcell/io/output_files.h"
 #include "workcell/placement/check.h"
-#include "workcell/placement/scene.h"
+#include "workcell/io/figures.h"
+#include "workcell/io/reports.h"
 
 namespace workcell::cli {
 namespace {
@@ -32,19 +34,18 @@ int RunCheck(const std::vector<std::string>& args) {
   }
   const Arguments a("check", kSpecs, args);
   const std::string& input = a.OnlyPositional("SCENE");
-  const placement::Scene scene = placement::LoadScene(input);
   ProgressBar bar("HPA sampling", !a.has("quiet"));
-  const placement::HpaProfileSet profiles = placement::SceneProfiles(
-      scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
-  const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
-  placement::CheckResult result =
-      placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
+  const Cell cell =
+      LoadCell(input, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  const placement::Scene& scene = cell.scene;
+  placement::CheckResult result = placement::CheckPaths(
+      cell.region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * cell.profiles.cell);
   result.scene = input;
 
   const std::filesystem::path out = io::PrepareOutputDir(a.get("out").value_or("."));
-  io::WriteTextFile(out / "check.json", placement::CheckJson(result));
-  io::WriteTextFile(out / "check.svg", placement::CheckSvg(result, region));
-  std::cout << placement::CheckSummary(result);
+  io::WriteTextFile(out / "check.json", io::CheckJson(result));
+  io::WriteTextFile(out / "check.svg", io::CheckSvg(result, cell.region));
+  std::cout << io::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
             << (out / "check.svg").string() << "\n";
   return result.inside ? 0 : 1;

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::cli {
 

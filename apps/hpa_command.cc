@@ -7,10 +7,10 @@
 #include "model_options.h"
 #include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/hpa_output.h"
-#include "workcell/io/input_error.h"
-#include "workcell/hpa/json_writer.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
+#include "workcell/io/model_file.h"
 
 namespace workcell::cli {
 namespace {
@@ -67,7 +67,7 @@ int RunHpa(const std::vector<std::string>& args) {
   options.seed = static_cast<std::uint64_t>(a.GetInt("seed", 1, 0));
   options.threads = static_cast<int>(a.GetInt("threads", 0, 0));
   if (const auto index = a.get("index")) {
-    const auto parsed = hpa::PerformanceIndexFromString(*index);
+    const auto parsed = robot::PerformanceIndexFromString(*index);
     if (!parsed) {
       throw InputError("workcell hpa: --index: expected yoshikawa, inverse_condition or "
                        "min_singular, found '" + *index + "'");
@@ -91,15 +91,15 @@ int RunHpa(const std::vector<std::string>& args) {
   if (!options.IsValid(&error)) throw InputError("workcell hpa: --" + error);
   const std::string out = a.get("out").value_or(".");
 
-  const hpa::RobotModel model =
-      hpa::LoadRobotModel(input, ModelLoadOptionsFrom(a, "hpa"));
+  const robot::RobotModel model =
+      io::LoadRobotModel(input, ModelLoadOptionsFrom(a, "hpa"));
   ProgressBar bar("sampling", !a.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   const hpa::HpaResult result = hpa::ComputeHpa(
       model, options, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  hpa::WriteHpaOutputs(result, out);
+  io::WriteHpaOutputs(result, out);
 
   std::fprintf(stderr, "%s: %lld samples in %.3f s on %d threads (%s kernel), index_max %s\n",
                model.name.c_str(), static_cast<long long>(options.samples), seconds,

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace {
 

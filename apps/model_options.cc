@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::cli {
 
@@ -22,7 +22,7 @@ std::vector<OptionSpec> WithModelOptions(std::vector<OptionSpec> specs) {
   return specs;
 }
 
-hpa::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command) {
+io::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command) {
   auto non_empty = [&](const std::string& name, const std::string& value) {
     if (value.empty()) {
       throw InputError("workcell " + command + ": --" + name + ": expected " +
@@ -30,7 +30,7 @@ hpa::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std
     }
     return value;
   };
-  hpa::ModelLoadOptions options;
+  io::ModelLoadOptions options;
   if (const auto base = arguments.get("base")) options.base_link = non_empty("base", *base);
   if (const auto tip = arguments.get("tip")) options.tip_link = non_empty("tip", *tip);
   for (const std::string& value : arguments.get_all("package-path")) {

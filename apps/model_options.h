@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "cli.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/model_file.h"
 
 namespace workcell::cli {
 
@@ -17,6 +17,6 @@ std::vector<OptionSpec> WithModelOptions(std::vector<OptionSpec> specs);
 /// The model-loading options given on the command line: base and tip link names, and the
 /// package paths in command-line order (colon-separated lists split).
 /// @throws InputError for an empty --base, --tip or --package-path value, naming the option.
-hpa::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command);
+io::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command);
 
 }  // namespace workcell::cli

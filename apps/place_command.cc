@@ -3,13 +3,16 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "cell.h"
 #include "progress_bar.h"
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 #include "workcell/io/output_files.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/optimizer.h"
-#include "workcell/placement/placement_output.h"
-#include "workcell/placement/scene.h"
+#include "workcell/io/figures.h"
+#include "workcell/io/gltf_export.h"
+#include "workcell/io/placed_scene.h"
+#include "workcell/io/reports.h"
 
 namespace workcell::cli {
 namespace {
@@ -40,23 +43,23 @@ int RunPlace(const std::vector<std::string>& args) {
   const Arguments a("place", kSpecs, args);
   const std::string& input = a.OnlyPositional("SCENE");
   const std::string scene_path = input;
-  const placement::Scene scene = placement::LoadScene(scene_path);
   ProgressBar sampling("HPA sampling", !a.has("quiet"));
-  const placement::HpaProfileSet profiles = placement::SceneProfiles(
-      scene, [&](std::int64_t done, std::int64_t total) { sampling(done, total); });
-  const placement::HpaRegion region = placement::SceneRegion(scene, profiles);
+  const Cell cell =
+      LoadCell(scene_path, [&](std::int64_t done, std::int64_t total) { sampling(done, total); });
+  const placement::Scene& scene = cell.scene;
+  const placement::HpaRegion& region = cell.region;
   placement::PlacementOptions options;
   options.seed = static_cast<std::uint64_t>(
       a.GetInt("seed", static_cast<std::int64_t>(scene.placement.seed), 0));
   ProgressBar searching("placement search", !a.has("quiet"));
   const placement::PlacementResult result = placement::OptimizePlacement(
-      scene, region, profiles, options, [&](int done, int budget) { searching(done, budget); });
+      scene, region, cell.profiles, options, [&](int done, int budget) { searching(done, budget); });
 
   const std::filesystem::path out = io::PrepareOutputDir(a.get("out").value_or("."));
-  io::WriteTextFile(out / "placement.json", placement::PlacementJson(result, scene_path));
-  io::WriteTextFile(out / "scene.placed.yaml", placement::PlacedSceneYaml(scene, result, out.string()));
-  io::WriteTextFile(out / "place.svg", placement::PlaceSvg(scene, result, region));
-  placement::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
+  io::WriteTextFile(out / "placement.json", io::PlacementJson(result, scene_path));
+  io::WriteTextFile(out / "scene.placed.yaml", io::PlacedSceneYaml(scene, result, out.string()));
+  io::WriteTextFile(out / "place.svg", io::PlaceSvg(scene, result, region));
+  io::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
   std::cout << result.BriefReport() << "\n";
   std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "
             << "and cell.glb\n";

@@ -14,8 +14,8 @@
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/hpa_output.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/io/model_file.h"
 #include "workcell/hpa/sampler.h"
 
 #ifdef WORKCELL_HAVE_KDL
@@ -28,10 +28,10 @@
 namespace workcell::hpa {
 namespace {
 
-const RobotModel& Model(const std::string& name) {
-  static const RobotModel mh12 =
+const robot::RobotModel& Model(const std::string& name) {
+  static const robot::RobotModel mh12 =
       LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
-  static const RobotModel ur5 =
+  static const robot::RobotModel ur5 =
       LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/ur5.yaml");
   return name == "ur5" ? ur5 : mh12;
 }
@@ -43,15 +43,15 @@ void ReportNsPerSample(benchmark::State& state, std::int64_t samples) {
 }
 
 void BM_ReferenceKernel(benchmark::State& state, const std::string& robot) {
-  const RobotModel& model = Model(robot);
-  KinematicsData data;
-  JointVector q;
+  const robot::RobotModel& model = Model(robot);
+  robot::KinematicsData data;
+  robot::JointVector q;
   std::uint64_t k = static_cast<std::uint64_t>(state.thread_index()) << 40;
   double sink = 0.0;
   for (auto _ : state) {
     for (int i = 0; i < kFastBlock; ++i, ++k) {
       SampleJoints(model, 1, k, &q);
-      sink += EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data).index;
+      sink += EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data).index;
     }
   }
   benchmark::DoNotOptimize(sink);
@@ -59,7 +59,7 @@ void BM_ReferenceKernel(benchmark::State& state, const std::string& robot) {
 }
 
 void BM_FastKernel(benchmark::State& state, const std::string& robot) {
-  const FastKernel kernel(Model(robot), PerformanceIndex::kYoshikawa);
+  const FastKernel kernel(Model(robot), robot::PerformanceIndex::kYoshikawa);
   SampleBlock block;
   std::uint64_t k = static_cast<std::uint64_t>(state.thread_index()) << 40;
   for (auto _ : state) {
@@ -82,7 +82,7 @@ KDL::Frame ToKdl(const Eigen::Isometry3d& X) {
   return f;
 }
 
-KDL::Chain ToKdlChain(const RobotModel& model) {
+KDL::Chain ToKdlChain(const robot::RobotModel& model) {
   KDL::Chain chain;
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), ToKdl(model.joints[0].X_PJ)));
   for (int i = 0; i < model.num_joints(); ++i) {
@@ -98,7 +98,7 @@ KDL::Chain ToKdlChain(const RobotModel& model) {
 
 // One KDL sample: FK solver, Jacobian solver, LU determinant.
 struct KdlSampler {
-  explicit KdlSampler(const RobotModel& model)
+  explicit KdlSampler(const robot::RobotModel& model)
       : model(model), chain(ToKdlChain(model)), fk(chain), jac(chain), q(6), J(6) {}
   double Evaluate(std::uint64_t seed, std::uint64_t k, KDL::Frame* pose) {
     SampleJoints(model, seed, k, &q_ours);
@@ -108,13 +108,13 @@ struct KdlSampler {
     const Eigen::Map<const Eigen::Matrix<double, 6, 6>, Eigen::Unaligned> Jm(J.data.data());
     return std::abs(Eigen::Matrix<double, 6, 6>(Jm).partialPivLu().determinant());
   }
-  const RobotModel& model;
+  const robot::RobotModel& model;
   KDL::Chain chain;
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
   KDL::JntArray q;
   KDL::Jacobian J;
-  JointVector q_ours;
+  robot::JointVector q_ours;
 };
 
 void BM_KdlKernel(benchmark::State& state, const std::string& robot) {
@@ -122,12 +122,12 @@ void BM_KdlKernel(benchmark::State& state, const std::string& robot) {
   KDL::Frame pose;
   {
     // The baseline must compute the same thing: compare with the reference kernel first.
-    KinematicsData data;
-    JointVector q;
+    robot::KinematicsData data;
+    robot::JointVector q;
     for (std::uint64_t k = 0; k < 100; ++k) {
       const double w = sampler.Evaluate(1, k, &pose);
       SampleJoints(Model(robot), 1, k, &q);
-      const SamplePoint ref = EvaluateSample(Model(robot), PerformanceIndex::kYoshikawa, q, &data);
+      const SamplePoint ref = EvaluateSample(Model(robot), robot::PerformanceIndex::kYoshikawa, q, &data);
       const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
       if ((p - ref.p_BT).norm() > 1e-12 || std::abs(w - ref.index) > 1e-9 * (ref.index + 1e-6)) {
         state.SkipWithError("KDL disagrees with the reference kernel");
@@ -146,7 +146,7 @@ void BM_KdlKernel(benchmark::State& state, const std::string& robot) {
 
 // The KDL program of the speed issue: 5,000,000 samples on two threads, then the grid.
 void BM_WholeJobKdl(benchmark::State& state) {
-  const RobotModel& model = Model("mh12");
+  const robot::RobotModel& model = Model("mh12");
   const std::int64_t samples = state.range(0);
   for (auto _ : state) {
     const int threads = 2;
@@ -173,7 +173,7 @@ void BM_WholeJobKdl(benchmark::State& state) {
 // The whole `workcell hpa` job minus process start: sampling, grid, boundaries, smoothing and
 // writing hpa.json, hpa.svg and the CSV files.
 void BM_WholeJobWorkcell(benchmark::State& state, SamplingKernel kernel) {
-  const RobotModel& model = Model("mh12");
+  const robot::RobotModel& model = Model("mh12");
   HpaOptions options;
   options.samples = state.range(0);
   options.thresholds = {0.5};

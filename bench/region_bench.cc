@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/robot_model_loader.h"
-#include "workcell/placement/hpa_file.h"
+#include "workcell/io/model_file.h"
+#include "workcell/io/hpa_json.h"
 #include "workcell/placement/region.h"
 
 namespace workcell::placement {
@@ -16,7 +16,7 @@ namespace {
 
 const HpaRegion& Mh12Region() {
   static const HpaRegion region = [] {
-    const hpa::RobotModel model =
+    const robot::RobotModel model =
         hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
     hpa::HpaOptions options;
     options.samples = 2'000'000;

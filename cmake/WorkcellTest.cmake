@@ -5,6 +5,7 @@ function(workcell_add_test name source)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WORKCELL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -1,8 +1,36 @@
-# File-format helpers shared by hpa, placement and apps: the InputError type, the YAML reader
-# that turns every bad value into "FILE:LINE: KEY: expected ..., found ...", and output files.
-add_library(workcell_io src/output_files.cc src/yaml_reader.cc)
+# Every file format: robot models (YAML, URDF with ROS package lookup), scenes, path files (CSV,
+# DXF, assimp), meshes, hpa.json (written and read), reports, figures and the glTF export.
+# The parsers (yaml-cpp, urdfdom, assimp, dxflib, nlohmann_json) are PRIVATE.
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+
+add_library(workcell_io
+  src/figures.cc
+  src/file_util.cc
+  src/gltf_export.cc
+  src/hpa_json.cc
+  src/hpa_outputs.cc
+  src/json_writer.cc
+  src/mesh_file.cc
+  src/model_file.cc
+  src/output_files.cc
+  src/path_file.cc
+  src/placed_scene.cc
+  src/reports.cc
+  src/scene_file.cc
+  src/urdf_file.cc
+  src/yaml_reader.cc)
 add_library(workcell::io ALIAS workcell_io)
 target_include_directories(workcell_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(workcell_io PUBLIC Eigen3::Eigen yaml-cpp)
-target_compile_features(workcell_io PUBLIC cxx_std_20)
+# urdfdom 3.0's config gives urdfdom::urdfdom_model, which brings console_bridge and tinyxml,
+# both used directly by urdf_file.cc.
+target_link_libraries(workcell_io
+  PUBLIC workcell::placement workcell::hpa workcell::robot
+  PRIVATE yaml-cpp urdfdom::urdfdom_model assimp::assimp PkgConfig::DXFLIB
+          nlohmann_json::nlohmann_json)
+workcell_warnings(workcell_io)

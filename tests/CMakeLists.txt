@@ -1,34 +1,23 @@
 # One test program per source file, mirroring the source tree, plus end-to-end tests of the
 # workcell command (apps/).
-set(hpa_tests
-  boundary
-  fast_kernel
-  grid
-  hpa
-  json_writer
-  kinematics
-  mh12_reference
-  philox
-  pose
-  robot_model
-  robot_model_loader
-  sampler
-  smoothing
-  urdf_loader)
-foreach(name IN LISTS hpa_tests)
-  workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa)
+foreach(name IN ITEMS kinematics pose robot_model)
+  workcell_add_test(robot_${name}_test robot/${name}_test.cc LIBS workcell::robot workcell::io)
 endforeach()
 
-set(placement_tests
-  check
-  collision
-  mesh
-  optimizer
-  paths
-  region
-  scene)
-foreach(name IN LISTS placement_tests)
-  workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement)
+foreach(name IN ITEMS boundary fast_kernel grid hpa mh12_reference philox sampler smoothing)
+  workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
+endforeach()
+# The kernel's and the generator's internal headers.
+target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
+target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
+
+foreach(name IN ITEMS check collision optimizer region)
+  workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::hpa)
+foreach(name IN ITEMS json_writer mesh_file model_file path_file scene_file urdf_file)
+  workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
+endforeach()
+target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+
+workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)

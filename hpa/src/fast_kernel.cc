@@ -2,14 +2,16 @@
 // fast_kernel_lanes.cc (which alone is compiled for the host CPU).
 #include "workcell/hpa/fast_kernel.h"
 
+#include "fast_kernel_constants.h"
+
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/kinematics.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::hpa {
 namespace {
@@ -22,21 +24,23 @@ void RowMajor(const Eigen::Matrix3d& M, std::array<double, 9>* out) {
 
 }  // namespace
 
-FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
+FastKernel::FastKernel(const robot::RobotModel& model, robot::PerformanceIndex index,
                        bool allow_spherical_wrist) {
-  RequireSixJoints(model);
+  robot::RequireSixJoints(model);
+  auto owned = std::make_unique<FastKernelConstants>();
+  FastKernelConstants& constants = *owned;
   if (!Supports(index)) {
     throw InputError("fast kernel: computes the yoshikawa index only, asked for " +
                      std::string(ToString(index)) + " (use the reference kernel)");
   }
   for (int j = 0; j < 6; ++j) {
-    const RevoluteJoint& joint = model.joints[j];
+    const robot::RevoluteJoint& joint = model.joints[j];
     const Eigen::Matrix3d R = joint.X_PJ.linear();
     const Eigen::Vector3d a = joint.axis_J.normalized();
     Eigen::Matrix3d skew;
     skew << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
     const Eigen::Matrix3d C = R * a * a.transpose();
-    FastKernelConstants::Joint& jc = constants_.joints[j];
+    FastKernelConstants::Joint& jc = constants.joints[j];
     jc.q_min = joint.q_min;
     jc.q_span = joint.q_max - joint.q_min;
     jc.offset = joint.offset;
@@ -51,23 +55,23 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
   // Joint 1 at q1 = 0 (Eq. 4), in the HPA frame H: X_H1 = X_HB X_B1, so every point and axis
   // the lanes compute is in H (|det J| does not change with the frame). For DH models H = B and
   // the constants are used as they are, bit for bit.
-  const RevoluteJoint& j1 = model.joints[0];
-  Eigen::Matrix3d R_B1 =
+  const robot::RevoluteJoint& j1 = model.joints[0];
+  Eigen::Matrix3d R_HJ1 =
       j1.X_PJ.linear() * Eigen::AngleAxisd(j1.offset, j1.axis_J.normalized()).toRotationMatrix();
-  Eigen::Vector3d t_B1 = j1.X_PJ.translation();
-  Eigen::Vector3d z_B1 = j1.X_PJ.linear() * j1.axis_J.normalized();
+  Eigen::Vector3d p_HJ1 = j1.X_PJ.translation();
+  Eigen::Vector3d z_H = j1.X_PJ.linear() * j1.axis_J.normalized();
   const Eigen::Isometry3d X_BH = HpaFrame(model);
   if (X_BH.matrix() != Eigen::Matrix4d::Identity()) {
     const Eigen::Isometry3d X_HB = X_BH.inverse();
-    R_B1 = X_HB.linear() * R_B1;
-    t_B1 = X_HB * t_B1;
-    z_B1 = X_HB.linear() * z_B1;
+    R_HJ1 = X_HB.linear() * R_HJ1;
+    p_HJ1 = X_HB * p_HJ1;
+    z_H = X_HB.linear() * z_H;
   }
-  RowMajor(R_B1, &constants_.R_B1);
+  RowMajor(R_HJ1, &constants.R_HJ1);
   for (int e = 0; e < 3; ++e) {
-    constants_.t_B1[e] = t_B1[e];
-    constants_.z_B1[e] = z_B1[e];
-    constants_.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
+    constants.p_HJ1[e] = p_HJ1[e];
+    constants.z_H[e] = z_H[e];
+    constants.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
   }
 
   // Spherical wrist: axes 4 and 5 meet axis 6 in one point p_6 + s z_6 at every configuration
@@ -75,10 +79,10 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
   // z_i x (p_6 + s z_6 - p_i) = 0 for i = 4, 5 in least squares over random configurations of
   // the reference kinematics; the wrist is spherical when the residual vanishes.
   std::mt19937_64 rng(12345);
-  KinematicsData data;
-  JointVector q(6);
+  robot::KinematicsData data;
+  robot::JointVector q(6);
   double scale = 1.0;
-  for (const RevoluteJoint& joint : model.joints) scale += joint.X_PJ.translation().norm();
+  for (const robot::RevoluteJoint& joint : model.joints) scale += joint.X_PJ.translation().norm();
   struct Term {
     Eigen::Vector3d a, b;  // residual a + s b
   };
@@ -88,7 +92,7 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
       std::uniform_real_distribution<double> dist(model.joints[j].q_min, model.joints[j].q_max);
       q[j] = dist(rng);
     }
-    ForwardKinematics(model, q, &data);
+    robot::ForwardKinematics(model, q, &data);
     const Eigen::Vector3d p6 = data.X_BJ[5].translation();
     const Eigen::Vector3d z6 = data.X_BJ[5].linear() * model.joints[5].axis_J.normalized();
     for (int i = 3; i < 5; ++i) {
@@ -106,12 +110,17 @@ FastKernel::FastKernel(const RobotModel& model, PerformanceIndex index,
   double worst = 0.0;
   for (const Term& t : terms) worst = std::max(worst, (t.a + s * t.b).norm());
   spherical_wrist_ = allow_spherical_wrist && worst < 1e-12 * scale;
-  constants_.wrist_offset = spherical_wrist_ ? s : 0.0;
+  constants.wrist_offset = spherical_wrist_ ? s : 0.0;
+  constants_ = std::move(owned);
 }
+
+FastKernel::FastKernel(FastKernel&&) noexcept = default;
+FastKernel& FastKernel::operator=(FastKernel&&) noexcept = default;
+FastKernel::~FastKernel() = default;
 
 void FastKernel::Evaluate(std::uint64_t seed, std::uint64_t first, int count,
                           SampleBlock* out) const {
-  EvaluateFastLanes(constants_, spherical_wrist_, seed, first, count, out);
+  EvaluateFastLanes(*constants_, spherical_wrist_, seed, first, count, out);
 }
 
 }  // namespace workcell::hpa

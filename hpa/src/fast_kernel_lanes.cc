@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "workcell/hpa/fast_kernel_constants.h"
+#include "fast_kernel_constants.h"
 
 namespace workcell::hpa {
 namespace {
@@ -131,10 +131,10 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
 
   // Eq. 5: X_BJ = X_BP * X_PJ * Rot(a, theta), Rodrigues with the per-joint constants.
   Vd R[9], t[3], z[6][3], p[6][3];
-  for (int e = 0; e < 9; ++e) R[e] = Vd{} + kc.R_B1[e];
+  for (int e = 0; e < 9; ++e) R[e] = Vd{} + kc.R_HJ1[e];
   for (int e = 0; e < 3; ++e) {
-    t[e] = Vd{} + kc.t_B1[e];
-    z[0][e] = Vd{} + kc.z_B1[e];
+    t[e] = Vd{} + kc.p_HJ1[e];
+    z[0][e] = Vd{} + kc.z_H[e];
     p[0][e] = t[e];
   }
   for (int j = 1; j < 6; ++j) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::hpa {
 

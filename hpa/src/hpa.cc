@@ -12,9 +12,8 @@
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/polygon.h"
-#include "workcell/hpa/robot_model_loader.h"
 #include "workcell/hpa/sampler.h"
 
 namespace workcell::hpa {
@@ -76,9 +75,9 @@ bool HpaOptions::IsValid(std::string* error) const {
   return true;
 }
 
-double ReachBound(const RobotModel& model) {
+double ReachBound(const robot::RobotModel& model) {
   double reach = model.X_NF.translation().norm() + model.X_FT.translation().norm();
-  for (const RevoluteJoint& joint : model.joints) reach += joint.X_PJ.translation().norm();
+  for (const robot::RevoluteJoint& joint : model.joints) reach += joint.X_PJ.translation().norm();
   return reach;
 }
 
@@ -101,11 +100,11 @@ std::vector<HpaLoop> ExtractLoops(const Occupancy& occupancy, int lists, LineFit
   return loops;
 }
 
-HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
+HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      const ProgressCallback& progress) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError(error);
-  RequireSixJoints(model);
+  robot::RequireSixJoints(model);
 
   HpaResult result;
   result.robot = model.name;
@@ -144,8 +143,8 @@ HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
     std::condition_variable finished_cv;
     int finished = 0;
     auto worker = [&](int t) {
-      KinematicsData data;
-      JointVector q;
+      robot::KinematicsData data;
+      robot::JointVector q;
       SampleBlock block;
       for (std::int64_t b = next_block++; b < n_blocks; b = next_block++) {
         const std::int64_t begin = b * kBlockSize;

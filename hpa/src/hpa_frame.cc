@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "workcell/hpa/kinematics.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::hpa {
 
-Eigen::Isometry3d HpaFrame(const RobotModel& model) {
+Eigen::Isometry3d HpaFrame(const robot::RobotModel& model) {
   constexpr double kTol = 1e-9;
   if (model.joints.empty()) return Eigen::Isometry3d::Identity();
-  const RevoluteJoint& j1 = model.joints.front();
+  const robot::RevoluteJoint& j1 = model.joints.front();
   const Eigen::Vector3d z_H = (j1.X_PJ.linear() * j1.axis_J).normalized();
   const Eigen::Vector3d p = j1.X_PJ.translation();
   const Eigen::Vector3d origin = p - p.dot(z_H) * z_H;
@@ -20,9 +20,9 @@ Eigen::Isometry3d HpaFrame(const RobotModel& model) {
   // Towards the arm at q1 = 0: joint 2's origin, seen from the axis.
   Eigen::Vector3d x_H = Eigen::Vector3d::Zero();
   if (model.joints.size() > 1) {
-    JointVector q = JointVector::Zero(model.num_joints());
-    KinematicsData data;
-    ForwardKinematics(model, q, &data);
+    robot::JointVector q = robot::JointVector::Zero(model.num_joints());
+    robot::KinematicsData data;
+    robot::ForwardKinematics(model, q, &data);
     const Eigen::Vector3d d = data.X_BJ[1].translation() - origin;
     x_H = d - d.dot(z_H) * z_H;
   }
@@ -37,9 +37,9 @@ Eigen::Isometry3d HpaFrame(const RobotModel& model) {
   return X_BH;
 }
 
-int Joint1Sense(const RobotModel& model) {
+int Joint1Sense(const robot::RobotModel& model) {
   if (model.joints.empty()) return 1;
-  const RevoluteJoint& j1 = model.joints.front();
+  const robot::RevoluteJoint& j1 = model.joints.front();
   const Eigen::Vector3d axis_B = j1.X_PJ.linear() * j1.axis_J;
   const Eigen::Vector3d z_H = HpaFrame(model).linear().col(2);
   return axis_B.dot(z_H) < 0.0 ? -1 : 1;

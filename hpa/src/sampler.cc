@@ -1,10 +1,10 @@
 #include "workcell/hpa/sampler.h"
 
-#include "workcell/hpa/philox.h"
+#include "philox.h"
 
 namespace workcell::hpa {
 
-void SampleJoints(const RobotModel& model, std::uint64_t seed, std::uint64_t k, JointVector* q) {
+void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k, robot::JointVector* q) {
   const int n = model.num_joints();
   q->resize(n);
   const std::array<std::uint32_t, 2> key = {static_cast<std::uint32_t>(seed),
@@ -21,17 +21,17 @@ void SampleJoints(const RobotModel& model, std::uint64_t seed, std::uint64_t k, 
     }
     const double u = (l - 1) % 2 == 0 ? UniformFromBits(bits[0], bits[1])
                                        : UniformFromBits(bits[2], bits[3]);
-    const RevoluteJoint& joint = model.joints[l];
+    const robot::RevoluteJoint& joint = model.joints[l];
     (*q)[l] = joint.q_min + u * (joint.q_max - joint.q_min);
   }
 }
 
-SamplePoint EvaluateSample(const RobotModel& model, PerformanceIndex index, const JointVector& q,
-                           KinematicsData* data) {
-  ForwardKinematics(model, q, data);
-  Jacobian J;
-  GeometricJacobian(model, *data, &J);
-  return {data->X_BT.translation(), EvaluateIndex(index, J)};
+SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index, const robot::JointVector& q,
+                           robot::KinematicsData* data) {
+  robot::ForwardKinematics(model, q, data);
+  robot::Jacobian J;
+  robot::GeometricJacobian(model, *data, &J);
+  return {data->X_BT.translation(), robot::EvaluateIndex(index, J)};
 }
 
 }  // namespace workcell::hpa

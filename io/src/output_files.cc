@@ -3,7 +3,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::io {
 

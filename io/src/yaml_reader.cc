@@ -1,9 +1,10 @@
-#include "workcell/io/yaml_reader.h"
+#include "yaml_reader.h"
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::io {
 
@@ -125,7 +126,7 @@ Units YamlReader::ReadUnits(const YAML::Node& map) const {
   if (node["angle"].IsDefined()) {
     const std::string unit = Text(node["angle"], "units.angle");
     if (unit == "deg") {
-      units.angle = 3.14159265358979323846 / 180.0;
+      units.angle = std::numbers::pi / 180.0;
     } else if (unit == "rad") {
       units.angle = 1.0;
     } else {

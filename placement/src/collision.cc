@@ -11,7 +11,6 @@
 #include <fcl/fcl.h>
 #pragma GCC diagnostic pop
 
-#include "workcell/placement/mesh.h"
 
 namespace workcell::placement {
 namespace {
@@ -26,7 +25,7 @@ Geometry MakeGeometry(const Shape& shape) {
     case Shape::Kind::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.radius, shape.height);
     case Shape::Kind::kMesh: {
-      const TriangleMesh mesh = LoadMesh(shape.mesh, shape.mesh_scale);
+      const TriangleMesh& mesh = shape.mesh;
       auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
       std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
       std::vector<fcl::Triangle> triangles;

@@ -13,8 +13,8 @@
 #include <nlopt.hpp>
 
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/pose.h"
-#include "workcell/io/input_error.h"
+#include "workcell/robot/pose.h"
+#include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
 
@@ -39,13 +39,13 @@ struct Variable {
   bool angle = false;
 };
 
-double Yaw(const Eigen::Isometry3d& X) { return hpa::RpyFromRotation(X.linear()).z(); }
+double Yaw(const Eigen::Isometry3d& X) { return robot::RpyFromRotation(X.linear()).z(); }
 
 Eigen::Isometry3d WithYaw(const Eigen::Isometry3d& X, double yaw) {
-  Eigen::Vector3d rpy = hpa::RpyFromRotation(X.linear());
+  Eigen::Vector3d rpy = robot::RpyFromRotation(X.linear());
   rpy.z() = yaw;
   Eigen::Isometry3d out = X;
-  out.linear() = hpa::RotationFromRpy(rpy);
+  out.linear() = robot::RotationFromRpy(rpy);
   return out;
 }
 
@@ -91,28 +91,28 @@ class Problem {
     for (const Polyline& path : scene.paths) {
       for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
     }
-    const std::string& vary = scene.placement.vary;
-    if (vary == "workpiece" || vary == "both") {
+    const Vary vary = scene.placement.vary;
+    if (vary == Vary::kWorkpiece || vary == Vary::kBoth) {
       const Bounds& b = scene.workpiece_bounds;
       Add(Var::kPx, "workpiece.x", b.x, scene.X_WP.translation().x(), false);
       Add(Var::kPy, "workpiece.y", b.y, scene.X_WP.translation().y(), false);
       Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
       Add(Var::kPyaw, "workpiece.yaw", b.yaw, Yaw(scene.X_WP), true);
     }
-    if (vary == "base" || vary == "both") {
+    if (vary == Vary::kBase || vary == Vary::kBoth) {
       const Bounds& b = scene.robot_bounds;
       Add(Var::kBx, "robot.x", b.x, scene.X_WB.translation().x(), false);
       Add(Var::kBy, "robot.y", b.y, scene.X_WB.translation().y(), false);
       Add(Var::kByaw, "robot.yaw", b.yaw, Yaw(scene.X_WB), true);
     }
     if (variables_.empty()) {
-      throw InputError(scene.path + ": placement.vary: " + vary +
+      throw InputError(scene.path + ": placement.vary: " + std::string(ToString(vary)) +
                        ": nothing to vary (give " +
-                       (vary == "base" ? std::string("robot.bounds") : "workpiece.bounds") +
+                       (vary == Vary::kBase ? std::string("robot.bounds") : "workpiece.bounds") +
                        " with min < max for at least one of x, y" +
-                       (vary == "base" ? std::string("") : ", z") + ", yaw)");
+                       (vary == Vary::kBase ? std::string("") : ", z") + ", yaw)");
     }
-    if (scene.placement.objective == "max_index") {
+    if (scene.placement.objective == Objective::kMaxIndex) {
       if (!profiles.grid) {
         throw InputError(scene.path + ": placement.objective: max_index needs the performance "
                          "map, which an hpa.file does not hold: let the scene compute the HPA");
@@ -184,10 +184,10 @@ class Problem {
     } else {
       e.g_clearance = -kPenalty;
     }
-    const std::string& objective = scene_.placement.objective;
-    if (objective == "max_margin") {
+    const Objective objective = scene_.placement.objective;
+    if (objective == Objective::kMaxMargin) {
       e.objective = Finite(-e.min_margin);
-    } else if (objective == "max_index") {
+    } else if (objective == Objective::kMaxIndex) {
       e.objective = Finite(-e.min_index);
     } else {
       double sum = 0.0;
@@ -265,7 +265,7 @@ double Guarded(LocalContext* context, F f) {
   }
 }
 
-double Objective(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+double ObjectiveCallback(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
   auto* c = static_cast<LocalContext*>(data);
   return Guarded(c, [&] { return c->At(u).objective; });
 }
@@ -313,7 +313,7 @@ std::string PlacementResult::BriefReport() const {
     std::snprintf(line, sizeof line,
                   "feasible: %s %.4g, min margin %.1f mm, min clearance %.1f mm (%s), %d "
                   "evaluations, %.2f s",
-                  objective.c_str(), value, 1000 * min_margin, 1000 * min_clearance,
+                  std::string(ToString(objective)).c_str(), value, 1000 * min_margin, 1000 * min_clearance,
                   clearance_pair.empty() ? "no bodies" : clearance_pair.c_str(), evaluations,
                   seconds);
   } else {
@@ -364,7 +364,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(Objective, &context);
+    opt.set_min_objective(ObjectiveCallback, &context);
     opt.add_inequality_constraint(MarginConstraint, &context, kFeasibilityTol);
     if (problem.has_collision()) {
       opt.add_inequality_constraint(ClearanceConstraint, &context, kFeasibilityTol);
@@ -407,9 +407,9 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   const Evaluation& e = chosen->e;
   problem.Poses(chosen->u, &result.X_WP, &result.X_WB);
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
-  result.value = result.objective == "max_margin"  ? e.min_margin
-                 : result.objective == "max_index" ? e.min_index
-                                                   : e.objective;
+  result.value = result.objective == Objective::kMaxMargin  ? e.min_margin
+                 : result.objective == Objective::kMaxIndex ? e.min_index
+                                                            : e.objective;
   result.min_margin = e.min_margin;
   result.min_clearance = problem.has_collision() ? e.clearance : kInf;
   result.clearance_pair = e.pair;

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "workcell/hpa/polygon.h"
 
 namespace workcell::placement {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

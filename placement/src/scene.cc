@@ -1,349 +1,43 @@
 #include "workcell/placement/scene.h"
 
-#include <cmath>
-#include <filesystem>
-
-#include "workcell/hpa/pose.h"
-#include "workcell/hpa/robot_model_loader.h"
-#include "workcell/io/input_error.h"
-#include "workcell/io/yaml_reader.h"
-
 namespace workcell::placement {
-namespace {
 
-namespace fs = std::filesystem;
-using io::YamlReader;
-
-// Scene-relative paths made absolute; the file's existence is checked by its loader.
-std::string Resolve(const std::string& scene, const std::string& relative) {
-  const fs::path p(relative);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::absolute(fs::path(scene)).parent_path() / p).lexically_normal().string();
+std::string_view ToString(Vary vary) {
+  switch (vary) {
+    case Vary::kWorkpiece:
+      return "workpiece";
+    case Vary::kBase:
+      return "base";
+    case Vary::kBoth:
+      break;
+  }
+  return "both";
 }
 
-class SceneReader {
- public:
-  explicit SceneReader(const std::string& path) : in_(path, "scene") {}
-
-  Scene Read() {
-    const YAML::Node& root = in_.root();
-    if (!root.IsMap()) {
-      in_.Fail(root, "", "expected a mapping with keys robot, hpa, workpiece, found " +
-                             YamlReader::Found(root));
-    }
-    in_.RequireMap(root, "", {"units", "robot", "hpa", "workpiece", "obstacles", "placement"});
-    units_ = in_.ReadUnits(root);
-    Scene scene;
-    scene.path = in_.path();
-    ReadRobot(in_.Required(root, "robot", "robot"), &scene);
-    ReadHpa(root["hpa"], &scene);
-    ReadWorkpiece(in_.Required(root, "workpiece", "workpiece"), &scene);
-    if (const YAML::Node obstacles = root["obstacles"]; obstacles.IsDefined()) {
-      if (!obstacles.IsSequence()) {
-        in_.Fail(obstacles, "obstacles", "expected a list, found " + YamlReader::Found(obstacles));
-      }
-      for (std::size_t k = 0; k < obstacles.size(); ++k) {
-        scene.obstacles.push_back(ReadObstacle(obstacles[k], "obstacles[" + std::to_string(k) + "]"));
-      }
-    }
-    if (const YAML::Node placement = root["placement"]; placement.IsDefined()) {
-      ReadPlacement(placement, &scene.placement);
-    }
-    return scene;
+std::optional<Vary> VaryFromString(std::string_view s) {
+  for (Vary v : {Vary::kWorkpiece, Vary::kBase, Vary::kBoth}) {
+    if (s == ToString(v)) return v;
   }
+  return std::nullopt;
+}
 
- private:
-  double Length(const YAML::Node& node, const std::string& key) const {
-    return units_.length * in_.Number(node, key);
+std::string_view ToString(Objective objective) {
+  switch (objective) {
+    case Objective::kMaxMargin:
+      return "max_margin";
+    case Objective::kMaxIndex:
+      return "max_index";
+    case Objective::kMinDisplacement:
+      break;
   }
-  double PositiveLength(const YAML::Node& node, const std::string& key) const {
-    const double v = Length(node, key);
-    if (v <= 0.0) in_.Fail(node, key, "expected a length > 0, found " + YamlReader::Found(node));
-    return v;
+  return "min_displacement";
+}
+
+std::optional<Objective> ObjectiveFromString(std::string_view s) {
+  for (Objective o : {Objective::kMaxMargin, Objective::kMaxIndex, Objective::kMinDisplacement}) {
+    if (s == ToString(o)) return o;
   }
-
-  // {xyz: [..], rpy: [..]} in the scene's units; both optional.
-  Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
-    in_.RequireMap(node, key, {"xyz", "rpy"});
-    Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-    if (node["xyz"].IsDefined()) xyz = in_.Vector3(node["xyz"], key + ".xyz", units_.length);
-    if (node["rpy"].IsDefined()) rpy = in_.Vector3(node["rpy"], key + ".rpy", units_.angle);
-    return hpa::PoseFromXyzRpy(xyz, rpy);
-  }
-
-  std::optional<std::pair<double, double>> Range(const YAML::Node& node, const std::string& key,
-                                                 double scale) const {
-    const std::vector<double> v = in_.Numbers(node, key, 2, scale);
-    if (v[0] > v[1]) {
-      in_.Fail(node, key, "expected [min, max] with min <= max, found " + node[0].Scalar() + " > " +
-                              node[1].Scalar());
-    }
-    return std::make_pair(v[0], v[1]);
-  }
-
-  Bounds ReadBounds(const YAML::Node& node, const std::string& key,
-                    std::initializer_list<const char*> allowed) const {
-    in_.RequireMap(node, key, allowed);
-    Bounds b;
-    if (node["x"].IsDefined()) b.x = Range(node["x"], key + ".x", units_.length);
-    if (node["y"].IsDefined()) b.y = Range(node["y"], key + ".y", units_.length);
-    if (node["z"].IsDefined()) b.z = Range(node["z"], key + ".z", units_.length);
-    if (node["yaw"].IsDefined()) b.yaw = Range(node["yaw"], key + ".yaw", units_.angle);
-    return b;
-  }
-
-  // A shape given by one of box: [x, y, z], cylinder: {radius, height}, mesh: FILE.
-  Shape ReadShape(const YAML::Node& node, const std::string& key) const {
-    Shape shape;
-    int kinds = 0;
-    if (const YAML::Node box = node["box"]; box.IsDefined()) {
-      ++kinds;
-      shape.kind = Shape::Kind::kBox;
-      const std::vector<double> v = in_.Numbers(box, key + ".box", 3, units_.length);
-      for (int k = 0; k < 3; ++k) {
-        if (v[k] <= 0.0) in_.Fail(box, key + ".box", "expected three edge lengths > 0");
-        shape.box_size[k] = v[k];
-      }
-    }
-    if (const YAML::Node cylinder = node["cylinder"]; cylinder.IsDefined()) {
-      ++kinds;
-      shape.kind = Shape::Kind::kCylinder;
-      in_.RequireMap(cylinder, key + ".cylinder", {"radius", "height"});
-      shape.radius = PositiveLength(in_.Required(cylinder, "radius", key + ".cylinder.radius"),
-                                    key + ".cylinder.radius");
-      shape.height = PositiveLength(in_.Required(cylinder, "height", key + ".cylinder.height"),
-                                    key + ".cylinder.height");
-    }
-    if (const YAML::Node mesh = node["mesh"]; mesh.IsDefined()) {
-      ++kinds;
-      shape.kind = Shape::Kind::kMesh;
-      shape.mesh = Resolve(in_.path(), in_.Text(mesh, key + ".mesh"));
-      shape.mesh_scale = units_.length;
-      if (!fs::is_regular_file(shape.mesh)) {
-        in_.Fail(mesh, key + ".mesh", "cannot open mesh file " + shape.mesh);
-      }
-    }
-    if (kinds != 1) {
-      in_.Fail(node, key, "expected exactly one of box, cylinder, mesh, found " +
-                              std::to_string(kinds));
-    }
-    return shape;
-  }
-
-  void ReadRobot(const YAML::Node& node, Scene* scene) const {
-    in_.RequireMap(node, "robot", {"model", "base", "footprint", "bounds", "base_link",
-                                   "tip_link", "package_path"});
-    const YAML::Node model = in_.Required(node, "model", "robot.model");
-    scene->model_path = Resolve(in_.path(), in_.Text(model, "robot.model"));
-    // URDF robots: which links bound the chain, and where package:// folders are.
-    hpa::ModelLoadOptions load;
-    if (node["base_link"].IsDefined()) load.base_link = in_.Text(node["base_link"], "robot.base_link");
-    if (node["tip_link"].IsDefined()) load.tip_link = in_.Text(node["tip_link"], "robot.tip_link");
-    if (const YAML::Node packages = node["package_path"]; packages.IsDefined()) {
-      if (packages.IsSequence()) {
-        for (std::size_t k = 0; k < packages.size(); ++k) {
-          load.package_paths.push_back(Resolve(
-              in_.path(), in_.Text(packages[k], "robot.package_path[" + std::to_string(k) + "]")));
-        }
-      } else {
-        load.package_paths.push_back(Resolve(in_.path(), in_.Text(packages, "robot.package_path")));
-      }
-    }
-    scene->model_options = load;
-    try {
-      scene->robot = hpa::LoadRobotModel(scene->model_path, load);
-    } catch (const InputError& e) {
-      in_.Fail(model, "robot.model", e.what());
-    }
-    hpa::RequireSixJoints(scene->robot);
-    if (node["base"].IsDefined()) scene->X_WB = Pose(node["base"], "robot.base");
-    if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
-      in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});
-      scene->footprint = ReadShape(footprint, "robot.footprint");
-      Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-      if (footprint["xyz"].IsDefined()) {
-        xyz = in_.Vector3(footprint["xyz"], "robot.footprint.xyz", units_.length);
-      }
-      if (footprint["rpy"].IsDefined()) {
-        rpy = in_.Vector3(footprint["rpy"], "robot.footprint.rpy", units_.angle);
-      }
-      scene->X_BF = hpa::PoseFromXyzRpy(xyz, rpy);
-    }
-    if (node["bounds"].IsDefined()) {
-      scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
-    }
-    // Without a footprint a URDF robot brings its base link's collision mesh.
-    if (scene->footprint.kind == Shape::Kind::kNone && !scene->robot.base_meshes.empty()) {
-      const hpa::LinkMesh& mesh = scene->robot.base_meshes.front();
-      scene->footprint.kind = Shape::Kind::kMesh;
-      scene->footprint.mesh = mesh.file;
-      scene->footprint.mesh_scale = mesh.scale.x();
-      scene->X_BF = mesh.X_LM;
-    }
-  }
-
-  void ReadHpa(const YAML::Node& node, Scene* scene) const {
-    SceneHpa& h = scene->hpa;
-    if (!node.IsDefined()) return;  // defaults: computed, threshold 0.5
-    in_.RequireMap(node, "hpa", {"file", "threshold", "threshold_mode", "samples", "cell", "lists",
-                                 "seed", "index", "fit"});
-    if (node["threshold"].IsDefined()) h.threshold = in_.Number(node["threshold"], "hpa.threshold");
-    if (node["file"].IsDefined()) {
-      h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
-      for (const char* computed : {"samples", "cell", "lists", "seed", "index", "fit",
-                                   "threshold_mode"}) {
-        if (node[computed].IsDefined()) {
-          in_.Fail(node[computed], std::string("hpa.") + computed,
-                   "applies to a computed HPA, not to one read from hpa.file");
-        }
-      }
-      return;
-    }
-    hpa::HpaOptions& o = h.options;
-    if (node["samples"].IsDefined()) {
-      const double samples = in_.Number(node["samples"], "hpa.samples");
-      if (samples < 1 || samples != std::floor(samples) || samples > 1e12) {
-        in_.Fail(node["samples"], "hpa.samples", "expected a whole number >= 1, found " +
-                                                     YamlReader::Found(node["samples"]));
-      }
-      o.samples = static_cast<std::int64_t>(samples);
-    }
-    if (node["cell"].IsDefined()) o.cell = PositiveLength(node["cell"], "hpa.cell");
-    if (node["lists"].IsDefined()) {
-      const double lists = in_.Number(node["lists"], "hpa.lists");
-      if (lists < 1 || lists != std::floor(lists) || lists > 1e6) {
-        in_.Fail(node["lists"], "hpa.lists", "expected a whole number >= 1, found " +
-                                                 YamlReader::Found(node["lists"]));
-      }
-      o.lists = static_cast<int>(lists);
-    }
-    if (node["seed"].IsDefined()) {
-      const double seed = in_.Number(node["seed"], "hpa.seed");
-      if (seed < 0 || seed != std::floor(seed) || seed > 9e15) {
-        in_.Fail(node["seed"], "hpa.seed", "expected a whole number >= 0, found " +
-                                               YamlReader::Found(node["seed"]));
-      }
-      o.seed = static_cast<std::uint64_t>(seed);
-    }
-    if (node["index"].IsDefined()) {
-      const auto index = hpa::PerformanceIndexFromString(in_.Text(node["index"], "hpa.index"));
-      if (!index) {
-        in_.Fail(node["index"], "hpa.index", "expected yoshikawa, inverse_condition or "
-                                             "min_singular, found " + YamlReader::Found(node["index"]));
-      }
-      o.index = *index;
-    }
-    if (node["fit"].IsDefined()) {
-      const auto fit = hpa::LineFitFromString(in_.Text(node["fit"], "hpa.fit"));
-      if (!fit) {
-        in_.Fail(node["fit"], "hpa.fit", "expected tls or ols, found " +
-                                             YamlReader::Found(node["fit"]));
-      }
-      o.fit = *fit;
-    }
-    if (node["threshold_mode"].IsDefined()) {
-      const auto mode =
-          hpa::ThresholdModeFromString(in_.Text(node["threshold_mode"], "hpa.threshold_mode"));
-      if (!mode) {
-        in_.Fail(node["threshold_mode"], "hpa.threshold_mode",
-                 "expected relative or absolute, found " +
-                     YamlReader::Found(node["threshold_mode"]));
-      }
-      o.threshold_mode = *mode;
-    }
-    o.thresholds = {h.threshold};
-    std::string error;
-    if (!o.IsValid(&error)) in_.Fail(node, "hpa", error);
-  }
-
-  void ReadWorkpiece(const YAML::Node& node, Scene* scene) const {
-    in_.RequireMap(node, "workpiece", {"mesh", "paths", "pose", "bounds"});
-    if (node["mesh"].IsDefined()) scene->workpiece_mesh = ReadShape(node, "workpiece");
-    const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
-    if (!paths.IsSequence() || paths.size() == 0) {
-      in_.Fail(paths, "workpiece.paths", "expected a non-empty list of {file: ...}, found " +
-                                             YamlReader::Found(paths));
-    }
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-      const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file"});
-      const YAML::Node file = in_.Required(paths[k], "file", key + ".file");
-      const std::string written = in_.Text(file, key + ".file");
-      const std::string resolved = Resolve(in_.path(), written);
-      if (!fs::is_regular_file(resolved)) {
-        in_.Fail(file, key + ".file", "cannot open path file " + resolved);
-      }
-      scene->path_files.push_back(resolved);
-      std::vector<Polyline> loaded;
-      try {
-        loaded = LoadPaths(resolved, units_.length);
-      } catch (const InputError& e) {
-        in_.Fail(file, key + ".file", e.what());
-      }
-      for (Polyline& polyline : loaded) {
-        // Named as the scene file writes the path, not by the absolute path it resolved to.
-        if (polyline.name.rfind(resolved, 0) == 0) {
-          polyline.name = written + polyline.name.substr(resolved.size());
-        }
-        scene->paths.push_back(std::move(polyline));
-      }
-    }
-    if (node["pose"].IsDefined()) scene->X_WP = Pose(node["pose"], "workpiece.pose");
-    if (node["bounds"].IsDefined()) {
-      scene->workpiece_bounds = ReadBounds(node["bounds"], "workpiece.bounds", {"x", "y", "z", "yaw"});
-    }
-  }
-
-  Obstacle ReadObstacle(const YAML::Node& node, const std::string& key) const {
-    in_.RequireMap(node, key, {"name", "box", "cylinder", "mesh", "pose"});
-    Obstacle obstacle;
-    obstacle.name = node["name"].IsDefined() ? in_.Text(node["name"], key + ".name") : key;
-    obstacle.shape = ReadShape(node, key);
-    if (node["pose"].IsDefined()) obstacle.X_WO = Pose(node["pose"], key + ".pose");
-    return obstacle;
-  }
-
-  void ReadPlacement(const YAML::Node& node, PlacementSettings* p) const {
-    in_.RequireMap(node, "placement", {"vary", "margin", "clearance", "objective", "seed"});
-    if (node["seed"].IsDefined()) {
-      const double seed = in_.Number(node["seed"], "placement.seed");
-      if (seed < 0 || seed != std::floor(seed) || seed > 9e15) {
-        in_.Fail(node["seed"], "placement.seed", "expected a whole number >= 0, found " +
-                                                     YamlReader::Found(node["seed"]));
-      }
-      p->seed = static_cast<std::uint64_t>(seed);
-    }
-    if (node["vary"].IsDefined()) {
-      p->vary = in_.Text(node["vary"], "placement.vary");
-      if (p->vary != "workpiece" && p->vary != "base" && p->vary != "both") {
-        in_.Fail(node["vary"], "placement.vary",
-                 "expected workpiece, base or both, found '" + p->vary + "'");
-      }
-    }
-    if (node["margin"].IsDefined()) p->margin = Length(node["margin"], "placement.margin");
-    if (node["clearance"].IsDefined()) {
-      p->clearance = Length(node["clearance"], "placement.clearance");
-      if (p->clearance < 0.0) {
-        in_.Fail(node["clearance"], "placement.clearance", "expected a length >= 0");
-      }
-    }
-    if (node["objective"].IsDefined()) {
-      p->objective = in_.Text(node["objective"], "placement.objective");
-      if (p->objective != "max_margin" && p->objective != "max_index" &&
-          p->objective != "min_displacement") {
-        in_.Fail(node["objective"], "placement.objective",
-                 "expected max_margin, max_index or min_displacement, found '" + p->objective +
-                     "'");
-      }
-    }
-  }
-
-  YamlReader in_;
-  io::Units units_;
-};
-
-}  // namespace
-
-Scene LoadScene(const std::string& path) { return SceneReader(path).Read(); }
+  return std::nullopt;
+}
 
 }  // namespace workcell::placement

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
@@ -17,7 +18,7 @@ namespace workcell::hpa {
 namespace {
 
 const double kTol = 1e-12;
-const double kPi = 3.14159265358979323846;
+const double kPi = std::numbers::pi;
 
 // Flags the cells whose centres satisfy `inside`.
 Occupancy MakeOccupancy(int n_r, int n_z, double cell, double r0, double z0,

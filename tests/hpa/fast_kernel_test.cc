@@ -5,14 +5,15 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/hpa_output.h"
-#include "workcell/io/input_error.h"
-#include "workcell/hpa/pose.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/common/input_error.h"
+#include "workcell/robot/pose.h"
+#include "workcell/io/model_file.h"
 #include "workcell/hpa/sampler.h"
 
 namespace workcell::hpa {
@@ -28,19 +29,19 @@ struct Worst {
 
 // Largest deviations of the fast kernel from the reference kernel over `n` samples. The fast
 // kernel's points are in the HPA frame H: the reference points are taken there, p_H = X_HB p_BT.
-Worst CompareKernels(const RobotModel& model, std::uint64_t seed, std::uint64_t first, int n) {
-  const FastKernel fast(model, PerformanceIndex::kYoshikawa);
+Worst CompareKernels(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t first, int n) {
+  const FastKernel fast(model, robot::PerformanceIndex::kYoshikawa);
   const Eigen::Isometry3d X_HB = HpaFrame(model).inverse();
   SampleBlock block;
-  KinematicsData data;
-  JointVector q;
+  robot::KinematicsData data;
+  robot::JointVector q;
   Worst worst;
   for (int begin = 0; begin < n; begin += kFastBlock) {
     const int count = std::min(kFastBlock, n - begin);
     fast.Evaluate(seed, first + begin, count, &block);
     for (int l = 0; l < count; ++l) {
       SampleJoints(model, seed, first + begin + l, &q);
-      const SamplePoint ref = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data);
+      const SamplePoint ref = EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data);
       const Eigen::Vector3d p(block.x[l], block.y[l], block.z[l]);
       worst.position = std::max(worst.position, (p - X_HB * ref.p_BT).norm());
       // Relative to the index, floored at 1e-6 m^3 (about 1e-6 of these arms' largest index):
@@ -55,7 +56,7 @@ Worst CompareKernels(const RobotModel& model, std::uint64_t seed, std::uint64_t 
 
 TEST(FastKernelTest, MatchesTheReferenceKernelOnEveryShippedModel) {
   for (const std::string& path : test::ShippedModels()) {
-    const RobotModel model = LoadRobotModel(path);
+    const robot::RobotModel model = LoadRobotModel(path);
     const Worst worst = CompareKernels(model, 1, 1000, 20000);
     EXPECT_LT(worst.position, kPositionTol) << path;
     EXPECT_LT(worst.index, kIndexRelTol) << path;
@@ -63,8 +64,8 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnEveryShippedModel) {
 }
 
 TEST(FastKernelTest, MatchesWithAToolAndWithCountersBeyond32Bits) {
-  RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-  model.X_FT = PoseFromXyzRpy({0.03, -0.05, 0.21}, {0.2, 0.4, -1.0});
+  robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  model.X_FT = robot::PoseFromXyzRpy({0.03, -0.05, 0.21}, {0.2, 0.4, -1.0});
   const Worst worst = CompareKernels(model, 0xfeedbeef12345678ull, (1ull << 32) - 100, 5000);
   EXPECT_LT(worst.position, kPositionTol);
   EXPECT_LT(worst.index, kIndexRelTol);
@@ -75,19 +76,19 @@ TEST(FastKernelTest, MatchesOnRandomChainsWithArbitraryAxes) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> len(-0.4, 0.4), ang(-3.0, 3.0);
   for (int trial = 0; trial < 20; ++trial) {
-    RobotModel model;
+    robot::RobotModel model;
     model.name = "random";
     model.joints.resize(6);
-    for (RevoluteJoint& joint : model.joints) {
-      joint.X_PJ = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    for (robot::RevoluteJoint& joint : model.joints) {
+      joint.X_PJ = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
       joint.axis_J = Eigen::Vector3d(len(rng), len(rng), len(rng)).normalized();
       joint.offset = ang(rng);
       joint.q_min = -std::abs(ang(rng)) - 0.1;
       joint.q_max = std::abs(ang(rng)) + 0.1;
     }
-    model.X_NF = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
-    model.X_FT = PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
-    EXPECT_FALSE(FastKernel(model, PerformanceIndex::kYoshikawa).spherical_wrist());
+    model.X_NF = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    model.X_FT = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    EXPECT_FALSE(FastKernel(model, robot::PerformanceIndex::kYoshikawa).spherical_wrist());
     const Worst worst = CompareKernels(model, 7 + trial, 0, 2000);
     EXPECT_LT(worst.position, kPositionTol) << "trial " << trial;
     EXPECT_LT(worst.index, kIndexRelTol) << "trial " << trial;
@@ -104,14 +105,14 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
   for (const auto& [file, spherical] : {std::pair{"/kuka_kr16_2/urdf/kr16_2.urdf", true},
                                         std::pair{"/abb_irb2400/urdf/irb2400.urdf", true},
                                         std::pair{"/motoman_mh12/urdf/mh12.urdf", true}}) {
-    const RobotModel model = LoadRobotModel(robots + file);
+    const robot::RobotModel model = LoadRobotModel(robots + file);
     const Worst worst = CompareKernels(model, 3, 500, 20000);
     EXPECT_LT(worst.position, kPositionTol) << file;
     EXPECT_LT(worst.index, kIndexRelTol) << file;
-    EXPECT_EQ(FastKernel(model, PerformanceIndex::kYoshikawa).spherical_wrist(), spherical) << file;
+    EXPECT_EQ(FastKernel(model, robot::PerformanceIndex::kYoshikawa).spherical_wrist(), spherical) << file;
     // And the wrist-centre form agrees with the general determinant at joint 6's origin.
-    const FastKernel special(model, PerformanceIndex::kYoshikawa);
-    const FastKernel general(model, PerformanceIndex::kYoshikawa, false);
+    const FastKernel special(model, robot::PerformanceIndex::kYoshikawa);
+    const FastKernel general(model, robot::PerformanceIndex::kYoshikawa, false);
     SampleBlock a, b;
     for (std::uint64_t first = 0; first < 4096; first += kFastBlock) {
       special.Evaluate(3, first, kFastBlock, &a);
@@ -126,16 +127,16 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
 TEST(FastKernelTest, WorksInTheHpaFrame) {
   // The MH12 with its base frame turned upside down and moved sideways off joint 1's axis:
   // joint 1 turns about -z_B, so H is not B, and in H the samples are the original's in B.
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-  RobotModel turned = model;
-  const Eigen::Isometry3d X_BB0 = PoseFromXyzRpy({0.3, -0.2, 0.0}, {3.14159265358979323846, 0, 0});
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  robot::RobotModel turned = model;
+  const Eigen::Isometry3d X_BB0 = robot::PoseFromXyzRpy({0.3, -0.2, 0.0}, {std::numbers::pi, 0, 0});
   turned.joints[0].X_PJ = X_BB0 * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(turned);
   EXPECT_GT((X_BH.matrix() - Eigen::Matrix4d::Identity()).norm(), 1.0);
   EXPECT_LT(CompareKernels(turned, 5, 0, 5000).position, kPositionTol);
   SampleBlock original, in_h;
-  FastKernel(model, PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &original);
-  FastKernel(turned, PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &in_h);
+  FastKernel(model, robot::PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &original);
+  FastKernel(turned, robot::PerformanceIndex::kYoshikawa).Evaluate(9, 0, kFastBlock, &in_h);
   for (int l = 0; l < kFastBlock; ++l) {
     EXPECT_NEAR(in_h.x[l], original.x[l], 1e-12);
     EXPECT_NEAR(in_h.y[l], original.y[l], 1e-12);
@@ -146,7 +147,7 @@ TEST(FastKernelTest, WorksInTheHpaFrame) {
 
 TEST(FastKernelTest, DetectsSphericalWrists) {
   auto spherical = [](const char* file) {
-    return FastKernel(LoadRobotModel(test::SourcePath(file)), PerformanceIndex::kYoshikawa)
+    return FastKernel(LoadRobotModel(test::SourcePath(file)), robot::PerformanceIndex::kYoshikawa)
         .spherical_wrist();
   };
   EXPECT_TRUE(spherical("models/motoman_mh12.yaml"));
@@ -159,9 +160,9 @@ TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
   // The one-minor form is a special path: it must give what the 10-minor expansion gives.
   for (const char* file : {"models/motoman_mh12.yaml", "models/puma560.yaml",
                            "models/abb_irb2400.yaml"}) {
-    const RobotModel model = LoadRobotModel(test::SourcePath(file));
-    const FastKernel special(model, PerformanceIndex::kYoshikawa);
-    const FastKernel general(model, PerformanceIndex::kYoshikawa, false);
+    const robot::RobotModel model = LoadRobotModel(test::SourcePath(file));
+    const FastKernel special(model, robot::PerformanceIndex::kYoshikawa);
+    const FastKernel general(model, robot::PerformanceIndex::kYoshikawa, false);
     ASSERT_TRUE(special.spherical_wrist()) << file;
     ASSERT_FALSE(general.spherical_wrist()) << file;
     SampleBlock a, b;
@@ -180,15 +181,15 @@ TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
 }
 
 TEST(FastKernelTest, RejectsWhatItCannotCompute) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
-  EXPECT_THROW(FastKernel(model, PerformanceIndex::kMinSingular), InputError);
-  RobotModel five = model;
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  EXPECT_THROW(FastKernel(model, robot::PerformanceIndex::kMinSingular), InputError);
+  robot::RobotModel five = model;
   five.joints.pop_back();
-  EXPECT_THROW(FastKernel(five, PerformanceIndex::kYoshikawa), InputError);
+  EXPECT_THROW(FastKernel(five, robot::PerformanceIndex::kYoshikawa), InputError);
 }
 
 TEST(FastKernelTest, HpaWithEitherKernelAgrees) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/ur5.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/ur5.yaml"));
   HpaOptions options;
   options.samples = 100000;
   options.cell = 0.02;
@@ -205,7 +206,7 @@ TEST(FastKernelTest, HpaWithEitherKernelAgrees) {
   }
   // An index the fast kernel does not compute falls back to the reference kernel.
   options.kernel = SamplingKernel::kFast;
-  options.index = PerformanceIndex::kInverseCondition;
+  options.index = robot::PerformanceIndex::kInverseCondition;
   EXPECT_EQ(ComputeHpa(model, options).options.kernel, SamplingKernel::kReference);
 }
 

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::hpa {
 namespace {

@@ -7,11 +7,11 @@
 
 #include "test_models.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/hpa_output.h"
+#include "workcell/io/hpa_outputs.h"
 #include "workcell/hpa/sampler.h"
-#include "workcell/io/input_error.h"
-#include "workcell/hpa/pose.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/common/input_error.h"
+#include "workcell/robot/pose.h"
+#include "workcell/io/model_file.h"
 
 namespace workcell::hpa {
 namespace {
@@ -27,7 +27,7 @@ HpaOptions SmallRun() {
 }
 
 TEST(HpaTest, SameBytesForAnyThreadCount) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.threads = 1;
   const std::string one = HpaJson(ComputeHpa(model, options));
@@ -42,7 +42,7 @@ TEST(HpaTest, SameBytesForAnyThreadCount) {
 }
 
 TEST(HpaTest, ThresholdsShareOnePassAndNest) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   const HpaResult result = ComputeHpa(model, SmallRun());
   ASSERT_EQ(result.profiles.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -64,16 +64,16 @@ TEST(HpaTest, ThresholdsShareOnePassAndNest) {
 
 TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
   // N of Eq. 8, counted here sample by sample with the reference kernel.
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.samples = 30000;
-  KinematicsData data;
-  JointVector q;
+  robot::KinematicsData data;
+  robot::JointVector q;
   std::vector<double> w(options.samples);
   double w_max = 0.0;
   for (std::int64_t k = 0; k < options.samples; ++k) {
     SampleJoints(model, options.seed, static_cast<std::uint64_t>(k), &q);
-    w[k] = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data).index;
+    w[k] = EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data).index;
     w_max = std::max(w_max, w[k]);
   }
   for (SamplingKernel kernel : {SamplingKernel::kFast, SamplingKernel::kReference}) {
@@ -97,7 +97,7 @@ TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
 }
 
 TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.thresholds = {1.0};  // w > index_max holds for no sample
   const HpaResult result = ComputeHpa(model, options);
@@ -109,7 +109,7 @@ TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
 }
 
 TEST(HpaTest, AbsoluteThresholdIsInIndexUnits) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.threshold_mode = ThresholdMode::kAbsolute;
   options.thresholds = {0.25};
@@ -147,7 +147,7 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
 }
 
 TEST(HpaTest, RequiresASixJointArm) {
-  RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   model.joints.pop_back();
   try {
     ComputeHpa(model, SmallRun());
@@ -158,7 +158,7 @@ TEST(HpaTest, RequiresASixJointArm) {
 }
 
 TEST(HpaTest, ReachBoundsEverySample) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
   HpaOptions options = SmallRun();
   const HpaResult result = ComputeHpa(model, options);
   EXPECT_EQ(result.grid.dropped(), 0u);
@@ -170,9 +170,9 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
   // The MH12 with its base frame turned upside down and moved sideways: joint 1 turns about -z_B
   // off B's origin. The HPA is taken in H (on joint 1's axis, z along it), so it is the original
   // model's, with either kernel; hpa.json says where H is.
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-  RobotModel turned = model;
-  turned.joints[0].X_PJ = PoseFromXyzRpy({0.3, -0.2, 0}, {M_PI, 0, 0}) * model.joints[0].X_PJ;
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  robot::RobotModel turned = model;
+  turned.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0}, {M_PI, 0, 0}) * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(turned);
   EXPECT_TRUE(X_BH.translation().isApprox(Eigen::Vector3d(0.3, -0.2, 0), 1e-12));
   EXPECT_TRUE((X_BH.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ()));

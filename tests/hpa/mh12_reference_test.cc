@@ -13,18 +13,19 @@
 #include <optional>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/kinematics.h"
-#include "workcell/hpa/performance_index.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
 #include "workcell/hpa/polygon.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/model_file.h"
 
 namespace workcell::hpa {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
 // Table 1 in metres and radians.
@@ -86,21 +87,21 @@ struct Mh12 {
 
 TEST(Mh12ReferenceTest, ClosedFormAgreesWithTheLibrarysKinematics) {
   // Guards the reference itself: its wrist position and index equal FK and |det J|.
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   const Mh12 ref;
-  KinematicsData data;
-  Jacobian J;
+  robot::KinematicsData data;
+  robot::Jacobian J;
   for (double q2 = ref.q2_min; q2 <= ref.q2_max; q2 += 7 * kDeg) {
     for (double q3 = ref.q3_min; q3 <= ref.q3_max; q3 += 11 * kDeg) {
-      JointVector q(6);
+      robot::JointVector q(6);
       q << 0, q2, q3, 0.3, 90 * kDeg, -0.4;
-      ForwardKinematics(model, q, &data);
-      GeometricJacobian(model, data, &J);
+      robot::ForwardKinematics(model, q, &data);
+      robot::GeometricJacobian(model, data, &J);
       const Eigen::Vector2d p = ref.Wrist(q2, q3);
       EXPECT_NEAR(data.X_BT.translation().x(), p.x(), 1e-12);
       EXPECT_NEAR(data.X_BT.translation().y(), 0.0, 1e-12);
       EXPECT_NEAR(data.X_BT.translation().z(), p.y(), 1e-12);
-      EXPECT_NEAR(EvaluateIndex(PerformanceIndex::kYoshikawa, J), ref.Index(p, ref.Elbow(q2)),
+      EXPECT_NEAR(robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J), ref.Index(p, ref.Elbow(q2)),
                   1e-12);
       // The inverse solution finds at least this configuration's index.
       EXPECT_GE(ref.BestIndexAt(p), ref.Index(p, ref.Elbow(q2)) - 1e-9);
@@ -131,7 +132,7 @@ double TrueIndexMax(const Mh12& ref) {
 // The paper's example as `workcell hpa models/motoman_mh12.yaml --samples 5000000 --threshold
 // 0.5,0.6,0.7 --cell 0.01 --lists 100 --seed 1` runs it.
 TEST(Mh12ReferenceTest, PaperExampleMatchesTheTrueRegion) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options;
   options.samples = 5'000'000;
   options.thresholds = {0.5, 0.6, 0.7};

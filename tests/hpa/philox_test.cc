@@ -1,4 +1,4 @@
-#include "workcell/hpa/philox.h"
+#include "philox.h"
 
 #include <cmath>
 

@@ -5,14 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "test_models.h"
-#include "workcell/hpa/robot_model_loader.h"
+#include "workcell/io/model_file.h"
 
 namespace workcell::hpa {
 namespace {
 
 TEST(SamplerTest, JointOneIsZeroAndTheOthersWithinTheirLimits) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-  JointVector q;
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  robot::JointVector q;
   for (std::uint64_t k = 0; k < 20000; ++k) {
     SampleJoints(model, 1, k, &q);
     ASSERT_EQ(q.size(), 6);
@@ -25,10 +25,10 @@ TEST(SamplerTest, JointOneIsZeroAndTheOthersWithinTheirLimits) {
 }
 
 TEST(SamplerTest, EachJointIsUniformOverItsRange) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   const int n = 100000;
   std::vector<double> mean(6, 0.0);
-  JointVector q;
+  robot::JointVector q;
   for (int k = 0; k < n; ++k) {
     SampleJoints(model, 9, k, &q);
     for (int l = 0; l < 6; ++l) mean[l] += q[l] / n;
@@ -41,8 +41,8 @@ TEST(SamplerTest, EachJointIsUniformOverItsRange) {
 }
 
 TEST(SamplerTest, SampleIsAPureFunctionOfSeedAndIndex) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
-  JointVector a, b, c;
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  robot::JointVector a, b, c;
   SampleJoints(model, 5, 123456789, &a);
   for (std::uint64_t k = 0; k < 100; ++k) SampleJoints(model, 5, k, &c);  // unrelated draws
   SampleJoints(model, 5, 123456789, &b);
@@ -57,16 +57,16 @@ TEST(SamplerTest, SampleIsAPureFunctionOfSeedAndIndex) {
 }
 
 TEST(SamplerTest, ReferenceKernelIsFkPlusJacobianIndex) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
-  KinematicsData data, check;
-  JointVector q;
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  robot::KinematicsData data, check;
+  robot::JointVector q;
   SampleJoints(model, 3, 17, &q);
-  const SamplePoint s = EvaluateSample(model, PerformanceIndex::kYoshikawa, q, &data);
-  ForwardKinematics(model, q, &check);
-  Jacobian J;
-  GeometricJacobian(model, check, &J);
+  const SamplePoint s = EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data);
+  robot::ForwardKinematics(model, q, &check);
+  robot::Jacobian J;
+  robot::GeometricJacobian(model, check, &J);
   EXPECT_EQ(s.p_BT, check.X_BT.translation());
-  EXPECT_EQ(s.index, EvaluateIndex(PerformanceIndex::kYoshikawa, J));
+  EXPECT_EQ(s.index, robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J));
   EXPECT_GT(s.index, 0.0);
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/grid.h"
@@ -16,7 +17,7 @@ namespace workcell::hpa {
 namespace {
 
 const double kTol = 1e-12;
-const double kPi = 3.14159265358979323846;
+const double kPi = std::numbers::pi;
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();

@@ -5,18 +5,19 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/hpa_output.h"
-#include "workcell/hpa/pose.h"
-#include "workcell/hpa/robot_model_loader.h"
-#include "workcell/io/input_error.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/robot/pose.h"
+#include "workcell/io/model_file.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::placement {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
 // Probe points given in the base frame B by azimuth (deg), r and z (m), with what the MH12's
@@ -45,8 +46,8 @@ class CheckTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // Rotated and offset frames: the probes are written in P, so the check must undo both.
-    X_WB_ = hpa::PoseFromXyzRpy({0.5, 0.2, 0.45}, {0, 0, 90 * kDeg});
-    X_WP_ = hpa::PoseFromXyzRpy({1.2, -0.3, 0.6}, {10 * kDeg, 20 * kDeg, 30 * kDeg});
+    X_WB_ = robot::PoseFromXyzRpy({0.5, 0.2, 0.45}, {0, 0, 90 * kDeg});
+    X_WP_ = robot::PoseFromXyzRpy({1.2, -0.3, 0.6}, {10 * kDeg, 20 * kDeg, 30 * kDeg});
     std::string paths;
     for (const Probe& probe : kProbes) {
       const Eigen::Vector3d p_H(probe.r * std::cos(probe.azimuth_deg * kDeg),
@@ -59,8 +60,8 @@ class CheckTest : public ::testing::Test {
       }
       paths += "    - {file: " + std::string(probe.name) + ".csv}\n";
     }
-    const Eigen::Vector3d rpy_B = hpa::RpyFromRotation(X_WB_.linear()) / kDeg;
-    const Eigen::Vector3d rpy_P = hpa::RpyFromRotation(X_WP_.linear()) / kDeg;
+    const Eigen::Vector3d rpy_B = robot::RpyFromRotation(X_WB_.linear()) / kDeg;
+    const Eigen::Vector3d rpy_P = robot::RpyFromRotation(X_WP_.linear()) / kDeg;
     std::ofstream(dir_ / "scene.yaml")
         << "robot:\n  model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml\n"
         << "  base: {xyz: [0.5, 0.2, 0.45], rpy: [" << rpy_B.x() << ", " << rpy_B.y() << ", "
@@ -123,7 +124,7 @@ TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
 }
 
 TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
-  const hpa::RobotModel model =
+  const robot::RobotModel model =
       hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
   hpa::HpaOptions options;
   options.samples = 400000;
@@ -173,7 +174,7 @@ TEST(SceneRegionTest, AJointOneAboutMinusZTurnsTheArmTheOtherWay) {
   // [0, 90] deg: the arm reaches azimuths [-90, 0] deg.
   Scene scene;
   scene.robot = hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
-  scene.robot.joints[0].X_PJ = hpa::PoseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+  scene.robot.joints[0].X_PJ = robot::PoseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
   scene.robot.joints[0].q_min = 0.0;
   scene.robot.joints[0].q_max = 90 * kDeg;
   EXPECT_TRUE(hpa::HpaFrame(scene.robot).matrix().isIdentity(0));

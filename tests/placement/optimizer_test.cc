@@ -7,12 +7,13 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/io/input_error.h"
+#include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
-#include "workcell/placement/mesh.h"
-#include "workcell/placement/placement_output.h"
+#include "workcell/io/mesh_file.h"
+#include "workcell/io/placement_outputs.h"
 
 namespace workcell::placement {
 namespace {
@@ -62,7 +63,7 @@ TriangleMesh CylinderMesh(double radius, double height) {
   const int n = 360;
   for (int side = 0; side < 2; ++side) {
     for (int k = 0; k < n; ++k) {
-      const double a = 2 * 3.14159265358979323846 * k / n;
+      const double a = 2 * std::numbers::pi * k / n;
       m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), (side - 0.5) * height);
     }
   }

@@ -4,11 +4,12 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 namespace workcell::placement {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 const double kTol = 1e-12;
 

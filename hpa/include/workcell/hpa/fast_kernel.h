@@ -3,11 +3,15 @@
 #include <array>
 #include <cstdint>
 
-#include "workcell/hpa/fast_kernel_constants.h"
-#include "workcell/hpa/performance_index.h"
-#include "workcell/hpa/robot_model.h"
+#include <memory>
+
+#include "workcell/hpa/sample_block.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::hpa {
+
+struct FastKernelConstants;  // fast_kernel_constants.h, private
 
 /// The fast sampling kernel: the same samples as SampleJoints + EvaluateSample (Eq. 4, 5, 3, 2),
 /// computed a block at a time with every lane in SIMD registers, with the reference points in
@@ -31,10 +35,14 @@ class FastKernel {
   /// @throws InputError unless the model has 6 joints and `index` is Yoshikawa.
   /// `allow_spherical_wrist` false forces the general 10-minor determinant even where the wrist
   /// is spherical, so that tests can hold the special form to the general one.
-  FastKernel(const RobotModel& model, PerformanceIndex index, bool allow_spherical_wrist = true);
+  FastKernel(const robot::RobotModel& model, robot::PerformanceIndex index, bool allow_spherical_wrist = true);
+
+  FastKernel(FastKernel&&) noexcept;
+  FastKernel& operator=(FastKernel&&) noexcept;
+  ~FastKernel();
 
   /// Whether the fast kernel computes `index` (only Yoshikawa).
-  static bool Supports(PerformanceIndex index) { return index == PerformanceIndex::kYoshikawa; }
+  static bool Supports(robot::PerformanceIndex index) { return index == robot::PerformanceIndex::kYoshikawa; }
 
   /// Evaluates samples first, ..., first + count - 1 (count <= kFastBlock) of seed `seed`:
   /// reference points in H (m), Yoshikawa index (m^3 for a 6R arm).
@@ -44,7 +52,7 @@ class FastKernel {
   bool spherical_wrist() const { return spherical_wrist_; }
 
  private:
-  FastKernelConstants constants_;
+  std::unique_ptr<const FastKernelConstants> constants_;
   bool spherical_wrist_ = false;
 };
 

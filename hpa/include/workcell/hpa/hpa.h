@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 
 #include "workcell/hpa/grid.h"
-#include "workcell/hpa/performance_index.h"
-#include "workcell/hpa/robot_model.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/robot/robot_model.h"
 #include "workcell/hpa/smoothing.h"
 
 namespace workcell::hpa {
@@ -47,7 +47,7 @@ struct HpaOptions {
   int lists = 100;
   /// Seed of the counter-based generator; same seed, same result, for any thread count.
   std::uint64_t seed = 1;
-  PerformanceIndex index = PerformanceIndex::kYoshikawa;
+  robot::PerformanceIndex index = robot::PerformanceIndex::kYoshikawa;
   /// Worker threads; 0 means one per hardware core.
   int threads = 0;
   LineFit fit = LineFit::kTotalLeastSquares;
@@ -113,7 +113,7 @@ using ProgressCallback = std::function<void(std::int64_t done, std::int64_t tota
 /// frame H = HpaFrame(model) (p_H = X_HB p_BT), into the performance grid (Eq. 7-10), and
 /// extracts and smooths each threshold's boundary (Eq. 11-15) in the folded (r, z) plane of H.
 /// @throws InputError if the options are invalid or the model is not a 6R arm.
-HpaResult ComputeHpa(const RobotModel& model, const HpaOptions& options,
+HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      const ProgressCallback& progress = {});
 
 /// Section 2.4-2.5 on one occupancy: sweeps, neighbour correction, boundary point arrays and
@@ -122,6 +122,6 @@ std::vector<HpaLoop> ExtractLoops(const Occupancy& occupancy, int lists, LineFit
 
 /// An upper bound on the distance of the tool reference point from the base origin over all
 /// joint values: the sum of the chain's fixed translations (m).
-double ReachBound(const RobotModel& model);
+double ReachBound(const robot::RobotModel& model);
 
 }  // namespace workcell::hpa

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "workcell/hpa/robot_model.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::hpa {
 
@@ -12,10 +12,10 @@ namespace workcell::hpa {
 /// half-plane. When joint 1's axis lies on B's z axis, pointing up (DH models, most URDFs) or
 /// down (the KUKA's joint 1 turns about -z), H = B: the HPA's (r, z) are B's own cylindrical
 /// coordinates, and Joint1Sense says which way joint 1 turns them.
-Eigen::Isometry3d HpaFrame(const RobotModel& model);
+Eigen::Isometry3d HpaFrame(const robot::RobotModel& model);
 
 /// +1 when joint 1 turns the arm by +q1 about H's z axis, -1 when by -q1 (joint 1's axis along
 /// -z of H, as on the KUKA): the reachable azimuths are then [-q1_max, -q1_min].
-int Joint1Sense(const RobotModel& model);
+int Joint1Sense(const robot::RobotModel& model);
 
 }  // namespace workcell::hpa

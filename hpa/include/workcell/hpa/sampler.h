@@ -4,9 +4,9 @@
 
 #include <Eigen/Core>
 
-#include "workcell/hpa/kinematics.h"
-#include "workcell/hpa/performance_index.h"
-#include "workcell/hpa/robot_model.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::hpa {
 
@@ -14,7 +14,7 @@ namespace workcell::hpa {
 /// q_l = q_l,low + u_l (q_l,up - q_l,low) with u_l in [0, 1) from Philox4x32-10 keyed by `seed`,
 /// counter (k, l / 2). A pure function of (model limits, seed, k): no stream state, so blocks of
 /// samples can be drawn in any order on any thread.
-void SampleJoints(const RobotModel& model, std::uint64_t seed, std::uint64_t k, JointVector* q);
+void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k, robot::JointVector* q);
 
 /// What one sample contributes to the HPA: the reference point in B and its index value.
 struct SamplePoint {
@@ -24,7 +24,7 @@ struct SamplePoint {
 
 /// The plain reference kernel, one sample at a time: FK (Eq. 5), Jacobian (Eq. 3) and the index
 /// (Eq. 1-2). Readable rather than fast; faster kernels are held to it in tests.
-SamplePoint EvaluateSample(const RobotModel& model, PerformanceIndex index, const JointVector& q,
-                           KinematicsData* data);
+SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index, const robot::JointVector& q,
+                           robot::KinematicsData* data);
 
 }  // namespace workcell::hpa

@@ -5,17 +5,12 @@
 
 #include <Eigen/Geometry>
 
-#include "workcell/hpa/hpa.h"
-#include "workcell/placement/hpa_file.h"
+#include "workcell/placement/polyline.h"
+#include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
 
 namespace workcell::placement {
-
-/// The scene's HPA profile set: read from its hpa.file, or computed with its settings
-/// (`progress` reports the sampling). Takes about 0.1 s for 2,000,000 samples, so nothing is
-/// cached. @throws InputError as the reader or ComputeHpa do.
-HpaProfileSet SceneProfiles(const Scene& scene, const hpa::ProgressCallback& progress = {});
 
 /// The revolved region of a profile set for the scene's robot (joint 1's limits), in H.
 HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles);
@@ -55,24 +50,5 @@ struct CheckResult {
 CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
                        const Eigen::Isometry3d& X_WP, const std::vector<Polyline>& paths,
                        double spacing);
-
-/// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres).
-std::string CheckJson(const CheckResult& result);
-
-/// A body's outline seen from above, in H's x-y plane (m), for the top view.
-struct Outline {
-  std::string name;
-  std::vector<Eigen::Vector2d> xy_H;  ///< a closed polygon
-  std::string colour;                 ///< SVG colour
-};
-
-/// check.svg: the (r, z) profiles with every point projected, inside and outside told apart,
-/// and a top view of H with the reachable sectors (and `outlines`, when given). `title`
-/// replaces the default heading when not empty.
-std::string CheckSvg(const CheckResult& result, const HpaRegion& region,
-                     const std::vector<Outline>& outlines = {}, const std::string& title = "");
-
-/// A one-line-per-path summary table (points, outside, worst margin in mm).
-std::string CheckSummary(const CheckResult& result);
 
 }  // namespace workcell::placement

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "workcell/placement/hpa_file.h"
+#include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
 
@@ -42,7 +42,7 @@ enum class PlacementStatus {
 /// What the search found.
 struct PlacementResult {
   PlacementStatus status = PlacementStatus::kInfeasible;
-  std::string objective;  ///< max_margin | max_index | min_displacement
+  Objective objective = Objective::kMaxMargin;
   double value = 0.0;     ///< objective at the result (m, index fraction, or m^2-like)
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();

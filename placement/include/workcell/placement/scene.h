@@ -3,15 +3,16 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/robot_model.h"
-#include "workcell/hpa/robot_model_loader.h"
-#include "workcell/placement/paths.h"
+#include "workcell/robot/robot_model.h"
+#include "workcell/placement/polyline.h"
+#include "workcell/placement/triangle_mesh.h"
 
 namespace workcell::placement {
 
@@ -22,8 +23,10 @@ struct Shape {
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< full edge lengths (m), box centred
   double radius = 0.0;                                 ///< cylinder about its z axis, centred
   double height = 0.0;
-  std::string mesh;  ///< absolute path of the mesh file
-  double mesh_scale = 1.0;  ///< file units to metres
+  /// The loaded mesh (kMesh), in the shape's frame (m): read once, by the scene loader.
+  TriangleMesh mesh;
+  /// Where the mesh came from (an absolute path), for messages and for writing the scene back.
+  std::string mesh_file;
 };
 
 /// Lower and upper limits of the placement variables (m, rad); absent means fixed.
@@ -46,12 +49,30 @@ struct SceneHpa {
   hpa::HpaOptions options;
 };
 
+/// Which poses the placement search varies (`placement.vary`).
+enum class Vary {
+  kWorkpiece,  ///< X_WP within workpiece.bounds
+  kBase,       ///< X_WB within robot.bounds
+  kBoth,
+};
+std::string_view ToString(Vary vary);                    ///< "workpiece" | "base" | "both"
+std::optional<Vary> VaryFromString(std::string_view s);  ///< inverse
+
+/// What the placement search optimises (`placement.objective`).
+enum class Objective {
+  kMaxMargin,        ///< the smallest path-point margin, maximised
+  kMaxIndex,         ///< the smallest performance-map value along the paths, maximised
+  kMinDisplacement,  ///< the distance from the scene's own poses, minimised
+};
+std::string_view ToString(Objective objective);  ///< "max_margin" | "max_index" | "min_displacement"
+std::optional<Objective> ObjectiveFromString(std::string_view s);  ///< inverse
+
 /// What `placement:` asks of the optimiser.
 struct PlacementSettings {
-  std::string vary = "workpiece";  ///< workpiece | base | both
+  Vary vary = Vary::kWorkpiece;
   double margin = 0.0;             ///< m
   double clearance = 0.0;          ///< m
-  std::string objective = "max_margin";  ///< max_margin | max_index | min_displacement
+  Objective objective = Objective::kMaxMargin;
   std::uint64_t seed = 1;  ///< seed of the search's global phase
 };
 
@@ -60,8 +81,10 @@ struct PlacementSettings {
 struct Scene {
   std::string path;  ///< the scene file
   std::string model_path;
-  hpa::ModelLoadOptions model_options;  ///< robot.base_link, tip_link, package_path (URDF)
-  hpa::RobotModel robot;
+  /// robot.base_link, robot.tip_link (URDF; empty: the loader's defaults) and robot.package_path.
+  std::string base_link, tip_link;
+  std::vector<std::string> package_paths;
+  robot::RobotModel robot;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   /// In B, posed by X_BF; for a URDF robot without robot.footprint, its base link's (first)
   /// collision mesh.
@@ -77,12 +100,5 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   PlacementSettings placement;
 };
-
-/// Reads a scene file: units, robot (model, base, footprint, bounds), hpa, workpiece (mesh,
-/// paths, pose, bounds), obstacles and placement. Loads the robot model and every path file.
-/// @throws InputError naming the file, the line and key, what was expected and what was found,
-///         for unknown keys, wrong types, non-finite numbers, missing files, bounds with
-///         min > max, and whatever the model and path loaders reject.
-Scene LoadScene(const std::string& path);
 
 }  // namespace workcell::placement

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace workcell {
+
+/// Shortest decimal text that reads back to the same double ("0.5", "1e-07", "60"), as numbers
+/// are written in outputs and messages; "0" for either zero; "null" for a non-finite value
+/// (JSON has no infinity). Every finite double fits the buffer (at most 24 characters), and a
+/// failure of std::to_chars could only be a bug, so it throws std::logic_error instead of
+/// writing whatever the buffer held.
+inline std::string FormatShortest(double value) {
+  if (!std::isfinite(value)) return "null";
+  if (value == 0.0) return "0";  // no "-0"
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (result.ec != std::errc()) throw std::logic_error("FormatShortest: to_chars failed");
+  return std::string(buffer, result.ptr);
+}
+
+/// `value` rounded to `decimals` places, trailing zeros and a trailing point dropped ("0.25",
+/// "-3"); "0" for a value that rounds to zero; "null" for a non-finite value. Values too large
+/// for fixed notation in 400 characters (|value| >= 1e300, say) are written in the shortest form,
+/// never truncated.
+inline std::string FormatFixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[512];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) return FormatShortest(value);
+  std::string s(buffer, result.ptr);
+  if (s.find('.') != std::string::npos) {
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+}  // namespace workcell

@@ -1,0 +1,21 @@
+#pragma once
+
+// The fast kernel's output, plain data without Eigen: the vectorised lanes are compiled for the
+// host CPU in a translation unit of their own, and Eigen objects must never cross into it.
+#include <array>
+
+namespace workcell::hpa {
+
+/// Samples per call of FastKernel::Evaluate.
+inline constexpr int kFastBlock = 64;
+
+/// Output of one block, structure of arrays: reference point (m, in the HPA frame H) and index
+/// per sample.
+struct SampleBlock {
+  alignas(64) std::array<double, kFastBlock> x;
+  alignas(64) std::array<double, kFastBlock> y;
+  alignas(64) std::array<double, kFastBlock> z;
+  alignas(64) std::array<double, kFastBlock> w;
+};
+
+}  // namespace workcell::hpa

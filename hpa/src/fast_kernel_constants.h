@@ -1,0 +1,40 @@
+#pragma once
+
+// Plain data shared by FastKernel and its vectorised lanes, which are compiled for the host CPU
+// in a translation unit of their own. Nothing here may include Eigen: its alignment and inline
+// code differ with -march=native, so Eigen objects must never cross into that unit.
+#include <array>
+#include <cstdint>
+
+#include "workcell/hpa/sample_block.h"
+
+namespace workcell::hpa {
+
+/// The model, precomputed for the lanes (row-major 3x3 matrices, SI units).
+struct FastKernelConstants {
+  struct Joint {
+    double q_min = 0.0, q_span = 0.0, offset = 0.0;
+    std::array<double, 9> R_minus_C{};  // R - C, R = R_PJ, C = R a a^T
+    std::array<double, 9> C{};
+    std::array<double, 9> RA{};         // R [a]x
+    std::array<double, 3> t{};          // X_PJ translation
+    std::array<double, 3> Ra{};         // R a: the joint axis in P
+  };
+  std::array<Joint, 6> joints;
+  // Joint 1's constant rotated frame J1 (q1 = 0) in the HPA frame H (= B for DH models): the
+  // lanes work in H throughout.
+  std::array<double, 9> R_HJ1{};
+  std::array<double, 3> p_HJ1{};
+  std::array<double, 3> z_H{};  // joint 1's axis in H
+  std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
+  /// The Jacobian's reference point is p_6 + wrist_offset z_6 on axis 6 (m): the wrist centre
+  /// when axes 4 and 5 meet axis 6 there (a spherical wrist), else joint 6's origin (0).
+  double wrist_offset = 0.0;
+};
+
+/// The vectorised lanes: samples first .. first + count - 1 of `seed` into `out`.
+/// `spherical_wrist` selects the one-minor determinant (axes 4, 5 through joint 6's origin).
+void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
+                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out);
+
+}  // namespace workcell::hpa

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "workcell/hpa/hpa.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/optimizer.h"
+#include "workcell/placement/region.h"
+#include "workcell/placement/scene.h"
+
+namespace workcell::io {
+
+/// hpa.svg: the coloured cells (by largest index value), the rough and smoothed boundary of each
+/// threshold, axes in metres with labels, and a legend.
+std::string HpaSvg(const hpa::HpaResult& result);
+
+/// A body's outline seen from above, in H's x-y plane (m), for the top view.
+struct Outline {
+  std::string name;
+  std::vector<Eigen::Vector2d> xy_H;  ///< a closed polygon
+  std::string colour;                 ///< SVG colour
+};
+
+/// check.svg: the (r, z) profiles with every point projected, inside and outside told apart,
+/// and a top view of H with the reachable sectors (and `outlines`, when given). `title`
+/// replaces the default heading when not empty.
+std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
+                     const std::vector<Outline>& outlines = {}, const std::string& title = "");
+
+/// place.svg: a top view of the placed cell (obstacles, footprint, workpiece, the reachable
+/// sectors of the HPA, path points) and the (r, z) side view with the profiles and the points.
+std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result,
+                     const placement::HpaRegion& region);
+
+}  // namespace workcell::io

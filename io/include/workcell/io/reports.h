@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "workcell/hpa/hpa.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/optimizer.h"
+
+namespace workcell::io {
+
+/// One profile's boundaries as CSV: `loop,kind,index,r,z` rows, kind rough or smoothed (m).
+std::string BoundaryCsv(const hpa::HpaProfile& profile);
+
+/// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres).
+std::string CheckJson(const placement::CheckResult& result);
+
+/// A one-line-per-path summary table (points, outside, worst margin in mm).
+std::string CheckSummary(const placement::CheckResult& result);
+
+/// placement.json (design schema; lengths in m, rpy in deg), with the status, the variables
+/// searched and, when infeasible, which constraint was violated by how much.
+std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name);
+
+/// fk's JSON: the robot's name, X_BT (xyz in m, rpy in deg, 9 decimals), the Jacobian's rows
+/// (vx vy vz wx wy wz, SI, 9 decimals) and the indices (shortest round-trip form).
+std::string FkJson(const std::string& robot, const Eigen::Isometry3d& X_BT,
+                   const robot::Jacobian& J, const robot::Indices& indices);
+
+}  // namespace workcell::io

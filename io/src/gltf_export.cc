@@ -1,0 +1,83 @@
+#include "workcell/io/gltf_export.h"
+
+#include <string>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
+#include "workcell/common/input_error.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/tessellation.h"
+
+namespace workcell::io {
+namespace {
+
+aiMesh* ToAiMesh(const placement::TriangleMesh& mesh, unsigned material) {
+  auto* out = new aiMesh;
+  out->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  out->mMaterialIndex = material;
+  out->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  out->mVertices = new aiVector3D[out->mNumVertices];
+  for (unsigned k = 0; k < out->mNumVertices; ++k) {
+    const Eigen::Vector3d& v = mesh.vertices[k];
+    out->mVertices[k] = aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()),
+                                   static_cast<float>(v.z()));
+  }
+  out->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  out->mFaces = new aiFace[out->mNumFaces];
+  for (unsigned k = 0; k < out->mNumFaces; ++k) {
+    out->mFaces[k].mNumIndices = 3;
+    out->mFaces[k].mIndices = new unsigned[3];
+    for (int c = 0; c < 3; ++c) out->mFaces[k].mIndices[c] = static_cast<unsigned>(mesh.triangles[k][c]);
+  }
+  return out;
+}
+
+aiMaterial* Material(const std::string& name, float r, float g, float b, float opacity) {
+  auto* m = new aiMaterial;
+  const aiString n(name);
+  m->AddProperty(&n, AI_MATKEY_NAME);
+  const aiColor4D colour(r, g, b, opacity);
+  m->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+  m->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+  m->AddProperty(&opacity, 1, AI_MATKEY_OPACITY);
+  return m;
+}
+
+}  // namespace
+
+void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region,
+                      const std::string& path) {
+  placement::Scene placed = scene;
+  placed.X_WB = result.X_WB;
+  const std::vector<placement::PlacedBody> bodies = placement::PlacedBodies(scene, result);
+  aiScene out;
+  out.mRootNode = new aiNode("cell");
+  const unsigned n_meshes = static_cast<unsigned>(bodies.size()) + 1;
+  out.mNumMaterials = n_meshes;
+  out.mMaterials = new aiMaterial*[n_meshes];
+  out.mNumMeshes = n_meshes;
+  out.mMeshes = new aiMesh*[n_meshes];
+  for (unsigned k = 0; k < bodies.size(); ++k) {
+    const std::string& c = bodies[k].colour;
+    const float r = std::stoi(c.substr(1, 2), nullptr, 16) / 255.0f;
+    const float g = std::stoi(c.substr(3, 2), nullptr, 16) / 255.0f;
+    const float b = std::stoi(c.substr(5, 2), nullptr, 16) / 255.0f;
+    out.mMaterials[k] = Material(bodies[k].name, r, g, b, 1.0f);
+    out.mMeshes[k] = ToAiMesh(bodies[k].mesh_W, k);
+    out.mMeshes[k]->mName = aiString(bodies[k].name);
+  }
+  out.mMaterials[n_meshes - 1] = Material("HPA region", 0.17f, 0.63f, 0.17f, 0.35f);
+  out.mMeshes[n_meshes - 1] = ToAiMesh(placement::RegionMesh(region, placement::SceneHpaPose(placed)), n_meshes - 1);
+  out.mMeshes[n_meshes - 1]->mName = aiString("HPA region");
+  out.mRootNode->mNumMeshes = n_meshes;
+  out.mRootNode->mMeshes = new unsigned[n_meshes];
+  for (unsigned k = 0; k < n_meshes; ++k) out.mRootNode->mMeshes[k] = k;
+  Assimp::Exporter exporter;
+  if (exporter.Export(&out, "glb2", path) != aiReturn_SUCCESS) {
+    throw InputError(path + ": cannot write the 3D cell: " + exporter.GetErrorString());
+  }
+}
+
+}  // namespace workcell::io

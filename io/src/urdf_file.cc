@@ -1,0 +1,552 @@
+// The only file of hpa/ that reads URDF (urdfdom, and tinyxml for what urdfdom does not say):
+// the chain from the base link to the tip link compiled into RevoluteJoints, and the collision
+// meshes' files and poses as plain data.
+#include "workcell/io/urdf_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+#include <numbers>
+#pragma GCC diagnostic pop
+
+#include "workcell/robot/kinematics.h"
+#include "workcell/common/input_error.h"
+
+namespace workcell::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kPi = std::numbers::pi;
+// How deep a --package-path or ROS_PACKAGE_PATH entry is searched for packages.
+constexpr int kPackageSearchDepth = 3;
+// How many link names an unknown-link message lists.
+constexpr std::size_t kListedLinks = 12;
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+std::string ReadText(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw InputError(path + ": cannot read the URDF file (" +
+                     (fs::exists(path, ec) ? "not a regular file" : "no such file") + ")");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(path + ": cannot read the URDF file");
+  return text.str();
+}
+
+// What the XML says that urdfdom does not report: revolute joints whose <limit> lacks lower or
+// upper (urdfdom silently makes them 0).
+struct XmlFacts {
+  std::set<std::string> revolute_without_range;
+};
+
+// Checks that `text` is XML with a <robot> root and that every revolute joint has a <limit>.
+XmlFacts ScanXml(const std::string& path, const std::string& text) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) {
+    const std::string where = doc.ErrorRow() > 0
+                                  ? " (line " + std::to_string(doc.ErrorRow()) + ", column " +
+                                        std::to_string(doc.ErrorCol()) + ")"
+                                  : "";
+    throw InputError(path + ": not an XML file: " + doc.ErrorDesc() + where);
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || robot->ValueStr() != "robot") {
+    throw InputError(path + ": not a URDF: expected a <robot> root element, found " +
+                     (robot == nullptr ? std::string("none") : "<" + robot->ValueStr() + ">"));
+  }
+  XmlFacts facts;
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* type = joint->Attribute("type");
+    const char* name = joint->Attribute("name");
+    if (type == nullptr || name == nullptr || std::string(type) != "revolute") continue;
+    const TiXmlElement* limit = joint->FirstChildElement("limit");
+    if (limit == nullptr) {
+      throw InputError(path + ": joint " + Quote(name) + " (line " + std::to_string(joint->Row()) +
+                       "): a revolute joint needs <limit lower=\"..\" upper=\"..\"> (radians), "
+                       "found no <limit>");
+    }
+    if (limit->Attribute("lower") == nullptr || limit->Attribute("upper") == nullptr) {
+      facts.revolute_without_range.insert(name);
+    }
+  }
+  return facts;
+}
+
+// Collects what urdfdom logs through console_bridge while it is installed, instead of letting
+// it print to stderr. console_bridge's handler is global: callers hold ConsoleMutex().
+class LogCapture : public console_bridge::OutputHandler {
+ public:
+  LogCapture() { console_bridge::useOutputHandler(this); }
+  ~LogCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) Add(text);
+  }
+  void Add(const std::string& text) { errors_.push_back(text); }
+
+  std::string Joined() const {
+    if (errors_.empty()) return "urdfdom gave no reason";
+    std::string out;
+    for (const std::string& e : errors_) out += (out.empty() ? "" : "; ") + e;
+    return out;
+  }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+std::mutex& ConsoleMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path, const std::string& text) {
+  const std::lock_guard<std::mutex> lock(ConsoleMutex());
+  LogCapture capture;
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    capture.Add(e.what());
+    model.reset();
+  }
+  if (!model) throw InputError(path + ": not a valid URDF: " + capture.Joined());
+  return model;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+std::string JointTypeName(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
+  }
+}
+
+bool IsRevolute(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS;
+}
+
+// "a, b, c (and 4 more)": the first kListedLinks link names, sorted.
+std::string SomeLinkNames(const urdf::ModelInterface& urdf) {
+  std::string out;
+  std::size_t k = 0;
+  for (const auto& [name, link] : urdf.links_) {
+    if (k == kListedLinks) {
+      out += " (and " + std::to_string(urdf.links_.size() - k) + " more)";
+      break;
+    }
+    out += (k++ == 0 ? "" : ", ") + Quote(name);
+  }
+  return out;
+}
+
+urdf::LinkConstSharedPtr FindLink(const std::string& path, const urdf::ModelInterface& urdf,
+                                  const std::string& name, const std::string& what) {
+  urdf::LinkConstSharedPtr link = urdf.getLink(name);
+  if (!link) {
+    throw InputError(path + ": " + what + " link " + Quote(name) +
+                     " not found; the file's links are " + SomeLinkNames(urdf));
+  }
+  return link;
+}
+
+// The leaf below `base` reached through the most revolute and continuous joints.
+urdf::LinkConstSharedPtr DefaultTip(const std::string& path, const urdf::LinkConstSharedPtr& base) {
+  int best = -1;
+  std::vector<urdf::LinkConstSharedPtr> leaders;
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& link, int revolute) {
+        if (link->child_links.empty()) {
+          if (revolute > best) {
+            best = revolute;
+            leaders.clear();
+          }
+          if (revolute == best) leaders.push_back(link);
+          return;
+        }
+        for (const urdf::LinkSharedPtr& child : link->child_links) {
+          visit(child, revolute + (IsRevolute(*child->parent_joint) ? 1 : 0));
+        }
+      };
+  visit(base, 0);
+  if (best <= 0) {
+    throw InputError(path + ": no revolute chain: no revolute or continuous joint below link " +
+                     Quote(base->name));
+  }
+  if (leaders.size() > 1) {
+    std::string names;
+    for (const auto& leaf : leaders) names += (names.empty() ? "" : ", ") + Quote(leaf->name);
+    throw InputError(path + ": the tip link is ambiguous: leaves " + names +
+                     " each end a chain of " + std::to_string(best) + " revolute joints below " +
+                     Quote(base->name) + " (choose one with --tip)");
+  }
+  return leaders.front();
+}
+
+// The joints from `base` down to `tip`, in order.
+std::vector<urdf::JointConstSharedPtr> ChainJoints(const std::string& path,
+                                                   const urdf::LinkConstSharedPtr& base,
+                                                   const urdf::LinkConstSharedPtr& tip) {
+  std::vector<urdf::JointConstSharedPtr> joints;
+  std::string above;  // tip's ancestors, for the message
+  for (urdf::LinkConstSharedPtr link = tip; link != base;) {
+    if (!link->parent_joint) {
+      throw InputError(path + ": tip link " + Quote(tip->name) + " is not below base link " +
+                       Quote(base->name) + " (links from the tip up to the root: " + tip->name +
+                       above + ")");
+    }
+    joints.push_back(link->parent_joint);
+    link = link->getParent();
+    above += " <- " + link->name;
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+// ---------------------------------------------------------------------------------------------
+// package:// resolution.
+
+// The <name> of dir/package.xml, or "" if there is none or it cannot be read.
+std::string PackageName(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path xml = dir / "package.xml";
+  if (!fs::is_regular_file(xml, ec)) return "";
+  TiXmlDocument doc;
+  if (!doc.LoadFile(xml.string().c_str())) return "";
+  const TiXmlElement* root = doc.RootElement();
+  if (root == nullptr) return "";
+  const TiXmlElement* name = root->FirstChildElement("name");
+  if (name == nullptr || name->GetText() == nullptr) return "";
+  std::string text = name->GetText();
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return first == std::string::npos ? "" : text.substr(first, last - first + 1);
+}
+
+bool HasPackageXml(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "package.xml", ec);
+}
+
+// Whether `dir` is package `name`: it holds a package.xml naming it, or is named so and holds one.
+bool IsPackage(const fs::path& dir, const std::string& name) {
+  if (!HasPackageXml(dir)) return false;
+  return PackageName(dir) == name || dir.filename() == name;
+}
+
+// Searches `dir` and its subfolders, `depth` levels down, not descending into other packages.
+std::optional<fs::path> Crawl(const fs::path& dir, const std::string& name, int depth) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return std::nullopt;
+  if (IsPackage(dir, name)) return dir;
+  if (HasPackageXml(dir) || depth == 0) return std::nullopt;
+  std::vector<fs::path> children;
+  for (fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
+    const std::string leaf = it->path().filename().string();
+    if (!leaf.empty() && leaf[0] != '.' && it->is_directory(ec)) children.push_back(it->path());
+  }
+  std::sort(children.begin(), children.end());
+  for (const fs::path& child : children) {
+    if (auto found = Crawl(child, name, depth - 1)) return found;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> SplitColons(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t colon = text.find(':', start);
+    const std::string part = text.substr(start, colon == std::string::npos ? colon : colon - start);
+    if (!part.empty()) parts.push_back(part);
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  return parts;
+}
+
+// Finds package folders, remembering what it found for the meshes of one URDF.
+class PackageResolver {
+ public:
+  PackageResolver(const fs::path& urdf_path, std::vector<std::string> package_paths)
+      : urdf_dir_(fs::absolute(urdf_path).lexically_normal().parent_path()),
+        package_paths_(std::move(package_paths)) {}
+
+  const fs::path& urdf_dir() const { return urdf_dir_; }
+
+  std::optional<fs::path> Find(const std::string& name) {
+    if (const auto it = cache_.find(name); it != cache_.end()) return it->second;
+    std::optional<fs::path> found = Search(name);
+    cache_[name] = found;
+    return found;
+  }
+
+ private:
+  std::optional<fs::path> Search(const std::string& name) const {
+    // 1. The URDF's ancestors, and their children named `name`.
+    for (fs::path dir = urdf_dir_;; dir = dir.parent_path()) {
+      if (IsPackage(dir, name)) return dir;
+      if (IsPackage(dir / name, name)) return dir / name;
+      if (dir == dir.parent_path()) break;
+    }
+    // 2. The package paths given, 3. ROS_PACKAGE_PATH.
+    std::vector<std::string> roots;
+    for (const std::string& entry : package_paths_) {
+      for (const std::string& part : SplitColons(entry)) roots.push_back(part);
+    }
+    if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+      for (const std::string& part : SplitColons(env)) roots.push_back(part);
+    }
+    for (const std::string& root : roots) {
+      if (auto found = Crawl(fs::absolute(root).lexically_normal(), name, kPackageSearchDepth)) {
+        return found;
+      }
+    }
+    return std::nullopt;
+  }
+
+  fs::path urdf_dir_;
+  std::vector<std::string> package_paths_;
+  std::map<std::string, std::optional<fs::path>> cache_;
+};
+
+std::optional<std::string> Resolve(const std::string& uri, PackageResolver* packages,
+                                   std::string* why) {
+  auto fail = [&](const std::string& reason) -> std::optional<std::string> {
+    if (why != nullptr) *why = reason;
+    return std::nullopt;
+  };
+  const std::string kPackage = "package://", kFile = "file://";
+  fs::path file;
+  if (uri.rfind(kPackage, 0) == 0) {
+    const std::string rest = uri.substr(kPackage.size());
+    const std::size_t slash = rest.find('/');
+    const std::string name = rest.substr(0, slash);
+    if (name.empty() || slash == std::string::npos || slash + 1 == rest.size()) {
+      return fail("expected package://NAME/PATH, found no " +
+                  std::string(name.empty() ? "package name" : "path after the package name"));
+    }
+    const std::optional<fs::path> package = packages->Find(name);
+    if (!package) {
+      return fail("package " + Quote(name) +
+                  " not found: no folder holding a package.xml that names it among the URDF's "
+                  "ancestor folders (from " +
+                  packages->urdf_dir().string() +
+                  " up), in the package paths (--package-path) or in ROS_PACKAGE_PATH");
+    }
+    file = *package / rest.substr(slash + 1);
+  } else if (uri.rfind(kFile, 0) == 0) {
+    file = uri.substr(kFile.size());
+  } else if (const std::size_t scheme = uri.find("://"); scheme != std::string::npos) {
+    return fail("unsupported URI scheme '" + uri.substr(0, scheme) +
+                "://' (expected package://, file:// or a file name)");
+  } else {
+    file = uri;
+  }
+  if (file.empty()) return fail("empty file name");
+  if (file.is_relative()) file = packages->urdf_dir() / file;
+  file = file.lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    return fail("resolves to " + file.string() + ", which " +
+                (fs::exists(file, ec) ? "is not a regular file" : "does not exist"));
+  }
+  return file.string();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Collision meshes.
+
+// Every link rigidly attached to `anchor` (through fixed joints, either way), with its pose in
+// the anchor's frame, anchor first.
+std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> RigidCluster(
+    const urdf::ModelInterface& urdf, const urdf::LinkConstSharedPtr& anchor) {
+  std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> cluster = {
+      {anchor, Eigen::Isometry3d::Identity()}};
+  std::set<std::string> seen = {anchor->name};
+  for (std::size_t k = 0; k < cluster.size(); ++k) {
+    const urdf::LinkConstSharedPtr link = cluster[k].first;
+    const Eigen::Isometry3d X_AL = cluster[k].second;
+    for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      if (joint->type != urdf::Joint::FIXED || seen.count(joint->child_link_name) > 0) continue;
+      if (urdf::LinkConstSharedPtr child = urdf.getLink(joint->child_link_name)) {
+        seen.insert(child->name);
+        cluster.emplace_back(child, X_AL * ToIsometry(joint->parent_to_joint_origin_transform));
+      }
+    }
+    const urdf::JointSharedPtr& up = link->parent_joint;
+    if (up && up->type == urdf::Joint::FIXED && seen.count(up->parent_link_name) == 0) {
+      if (urdf::LinkConstSharedPtr parent = urdf.getLink(up->parent_link_name)) {
+        seen.insert(parent->name);
+        cluster.emplace_back(parent,
+                             X_AL * ToIsometry(up->parent_to_joint_origin_transform).inverse());
+      }
+    }
+  }
+  return cluster;
+}
+
+std::vector<robot::LinkMesh> ClusterMeshes(const std::string& path, const urdf::ModelInterface& urdf,
+                                    const urdf::LinkConstSharedPtr& anchor,
+                                    PackageResolver* packages) {
+  std::vector<robot::LinkMesh> meshes;
+  for (const auto& [link, X_AL] : RigidCluster(urdf, anchor)) {
+    for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
+      if (!collision || !collision->geometry || collision->geometry->type != urdf::Geometry::MESH) {
+        continue;
+      }
+      const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
+      std::string why;
+      const std::optional<std::string> file = Resolve(mesh.filename, packages, &why);
+      if (!file) {
+        throw InputError(path + ": link " + Quote(link->name) + ": collision mesh " +
+                         Quote(mesh.filename) + ": " + why);
+      }
+      robot::LinkMesh out;
+      out.file = *file;
+      out.X_LM = X_AL * ToIsometry(collision->origin);
+      out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      meshes.push_back(std::move(out));
+    }
+  }
+  return meshes;
+}
+
+}  // namespace
+
+std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_path,
+                                          const std::vector<std::string>& package_paths,
+                                          std::string* why) {
+  PackageResolver packages(urdf_path, package_paths);
+  return Resolve(uri, &packages, why);
+}
+
+robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions& options) {
+  const std::string text = ReadText(path);
+  const XmlFacts facts = ScanXml(path, text);
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(path, text);
+
+  const urdf::LinkConstSharedPtr base =
+      options.base_link.empty() ? urdf->getRoot()
+                                : FindLink(path, *urdf, options.base_link, "base (--base)");
+  const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
+                                           ? DefaultTip(path, base)
+                                           : FindLink(path, *urdf, options.tip_link, "tip (--tip)");
+  const std::vector<urdf::JointConstSharedPtr> chain = ChainJoints(path, base, tip);
+
+  robot::RobotModel model;
+  model.name = urdf->getName().empty() ? fs::path(path).stem().string() : urdf->getName();
+  model.source = path;
+  std::vector<urdf::LinkConstSharedPtr> moving;            // child link of each revolute joint
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // fixed joints since the last one
+  for (const urdf::JointConstSharedPtr& joint : chain) {
+    const std::string where = path + ": joint " + Quote(joint->name) + " (" +
+                              joint->parent_link_name + " -> " + joint->child_link_name + ")";
+    X_PJ = X_PJ * ToIsometry(joint->parent_to_joint_origin_transform);
+    if (joint->type == urdf::Joint::FIXED) continue;
+    if (!IsRevolute(*joint)) {
+      throw InputError(where + " is " + JointTypeName(joint->type) + ": the chain from " +
+                       Quote(base->name) + " to " + Quote(tip->name) +
+                       " may hold revolute, continuous and fixed joints only (choose --base or "
+                       "--tip to leave it out)");
+    }
+    robot::RevoluteJoint out;
+    out.name = joint->name;
+    out.X_PJ = X_PJ;
+    const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (!axis.allFinite() || axis.norm() < 1e-12) {
+      throw InputError(where + ": expected a non-zero <axis xyz>, found (" +
+                       std::to_string(axis.x()) + ", " + std::to_string(axis.y()) + ", " +
+                       std::to_string(axis.z()) + ")");
+    }
+    out.axis_J = axis.normalized();
+    if (joint->type == urdf::Joint::CONTINUOUS) {
+      out.q_min = -kPi;
+      out.q_max = kPi;
+    } else {
+      if (!joint->limits || facts.revolute_without_range.count(joint->name) > 0) {
+        throw InputError(where +
+                         ": a revolute joint needs <limit lower=\"..\" upper=\"..\"> "
+                         "(radians), found a <limit> without lower or upper");
+      }
+      out.q_min = joint->limits->lower;
+      out.q_max = joint->limits->upper;
+      if (!std::isfinite(out.q_min) || !std::isfinite(out.q_max) || out.q_min > out.q_max) {
+        throw InputError(where + ": expected finite limits with lower <= upper, found lower " +
+                         std::to_string(out.q_min) + ", upper " + std::to_string(out.q_max));
+      }
+    }
+    model.joints.push_back(std::move(out));
+    moving.push_back(urdf->getLink(joint->child_link_name));
+    X_PJ = Eigen::Isometry3d::Identity();
+  }
+  model.X_NF = X_PJ;
+  if (model.joints.empty()) {
+    throw InputError(path + ": no revolute chain: no revolute or continuous joint between " +
+                     Quote(base->name) + " and " + Quote(tip->name));
+  }
+  if (model.num_joints() > robot::kMaxJoints) {
+    throw InputError(path + ": the chain from " + Quote(base->name) + " to " + Quote(tip->name) +
+                     " has " + std::to_string(model.num_joints()) +
+                     " revolute joints, more than the " + std::to_string(robot::kMaxJoints) +
+                     " supported");
+  }
+
+  PackageResolver packages(path, options.package_paths);
+  model.base_meshes = ClusterMeshes(path, *urdf, base, &packages);
+  for (const urdf::LinkConstSharedPtr& link : moving) {
+    model.link_meshes.push_back(ClusterMeshes(path, *urdf, link, &packages));
+  }
+  return model;
+}
+
+}  // namespace workcell::io

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "workcell/hpa/grid.h"
+#include "workcell/hpa/hpa.h"
+#include "workcell/placement/region.h"
+
+namespace workcell::placement {
+
+/// One threshold's profiles, as a region needs them.
+struct HpaProfileSet {
+  std::string robot;
+  double threshold = 0.0;
+  double h = 0.0;       ///< absolute threshold applied
+  double cell = 0.0;    ///< grid cell of the computation (m)
+  double index_max = 0.0;
+  Loops folded;  ///< the paper's profile (front and back folded onto r >= 0)
+  Loops front;
+  Loops back;
+  /// The performance map (per cell the largest index value) when the HPA was computed here;
+  /// absent when read from an hpa.json, which does not store it.
+  std::optional<hpa::PerformanceGrid> grid;
+};
+
+/// The smoothed polygons of loops, largest first.
+Loops SmoothedLoops(const std::vector<hpa::HpaLoop>& loops);
+
+/// The profile set of `threshold` from a computed result.
+/// @throws InputError when the result has no such threshold (listing those it has).
+HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshold);
+
+}  // namespace workcell::placement

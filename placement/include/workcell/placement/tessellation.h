@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "workcell/placement/optimizer.h"
+#include "workcell/placement/region.h"
+#include "workcell/placement/scene.h"
+#include "workcell/placement/triangle_mesh.h"
+
+namespace workcell::placement {
+
+/// A shape as triangles in its own frame: boxes (12 triangles) and cylinders (48 sides, capped)
+/// centred as FCL has them, a mesh as loaded; empty for Shape::Kind::kNone.
+TriangleMesh ShapeMesh(const Shape& shape);
+
+/// The convex hull of points (Andrew's monotone chain), counter-clockwise, without repeated
+/// points; fewer than 3 points are returned as they are.
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
+
+/// One body of a placed cell as triangles in the world frame W.
+struct PlacedBody {
+  std::string name;
+  TriangleMesh mesh_W;
+  std::string colour;  ///< "#rrggbb" for figures and the 3D export
+};
+
+/// Every body of the cell at the placement `result`: the obstacles, the robot footprint (at
+/// result.X_WB) and the workpiece (at result.X_WP), skipping shapes of kind kNone.
+std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& result);
+
+/// The revolved region as triangles in W: each loop swept over its sector in steps of at most
+/// 5 degrees, the region's frame H placed at X_WH.
+TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH);
+
+}  // namespace workcell::placement

@@ -1,0 +1,194 @@
+#include "workcell/placement/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <numbers>
+
+#include "workcell/common/input_error.h"
+
+namespace workcell::placement {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+const double kTol = 1e-12;
+
+class SceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("workcell_scene_" + std::string(::testing::UnitTest::GetInstance()
+                                                ->current_test_info()
+                                                ->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "parts");
+    Write("parts/bead.csv", "x,y,z\n0,0,0\n100,0,0\n100,50,0\n");
+    Write("parts/part.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nf 1 2 3\n");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  // A valid scene in millimetres and degrees, with `extra` appended at the top level.
+  std::string Scene(const std::string& robot_extra = "", const std::string& extra = "") {
+    return "units: {length: mm, angle: deg}\n"
+           "robot:\n"
+           "  model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml\n"
+           "  base: {xyz: [100, 200, 450], rpy: [0, 0, 90]}\n"
+           "  footprint: {cylinder: {radius: 300, height: 450}, xyz: [0, 0, -225]}\n" +
+           robot_extra +
+           "hpa: {threshold: 0.6, samples: 1000, cell: 20, lists: 50, seed: 3}\n"
+           "workpiece:\n"
+           "  mesh: parts/part.obj\n"
+           "  paths:\n"
+           "    - {file: parts/bead.csv}\n"
+           "  pose: {xyz: [1000, 0, 200], rpy: [0, 0, 30]}\n"
+           "  bounds: {x: [400, 1600], yaw: [-180, 180]}\n"
+           "obstacles:\n"
+           "  - {name: table, box: [1200, 800, 50], pose: {xyz: [1000, 0, 100]}}\n"
+           "  - {name: post, cylinder: {radius: 50, height: 1000}}\n"
+           "placement: {vary: both, margin: 20, clearance: 5, objective: min_displacement}\n" +
+           extra;
+  }
+  std::string Load(const std::string& text) {
+    Write("scene.yaml", text);
+    try {
+      LoadScene((dir_ / "scene.yaml").string());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
+  Write("scene.yaml", Scene());
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_EQ(s.robot.name, "Motoman MH12 (paper, Table 1)");
+  EXPECT_LT((s.X_WB.translation() - Eigen::Vector3d(0.1, 0.2, 0.45)).norm(), kTol);
+  EXPECT_LT((s.X_WB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kTol);
+  EXPECT_EQ(s.footprint.kind, Shape::Kind::kCylinder);
+  EXPECT_NEAR(s.footprint.radius, 0.3, kTol);
+  EXPECT_NEAR(s.X_BF.translation().z(), -0.225, kTol);
+  EXPECT_EQ(s.hpa.threshold, 0.6);
+  EXPECT_EQ(s.hpa.options.samples, 1000);
+  EXPECT_NEAR(s.hpa.options.cell, 0.02, kTol);
+  EXPECT_EQ(s.hpa.options.lists, 50);
+  EXPECT_EQ(s.hpa.options.seed, 3u);
+  ASSERT_EQ(s.paths.size(), 1u);
+  EXPECT_EQ(s.paths[0].name, "parts/bead.csv");
+  ASSERT_EQ(s.paths[0].points_P.size(), 3u);
+  EXPECT_LT((s.paths[0].points_P[2] - Eigen::Vector3d(0.1, 0.05, 0)).norm(), kTol);
+  EXPECT_EQ(s.workpiece_mesh.kind, Shape::Kind::kMesh);
+  EXPECT_EQ(s.workpiece_mesh.mesh, (dir_ / "parts/part.obj").lexically_normal().string());
+  EXPECT_NEAR(s.X_WP.translation().x(), 1.0, kTol);
+  EXPECT_NEAR(std::atan2(s.X_WP.linear()(1, 0), s.X_WP.linear()(0, 0)), 30 * kDeg, kTol);
+  ASSERT_TRUE(s.workpiece_bounds.x.has_value());
+  EXPECT_NEAR(s.workpiece_bounds.x->first, 0.4, kTol);
+  EXPECT_NEAR(s.workpiece_bounds.yaw->second, 180 * kDeg, kTol);
+  EXPECT_FALSE(s.workpiece_bounds.y.has_value());
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[0].name, "table");
+  EXPECT_NEAR(s.obstacles[0].shape.box_size.x(), 1.2, kTol);
+  EXPECT_EQ(s.obstacles[1].shape.kind, Shape::Kind::kCylinder);
+  EXPECT_EQ(s.placement.vary, "both");
+  EXPECT_NEAR(s.placement.margin, 0.02, kTol);
+  EXPECT_EQ(s.placement.objective, "min_displacement");
+}
+
+TEST_F(SceneTest, DefaultsWhenOptionalSectionsAreAbsent) {
+  Write("minimal.yaml", "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) +
+                            "/models/puma560.yaml}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
+  const placement::Scene s = LoadScene((dir_ / "minimal.yaml").string());
+  EXPECT_EQ(s.hpa.threshold, 0.5);
+  EXPECT_TRUE(s.hpa.file.empty());
+  EXPECT_TRUE(s.X_WB.isApprox(Eigen::Isometry3d::Identity()));
+  // Metres by default: the CSV's 100 is 100 m.
+  EXPECT_NEAR(s.paths[0].points_P[1].x(), 100.0, kTol);
+  EXPECT_EQ(s.placement.vary, "workpiece");
+  EXPECT_TRUE(s.obstacles.empty());
+}
+
+TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
+  struct Case {
+    std::string text;
+    std::vector<std::string> message;
+  };
+  const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
+  const Case cases[] = {
+      {Scene("", "colour: red\n"), {"colour: unknown key", "expected one of"}},
+      {Scene("  speed: 3\n"), {"robot.speed: unknown key"}},
+      {"workpiece: {paths: [{file: parts/bead.csv}]}\n", {"robot: missing required key"}},
+      {"robot: {model: nope.yaml}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n",
+       {"nope.yaml: cannot open model file"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: missing.csv}]}\n",
+       {"workpiece.paths[0].file", "cannot open path file", "missing.csv"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: []}\n",
+       {"workpiece.paths: expected a non-empty list"}},
+      {"robot: {model: " + model + ", base: {xyz: [0, 0]}}\nworkpiece: {paths: [{file: "
+       "parts/bead.csv}]}\n",
+       {"robot.base.xyz: expected a list of 3 numbers, found a list of 2"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], bounds: "
+       "{x: [2, 1]}}\n",
+       {"workpiece.bounds.x", "min <= max"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "obstacles: [{box: [1, 1, 1], cylinder: {radius: 1, height: 1}}]\n",
+       {"obstacles[0]: expected exactly one of box, cylinder, mesh, found 2"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "obstacles: [{box: [1, -1, 1]}]\n",
+       {"obstacles[0].box: expected three edge lengths > 0"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "placement: {vary: table}\n",
+       {"placement.vary: expected workpiece, base or both, found 'table'"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "placement: {objective: fastest}\n",
+       {"placement.objective"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "hpa: {file: hpa.json, samples: 100}\n",
+       {"hpa.samples: applies to a computed HPA"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "hpa: {cell: -1}\n",
+       {"hpa.cell: expected a length > 0"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "hpa: {samples: 2.5}\n",
+       {"hpa.samples: expected a whole number"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "hpa: {threshold: 1.5}\n",
+       {"hpa:", "fraction of index_max"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], pose: "
+       "{xyz: [0, 0, .nan]}}\n",
+       {"workpiece.pose.xyz[2]: expected a finite number"}},
+      {"robot: {model: " + model + "}\nworkpiece: {mesh: nope.stl, paths: [{file: "
+       "parts/bead.csv}]}\n",
+       {"workpiece.mesh: cannot open mesh file"}},
+      {"[1, 2]\n", {"expected a mapping"}},
+  };
+  for (const Case& c : cases) {
+    const std::string message = Load(c.text);
+    ASSERT_FALSE(message.empty()) << c.text;
+    EXPECT_NE(message.find((dir_ / "scene.yaml").string()), std::string::npos) << message;
+    for (const std::string& part : c.message) {
+      EXPECT_NE(message.find(part), std::string::npos) << "missing '" << part << "' in: "
+                                                       << message;
+    }
+  }
+}
+
+TEST_F(SceneTest, ErrorsCarryTheLine) {
+  const std::string message = Load(Scene("", "colour: red\n"));
+  // "colour" is the scene's last line.
+  const std::string text = Scene();
+  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  EXPECT_NE(message.find("scene.yaml:" + std::to_string(lines) + ":"), std::string::npos)
+      << message;
+}
+
+}  // namespace
+}  // namespace workcell::placement
