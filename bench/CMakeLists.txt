@@ -1,7 +1,7 @@
 # Google Benchmark programs (not ctest tests): ns per sample of each kernel and whole-process
 # times, with ROS's KDL as the baseline when liborocos-kdl-dev is installed.
 add_executable(hpa_kernel_bench hpa_kernel_bench.cc)
-target_link_libraries(hpa_kernel_bench PRIVATE workcell::hpa benchmark::benchmark Threads::Threads)
+target_link_libraries(hpa_kernel_bench PRIVATE workcell::hpa workcell::io benchmark::benchmark Threads::Threads)
 target_compile_definitions(hpa_kernel_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
@@ -14,5 +14,5 @@ else()
 endif()
 
 add_executable(region_bench region_bench.cc)
-target_link_libraries(region_bench PRIVATE workcell::placement benchmark::benchmark)
+target_link_libraries(region_bench PRIVATE workcell::placement workcell::io benchmark::benchmark)
 target_compile_definitions(region_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

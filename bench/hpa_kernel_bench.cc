@@ -30,9 +30,9 @@ namespace {
 
 const robot::RobotModel& Model(const std::string& name) {
   static const robot::RobotModel mh12 =
-      LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
   static const robot::RobotModel ur5 =
-      LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/ur5.yaml");
+      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/ur5.yaml");
   return name == "ur5" ? ur5 : mh12;
 }
 
@@ -182,7 +182,7 @@ void BM_WholeJobWorkcell(benchmark::State& state, SamplingKernel kernel) {
       (std::filesystem::temp_directory_path() / "workcell_bench_hpa").string();
   for (auto _ : state) {
     const HpaResult result = ComputeHpa(model, options);
-    WriteHpaOutputs(result, out);
+    io::WriteHpaOutputs(result, out);
   }
   ReportNsPerSample(state, state.iterations() * options.samples);
 }

@@ -17,7 +17,7 @@ namespace {
 const HpaRegion& Mh12Region() {
   static const HpaRegion region = [] {
     const robot::RobotModel model =
-        hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+        io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
     hpa::HpaOptions options;
     options.samples = 2'000'000;
     const HpaProfileSet set = ProfileSetFromResult(hpa::ComputeHpa(model, options), 0.5);

@@ -11,7 +11,7 @@ endforeach()
 target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
-foreach(name IN ITEMS check collision optimizer region)
+foreach(name IN ITEMS check collision optimizer polyline region)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 

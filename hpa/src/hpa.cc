@@ -9,10 +9,11 @@
 #include <cmath>
 #include <thread>
 
+#include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/common/input_error.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/hpa/sampler.h"
 
@@ -22,11 +23,6 @@ namespace {
 // Samples per work unit. Fixed, so the work split never depends on the thread count (and the
 // per-sample generator makes even that irrelevant to the result).
 constexpr std::int64_t kBlockSize = 1 << 14;
-
-std::string Str(double v) {
-  std::string s = std::to_string(v);
-  return s;
-}
 
 }  // namespace
 
@@ -59,15 +55,15 @@ bool HpaOptions::IsValid(std::string* error) const {
   if (thresholds.empty()) return fail("threshold: expected at least one threshold, found none");
   for (double h : thresholds) {
     if (!std::isfinite(h) || h <= 0.0) {
-      return fail("threshold: expected values > 0, found " + Str(h));
+      return fail("threshold: expected values > 0, found " + FormatNumber(h));
     }
     if (threshold_mode == ThresholdMode::kRelative && h > 1.0) {
       return fail("threshold: a relative threshold is a fraction of index_max in (0, 1], found " +
-                  Str(h) + " (use --threshold-mode absolute for index units)");
+                  FormatNumber(h) + " (threshold_mode absolute takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
-    return fail("cell: expected a cell size > 0 m, found " + Str(cell));
+    return fail("cell: expected a cell size > 0 m, found " + FormatNumber(cell));
   }
   if (lists < 1) return fail("lists: expected N_l >= 1, found " + std::to_string(lists));
   if (threads < 0) return fail("threads: expected >= 0 (0: all cores), found " +

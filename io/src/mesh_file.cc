@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "file_util.h"
+#include "workcell/common/check.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {
@@ -136,9 +137,7 @@ Eigen::Matrix4d ColladaUpAxis(const std::string& path, const std::string& ext) {
 }  // namespace
 
 placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
-  if (!(length_scale > 0.0) || !std::isfinite(length_scale)) {
-    throw std::invalid_argument("LoadMesh: length_scale must be finite and > 0");
-  }
+  WORKCELL_CHECK(length_scale > 0.0 && std::isfinite(length_scale));
   Assimp::Importer importer;
   const std::string ext = LowerExtension(path);
   if (ext.empty() || !importer.IsExtensionSupported(ext.c_str())) {

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "file_util.h"
+#include "workcell/common/check.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {
@@ -579,9 +580,7 @@ std::vector<placement::Polyline> LoadAssimp(Assimp::Importer& importer, const st
 }  // namespace
 
 std::vector<placement::Polyline> LoadPaths(const std::string& path, double length_scale) {
-  if (!(length_scale > 0.0) || !std::isfinite(length_scale)) {
-    throw std::invalid_argument("LoadPaths: length_scale must be finite and > 0");
-  }
+  WORKCELL_CHECK(length_scale > 0.0 && std::isfinite(length_scale));
   const std::string ext = LowerExtension(path);
   if (ext == ".csv" || ext == ".dxf") {
     CheckReadableFile(path, "path file");

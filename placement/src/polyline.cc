@@ -24,8 +24,8 @@ std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacin
     const double pieces = std::ceil((b - a).norm() / max_spacing);
     if (!std::isfinite(pieces) || pieces > kMaxPointsPerSegment) {
       throw InputError(polyline.name + ": segment " + std::to_string(i + 1) + " is " +
-                       FormatShortest((b - a).norm()) + " m long: more than 1e8 points at a spacing of " +
-                       FormatShortest(max_spacing) + " m");
+                       FormatNumber((b - a).norm()) + " m long: more than 1e8 points at a spacing of " +
+                       FormatNumber(max_spacing) + " m");
     }
     const auto k = static_cast<std::size_t>(std::max(pieces, 1.0));
     out.push_back(a);

@@ -56,7 +56,7 @@ Worst CompareKernels(const robot::RobotModel& model, std::uint64_t seed, std::ui
 
 TEST(FastKernelTest, MatchesTheReferenceKernelOnEveryShippedModel) {
   for (const std::string& path : test::ShippedModels()) {
-    const robot::RobotModel model = LoadRobotModel(path);
+    const robot::RobotModel model = io::LoadRobotModel(path);
     const Worst worst = CompareKernels(model, 1, 1000, 20000);
     EXPECT_LT(worst.position, kPositionTol) << path;
     EXPECT_LT(worst.index, kIndexRelTol) << path;
@@ -64,7 +64,7 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnEveryShippedModel) {
 }
 
 TEST(FastKernelTest, MatchesWithAToolAndWithCountersBeyond32Bits) {
-  robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   model.X_FT = robot::PoseFromXyzRpy({0.03, -0.05, 0.21}, {0.2, 0.4, -1.0});
   const Worst worst = CompareKernels(model, 0xfeedbeef12345678ull, (1ull << 32) - 100, 5000);
   EXPECT_LT(worst.position, kPositionTol);
@@ -105,7 +105,7 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
   for (const auto& [file, spherical] : {std::pair{"/kuka_kr16_2/urdf/kr16_2.urdf", true},
                                         std::pair{"/abb_irb2400/urdf/irb2400.urdf", true},
                                         std::pair{"/motoman_mh12/urdf/mh12.urdf", true}}) {
-    const robot::RobotModel model = LoadRobotModel(robots + file);
+    const robot::RobotModel model = io::LoadRobotModel(robots + file);
     const Worst worst = CompareKernels(model, 3, 500, 20000);
     EXPECT_LT(worst.position, kPositionTol) << file;
     EXPECT_LT(worst.index, kIndexRelTol) << file;
@@ -127,7 +127,7 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
 TEST(FastKernelTest, WorksInTheHpaFrame) {
   // The MH12 with its base frame turned upside down and moved sideways off joint 1's axis:
   // joint 1 turns about -z_B, so H is not B, and in H the samples are the original's in B.
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   robot::RobotModel turned = model;
   const Eigen::Isometry3d X_BB0 = robot::PoseFromXyzRpy({0.3, -0.2, 0.0}, {std::numbers::pi, 0, 0});
   turned.joints[0].X_PJ = X_BB0 * model.joints[0].X_PJ;
@@ -147,7 +147,7 @@ TEST(FastKernelTest, WorksInTheHpaFrame) {
 
 TEST(FastKernelTest, DetectsSphericalWrists) {
   auto spherical = [](const char* file) {
-    return FastKernel(LoadRobotModel(test::SourcePath(file)), robot::PerformanceIndex::kYoshikawa)
+    return FastKernel(io::LoadRobotModel(test::SourcePath(file)), robot::PerformanceIndex::kYoshikawa)
         .spherical_wrist();
   };
   EXPECT_TRUE(spherical("models/motoman_mh12.yaml"));
@@ -160,7 +160,7 @@ TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
   // The one-minor form is a special path: it must give what the 10-minor expansion gives.
   for (const char* file : {"models/motoman_mh12.yaml", "models/puma560.yaml",
                            "models/abb_irb2400.yaml"}) {
-    const robot::RobotModel model = LoadRobotModel(test::SourcePath(file));
+    const robot::RobotModel model = io::LoadRobotModel(test::SourcePath(file));
     const FastKernel special(model, robot::PerformanceIndex::kYoshikawa);
     const FastKernel general(model, robot::PerformanceIndex::kYoshikawa, false);
     ASSERT_TRUE(special.spherical_wrist()) << file;
@@ -181,7 +181,7 @@ TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
 }
 
 TEST(FastKernelTest, RejectsWhatItCannotCompute) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   EXPECT_THROW(FastKernel(model, robot::PerformanceIndex::kMinSingular), InputError);
   robot::RobotModel five = model;
   five.joints.pop_back();
@@ -189,7 +189,7 @@ TEST(FastKernelTest, RejectsWhatItCannotCompute) {
 }
 
 TEST(FastKernelTest, HpaWithEitherKernelAgrees) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/ur5.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/ur5.yaml"));
   HpaOptions options;
   options.samples = 100000;
   options.cell = 0.02;

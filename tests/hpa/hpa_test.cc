@@ -1,3 +1,4 @@
+#include "workcell/io/hpa_json.h"
 #include "workcell/hpa/hpa.h"
 
 #include <algorithm>
@@ -27,22 +28,22 @@ HpaOptions SmallRun() {
 }
 
 TEST(HpaTest, SameBytesForAnyThreadCount) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.threads = 1;
-  const std::string one = HpaJson(ComputeHpa(model, options));
+  const std::string one = io::HpaJson(ComputeHpa(model, options));
   options.threads = 2;
-  const std::string two = HpaJson(ComputeHpa(model, options));
+  const std::string two = io::HpaJson(ComputeHpa(model, options));
   options.threads = 5;
-  const std::string five = HpaJson(ComputeHpa(model, options));
+  const std::string five = io::HpaJson(ComputeHpa(model, options));
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, five);
   options.seed = 4;
-  EXPECT_NE(one, HpaJson(ComputeHpa(model, options)));
+  EXPECT_NE(one, io::HpaJson(ComputeHpa(model, options)));
 }
 
 TEST(HpaTest, ThresholdsShareOnePassAndNest) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   const HpaResult result = ComputeHpa(model, SmallRun());
   ASSERT_EQ(result.profiles.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -64,7 +65,7 @@ TEST(HpaTest, ThresholdsShareOnePassAndNest) {
 
 TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
   // N of Eq. 8, counted here sample by sample with the reference kernel.
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.samples = 30000;
   robot::KinematicsData data;
@@ -97,7 +98,7 @@ TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
 }
 
 TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.thresholds = {1.0};  // w > index_max holds for no sample
   const HpaResult result = ComputeHpa(model, options);
@@ -105,11 +106,11 @@ TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
   EXPECT_TRUE(result.profiles[0].empty());
   EXPECT_EQ(result.profiles[0].cells, 0);
   EXPECT_EQ(result.profiles[0].area_m2, 0.0);
-  EXPECT_NE(HpaJson(result).find("\"status\": \"empty\""), std::string::npos);
+  EXPECT_NE(io::HpaJson(result).find("\"status\": \"empty\""), std::string::npos);
 }
 
 TEST(HpaTest, AbsoluteThresholdIsInIndexUnits) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
   options.threshold_mode = ThresholdMode::kAbsolute;
   options.thresholds = {0.25};
@@ -147,7 +148,7 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
 }
 
 TEST(HpaTest, RequiresASixJointArm) {
-  robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   model.joints.pop_back();
   try {
     ComputeHpa(model, SmallRun());
@@ -158,7 +159,7 @@ TEST(HpaTest, RequiresASixJointArm) {
 }
 
 TEST(HpaTest, ReachBoundsEverySample) {
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
   HpaOptions options = SmallRun();
   const HpaResult result = ComputeHpa(model, options);
   EXPECT_EQ(result.grid.dropped(), 0u);
@@ -170,7 +171,7 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
   // The MH12 with its base frame turned upside down and moved sideways: joint 1 turns about -z_B
   // off B's origin. The HPA is taken in H (on joint 1's axis, z along it), so it is the original
   // model's, with either kernel; hpa.json says where H is.
-  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   robot::RobotModel turned = model;
   turned.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0}, {M_PI, 0, 0}) * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(turned);
@@ -190,11 +191,11 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
       EXPECT_NEAR(in_h.profiles[k].area_m2, original.profiles[k].area_m2,
                   0.01 * original.profiles[k].area_m2);
     }
-    const std::string json = HpaJson(in_h);
+    const std::string json = io::HpaJson(in_h);
     EXPECT_NE(json.find("\"X_BH\": {"), std::string::npos);
     EXPECT_NE(json.find("\"xyz\": [0.3, -0.2, 0]"), std::string::npos) << json.substr(0, 400);
     EXPECT_NE(json.find("\"rpy\": [180, 0, 0]"), std::string::npos) << json.substr(0, 400);
-    EXPECT_EQ(HpaJson(original).find("X_BH"), std::string::npos);
+    EXPECT_EQ(io::HpaJson(original).find("X_BH"), std::string::npos);
   }
 }
 

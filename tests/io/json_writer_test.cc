@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace workcell {
+namespace workcell::io {
 namespace {
 
 TEST(JsonWriterTest, NumbersAreShortestAndStable) {
@@ -39,4 +39,4 @@ TEST(JsonWriterTest, IndentsOneValuePerLine) {
 }
 
 }  // namespace
-}  // namespace workcell
+}  // namespace workcell::io

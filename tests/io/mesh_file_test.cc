@@ -19,7 +19,7 @@
 
 #include "workcell/common/input_error.h"
 
-namespace workcell::placement {
+namespace workcell::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 
 /// Volume enclosed by a closed mesh (divergence theorem): positive when every triangle is
 /// counter-clockwise seen from outside, so it checks completeness and orientation at once.
-double SignedVolume(const TriangleMesh& mesh) {
+double SignedVolume(const placement::TriangleMesh& mesh) {
   double volume = 0.0;
   for (const Eigen::Vector3i& t : mesh.triangles) {
     volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
@@ -45,7 +45,7 @@ double SignedVolume(const TriangleMesh& mesh) {
   return volume;
 }
 
-void ExpectValidIndices(const TriangleMesh& mesh) {
+void ExpectValidIndices(const placement::TriangleMesh& mesh) {
   for (const Eigen::Vector3i& t : mesh.triangles) {
     for (int c = 0; c < 3; ++c) {
       EXPECT_GE(t[c], 0);
@@ -165,7 +165,7 @@ class MeshTest : public ::testing::Test {
   /// The message of the InputError that LoadMesh(path) throws; a failure if it does not.
   static std::string LoadError(const std::string& path) {
     try {
-      const TriangleMesh mesh = LoadMesh(path, 1.0);
+      const placement::TriangleMesh mesh = LoadMesh(path, 1.0);
       ADD_FAILURE() << path << ": expected an InputError, read " << mesh.triangles.size()
                     << " triangles";
     } catch (const InputError& e) {
@@ -180,7 +180,7 @@ class MeshTest : public ::testing::Test {
 };
 
 TEST_F(MeshTest, ObjCubeQuadsAreTriangulated) {
-  const TriangleMesh mesh = LoadMesh(Write("cube.obj", CubeObj("1")), 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(Write("cube.obj", CubeObj("1")), 1.0);
   EXPECT_EQ(mesh.vertices.size(), 8u);
   EXPECT_EQ(mesh.triangles.size(), 12u);
   ExpectValidIndices(mesh);
@@ -195,7 +195,7 @@ TEST_F(MeshTest, ObjCubeQuadsAreTriangulated) {
 }
 
 TEST_F(MeshTest, LengthScaleIsApplied) {
-  const TriangleMesh mesh = LoadMesh(Write("cube_mm.obj", CubeObj("1000")), 0.001);
+  const placement::TriangleMesh mesh = LoadMesh(Write("cube_mm.obj", CubeObj("1000")), 0.001);
   ASSERT_EQ(mesh.vertices.size(), 8u);
   EXPECT_NEAR(SignedVolume(mesh), 1.0, 1e-12);
   for (const Eigen::Vector3d& v : mesh.vertices) {
@@ -204,7 +204,7 @@ TEST_F(MeshTest, LengthScaleIsApplied) {
 }
 
 TEST_F(MeshTest, AsciiStl) {
-  const TriangleMesh mesh = LoadMesh(Write("tetra.stl", AsciiStl()), 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(Write("tetra.stl", AsciiStl()), 1.0);
   // STL repeats each corner per facet; equal positions become one vertex.
   EXPECT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
@@ -213,7 +213,7 @@ TEST_F(MeshTest, AsciiStl) {
 }
 
 TEST_F(MeshTest, BinaryStl) {
-  const TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("binary tetrahedron")), 2.0);
+  const placement::TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("binary tetrahedron")), 2.0);
   EXPECT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(SignedVolume(mesh), 8.0 / 6.0, 1e-12);  // scale 2: volume times 8
@@ -221,7 +221,7 @@ TEST_F(MeshTest, BinaryStl) {
 
 TEST_F(MeshTest, BinaryStlWhoseHeaderBeginsWithSolid) {
   // Exporters do write "solid ..." into binary headers: the size decides, not the prefix.
-  const TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("solid tetra binary")), 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("solid tetra binary")), 1.0);
   EXPECT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(SignedVolume(mesh), 1.0 / 6.0, 1e-12);
@@ -231,7 +231,7 @@ TEST_F(MeshTest, ObjLinesAreIgnored) {
   const std::string path = Write("mixed.obj",
                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nv 6 6 6\n"
                                  "f 1 2 3\nl 4 5\nl 1 4\n");
-  const TriangleMesh mesh = LoadMesh(path, 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(path, 1.0);
   ASSERT_EQ(mesh.triangles.size(), 1u);
   EXPECT_EQ(mesh.vertices.size(), 3u);  // the line-only vertices are not kept
   for (const Eigen::Vector3d& v : mesh.vertices) EXPECT_LE(v.norm(), 1.0);
@@ -240,7 +240,7 @@ TEST_F(MeshTest, ObjLinesAreIgnored) {
 TEST_F(MeshTest, NodeTransformIsApplied) {
   // Rotation by 90 degrees about z, then translation (10, 20, 30).
   const std::string path = Write("tri.dae", ColladaTriangle("0 -1 0 10 1 0 0 20 0 0 1 30 0 0 0 1"));
-  const TriangleMesh mesh = LoadMesh(path, 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(path, 1.0);
   ASSERT_EQ(mesh.triangles.size(), 1u);
   ASSERT_EQ(mesh.vertices.size(), 3u);
   const Eigen::Vector3i& t = mesh.triangles[0];
@@ -251,7 +251,7 @@ TEST_F(MeshTest, NodeTransformIsApplied) {
 
 TEST_F(MeshTest, MirroringNodeTransformKeepsTrianglesCounterClockwise) {
   const std::string path = Write("tri.dae", ColladaTriangle("-1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"));
-  const TriangleMesh mesh = LoadMesh(path, 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(path, 1.0);
   ASSERT_EQ(mesh.triangles.size(), 1u);
   const Eigen::Vector3i& t = mesh.triangles[0];
   const Eigen::Vector3d normal =
@@ -265,7 +265,7 @@ TEST_F(MeshTest, ColladaUnitIsAlreadyAppliedByAssimp) {
   // metres, and length_scale must then be 1.
   const std::string path =
       Write("tri_mm.dae", ColladaTriangle("1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1", "0.001"));
-  const TriangleMesh mesh = LoadMesh(path, 1.0);
+  const placement::TriangleMesh mesh = LoadMesh(path, 1.0);
   ASSERT_EQ(mesh.vertices.size(), 3u);
   for (const Eigen::Vector3d& v : mesh.vertices) EXPECT_LE(v.norm(), 0.003);
 }
@@ -274,10 +274,10 @@ TEST_F(MeshTest, ColladaUpAxisIsHonouredAsInRos) {
   // The triangle (1,0,0) (2,0,0) (1,1,0): in a Y_UP file its +y is up, so (1,1,0) becomes
   // (1,0,1); in an X_UP file +x is up, so (2,0,0) becomes (0,0,2).
   const std::string identity = "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1";
-  const TriangleMesh y_up = LoadMesh(Write("y.dae", ColladaTriangle(identity, "1", "Y_UP")), 1.0);
-  const TriangleMesh x_up = LoadMesh(Write("x.dae", ColladaTriangle(identity, "1", "X_UP")), 1.0);
-  const TriangleMesh z_up = LoadMesh(Write("z.dae", ColladaTriangle(identity, "1", "Z_UP")), 1.0);
-  auto has = [](const TriangleMesh& m, const Eigen::Vector3d& p) {
+  const placement::TriangleMesh y_up = LoadMesh(Write("y.dae", ColladaTriangle(identity, "1", "Y_UP")), 1.0);
+  const placement::TriangleMesh x_up = LoadMesh(Write("x.dae", ColladaTriangle(identity, "1", "X_UP")), 1.0);
+  const placement::TriangleMesh z_up = LoadMesh(Write("z.dae", ColladaTriangle(identity, "1", "Z_UP")), 1.0);
+  auto has = [](const placement::TriangleMesh& m, const Eigen::Vector3d& p) {
     for (const auto& v : m.vertices) {
       if ((v - p).norm() < 1e-6) return true;
     }
@@ -324,9 +324,9 @@ TEST_F(MeshTest, UnknownExtension) {
 
 TEST_F(MeshTest, BadLengthScale) {
   const std::string path = Write("cube.obj", CubeObj("1"));
-  EXPECT_THROW(LoadMesh(path, 0.0), std::invalid_argument);
-  EXPECT_THROW(LoadMesh(path, -0.001), std::invalid_argument);
+  EXPECT_THROW(LoadMesh(path, 0.0), std::logic_error);
+  EXPECT_THROW(LoadMesh(path, -0.001), std::logic_error);
 }
 
 }  // namespace
-}  // namespace workcell::placement
+}  // namespace workcell::io

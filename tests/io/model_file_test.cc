@@ -123,7 +123,7 @@ class RobotModelLoaderTest : public ::testing::Test {
 
 TEST_F(RobotModelLoaderTest, GoodModelLoads) {
   // The base text every failure case edits is itself valid, so each failure has one cause.
-  const RobotModel dut = LoadRobotModel(Write("good.yaml", kGoodModel));
+  const robot::RobotModel dut = LoadRobotModel(Write("good.yaml", kGoodModel));
   EXPECT_EQ(dut.name, "test arm");
   EXPECT_EQ(dut.num_joints(), 6);
   EXPECT_EQ(dut.links.size(), 6u);
@@ -327,7 +327,7 @@ TEST_F(RobotModelLoaderTest, MinGreaterThanMax) {
 
 TEST_F(RobotModelLoaderTest, MinEqualToMaxIsAllowed) {
   const std::string text = Replace(kGoodModel, "min: -85,  max: 150", "min: 20, max: 20");
-  const RobotModel dut = LoadRobotModel(Write("fixed.yaml", text));
+  const robot::RobotModel dut = LoadRobotModel(Write("fixed.yaml", text));
   EXPECT_EQ(dut.joints[2].q_min, dut.joints[2].q_max);
 }
 
@@ -369,18 +369,18 @@ TEST_F(RobotModelLoaderTest, FiveJointModelLoadsButIsNotSixR) {
       "  - {a: 0,   alpha: -90, d: 0,    offset: 0,  min: -210, max: 210}\n";
   const std::string text = Replace(Replace(kGoodModel, last_row, ""), "  - {radius: 30}\n", "");
   const std::string path = Write("five.yaml", text);
-  const RobotModel dut = LoadRobotModel(path);
+  const robot::RobotModel dut = LoadRobotModel(path);
   EXPECT_EQ(dut.num_joints(), 5);
   try {
-    RequireSixJoints(dut);
-    ADD_FAILURE() << "RequireSixJoints accepted a 5-joint model";
+    robot::RequireSixJoints(dut);
+    ADD_FAILURE() << "robot::RequireSixJoints accepted a 5-joint model";
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_TRUE(Contains(msg, path));
     EXPECT_TRUE(Contains(msg, "expected 6"));
     EXPECT_TRUE(Contains(msg, "found 5"));
   }
-  EXPECT_NO_THROW(RequireSixJoints(LoadRobotModel(Write("six.yaml", kGoodModel))));
+  EXPECT_NO_THROW(robot::RequireSixJoints(LoadRobotModel(Write("six.yaml", kGoodModel))));
 }
 
 TEST_F(RobotModelLoaderTest, ShippedModelsLoad) {
@@ -390,12 +390,12 @@ TEST_F(RobotModelLoaderTest, ShippedModelsLoad) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     ++count;
-    const RobotModel dut = LoadRobotModel(entry.path().string());
+    const robot::RobotModel dut = LoadRobotModel(entry.path().string());
     EXPECT_EQ(dut.source, entry.path().string());
     EXPECT_FALSE(dut.name.empty());
     ASSERT_EQ(dut.num_joints(), 6);
-    EXPECT_NO_THROW(RequireSixJoints(dut));
-    for (const RevoluteJoint& joint : dut.joints) {
+    EXPECT_NO_THROW(robot::RequireSixJoints(dut));
+    for (const robot::RevoluteJoint& joint : dut.joints) {
       EXPECT_TRUE(std::isfinite(joint.q_min));
       EXPECT_TRUE(std::isfinite(joint.q_max));
       EXPECT_LE(joint.q_min, joint.q_max);
@@ -410,7 +410,7 @@ TEST_F(RobotModelLoaderTest, ShippedModelsLoad) {
 
 TEST_F(RobotModelLoaderTest, UnitConversion) {
   const double kTol = 1e-12;
-  const RobotModel mm_deg = LoadRobotModel(Write("mm_deg.yaml", R"(units: {length: mm, angle: deg}
+  const robot::RobotModel mm_deg = LoadRobotModel(Write("mm_deg.yaml", R"(units: {length: mm, angle: deg}
 convention: standard_dh
 joints:
   - {a: 100, alpha: -90, d: 615, offset: 0,   min: -180, max: 180}
@@ -420,7 +420,7 @@ joints:
   - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -120, max: 120}
   - {a: 0,   alpha: 0,   d: 85,  offset: 0,   min: -400, max: 400}
 )"));
-  const RobotModel m_rad = LoadRobotModel(Write("m_rad.yaml", R"(units: {length: m, angle: rad}
+  const robot::RobotModel m_rad = LoadRobotModel(Write("m_rad.yaml", R"(units: {length: m, angle: rad}
 convention: standard_dh
 joints:
   - {a: 0.1,   alpha: -1.5707963267948966, d: 0.615, offset: 0, min: -3.141592653589793,
@@ -455,14 +455,14 @@ joints:
 TEST_F(RobotModelLoaderTest, CentimetresAreConverted) {
   const double kTol = 1e-12;
   const std::string text = Replace(kGoodModel, "length: mm", "length: cm");
-  const RobotModel dut = LoadRobotModel(Write("cm.yaml", text));
+  const robot::RobotModel dut = LoadRobotModel(Write("cm.yaml", text));
   EXPECT_NEAR(dut.joints[1].X_PJ.translation().x(), 1.55, kTol);
   EXPECT_NEAR(dut.links[0].radius, 0.8, kTol);
 }
 
 TEST_F(RobotModelLoaderTest, DefaultUnitsAreMetresAndDegrees) {
   const double kTol = 1e-12;
-  const RobotModel dut = LoadRobotModel(Write("defaults.yaml", R"(convention: modified_dh
+  const robot::RobotModel dut = LoadRobotModel(Write("defaults.yaml", R"(convention: modified_dh
 joints:
   - {a: 0,   alpha: 0,  d: 0.25, offset: 10, min: -90, max: 45}
   - {a: 0.5, alpha: 90, d: 0,    offset: 0,  min: -30, max: 60}
@@ -478,11 +478,11 @@ links: [{radius: 0.05}, {radius: 0.04}]
   const Eigen::Matrix3d R_expected =
       Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_LE((dut.joints[1].X_PJ.linear() - R_expected).cwiseAbs().maxCoeff(), kTol);
-  EXPECT_LE(Distance(dut.X_FT, PoseFromXyzRpy({0.1, 0, 0}, {0, 0, kPi / 2})), kTol);
+  EXPECT_LE(Distance(dut.X_FT, robot::PoseFromXyzRpy({0.1, 0, 0}, {0, 0, kPi / 2})), kTol);
   EXPECT_NEAR(dut.links[1].radius, 0.04, kTol);
 
   // A units block that names only one unit keeps the default for the other.
-  const RobotModel only_length = LoadRobotModel(Write("only_length.yaml", R"(units: {length: mm}
+  const robot::RobotModel only_length = LoadRobotModel(Write("only_length.yaml", R"(units: {length: mm}
 convention: modified_dh
 joints:
   - {a: 0, alpha: 0, d: 250, offset: 0, min: -90, max: 45}
@@ -495,17 +495,17 @@ TEST_F(RobotModelLoaderTest, ToolPoseIsConverted) {
   const double kTol = 1e-12;
   const std::string text = Replace(kGoodModel, "tool: {xyz: [0, 0, 100], rpy: [0, 0, 0]}",
                                    "tool: {xyz: [10, -20, 150], rpy: [30, -45, 120]}");
-  const RobotModel dut = LoadRobotModel(Write("tool.yaml", text));
+  const robot::RobotModel dut = LoadRobotModel(Write("tool.yaml", text));
   const Eigen::Isometry3d X_FT_expected =
-      PoseFromXyzRpy({0.010, -0.020, 0.150}, {30 * kDeg, -45 * kDeg, 120 * kDeg});
+      robot::PoseFromXyzRpy({0.010, -0.020, 0.150}, {30 * kDeg, -45 * kDeg, 120 * kDeg});
   EXPECT_LE((dut.X_FT.translation() - X_FT_expected.translation()).cwiseAbs().maxCoeff(), kTol);
   EXPECT_LE((dut.X_FT.linear() - X_FT_expected.linear()).cwiseAbs().maxCoeff(), kTol);
 
   // A tool with only xyz has no rotation, and no tool at all is the identity.
-  const RobotModel xyz_only =
+  const robot::RobotModel xyz_only =
       LoadRobotModel(Write("xyz_only.yaml", Replace(kGoodModel, ", rpy: [0, 0, 0]", "")));
-  EXPECT_LE(Distance(xyz_only.X_FT, PoseFromXyzRpy({0, 0, 0.1}, {0, 0, 0})), kTol);
-  const RobotModel no_tool = LoadRobotModel(
+  EXPECT_LE(Distance(xyz_only.X_FT, robot::PoseFromXyzRpy({0, 0, 0.1}, {0, 0, 0})), kTol);
+  const robot::RobotModel no_tool = LoadRobotModel(
       Write("no_tool.yaml", Replace(kGoodModel, "tool: {xyz: [0, 0, 100], rpy: [0, 0, 0]}\n", "")));
   EXPECT_LE(Distance(no_tool.X_FT, Eigen::Isometry3d::Identity()), kTol);
 }
@@ -513,7 +513,7 @@ TEST_F(RobotModelLoaderTest, ToolPoseIsConverted) {
 TEST_F(RobotModelLoaderTest, NameDefaultsToFileStem) {
   const std::string text = Replace(kGoodModel, "name: test arm\n", "");
   const std::string path = Write("my_arm.v2.yaml", text);
-  const RobotModel dut = LoadRobotModel(path);
+  const robot::RobotModel dut = LoadRobotModel(path);
   EXPECT_EQ(dut.name, "my_arm.v2");
   EXPECT_EQ(dut.source, path);
 }

@@ -18,7 +18,7 @@
 
 #include "workcell/common/input_error.h"
 
-namespace workcell::placement {
+namespace workcell::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -105,7 +105,7 @@ class PathsTest : public ::testing::Test {
   /// The message of the InputError that LoadPaths(path, scale) throws; a failure if it does not.
   static std::string LoadError(const std::string& path, double scale = 1.0) {
     try {
-      const std::vector<Polyline> polylines = LoadPaths(path, scale);
+      const std::vector<placement::Polyline> polylines = LoadPaths(path, scale);
       ADD_FAILURE() << path << ": expected an InputError, read " << polylines.size()
                     << " polylines";
     } catch (const InputError& e) {
@@ -137,7 +137,7 @@ TEST_F(PathsTest, CsvWithHeaderBlankLinesAndSpacesInMillimetres) {
                                  "1500,\t-250.5 , +0\r\n"
                                  "-1e3,0,1.25e2\n"
                                  "\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 0.001);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.001);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_EQ(polylines[0].name, path);
   EXPECT_FALSE(polylines[0].closed);
@@ -149,7 +149,7 @@ TEST_F(PathsTest, CsvWithHeaderBlankLinesAndSpacesInMillimetres) {
 
 TEST_F(PathsTest, CsvWithoutHeader) {
   const std::string path = Write("seam.csv", "0,0,0\n0.5,0,0\n0.5,0.25,0\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   ASSERT_EQ(polylines[0].points_P.size(), 3u);
   EXPECT_EQ(polylines[0].points_P[0], Eigen::Vector3d(0, 0, 0));
@@ -159,7 +159,7 @@ TEST_F(PathsTest, CsvWithoutHeader) {
 
 TEST_F(PathsTest, CsvByteOrderMarkHeaderAndCrLf) {
   const std::string path = Write("seam.csv", "\xEF\xBB\xBFx,y,z\r\n1,2,3\r\n4,5,6\r\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   ASSERT_EQ(polylines[0].points_P.size(), 2u);
   EXPECT_EQ(polylines[0].points_P[1], Eigen::Vector3d(4, 5, 6));
@@ -167,7 +167,7 @@ TEST_F(PathsTest, CsvByteOrderMarkHeaderAndCrLf) {
 
 TEST_F(PathsTest, CsvLastRowRepeatingTheFirstClosesTheLoop) {
   const std::string path = Write("loop.csv", "0,0,0\n1,0,0\n1,1,0\n0,0,0\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_TRUE(polylines[0].closed);
   ASSERT_EQ(polylines[0].points_P.size(), 3u);
@@ -242,7 +242,7 @@ TEST_F(PathsTest, CsvBinaryGarbageIsQuotedPrintably) {
 TEST_F(PathsTest, DxfLineLwPolylineAnd3dPolyline) {
   const std::string path =
       Write("part.dxf", Dxf(EntitiesSection(Concat({Line(), LwPolyline(), Polyline3d()}))));
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 3u);
 
   EXPECT_EQ(polylines[0].name, path + ":weld_line");
@@ -270,7 +270,7 @@ TEST_F(PathsTest, DxfLineLwPolylineAnd3dPolyline) {
 
 TEST_F(PathsTest, DxfLengthScale) {
   const std::string path = Write("part.dxf", Dxf(EntitiesSection(Concat({Line(), LwPolyline()}))));
-  const std::vector<Polyline> polylines = LoadPaths(path, 0.001);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.001);
   ASSERT_EQ(polylines.size(), 2u);
   ExpectPoint(polylines[0].points_P[1], 0.1, 0.0, 0.05);
   ExpectPoint(polylines[1].points_P[2], 0.01, 0.02, 0.00025);
@@ -300,7 +300,7 @@ TEST_F(PathsTest, DxfWithHeaderBlocksAndCrLfSkipsBlockDefinitions) {
       EntitiesSection(Polyline3d()),
   });
   const std::string path = Write("part.dxf", Dxf(groups, "\r\n"));
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_EQ(polylines[0].name, path + ":weld_3d");
   ASSERT_EQ(polylines[0].points_P.size(), 3u);
@@ -314,7 +314,7 @@ TEST_F(PathsTest, Dxf2dPolylineUsesItsElevationAndClosedFlag) {
                            {20, "2"},       {0, "VERTEX"}, {8, "flat"},   {10, "3"},   {20, "4"},
                            {0, "SEQEND"}};
   const std::string path = Write("flat.dxf", Dxf(EntitiesSection(polyline)));
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_EQ(polylines[0].name, path + ":flat");
   EXPECT_TRUE(polylines[0].closed);
@@ -329,7 +329,7 @@ TEST_F(PathsTest, DxfMirroredLwPolylineIsInItsObjectCoordinateSystem) {
                            {38, "2"},         {210, "0"},      {220, "0"}, {230, "-1"},
                            {10, "1"},         {20, "2"},       {10, "3"},  {20, "4"}};
   const std::string path = Write("mirror.dxf", Dxf(EntitiesSection(Concat({mirrored, Line()}))));
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 2u);
   ASSERT_EQ(polylines[0].points_P.size(), 2u);
   EXPECT_EQ(polylines[0].points_P[0], Eigen::Vector3d(-1, 2, -2));
@@ -341,7 +341,7 @@ TEST_F(PathsTest, DxfClosedPolylineRepeatingItsFirstVertexKeepsItOnce) {
   const Groups loop = {{0, "LWPOLYLINE"}, {8, "loop"}, {90, "4"}, {70, "1"}, {10, "0"}, {20, "0"},
                        {10, "1"},         {20, "0"},   {10, "1"}, {20, "1"}, {10, "0"}, {20, "0"}};
   const std::string path = Write("loop.dxf", Dxf(EntitiesSection(loop)));
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_TRUE(polylines[0].closed);
   EXPECT_EQ(polylines[0].points_P.size(), 3u);
@@ -419,7 +419,7 @@ TEST_F(PathsTest, DxfPolylineWithOneVertex) {
 
 TEST_F(PathsTest, ObjOpenPolyline) {
   const std::string path = Write("open.obj", "v 0 0 0\nv 1 0 0\nv 1 2 0\nv 1 2 3\nl 1 2 3 4\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_EQ(polylines[0].name, path);  // no object name in the file
   EXPECT_FALSE(polylines[0].closed);
@@ -432,7 +432,7 @@ TEST_F(PathsTest, ObjOpenPolyline) {
 
 TEST_F(PathsTest, ObjClosedLoop) {
   const std::string path = Write("loop.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nl 1 2 3 4 1\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_TRUE(polylines[0].closed);
   ASSERT_EQ(polylines[0].points_P.size(), 4u);
@@ -446,7 +446,7 @@ TEST_F(PathsTest, ObjTwoObjectsGiveTwoNamedPolylines) {
                                  "v 0 5 0\nv 0 5 1\n"
                                  "o seamA\nl 1 2 3\n"
                                  "o seamB\nl 4 5\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 2u);
   EXPECT_EQ(polylines[0].name, path + ":seamA");
   EXPECT_EQ(polylines[0].points_P.size(), 3u);
@@ -462,7 +462,7 @@ TEST_F(PathsTest, ObjSeparateLineStatementsChainWhenTheyShareAVertex) {
                                  "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 9 9 9\nv 9 9 8\n"
                                  "l 1 2\nl 2 3\nl 4 3\n"  // the last one written backwards
                                  "l 5 6\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 2u);
   ASSERT_EQ(polylines[0].points_P.size(), 4u);
   EXPECT_EQ(polylines[0].points_P[3], Eigen::Vector3d(3, 0, 0));
@@ -474,7 +474,7 @@ TEST_F(PathsTest, ObjTrianglesAndLinesKeepOnlyLines) {
                                  "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\n"
                                  "f 1 2 3\nf 1 3 4\n"
                                  "l 1 3\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 0.5);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.5);
   ASSERT_EQ(polylines.size(), 1u);
   ASSERT_EQ(polylines[0].points_P.size(), 2u);
   EXPECT_EQ(polylines[0].points_P[0], Eigen::Vector3d(0, 0, 0));
@@ -483,7 +483,7 @@ TEST_F(PathsTest, ObjTrianglesAndLinesKeepOnlyLines) {
 
 TEST_F(PathsTest, ObjLengthScale) {
   const std::string path = Write("mm.obj", "v 1000 0 -500\nv 0 250 0\nl 1 2\n");
-  const std::vector<Polyline> polylines = LoadPaths(path, 0.001);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.001);
   ASSERT_EQ(polylines.size(), 1u);
   ExpectPoint(polylines[0].points_P[0], 1.0, 0.0, -0.5);
   ExpectPoint(polylines[0].points_P[1], 0.0, 0.25, 0.0);
@@ -524,7 +524,7 @@ TEST_F(PathsTest, ColladaNodeTransformsAreApplied) {
   <scene><instance_visual_scene url="#scene"/></scene>
 </COLLADA>
 )");
-  const std::vector<Polyline> polylines = LoadPaths(path, 1.0);
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 1.0);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_EQ(polylines[0].name.rfind(path + ":", 0), 0u) << polylines[0].name;
   ASSERT_EQ(polylines[0].points_P.size(), 3u);
@@ -587,94 +587,10 @@ TEST_F(PathsTest, ExtensionsAreCaseInsensitive) {
 
 TEST_F(PathsTest, BadLengthScale) {
   const std::string path = Write("seam.csv", "1,2,3\n4,5,6\n");
-  EXPECT_THROW(LoadPaths(path, 0.0), std::invalid_argument);
-  EXPECT_THROW(LoadPaths(path, -1.0), std::invalid_argument);
-  EXPECT_THROW(LoadPaths(path, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Densify
-
-Polyline MakePolyline(std::vector<Eigen::Vector3d> points, bool closed) {
-  Polyline polyline;
-  polyline.name = "test";
-  polyline.points_P = std::move(points);
-  polyline.closed = closed;
-  return polyline;
-}
-
-TEST(DensifyTest, HandComputedOpenPolyline) {
-  // Segment lengths 1 and 0.5 at spacing 0.3: ceil(3.33) = 4 and ceil(1.67) = 2 pieces.
-  const Polyline polyline = MakePolyline({{0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}}, /*closed=*/false);
-  const std::vector<Eigen::Vector3d> points = Densify(polyline, 0.3);
-  const std::vector<Eigen::Vector3d> expected = {{0, 0, 0}, {0.25, 0, 0}, {0.5, 0, 0}, {0.75, 0, 0},
-                                                 {1, 0, 0}, {1, 0.25, 0}, {1, 0.5, 0}};
-  EXPECT_EQ(points, expected);
-}
-
-TEST(DensifyTest, SpacingThatDividesTheSegmentExactly) {
-  const Polyline polyline = MakePolyline({{0, 0, 0}, {0, 0, 1}}, false);
-  const std::vector<Eigen::Vector3d> points = Densify(polyline, 0.25);
-  ASSERT_EQ(points.size(), 5u);  // ceil(4) - 1 = 3 interior points
-  EXPECT_EQ(points[2], Eigen::Vector3d(0, 0, 0.5));
-}
-
-TEST(DensifyTest, ClosedPolylineIncludesTheClosingSegmentOnce) {
-  const Polyline square =
-      MakePolyline({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, /*closed=*/true);
-  const std::vector<Eigen::Vector3d> points = Densify(square, 0.5);
-  const std::vector<Eigen::Vector3d> expected = {{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0}, {1, 0.5, 0},
-                                                 {1, 1, 0}, {0.5, 1, 0}, {0, 1, 0}, {0, 0.5, 0}};
-  EXPECT_EQ(points, expected);
-  // A spacing longer than every side adds nothing and does not repeat the first vertex.
-  EXPECT_EQ(Densify(square, 2.0), square.points_P);
-}
-
-TEST(DensifyTest, SpacingBoundHoldsAndVerticesStayInOrder) {
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
-  for (const bool closed : {false, true}) {
-    std::vector<Eigen::Vector3d> vertices;
-    for (int i = 0; i < 20; ++i) {
-      vertices.emplace_back(coordinate(random), coordinate(random), coordinate(random));
-    }
-    const Polyline polyline = MakePolyline(vertices, closed);
-    constexpr double kSpacing = 0.07;
-    const std::vector<Eigen::Vector3d> points = Densify(polyline, kSpacing);
-    const std::size_t n = points.size();
-    for (std::size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
-      EXPECT_LE((points[(i + 1) % n] - points[i]).norm(), kSpacing * (1 + 1e-12)) << i;
-    }
-    // Every vertex appears once, in order; the open polyline ends on its last vertex.
-    std::size_t next = 0;
-    for (const Eigen::Vector3d& p : points) {
-      if (next < vertices.size() && p == vertices[next]) ++next;
-    }
-    EXPECT_EQ(next, vertices.size());
-    EXPECT_EQ(points.front(), vertices.front());
-    EXPECT_EQ(points.back() == vertices.back(), !closed);
-    // Each segment gets exactly ceil(L / spacing) - 1 interior points.
-    std::size_t expected = vertices.size();
-    for (std::size_t i = 0; i + 1 < vertices.size() + (closed ? 1 : 0); ++i) {
-      const double length = (vertices[(i + 1) % vertices.size()] - vertices[i]).norm();
-      expected += static_cast<std::size_t>(std::ceil(length / kSpacing)) - 1;
-    }
-    EXPECT_EQ(n, expected);
-  }
-}
-
-TEST(DensifyTest, RepeatedVertexAndTinyPolylines) {
-  EXPECT_EQ(Densify(MakePolyline({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, false), 1.0).size(), 3u);
-  EXPECT_EQ(Densify(MakePolyline({{1, 2, 3}}, false), 0.1).size(), 1u);
-  EXPECT_TRUE(Densify(MakePolyline({}, true), 0.1).empty());
-}
-
-TEST(DensifyTest, NonPositiveSpacingThrows) {
-  const Polyline polyline = MakePolyline({{0, 0, 0}, {1, 0, 0}}, false);
-  EXPECT_THROW(Densify(polyline, 0.0), std::invalid_argument);
-  EXPECT_THROW(Densify(polyline, -0.1), std::invalid_argument);
-  EXPECT_THROW(Densify(polyline, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(LoadPaths(path, 0.0), std::logic_error);
+  EXPECT_THROW(LoadPaths(path, -1.0), std::logic_error);
+  EXPECT_THROW(LoadPaths(path, std::numeric_limits<double>::quiet_NaN()), std::logic_error);
 }
 
 }  // namespace
-}  // namespace workcell::placement
+}  // namespace workcell::io

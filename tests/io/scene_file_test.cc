@@ -1,4 +1,4 @@
-#include "workcell/placement/scene.h"
+#include "workcell/io/scene_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "workcell/common/input_error.h"
 
-namespace workcell::placement {
+namespace workcell::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,7 +35,7 @@ class SceneTest : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
   }
   // A valid scene in millimetres and degrees, with `extra` appended at the top level.
-  std::string Scene(const std::string& robot_extra = "", const std::string& extra = "") {
+  std::string SceneText(const std::string& robot_extra = "", const std::string& extra = "") {
     return "units: {length: mm, angle: deg}\n"
            "robot:\n"
            "  model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml\n"
@@ -69,12 +69,12 @@ class SceneTest : public ::testing::Test {
 };
 
 TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
-  Write("scene.yaml", Scene());
+  Write("scene.yaml", SceneText());
   const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
   EXPECT_EQ(s.robot.name, "Motoman MH12 (paper, Table 1)");
   EXPECT_LT((s.X_WB.translation() - Eigen::Vector3d(0.1, 0.2, 0.45)).norm(), kTol);
   EXPECT_LT((s.X_WB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kTol);
-  EXPECT_EQ(s.footprint.kind, Shape::Kind::kCylinder);
+  EXPECT_EQ(s.footprint.kind, placement::Shape::Kind::kCylinder);
   EXPECT_NEAR(s.footprint.radius, 0.3, kTol);
   EXPECT_NEAR(s.X_BF.translation().z(), -0.225, kTol);
   EXPECT_EQ(s.hpa.threshold, 0.6);
@@ -86,8 +86,8 @@ TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
   EXPECT_EQ(s.paths[0].name, "parts/bead.csv");
   ASSERT_EQ(s.paths[0].points_P.size(), 3u);
   EXPECT_LT((s.paths[0].points_P[2] - Eigen::Vector3d(0.1, 0.05, 0)).norm(), kTol);
-  EXPECT_EQ(s.workpiece_mesh.kind, Shape::Kind::kMesh);
-  EXPECT_EQ(s.workpiece_mesh.mesh, (dir_ / "parts/part.obj").lexically_normal().string());
+  EXPECT_EQ(s.workpiece_mesh.kind, placement::Shape::Kind::kMesh);
+  EXPECT_EQ(s.workpiece_mesh.mesh_file, (dir_ / "parts/part.obj").lexically_normal().string());
   EXPECT_NEAR(s.X_WP.translation().x(), 1.0, kTol);
   EXPECT_NEAR(std::atan2(s.X_WP.linear()(1, 0), s.X_WP.linear()(0, 0)), 30 * kDeg, kTol);
   ASSERT_TRUE(s.workpiece_bounds.x.has_value());
@@ -97,10 +97,10 @@ TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
   ASSERT_EQ(s.obstacles.size(), 2u);
   EXPECT_EQ(s.obstacles[0].name, "table");
   EXPECT_NEAR(s.obstacles[0].shape.box_size.x(), 1.2, kTol);
-  EXPECT_EQ(s.obstacles[1].shape.kind, Shape::Kind::kCylinder);
-  EXPECT_EQ(s.placement.vary, "both");
+  EXPECT_EQ(s.obstacles[1].shape.kind, placement::Shape::Kind::kCylinder);
+  EXPECT_EQ(s.placement.vary, placement::Vary::kBoth);
   EXPECT_NEAR(s.placement.margin, 0.02, kTol);
-  EXPECT_EQ(s.placement.objective, "min_displacement");
+  EXPECT_EQ(s.placement.objective, placement::Objective::kMinDisplacement);
 }
 
 TEST_F(SceneTest, DefaultsWhenOptionalSectionsAreAbsent) {
@@ -112,7 +112,7 @@ TEST_F(SceneTest, DefaultsWhenOptionalSectionsAreAbsent) {
   EXPECT_TRUE(s.X_WB.isApprox(Eigen::Isometry3d::Identity()));
   // Metres by default: the CSV's 100 is 100 m.
   EXPECT_NEAR(s.paths[0].points_P[1].x(), 100.0, kTol);
-  EXPECT_EQ(s.placement.vary, "workpiece");
+  EXPECT_EQ(s.placement.vary, placement::Vary::kWorkpiece);
   EXPECT_TRUE(s.obstacles.empty());
 }
 
@@ -123,8 +123,8 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
   };
   const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
   const Case cases[] = {
-      {Scene("", "colour: red\n"), {"colour: unknown key", "expected one of"}},
-      {Scene("  speed: 3\n"), {"robot.speed: unknown key"}},
+      {SceneText("", "colour: red\n"), {"colour: unknown key", "expected one of"}},
+      {SceneText("  speed: 3\n"), {"robot.speed: unknown key"}},
       {"workpiece: {paths: [{file: parts/bead.csv}]}\n", {"robot: missing required key"}},
       {"robot: {model: nope.yaml}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n",
        {"nope.yaml: cannot open model file"}},
@@ -182,13 +182,13 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
 }
 
 TEST_F(SceneTest, ErrorsCarryTheLine) {
-  const std::string message = Load(Scene("", "colour: red\n"));
+  const std::string message = Load(SceneText("", "colour: red\n"));
   // "colour" is the scene's last line.
-  const std::string text = Scene();
+  const std::string text = SceneText();
   const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
   EXPECT_NE(message.find("scene.yaml:" + std::to_string(lines) + ":"), std::string::npos)
       << message;
 }
 
 }  // namespace
-}  // namespace workcell::placement
+}  // namespace workcell::io

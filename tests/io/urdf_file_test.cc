@@ -1,3 +1,4 @@
+#include "workcell/io/hpa_json.h"
 #include "workcell/io/urdf_file.h"
 
 #include <gtest/gtest.h>
@@ -115,27 +116,27 @@ const std::vector<TypedJoint> kAbbChain = {
     {{0, 0, 0}, {0, 1.57079632679, 0}, {0, 0, 0}},  // joint_6-tool0 (fixed)
 };
 
-Eigen::Matrix4d ModelPose(const RobotModel& model, const std::vector<double>& q) {
-  JointVector v(model.num_joints());
+Eigen::Matrix4d ModelPose(const robot::RobotModel& model, const std::vector<double>& q) {
+  robot::JointVector v(model.num_joints());
   for (int i = 0; i < model.num_joints(); ++i) v[i] = q.at(i);
-  KinematicsData data;
-  ForwardKinematics(model, v, &data);
+  robot::KinematicsData data;
+  robot::ForwardKinematics(model, v, &data);
   return data.X_BT.matrix();
 }
 
-double IndexAt(const RobotModel& model, const std::vector<double>& q) {
-  JointVector v(model.num_joints());
+double IndexAt(const robot::RobotModel& model, const std::vector<double>& q) {
+  robot::JointVector v(model.num_joints());
   for (int i = 0; i < model.num_joints(); ++i) v[i] = q.at(i);
-  KinematicsData data;
-  ForwardKinematics(model, v, &data);
-  Jacobian J;
-  GeometricJacobian(model, data, &J);
-  return EvaluateIndex(PerformanceIndex::kYoshikawa, J);
+  robot::KinematicsData data;
+  robot::ForwardKinematics(model, v, &data);
+  robot::Jacobian J;
+  robot::GeometricJacobian(model, data, &J);
+  return robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J);
 }
 
-std::vector<double> RandomJoints(const RobotModel& model, std::mt19937_64* rng) {
+std::vector<double> RandomJoints(const robot::RobotModel& model, std::mt19937_64* rng) {
   std::vector<double> q;
-  for (const RevoluteJoint& joint : model.joints) {
+  for (const robot::RevoluteJoint& joint : model.joints) {
     q.push_back(std::uniform_real_distribution<double>(joint.q_min, joint.q_max)(*rng));
   }
   return q;
@@ -169,7 +170,7 @@ bool EndsWith(const std::string& text, const std::string& end) {
 
 TEST(UrdfLoaderTest, KukaKr16Loads) {
   SKIP_WITHOUT_SHARED_ROBOTS();
-  const RobotModel dut = LoadRobotModel(kKukaUrdf);
+  const robot::RobotModel dut = LoadRobotModel(kKukaUrdf);
   EXPECT_EQ(dut.name, "kuka_kr16_2");
   EXPECT_EQ(dut.source, kKukaUrdf);
   ASSERT_EQ(dut.num_joints(), 6);
@@ -213,7 +214,7 @@ TEST(UrdfLoaderTest, KukaKr16Loads) {
 
 TEST(UrdfLoaderTest, AbbIrb2400Loads) {
   SKIP_WITHOUT_SHARED_ROBOTS();
-  const RobotModel dut = LoadRobotModel(kAbbUrdf);
+  const robot::RobotModel dut = LoadRobotModel(kAbbUrdf);
   EXPECT_EQ(dut.name, "abb_irb2400");
   ASSERT_EQ(dut.num_joints(), 6);
   const double limits[6][2] = {{-3.1416, 3.1416}, {-1.7453, 1.9199}, {-1.0472, 1.1345},
@@ -242,7 +243,7 @@ TEST(UrdfLoaderTest, ForwardKinematicsMatchesAnIndependentComputation) {
   double worst = 0.0;
   for (const auto& [path, chain] :
        {std::pair{kKukaUrdf, kKukaChain}, std::pair{kAbbUrdf, kAbbChain}}) {
-    const RobotModel model = LoadRobotModel(path);
+    const robot::RobotModel model = LoadRobotModel(path);
     std::vector<std::vector<double>> poses = {
         {0, 0, 0, 0, 0, 0}, {0.3, -0.5, 0.8, 1.1, -0.7, 2.0}, {-1.0, 0.2, -0.4, -2.5, 1.2, -3.0}};
     for (int trial = 0; trial < 20; ++trial) poses.push_back(RandomJoints(model, &rng));
@@ -270,8 +271,8 @@ std::vector<double> KukaDhJoints(const std::vector<double>& q_urdf) {
 
 TEST(UrdfLoaderTest, KukaDhTableGivesTheUrdfsToolPosesAndIndex) {
   SKIP_WITHOUT_SHARED_ROBOTS();
-  const RobotModel urdf = LoadRobotModel(kKukaUrdf);
-  const RobotModel dh = LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml"));
+  const robot::RobotModel urdf = LoadRobotModel(kKukaUrdf);
+  const robot::RobotModel dh = LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml"));
   ASSERT_EQ(dh.num_joints(), 6);
   // Same ranges, joint by joint (the sign-flipped joints have symmetric ranges).
   for (int i = 0; i < 6; ++i) {
@@ -299,13 +300,13 @@ TEST(UrdfLoaderTest, KukaDhTableGivesTheUrdfsToolPosesAndIndex) {
 
 TEST(UrdfLoaderTest, KukaHpaFromUrdfAndDhTableAgree) {
   SKIP_WITHOUT_SHARED_ROBOTS();
-  HpaOptions options;
+  hpa::HpaOptions options;
   options.samples = 500000;
   options.cell = 0.02;
   options.lists = 50;
-  const HpaResult urdf = ComputeHpa(LoadRobotModel(kKukaUrdf), options);
-  const HpaResult dh =
-      ComputeHpa(LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml")), options);
+  const hpa::HpaResult urdf = hpa::ComputeHpa(LoadRobotModel(kKukaUrdf), options);
+  const hpa::HpaResult dh =
+      hpa::ComputeHpa(LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml")), options);
   EXPECT_NEAR(urdf.index_max, dh.index_max, 0.005 * dh.index_max);
   RecordProperty("index_max_urdf", Sci(urdf.index_max));
   RecordProperty("index_max_dh", Sci(dh.index_max));
@@ -326,7 +327,7 @@ TEST(UrdfLoaderTest, KukaHpaFromUrdfAndDhTableAgree) {
   // The same region in the same (r, z) plane: heights and areas agree.
   ASSERT_FALSE(urdf.profiles[0].empty());
   ASSERT_FALSE(dh.profiles[0].empty());
-  auto z_range = [](const HpaLoop& loop) {
+  auto z_range = [](const hpa::HpaLoop& loop) {
     double lo = 1e9, hi = -1e9;
     for (const Eigen::Vector2d& p : loop.smoothed) {
       lo = std::min(lo, p.y());
@@ -351,9 +352,9 @@ TEST(UrdfLoaderTest, Mh12UrdfAndPaperTableGiveTheSameIndex) {
   // The tip at the wrist centre (link_6_t), as the paper's table has no tool.
   ModelLoadOptions at_wrist;
   at_wrist.tip_link = "link_6_t";
-  const RobotModel urdf = LoadRobotModel(kMh12Urdf, at_wrist);
-  const RobotModel tool0 = LoadRobotModel(kMh12Urdf);
-  const RobotModel dh = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const robot::RobotModel urdf = LoadRobotModel(kMh12Urdf, at_wrist);
+  const robot::RobotModel tool0 = LoadRobotModel(kMh12Urdf);
+  const robot::RobotModel dh = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   ASSERT_EQ(urdf.num_joints(), 6);
   EXPECT_TRUE(urdf.X_NF.matrix().isIdentity(0));
   // theta_DH = q_URDF + [0, -90, 0, 0, 0, 0] deg; the URDF base is 0.450 m below the DH base.
@@ -372,10 +373,10 @@ TEST(UrdfLoaderTest, Mh12UrdfAndPaperTableGiveTheSameIndex) {
     EXPECT_NEAR((ModelPose(tool0, q).block<3, 1>(0, 3) - p_urdf).norm(), 0.100, 1e-12);
   }
   // Joint 1 about +z through B's origin: H = B, so hpa.json has no X_BH.
-  HpaOptions options;
+  hpa::HpaOptions options;
   options.samples = 20000;
   options.cell = 0.05;
-  const HpaResult result = ComputeHpa(urdf, options);
+  const hpa::HpaResult result = hpa::ComputeHpa(urdf, options);
   EXPECT_TRUE(result.X_BH.matrix().isIdentity(0));
   EXPECT_FALSE(Contains(HpaJson(result), "X_BH"));
 }
@@ -475,7 +476,7 @@ TEST_F(UrdfFileTest, FixedJointsFoldAndMeshesFollowTheirBodies) {
             Joint("l1_to_l1b", "fixed", "l1", "l1b", "0.4 0 0", "0.3 0 0") +
             Joint("j2", "revolute", "l1b", "l2", "0.1 0 0", "0 0 0", "0 1 0") +
             Joint("l2_to_flange", "fixed", "l2", "flange", "0.2 0 0", "0 1.5707963267948966 0")));
-  const RobotModel dut = LoadRobotModel(path);
+  const robot::RobotModel dut = LoadRobotModel(path);
   ASSERT_EQ(dut.num_joints(), 2);
   EXPECT_EQ(dut.joints[0].name, "j1");
   EXPECT_EQ(dut.joints[1].name, "j2");
@@ -537,7 +538,7 @@ TEST_F(UrdfFileTest, AxesInAnyDirectionAreNormalised) {
     std::istringstream(axes[i]) >> axis.x() >> axis.y() >> axis.z();
     chain.push_back({{0.1, 0.02, 0.3}, {0.1, -0.2, 0.3}, axis});
   }
-  const RobotModel dut = LoadRobotModel(Write("axes.urdf", Robot(body)));
+  const robot::RobotModel dut = LoadRobotModel(Write("axes.urdf", Robot(body)));
   ASSERT_EQ(dut.num_joints(), 6);
   EXPECT_TRUE(dut.joints[0].axis_J.isApprox(Eigen::Vector3d(0, 1, 0)));
   EXPECT_TRUE(dut.joints[2].axis_J.isApprox(Eigen::Vector3d(1, 1, 0).normalized()));
@@ -548,10 +549,10 @@ TEST_F(UrdfFileTest, AxesInAnyDirectionAreNormalised) {
     EXPECT_TRUE(ModelPose(dut, q).isApprox(TypedPose(chain, q), 1e-12)) << trial;
   }
   // The HPA frame follows joint 1's axis (B's y here), and the fast kernel works in it.
-  HpaOptions options;
+  hpa::HpaOptions options;
   options.samples = 5000;
   options.cell = 0.05;
-  const HpaResult result = ComputeHpa(dut, options);
+  const hpa::HpaResult result = hpa::ComputeHpa(dut, options);
   const Eigen::Vector3d z_B1 =
       OriginMatrix({0.1, 0.02, 0.3}, {0.1, -0.2, 0.3}).block<3, 3>(0, 0) * Eigen::Vector3d::UnitY();
   EXPECT_TRUE((result.X_BH.linear() * Eigen::Vector3d::UnitZ()).isApprox(z_B1, 1e-12));
@@ -559,7 +560,7 @@ TEST_F(UrdfFileTest, AxesInAnyDirectionAreNormalised) {
 }
 
 TEST_F(UrdfFileTest, ContinuousJointsTurnFully) {
-  const RobotModel dut = LoadRobotModel(Write("continuous.urdf", TwoJointArm("continuous", "")));
+  const robot::RobotModel dut = LoadRobotModel(Write("continuous.urdf", TwoJointArm("continuous", "")));
   ASSERT_EQ(dut.num_joints(), 2);
   EXPECT_DOUBLE_EQ(dut.joints[1].q_min, -kPi);
   EXPECT_DOUBLE_EQ(dut.joints[1].q_max, kPi);
@@ -571,7 +572,7 @@ TEST_F(UrdfFileTest, TheChainCanBeCutWithBaseAndTip) {
   const std::string path = Write("arm.urdf", TwoJointArm());
   ModelLoadOptions options;
   options.base_link = "l1";
-  const RobotModel dut = LoadRobotModel(path, options);
+  const robot::RobotModel dut = LoadRobotModel(path, options);
   ASSERT_EQ(dut.num_joints(), 1);
   EXPECT_EQ(dut.joints[0].name, "j2");
   EXPECT_TRUE(dut.joints[0].X_PJ.translation().isApprox(Eigen::Vector3d(0.3, 0, 0)));
@@ -735,7 +736,7 @@ TEST_F(UrdfFileTest, YamlModelsRejectBaseAndTip) {
   const std::string yaml = test::SourcePath("models/puma560.yaml");
   const std::string message = LoadError(yaml, options);
   EXPECT_TRUE(Contains(message, yaml));
-  EXPECT_TRUE(Contains(message, "--tip tool0"));
+  EXPECT_TRUE(Contains(message, "tip link tool0"));
   EXPECT_TRUE(Contains(message, "URDF"));
   // Package paths do not concern a DH table: ignored.
   options = {};

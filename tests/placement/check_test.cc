@@ -1,3 +1,7 @@
+#include "workcell/io/reports.h"
+#include "workcell/io/figures.h"
+#include "workcell/io/hpa_json.h"
+#include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 
 #include <cmath>
@@ -15,6 +19,12 @@
 
 namespace workcell::placement {
 namespace {
+
+// The scene's HPA profile set, computed as `workcell check` and `place` compute it.
+HpaProfileSet SceneProfiles(const Scene& scene) {
+  return ProfileSetFromResult(hpa::ComputeHpa(scene.robot, scene.hpa.options), scene.hpa.threshold);
+}
+
 
 namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
@@ -80,7 +90,7 @@ fs::path CheckTest::dir_;
 Eigen::Isometry3d CheckTest::X_WB_, CheckTest::X_WP_;
 
 TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
-  const Scene scene = LoadScene((dir_ / "scene.yaml").string());
+  const Scene scene = io::LoadScene((dir_ / "scene.yaml").string());
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   const CheckResult result = CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
@@ -102,10 +112,10 @@ TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
   EXPECT_EQ(result.outside, expected_outside);
   EXPECT_FALSE(result.inside);
   EXPECT_EQ(result.points, 2 * static_cast<int>(std::size(kProbes)));
-  const std::string json = CheckJson(result);
+  const std::string json = io::CheckJson(result);
   EXPECT_NE(json.find("\"inside\": false"), std::string::npos);
   EXPECT_NE(json.find("\"p_W\": ["), std::string::npos);
-  EXPECT_NE(CheckSvg(result, region).find("<svg"), std::string::npos);
+  EXPECT_NE(io::CheckSvg(result, region).find("<svg"), std::string::npos);
 }
 
 TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
@@ -125,15 +135,15 @@ TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
 
 TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
   const robot::RobotModel model =
-      hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
   hpa::HpaOptions options;
   options.samples = 400000;
   options.thresholds = {0.5, 0.7};
   const hpa::HpaResult result = hpa::ComputeHpa(model, options);
-  hpa::WriteHpaOutputs(result, (dir_ / "hpa_out").string());
+  io::WriteHpaOutputs(result, (dir_ / "hpa_out").string());
   const std::string file = (dir_ / "hpa_out" / "hpa.json").string();
   for (double threshold : {0.5, 0.7}) {
-    const HpaProfileSet read = ReadHpaProfile(file, threshold);
+    const HpaProfileSet read = io::ReadHpaProfile(file, threshold);
     const HpaProfileSet computed = ProfileSetFromResult(result, threshold);
     ASSERT_EQ(read.front.size(), computed.front.size());
     ASSERT_EQ(read.back.size(), computed.back.size());
@@ -147,7 +157,7 @@ TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
     EXPECT_EQ(read.robot, model.name);
   }
   try {
-    ReadHpaProfile(file, 0.6);
+    io::ReadHpaProfile(file, 0.6);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no profile for threshold 0.6 (the file holds: 0.5, 0.7)"),
@@ -155,25 +165,25 @@ TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
         << e.what();
   }
   std::ofstream(dir_ / "broken.json") << "{\"robot\": ";
-  EXPECT_THROW(ReadHpaProfile((dir_ / "broken.json").string(), 0.5), InputError);
+  EXPECT_THROW(io::ReadHpaProfile((dir_ / "broken.json").string(), 0.5), InputError);
   std::ofstream(dir_ / "old.json")
       << "{\"robot\": \"x\", \"cell\": 0.01, \"index_max\": 1, \"profiles\": [{\"threshold\": 0.5, "
          "\"h\": 0.5, \"smoothed\": []}]}";
   try {
-    ReadHpaProfile((dir_ / "old.json").string(), 0.5);
+    io::ReadHpaProfile((dir_ / "old.json").string(), 0.5);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no front/back half-profiles"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
+  EXPECT_THROW(io::ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
 }
 
 TEST(SceneRegionTest, AJointOneAboutMinusZTurnsTheArmTheOtherWay) {
   // The MH12 with joint 1 about -z of its base (a half turn about x at B's origin) and limits
   // [0, 90] deg: the arm reaches azimuths [-90, 0] deg.
   Scene scene;
-  scene.robot = hpa::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  scene.robot = io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
   scene.robot.joints[0].X_PJ = robot::PoseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
   scene.robot.joints[0].q_min = 0.0;
   scene.robot.joints[0].q_max = 90 * kDeg;
@@ -199,9 +209,9 @@ TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
       << "robot: {model: " << (robots / "kuka_kr16_2/urdf/kr16_2.urdf").string() << "}\n"
       << "hpa: {samples: 300000}\n"
       << "workpiece: {paths: [{file: probe.csv}]}\n";
-  Scene scene = LoadScene((dir / "scene.yaml").string());
+  Scene scene = io::LoadScene((dir / "scene.yaml").string());
   EXPECT_EQ(scene.footprint.kind, Shape::Kind::kMesh);
-  EXPECT_NE(scene.footprint.mesh.find("base_link"), std::string::npos) << scene.footprint.mesh;
+  EXPECT_NE(scene.footprint.mesh_file.find("base_link"), std::string::npos) << scene.footprint.mesh_file;
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   ASSERT_FALSE(profiles.front.empty());

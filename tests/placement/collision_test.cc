@@ -1,5 +1,7 @@
 #include "workcell/placement/collision.h"
 
+#include "workcell/io/mesh_file.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -31,7 +33,7 @@ class CollisionTest : public ::testing::Test {
     obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
     obj.close();
     scene_.workpiece_mesh.kind = Shape::Kind::kMesh;
-    scene_.workpiece_mesh.mesh = (dir_ / "cube.obj").string();
+    scene_.workpiece_mesh.mesh = io::LoadMesh((dir_ / "cube.obj").string(), 1.0);
     Obstacle box;
     box.name = "box";
     box.shape.kind = Shape::Kind::kBox;

@@ -1,3 +1,4 @@
+#include "workcell/io/scene_file.h"
 #include "workcell/placement/optimizer.h"
 
 #include <algorithm>
@@ -13,10 +14,19 @@
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/io/mesh_file.h"
-#include "workcell/io/placement_outputs.h"
+#include "workcell/io/placed_scene.h"
+#include "workcell/io/reports.h"
+#include "workcell/io/gltf_export.h"
+#include "workcell/io/figures.h"
 
 namespace workcell::placement {
 namespace {
+
+// The scene's HPA profile set, computed as `workcell check` and `place` compute it.
+HpaProfileSet SceneProfiles(const Scene& scene) {
+  return ProfileSetFromResult(hpa::ComputeHpa(scene.robot, scene.hpa.options), scene.hpa.threshold);
+}
+
 
 namespace fs = std::filesystem;
 
@@ -82,7 +92,7 @@ TriangleMesh CylinderMesh(double radius, double height) {
 TriangleMesh ShapeMesh(const Shape& shape) {
   if (shape.kind == Shape::Kind::kBox) return BoxMesh(shape.box_size);
   if (shape.kind == Shape::Kind::kCylinder) return CylinderMesh(shape.radius, shape.height);
-  return LoadMesh(shape.mesh, shape.mesh_scale);
+  return shape.mesh;
 }
 
 // Signed distance from p (in W) to a posed box or cylinder (negative inside).
@@ -125,7 +135,7 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
 class SampleCellTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
-  const Scene scene = LoadScene(SamplePath(GetParam()));
+  const Scene scene = io::LoadScene(SamplePath(GetParam()));
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   PlacementOptions options;
@@ -157,8 +167,8 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   // The placed scene loads from where it is written, and check finds every point inside.
   const fs::path out = fs::temp_directory_path() / ("workcell_place_" + std::string(GetParam()));
   fs::create_directories(out);
-  std::ofstream(out / "scene.placed.yaml") << PlacedSceneYaml(scene, result, out.string());
-  const Scene placed = LoadScene((out / "scene.placed.yaml").string());
+  std::ofstream(out / "scene.placed.yaml") << io::PlacedSceneYaml(scene, result, out.string());
+  const Scene placed = io::LoadScene((out / "scene.placed.yaml").string());
   EXPECT_TRUE(placed.X_WP.isApprox(result.X_WP, 1e-8));
   EXPECT_TRUE(placed.X_WB.isApprox(result.X_WB, 1e-8));
   const CheckResult check = CheckPaths(SceneRegion(placed, profiles), SceneHpaPose(placed),
@@ -166,8 +176,8 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   EXPECT_TRUE(check.inside) << check.outside << " points outside";
 
   // The 3D cell reads back: every body and the revolved region, as triangles.
-  ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
-  const TriangleMesh cell = LoadMesh((out / "cell.glb").string(), 1.0);
+  io::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
+  const TriangleMesh cell = io::LoadMesh((out / "cell.glb").string(), 1.0);
   std::size_t body_triangles = 0;
   for (const Obstacle& o : scene.obstacles) body_triangles += ShapeMesh(o.shape).triangles.size();
   EXPECT_GT(cell.triangles.size(), body_triangles + 1000);  // the region adds thousands
@@ -185,7 +195,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SampleCellTest,
                          ::testing::Values("weld_bracket", "glue_panel", "deburr_casting"));
 
 TEST(OptimizerTest, StartsOutOfReachAndInCollisionAndStillFindsAPlacement) {
-  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  Scene scene = io::LoadScene(SamplePath("weld_bracket"));
   scene.X_WP.translation() = Eigen::Vector3d(3.0, 2.0, 0.31);  // far outside, and low
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
@@ -195,7 +205,7 @@ TEST(OptimizerTest, StartsOutOfReachAndInCollisionAndStillFindsAPlacement) {
 }
 
 TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
-  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  Scene scene = io::LoadScene(SamplePath("weld_bracket"));
   // Bounds that keep the part 2.5 m or more from the robot: nothing can be reached.
   scene.workpiece_bounds.x = std::make_pair(2.5, 3.0);
   const HpaProfileSet profiles = SceneProfiles(scene);
@@ -206,11 +216,11 @@ TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
   // The nearest a path point can come is about 2.5 - 0.15 - 1.42 m outside the front profile.
   EXPECT_GT(result.violation, 0.5);
   EXPECT_NE(result.BriefReport().find("infeasible"), std::string::npos);
-  EXPECT_NE(PlacementJson(result, "x").find("\"violated\": \"margin\""), std::string::npos);
+  EXPECT_NE(io::PlacementJson(result, "x").find("\"violated\": \"margin\""), std::string::npos);
 }
 
 TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {
-  Scene scene = LoadScene(SamplePath("deburr_casting"));
+  Scene scene = io::LoadScene(SamplePath("deburr_casting"));
   scene.placement.clearance = 0.05;  // the casting sits 20 mm above its fixture and cannot move
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
@@ -221,7 +231,7 @@ TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {
 }
 
 TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {
-  Scene scene = LoadScene(SamplePath("weld_bracket"));
+  Scene scene = io::LoadScene(SamplePath("weld_bracket"));
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   Scene fixed = scene;
@@ -233,7 +243,7 @@ TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("nothing to vary"), std::string::npos) << e.what();
   }
   Scene by_index = scene;
-  by_index.placement.objective = "max_index";
+  by_index.placement.objective = Objective::kMaxIndex;
   HpaProfileSet without_map = profiles;
   without_map.grid.reset();
   EXPECT_THROW(OptimizePlacement(by_index, region, without_map, PlacementOptions()), InputError);

@@ -60,7 +60,7 @@ TEST(KinematicsTest, JacobianMatchesFiniteDifferencesForEveryShippedModel) {
   const double kTol = 1e-7;
   std::mt19937_64 rng(42);
   for (const std::string& path : test::ShippedModels()) {
-    RobotModel model = LoadRobotModel(path);
+    RobotModel model = io::LoadRobotModel(path);
     // A tool offset too, so the reference point is not the flange.
     model.X_FT = PoseFromXyzRpy({0.05, -0.02, 0.12}, {0.3, -0.2, 0.5});
     for (int trial = 0; trial < 20; ++trial) {
@@ -76,7 +76,7 @@ TEST(KinematicsTest, IndexDoesNotChangeWithJointOneOrTheTool) {
   const double kRelTol = 1e-9;
   std::mt19937_64 rng(7);
   for (const std::string& path : test::ShippedModels()) {
-    const RobotModel model = LoadRobotModel(path);
+    const RobotModel model = io::LoadRobotModel(path);
     RobotModel with_tool = model;
     with_tool.X_FT = PoseFromXyzRpy({0.1, 0.05, 0.2}, {0.4, 0.1, -0.7});
     for (int trial = 0; trial < 20; ++trial) {
@@ -94,7 +94,7 @@ TEST(KinematicsTest, IndexDoesNotChangeWithJointOneOrTheTool) {
 TEST(KinematicsTest, SphericalWristIndexDoesNotDependOnJointsFourAndSix) {
   // The MH12 of Table 1 has a spherical wrist (a = d = 0 beyond joint 4).
   const double kRelTol = 1e-9;
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  const RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     JointVector q = RandomJoints(model, &rng);
@@ -113,7 +113,7 @@ TEST(KinematicsTest, SphericalWristIndexDoesNotDependOnJointsFourAndSix) {
 
 // Reference values from the Robotics Toolbox's own tests (Puma 560, standard DH).
 TEST(KinematicsTest, Puma560ReferenceValues) {
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  const RobotModel model = io::LoadRobotModel(test::SourcePath("models/puma560.yaml"));
   JointVector qn(6);
   qn << 0, 45 * kDeg, 180 * kDeg, 0, 45 * kDeg, 0;
   const Jacobian J = JacobianAt(model, qn);
@@ -133,7 +133,7 @@ TEST(KinematicsTest, Puma560ReferenceValues) {
 
 TEST(KinematicsTest, IndicesAgreeWithEachOther) {
   const double kTol = 1e-10;
-  const RobotModel model = LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
+  const RobotModel model = io::LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 20; ++trial) {
     const Jacobian J = JacobianAt(model, RandomJoints(model, &rng));

@@ -40,4 +40,18 @@ inline std::string FormatFixed(double value, int decimals) {
   return s;
 }
 
+/// A number for a message, as a person would write it: the shortest text that reads back to the
+/// same double, in plain notation for 1e-5 <= |value| < 1e16 ("400000", "0.001", "60") and in
+/// the shortest form otherwise ("1e+300"); "inf", "-inf" and "nan" for non-finite values.
+inline std::string FormatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  const double magnitude = std::abs(value);
+  if (value == 0.0 || magnitude < 1e-5 || magnitude >= 1e16) return FormatShortest(value);
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  if (result.ec != std::errc()) return FormatShortest(value);
+  return std::string(buffer, result.ptr);
+}
+
 }  // namespace workcell
