@@ -4,21 +4,21 @@
 #include <limits>
 
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 
 namespace workcell::hpa {
 
 PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
   if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
-    throw InputError("grid: expected a cell size > 0 and a reach > 0, found cell " +
-                     std::to_string(cell) + " m, reach " + std::to_string(reach) + " m");
+    throw InputError("cell: expected a cell size > 0 and a finite reach > 0, found cell " +
+                     FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
   }
   inv_cell_ = 1.0 / cell;
   const double half_rows = std::ceil(reach / cell);
   const double cells = 2.0 * (half_rows + 1.0) * (2.0 * half_rows);
   if (cells > 2e8) {
-    throw InputError("--cell: " + std::to_string(cell) + " m gives " +
-                     std::to_string(static_cast<long long>(cells)) +
-                     " grid cells for a reach of " + std::to_string(reach) +
+    throw InputError("cell: " + FormatNumber(cell) + " m gives " + FormatNumber(cells) +
+                     " grid cells for a reach of " + FormatNumber(reach) +
                      " m; expected at most 200000000 (choose a larger cell)");
   }
   n_r_ = static_cast<int>(half_rows) + 1;

@@ -175,7 +175,7 @@ class SceneReader {
       if (footprint["rpy"].IsDefined()) {
         rpy = in_.Vector3(footprint["rpy"], "robot.footprint.rpy", units_.angle);
       }
-      scene->X_BF = robot::PoseFromXyzRpy(xyz, rpy);
+      scene->X_BFoot = robot::PoseFromXyzRpy(xyz, rpy);
     }
     if (node["bounds"].IsDefined()) {
       scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
@@ -191,7 +191,7 @@ class SceneReader {
         in_.Fail(model, "robot.model", std::string("base link mesh: ") + e.what());
       }
       for (Eigen::Vector3d& v : scene->footprint.mesh.vertices) v = v.cwiseProduct(mesh.scale);
-      scene->X_BF = mesh.X_LM;
+      scene->X_BFoot = mesh.X_LM;
     }
   }
 

@@ -226,7 +226,7 @@ urdf::LinkConstSharedPtr DefaultTip(const std::string& path, const urdf::LinkCon
     for (const auto& leaf : leaders) names += (names.empty() ? "" : ", ") + Quote(leaf->name);
     throw InputError(path + ": the tip link is ambiguous: leaves " + names +
                      " each end a chain of " + std::to_string(best) + " revolute joints below " +
-                     Quote(base->name) + " (choose one with --tip)");
+                     Quote(base->name) + " (choose one as the tip link)");
   }
   return leaders.front();
 }
@@ -381,7 +381,7 @@ std::optional<std::string> Resolve(const std::string& uri, PackageResolver* pack
                   " not found: no folder holding a package.xml that names it among the URDF's "
                   "ancestor folders (from " +
                   packages->urdf_dir().string() +
-                  " up), in the package paths (--package-path) or in ROS_PACKAGE_PATH");
+                  " up), in the package paths or in ROS_PACKAGE_PATH");
     }
     file = *package / rest.substr(slash + 1);
   } else if (uri.rfind(kFile, 0) == 0) {
@@ -477,10 +477,10 @@ robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions&
 
   const urdf::LinkConstSharedPtr base =
       options.base_link.empty() ? urdf->getRoot()
-                                : FindLink(path, *urdf, options.base_link, "base (--base)");
+                                : FindLink(path, *urdf, options.base_link, "base");
   const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
                                            ? DefaultTip(path, base)
-                                           : FindLink(path, *urdf, options.tip_link, "tip (--tip)");
+                                           : FindLink(path, *urdf, options.tip_link, "tip");
   const std::vector<urdf::JointConstSharedPtr> chain = ChainJoints(path, base, tip);
 
   robot::RobotModel model;
@@ -496,8 +496,8 @@ robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions&
     if (!IsRevolute(*joint)) {
       throw InputError(where + " is " + JointTypeName(joint->type) + ": the chain from " +
                        Quote(base->name) + " to " + Quote(tip->name) +
-                       " may hold revolute, continuous and fixed joints only (choose --base or "
-                       "--tip to leave it out)");
+                       " may hold revolute, continuous and fixed joints only (choose a base or "
+                       "tip link that leaves it out)");
     }
     robot::RevoluteJoint out;
     out.name = joint->name;

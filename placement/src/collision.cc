@@ -92,7 +92,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     impl_->obstacles.push_back(MakeBody(obstacle.name, obstacle.shape, obstacle.X_WO));
   }
   impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, Eigen::Isometry3d::Identity());
-  impl_->footprint = MakeBody("footprint", scene.footprint, scene.X_BF);
+  impl_->footprint = MakeBody("footprint", scene.footprint, scene.X_BFoot);
 }
 
 CollisionWorld::~CollisionWorld() = default;

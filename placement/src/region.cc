@@ -80,18 +80,18 @@ HpaRegion::HpaRegion(Loops front, Loops back, double q1_min, double q1_max)
       front_sector_(q1_min, q1_max),
       back_sector_(q1_min + kPi, q1_max + kPi) {}
 
-bool HpaRegion::Contains(const Eigen::Vector3d& p_B) const {
-  const Eigen::Vector2d rz(std::hypot(p_B.x(), p_B.y()), p_B.z());
-  return (front_sector_.Contains(p_B.x(), p_B.y()) && InsideLoops(front_, rz)) ||
-         (back_sector_.Contains(p_B.x(), p_B.y()) && InsideLoops(back_, rz));
+bool HpaRegion::Contains(const Eigen::Vector3d& p_H) const {
+  const Eigen::Vector2d rz(std::hypot(p_H.x(), p_H.y()), p_H.z());
+  return (front_sector_.Contains(p_H.x(), p_H.y()) && InsideLoops(front_, rz)) ||
+         (back_sector_.Contains(p_H.x(), p_H.y()) && InsideLoops(back_, rz));
 }
 
-double HpaRegion::SignedDistance(const Eigen::Vector3d& p_B) const {
-  const Eigen::Vector2d rz(std::hypot(p_B.x(), p_B.y()), p_B.z());
+double HpaRegion::SignedDistance(const Eigen::Vector3d& p_H) const {
+  const Eigen::Vector2d rz(std::hypot(p_H.x(), p_H.y()), p_H.z());
   const double front = std::min(SignedDistanceToLoops(front_, rz),
-                                front_sector_.SignedDistance(p_B.x(), p_B.y()));
+                                front_sector_.SignedDistance(p_H.x(), p_H.y()));
   const double back = std::min(SignedDistanceToLoops(back_, rz),
-                               back_sector_.SignedDistance(p_B.x(), p_B.y()));
+                               back_sector_.SignedDistance(p_H.x(), p_H.y()));
   return std::max(front, back);
 }
 
@@ -167,12 +167,12 @@ FastRegionDistance::FastRegionDistance(const HpaRegion& region, double step, dou
       front_sector_(region.front_sector()),
       back_sector_(region.back_sector()) {}
 
-double FastRegionDistance::SignedDistance(const Eigen::Vector3d& p_B) const {
-  const double r = std::sqrt(p_B.x() * p_B.x() + p_B.y() * p_B.y());
+double FastRegionDistance::SignedDistance(const Eigen::Vector3d& p_H) const {
+  const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
   const double front =
-      std::min(front_.Lookup(r, p_B.z()), front_sector_.SignedDistance(p_B.x(), p_B.y()));
+      std::min(front_.Lookup(r, p_H.z()), front_sector_.SignedDistance(p_H.x(), p_H.y()));
   const double back =
-      std::min(back_.Lookup(r, p_B.z()), back_sector_.SignedDistance(p_B.x(), p_B.y()));
+      std::min(back_.Lookup(r, p_H.z()), back_sector_.SignedDistance(p_H.x(), p_H.y()));
   return std::max(front, back);
 }
 

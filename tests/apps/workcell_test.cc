@@ -256,7 +256,7 @@ TEST(WorkcellTest, UrdfModelsThroughFkAndHpa) {
 
   const RunResult unknown = RunWorkcell("fk " + kuka + " --tip hand --joints 0,0,0,0,0,0");
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_TRUE(Has(unknown.err, "tip (--tip) link 'hand' not found")) << unknown.err;
+  EXPECT_TRUE(Has(unknown.err, "tip link 'hand' not found")) << unknown.err;
   EXPECT_TRUE(Has(unknown.err, "'tool0'")) << unknown.err;
   const RunResult yaml = RunWorkcell("hpa models/puma560.yaml --base base_link --samples 100");
   EXPECT_EQ(yaml.exit_code, 2);

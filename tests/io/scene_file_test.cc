@@ -76,7 +76,7 @@ TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
   EXPECT_LT((s.X_WB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kTol);
   EXPECT_EQ(s.footprint.kind, placement::Shape::Kind::kCylinder);
   EXPECT_NEAR(s.footprint.radius, 0.3, kTol);
-  EXPECT_NEAR(s.X_BF.translation().z(), -0.225, kTol);
+  EXPECT_NEAR(s.X_BFoot.translation().z(), -0.225, kTol);
   EXPECT_EQ(s.hpa.threshold, 0.6);
   EXPECT_EQ(s.hpa.options.samples, 1000);
   EXPECT_NEAR(s.hpa.options.cell, 0.02, kTol);

@@ -703,11 +703,11 @@ TEST_F(UrdfFileTest, UnknownBaseOrTip) {
   options.tip_link = "hand";
   std::string message = LoadError(path, options);
   EXPECT_TRUE(Contains(message, path));
-  EXPECT_TRUE(Contains(message, "tip (--tip) link 'hand' not found"));
+  EXPECT_TRUE(Contains(message, "tip link 'hand' not found"));
   EXPECT_TRUE(Contains(message, "'base', 'l1', 'l2'"));
   options = {};
   options.base_link = "floor";
-  EXPECT_TRUE(Contains(LoadError(path, options), "base (--base) link 'floor' not found"));
+  EXPECT_TRUE(Contains(LoadError(path, options), "base link 'floor' not found"));
   // A tip that is not below the base.
   options.base_link = "l2";
   options.tip_link = "l1";
@@ -724,7 +724,7 @@ TEST_F(UrdfFileTest, TiedLeavesNameTheCandidates) {
   EXPECT_TRUE(Contains(message, path));
   EXPECT_TRUE(Contains(message, "ambiguous"));
   EXPECT_TRUE(Contains(message, "'left', 'right'"));
-  EXPECT_TRUE(Contains(message, "--tip"));
+  EXPECT_TRUE(Contains(message, "choose one as the tip link"));
   ModelLoadOptions options;
   options.tip_link = "right";
   EXPECT_EQ(LoadRobotModel(path, options).joints.at(0).name, "j_right");

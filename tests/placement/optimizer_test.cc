@@ -114,7 +114,7 @@ struct PlacedBody {
 double IndependentMinClearance(const Scene& scene, const PlacementResult& result) {
   std::vector<std::pair<PlacedBody, PlacedBody>> pairs;
   const PlacedBody workpiece{scene.workpiece_mesh, result.X_WP};
-  const PlacedBody footprint{scene.footprint, result.X_WB * scene.X_BF};
+  const PlacedBody footprint{scene.footprint, result.X_WB * scene.X_BFoot};
   for (const Obstacle& o : scene.obstacles) {
     if (workpiece.shape.kind != Shape::Kind::kNone) pairs.push_back({workpiece, {o.shape, o.X_WO}});
     if (footprint.shape.kind != Shape::Kind::kNone) pairs.push_back({footprint, {o.shape, o.X_WO}});

@@ -17,7 +17,7 @@ double MaxR(const Loops& loops);
 /// inside (even-odd rule over all loops), negative outside, m. -infinity for no loops.
 double SignedDistanceToLoops(const Loops& loops, const Eigen::Vector2d& rz);
 
-/// The azimuths joint 1 can turn a half-profile to: phi in [begin, end] (rad) about B's z axis.
+/// The azimuths joint 1 can turn a half-profile to: phi in [begin, end] (rad) about H's z axis (joint 1's axis).
 /// A sector of 2 pi or more is the full turn.
 class AzimuthSector {
  public:
@@ -27,7 +27,7 @@ class AzimuthSector {
   bool full() const { return full_; }
   double begin() const { return begin_; }
   double end() const { return end_; }
-  /// Whether the point (x, y) of B lies in the wedge (the z axis itself counts as inside).
+  /// Whether the point (x, y) of H lies in the wedge (the z axis itself counts as inside).
   bool Contains(double x, double y) const;
   /// Signed distance (m) from (x, y, any z) to the wedge's boundary half-planes, positive inside;
   /// +infinity for the full turn. Exact: the nearest point of a wedge boundary is on one of its
@@ -41,8 +41,9 @@ class AzimuthSector {
   double width_ = 0.0;
 };
 
-/// The HPA region in the robot base frame B: the profile revolved about joint 1's axis (B's z),
-/// limited to joint 1's range. With q1 = 0 the HPA was sampled in B's x-z plane; its front half
+/// The HPA region in the HPA frame H (hpa::HpaFrame; H = B for DH models): the profile revolved
+/// about joint 1's axis (H's z), limited to joint 1's range. With q1 = 0 the HPA was sampled in
+/// H's x-z plane; its front half
 /// (x >= 0) turns with joint 1 to the azimuths [q1_min, q1_max], its back half (x < 0, reached
 /// over or behind the base) to [q1_min + pi, q1_max + pi]. A point at azimuth phi and (r, z) is
 /// inside when phi is in the front sector and (r, z) in the front profile, or phi in the back
@@ -53,12 +54,12 @@ class HpaRegion {
   /// `front` and `back` are smoothed loops in (r, z); q1 limits in radians.
   HpaRegion(Loops front, Loops back, double q1_min, double q1_max);
 
-  bool Contains(const Eigen::Vector3d& p_B) const;
+  bool Contains(const Eigen::Vector3d& p_H) const;
   /// Signed distance into the region (m, positive inside), continuous: for each half the smaller
   /// of the profile distance (in the point's meridian plane, exact for a surface of revolution)
   /// and the sector distance, then the larger of the two halves. Exact inside either half; outside
   /// it is the distance to the nearer half's profile or sector boundary.
-  double SignedDistance(const Eigen::Vector3d& p_B) const;
+  double SignedDistance(const Eigen::Vector3d& p_H) const;
 
   const Loops& front() const { return front_; }
   const Loops& back() const { return back_; }
@@ -82,7 +83,7 @@ class FastRegionDistance {
   /// plus `margin` (m).
   FastRegionDistance(const HpaRegion& region, double step, double margin = 0.25);
 
-  double SignedDistance(const Eigen::Vector3d& p_B) const;
+  double SignedDistance(const Eigen::Vector3d& p_H) const;
 
  private:
   struct Table {

@@ -86,10 +86,10 @@ struct Scene {
   std::vector<std::string> package_paths;
   robot::RobotModel robot;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  /// In B, posed by X_BF; for a URDF robot without robot.footprint, its base link's (first)
-  /// collision mesh.
+  /// The robot's footprint (frame Foot) in B, posed by X_BFoot; for a URDF robot without
+  /// robot.footprint, its base link's (first) collision mesh.
   Shape footprint;
-  Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_BFoot = Eigen::Isometry3d::Identity();
   Bounds robot_bounds;
   SceneHpa hpa;
   Shape workpiece_mesh;  ///< kind kNone when the scene names no mesh
