@@ -18,8 +18,12 @@ add_library(workcell_io
   src/mesh_file.cc
   src/model_file.cc
   src/output_files.cc
+  src/path_assimp.cc
+  src/path_csv.cc
+  src/path_dxf.cc
   src/path_file.cc
   src/placed_scene.cc
+  src/ros_package.cc
   src/reports.cc
   src/scene_file.cc
   src/urdf_file.cc

@@ -609,16 +609,6 @@ TEST_F(UrdfFileTest, PackageUrisResolveThroughPackagePathsAndRosPackagePath) {
   ::setenv("ROS_PACKAGE_PATH", (dir_ / "packages").string().c_str(), 1);
   EXPECT_EQ(LoadRobotModel(urdf).base_meshes.at(0).file, expected);
   ::unsetenv("ROS_PACKAGE_PATH");
-  // The resolver on its own.
-  std::string why;
-  EXPECT_EQ(ResolveMeshUri("package://my_description/meshes/base.stl", urdf,
-                           {(dir_ / "packages").string()}, &why),
-            expected);
-  EXPECT_FALSE(ResolveMeshUri("package://my_description/meshes/gone.stl", urdf,
-                              {(dir_ / "packages").string()}, &why));
-  EXPECT_TRUE(Contains(why, "does not exist"));
-  EXPECT_FALSE(ResolveMeshUri("http://example.com/a.stl", urdf, {}, &why));
-  EXPECT_TRUE(Contains(why, "unsupported URI scheme"));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,20 +32,5 @@ namespace workcell::io {
 ///         joints; a collision mesh that cannot be resolved or does not exist (naming the link
 ///         and the URI).
 robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions& options = {});
-
-/// Resolves a URDF mesh filename to an absolute, normalised path of an existing file:
-/// - `package://NAME/rest`: NAME's package folder is the first folder holding a package.xml
-///   whose <name> is NAME (or that is itself named NAME) found (1) among the URDF's ancestor
-///   folders and their children, (2) in `package_paths`, (3) in ROS_PACKAGE_PATH (colon-
-///   separated); in (2) and (3) each entry is searched with its subfolders, three levels deep,
-///   not descending into other packages;
-/// - `file://PATH` and plain filenames: PATH itself, relative to the URDF's folder unless
-///   absolute.
-/// @return the path, or std::nullopt with `*why` (when not null) saying what went wrong: an
-///         unknown package (and where it was looked for), an unsupported scheme, or the file the
-///         URI resolves to not existing.
-std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_path,
-                                          const std::vector<std::string>& package_paths,
-                                          std::string* why = nullptr);
 
 }  // namespace workcell::io
