@@ -1,23 +1,31 @@
 # One test program per source file, mirroring the source tree, plus end-to-end tests of the
 # workcell command (apps/).
-foreach(name IN ITEMS kinematics pose robot_model)
+foreach(name IN ITEMS number_format check)
+  workcell_add_test(common_${name}_test common/${name}_test.cc LIBS workcell::common)
+endforeach()
+
+foreach(name IN ITEMS kinematics performance_index pose robot_model)
   workcell_add_test(robot_${name}_test robot/${name}_test.cc LIBS workcell::robot workcell::io)
 endforeach()
 
-foreach(name IN ITEMS boundary fast_kernel grid hpa mh12_reference philox sampler smoothing)
+foreach(name IN ITEMS boundary fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler
+                      smoothing)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
 endforeach()
 # The kernel's and the generator's internal headers.
 target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
-foreach(name IN ITEMS check collision optimizer polyline region)
+foreach(name IN ITEMS check collision optimizer polyline profile_set region scene tessellation)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS json_writer mesh_file model_file path_file ros_package scene_file urdf_file)
+foreach(name IN ITEMS json_writer mesh_file model_file output_files path_file ros_package scene_file
+                      urdf_file yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
 target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+target_include_directories(io_yaml_reader_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
+#include <string>
 
 #include "workcell/common/input_error.h"
 
@@ -40,8 +42,14 @@ std::string YamlReader::Found(const YAML::Node& node) {
 void YamlReader::RequireMap(const YAML::Node& node, const std::string& key,
                             std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) Fail(node, key, "expected a mapping, found " + Found(node));
+  std::set<std::string> seen;
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
+    // yaml-cpp keeps both entries of a repeated key and reads the first: say so instead.
+    if (!seen.insert(name).second) {
+      Fail(entry.first, key.empty() ? name : key + "." + name,
+           "duplicate key (given more than once in this mapping)");
+    }
     bool known = false;
     std::string list;
     for (const char* a : allowed) {

@@ -131,35 +131,5 @@ TEST(KinematicsTest, Puma560ReferenceValues) {
   EXPECT_LT(EvaluateIndex(PerformanceIndex::kYoshikawa, JacobianAt(model, qr)), 1e-12);
 }
 
-TEST(KinematicsTest, IndicesAgreeWithEachOther) {
-  const double kTol = 1e-10;
-  const RobotModel model = io::LoadRobotModel(test::SourcePath("models/abb_irb2400.yaml"));
-  std::mt19937_64 rng(11);
-  for (int trial = 0; trial < 20; ++trial) {
-    const Jacobian J = JacobianAt(model, RandomJoints(model, &rng));
-    const Indices all = ComputeIndices(J);
-    const Eigen::Matrix<double, 6, 6> square = J;
-    EXPECT_NEAR(all.yoshikawa, std::abs(square.determinant()), kTol);
-    EXPECT_NEAR(all.yoshikawa, std::sqrt(std::abs((square * square.transpose()).determinant())),
-                1e-8);
-    EXPECT_NEAR(EvaluateIndex(PerformanceIndex::kInverseCondition, J), all.inverse_condition, kTol);
-    EXPECT_NEAR(EvaluateIndex(PerformanceIndex::kMinSingular, J), all.min_singular, kTol);
-    EXPECT_GE(all.inverse_condition, 0.0);
-    EXPECT_LE(all.inverse_condition, 1.0);
-    // sigma_min^2 is the smallest eigenvalue of J^T J.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(square.transpose() *
-                                                                          square);
-    EXPECT_NEAR(all.min_singular, std::sqrt(std::max(0.0, eig.eigenvalues()(0))), 1e-8);
-  }
-}
-
-TEST(KinematicsTest, IndexNamesRoundTrip) {
-  for (auto index : {PerformanceIndex::kYoshikawa, PerformanceIndex::kInverseCondition,
-                     PerformanceIndex::kMinSingular}) {
-    EXPECT_EQ(PerformanceIndexFromString(ToString(index)), index);
-  }
-  EXPECT_FALSE(PerformanceIndexFromString("manipulability").has_value());
-}
-
 }  // namespace
 }  // namespace workcell::robot

@@ -22,12 +22,13 @@ inline std::string FormatShortest(double value) {
 }
 
 /// `value` rounded to `decimals` places, trailing zeros and a trailing point dropped ("0.25",
-/// "-3"); "0" for a value that rounds to zero; "null" for a non-finite value. Values too large
-/// for fixed notation in 400 characters (|value| >= 1e300, say) are written in the shortest form,
-/// never truncated.
+/// "-3"); "0" for a value that rounds to zero; "null" for a non-finite value. From 1e16 on, where
+/// a double has no digits after the point to round, the shortest form ("1e+58"): never a
+/// truncated or overflowing text.
 inline std::string FormatFixed(double value, int decimals) {
   if (!std::isfinite(value)) return "null";
-  char buffer[512];
+  if (std::abs(value) >= 1e16) return FormatShortest(value);
+  char buffer[128];
   const auto result =
       std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) return FormatShortest(value);

@@ -1,0 +1,34 @@
+#include "workcell/common/check.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "workcell/common/input_error.h"
+
+namespace workcell {
+namespace {
+
+int Half(int even) {
+  WORKCELL_CHECK(even % 2 == 0);
+  return even / 2;
+}
+
+TEST(CheckTest, APreconditionThatHoldsPassesThrough) { EXPECT_EQ(Half(8), 4); }
+
+TEST(CheckTest, ABrokenPreconditionIsALogicErrorNamingTheCondition) {
+  try {
+    Half(3);
+    FAIL() << "no exception";
+  } catch (const InputError&) {
+    FAIL() << "a broken precondition is not bad input";
+  } catch (const std::logic_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("precondition failed: even % 2 == 0"), std::string::npos) << message;
+    EXPECT_NE(message.find("check_test.cc:"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace workcell

@@ -1,0 +1,107 @@
+#include "workcell/placement/tessellation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+namespace workcell::placement {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Every undirected edge used by exactly two triangles, in opposite directions: a closed,
+// consistently oriented surface.
+bool ClosedAndOriented(const TriangleMesh& mesh) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) {
+    if (count != 1) return false;
+    const auto back = directed.find({edge.second, edge.first});
+    if (back == directed.end() || back->second != 1) return false;
+  }
+  return !directed.empty();
+}
+
+// Signed volume by the divergence theorem: positive when the triangles face outwards.
+double Volume(const TriangleMesh& mesh) {
+  double v = 0.0;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
+  }
+  return v;
+}
+
+TEST(TessellationTest, BoxesAndCylindersAreClosedAndFaceOutwards) {
+  Shape box;
+  box.kind = Shape::Kind::kBox;
+  box.box_size = {0.4, 0.2, 0.1};
+  const TriangleMesh b = ShapeMesh(box);
+  EXPECT_EQ(b.triangles.size(), 12u);
+  EXPECT_TRUE(ClosedAndOriented(b));
+  EXPECT_NEAR(Volume(b), 0.4 * 0.2 * 0.1, 1e-15);
+
+  Shape cylinder;
+  cylinder.kind = Shape::Kind::kCylinder;
+  cylinder.radius = 0.1;
+  cylinder.height = 0.5;
+  const TriangleMesh c = ShapeMesh(cylinder);
+  EXPECT_TRUE(ClosedAndOriented(c));
+  // A 48-gon prism: (n/2) r^2 sin(2 pi / n) h.
+  EXPECT_NEAR(Volume(c), 24 * 0.01 * std::sin(2 * kPi / 48) * 0.5, 1e-12);
+  EXPECT_TRUE(ShapeMesh(Shape()).triangles.empty());
+}
+
+TEST(TessellationTest, ConvexHullDropsInteriorPoints) {
+  const std::vector<Eigen::Vector2d> points = {{0, 0}, {1, 0}, {0.5, 0.5}, {1, 1}, {0, 1},
+                                               {0.2, 0.8}, {1, 0}};
+  const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
+  ASSERT_EQ(hull.size(), 4u);
+  double area = 0.0;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d& a = hull[k];
+    const Eigen::Vector2d& b = hull[(k + 1) % hull.size()];
+    area += a.x() * b.y() - a.y() * b.x();
+  }
+  EXPECT_NEAR(area / 2, 1.0, 1e-15);  // counter-clockwise: positive
+}
+
+TEST(TessellationTest, PlacedBodiesArePosedInTheWorld) {
+  Scene scene;
+  Obstacle table;
+  table.name = "table";
+  table.shape.kind = Shape::Kind::kBox;
+  table.shape.box_size = {1, 1, 1};
+  table.X_WO.translation() = Eigen::Vector3d(2, 0, 0);
+  scene.obstacles.push_back(table);
+  PlacementResult result;
+  const std::vector<PlacedBody> bodies = PlacedBodies(scene, result);
+  ASSERT_EQ(bodies.size(), 1u);  // no footprint, no workpiece mesh
+  EXPECT_EQ(bodies[0].name, "table");
+  for (const Eigen::Vector3d& v : bodies[0].mesh_W.vertices) EXPECT_NEAR(std::abs(v.x() - 2), 0.5, 1e-15);
+}
+
+TEST(TessellationTest, RegionMeshSweepsEachLoopOverItsSector) {
+  const Loops square = {{{0.5, 0.0}, {1.0, 0.0}, {1.0, 0.5}, {0.5, 0.5}}};
+  const HpaRegion region(square, {}, -kPi / 2, kPi / 2);
+  const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());
+  // 180 degrees in 5-degree steps: 37 rings of 4 vertices, 36 x 4 quads.
+  EXPECT_EQ(mesh.vertices.size(), 37u * 4u);
+  EXPECT_EQ(mesh.triangles.size(), 36u * 4u * 2u);
+  // Every vertex is a profile vertex turned to an azimuth within joint 1's range.
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    const Eigen::Vector2d rz(std::hypot(v.x(), v.y()), v.z());
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& p : square[0]) nearest = std::min(nearest, (p - rz).norm());
+    EXPECT_LT(nearest, 1e-12) << v.transpose();
+    EXPECT_LE(std::abs(std::atan2(v.y(), v.x())), kPi / 2 + 1e-12) << v.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace workcell::placement
