@@ -8,8 +8,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(WORKCELL_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
-option(WORKCELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(WORKCELL_BUILD_TESTS "Build the GoogleTest suite" OFF)
+option(WORKCELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 
 # One warning level for the whole tree, kept clean.
 add_compile_options(-Wall -Wextra -Wpedantic)

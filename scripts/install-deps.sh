@@ -1,8 +1,28 @@
 #!/usr/bin/env bash
-# Installs, with apt-get, whichever of workcell's Debian build dependencies are missing.
+# Installs, with apt-get (sudo when not root), whichever of workcell's Debian 12 build
+# dependencies are missing.
+#
+#   scripts/install-deps.sh           what building the workcell tool needs
+#   scripts/install-deps.sh --tests   that, plus what the test suite and the benchmarks need
 set -euo pipefail
-packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libnlopt-cxx-dev libfcl-dev
-          libassimp-dev nlohmann-json3-dev pkg-config libgtest-dev libbenchmark-dev liburdfdom-dev libdxflib-dev liborocos-kdl-dev)
+usage() { echo "usage: scripts/install-deps.sh [--tests]" >&2; }
+tests=0
+for arg in "$@"; do
+  case $arg in
+    --tests) tests=1 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "install-deps: unknown argument '$arg'" >&2; usage; exit 2 ;;
+  esac
+done
+# The tool. zlib1g-dev: Debian 12's assimp CMake config names /usr/lib/x86_64-linux-gnu/libz.so
+# (libassimp-dev does not depend on it). libcli11-dev: the command-line parser.
+packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libnlopt-cxx-dev
+          libfcl-dev libassimp-dev zlib1g-dev nlohmann-json3-dev liburdfdom-dev libdxflib-dev
+          libcli11-dev)
+# The tests (GoogleTest) and the benchmarks (Google Benchmark, KDL as the kernel baseline).
+if [ "$tests" -eq 1 ]; then
+  packages+=(libgtest-dev libbenchmark-dev liborocos-kdl-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
