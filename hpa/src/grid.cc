@@ -8,6 +8,11 @@
 
 namespace workcell::hpa {
 
+double PerformanceGrid::CellCount(double cell, double reach) {
+  const double half_rows = std::ceil(reach / cell);
+  return 2.0 * (half_rows + 1.0) * (2.0 * half_rows);
+}
+
 PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
   if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
     throw InputError("cell: expected a cell size > 0 and a finite reach > 0, found cell " +
@@ -15,11 +20,11 @@ PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
   }
   inv_cell_ = 1.0 / cell;
   const double half_rows = std::ceil(reach / cell);
-  const double cells = 2.0 * (half_rows + 1.0) * (2.0 * half_rows);
-  if (cells > 2e8) {
+  const double cells = CellCount(cell, reach);
+  if (cells > 1e8) {
     throw InputError("cell: " + FormatNumber(cell) + " m gives " + FormatNumber(cells) +
                      " grid cells for a reach of " + FormatNumber(reach) +
-                     " m; expected at most 200000000 (choose a larger cell)");
+                     " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
   }
   n_r_ = static_cast<int>(half_rows) + 1;
   n_z_ = 2 * static_cast<int>(half_rows);

@@ -51,23 +51,36 @@ bool HpaOptions::IsValid(std::string* error) const {
     if (error != nullptr) *error = message;
     return false;
   };
-  if (samples < 1) return fail("samples: expected a count >= 1, found " + std::to_string(samples));
+  if (samples < 1 || samples > kMaxSamples) {
+    return fail("samples: expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
+                " (about 100 s per pass on 2 cores), found " + std::to_string(samples));
+  }
   if (thresholds.empty()) return fail("threshold: expected at least one threshold, found none");
+  if (thresholds.size() > kMaxThresholds) {
+    return fail("threshold: expected at most " + std::to_string(kMaxThresholds) +
+                " thresholds, found " + std::to_string(thresholds.size()));
+  }
   for (double h : thresholds) {
     if (!std::isfinite(h) || h <= 0.0) {
       return fail("threshold: expected values > 0, found " + FormatNumber(h));
     }
-    if (threshold_mode == ThresholdMode::kRelative && h > 1.0) {
-      return fail("threshold: a relative threshold is a fraction of index_max in (0, 1], found " +
+    if (threshold_mode == ThresholdMode::kRelative && h >= 1.0) {
+      return fail("threshold: a relative threshold is a fraction of index_max in (0, 1) (1 or "
+                  "more leaves no sample), found " +
                   FormatNumber(h) + " (threshold_mode absolute takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
     return fail("cell: expected a cell size > 0 m, found " + FormatNumber(cell));
   }
-  if (lists < 1) return fail("lists: expected N_l >= 1, found " + std::to_string(lists));
-  if (threads < 0) return fail("threads: expected >= 0 (0: all cores), found " +
-                               std::to_string(threads));
+  if (lists < 1 || lists > kMaxLists) {
+    return fail("lists: expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
+                std::to_string(lists));
+  }
+  if (threads < 0 || threads > kMaxThreads) {
+    return fail("threads: expected 0 (all cores) to " + std::to_string(kMaxThreads) +
+                ", found " + std::to_string(threads));
+  }
   return true;
 }
 
@@ -121,7 +134,21 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   const Eigen::Isometry3d X_HB = result.X_BH.inverse();
 
   const double reach = ReachBound(model);
-  const PerformanceGrid empty_grid(options.cell, reach * (1.0 + 1e-9) + options.cell);
+  if (!std::isfinite(reach) || reach > kMaxReach) {
+    throw InputError(model.source + ": joints: the chain's reach is " + FormatNumber(reach) +
+                     " m; expected a robot within " + FormatNumber(kMaxReach) + " m");
+  }
+  const double grid_reach = reach * (1.0 + 1e-9) + options.cell;
+  // One grid per worker and the merged one: bound their memory before any is allocated.
+  const double grid_bytes =
+      PerformanceGrid::CellCount(options.cell, grid_reach) * PerformanceGrid::kBytesPerCell;
+  if (grid_bytes * (threads + 1) > kMaxGridBytes) {
+    throw InputError("threads: " + std::to_string(threads) + " workers with a grid of " +
+                     FormatNumber(std::round(grid_bytes / 1e6)) + " MB each (cell " +
+                     FormatNumber(options.cell) + " m) need more than " +
+                     FormatNumber(kMaxGridBytes / 1e9) + " GB: use fewer threads or a larger cell");
+  }
+  const PerformanceGrid empty_grid(options.cell, grid_reach);
 
   const std::int64_t n_blocks = (options.samples + kBlockSize - 1) / kBlockSize;
   const bool relative = options.threshold_mode == ThresholdMode::kRelative;

@@ -6,12 +6,15 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <initializer_list>
 #include <string>
 
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "yaml_reader.h"
+#include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
 #include "workcell/io/urdf_file.h"
 
@@ -26,6 +29,10 @@ bool IsUrdfPath(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension == ".urdf";
 }
+
+// What a model file may say: bounds on finite-but-absurd values (the README's limits table).
+constexpr double kMaxLinkLength = 20.0;                     // m, per DH length and tool offset
+constexpr double kMaxJointAngle = 20 * std::numbers::pi;  // rad: 10 turns
 
 robot::RobotModel LoadYamlModel(const std::string& path) {
   const YamlReader in(path, "model file");
@@ -56,18 +63,44 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
     in.Fail(joints, "joints", "expected a non-empty list of joint rows, found " +
                                   YamlReader::Found(joints));
   }
+  if (joints.size() > static_cast<std::size_t>(robot::kMaxJoints)) {
+    in.Fail(joints, "joints", "expected at most " + std::to_string(robot::kMaxJoints) +
+                                  " joint rows, found " + std::to_string(joints.size()));
+  }
+  // A length beyond any industrial arm is almost always a model in millimetres read as metres.
+  const auto link_length = [&](const YAML::Node& node, const std::string& key) {
+    const double value = length * in.Number(node, key);
+    if (std::abs(value) > kMaxLinkLength) {
+      in.Fail(node, key, "expected a length within " + FormatNumber(kMaxLinkLength) +
+                             " m, found " + FormatNumber(value) + " m" +
+                             (root["units"].IsDefined()
+                                  ? std::string()
+                                  : " (the file gives no units: a model in millimetres needs "
+                                    "`units: {length: mm}`)"));
+    }
+    return value;
+  };
+  const auto joint_limit = [&](const YAML::Node& node, const std::string& key) {
+    const double value = angle * in.Number(node, key);
+    if (std::abs(value) > kMaxJointAngle) {
+      in.Fail(node, key, "expected a joint limit within 10 turns (" +
+                             FormatNumber(kMaxJointAngle / angle) + " in the file's unit), found " +
+                             node.Scalar());
+    }
+    return value;
+  };
   std::vector<robot::DhRow> rows;
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const std::string key = "joints[" + std::to_string(i) + "]";
     const YAML::Node j = joints[i];
     in.RequireMap(j, key, {"a", "alpha", "d", "offset", "min", "max"});
     robot::DhRow row;
-    row.a = length * in.Number(in.Required(j, "a", key + ".a"), key + ".a");
+    row.a = link_length(in.Required(j, "a", key + ".a"), key + ".a");
     row.alpha = angle * in.Number(in.Required(j, "alpha", key + ".alpha"), key + ".alpha");
-    row.d = length * in.Number(in.Required(j, "d", key + ".d"), key + ".d");
+    row.d = link_length(in.Required(j, "d", key + ".d"), key + ".d");
     if (j["offset"].IsDefined()) row.offset = angle * in.Number(j["offset"], key + ".offset");
-    row.q_min = angle * in.Number(in.Required(j, "min", key + ".min"), key + ".min");
-    row.q_max = angle * in.Number(in.Required(j, "max", key + ".max"), key + ".max");
+    row.q_min = joint_limit(in.Required(j, "min", key + ".min"), key + ".min");
+    row.q_max = joint_limit(in.Required(j, "max", key + ".max"), key + ".max");
     if (row.q_min > row.q_max) {
       in.Fail(j, key, "expected min <= max, found min " + j["min"].Scalar() + " > max " +
                           j["max"].Scalar());
@@ -84,6 +117,11 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
     in.RequireMap(tool, "tool", {"xyz", "rpy"});
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
     if (tool["xyz"].IsDefined()) xyz = in.Vector3(tool["xyz"], "tool.xyz", length);
+    if (xyz.norm() > kMaxLinkLength) {
+      in.Fail(tool["xyz"], "tool.xyz", "expected a tool within " + FormatNumber(kMaxLinkLength) +
+                                           " m of the flange, found " + FormatNumber(xyz.norm()) +
+                                           " m");
+    }
     if (tool["rpy"].IsDefined()) rpy = in.Vector3(tool["rpy"], "tool.rpy", angle);
     model.X_FT = robot::PoseFromXyzRpy(xyz, rpy);
   }

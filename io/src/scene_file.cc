@@ -8,6 +8,7 @@
 #include "workcell/io/model_file.h"
 #include "workcell/io/path_file.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -22,6 +23,9 @@ std::string Resolve(const std::string& scene, const std::string& relative) {
   if (p.is_absolute()) return p.lexically_normal().string();
   return (fs::absolute(fs::path(scene)).parent_path() / p).lexically_normal().string();
 }
+
+// The largest length a scene may give (m): the README's limits table.
+constexpr double kMaxExtent = 1000.0;
 
 class SceneReader {
  public:
@@ -56,7 +60,22 @@ class SceneReader {
 
  private:
   double Length(const YAML::Node& node, const std::string& key) const {
-    return units_.length * in_.Number(node, key);
+    const double v = units_.length * in_.Number(node, key);
+    if (std::abs(v) > kMaxExtent) Beyond(node, key, v);
+    return v;
+  }
+  // A cell fits in a square kilometre: a finite but absurd length (1e9 m) is an input error,
+  // not hours of figure drawing and a 59 TB distance table.
+  [[noreturn]] void Beyond(const YAML::Node& node, const std::string& key, double value) const {
+    in_.Fail(node, key, "expected a length within " + FormatNumber(kMaxExtent) + " m, found " +
+                            FormatNumber(value) + " m");
+  }
+  Eigen::Vector3d Position(const YAML::Node& node, const std::string& key) const {
+    const Eigen::Vector3d xyz = in_.Vector3(node, key, units_.length);
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(xyz[k]) > kMaxExtent) Beyond(node[k], key, xyz[k]);
+    }
+    return xyz;
   }
   double PositiveLength(const YAML::Node& node, const std::string& key) const {
     const double v = Length(node, key);
@@ -68,7 +87,7 @@ class SceneReader {
   Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
     in_.RequireMap(node, key, {"xyz", "rpy"});
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-    if (node["xyz"].IsDefined()) xyz = in_.Vector3(node["xyz"], key + ".xyz", units_.length);
+    if (node["xyz"].IsDefined()) xyz = Position(node["xyz"], key + ".xyz");
     if (node["rpy"].IsDefined()) rpy = in_.Vector3(node["rpy"], key + ".rpy", units_.angle);
     return robot::PoseFromXyzRpy(xyz, rpy);
   }
@@ -76,6 +95,9 @@ class SceneReader {
   std::optional<std::pair<double, double>> Range(const YAML::Node& node, const std::string& key,
                                                  double scale) const {
     const std::vector<double> v = in_.Numbers(node, key, 2, scale);
+    for (int k = 0; k < 2; ++k) {
+      if (scale == units_.length && std::abs(v[k]) > kMaxExtent) Beyond(node[k], key, v[k]);
+    }
     if (v[0] > v[1]) {
       in_.Fail(node, key, "expected [min, max] with min <= max, found " + node[0].Scalar() + " > " +
                               node[1].Scalar());
@@ -104,6 +126,7 @@ class SceneReader {
       const std::vector<double> v = in_.Numbers(box, key + ".box", 3, units_.length);
       for (int k = 0; k < 3; ++k) {
         if (v[k] <= 0.0) in_.Fail(box, key + ".box", "expected three edge lengths > 0");
+        if (v[k] > kMaxExtent) Beyond(box[k], key + ".box", v[k]);
         shape.box_size[k] = v[k];
       }
     }
@@ -170,7 +193,7 @@ class SceneReader {
       scene->footprint = ReadShape(footprint, "robot.footprint");
       Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
       if (footprint["xyz"].IsDefined()) {
-        xyz = in_.Vector3(footprint["xyz"], "robot.footprint.xyz", units_.length);
+        xyz = Position(footprint["xyz"], "robot.footprint.xyz");
       }
       if (footprint["rpy"].IsDefined()) {
         rpy = in_.Vector3(footprint["rpy"], "robot.footprint.rpy", units_.angle);

@@ -95,7 +95,7 @@ TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
 TEST(WorkcellTest, EmptyProfileIsAResultWithExitZero) {
   const fs::path out = ScratchDir("empty");
   const RunResult r =
-      RunWorkcell("hpa models/puma560.yaml --samples 5000 --threshold 1 --quiet --out " + out.string());
+      RunWorkcell("hpa models/puma560.yaml --samples 5000 --threshold-mode absolute --threshold 10 --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Has(r.err, "profile is empty")) << r.err;
   EXPECT_TRUE(Has(Slurp(out / "hpa.json"), "\"status\": \"empty\""));

@@ -318,7 +318,7 @@ TEST(PerformanceGridTest, ConstructorRejectsBadCellsAndOversizedGrids) {
   EXPECT_THROW(PerformanceGrid(kInf, 1.0), InputError);
   EXPECT_THROW(PerformanceGrid(0.01, 0.0), InputError);
   EXPECT_THROW(PerformanceGrid(0.01, -1.0), InputError);
-  // reach 1, cell 1e-4: 10001 columns x 20000 rows x 2 halves = 4.0e8 cells > 2e8.
+  // reach 1, cell 1e-4: 10001 columns x 20000 rows x 2 halves = 4.0e8 cells > 1e8.
   EXPECT_THROW(PerformanceGrid(1e-4, 1.0), InputError);
   // A cell so small the count would overflow an integer must still be rejected.
   EXPECT_THROW(PerformanceGrid(1e-12, 2.0), InputError);
@@ -329,7 +329,7 @@ TEST(PerformanceGridTest, ConstructorRejectsBadCellsAndOversizedGrids) {
     PerformanceGrid(1e-4, 1.0);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("200000000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("100000000"), std::string::npos) << e.what();
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -100,7 +101,8 @@ TEST(HpaTest, PointsAreTheSamplesAboveTheThreshold) {
 TEST(HpaTest, TooHighAThresholdGivesAnEmptyProfileNotAnError) {
   const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   HpaOptions options = SmallRun();
-  options.thresholds = {1.0};  // w > index_max holds for no sample
+  options.threshold_mode = ThresholdMode::kAbsolute;
+  options.thresholds = {10.0};  // m^3: far above the MH12's index_max of 0.47
   const HpaResult result = ComputeHpa(model, options);
   ASSERT_EQ(result.profiles.size(), 1u);
   EXPECT_TRUE(result.profiles[0].empty());
@@ -135,6 +137,12 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
       {[](HpaOptions* o) { o->cell = 0.0; }, "cell"},
       {[](HpaOptions* o) { o->lists = 0; }, "lists"},
       {[](HpaOptions* o) { o->threads = -1; }, "threads"},
+      {[](HpaOptions* o) { o->thresholds = {1.0}; }, "1 or more leaves no sample"},
+      {[](HpaOptions* o) { o->samples = kMaxSamples + 1; }, "samples: expected a count from 1 to"},
+      {[](HpaOptions* o) { o->samples = std::numeric_limits<std::int64_t>::max(); }, "samples"},
+      {[](HpaOptions* o) { o->threads = kMaxThreads + 1; }, "threads: expected 0 (all cores) to 256"},
+      {[](HpaOptions* o) { o->lists = kMaxLists + 1; }, "lists"},
+      {[](HpaOptions* o) { o->thresholds = std::vector<double>(101, 0.5); }, "at most 100"},
   };
   for (const Case& c : cases) {
     HpaOptions options;
@@ -145,6 +153,29 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
   }
   std::string error;
   EXPECT_TRUE(HpaOptions().IsValid(&error)) << error;
+}
+
+TEST(HpaTest, WorkBeyondTheMachineIsRefusedBeforeAnyAllocation) {
+  const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  HpaOptions options = SmallRun();
+  options.cell = 0.0005;  // 3.3 million cells for the MH12: 40 MB a grid
+  options.threads = 200;  // 201 grids: 8 GB
+  try {
+    ComputeHpa(model, options);
+    FAIL() << "200 grids of 40 MB were allocated";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads: 200 workers"), std::string::npos) << e.what();
+  }
+  robot::RobotModel huge = model;
+  huge.joints[2].X_PJ.translation().x() = 1e6;
+  try {
+    ComputeHpa(huge, SmallRun());
+    FAIL() << "a 1000 km arm was sampled";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("motoman_mh12.yaml: joints: the chain's reach is"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(HpaTest, RequiresASixJointArm) {

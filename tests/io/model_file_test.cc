@@ -325,6 +325,29 @@ TEST_F(RobotModelLoaderTest, MinGreaterThanMax) {
   EXPECT_TRUE(Contains(msg, "found min 10 > max 5"));
 }
 
+TEST_F(RobotModelLoaderTest, AbsurdFiniteValuesAreRejected) {
+  std::string path;
+  // Joint limits of 1e300 degrees once gave NaN in the fast kernel and an empty HPA.
+  std::string msg = WriteAndLoadError(
+      Replace(kGoodModel, "min: -85,  max: 150", "min: -1e300, max: 1e300"), &path);
+  EXPECT_TRUE(Contains(msg, path + ":8: joints[2].min: expected a joint limit within 10 turns"));
+  EXPECT_TRUE(Contains(msg, "found -1e300"));
+  msg = WriteAndLoadError(Replace(kGoodModel, "a: 614,", "a: 61400000,"), &path);
+  EXPECT_TRUE(Contains(msg, path + ":8: joints[2].a: expected a length within 20 m, found 61400 m"));
+  msg = WriteAndLoadError(Replace(kGoodModel, "tool: {xyz: [0, 0, 100]", "tool: {xyz: [0, 0, 1e9]"),
+                          &path);
+  EXPECT_TRUE(Contains(msg, "tool.xyz: expected a tool within 20 m"));
+  // The classic slip: a model in millimetres without `units:` is read in metres.
+  msg = WriteAndLoadError(Replace(kGoodModel, "units: {length: mm, angle: deg}\n", ""), &path);
+  EXPECT_TRUE(Contains(msg, "joints[1].a: expected a length within 20 m, found 155 m"));
+  EXPECT_TRUE(Contains(msg, "the file gives no units"));
+  // More rows than the kinematics scratch holds.
+  std::string rows;
+  for (int i = 0; i < 9; ++i) rows += "  - {a: 0, alpha: 0, d: 0, min: -1, max: 1}\n";
+  msg = WriteAndLoadError("convention: modified_dh\njoints:\n" + rows, &path);
+  EXPECT_TRUE(Contains(msg, "joints: expected at most 8 joint rows, found 9"));
+}
+
 TEST_F(RobotModelLoaderTest, MinEqualToMaxIsAllowed) {
   const std::string text = Replace(kGoodModel, "min: -85,  max: 150", "min: 20, max: 20");
   const robot::RobotModel dut = LoadRobotModel(Write("fixed.yaml", text));

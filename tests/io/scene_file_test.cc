@@ -132,6 +132,18 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
        {"workpiece.paths[0].file", "cannot open path file", "missing.csv"}},
       {"robot: {model: " + model + "}\nworkpiece: {paths: []}\n",
        {"workpiece.paths: expected a non-empty list"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
+       "pose: {xyz: [1e9, 0, 0]}}\n",
+       {"workpiece.pose.xyz: expected a length within 1000 m, found 1000000000 m"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
+       "bounds: {x: [-1, 5000]}}\n",
+       {"workpiece.bounds.x: expected a length within 1000 m, found 5000 m"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "obstacles: [{name: wall, box: [1, 1e7, 1]}]\n",
+       {"obstacles[0].box: expected a length within 1000 m"}},
+      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+       "placement: {vary: base, vary: workpiece}\n",
+       {"placement.vary: duplicate key"}},
       {"robot: {model: " + model + ", base: {xyz: [0, 0]}}\nworkpiece: {paths: [{file: "
        "parts/bead.csv}]}\n",
        {"robot.base.xyz: expected a list of 3 numbers, found a list of 2"}},

@@ -26,7 +26,7 @@ class PerformanceGrid {
  public:
   PerformanceGrid() = default;
   /// A grid of square cells of side `cell` (m) covering r in [0, reach] and z in [-reach, reach].
-  /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 200 million cells.
+  /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 100 million cells (1.2 GB).
   PerformanceGrid(double cell, double reach);
 
   /// Adds one sample: reference point (x, y, z) in the HPA frame H with index value w. Points
@@ -54,6 +54,11 @@ class PerformanceGrid {
   /// Adds another grid of the same lattice (counts summed, maxima taken): exact and
   /// order-independent, so merging per-thread grids gives the same bytes for any thread count.
   void Merge(const PerformanceGrid& other);
+
+  /// The number of cells (both halves) a grid of `cell` and `reach` has, computed without
+  /// building it; each takes kBytesPerCell.
+  static double CellCount(double cell, double reach);
+  static constexpr double kBytesPerCell = sizeof(std::uint32_t) + sizeof(double);
 
   double cell() const { return cell_; }
   int n_r() const { return n_r_; }

@@ -34,6 +34,17 @@ enum class SamplingKernel {
 std::string_view ToString(SamplingKernel kernel);                           ///< "fast" | "reference"
 std::optional<SamplingKernel> SamplingKernelFromString(std::string_view s);  ///< inverse
 
+/// What one computation may ask for: bounds that keep a run within what a machine can do (about
+/// 100 s per pass on 2 cores at the largest sample count, a few GB of grids at the most).
+inline constexpr std::int64_t kMaxSamples = 10'000'000'000;
+inline constexpr std::size_t kMaxThresholds = 100;
+inline constexpr int kMaxLists = 100'000;
+inline constexpr int kMaxThreads = 256;
+/// The largest robot: ReachBound (m).
+inline constexpr double kMaxReach = 1000.0;
+/// The per-worker grids and the merged one together (bytes).
+inline constexpr double kMaxGridBytes = 4e9;
+
 /// Settings of one HPA computation (Sections 2.2 to 2.5).
 struct HpaOptions {
   /// Monte Carlo joint samples (Eq. 4).
@@ -53,7 +64,8 @@ struct HpaOptions {
   LineFit fit = LineFit::kTotalLeastSquares;
   SamplingKernel kernel = SamplingKernel::kFast;
 
-  /// True when every field is usable; otherwise false with a message naming the option.
+  /// True when every field is usable and within the bounds above; otherwise false with a
+  /// message naming the option (its key: `samples`, `cell`, ...), what was expected and found.
   bool IsValid(std::string* error) const;
 };
 
