@@ -21,6 +21,7 @@ add_library(workcell_io
   src/path_file.cc
   src/placed_scene.cc
   src/reports.cc
+  src/svg_writer.cc
   src/scene_file.cc
   src/urdf_file.cc
   src/yaml_reader.cc)
