@@ -15,7 +15,7 @@ foreach(name IN ITEMS check collision optimizer polyline region)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS json_writer mesh_file model_file path_file scene_file svg_writer
+foreach(name IN ITEMS figures json_writer mesh_file model_file path_file scene_file svg_writer
                       urdf_file)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()

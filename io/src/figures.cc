@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <sstream>
 #include <string_view>
 
+#include "svg_writer.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
@@ -16,24 +16,6 @@ namespace workcell::io {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// Text for SVG (XML) content and attributes: the five markup characters as entities, control
-// characters (not allowed in XML 1.0) dropped.
-std::string XmlEscape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
 
 // A perceptually ordered colour map (viridis, 5 stops, linear in between).
 std::string MapColour(double t) {
@@ -91,24 +73,26 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   const double width = left + plot_w + legend_w, height = top + plot_h + 60;
   auto X = [&](double r) { return left + (r - r_lo) * scale; };
   auto Y = [&](double z) { return top + (z_hi - z) * scale; };
-  auto num = [](double v) { return FormatFixed(v, 2); };
 
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\""
-      << num(height) << "\" viewBox=\"0 0 " << num(width) << " " << num(height)
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<text x=\"" << num(left) << "\" y=\"24\" font-size=\"15\">High Performance Area: "
-      << XmlEscape(result.robot) << " (" << ToString(result.options.index) << ", "
-      << result.options.samples << " samples, cell " << FormatShortest(cell * 1000.0)
-      << " mm)</text>\n";
+  SvgWriter svg({{"width", width},
+                 {"height", height},
+                 {"viewBox", SvgNumbers({0, 0, width, height})},
+                 {"font-family", "sans-serif"},
+                 {"font-size", 12}});
+  svg.Element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}}).Newline();
+  svg.Text({{"x", left}, {"y", 24}, {"font-size", 15}},
+           "High Performance Area: " + result.robot + " (" +
+               std::string(ToString(result.options.index)) + ", " +
+               std::to_string(result.options.samples) + " samples, cell " +
+               FormatShortest(cell * 1000.0) + " mm)")
+      .Newline();
 
   // Cells: grey where only samples below the lowest threshold fell, coloured by their largest
   // index value (relative to index_max) where it passes. Runs of equal colour share one rect.
   double h_low = result.index_max;
   for (const hpa::HpaProfile& p : result.profiles) h_low = std::min(h_low, p.h);
   const double w_max = result.index_max > 0.0 ? result.index_max : 1.0;
-  svg << "<g shape-rendering=\"crispEdges\">\n";
+  svg.BeginGroup({{"shape-rendering", "crispEdges"}}).Newline();
   for (int j = j_min; j <= j_max; ++j) {
     std::string run_colour;
     int run_start = 0;
@@ -120,17 +104,19 @@ std::string HpaSvg(const hpa::HpaResult& result) {
       }
       if (colour != run_colour) {
         if (!run_colour.empty()) {
-          svg << "<rect x=\"" << num(X(run_start * cell)) << "\" y=\""
-              << num(Y(grid.z0() + (j + 1) * cell)) << "\" width=\""
-              << num((i - run_start) * cell * scale) << "\" height=\"" << num(cell * scale)
-              << "\" fill=\"" << run_colour << "\"/>\n";
+          svg.Element("rect", {{"x", X(run_start * cell)},
+                               {"y", Y(grid.z0() + (j + 1) * cell)},
+                               {"width", (i - run_start) * cell * scale},
+                               {"height", cell * scale},
+                               {"fill", run_colour}})
+              .Newline();
         }
         run_colour = colour;
         run_start = i;
       }
     }
   }
-  svg << "</g>\n";
+  svg.End().Newline();
 
   // Boundaries, one colour per threshold: rough dashed, smoothed solid.
   static const std::array<const char*, 6> kLineColours = {"#d62728", "#ff7f0e", "#1f77b4",
@@ -138,11 +124,12 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   auto polyline = [&](const std::vector<Eigen::Vector2d>& pts, const char* colour, double w,
                       const char* dash) {
     if (pts.empty()) return;
-    svg << "<polygon fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << num(w) << "\"";
-    if (dash[0] != '\0') svg << " stroke-dasharray=\"" << dash << "\"";
-    svg << " points=\"";
-    for (const auto& p : pts) svg << num(X(p.x())) << "," << num(Y(p.y())) << " ";
-    svg << "\"/>\n";
+    std::vector<Eigen::Vector2d> xy;
+    for (const auto& p : pts) xy.emplace_back(X(p.x()), Y(p.y()));
+    SvgAttributes attributes = {{"fill", "none"}, {"stroke", colour}, {"stroke-width", w}};
+    if (dash[0] != '\0') attributes.emplace_back("stroke-dasharray", dash);
+    attributes.emplace_back("points", SvgPoints(xy));
+    svg.Element("polygon", attributes).Newline();
   };
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const char* colour = kLineColours[k % kLineColours.size()];
@@ -153,70 +140,76 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   }
 
   // Axes with ticks in metres.
-  svg << "<g stroke=\"black\" fill=\"none\">\n<rect x=\"" << num(left) << "\" y=\"" << num(top)
-      << "\" width=\"" << num(plot_w) << "\" height=\"" << num(plot_h) << "\"/>\n</g>\n";
+  svg.BeginGroup({{"stroke", "black"}, {"fill", "none"}}).Newline();
+  svg.Element("rect", {{"x", left}, {"y", top}, {"width", plot_w}, {"height", plot_h}}).Newline();
+  svg.End().Newline();
   const double step = NiceStep(std::max(r_hi - r_lo, z_hi - z_lo));
   for (double r = std::ceil(r_lo / step) * step; r <= r_hi + 1e-12; r += step) {
-    svg << "<line x1=\"" << num(X(r)) << "\" y1=\"" << num(top + plot_h) << "\" x2=\""
-        << num(X(r)) << "\" y2=\"" << num(top + plot_h + 5) << "\" stroke=\"black\"/>"
-        << "<text x=\"" << num(X(r)) << "\" y=\"" << num(top + plot_h + 18)
-        << "\" text-anchor=\"middle\">" << FormatFixed(r, 2) << "</text>\n";
+    svg.Element("line", {{"x1", X(r)},
+                         {"y1", top + plot_h},
+                         {"x2", X(r)},
+                         {"y2", top + plot_h + 5},
+                         {"stroke", "black"}});
+    svg.Text({{"x", X(r)}, {"y", top + plot_h + 18}, {"text-anchor", "middle"}}, FormatFixed(r, 2))
+        .Newline();
   }
   for (double z = std::ceil(z_lo / step) * step; z <= z_hi + 1e-12; z += step) {
-    svg << "<line x1=\"" << num(left - 5) << "\" y1=\"" << num(Y(z)) << "\" x2=\"" << num(left)
-        << "\" y2=\"" << num(Y(z)) << "\" stroke=\"black\"/>"
-        << "<text x=\"" << num(left - 8) << "\" y=\"" << num(Y(z) + 4)
-        << "\" text-anchor=\"end\">" << FormatFixed(z, 2) << "</text>\n";
+    svg.Element("line",
+                {{"x1", left - 5}, {"y1", Y(z)}, {"x2", left}, {"y2", Y(z)}, {"stroke", "black"}});
+    svg.Text({{"x", left - 8}, {"y", Y(z) + 4}, {"text-anchor", "end"}}, FormatFixed(z, 2))
+        .Newline();
   }
-  svg << "<text x=\"" << num(left + plot_w / 2) << "\" y=\"" << num(top + plot_h + 40)
-      << "\" text-anchor=\"middle\">r: distance from the joint-1 axis [m]</text>\n";
-  svg << "<text transform=\"translate(" << num(left - 48) << "," << num(top + plot_h / 2)
-      << ") rotate(-90)\" text-anchor=\"middle\">z: height along the joint-1 axis [m]</text>\n";
+  svg.Text({{"x", left + plot_w / 2}, {"y", top + plot_h + 40}, {"text-anchor", "middle"}},
+           "r: distance from the joint-1 axis [m]")
+      .Newline();
+  svg.Text({{"transform", "translate(" + SvgNumber(left - 48) + "," +
+                              SvgNumber(top + plot_h / 2) + ") rotate(-90)"},
+            {"text-anchor", "middle"}},
+           "z: height along the joint-1 axis [m]")
+      .Newline();
 
-  // Legend: thresholds, line styles, colour bar.
+  // Legend: thresholds, line styles, colour bar; each entry a sample and its label on one line.
   const double lx = left + plot_w + 20;
   double ly = top + 10;
+  auto legend_line = [&](const char* colour, const SvgAttribute& style) {
+    svg.Element("line",
+                {{"x1", lx}, {"y1", ly}, {"x2", lx + 28}, {"y2", ly}, {"stroke", colour}, style});
+  };
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const hpa::HpaProfile& p = result.profiles[k];
-    const char* colour = kLineColours[k % kLineColours.size()];
-    svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 28)
-        << "\" y2=\"" << num(ly) << "\" stroke=\"" << colour << "\" stroke-width=\"2.2\"/>"
-        << "<text x=\"" << num(lx + 36) << "\" y=\"" << num(ly + 4) << "\">h = "
-        << FormatShortest(p.threshold)
-        << (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "")
-        << (p.empty() ? " (empty)" : ", " + FormatFixed(p.area_m2, 3) + " m\u00b2") << "</text>\n";
+    legend_line(kLineColours[k % kLineColours.size()], {"stroke-width", 2.2});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}},
+             "h = " + FormatShortest(p.threshold) +
+                 (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "") +
+                 (p.empty() ? " (empty)" : ", " + FormatFixed(p.area_m2, 3) + " m\u00b2"))
+        .Newline();
     ly += 20;
   }
-  svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 28)
-      << "\" y2=\"" << num(ly) << "\" stroke=\"black\" stroke-width=\"2.2\"/><text x=\""
-      << num(lx + 36) << "\" y=\"" << num(ly + 4) << "\">smoothed (Sec. 2.5)</text>\n";
+  legend_line("black", {"stroke-width", 2.2});
+  svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "smoothed (Sec. 2.5)").Newline();
   ly += 20;
-  svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 28)
-      << "\" y2=\"" << num(ly) << "\" stroke=\"black\" stroke-dasharray=\"4 3\"/><text x=\""
-      << num(lx + 36) << "\" y=\"" << num(ly + 4) << "\">rough (Sec. 2.4)</text>\n";
+  legend_line("black", {"stroke-dasharray", "4 3"});
+  svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "rough (Sec. 2.4)").Newline();
   ly += 30;
-  svg << "<text x=\"" << num(lx) << "\" y=\"" << num(ly) << "\">cell's largest index / w_max</text>\n";
+  svg.Text({{"x", lx}, {"y", ly}}, "cell's largest index / w_max").Newline();
   ly += 10;
   for (int k = 0; k <= 20; ++k) {
-    svg << "<rect x=\"" << num(lx + k * 9) << "\" y=\"" << num(ly) << "\" width=\"9\" height=\"14\" "
-        << "fill=\"" << MapColour(k / 20.0) << "\"/>";
+    svg.Element("rect", {{"x", lx + k * 9}, {"y", ly}, {"width", 9}, {"height", 14},
+                         {"fill", MapColour(k / 20.0)}});
   }
-  svg << "\n<text x=\"" << num(lx) << "\" y=\"" << num(ly + 28) << "\">0</text><text x=\""
-      << num(lx + 189) << "\" y=\"" << num(ly + 28) << "\" text-anchor=\"end\">1</text>\n";
+  svg.Newline();
+  svg.Text({{"x", lx}, {"y", ly + 28}}, "0");
+  svg.Text({{"x", lx + 189}, {"y", ly + 28}, {"text-anchor", "end"}}, "1").Newline();
   ly += 44;
-  svg << "<rect x=\"" << num(lx) << "\" y=\"" << num(ly) << "\" width=\"14\" height=\"14\" "
-      << "fill=\"#e4e4e4\"/><text x=\"" << num(lx + 20) << "\" y=\"" << num(ly + 11)
-      << "\">reached, below every threshold</text>\n";
+  svg.Element("rect", {{"x", lx}, {"y", ly}, {"width", 14}, {"height", 14}, {"fill", "#e4e4e4"}});
+  svg.Text({{"x", lx + 20}, {"y", ly + 11}}, "reached, below every threshold").Newline();
   ly += 24;
-  svg << "<text x=\"" << num(lx) << "\" y=\"" << num(ly + 8) << "\">w_max = "
-      << FormatFixed(result.index_max, 4) << "</text>\n";
-  svg << "</svg>\n";
-  return svg.str();
+  svg.Text({{"x", lx}, {"y", ly + 8}}, "w_max = " + FormatFixed(result.index_max, 4)).Newline();
+  return svg.Finish();
 }
 
 std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
                      const std::vector<Outline>& outlines, const std::string& title) {
-  auto num = [](double v) { return FormatFixed(v, 2); };
   // Extents of both views from the profiles and the points.
   double r_hi = region.max_r(), z_lo = 0.0, z_hi = 0.0;
   for (const placement::Loops* loops : {&region.front(), &region.back()}) {
@@ -250,21 +243,27 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
   const double cx = left + panel + gap + panel / 2, cy = top + panel / 2;
   auto TX = [&](double x) { return cx + x * top_scale; };
   auto TY = [&](double y) { return cy - y * top_scale; };
+  // The marker of a point outside: a cross of half-width 3 about (x, y).
+  auto cross = [](double x, double y) {
+    return SvgPathData().MoveTo(x - 3, y - 3).LineTo(x + 3, y + 3).MoveTo(x - 3, y + 3).LineTo(
+        x + 3, y - 3);
+  };
 
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\""
-      << num(height) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << num(left) << "\" y=\"24\" font-size=\"15\">"
-      << XmlEscape(title.empty() ? "Path check: " + result.scene : title) << " ("
-      << result.points << " points, " << result.outside << " outside, worst margin "
-      << FormatFixed(1000 * result.worst_margin, 1) << " mm)</text>\n";
+  SvgWriter svg({{"width", width}, {"height", height}, {"font-family", "sans-serif"},
+                 {"font-size", 12}});
+  svg.Element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}}).Newline();
+  svg.Text({{"x", left}, {"y", 24}, {"font-size", 15}},
+           (title.empty() ? "Path check: " + result.scene : title) + " (" +
+               std::to_string(result.points) + " points, " + std::to_string(result.outside) +
+               " outside, worst margin " + FormatFixed(1000 * result.worst_margin, 1) + " mm)")
+      .Newline();
 
   auto loops_path = [&](const placement::Loops& loops, const char* fill, const char* stroke) {
     for (const auto& loop : loops) {
-      svg << "<polygon fill=\"" << fill << "\" stroke=\"" << stroke << "\" points=\"";
-      for (const auto& v : loop) svg << num(SX(v.x())) << "," << num(SY(v.y())) << " ";
-      svg << "\"/>\n";
+      std::vector<Eigen::Vector2d> xy;
+      for (const auto& v : loop) xy.emplace_back(SX(v.x()), SY(v.y()));
+      svg.Element("polygon", {{"fill", fill}, {"stroke", stroke}, {"points", SvgPoints(xy)}})
+          .Newline();
     }
   };
   loops_path(region.front(), "#2ca02c33", "#2ca02c");
@@ -273,25 +272,30 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
   // Top view: the reachable sectors as wedges out to the profiles' largest r.
   auto wedge = [&](const placement::AzimuthSector& sector, double radius, const char* fill) {
     if (sector.full()) {
-      svg << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(cy) << "\" r=\""
-          << num(radius * top_scale) << "\" fill=\"" << fill << "\"/>\n";
+      svg.Element("circle", {{"cx", cx}, {"cy", cy}, {"r", radius * top_scale}, {"fill", fill}})
+          .Newline();
       return;
     }
     const double a = sector.begin(), b = sector.end();
-    svg << "<path fill=\"" << fill << "\" d=\"M " << num(cx) << " " << num(cy) << " L "
-        << num(TX(radius * std::cos(a))) << " " << num(TY(radius * std::sin(a))) << " A "
-        << num(radius * top_scale) << " " << num(radius * top_scale) << " 0 "
-        << (b - a > kPi ? 1 : 0) << " 0 " << num(TX(radius * std::cos(b))) << " "
-        << num(TY(radius * std::sin(b))) << " Z\"/>\n";
+    const SvgPathData d = SvgPathData()
+                              .MoveTo(cx, cy)
+                              .LineTo(TX(radius * std::cos(a)), TY(radius * std::sin(a)))
+                              .ArcTo(radius * top_scale, radius * top_scale, b - a > kPi, false,
+                                     TX(radius * std::cos(b)), TY(radius * std::sin(b)))
+                              .Close();
+    svg.Element("path", {{"fill", fill}, {"d", d}}).Newline();
   };
   wedge(region.front_sector(), placement::MaxR(region.front()), "#2ca02c33");
   wedge(region.back_sector(), placement::MaxR(region.back()), "#1f77b433");
-  svg << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(cy) << "\" r=\"4\" fill=\"black\"/>\n";
+  svg.Element("circle", {{"cx", cx}, {"cy", cy}, {"r", 4}, {"fill", "black"}}).Newline();
   for (const Outline& outline : outlines) {
-    svg << "<polygon fill=\"" << outline.colour << "\" fill-opacity=\"0.45\" stroke=\"#333\" "
-        << "points=\"";
-    for (const auto& v : outline.xy_H) svg << num(TX(v.x())) << "," << num(TY(v.y())) << " ";
-    svg << "\"><title>" << XmlEscape(outline.name) << "</title></polygon>\n";
+    std::vector<Eigen::Vector2d> xy;
+    for (const auto& v : outline.xy_H) xy.emplace_back(TX(v.x()), TY(v.y()));
+    svg.Begin("polygon", {{"fill", outline.colour},
+                          {"fill-opacity", 0.45},
+                          {"stroke", "#333"},
+                          {"points", SvgPoints(xy)}});
+    svg.Title(outline.name).End().Newline();
   }
 
   // Points in both views: inside green dots, outside red crosses.
@@ -301,53 +305,59 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
         const double x = view == 0 ? SX(p.r) : TX(p.p_H.x());
         const double y = view == 0 ? SY(p.z) : TY(p.p_H.y());
         if (p.inside) {
-          svg << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y)
-              << "\" r=\"2.2\" fill=\"#1a7f1a\"/>\n";
+          svg.Element("circle", {{"cx", x}, {"cy", y}, {"r", 2.2}, {"fill", "#1a7f1a"}}).Newline();
         } else {
-          svg << "<path stroke=\"#d62728\" stroke-width=\"1.6\" d=\"M " << num(x - 3) << " "
-              << num(y - 3) << " L " << num(x + 3) << " " << num(y + 3) << " M " << num(x - 3)
-              << " " << num(y + 3) << " L " << num(x + 3) << " " << num(y - 3) << "\"/>\n";
+          svg.Element("path", {{"stroke", "#d62728"}, {"stroke-width", 1.6}, {"d", cross(x, y)}})
+              .Newline();
         }
       }
     }
   }
 
   // Frames, axes and labels.
-  svg << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(panel)
-      << "\" height=\"" << num(panel) << "\" fill=\"none\" stroke=\"black\"/>\n"
-      << "<rect x=\"" << num(cx - panel / 2) << "\" y=\"" << num(top) << "\" width=\""
-      << num(panel) << "\" height=\"" << num(panel) << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (const double x : {left, cx - panel / 2}) {
+    svg.Element("rect", {{"x", x},
+                         {"y", top},
+                         {"width", panel},
+                         {"height", panel},
+                         {"fill", "none"},
+                         {"stroke", "black"}})
+        .Newline();
+  }
   for (double r = 0.0; r <= r_hi; r += 0.5) {
-    svg << "<text x=\"" << num(SX(r)) << "\" y=\"" << num(top + panel + 16)
-        << "\" text-anchor=\"middle\">" << FormatFixed(r, 1) << "</text>\n";
+    svg.Text({{"x", SX(r)}, {"y", top + panel + 16}, {"text-anchor", "middle"}}, FormatFixed(r, 1))
+        .Newline();
   }
   for (double z = std::ceil(z_lo * 2) / 2; z <= z_hi; z += 0.5) {
     if (SY(z) > top + panel) continue;
-    svg << "<text x=\"" << num(left - 6) << "\" y=\"" << num(SY(z) + 4)
-        << "\" text-anchor=\"end\">" << FormatFixed(z, 1) << "</text>\n";
+    svg.Text({{"x", left - 6}, {"y", SY(z) + 4}, {"text-anchor", "end"}}, FormatFixed(z, 1))
+        .Newline();
   }
-  svg << "<text x=\"" << num(left + panel / 2) << "\" y=\"" << num(top + panel + 34)
-      << "\" text-anchor=\"middle\">side view: r [m] (distance from joint 1), z [m] up</text>\n"
-      << "<text x=\"" << num(cx) << "\" y=\"" << num(top + panel + 34)
-      << "\" text-anchor=\"middle\">top view of the HPA frame: x right, y up (\u00b1"
-      << FormatFixed(r_hi, 2) << " m)</text>\n";
+  svg.Text({{"x", left + panel / 2}, {"y", top + panel + 34}, {"text-anchor", "middle"}},
+           "side view: r [m] (distance from joint 1), z [m] up")
+      .Newline();
+  svg.Text({{"x", cx}, {"y", top + panel + 34}, {"text-anchor", "middle"}},
+           "top view of the HPA frame: x right, y up (\u00b1" + FormatFixed(r_hi, 2) + " m)")
+      .Newline();
+  // Legend: each entry a sample and its label on one line.
   const double ly = top + panel + 58;
-  svg << "<rect x=\"" << num(left) << "\" y=\"" << num(ly - 10) << "\" width=\"14\" height=\"12\" "
-      << "fill=\"#2ca02c55\" stroke=\"#2ca02c\"/><text x=\"" << num(left + 20) << "\" y=\""
-      << num(ly) << "\">front half-profile and the azimuths joint 1 turns it to</text>\n"
-      << "<rect x=\"" << num(left) << "\" y=\"" << num(ly + 8) << "\" width=\"14\" height=\"12\" "
-      << "fill=\"#1f77b455\" stroke=\"#1f77b4\"/><text x=\"" << num(left + 20) << "\" y=\""
-      << num(ly + 18) << "\">back half-profile (reached over the base) and its azimuths</text>\n"
-      << "<circle cx=\"" << num(cx - 150) << "\" cy=\"" << num(ly - 4)
-      << "\" r=\"3\" fill=\"#1a7f1a\"/><text x=\"" << num(cx - 140) << "\" y=\"" << num(ly)
-      << "\">inside</text>\n"
-      << "<path stroke=\"#d62728\" stroke-width=\"1.6\" d=\"M " << num(cx - 153) << " "
-      << num(ly + 11) << " L " << num(cx - 147) << " " << num(ly + 17) << " M " << num(cx - 153)
-      << " " << num(ly + 17) << " L " << num(cx - 147) << " " << num(ly + 11)
-      << "\"/><text x=\"" << num(cx - 140) << "\" y=\"" << num(ly + 18)
-      << "\">outside (also: in the profile but in joint 1's dead sector)</text>\n";
-  svg << "</svg>\n";
-  return svg.str();
+  svg.Element("rect", {{"x", left}, {"y", ly - 10}, {"width", 14}, {"height", 12},
+                       {"fill", "#2ca02c55"}, {"stroke", "#2ca02c"}});
+  svg.Text({{"x", left + 20}, {"y", ly}}, "front half-profile and the azimuths joint 1 turns it to")
+      .Newline();
+  svg.Element("rect", {{"x", left}, {"y", ly + 8}, {"width", 14}, {"height", 12},
+                       {"fill", "#1f77b455"}, {"stroke", "#1f77b4"}});
+  svg.Text({{"x", left + 20}, {"y", ly + 18}},
+           "back half-profile (reached over the base) and its azimuths")
+      .Newline();
+  svg.Element("circle", {{"cx", cx - 150}, {"cy", ly - 4}, {"r", 3}, {"fill", "#1a7f1a"}});
+  svg.Text({{"x", cx - 140}, {"y", ly}}, "inside").Newline();
+  svg.Element("path",
+              {{"stroke", "#d62728"}, {"stroke-width", 1.6}, {"d", cross(cx - 150, ly + 14)}});
+  svg.Text({{"x", cx - 140}, {"y", ly + 18}},
+           "outside (also: in the profile but in joint 1's dead sector)")
+      .Newline();
+  return svg.Finish();
 }
 
 std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region) {
