@@ -25,6 +25,7 @@ add_library(workcell_io
   src/placed_scene.cc
   src/ros_package.cc
   src/reports.cc
+  src/svg_writer.cc
   src/scene_file.cc
   src/urdf_file.cc
   src/yaml_reader.cc)

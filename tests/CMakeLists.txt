@@ -20,12 +20,14 @@ foreach(name IN ITEMS check collision optimizer polyline profile_set region scen
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS json_writer mesh_file model_file output_files path_file ros_package scene_file
-                      urdf_file yaml_reader)
+foreach(name IN ITEMS figures json_writer mesh_file model_file output_files path_file ros_package
+                      scene_file svg_writer urdf_file yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
-target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
-target_include_directories(io_yaml_reader_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+# Tests of io's private headers.
+foreach(name IN ITEMS json_writer svg_writer yaml_reader)
+  target_include_directories(io_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
