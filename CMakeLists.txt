@@ -27,6 +27,8 @@ add_subdirectory(placement)
 add_subdirectory(io)
 add_subdirectory(apps)
 
+include(cmake/WorkcellInstall.cmake)
+
 if(WORKCELL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

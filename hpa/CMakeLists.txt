@@ -11,8 +11,10 @@ add_library(workcell_hpa
   src/sampler.cc
   src/smoothing.cc)
 add_library(workcell::hpa ALIAS workcell_hpa)
+set_target_properties(workcell_hpa PROPERTIES EXPORT_NAME hpa)  # installed as workcell::hpa
 target_include_directories(workcell_hpa PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_hpa PUBLIC workcell::robot PRIVATE Threads::Threads)
 workcell_warnings(workcell_hpa)
 

@@ -25,8 +25,10 @@ add_library(workcell_io
   src/urdf_file.cc
   src/yaml_reader.cc)
 add_library(workcell::io ALIAS workcell_io)
+set_target_properties(workcell_io PROPERTIES EXPORT_NAME io)  # installed as workcell::io
 target_include_directories(workcell_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 # urdfdom 3.0's config gives urdfdom::urdfdom_model, which brings console_bridge and tinyxml,
 # both used directly by urdf_file.cc.
 target_link_libraries(workcell_io

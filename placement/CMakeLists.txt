@@ -13,8 +13,10 @@ add_library(workcell_placement
   src/scene.cc
   src/tessellation.cc)
 add_library(workcell::placement ALIAS workcell_placement)
+set_target_properties(workcell_placement PROPERTIES EXPORT_NAME placement)  # installed as workcell::placement
 target_include_directories(workcell_placement PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_placement
   PUBLIC workcell::hpa workcell::robot
   PRIVATE fcl NLopt::nlopt)

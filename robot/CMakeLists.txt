@@ -6,7 +6,9 @@ add_library(workcell_robot
   src/pose.cc
   src/robot_model.cc)
 add_library(workcell::robot ALIAS workcell_robot)
+set_target_properties(workcell_robot PROPERTIES EXPORT_NAME robot)  # installed as workcell::robot
 target_include_directories(workcell_robot PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_robot PUBLIC Eigen3::Eigen workcell::common)
 workcell_warnings(workcell_robot)
