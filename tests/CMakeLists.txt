@@ -21,3 +21,9 @@ endforeach()
 target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
+
+# The libraries' #include lines against their allowed dependencies (no PRIVATE dependency in a
+# public header, no library above its layer): a plain check over the source tree.
+add_test(NAME include_rules
+  COMMAND ${CMAKE_COMMAND} -DWORKCELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
