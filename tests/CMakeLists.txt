@@ -27,3 +27,15 @@ workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 add_test(NAME include_rules
   COMMAND ${CMAKE_COMMAND} -DWORKCELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+
+# Installs the build tree to a scratch prefix and builds and runs tests/consumer/ against it.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+          -DWORKCELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORKCELL_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+          -DCONFIG=$<CONFIG>
+          -DGENERATOR=${CMAKE_GENERATOR}
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 1200)
