@@ -19,6 +19,8 @@ endfunction()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The command line of `workcell` (apps/): header-only, Debian's libcli11-dev.
+find_package(CLI11 2.1 CONFIG REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(robot)

@@ -1,54 +1,67 @@
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
-#include "cli.h"
-#include "commands.h"
 #include "cell.h"
+#include "command_line.h"
+#include "commands.h"
 #include "progress_bar.h"
-#include "workcell/common/input_error.h"
-#include "workcell/io/output_files.h"
-#include "workcell/placement/check.h"
+#include "verbose_log.h"
 #include "workcell/io/figures.h"
+#include "workcell/io/output_files.h"
 #include "workcell/io/reports.h"
+#include "workcell/placement/check.h"
 
 namespace workcell::cli {
 namespace {
 
-const std::vector<OptionSpec> kSpecs = {
-    {"out", "DIR", "output directory (default .): check.json, check.svg"},
-    {"quiet", "", "no progress bar"},
+struct CheckArgs {
+  std::string scene;
+  std::string out = ".";
+  bool quiet = false;
+  bool verbose = false;
 };
 
-}  // namespace
-
-int RunCheck(const std::vector<std::string>& args) {
-  if (WantsHelp(args)) {
-    std::cout << Usage(
-        "workcell check SCENE [--out DIR]",
-        "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
-        "lies in the robot's HPA region (the profile revolved about joint 1 within its limits).\n"
-        "Paths are densified to at most half an HPA cell between points. Writes check.json and\n"
-        "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.",
-        kSpecs);
-    return 0;
-  }
-  const Arguments a("check", kSpecs, args);
-  const std::string& input = a.OnlyPositional("SCENE");
-  ProgressBar bar("HPA sampling", !a.has("quiet"));
+int RunCheck(const CheckArgs& a) {
+  VerboseLog log("workcell check", a.verbose);
+  log.Settings("scene " + a.scene + ", out " + a.out);
+  ProgressBar bar("HPA sampling", !a.quiet);
   const Cell cell =
-      LoadCell(input, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+      LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;
-  placement::CheckResult result = placement::CheckPaths(
-      cell.region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * cell.profiles.cell);
-  result.scene = input;
+  placement::CheckResult result =
+      placement::CheckPaths(cell.region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths,
+                            0.5 * cell.profiles.cell);
+  result.scene = a.scene;
+  log.Step("check paths");
 
-  const std::filesystem::path out = io::PrepareOutputDir(a.get("out").value_or("."));
+  const std::filesystem::path out = io::PrepareOutputDir(a.out);
   io::WriteTextFile(out / "check.json", io::CheckJson(result));
   io::WriteTextFile(out / "check.svg", io::CheckSvg(result, cell.region));
+  log.Step("write outputs");
   std::cout << io::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
             << (out / "check.svg").string() << "\n";
   return result.inside ? 0 : 1;
+}
+
+}  // namespace
+
+Command AddCheckCommand(CLI::App* workcell) {
+  auto a = std::make_shared<CheckArgs>();
+  CLI::App* app = AddCommand(
+      workcell, "check", "do the scene's workpiece paths lie in the revolved HPA region?",
+      "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
+      "lies in the robot's HPA region (the profile revolved about joint 1 within its limits).\n"
+      "Paths are densified to at most half an HPA cell between points. Writes check.json and\n"
+      "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.");
+  AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
+  AddText(app, "-o,--out", &a->out, "a folder", "DIR",
+          "output directory (default .): check.json, check.svg");
+  AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
+  AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
+  return {app, [a] { return RunCheck(*a); }};
 }
 
 }  // namespace workcell::cli

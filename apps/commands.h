@@ -1,17 +1,28 @@
 #pragma once
 
-#include <string>
-#include <vector>
+#include <functional>
+
+namespace CLI {
+class App;
+}
 
 namespace workcell::cli {
 
-/// `workcell hpa MODEL [options]`: returns the exit code. @throws InputError on bad input.
-int RunHpa(const std::vector<std::string>& args);
-/// `workcell check SCENE [--out DIR]`: 0 all inside, 1 some outside. @throws InputError.
-int RunCheck(const std::vector<std::string>& args);
-/// `workcell place SCENE [--out DIR]`: 0 feasible, 1 infeasible. @throws InputError.
-int RunPlace(const std::vector<std::string>& args);
-/// `workcell fk MODEL --joints q1,...,q6 [--deg]`. @throws InputError on bad input.
-int RunFk(const std::vector<std::string>& args);
+/// A subcommand of `workcell`: `app` is its CLI11 command, added to the top level with its
+/// options bound to values the command owns; `run` does the work once the command line has been
+/// parsed and returns the exit code. `run` @throws InputError on bad input.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// `workcell hpa MODEL [options]`: 0 (an empty profile too).
+Command AddHpaCommand(CLI::App* workcell);
+/// `workcell fk MODEL --joints q1,...,q6 [options]`: 0.
+Command AddFkCommand(CLI::App* workcell);
+/// `workcell check SCENE [options]`: 0 every path point inside, 1 some outside.
+Command AddCheckCommand(CLI::App* workcell);
+/// `workcell place SCENE [options]`: 0 feasible, 1 none found.
+Command AddPlaceCommand(CLI::App* workcell);
 
 }  // namespace workcell::cli

@@ -1,62 +1,60 @@
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <numbers>
 
-#include "cli.h"
+#include "command_line.h"
 #include "commands.h"
 #include "model_options.h"
+#include "verbose_log.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
+#include "workcell/io/model_file.h"
 #include "workcell/io/reports.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/pose.h"
-#include "workcell/io/model_file.h"
 
 namespace workcell::cli {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const std::vector<OptionSpec> kSpecs = WithModelOptions({
-    {"joints", "q1,...,q6", "joint values, comma-separated (radians, or degrees with --deg)"},
-    {"deg", "", "read --joints in degrees"},
-});
+struct FkArgs {
+  std::string model;
+  io::ModelLoadOptions model_options;
+  std::vector<double> joints;
+  bool deg = false;
+  bool verbose = false;
+};
 
-}  // namespace
-
-int RunFk(const std::vector<std::string>& args) {
-  if (WantsHelp(args)) {
-    std::cout << Usage(
-        "workcell fk MODEL --joints q1,...,q6 [--deg] [--base LINK] [--tip LINK]\n"
-        "                         [--package-path DIR]",
-        "Prints, as JSON on stdout, the pose X_BT of the tool reference point in the "
-        "base frame\n(xyz in m, rpy in deg), the 6x6 geometric Jacobian at that point "
-        "(rows vx vy vz wx wy wz,\nSI units) and the performance indices. MODEL is a "
-        "robot model file (models/*.yaml)\nor a URDF (.urdf): B is then the base "
-        "link's frame and T the tip link's frame, the joints\nthe URDF's revolute "
-        "joints from base to tip, in their own senses.",
-        kSpecs);
-    return 0;
-  }
-  const Arguments a("fk", kSpecs, args);
-  const std::string& input = a.OnlyPositional("MODEL");
-  if (!a.has("joints")) throw InputError("workcell fk: --joints: missing (expected q1,...,q6)");
-  const robot::RobotModel model =
-      io::LoadRobotModel(input, ModelLoadOptionsFrom(a, "fk"));
+int RunFk(const FkArgs& a) {
+  VerboseLog log("workcell fk", a.verbose);
+  const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
   robot::RequireSixJoints(model);
-  const std::vector<double> values = a.GetDoubleList("joints", {});
+  const std::vector<double>& values = a.joints;
   if (static_cast<int>(values.size()) != model.num_joints()) {
-    throw InputError("workcell fk: --joints: expected " + std::to_string(model.num_joints()) +
-                     " values for " + model.source + ", found " + std::to_string(values.size()));
+    throw InputError("--joints: expected " + std::to_string(model.num_joints()) + " values for " +
+                     model.source + ", found " + std::to_string(values.size()));
   }
-  const double scale = a.has("deg") ? kDeg : 1.0;
+  if (a.verbose) {
+    std::string joints;
+    for (double v : values) joints += (joints.empty() ? "" : ",") + FormatNumber(v);
+    std::string text = "model " + a.model + " ('" + model.name + "')";
+    if (const std::string more = DescribeModelOptions(a.model_options); !more.empty()) {
+      text += " (" + more + ")";
+    }
+    log.Settings(text + ", joints " + joints + (a.deg ? " deg" : " rad"));
+  }
+  log.Step("load model");
+  const double scale = a.deg ? kDeg : 1.0;
   robot::JointVector q(model.num_joints());
   for (int i = 0; i < model.num_joints(); ++i) {
     q[i] = scale * values[i];
     const robot::RevoluteJoint& joint = model.joints[i];
     if (q[i] < joint.q_min - 1e-12 || q[i] > joint.q_max + 1e-12) {
       std::cerr << "workcell fk: warning: joint " << i + 1 << " (" << joint.name << ") at "
-                << values[i] << (a.has("deg") ? " deg" : " rad") << " is outside its limits ["
+                << values[i] << (a.deg ? " deg" : " rad") << " is outside its limits ["
                 << joint.q_min / scale << ", " << joint.q_max / scale << "]\n";
     }
   }
@@ -64,9 +62,33 @@ int RunFk(const std::vector<std::string>& args) {
   robot::ForwardKinematics(model, q, &data);
   robot::Jacobian J;
   robot::GeometricJacobian(model, data, &J);
+  const robot::Indices indices = robot::ComputeIndices(J);
+  log.Step("kinematics");
 
-  std::cout << io::FkJson(model.name, data.X_BT, J, robot::ComputeIndices(J));
+  std::cout << io::FkJson(model.name, data.X_BT, J, indices);
   return 0;
+}
+
+}  // namespace
+
+Command AddFkCommand(CLI::App* workcell) {
+  auto a = std::make_shared<FkArgs>();
+  CLI::App* app = AddCommand(
+      workcell, "fk", "forward kinematics, Jacobian and performance indices at one joint vector",
+      "Prints, as JSON on stdout, the pose X_BT of the tool reference point in the base frame\n"
+      "(xyz in m, rpy in deg), the 6x6 geometric Jacobian at that point (rows vx vy vz wx wy wz,\n"
+      "SI units) and the performance indices. MODEL is a robot model file (models/*.yaml)\n"
+      "or a URDF (.urdf): B is then the base link's frame and T the tip link's frame, the joints\n"
+      "the URDF's revolute joints from base to tip, in their own senses. A joint outside its\n"
+      "limits is a warning on stderr. Exit 0: done; 2: bad input.");
+  AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
+  AddNumberList(app, "--joints", &a->joints, "q1,...,q6",
+                "joint values, comma-separated (radians, or degrees with --deg)")
+      ->required();
+  AddFlag(app, "--deg", &a->deg, "read --joints in degrees");
+  AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
+  AddModelOptions(app, &a->model_options);
+  return {app, [a] { return RunFk(*a); }};
 }
 
 }  // namespace workcell::cli

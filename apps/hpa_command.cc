@@ -1,105 +1,78 @@
 #include <chrono>
 #include <cstdio>
-#include <iostream>
+#include <limits>
+#include <memory>
 
-#include "cli.h"
+#include "command_line.h"
 #include "commands.h"
 #include "model_options.h"
 #include "progress_bar.h"
-#include "workcell/hpa/hpa.h"
-#include "workcell/io/hpa_outputs.h"
+#include "verbose_log.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/hpa/hpa.h"
+#include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 
 namespace workcell::cli {
 namespace {
 
-const std::vector<OptionSpec> kSpecs = WithModelOptions({
-    {"threshold", "h1,h2,..", "thresholds h of Eq. 6 (default 0.5); fractions of index_max"},
-    {"threshold-mode", "MODE", "relative (default: h is a fraction of index_max) | absolute"},
-    {"samples", "N", "Monte Carlo joint samples, Eq. 4 (default 2000000)"},
-    {"cell", "M", "grid cell side in metres, Eq. 9 (default 0.01)"},
-    {"lists", "N", "point lists N_l of the smoothing, Section 2.5 (default 100)"},
-    {"seed", "S", "seed of the counter-based generator (default 1)"},
-    {"index", "NAME", "yoshikawa (default) | inverse_condition | min_singular"},
-    {"fit", "NAME", "line fit of the smoothing: tls (default, orthogonal) | ols (Eq. 15)"},
-    {"kernel", "NAME", "sampling kernel: fast (default, SIMD) | reference (plain, one at a time)"},
-    {"threads", "N", "worker threads (default 0: one per core); the result is the same"},
-    {"out", "DIR", "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv"},
-    {"quiet", "", "no progress bar"},
-});
+// More worker threads than this is a typo, not a machine.
+constexpr std::int64_t kMaxThreads = 1024;
 
-}  // namespace
+// The keys of hpa::HpaOptions that are flags of this command: a library message naming one
+// (HpaOptions::IsValid, the grid) names the flag instead.
+const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell", "lists", "threads"};
 
-int RunHpa(const std::vector<std::string>& args) {
-  if (WantsHelp(args)) {
-    std::cout << Usage(
-        "workcell hpa MODEL [--threshold 0.5,0.6,0.7] [--samples N] [--cell 0.01] [--lists 100]\n"
-        "                          [--seed S] [--index yoshikawa] [--threads N] [--out DIR]\n"
-        "                          [--base LINK] [--tip LINK] [--package-path DIR]",
-        "Computes the High Performance Area of a 6R robot as in 'A Methodology to Determine the\n"
-        "High Performance Area of 6R Industrial Robot': Monte Carlo joint samples with q1 = 0,\n"
-        "a performance-index filter, the (r, z) grid, row-sweep boundary and least-squares\n"
-        "smoothing. Several thresholds share one sampling pass. MODEL is a robot model file\n"
-        "(models/*.yaml, a DH table) or a URDF (.urdf: the chain from --base to --tip). (r, z)\n"
-        "are cylindrical coordinates about joint 1's axis; when that axis is not the base\n"
-        "frame's +z (a URDF's joint 1 turning about -z, say), hpa.json gives the frame used as\n"
-        "X_BH.",
-        kSpecs);
-    return 0;
-  }
-  const Arguments a("hpa", kSpecs, args);
-  const std::string& input = a.OnlyPositional("MODEL");
+struct HpaArgs {
+  std::string model;
+  io::ModelLoadOptions model_options;
   hpa::HpaOptions options;
-  options.thresholds = a.GetDoubleList("threshold", options.thresholds);
-  if (const auto mode = a.get("threshold-mode")) {
-    const auto parsed = hpa::ThresholdModeFromString(*mode);
-    if (!parsed) {
-      throw InputError("workcell hpa: --threshold-mode: expected relative or absolute, found '" +
-                       *mode + "'");
-    }
-    options.threshold_mode = *parsed;
-  }
-  options.samples = a.GetInt("samples", options.samples, 1);
-  options.cell = a.GetDouble("cell", options.cell);
-  options.lists = static_cast<int>(a.GetInt("lists", options.lists, 1));
-  options.seed = static_cast<std::uint64_t>(a.GetInt("seed", 1, 0));
-  options.threads = static_cast<int>(a.GetInt("threads", 0, 0));
-  if (const auto index = a.get("index")) {
-    const auto parsed = robot::PerformanceIndexFromString(*index);
-    if (!parsed) {
-      throw InputError("workcell hpa: --index: expected yoshikawa, inverse_condition or "
-                       "min_singular, found '" + *index + "'");
-    }
-    options.index = *parsed;
-  }
-  if (const auto fit = a.get("fit")) {
-    const auto parsed = hpa::LineFitFromString(*fit);
-    if (!parsed) throw InputError("workcell hpa: --fit: expected tls or ols, found '" + *fit + "'");
-    options.fit = *parsed;
-  }
-  if (const auto kernel = a.get("kernel")) {
-    const auto parsed = hpa::SamplingKernelFromString(*kernel);
-    if (!parsed) {
-      throw InputError("workcell hpa: --kernel: expected fast or reference, found '" + *kernel +
-                       "'");
-    }
-    options.kernel = *parsed;
-  }
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("workcell hpa: --" + error);
-  const std::string out = a.get("out").value_or(".");
+  std::string out = ".";
+  bool quiet = false;
+  bool verbose = false;
+};
 
-  const robot::RobotModel model =
-      io::LoadRobotModel(input, ModelLoadOptionsFrom(a, "hpa"));
-  ProgressBar bar("sampling", !a.has("quiet"));
+std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
+  const hpa::HpaOptions& o = a.options;
+  std::string thresholds;
+  for (double h : o.thresholds) thresholds += (thresholds.empty() ? "" : ",") + FormatNumber(h);
+  std::string text = "model " + a.model + " ('" + model.name + "')";
+  if (const std::string more = DescribeModelOptions(a.model_options); !more.empty()) {
+    text += " (" + more + ")";
+  }
+  return text + ", samples " + std::to_string(o.samples) + ", threshold " + thresholds + " (" +
+         std::string(ToString(o.threshold_mode)) + "), cell " + FormatNumber(o.cell) +
+         " m, lists " + std::to_string(o.lists) + ", seed " + std::to_string(o.seed) + ", index " +
+         std::string(robot::ToString(o.index)) + ", fit " + std::string(hpa::ToString(o.fit)) +
+         ", kernel " + std::string(ToString(o.kernel)) + ", threads " +
+         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " + a.out;
+}
+
+int RunHpa(const HpaArgs& a) {
+  const hpa::HpaOptions& options = a.options;
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
+  VerboseLog log("workcell hpa", a.verbose);
+  const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
+  log.Settings(Settings(a, model));
+  log.Step("load model");
+
+  ProgressBar bar("sampling", !a.quiet);
   const auto start = std::chrono::steady_clock::now();
-  const hpa::HpaResult result = hpa::ComputeHpa(
-      model, options, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  const hpa::HpaResult result = [&] {
+    try {
+      return hpa::ComputeHpa(model, options,
+                             [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+    } catch (const InputError& e) {
+      throw InputError(WithFlagName(e.what(), kFlagKeys));
+    }
+  }();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  io::WriteHpaOutputs(result, out);
+  log.Step("sampling and profiles");
+  io::WriteHpaOutputs(result, a.out);
+  log.Step("write outputs");
 
   std::fprintf(stderr, "%s: %lld samples in %.3f s on %d threads (%s kernel), index_max %s\n",
                model.name.c_str(), static_cast<long long>(options.samples), seconds,
@@ -123,9 +96,64 @@ int RunHpa(const std::vector<std::string>& args) {
                    FormatShortest(p.threshold).c_str(), p.loops.size());
     }
   }
-  std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", out.c_str(),
-              out.c_str(), result.profiles.size());
+  std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", a.out.c_str(),
+              a.out.c_str(), result.profiles.size());
   return 0;
+}
+
+}  // namespace
+
+Command AddHpaCommand(CLI::App* workcell) {
+  auto a = std::make_shared<HpaArgs>();
+  const hpa::HpaOptions defaults;
+  CLI::App* app = AddCommand(
+      workcell, "hpa", "compute the HPA profile(s) of a 6R robot: hpa.json, hpa.svg, boundary CSVs",
+      "Computes the High Performance Area of a 6R robot as in 'A Methodology to Determine the\n"
+      "High Performance Area of 6R Industrial Robot': Monte Carlo joint samples with q1 = 0,\n"
+      "a performance-index filter, the (r, z) grid, row-sweep boundary and least-squares\n"
+      "smoothing. Several thresholds share one sampling pass. MODEL is a robot model file\n"
+      "(models/*.yaml, a DH table) or a URDF (.urdf: the chain from --base to --tip). (r, z)\n"
+      "are cylindrical coordinates about joint 1's axis; when that axis is not the base\n"
+      "frame's +z (a URDF's joint 1 turning about -z, say), hpa.json gives the frame used as\n"
+      "X_BH. Exit 0: done (an empty profile too); 2: bad input.");
+  AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
+  AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",
+                "thresholds h of Eq. 6 (default 0.5); fractions of index_max");
+  AddChoice(app, "--threshold-mode", &a->options.threshold_mode, &hpa::ThresholdModeFromString,
+            "relative or absolute", "MODE",
+            "relative (default: h is a fraction of index_max) | absolute");
+  AddWholeNumber(app, "--samples", &a->options.samples, 1,
+                 std::numeric_limits<std::int64_t>::max(), "N",
+                 "Monte Carlo joint samples, Eq. 4 (default " + std::to_string(defaults.samples) +
+                     ")");
+  AddPositiveNumber(app, "--cell", &a->options.cell, "M",
+                    "grid cell side in metres, Eq. 9 (default " + FormatNumber(defaults.cell) +
+                        ")");
+  AddWholeNumber(app, "--lists", &a->options.lists, 1, std::numeric_limits<int>::max(), "N",
+                 "point lists N_l of the smoothing, Section 2.5 (default " +
+                     std::to_string(defaults.lists) + ")");
+  // hpa.json writes the seed as a signed 64-bit integer.
+  AddWholeNumber(app, "--seed", &a->options.seed, 0, std::numeric_limits<std::int64_t>::max(),
+                 "S",
+                 "seed of the counter-based generator (default " + std::to_string(defaults.seed) +
+                     ")");
+  AddChoice(app, "--index", &a->options.index, &robot::PerformanceIndexFromString,
+            "yoshikawa, inverse_condition or min_singular", "NAME",
+            "yoshikawa (default) | inverse_condition | min_singular");
+  AddChoice(app, "--fit", &a->options.fit, &hpa::LineFitFromString, "tls or ols", "NAME",
+            "line fit of the smoothing: tls (default, orthogonal) | ols (Eq. 15)");
+  AddChoice(app, "--kernel", &a->options.kernel, &hpa::SamplingKernelFromString,
+            "fast or reference", "NAME",
+            "sampling kernel: fast (default, SIMD) | reference (plain, one at a time)");
+  AddWholeNumber(app, "--threads", &a->options.threads, 0, kMaxThreads, "N",
+                 "worker threads <= " + std::to_string(kMaxThreads) +
+                     " (default 0: one per core); the result is the same");
+  AddText(app, "-o,--out", &a->out, "a folder", "DIR",
+          "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv");
+  AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
+  AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
+  AddModelOptions(app, &a->model_options);
+  return {app, [a] { return RunHpa(*a); }};
 }
 
 }  // namespace workcell::cli

@@ -1,52 +1,61 @@
 #include "model_options.h"
 
-#include <string>
+#include <vector>
 
-#include "workcell/common/input_error.h"
+#include "command_line.h"
 
 namespace workcell::cli {
+namespace {
 
-const std::vector<OptionSpec>& ModelOptionSpecs() {
-  // Help lines fit 100 columns after Usage's 26-column option names.
-  static const std::vector<OptionSpec> kSpecs = {
-      {"base", "LINK", "URDF: the link whose frame is B (default: the root link)"},
-      {"tip", "LINK", "URDF: the flange link F (default: the leaf after most revolute joints)"},
-      {"package-path", "DIR",
-       "URDF: package:// search folders, after the URDF's own (repeatable, A:B)"},
-  };
-  return kSpecs;
-}
-
-std::vector<OptionSpec> WithModelOptions(std::vector<OptionSpec> specs) {
-  for (const OptionSpec& spec : ModelOptionSpecs()) specs.push_back(spec);
-  return specs;
-}
-
-io::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command) {
-  auto non_empty = [&](const std::string& name, const std::string& value) {
-    if (value.empty()) {
-      throw InputError("workcell " + command + ": --" + name + ": expected " +
-                       (name == "package-path" ? "a folder" : "a link name") + ", found ''");
-    }
-    return value;
-  };
-  io::ModelLoadOptions options;
-  if (const auto base = arguments.get("base")) options.base_link = non_empty("base", *base);
-  if (const auto tip = arguments.get("tip")) options.tip_link = non_empty("tip", *tip);
-  for (const std::string& value : arguments.get_all("package-path")) {
-    const std::size_t before = options.package_paths.size();
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t colon = value.find(':', start);
-      const std::string dir =
-          value.substr(start, colon == std::string::npos ? colon : colon - start);
-      if (!dir.empty()) options.package_paths.push_back(dir);
-      if (colon == std::string::npos) break;
-      start = colon + 1;
-    }
-    if (options.package_paths.size() == before) non_empty("package-path", "");
+// The non-empty parts of a colon-separated list of folders.
+std::vector<std::string> Folders(const std::string& value) {
+  std::vector<std::string> folders;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t colon = value.find(':', start);
+    const std::string dir = value.substr(start, colon == std::string::npos ? colon : colon - start);
+    if (!dir.empty()) folders.push_back(dir);
+    if (colon == std::string::npos) return folders;
+    start = colon + 1;
   }
-  return options;
+}
+
+}  // namespace
+
+void AddModelOptions(CLI::App* command, io::ModelLoadOptions* options) {
+  // Help lines fit 100 columns after the help's 26-column option names.
+  AddText(command, "--base", &options->base_link, "a link name", "LINK",
+          "URDF: the link whose frame is B (default: the root link)");
+  AddText(command, "--tip", &options->tip_link, "a link name", "LINK",
+          "URDF: the flange link F (default: the leaf after most revolute joints)");
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--package-path",
+          [options](const std::vector<std::string>& values) {
+            for (const std::string& value : values) {
+              for (std::string& dir : Folders(value)) options->package_paths.push_back(std::move(dir));
+            }
+          },
+          "URDF: package:// search folders, after the URDF's own (repeatable, A:B)")
+      ->type_name("DIR")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false)  // one folder (list) per --package-path
+      ->check([](const std::string& value) {
+        return Folders(value).empty() ? "expected a folder, found '" + value + "'" : std::string();
+      });
+}
+
+std::string DescribeModelOptions(const io::ModelLoadOptions& options) {
+  std::string text;
+  auto add = [&](const std::string& item) { text += (text.empty() ? "" : ", ") + item; };
+  if (!options.base_link.empty()) add("base " + options.base_link);
+  if (!options.tip_link.empty()) add("tip " + options.tip_link);
+  if (!options.package_paths.empty()) {
+    std::string paths;
+    for (const std::string& dir : options.package_paths) paths += (paths.empty() ? "" : ":") + dir;
+    add("package-path " + paths);
+  }
+  return text;
 }
 
 }  // namespace workcell::cli

@@ -1,22 +1,22 @@
 #pragma once
 
-#include <vector>
+#include <string>
 
-#include "cli.h"
 #include "workcell/io/model_file.h"
+
+namespace CLI {
+class App;
+}
 
 namespace workcell::cli {
 
-/// The options of every command that loads a robot model: --base LINK, --tip LINK and
-/// --package-path DIR (repeatable, or colon-separated). They apply to URDF models only.
-const std::vector<OptionSpec>& ModelOptionSpecs();
+/// The options of every command that loads a robot model, bound to *options: --base LINK,
+/// --tip LINK and --package-path DIR (repeatable, or colon-separated; kept in command-line
+/// order). They apply to URDF models only. Empty values are errors naming the option.
+void AddModelOptions(CLI::App* command, io::ModelLoadOptions* options);
 
-/// `specs` followed by ModelOptionSpecs().
-std::vector<OptionSpec> WithModelOptions(std::vector<OptionSpec> specs);
-
-/// The model-loading options given on the command line: base and tip link names, and the
-/// package paths in command-line order (colon-separated lists split).
-/// @throws InputError for an empty --base, --tip or --package-path value, naming the option.
-io::ModelLoadOptions ModelLoadOptionsFrom(const Arguments& arguments, const std::string& command);
+/// The options AddModelOptions read, for -v/--verbose ("base LINK, tip LINK, package-path A:B");
+/// empty when none was given.
+std::string DescribeModelOptions(const io::ModelLoadOptions& options);
 
 }  // namespace workcell::cli
