@@ -21,3 +21,5 @@ endforeach()
 target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
+# --version prints it.
+target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")

@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -52,18 +54,96 @@ bool Has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+std::size_t Count(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// The long option names ("--out") of a help text's "options:" section.
+std::vector<std::string> OptionsSection(const std::string& help) {
+  std::vector<std::string> names;
+  std::istringstream in(help.substr(help.find("\noptions:\n") + 1));
+  std::string line;
+  std::getline(in, line);  // "options:"
+  while (std::getline(in, line) && !line.empty()) {
+    if (line.rfind("  -", 0) != 0) continue;  // a wrapped help line
+    for (std::size_t at = line.find("--"); at != std::string::npos && at < 26;
+         at = line.find("--", at + 2)) {
+      names.push_back(line.substr(at, line.find_first_of(" ,", at) - at));
+    }
+  }
+  return names;
+}
+
 TEST(WorkcellTest, HelpOnEveryCommand) {
-  for (const char* args : {"--help", "hpa --help", "fk --help"}) {
+  for (const char* args : {"--help", "-h", "help", "hpa --help", "fk --help", "check --help",
+                           "place --help", "hpa -h", "place -h"}) {
     const RunResult r = RunWorkcell(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_TRUE(Has(r.out, "usage: workcell")) << args << ": " << r.out;
+    EXPECT_TRUE(Has(r.out, "-h, --help")) << args << ": " << r.out;
+    EXPECT_TRUE(r.err.empty()) << args << ": " << r.err;
   }
+  const RunResult top = RunWorkcell("--help");
+  for (const char* command : {"hpa MODEL", "fk MODEL", "check SCENE", "place SCENE"}) {
+    EXPECT_TRUE(Has(top.out, command)) << top.out;
+  }
+  // --help wins wherever it stands, even after a bad value.
+  const RunResult late = RunWorkcell("hpa models/puma560.yaml --cell abc --help");
+  EXPECT_EQ(late.exit_code, 0) << late.err;
+  EXPECT_TRUE(Has(late.out, "usage: workcell hpa MODEL")) << late.out;
+
   const RunResult none = RunWorkcell("");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_TRUE(Has(none.err, "usage: workcell"));
   const RunResult unknown = RunWorkcell("frobnicate");
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_TRUE(Has(unknown.err, "unknown command 'frobnicate'")) << unknown.err;
+  EXPECT_TRUE(Has(unknown.err, "unknown command 'frobnicate' (expected hpa, fk, check or place)"))
+      << unknown.err;
+}
+
+TEST(WorkcellTest, UsageLinesListEveryOption) {
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"hpa",
+       {"--threshold", "--threshold-mode", "--samples", "--cell", "--lists", "--seed", "--index",
+        "--fit", "--kernel", "--threads", "--out", "--quiet", "--verbose", "--base", "--tip",
+        "--package-path", "--help", "--version"}},
+      {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
+              "--version"}},
+      {"check", {"--out", "--quiet", "--verbose", "--help", "--version"}},
+      {"place", {"--out", "--seed", "--quiet", "--verbose", "--help", "--version"}},
+  };
+  for (const auto& [command, options] : expected) {
+    const RunResult r = RunWorkcell(command + " --help");
+    ASSERT_EQ(r.exit_code, 0) << command;
+    EXPECT_EQ(OptionsSection(r.out), options) << command << ":\n" << r.out;
+    const std::string usage = r.out.substr(0, r.out.find("\n\n"));
+    EXPECT_EQ(usage.rfind("usage: workcell " + command + " ", 0), 0) << usage;
+    for (const std::string& option : options) {
+      EXPECT_TRUE(Has(usage, "[" + option + "]") || Has(usage, "[" + option + " ") ||
+                  Has(usage, " " + option + " "))
+          << command << ": " << option << " missing from\n" << usage;
+    }
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      EXPECT_LE(line.size(), 100u) << command << ": " << line;
+    }
+  }
+  EXPECT_TRUE(Has(RunWorkcell("fk --help").out, " --joints q1,...,q6 "));  // required: no brackets
+  EXPECT_TRUE(Has(RunWorkcell("hpa --help").out, "[--package-path DIR]..."));  // repeatable
+  for (const char* shorts : {"-o, --out DIR", "-q, --quiet", "-v, --verbose"}) {
+    EXPECT_TRUE(Has(RunWorkcell("hpa --help").out, shorts)) << shorts;
+  }
+}
+
+TEST(WorkcellTest, VersionOnEveryCommand) {
+  for (const char* args : {"--version", "hpa --version", "fk --version", "check --version",
+                           "place --version", "hpa models/puma560.yaml --version"}) {
+    const RunResult r = RunWorkcell(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_EQ(r.out, "workcell " WORKCELL_VERSION "\n") << args;
+  }
 }
 
 TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
@@ -195,37 +275,132 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
     std::ofstream(dir / "bad.yaml") << "convention: modified_dh\njoints:\n  - {a: 0, alpha: 0, "
                                        "d: 0, min: 10, max: -10}\n";
   }
+  const std::string puma = "hpa models/puma560.yaml ";
+  const std::string weld = "scenes/weld_bracket/scene.yaml";
   const Case cases[] = {
-      {"hpa", "expected one MODEL file"},
+      // Inputs.
+      {"hpa", "expected one MODEL file, found none (see workcell hpa --help)"},
+      {"hpa models/a.yaml models/b.yaml",
+       "expected one MODEL file, found 2 arguments ('models/a.yaml', 'models/b.yaml')"},
       {"hpa models/nope.yaml", "models/nope.yaml: cannot open model file"},
       {"hpa " + (dir / "bad.yaml").string(), "joints[0]: expected min <= max"},
-      {"hpa models/puma560.yaml --samples abc", "--samples: expected a whole number, found 'abc'"},
-      {"hpa models/puma560.yaml --samples 0", "--samples: expected a value >= 1"},
-      {"hpa models/puma560.yaml --threshold 0.5,x", "found 'x'"},
-      {"hpa models/puma560.yaml --threshold 2", "fraction of index_max"},
-      {"hpa models/puma560.yaml --cell -1", "--cell"},
-      {"hpa models/puma560.yaml --index foo", "--index: expected yoshikawa"},
-      {"hpa models/puma560.yaml --fit foo", "--fit: expected tls or ols"},
-      {"hpa models/puma560.yaml --threshold-mode foo", "--threshold-mode"},
-      {"hpa models/puma560.yaml --bogus 1", "unknown option --bogus"},
-      {"hpa models/puma560.yaml --threads", "--threads: expected N, found nothing"},
-      {"hpa models/puma560.yaml --samples 100 --quiet --out /proc/forbidden",
-       "cannot create output directory"},
-      {"fk models/puma560.yaml", "--joints: missing"},
-      {"check", "expected one SCENE file"},
-      {"place", "expected one SCENE file"},
-      {"place scenes/weld_bracket/scene.yaml --seed -1", "--seed: expected a value >= 0"},
+      {"check", "expected one SCENE file, found none"},
+      {"place", "expected one SCENE file, found none"},
+      {"check " + weld + " extra.yaml", "expected one SCENE file, found 2 arguments"},
       {"place scenes/nope.yaml", "cannot open scene"},
       {"check scenes/nope.yaml", "scenes/nope.yaml: cannot open scene (no such file)"},
       {"check models/puma560.yaml", "name: unknown key"},
-      {"fk models/puma560.yaml --joints 1,2,3", "expected 6 values"},
+      // Unknown options and missing values.
+      {puma + "--bogus 1", "unknown option --bogus (see workcell hpa --help)"},
+      {puma + "--bogus=1", "unknown option --bogus (see"},
+      {puma + "-x", "unknown option -x (see"},
+      {"check " + weld + " --seed 1", "unknown option --seed (see workcell check --help)"},
+      {"--bogus", "unknown option --bogus (see workcell --help)"},
+      {puma + "--threads", "--threads: expected N, found nothing"},
+      {puma + "--out", "--out: expected DIR, found nothing"},
+      {puma + "-o", "--out: expected DIR, found nothing"},
+      {"fk models/puma560.yaml", "--joints: missing (expected q1,...,q6)"},
+      {puma + "--quiet=no", "--quiet: takes no value, found 'no'"},
+      // Whole numbers: not whole, below the minimum, above the maximum, beyond int64.
+      {puma + "--samples abc", "--samples: expected a whole number >= 1, found 'abc'"},
+      {puma + "--samples 1e6", "--samples: expected a whole number >= 1, found '1e6'"},
+      {puma + "--samples 0x10", "--samples: expected a whole number >= 1, found '0x10'"},
+      {puma + "--samples 0", "--samples: expected a whole number >= 1, found 0"},
+      {puma + "--samples 9223372036854775808",
+       "--samples: expected a whole number from 1 to 9223372036854775807, found "
+       "9223372036854775808"},
+      {puma + "--threads 100000", "--threads: expected a whole number from 0 to 1024, found 100000"},
+      {puma + "--threads 1.5", "--threads: expected a whole number from 0 to 1024, found '1.5'"},
+      {puma + "--lists 4294967297",
+       "--lists: expected a whole number from 1 to 2147483647, found 4294967297"},
+      {puma + "--seed -1", "--seed: expected a whole number >= 0, found -1"},
+      {"place " + weld + " --seed -1", "--seed: expected a whole number >= 0, found -1"},
+      {"place " + weld + " --seed 18446744073709551616",
+       "--seed: expected a whole number from 0 to 9223372036854775807, found 18446744073709551616"},
+      // Numbers, lists and names.
+      {puma + "--cell abc", "--cell: expected a number > 0, found 'abc'"},
+      {puma + "--cell -1", "--cell: expected a number > 0, found -1"},
+      {puma + "--cell 0.00001 --samples 10", "--cell: 0.00001 m gives"},
+      {puma + "--threshold 0.5,x", "--threshold: expected comma-separated numbers, found 'x' in "
+                                   "'0.5,x'"},
+      {puma + "--threshold 2", "--threshold: a relative threshold is a fraction of index_max"},
+      {puma + "--threshold 60", "in (0, 1], found 60 ("},
+      {puma + "--index foo",
+       "--index: expected yoshikawa, inverse_condition or min_singular, found 'foo'"},
+      {puma + "--fit foo", "--fit: expected tls or ols, found 'foo'"},
+      {puma + "--threshold-mode foo", "--threshold-mode: expected relative or absolute, found 'foo'"},
+      {puma + "--kernel foo", "--kernel: expected fast or reference, found 'foo'"},
+      {puma + "--out ''", "--out: expected a folder, found ''"},
+      {puma + "--base ''", "--base: expected a link name, found ''"},
+      {puma + "--package-path ''", "--package-path: expected a folder, found ''"},
+      {puma + "--samples 100 --quiet --out /proc/forbidden", "cannot create output directory"},
+      {"fk models/puma560.yaml --joints 1,2,3", "--joints: expected 6 values"},
       {"fk models/puma560.yaml --joints 1,2,3,4,5,nan", "found 'nan'"},
   };
   for (const Case& c : cases) {
     const RunResult r = RunWorkcell(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_TRUE(Has(r.err, c.message)) << c.args << "\nstderr: " << r.err;
+    // One prefix, added by the command: "workcell hpa: error: message".
+    const std::string command = c.args.substr(0, c.args.find(' '));
+    const std::string prefix =
+        command.rfind("-", 0) == 0 ? "workcell: error: " : "workcell " + command + ": error: ";
+    EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << c.args << "\nstderr: " << r.err;
+    EXPECT_EQ(Count(r.err, "error:"), 1u) << c.args << "\nstderr: " << r.err;
+    EXPECT_EQ(Count(r.err, "\n"), 1u) << c.args << "\nstderr: " << r.err;
   }
+}
+
+TEST(WorkcellTest, ShortOptionsQuietAndVerbose) {
+  const fs::path long_out = ScratchDir("short_long"), short_out = ScratchDir("short_short");
+  const std::string common = "hpa models/puma560.yaml --samples 20000 --threshold 0.5,0.6 ";
+  const RunResult plain = RunWorkcell(common + "--out " + long_out.string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(Has(plain.err, "sampling: ")) << plain.err;  // progress
+  EXPECT_FALSE(Has(plain.err, "settings:")) << plain.err;
+
+  const RunResult quiet = RunWorkcell(common + "-q -o " + short_out.string());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_FALSE(Has(quiet.err, "sampling: ")) << quiet.err;
+  EXPECT_TRUE(Has(quiet.err, "20000 samples in ")) << quiet.err;  // the summary line stays
+  // The same table; the files go to the other folder.
+  const auto table = [](const std::string& out) { return out.substr(0, out.find("wrote ")); };
+  EXPECT_EQ(table(quiet.out), table(plain.out));
+  EXPECT_TRUE(Has(quiet.out, "wrote " + (short_out / "hpa.json").string())) << quiet.out;
+  for (const char* name : {"hpa.json", "hpa.svg", "boundary_h0.5.csv", "boundary_h0.6.csv"}) {
+    EXPECT_EQ(Slurp(long_out / name), Slurp(short_out / name)) << name;
+  }
+
+  const RunResult verbose = RunWorkcell(common + "-qv --out=" + short_out.string());
+  ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
+  EXPECT_TRUE(Has(verbose.err, "workcell hpa: settings: model models/puma560.yaml")) << verbose.err;
+  EXPECT_TRUE(Has(verbose.err, "samples 20000, threshold 0.5,0.6 (relative), cell 0.01 m"))
+      << verbose.err;
+  EXPECT_TRUE(Has(verbose.err, "workcell hpa: time: sampling and profiles ")) << verbose.err;
+  EXPECT_FALSE(Has(verbose.err, "sampling: ")) << verbose.err;
+  EXPECT_EQ(table(verbose.out), table(plain.out));
+
+  // The last of a repeated option counts, as --name=value or --name value.
+  const RunResult repeated =
+      RunWorkcell(common + "--cell 0.05 --cell=0.02 --quiet -o " + short_out.string());
+  ASSERT_EQ(repeated.exit_code, 0) << repeated.err;
+  EXPECT_TRUE(Has(Slurp(short_out / "hpa.json"), "\"cell\": 0.02")) << repeated.err;
+
+  const RunResult fk = RunWorkcell("fk models/puma560.yaml --joints 0,45,180,0,45,0 --deg -v");
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  EXPECT_TRUE(Has(fk.err, "workcell fk: settings: model models/puma560.yaml")) << fk.err;
+  EXPECT_TRUE(Has(fk.err, "joints 0,45,180,0,45,0 deg")) << fk.err;
+  EXPECT_TRUE(Has(fk.out, "\"yoshikawa\": 0.0786")) << fk.out;
+
+  const fs::path check_out = ScratchDir("short_check");
+  const RunResult check =
+      RunWorkcell("check scenes/weld_bracket/scene.yaml -q -v -o " + check_out.string());
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_TRUE(Has(check.err, "workcell check: settings: scene scenes/weld_bracket/scene.yaml"))
+      << check.err;
+  EXPECT_TRUE(Has(check.err, "workcell check: time: check paths ")) << check.err;
+  EXPECT_FALSE(Has(check.err, "HPA sampling: ")) << check.err;
+  EXPECT_TRUE(fs::is_regular_file(check_out / "check.json"));
 }
 
 TEST(WorkcellTest, UrdfModelsThroughFkAndHpa) {
