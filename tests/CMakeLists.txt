@@ -31,6 +31,8 @@ endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
+# --version prints it.
+target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
 
 # The libraries' #include lines against their allowed dependencies (no PRIVATE dependency in a
 # public header, no library above its layer): a plain check over the source tree.
