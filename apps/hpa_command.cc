@@ -18,7 +18,7 @@ namespace workcell::cli {
 namespace {
 
 // More worker threads than this is a typo, not a machine.
-constexpr std::int64_t kMaxThreads = 1024;
+constexpr std::int64_t kMaxThreads = hpa::kMaxThreads;
 
 // The keys of hpa::HpaOptions that are flags of this command: a library message naming one
 // (HpaOptions::IsValid, the grid) names the flag instead.

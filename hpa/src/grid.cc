@@ -13,19 +13,23 @@ double PerformanceGrid::CellCount(double cell, double reach) {
   return 2.0 * (half_rows + 1.0) * (2.0 * half_rows);
 }
 
-PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
+void PerformanceGrid::CheckSize(double cell, double reach) {
   if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
     throw InputError("cell: expected a cell size > 0 and a finite reach > 0, found cell " +
                      FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
   }
-  inv_cell_ = 1.0 / cell;
-  const double half_rows = std::ceil(reach / cell);
   const double cells = CellCount(cell, reach);
-  if (cells > 1e8) {
+  if (cells > kMaxCells) {
     throw InputError("cell: " + FormatNumber(cell) + " m gives " + FormatNumber(cells) +
                      " grid cells for a reach of " + FormatNumber(reach) +
                      " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
   }
+}
+
+PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
+  CheckSize(cell, reach);
+  inv_cell_ = 1.0 / cell;
+  const double half_rows = std::ceil(reach / cell);
   n_r_ = static_cast<int>(half_rows) + 1;
   n_z_ = 2 * static_cast<int>(half_rows);
   z0_ = -half_rows * cell;

@@ -67,7 +67,7 @@ bool HpaOptions::IsValid(std::string* error) const {
     if (threshold_mode == ThresholdMode::kRelative && h >= 1.0) {
       return fail("threshold: a relative threshold is a fraction of index_max in (0, 1) (1 or "
                   "more leaves no sample), found " +
-                  FormatNumber(h) + " (threshold_mode absolute takes index units)");
+                  FormatNumber(h) + " (an absolute threshold mode takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
@@ -140,6 +140,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   }
   const double grid_reach = reach * (1.0 + 1e-9) + options.cell;
   // One grid per worker and the merged one: bound their memory before any is allocated.
+  PerformanceGrid::CheckSize(options.cell, grid_reach);
   const double grid_bytes =
       PerformanceGrid::CellCount(options.cell, grid_reach) * PerformanceGrid::kBytesPerCell;
   if (grid_bytes * (threads + 1) > kMaxGridBytes) {

@@ -309,8 +309,8 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--samples 9223372036854775808",
        "--samples: expected a whole number from 1 to 9223372036854775807, found "
        "9223372036854775808"},
-      {puma + "--threads 100000", "--threads: expected a whole number from 0 to 1024, found 100000"},
-      {puma + "--threads 1.5", "--threads: expected a whole number from 0 to 1024, found '1.5'"},
+      {puma + "--threads 100000", "--threads: expected a whole number from 0 to 256, found 100000"},
+      {puma + "--threads 1.5", "--threads: expected a whole number from 0 to 256, found '1.5'"},
       {puma + "--lists 4294967297",
        "--lists: expected a whole number from 1 to 2147483647, found 4294967297"},
       {puma + "--seed -1", "--seed: expected a whole number >= 0, found -1"},
@@ -324,7 +324,7 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--threshold 0.5,x", "--threshold: expected comma-separated numbers, found 'x' in "
                                    "'0.5,x'"},
       {puma + "--threshold 2", "--threshold: a relative threshold is a fraction of index_max"},
-      {puma + "--threshold 60", "in (0, 1], found 60 ("},
+      {puma + "--threshold 60", "in (0, 1) (1 or more leaves no sample), found 60 ("},
       {puma + "--index foo",
        "--index: expected yoshikawa, inverse_condition or min_singular, found 'foo'"},
       {puma + "--fit foo", "--fit: expected tls or ols, found 'foo'"},

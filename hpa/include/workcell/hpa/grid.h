@@ -58,6 +58,9 @@ class PerformanceGrid {
   /// The number of cells (both halves) a grid of `cell` and `reach` has, computed without
   /// building it; each takes kBytesPerCell.
   static double CellCount(double cell, double reach);
+  /// The constructor's checks, without building the grid. @throws InputError as it does.
+  static void CheckSize(double cell, double reach);
+  static constexpr double kMaxCells = 1e8;
   static constexpr double kBytesPerCell = sizeof(std::uint32_t) + sizeof(double);
 
   double cell() const { return cell_; }
