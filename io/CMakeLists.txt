@@ -14,6 +14,7 @@ add_library(workcell_io
   src/gltf_export.cc
   src/hpa_json.cc
   src/hpa_outputs.cc
+  src/json.cc
   src/json_writer.cc
   src/mesh_file.cc
   src/model_file.cc
