@@ -15,7 +15,6 @@ add_library(workcell_io
   src/hpa_json.cc
   src/hpa_outputs.cc
   src/json.cc
-  src/json_writer.cc
   src/mesh_file.cc
   src/model_file.cc
   src/output_files.cc

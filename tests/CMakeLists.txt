@@ -15,13 +15,14 @@ foreach(name IN ITEMS check collision optimizer polyline region)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS json json_writer mesh_file model_file path_file scene_file urdf_file)
+foreach(name IN ITEMS hpa_json json mesh_file model_file path_file reports scene_file urdf_file)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
-# The serializers' private headers, and nlohmann_json to parse what json.cc writes.
+# The serializer's private header, and nlohmann_json to parse what it writes.
 find_package(nlohmann_json 3 REQUIRED)
-target_include_directories(io_json_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 target_include_directories(io_json_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
-target_link_libraries(io_json_test PRIVATE nlohmann_json::nlohmann_json)
+foreach(name IN ITEMS hpa_json json reports)
+  target_link_libraries(io_${name}_test PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)

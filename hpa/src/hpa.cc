@@ -71,6 +71,15 @@ bool HpaOptions::IsValid(std::string* error) const {
   return true;
 }
 
+const HpaProfile* FindProfile(const HpaResult& result, double threshold) {
+  for (const HpaProfile& profile : result.profiles) {
+    if (std::abs(profile.threshold - threshold) <= 1e-12 * std::max(1.0, threshold)) {
+      return &profile;
+    }
+  }
+  return nullptr;
+}
+
 double ReachBound(const robot::RobotModel& model) {
   double reach = model.X_NF.translation().norm() + model.X_FT.translation().norm();
   for (const robot::RevoluteJoint& joint : model.joints) reach += joint.X_PJ.translation().norm();

@@ -1,13 +1,18 @@
 #include "workcell/io/hpa_json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
-
-#include <nlohmann/json.hpp>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
-#include "json_writer.h"
+#include "file_util.h"
+#include "json.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
@@ -15,115 +20,362 @@ namespace {
 
 // Coordinates are written to the micrometre: far below any cell size, and stable bytes.
 constexpr int kLengthDecimals = 6;
+// Areas, in m^2.
+constexpr int kAreaDecimals = 9;
 // Angles of the HPA frame's pose, in degrees.
 constexpr int kAngleDecimals = 9;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// hpa.json nests 8 lists and objects deep (the root, profiles, a profile, front, other_loops,
+// a loop, rough, a point); anything much deeper is not one, and is refused while parsing.
+constexpr int kMaxDepth = 32;
 
-void WritePoints(JsonWriter* json, const std::vector<Eigen::Vector2d>& points) {
-  json->BeginArray();
-  for (const Eigen::Vector2d& p : points) json->NumberRow({p.x(), p.y()}, kLengthDecimals);
-  json->EndArray();
+// The decimals of hpa.json's floats; the others (index_max, cell, threshold, h) are written in
+// shortest round-trip form.
+const JsonNumbers& HpaNumbers() {
+  static const JsonNumbers numbers{{"rough", kLengthDecimals},
+                                   {"smoothed", kLengthDecimals},
+                                   {"area_m2", kAreaDecimals},
+                                   {"xyz", kLengthDecimals + 3},
+                                   {"rpy", kAngleDecimals}};
+  return numbers;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+OrderedJson Points(const std::vector<Eigen::Vector2d>& points) {
+  OrderedJson out = OrderedJson::array();
+  for (const Eigen::Vector2d& p : points) out.push_back(OrderedJson::array({p.x(), p.y()}));
+  return out;
 }
 
 // status, loops, lists_used, rough, smoothed and, for a split region, other_loops: the largest
 // loop in rough/smoothed, the others (parts separated by rows without cells) after it.
 // `with_area` adds the loops' total smoothed area first (the profile itself writes its own).
-void WriteLoops(JsonWriter* json, const std::vector<hpa::HpaLoop>& loops, bool with_area) {
+void WriteLoops(OrderedJson* out, const std::vector<hpa::HpaLoop>& loops, bool with_area) {
   static const hpa::HpaLoop kNone;
+  OrderedJson& json = *out;
   const hpa::HpaLoop& main = loops.empty() ? kNone : loops.front();
   if (with_area) {
     double area = 0.0;
     for (const hpa::HpaLoop& loop : loops) area += loop.area_m2;
-    json->Key("area_m2").Fixed(area, 9);
+    json["area_m2"] = area;
   }
-  json->Key("status").String(loops.empty() ? "empty" : "ok");
-  json->Key("loops").Integer(static_cast<long long>(loops.size()));
-  json->Key("lists_used").Integer(main.lists);
-  json->Key("rough");
-  WritePoints(json, main.rough);
-  json->Key("smoothed");
-  WritePoints(json, main.smoothed);
+  json["status"] = loops.empty() ? "empty" : "ok";
+  json["loops"] = static_cast<std::int64_t>(loops.size());
+  json["lists_used"] = main.lists;
+  json["rough"] = Points(main.rough);
+  json["smoothed"] = Points(main.smoothed);
   if (loops.size() > 1) {
-    json->Key("other_loops").BeginArray();
+    OrderedJson others = OrderedJson::array();
     for (std::size_t k = 1; k < loops.size(); ++k) {
-      json->BeginObject();
-      json->Key("area_m2").Fixed(loops[k].area_m2, 9);
-      json->Key("rough");
-      WritePoints(json, loops[k].rough);
-      json->Key("smoothed");
-      WritePoints(json, loops[k].smoothed);
-      json->EndObject();
+      OrderedJson other;
+      other["area_m2"] = loops[k].area_m2;
+      other["rough"] = Points(loops[k].rough);
+      other["smoothed"] = Points(loops[k].smoothed);
+      others.push_back(std::move(other));
     }
-    json->EndArray();
+    json["other_loops"] = std::move(others);
   }
 }
 
-using nlohmann::json;
+// ---------------------------------------------------------------------------------------------
+// Reading
 
-bool SameThreshold(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, b); }
+using Json = nlohmann::json;
 
-// Reads hpa.json values with "FILE: KEY: expected ..., found ..." messages.
-class JsonReader {
+// What a value is, for "expected ..., found ..." messages: numbers by their value, anything
+// else by its kind, so that no user text (of any length or depth) goes into a message.
+std::string Found(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::object:
+      return "an object";
+    case Json::value_t::array:
+      return "a list of " + std::to_string(value.size());
+    case Json::value_t::string:
+      return "a string";
+    case Json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case Json::value_t::number_integer:
+      return std::to_string(value.get<std::int64_t>());
+    case Json::value_t::number_unsigned:
+      return std::to_string(value.get<std::uint64_t>());
+    case Json::value_t::number_float:
+      return FormatShortest(value.get<double>());
+    case Json::value_t::null:
+      return "null";
+    default:
+      return "an unexpected value";
+  }
+}
+
+// One value of the file, with its key ("profiles[0].front.smoothed[3]") for messages. Every
+// accessor checks the type first: a mistyped value is an InputError naming file and key.
+class Node {
  public:
-  explicit JsonReader(std::string path) : path_(std::move(path)) {}
+  Node(const Json& value, std::string key, const std::string& path)
+      : value_(value), key_(std::move(key)), path_(path) {}
 
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw InputError(path_ + ": " + key + ": " + what);
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(path_ + ": " + (key_.empty() ? "" : key_ + ": ") + what);
   }
-  const json& At(const json& object, const char* name, const std::string& key) const {
-    if (!object.is_object() || !object.contains(name)) Fail(key, "missing key");
-    return object.at(name);
+
+  // The member `name` of this object, required.
+  Node operator[](const char* name) const {
+    std::optional<Node> member = Find(name);
+    if (!member) Node(value_, Child(name), path_).Fail("missing key");
+    return *member;
   }
-  double Number(const json& value, const std::string& key) const {
-    if (!value.is_number()) Fail(key, "expected a number, found " + value.dump());
-    return value.get<double>();
+  // The member `name` of this object, if present.
+  std::optional<Node> Find(const char* name) const {
+    if (!value_.is_object()) Fail("expected an object {...}, found " + Found(value_));
+    const auto it = value_.find(name);
+    if (it == value_.end()) return std::nullopt;
+    return Node(*it, Child(name), path_);
   }
-  std::vector<Eigen::Vector2d> Points(const json& value, const std::string& key) const {
-    if (!value.is_array()) Fail(key, "expected a list of [r, z] points");
+  // The list's element k (ListSize first).
+  Node Element(std::size_t k) const {
+    return Node(value_[k], key_ + "[" + std::to_string(k) + "]", path_);
+  }
+  // The size of this list, `expected` its description for a message.
+  std::size_t ListSize(const char* expected) const {
+    if (!value_.is_array()) Fail(std::string("expected ") + expected + ", found " + Found(value_));
+    return value_.size();
+  }
+
+  double Number(double min = -std::numeric_limits<double>::infinity()) const {
+    if (!value_.is_number()) Fail("expected a number, found " + Found(value_));
+    const double x = value_.get<double>();
+    if (!std::isfinite(x)) Fail("expected a finite number, found " + Found(value_));
+    if (x < min) Fail("expected a number >= " + FormatNumber(min) + ", found " + Found(value_));
+    return x;
+  }
+  double Positive() const {
+    const double x = Number();
+    if (x <= 0.0) Fail("expected a number > 0, found " + Found(value_));
+    return x;
+  }
+  std::int64_t Integer(std::int64_t min, std::int64_t max) const {
+    const std::string expected =
+        "expected an integer >= " + std::to_string(min) +
+        (max < std::numeric_limits<std::int64_t>::max() ? " and <= " + std::to_string(max) : "");
+    if (value_.is_number_float()) {
+      Fail(expected + " (no decimal point or exponent), found " + Found(value_));
+    }
+    if (!value_.is_number_integer()) Fail(expected + ", found " + Found(value_));
+    if (value_.is_number_unsigned() &&
+        value_.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
+      Fail(expected + ", found " + Found(value_));
+    }
+    const std::int64_t n = value_.get<std::int64_t>();
+    if (n < min || n > max) Fail(expected + ", found " + Found(value_));
+    return n;
+  }
+  int Int(int min) const { return static_cast<int>(Integer(min, std::numeric_limits<int>::max())); }
+  std::uint64_t Unsigned() const {
+    if (!value_.is_number_unsigned()) {
+      Fail(std::string("expected an integer >= 0") +
+           (value_.is_number_float() ? " (no decimal point or exponent)" : "") + ", found " +
+           Found(value_));
+    }
+    return value_.get<std::uint64_t>();
+  }
+  const std::string& String() const {
+    if (!value_.is_string()) Fail("expected a string, found " + Found(value_));
+    return value_.get_ref<const std::string&>();
+  }
+  // One of `names` (each with ToString(parse(name)) == name), parsed by `parse`.
+  template <typename Parse>
+  auto Name(Parse parse, const char* names) const {
+    const auto parsed = parse(String());
+    if (!parsed) Fail(std::string("expected ") + names + ", found an unknown name");
+    return *parsed;
+  }
+
+  std::vector<Eigen::Vector2d> Points() const {
+    const std::size_t n = ListSize("a list of [r, z] points");
     std::vector<Eigen::Vector2d> points;
-    for (std::size_t k = 0; k < value.size(); ++k) {
-      const json& p = value[k];
-      const std::string at = key + "[" + std::to_string(k) + "]";
-      if (!p.is_array() || p.size() != 2) Fail(at, "expected [r, z], found " + p.dump());
-      points.emplace_back(Number(p[0], at), Number(p[1], at));
+    points.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Node p = Element(k);
+      if (p.ListSize("[r, z]") != 2) p.Fail("expected [r, z], found " + Found(p.value_));
+      points.emplace_back(p.Element(0).Number(), p.Element(1).Number());
     }
     return points;
   }
-  // "smoothed" plus every other_loops[k].smoothed of one profile or half-profile object.
-  placement::Loops SmoothedOf(const json& object, const std::string& key) const {
-    placement::Loops loops;
-    const auto first = Points(At(object, "smoothed", key + ".smoothed"), key + ".smoothed");
-    if (!first.empty()) loops.push_back(first);
-    if (object.contains("other_loops")) {
-      const json& others = object.at("other_loops");
-      for (std::size_t k = 0; k < others.size(); ++k) {
-        const std::string at = key + ".other_loops[" + std::to_string(k) + "]";
-        loops.push_back(Points(At(others[k], "smoothed", at + ".smoothed"), at + ".smoothed"));
-      }
+  Eigen::Vector3d Vector3(const char* expected) const {
+    if (ListSize(expected) != 3) {
+      Fail(std::string("expected ") + expected + ", found " + Found(value_));
     }
-    return loops;
+    return {Element(0).Number(), Element(1).Number(), Element(2).Number()};
   }
 
  private:
-  std::string path_;
+  std::string Child(const char* name) const { return key_.empty() ? name : key_ + "." + name; }
+
+  const Json& value_;
+  std::string key_;
+  const std::string& path_;
 };
+
+// The loops of a profile or half-profile object: rough/smoothed (the largest loop) and
+// other_loops, `total_area` the area of them all as the file gives it.
+std::vector<hpa::HpaLoop> ReadLoops(const Node& object, double total_area) {
+  hpa::HpaLoop main;
+  main.rough = object["rough"].Points();
+  main.smoothed = object["smoothed"].Points();
+  if (const std::optional<Node> lists = object.Find("lists_used")) main.lists = lists->Int(0);
+  std::vector<hpa::HpaLoop> loops;  // the others first; the largest goes in front at the end
+  double other_area = 0.0;
+  if (const std::optional<Node> others = object.Find("other_loops")) {
+    const std::size_t n = others->ListSize("a list of loops");
+    for (std::size_t k = 0; k < n; ++k) {
+      const Node other = others->Element(k);
+      hpa::HpaLoop loop;
+      loop.area_m2 = other["area_m2"].Number(0.0);
+      loop.rough = other["rough"].Points();
+      loop.smoothed = other["smoothed"].Points();
+      other_area += loop.area_m2;
+      loops.push_back(std::move(loop));
+    }
+  }
+  const bool none = main.rough.empty() && main.smoothed.empty() && loops.empty();
+  std::size_t count = none ? 0 : loops.size() + 1;
+  if (const std::optional<Node> n = object.Find("loops")) {
+    count = static_cast<std::size_t>(n->Integer(0, std::numeric_limits<std::int64_t>::max()));
+    if (count == 0 && !none) {
+      n->Fail("expected " + std::to_string(loops.size() + 1) +
+              " (rough, smoothed or other_loops hold points), found 0");
+    }
+    if (count > 0 && count != loops.size() + 1) {
+      n->Fail("expected " + std::to_string(loops.size() + 1) +
+              " (one more than other_loops holds), found " + std::to_string(count));
+    }
+  }
+  if (const std::optional<Node> status = object.Find("status")) {
+    const char* expected = count == 0 ? "empty" : "ok";
+    if (status->String() != expected) {
+      status->Fail(std::string("expected \"") + expected + "\" for " + std::to_string(count) +
+                   " loop(s), found another string");
+    }
+  }
+  if (count == 0) return {};
+  // The file gives the total and the other loops' areas; the largest loop has the rest.
+  main.area_m2 = std::max(0.0, total_area - other_area);
+  loops.insert(loops.begin(), std::move(main));
+  return loops;
+}
+
+hpa::HpaProfile ReadProfile(const Node& p) {
+  hpa::HpaProfile profile;
+  profile.threshold = p["threshold"].Positive();
+  if (!p.Find("front") || !p.Find("back")) {
+    p.Fail("no front/back half-profiles (the file predates them: compute it again)");
+  }
+  profile.h = p["h"].Number();
+  profile.points = p["points"].Integer(0, std::numeric_limits<std::int64_t>::max());
+  profile.cells = p["cells"].Int(0);
+  profile.area_m2 = p["area_m2"].Number(0.0);
+  profile.loops = ReadLoops(p, profile.area_m2);
+  const auto half = [](const Node& object) {
+    return ReadLoops(object, object["area_m2"].Number(0.0));
+  };
+  profile.front = half(p["front"]);
+  profile.back = half(p["back"]);
+  return profile;
+}
+
+// The text of a parser's exception without nlohmann's "[json.exception.parse_error.101] "
+// prefix, shortened (it may quote the last token read) and valid UTF-8.
+std::string ExceptionText(const Json::exception& e) {
+  std::string_view text = e.what();
+  if (const std::size_t end = text.find("] ");
+      text.starts_with("[json.exception.") && end != std::string_view::npos) {
+    text.remove_prefix(end + 2);
+  }
+  constexpr std::size_t kMaxLength = 200;
+  if (text.size() <= kMaxLength) return ValidUtf8(text);
+  return ValidUtf8(text.substr(0, kMaxLength)) + "...";
+}
+
+Json Parse(const std::string& path) {
+  internal::CheckReadableFile(path, "hpa.json file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open hpa.json file for reading");
+  // The parser itself does not recurse, but nothing deeper than an hpa.json is kept.
+  const Json::parser_callback_t limit_depth = [&path](int depth, Json::parse_event_t event, Json&) {
+    if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
+        depth >= kMaxDepth) {
+      throw InputError(path + ": lists and objects nested more than " + std::to_string(kMaxDepth) +
+                       " deep: not an hpa.json");
+    }
+    return true;
+  };
+  try {
+    return Json::parse(in, limit_depth);
+  } catch (const Json::exception& e) {
+    // parse_error, or out_of_range for a number beyond a double ("1e999").
+    throw InputError(path + ": not valid JSON: " + ExceptionText(e));
+  }
+}
+
+hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
+  const Node root(json, "", path);
+  if (!json.is_object()) root.Fail("expected an hpa.json object {...}, found " + Found(json));
+  hpa::HpaResult result;
+  hpa::HpaOptions& o = result.options;
+  result.robot = root["robot"].String();
+  o.index = root["index"].Name(robot::PerformanceIndexFromString,
+                               "yoshikawa, inverse_condition or min_singular");
+  o.threshold_mode =
+      root["threshold_mode"].Name(hpa::ThresholdModeFromString, "relative or absolute");
+  result.index_max = root["index_max"].Number(0.0);
+  o.samples = root["samples"].Integer(1, std::numeric_limits<std::int64_t>::max());
+  o.seed = root["seed"].Unsigned();
+  o.cell = root["cell"].Positive();
+  o.lists = root["lists"].Int(1);
+  if (const std::optional<Node> fit = root.Find("fit")) {
+    o.fit = fit->Name(hpa::LineFitFromString, "tls or ols");
+  }
+  if (const std::optional<Node> kernel = root.Find("kernel")) {
+    o.kernel = kernel->Name(hpa::SamplingKernelFromString, "fast or reference");
+  }
+  o.threads = 0;  // not stored
+  if (const std::optional<Node> X_BH = root.Find("X_BH")) {
+    const Eigen::Vector3d xyz = (*X_BH)["xyz"].Vector3("[x, y, z] in m");
+    const Eigen::Vector3d rpy = (*X_BH)["rpy"].Vector3("[roll, pitch, yaw] in degrees");
+    result.X_BH = robot::PoseFromXyzRpy(xyz, rpy / kDegPerRad);
+  }
+  if (const std::optional<Node> sense = root.Find("joint1_sense")) {
+    result.joint1_sense = static_cast<int>(sense->Integer(-1, 1));
+    if (result.joint1_sense == 0) sense->Fail("expected 1 or -1, found 0");
+  }
+  const Node profiles = root["profiles"];
+  const std::size_t n = profiles.ListSize("a list of profiles");
+  if (n == 0) profiles.Fail("expected at least one profile, found none");
+  o.thresholds.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    result.profiles.push_back(ReadProfile(profiles.Element(k)));
+    o.thresholds.push_back(result.profiles.back().threshold);
+  }
+  return result;
+}
 
 }  // namespace
 
 std::string HpaJson(const hpa::HpaResult& result) {
   const hpa::HpaOptions& o = result.options;
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("robot").String(result.robot);
-  json.Key("index").String(ToString(o.index));
-  json.Key("threshold_mode").String(ToString(o.threshold_mode));
-  json.Key("index_max").Number(result.index_max);
-  json.Key("samples").Integer(o.samples);
-  json.Key("seed").Integer(static_cast<long long>(o.seed));
-  json.Key("cell").Number(o.cell);
-  json.Key("lists").Integer(o.lists);
-  json.Key("fit").String(ToString(o.fit));
-  json.Key("kernel").String(ToString(o.kernel));
+  OrderedJson json;
+  json["robot"] = result.robot;
+  json["index"] = ToString(o.index);
+  json["threshold_mode"] = ToString(o.threshold_mode);
+  json["index_max"] = result.index_max;
+  json["samples"] = o.samples;
+  json["seed"] = o.seed;
+  json["cell"] = o.cell;
+  json["lists"] = o.lists;
+  json["fit"] = ToString(o.fit);
+  json["kernel"] = ToString(o.kernel);
   if (result.X_BH.matrix() != Eigen::Matrix4d::Identity()) {
     // The (r, z) plane is the HPA frame H's, not B's: say where H is (absent when H = B).
     const Eigen::Vector3d xyz = result.X_BH.translation();
@@ -132,76 +384,51 @@ std::string HpaJson(const hpa::HpaResult& result) {
     for (int e = 0; e < 3; ++e) {
       if (rpy[e] <= -180.0 + 1e-9) rpy[e] += 360.0;
     }
-    json.Key("X_BH").BeginObject();
-    json.Key("xyz").NumberRow({xyz.x(), xyz.y(), xyz.z()}, kLengthDecimals + 3);
-    json.Key("rpy").NumberRow({rpy.x(), rpy.y(), rpy.z()}, kAngleDecimals);
-    json.EndObject();
+    json["X_BH"]["xyz"] = {xyz.x(), xyz.y(), xyz.z()};
+    json["X_BH"]["rpy"] = {rpy.x(), rpy.y(), rpy.z()};
   }
   if (result.joint1_sense < 0) {
     // Joint 1 turns about -z: the profiles reach the azimuths [-q1_max, -q1_min].
-    json.Key("joint1_sense").Integer(-1);
+    json["joint1_sense"] = -1;
   }
-  json.Key("profiles").BeginArray();
+  OrderedJson profiles = OrderedJson::array();
   for (const hpa::HpaProfile& profile : result.profiles) {
-    json.BeginObject();
-    json.Key("threshold").Number(profile.threshold);
-    json.Key("h").Number(profile.h);
-    json.Key("points").Integer(profile.points);
-    json.Key("cells").Integer(profile.cells);
-    json.Key("area_m2").Fixed(profile.area_m2, 9);
-    WriteLoops(&json, profile.loops, false);
-    json.Key("front").BeginObject();
-    WriteLoops(&json, profile.front, true);
-    json.EndObject();
-    json.Key("back").BeginObject();
-    WriteLoops(&json, profile.back, true);
-    json.EndObject();
-    json.EndObject();
+    OrderedJson p;
+    p["threshold"] = profile.threshold;
+    p["h"] = profile.h;
+    p["points"] = profile.points;
+    p["cells"] = profile.cells;
+    p["area_m2"] = profile.area_m2;
+    WriteLoops(&p, profile.loops, false);
+    WriteLoops(&p["front"], profile.front, true);
+    WriteLoops(&p["back"], profile.back, true);
+    profiles.push_back(std::move(p));
   }
-  json.EndArray();
-  json.EndObject();
-  return json.str();
+  json["profiles"] = std::move(profiles);
+  return WriteJson(json, HpaNumbers());
+}
+
+hpa::HpaResult ReadHpaJson(const std::string& path) {
+  const Json json = Parse(path);
+  try {
+    return ReadResult(json, path);
+  } catch (const Json::exception& e) {
+    // Every access above checks its type first; should one not, the file is still named.
+    throw InputError(path + ": unexpected content: " + ExceptionText(e));
+  }
 }
 
 placement::HpaProfileSet ReadHpaProfile(const std::string& path, double threshold) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open HPA file (no such file or not readable)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-  const JsonReader r(path);
-  placement::HpaProfileSet set;
-  const json& robot = r.At(root, "robot", "robot");
-  if (!robot.is_string()) r.Fail("robot", "expected a string");
-  set.robot = robot.get<std::string>();
-  set.cell = r.Number(r.At(root, "cell", "cell"), "cell");
-  set.index_max = r.Number(r.At(root, "index_max", "index_max"), "index_max");
-  const json& profiles = r.At(root, "profiles", "profiles");
-  if (!profiles.is_array()) r.Fail("profiles", "expected a list");
-  std::string available;
-  for (std::size_t k = 0; k < profiles.size(); ++k) {
-    const std::string key = "profiles[" + std::to_string(k) + "]";
-    const json& p = profiles[k];
-    const double t = r.Number(r.At(p, "threshold", key + ".threshold"), key + ".threshold");
-    if (!SameThreshold(t, threshold)) {
-      available += (available.empty() ? "" : ", ") + FormatShortest(t);
-      continue;
+  const hpa::HpaResult result = ReadHpaJson(path);
+  if (hpa::FindProfile(result, threshold) == nullptr) {
+    std::string available;
+    for (const hpa::HpaProfile& p : result.profiles) {
+      available += (available.empty() ? "" : ", ") + FormatShortest(p.threshold);
     }
-    set.threshold = t;
-    set.h = r.Number(r.At(p, "h", key + ".h"), key + ".h");
-    set.folded = r.SmoothedOf(p, key);
-    if (!p.contains("front") || !p.contains("back")) {
-      r.Fail(key, "no front/back half-profiles (the file predates them: compute it again)");
-    }
-    set.front = r.SmoothedOf(p.at("front"), key + ".front");
-    set.back = r.SmoothedOf(p.at("back"), key + ".back");
-    return set;
+    throw InputError(path + ": profiles: no profile for threshold " + FormatShortest(threshold) +
+                     " (the file holds: " + available + ")");
   }
-  throw InputError(path + ": profiles: no profile for threshold " + FormatShortest(threshold) +
-                   " (the file holds: " + (available.empty() ? "none" : available) + ")");
+  return placement::ProfileSetFromResult(result, threshold);
 }
 
 }  // namespace workcell::io

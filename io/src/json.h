@@ -4,12 +4,11 @@
 // build a nlohmann::ordered_json document (keys stay in insertion order) and write it here, with
 // the layout and number formatting that make equal values give equal bytes.
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace workcell::io {
 

@@ -4,7 +4,8 @@
 #include <numbers>
 #include <string>
 
-#include "json_writer.h"
+#include "json.h"
+#include "workcell/common/number_format.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
@@ -12,15 +13,18 @@ namespace {
 
 // Coordinates are written to the micrometre: far below any cell size, and stable bytes.
 constexpr int kLengthDecimals = 6;
+// fk's pose and Jacobian: 9 decimals.
+constexpr int kFkDecimals = 9;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-void WritePose(JsonWriter* json, const Eigen::Isometry3d& X) {
+// {"xyz": [m], "rpy": [deg]}.
+OrderedJson Pose(const Eigen::Isometry3d& X) {
   const Eigen::Vector3d xyz = X.translation();
   const Eigen::Vector3d rpy = robot::RpyFromRotation(X.linear()) / kDeg;
-  json->BeginObject();
-  json->Key("xyz").NumberRow({xyz.x(), xyz.y(), xyz.z()}, 6);
-  json->Key("rpy").NumberRow({rpy.x(), rpy.y(), rpy.z()}, 6);
-  json->EndObject();
+  OrderedJson pose;
+  pose["xyz"] = {xyz.x(), xyz.y(), xyz.z()};
+  pose["rpy"] = {rpy.x(), rpy.y(), rpy.z()};
+  return pose;
 }
 
 }  // namespace
@@ -42,36 +46,37 @@ std::string BoundaryCsv(const hpa::HpaProfile& profile) {
 }
 
 std::string CheckJson(const placement::CheckResult& result) {
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("scene").String(result.scene);
-  json.Key("inside").Bool(result.inside);
-  json.Key("points").Integer(result.points);
-  json.Key("outside").Integer(result.outside);
-  json.Key("worst_margin").Fixed(result.worst_margin, kLengthDecimals);
-  json.Key("spacing").Fixed(result.spacing, kLengthDecimals);
-  json.Key("paths").BeginArray();
+  OrderedJson json;
+  json["scene"] = result.scene;
+  json["inside"] = result.inside;
+  json["points"] = result.points;
+  json["outside"] = result.outside;
+  json["worst_margin"] = result.worst_margin;
+  json["spacing"] = result.spacing;
+  OrderedJson paths = OrderedJson::array();
   for (const placement::CheckedPath& path : result.paths) {
-    json.BeginObject();
-    json.Key("name").String(path.name);
-    json.Key("outside").Integer(path.outside);
-    json.Key("worst_margin").Fixed(path.worst_margin, kLengthDecimals);
-    json.Key("points").BeginArray();
-    for (const placement::CheckedPoint& p : path.points) {
-      json.BeginObject();
-      json.Key("p_W").NumberRow({p.p_W.x(), p.p_W.y(), p.p_W.z()}, kLengthDecimals);
-      json.Key("r").Fixed(p.r, kLengthDecimals);
-      json.Key("z").Fixed(p.z, kLengthDecimals);
-      json.Key("inside").Bool(p.inside);
-      json.Key("margin").Fixed(p.margin, kLengthDecimals);
-      json.EndObject();
+    OrderedJson p;
+    p["name"] = path.name;
+    p["outside"] = path.outside;
+    p["worst_margin"] = path.worst_margin;
+    OrderedJson points = OrderedJson::array();
+    for (const placement::CheckedPoint& point : path.points) {
+      OrderedJson q;
+      q["p_W"] = {point.p_W.x(), point.p_W.y(), point.p_W.z()};
+      q["r"] = point.r;
+      q["z"] = point.z;
+      q["inside"] = point.inside;
+      q["margin"] = point.margin;
+      points.push_back(std::move(q));
     }
-    json.EndArray();
-    json.EndObject();
+    p["points"] = std::move(points);
+    paths.push_back(std::move(p));
   }
-  json.EndArray();
-  json.EndObject();
-  return json.str();
+  json["paths"] = std::move(paths);
+  static const JsonNumbers numbers{{"worst_margin", kLengthDecimals}, {"spacing", kLengthDecimals},
+                                   {"p_W", kLengthDecimals},          {"r", kLengthDecimals},
+                                   {"z", kLengthDecimals},            {"margin", kLengthDecimals}};
+  return WriteJson(json, numbers);
 }
 
 std::string CheckSummary(const placement::CheckResult& result) {
@@ -96,58 +101,50 @@ std::string CheckSummary(const placement::CheckResult& result) {
 }
 
 std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name) {
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("scene").String(scene_name);
-  json.Key("feasible").Bool(result.feasible());
-  json.Key("objective").String(placement::ToString(result.objective));
-  json.Key("value").Fixed(result.value, 6);
-  json.Key("X_WP");
-  WritePose(&json, result.X_WP);
-  json.Key("X_WB");
-  WritePose(&json, result.X_WB);
-  json.Key("min_margin").Fixed(result.min_margin, 6);
-  json.Key("min_clearance").Fixed(result.min_clearance, 6);
-  json.Key("clearance_pair").String(result.clearance_pair);
-  json.Key("min_index").Fixed(result.min_index, 6);
-  json.Key("varied").BeginArray();
-  for (const std::string& v : result.varied) json.String(v);
-  json.EndArray();
+  OrderedJson json;
+  json["scene"] = scene_name;
+  json["feasible"] = result.feasible();
+  json["objective"] = placement::ToString(result.objective);
+  json["value"] = result.value;
+  json["X_WP"] = Pose(result.X_WP);
+  json["X_WB"] = Pose(result.X_WB);
+  json["min_margin"] = result.min_margin;
+  json["min_clearance"] = result.min_clearance;
+  json["clearance_pair"] = result.clearance_pair;
+  json["min_index"] = result.min_index;
+  json["varied"] = result.varied;
   if (!result.feasible()) {
-    json.Key("violated").String(result.violated);
-    json.Key("violation").Fixed(result.violation, 6);
+    json["violated"] = result.violated;
+    json["violation"] = result.violation;
   }
-  json.Key("evaluations").Integer(result.evaluations);
-  json.Key("seconds").Fixed(result.seconds, 3);
-  json.EndObject();
-  return json.str();
+  json["evaluations"] = result.evaluations;
+  json["seconds"] = result.seconds;
+  // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
+  static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
+                                   {"min_margin", 6},    {"min_clearance", 6},
+                                   {"min_index", 6},     {"violation", 6}, {"seconds", 3}};
+  return WriteJson(json, numbers);
 }
 
 std::string FkJson(const std::string& robot, const Eigen::Isometry3d& X_BT,
                    const robot::Jacobian& J, const robot::Indices& indices) {
-  const Eigen::Vector3d rpy = robot::RpyFromRotation(X_BT.linear()) / kDeg;
-  const Eigen::Vector3d xyz = X_BT.translation();
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("robot").String(robot);
-  json.Key("X_BT").BeginObject();
-  json.Key("xyz").NumberRow({xyz.x(), xyz.y(), xyz.z()}, 9);
-  json.Key("rpy").NumberRow({rpy.x(), rpy.y(), rpy.z()}, 9);
-  json.EndObject();
-  json.Key("jacobian").BeginArray();
-  for (int r = 0; r < 6; ++r) {
-    std::vector<double> row(J.cols());
-    for (int c = 0; c < J.cols(); ++c) row[c] = J(r, c);
-    json.NumberRow(row, 9);
+  OrderedJson json;
+  json["robot"] = robot;
+  json["X_BT"] = Pose(X_BT);
+  OrderedJson jacobian = OrderedJson::array();
+  for (int r = 0; r < J.rows(); ++r) {
+    OrderedJson row = OrderedJson::array();
+    for (int c = 0; c < J.cols(); ++c) row.push_back(J(r, c));
+    jacobian.push_back(std::move(row));
   }
-  json.EndArray();
-  json.Key("indices").BeginObject();
-  json.Key("yoshikawa").Number(indices.yoshikawa);
-  json.Key("inverse_condition").Number(indices.inverse_condition);
-  json.Key("min_singular").Number(indices.min_singular);
-  json.EndObject();
-  json.EndObject();
-  return json.str();
+  json["jacobian"] = std::move(jacobian);
+  json["indices"]["yoshikawa"] = indices.yoshikawa;
+  json["indices"]["inverse_condition"] = indices.inverse_condition;
+  json["indices"]["min_singular"] = indices.min_singular;
+  // The pose and the Jacobian to 9 decimals; the indices in shortest round-trip form.
+  static const JsonNumbers numbers{{"xyz", kFkDecimals}, {"rpy", kFkDecimals},
+                                   {"jacobian", kFkDecimals}};
+  return WriteJson(json, numbers);
 }
 
 }  // namespace workcell::io

@@ -1,17 +1,9 @@
 #include "workcell/placement/profile_set.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 
 namespace workcell::placement {
-namespace {
-
-bool SameThreshold(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, b); }
-
-}  // namespace
 
 Loops SmoothedLoops(const std::vector<hpa::HpaLoop>& loops) {
   Loops out;
@@ -20,25 +12,26 @@ Loops SmoothedLoops(const std::vector<hpa::HpaLoop>& loops) {
 }
 
 HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshold) {
-  std::string available;
-  for (const hpa::HpaProfile& profile : result.profiles) {
-    if (SameThreshold(profile.threshold, threshold)) {
-      HpaProfileSet set;
-      set.robot = result.robot;
-      set.threshold = profile.threshold;
-      set.h = profile.h;
-      set.cell = result.options.cell;
-      set.index_max = result.index_max;
-      set.folded = SmoothedLoops(profile.loops);
-      set.front = SmoothedLoops(profile.front);
-      set.back = SmoothedLoops(profile.back);
-      set.grid = result.grid;
-      return set;
+  const hpa::HpaProfile* profile = hpa::FindProfile(result, threshold);
+  if (profile == nullptr) {
+    std::string available;
+    for (const hpa::HpaProfile& p : result.profiles) {
+      available += (available.empty() ? "" : ", ") + FormatShortest(p.threshold);
     }
-    available += (available.empty() ? "" : ", ") + FormatShortest(profile.threshold);
+    throw InputError("hpa: no profile for threshold " + FormatShortest(threshold) +
+                     " (computed: " + available + ")");
   }
-  throw InputError("hpa: no profile for threshold " + FormatShortest(threshold) +
-                   " (computed: " + available + ")");
+  HpaProfileSet set;
+  set.robot = result.robot;
+  set.threshold = profile->threshold;
+  set.h = profile->h;
+  set.cell = result.options.cell;
+  set.index_max = result.index_max;
+  set.folded = SmoothedLoops(profile->loops);
+  set.front = SmoothedLoops(profile->front);
+  set.back = SmoothedLoops(profile->back);
+  if (result.has_grid()) set.grid = result.grid;
+  return set;
 }
 
 }  // namespace workcell::placement

@@ -1,11 +1,11 @@
 #include "json.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace workcell::io {
 namespace {
@@ -119,7 +119,8 @@ TEST(JsonTest, LayoutOneMemberPerLineAndNumberRowsOnOne) {
 
 TEST(JsonTest, EscapesQuotesBackslashesAndControlCharacters) {
   EXPECT_EQ(JsonString("a \"quoted\"\nline\twith \\"), "\"a \\\"quoted\\\"\\nline\\twith \\\\\"");
-  EXPECT_EQ(JsonString(std::string("\r\b\f\x01\x1f", 5)), "\"\\u000d\\u0008\\u000c\\u0001\\u001f\"");
+  EXPECT_EQ(JsonString(std::string("\r\b\f\x01\x1f", 5)),
+            "\"\\u000d\\u0008\\u000c\\u0001\\u001f\"");
   EXPECT_EQ(JsonString(std::string("nul\0byte", 8)), "\"nul\\u0000byte\"");
   EXPECT_EQ(JsonString("/ and \x7f stay"), "\"/ and \x7f stay\"");
   EXPECT_EQ(JsonString(""), "\"\"");
@@ -131,20 +132,23 @@ TEST(JsonTest, EscapesQuotesBackslashesAndControlCharacters) {
 
 TEST(JsonTest, KeepsValidUtf8AndRepairsInvalidBytes) {
   // Well-formed: 2, 3 and 4 byte sequences, the largest code point, U+FFFD itself.
-  const std::string valid = "M\xC3\xBCller \xE2\x82\xAC \xF0\x9F\xA4\x96 \xF4\x8F\xBF\xBF \xEF\xBF\xBD";
+  const std::string valid =
+      "M\xC3\xBCller \xE2\x82\xAC \xF0\x9F\xA4\x96 \xF4\x8F\xBF\xBF \xEF\xBF\xBD";
   EXPECT_EQ(ValidUtf8(valid), valid);
   EXPECT_EQ(JsonString(valid), "\"" + valid + "\"");
   const std::string fffd = "\xEF\xBF\xBD";
   // A Latin-1 name: each byte >= 0x80 that cannot start a sequence is replaced.
   EXPECT_EQ(JsonString("M\xFCller"), "\"M" + fffd + "ller\"");
-  EXPECT_EQ(ValidUtf8("\xC0\xAF"), fffd + fffd);            // overlong '/', C0 never valid
+  EXPECT_EQ(ValidUtf8("\xC0\xAF"), fffd + fffd);             // overlong '/', C0 never valid
   EXPECT_EQ(ValidUtf8("\xE0\x80\xAF"), fffd + fffd + fffd);  // overlong 3-byte form
   EXPECT_EQ(ValidUtf8("\xED\xA0\x80"), fffd + fffd + fffd);  // an encoded surrogate
   EXPECT_EQ(ValidUtf8("\xF4\x90\x80\x80"), fffd + fffd + fffd + fffd);  // above U+10FFFF
   EXPECT_EQ(ValidUtf8("\xF5"), fffd);
   EXPECT_EQ(ValidUtf8("\x80"), fffd);  // a lone continuation byte
   // A truncated sequence is one maximal subpart: one U+FFFD, and the next character survives.
-  EXPECT_EQ(ValidUtf8("a\xE2\x82" "b"), "a" + fffd + "b");
+  EXPECT_EQ(ValidUtf8("a\xE2\x82"
+                      "b"),
+            "a" + fffd + "b");
   EXPECT_EQ(ValidUtf8("a\xF0\x9F\xA4"), "a" + fffd);
   EXPECT_EQ(ValidUtf8("\xC3"), fffd);
   // What the serializer writes parses as JSON (nlohmann rejects invalid UTF-8).

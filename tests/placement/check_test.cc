@@ -1,6 +1,4 @@
-#include "workcell/io/reports.h"
 #include "workcell/io/figures.h"
-#include "workcell/io/hpa_json.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 
@@ -12,10 +10,8 @@
 #include <numbers>
 
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/io/hpa_outputs.h"
 #include "workcell/robot/pose.h"
 #include "workcell/io/model_file.h"
-#include "workcell/common/input_error.h"
 
 namespace workcell::placement {
 namespace {
@@ -112,9 +108,6 @@ TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
   EXPECT_EQ(result.outside, expected_outside);
   EXPECT_FALSE(result.inside);
   EXPECT_EQ(result.points, 2 * static_cast<int>(std::size(kProbes)));
-  const std::string json = io::CheckJson(result);
-  EXPECT_NE(json.find("\"inside\": false"), std::string::npos);
-  EXPECT_NE(json.find("\"p_W\": ["), std::string::npos);
   EXPECT_NE(io::CheckSvg(result, region).find("<svg"), std::string::npos);
 }
 
@@ -131,52 +124,6 @@ TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
   const CheckResult result = CheckPaths(region, I, I, {across}, 0.005);
   EXPECT_GT(result.outside, 0);
   EXPECT_GE(result.points, static_cast<int>(std::ceil((across.points_P[1] - across.points_P[0]).norm() / 0.005)));
-}
-
-TEST_F(CheckTest, ReadsTheHpaFromAnHpaJsonToo) {
-  const robot::RobotModel model =
-      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
-  hpa::HpaOptions options;
-  options.samples = 400000;
-  options.thresholds = {0.5, 0.7};
-  const hpa::HpaResult result = hpa::ComputeHpa(model, options);
-  io::WriteHpaOutputs(result, (dir_ / "hpa_out").string());
-  const std::string file = (dir_ / "hpa_out" / "hpa.json").string();
-  for (double threshold : {0.5, 0.7}) {
-    const HpaProfileSet read = io::ReadHpaProfile(file, threshold);
-    const HpaProfileSet computed = ProfileSetFromResult(result, threshold);
-    ASSERT_EQ(read.front.size(), computed.front.size());
-    ASSERT_EQ(read.back.size(), computed.back.size());
-    for (std::size_t l = 0; l < read.front.size(); ++l) {
-      ASSERT_EQ(read.front[l].size(), computed.front[l].size());
-      for (std::size_t k = 0; k < read.front[l].size(); ++k) {
-        EXPECT_LT((read.front[l][k] - computed.front[l][k]).norm(), 1e-6);  // written to 1 um
-      }
-    }
-    EXPECT_EQ(read.cell, 0.01);
-    EXPECT_EQ(read.robot, model.name);
-  }
-  try {
-    io::ReadHpaProfile(file, 0.6);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no profile for threshold 0.6 (the file holds: 0.5, 0.7)"),
-              std::string::npos)
-        << e.what();
-  }
-  std::ofstream(dir_ / "broken.json") << "{\"robot\": ";
-  EXPECT_THROW(io::ReadHpaProfile((dir_ / "broken.json").string(), 0.5), InputError);
-  std::ofstream(dir_ / "old.json")
-      << "{\"robot\": \"x\", \"cell\": 0.01, \"index_max\": 1, \"profiles\": [{\"threshold\": 0.5, "
-         "\"h\": 0.5, \"smoothed\": []}]}";
-  try {
-    io::ReadHpaProfile((dir_ / "old.json").string(), 0.5);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no front/back half-profiles"), std::string::npos)
-        << e.what();
-  }
-  EXPECT_THROW(io::ReadHpaProfile((dir_ / "none.json").string(), 0.5), InputError);
 }
 
 TEST(SceneRegionTest, AJointOneAboutMinusZTurnsTheArmTheOtherWay) {

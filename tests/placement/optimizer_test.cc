@@ -15,7 +15,6 @@
 #include "workcell/placement/check.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/placed_scene.h"
-#include "workcell/io/reports.h"
 #include "workcell/io/gltf_export.h"
 #include "workcell/io/figures.h"
 
@@ -216,7 +215,6 @@ TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
   // The nearest a path point can come is about 2.5 - 0.15 - 1.42 m outside the front profile.
   EXPECT_GT(result.violation, 0.5);
   EXPECT_NE(result.BriefReport().find("infeasible"), std::string::npos);
-  EXPECT_NE(io::PlacementJson(result, "x").find("\"violated\": \"margin\""), std::string::npos);
 }
 
 TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {

@@ -101,9 +101,18 @@ struct HpaResult {
   /// Joint1Sense: -1 when joint 1 turns the arm by -q1 about H's z (the KUKA), else +1.
   int joint1_sense = 1;
   /// The performance grid over H's (r, z) plane; front/back is x_H >= 0 / x_H < 0 at q1 = 0.
+  /// Empty (a default PerformanceGrid, n_r() == 0: see has_grid()) in a result read from an
+  /// hpa.json, which does not store it.
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
+
+  /// False when the result holds no performance grid (it was read from an hpa.json).
+  bool has_grid() const { return grid.n_r() > 0; }
 };
+
+/// The profile of `threshold` (as given in options.thresholds, equal to 1e-12 relative), or
+/// nullptr when the result holds none.
+const HpaProfile* FindProfile(const HpaResult& result, double threshold);
 
 /// Called from the calling thread with samples done and total, a few times a second (relative
 /// thresholds take two passes over the samples: total is then twice their number).

@@ -12,6 +12,9 @@
 
 namespace workcell::io {
 
+// The JSON texts below are pretty-printed with stable number formatting (equal values, equal
+// bytes) and are valid UTF-8: an ill-formed byte in a name (a Latin-1 file name) becomes U+FFFD.
+
 /// One profile's boundaries as CSV: `loop,kind,index,r,z` rows, kind rough or smoothed (m).
 std::string BoundaryCsv(const hpa::HpaProfile& profile);
 

@@ -1,0 +1,200 @@
+#include "workcell/io/reports.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "workcell/robot/pose.h"
+
+namespace workcell::io {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+placement::CheckResult SmallCheck() {
+  placement::CheckResult result;
+  result.scene = "scenes/x/scene.yaml";
+  result.inside = false;
+  result.points = 2;
+  result.outside = 1;
+  result.worst_margin = -0.0123456789;
+  result.spacing = 0.005;
+  placement::CheckedPath path;
+  path.name = "seam \"a\"";
+  path.outside = 1;
+  path.worst_margin = -0.0123456789;
+  placement::CheckedPoint in;
+  in.p_W = {1.0, 0.25, -0.0000001};
+  in.r = 1.0307764064044151;
+  in.z = 0.1;
+  in.inside = true;
+  in.margin = 0.0001;
+  placement::CheckedPoint out = in;
+  out.inside = false;
+  out.margin = -0.0123456789;
+  path.points = {in, out};
+  result.paths = {path};
+  return result;
+}
+
+TEST(ReportsTest, CheckJsonWritesEveryPointToTheMicrometre) {
+  EXPECT_EQ(CheckJson(SmallCheck()),
+            R"({
+  "scene": "scenes/x/scene.yaml",
+  "inside": false,
+  "points": 2,
+  "outside": 1,
+  "worst_margin": -0.012346,
+  "spacing": 0.005,
+  "paths": [
+    {
+      "name": "seam \"a\"",
+      "outside": 1,
+      "worst_margin": -0.012346,
+      "points": [
+        {
+          "p_W": [1, 0.25, 0],
+          "r": 1.030776,
+          "z": 0.1,
+          "inside": true,
+          "margin": 0.0001
+        },
+        {
+          "p_W": [1, 0.25, 0],
+          "r": 1.030776,
+          "z": 0.1,
+          "inside": false,
+          "margin": -0.012346
+        }
+      ]
+    }
+  ]
+}
+)");
+}
+
+TEST(ReportsTest, CheckJsonOfNoPathsAndAnInvalidUtf8Name) {
+  placement::CheckResult result;
+  result.scene = "sc\xE8ne.yaml";  // Latin-1
+  result.worst_margin = std::numeric_limits<double>::infinity();
+  const std::string json = CheckJson(result);
+  EXPECT_TRUE(Contains(json, "\"scene\": \"sc\xEF\xBF\xBDne.yaml\"")) << json;
+  EXPECT_TRUE(Contains(json, "\"worst_margin\": null,")) << json;
+  EXPECT_TRUE(Contains(json, "\"paths\": []\n}\n")) << json;
+  EXPECT_TRUE(nlohmann::json::accept(json));
+}
+
+TEST(ReportsTest, CheckSummaryHasOneLinePerPathAndATotal) {
+  const std::string summary = CheckSummary(SmallCheck());
+  EXPECT_TRUE(Contains(summary, "seam \"a\"")) << summary;
+  EXPECT_TRUE(Contains(summary, "-12.3\n")) << summary;
+  EXPECT_TRUE(Contains(summary, "1 path point(s) lie outside the HPA region\n")) << summary;
+}
+
+placement::PlacementResult SmallPlacement() {
+  placement::PlacementResult result;
+  result.status = placement::PlacementStatus::kFeasible;
+  result.objective = placement::Objective::kMaxMargin;
+  result.value = 0.0612345678;
+  result.X_WP = robot::PoseFromXyzRpy({1.0, -0.5, 0.2}, {0, 0, 30 * kDeg});
+  result.min_margin = 0.0612345678;
+  result.min_clearance = 0.012;
+  result.clearance_pair = "footprint/table";
+  result.min_index = 0.0;
+  result.evaluations = 1840;
+  result.seconds = 0.91234;
+  result.varied = {"workpiece.x", "workpiece.yaw"};
+  return result;
+}
+
+TEST(ReportsTest, PlacementJsonOfAFeasiblePlacement) {
+  EXPECT_EQ(PlacementJson(SmallPlacement(), "scene.yaml"),
+            R"({
+  "scene": "scene.yaml",
+  "feasible": true,
+  "objective": "max_margin",
+  "value": 0.061235,
+  "X_WP": {
+    "xyz": [1, -0.5, 0.2],
+    "rpy": [0, 0, 30]
+  },
+  "X_WB": {
+    "xyz": [0, 0, 0],
+    "rpy": [0, 0, 0]
+  },
+  "min_margin": 0.061235,
+  "min_clearance": 0.012,
+  "clearance_pair": "footprint/table",
+  "min_index": 0,
+  "varied": [
+    "workpiece.x",
+    "workpiece.yaw"
+  ],
+  "evaluations": 1840,
+  "seconds": 0.912
+}
+)");
+}
+
+TEST(ReportsTest, PlacementJsonOfAnInfeasibleOneNamesTheViolatedConstraint) {
+  placement::PlacementResult result = SmallPlacement();
+  result.status = placement::PlacementStatus::kInfeasible;
+  result.violated = "margin";
+  result.violation = 0.7654321;
+  result.varied.clear();
+  const std::string json = PlacementJson(result, "x");
+  EXPECT_TRUE(Contains(json, "\"feasible\": false,")) << json;
+  EXPECT_TRUE(Contains(json,
+                       "\"varied\": [],\n  \"violated\": \"margin\",\n"
+                       "  \"violation\": 0.765432,\n  \"evaluations\": 1840,"))
+      << json;
+  EXPECT_FALSE(Contains(PlacementJson(SmallPlacement(), "x"), "violat"));
+}
+
+TEST(ReportsTest, FkJsonWritesThePoseAndJacobianTo9DecimalsAndIndicesInFull) {
+  const Eigen::Isometry3d X_BT = robot::PoseFromXyzRpy({0.5, 0.0, 1.0 / 3.0}, {0, 45 * kDeg, 0});
+  robot::Jacobian J = robot::Jacobian::Zero(6, 6);
+  for (int k = 0; k < 6; ++k) J(k, k) = 1.0 + k / 7.0;
+  J(0, 5) = -1e-12;
+  robot::Indices indices;
+  indices.yoshikawa = 0.03555627560494569;
+  indices.inverse_condition = 1e-7;
+  indices.min_singular = 0.0;
+  const std::string json = FkJson("UR5", X_BT, J, indices);
+  EXPECT_TRUE(Contains(json,
+                       "{\n  \"robot\": \"UR5\",\n  \"X_BT\": {\n"
+                       "    \"xyz\": [0.5, 0, 0.333333333],\n"
+                       "    \"rpy\": [0, 45, 0]\n  },\n  \"jacobian\": [\n"
+                       "    [1, 0, 0, 0, 0, 0],\n"
+                       "    [0, 1.142857143, 0, 0, 0, 0],\n"))
+      << json;
+  EXPECT_TRUE(Contains(json, "    [0, 0, 0, 0, 0, 1.714285714]\n  ],\n")) << json;
+  EXPECT_TRUE(Contains(json,
+                       "  \"indices\": {\n    \"yoshikawa\": 0.03555627560494569,\n"
+                       "    \"inverse_condition\": 1e-07,\n    \"min_singular\": 0\n  }\n}\n"))
+      << json;
+}
+
+TEST(ReportsTest, BoundaryCsvListsRoughThenSmoothedPerLoop) {
+  hpa::HpaProfile profile;
+  hpa::HpaLoop loop;
+  loop.rough = {{0.705, -0.005}, {0.715, 0.005}};
+  loop.smoothed = {{0.70123456789, 0.0}};
+  profile.loops = {loop, loop};
+  EXPECT_EQ(BoundaryCsv(profile),
+            "loop,kind,index,r,z\n"
+            "0,rough,0,0.705,-0.005\n0,rough,1,0.715,0.005\n0,smoothed,0,0.701235,0\n"
+            "1,rough,0,0.705,-0.005\n1,rough,1,0.715,0.005\n1,smoothed,0,0.701235,0\n");
+  EXPECT_EQ(BoundaryCsv(hpa::HpaProfile()), "loop,kind,index,r,z\n");
+}
+
+}  // namespace
+}  // namespace workcell::io
