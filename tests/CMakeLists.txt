@@ -20,15 +20,19 @@ foreach(name IN ITEMS check collision optimizer polyline profile_set region scen
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS figures json_writer mesh_file model_file output_files path_file ros_package
-                      scene_file svg_writer urdf_file yaml_reader)
+foreach(name IN ITEMS figures hpa_json json mesh_file model_file output_files path_file reports
+                      ros_package scene_file svg_writer urdf_file yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
-# Tests of io's private headers.
-foreach(name IN ITEMS json_writer svg_writer yaml_reader)
+# Tests of io's private headers, and nlohmann_json to parse what the serializer writes.
+foreach(name IN ITEMS json svg_writer yaml_reader)
   target_include_directories(io_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)
+find_package(nlohmann_json 3 REQUIRED)
+foreach(name IN ITEMS hpa_json json reports)
+  target_link_libraries(io_${name}_test PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 # --version prints it.
