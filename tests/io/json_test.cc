@@ -50,10 +50,9 @@ TEST(JsonTest, FloatsUnderAListedKeyRoundedToItsDecimals) {
   EXPECT_EQ(Member(std::numeric_limits<double>::quiet_NaN(), six), "null");
   EXPECT_EQ(Member(1.2345678, JsonNumbers{{"x", 3}}), "1.235");
   EXPECT_EQ(Member(7.6, JsonNumbers{{"x", 0}}), "8");
-  // 1e300 in fixed notation: every digit of the double, still a valid number that reads back.
+  // 1e300 has no decimals to round: its shortest form, a valid number that reads back.
   const std::string huge = Member(1e300, six);
-  EXPECT_EQ(huge.size(), 301u);
-  EXPECT_EQ(huge.substr(0, 17), "10000000000000000");
+  EXPECT_EQ(huge, "1e+300");
   EXPECT_EQ(std::stod(huge), 1e300);
   EXPECT_EQ(nlohmann::json::parse(huge).get<double>(), 1e300);
   // Another key keeps the shortest form; integers stay integers under a listed key.
