@@ -1,5 +1,5 @@
 // The only file of hpa/ that reads YAML (through workcell::io): model files are read here and
-// converted to SI. URDF files go to urdf_loader.cc.
+// converted to SI. URDF files go to urdf_file.cc.
 #include "workcell/io/model_file.h"
 
 #include <algorithm>

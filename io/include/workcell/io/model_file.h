@@ -20,7 +20,7 @@ struct ModelLoadOptions {
 };
 
 /// Reads a robot model file, by its extension: `.urdf` (any case) goes to LoadUrdfModel
-/// (urdf_loader.h), anything else is a YAML model file (schema in the design notes): `name`,
+/// (urdf_file.h), anything else is a YAML model file (schema in the design notes): `name`,
 /// `units`, `convention` (`modified_dh` | `standard_dh`), `joints` (a, alpha, d, offset, min, max
 /// per row), optional `tool` pose and `links` capsules. Lengths and angles are converted to SI
 /// here, once. Units default to metres and degrees when the file says nothing.

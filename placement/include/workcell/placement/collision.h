@@ -23,7 +23,7 @@ struct Clearance {
 /// A query is const but not thread-safe (FCL objects carry their transforms): one per thread.
 class CollisionWorld {
  public:
-  /// Loads every mesh the scene names. @throws InputError from the mesh loader.
+  /// Builds FCL geometry from the scene's shapes (meshes already loaded by io::LoadScene).
   explicit CollisionWorld(const Scene& scene);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
