@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>  // determinant()
 #include <algorithm>
+#include <numbers>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
@@ -127,9 +128,9 @@ Eigen::Matrix4d ColladaUpAxis(const std::string& path, const std::string& ext) {
   if (tag == std::string::npos) return T;
   const std::string axis = head.substr(tag + 9, 4);
   if (axis == "Y_UP") {
-    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).matrix();
+    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).matrix();
   } else if (axis == "X_UP") {
-    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitY()).matrix();
+    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).matrix();
   }
   return T;
 }

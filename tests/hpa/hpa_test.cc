@@ -2,6 +2,7 @@
 #include "workcell/hpa/hpa.h"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <limits>
 
@@ -204,7 +205,7 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
   // model's, with either kernel; hpa.json says where H is.
   const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   robot::RobotModel turned = model;
-  turned.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0}, {M_PI, 0, 0}) * model.joints[0].X_PJ;
+  turned.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0}, {std::numbers::pi, 0, 0}) * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(turned);
   EXPECT_TRUE(X_BH.translation().isApprox(Eigen::Vector3d(0.3, -0.2, 0), 1e-12));
   EXPECT_TRUE((X_BH.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ()));

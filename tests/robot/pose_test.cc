@@ -1,6 +1,7 @@
 #include "workcell/robot/pose.h"
 
 #include <random>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@ namespace {
 TEST(PoseTest, RpyIsFixedAxisRollPitchYaw) {
   const double kTol = 1e-15;
   // Roll alone turns y into z.
-  const Eigen::Matrix3d R_roll = RotationFromRpy({M_PI / 2, 0, 0});
+  const Eigen::Matrix3d R_roll = RotationFromRpy({std::numbers::pi / 2, 0, 0});
   EXPECT_LT((R_roll * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), kTol);
   // R = Rz(yaw) Ry(pitch) Rx(roll): roll is applied first, about the fixed x axis.
   const Eigen::Matrix3d R = RotationFromRpy({0.1, 0.2, 0.3});
@@ -29,7 +30,7 @@ TEST(PoseTest, RpyRoundTrips) {
     EXPECT_LT((RpyFromRotation(RotationFromRpy(rpy)) - rpy).norm(), kTol);
   }
   // At gimbal lock the rotation, not the angles, must survive.
-  const Eigen::Matrix3d locked = RotationFromRpy({0.4, M_PI / 2, -0.3});
+  const Eigen::Matrix3d locked = RotationFromRpy({0.4, std::numbers::pi / 2, -0.3});
   EXPECT_LT((RotationFromRpy(RpyFromRotation(locked)) - locked).norm(), 1e-9);
 }
 
