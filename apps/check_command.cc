@@ -17,14 +17,16 @@ namespace {
 
 struct CheckArgs {
   std::string scene;
-  std::string out = ".";
+  std::string out;
   bool quiet = false;
   bool verbose = false;
 };
 
 int RunCheck(const CheckArgs& a) {
   VerboseLog log("workcell check", a.verbose);
-  log.Settings("scene " + a.scene + ", out " + a.out);
+  // Taken first: a second run to the same folder is refused before any work.
+  io::OutputSet outputs(OutputFolder(a.out, a.scene, "check"));
+  log.Settings("scene " + a.scene + ", out " + outputs.dir().string());
   ProgressBar bar("HPA sampling", !a.quiet);
   const Cell cell =
       LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
@@ -36,10 +38,11 @@ int RunCheck(const CheckArgs& a) {
   result.scene = a.scene;
   log.Step("check paths");
 
-  const std::filesystem::path out = io::PrepareOutputDir(a.out);
-  io::WriteTextFile(out / "check.json", io::CheckJson(result));
-  io::WriteTextFile(out / "check.svg", io::CheckSvg(result, cell.region));
+  outputs.Write("check.json", io::CheckJson(result));
+  outputs.Write("check.svg", io::CheckSvg(result, cell.region));
+  outputs.Commit();
   log.Step("write outputs");
+  const std::filesystem::path out = outputs.dir();
   std::cout << io::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
             << (out / "check.svg").string() << "\n";
@@ -58,7 +61,7 @@ Command AddCheckCommand(CLI::App* workcell) {
       "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output directory (default .): check.json, check.svg");
+          "output folder (default: SCENE_FOLDER_check): check.json, check.svg");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   return {app, [a] { return RunCheck(*a); }};

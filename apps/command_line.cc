@@ -205,6 +205,16 @@ class HelpFormatter : public CLI::Formatter {
 
 }  // namespace
 
+std::string OutputFolder(const std::string& out, const std::string& input,
+                         const std::string& command) {
+  if (!out.empty()) return out;
+  const std::filesystem::path path(input);
+  std::string stem = path.stem().string();
+  // A scene is its folder: scenes/NAME/scene.yaml.
+  if (stem == "scene" && path.has_parent_path()) stem = path.parent_path().filename().string();
+  return (stem.empty() ? std::string("workcell") : stem) + "_" + command;
+}
+
 std::string VersionText() { return std::string("workcell ") + WORKCELL_VERSION; }
 
 std::string CommandName(const CLI::App& command) {

@@ -18,6 +18,12 @@ namespace workcell::cli {
 /// "workcell 0.1.0": the program name and CMake's project version.
 std::string VersionText();
 
+/// The output folder of a command: `out` when given, else one named after the input so that
+/// a run never writes into the current folder silently: `motoman_mh12_hpa` for
+/// models/motoman_mh12.yaml, `weld_bracket_check` for scenes/weld_bracket/scene.yaml.
+std::string OutputFolder(const std::string& out, const std::string& input,
+                         const std::string& command);
+
 /// "workcell" for the top level, "workcell hpa" for a subcommand.
 std::string CommandName(const CLI::App& command);
 

@@ -28,7 +28,7 @@ struct HpaArgs {
   std::string model;
   io::ModelLoadOptions model_options;
   hpa::HpaOptions options;
-  std::string out = ".";
+  std::string out;
   bool quiet = false;
   bool verbose = false;
 };
@@ -46,7 +46,7 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
          " m, lists " + std::to_string(o.lists) + ", seed " + std::to_string(o.seed) + ", index " +
          std::string(robot::ToString(o.index)) + ", fit " + std::string(hpa::ToString(o.fit)) +
          ", kernel " + std::string(ToString(o.kernel)) + ", threads " +
-         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " + a.out;
+         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " + OutputFolder(a.out, a.model, "hpa");
 }
 
 int RunHpa(const HpaArgs& a) {
@@ -54,6 +54,9 @@ int RunHpa(const HpaArgs& a) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
   VerboseLog log("workcell hpa", a.verbose);
+  // Taken first: a second run to the same folder is refused before any work.
+  io::OutputSet outputs(OutputFolder(a.out, a.model, "hpa"));
+  const std::string out = outputs.dir().string();
   const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
   log.Settings(Settings(a, model));
   log.Step("load model");
@@ -71,7 +74,8 @@ int RunHpa(const HpaArgs& a) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.Step("sampling and profiles");
-  io::WriteHpaOutputs(result, a.out);
+  io::WriteHpaOutputs(result, &outputs);
+  outputs.Commit();
   log.Step("write outputs");
 
   std::fprintf(stderr, "%s: %lld samples in %.3f s on %d threads (%s kernel), index_max %s\n",
@@ -96,8 +100,8 @@ int RunHpa(const HpaArgs& a) {
                    FormatShortest(p.threshold).c_str(), p.loops.size());
     }
   }
-  std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", a.out.c_str(),
-              a.out.c_str(), result.profiles.size());
+  std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", out.c_str(),
+              out.c_str(), result.profiles.size());
   return 0;
 }
 
@@ -149,7 +153,7 @@ Command AddHpaCommand(CLI::App* workcell) {
                  "worker threads <= " + std::to_string(kMaxThreads) +
                      " (default 0: one per core); the result is the same");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output directory (default .): hpa.json, hpa.svg, boundary_h<h>.csv");
+          "output folder (default: named after the input, e.g. motoman_mh12_hpa): hpa.json, hpa.svg, boundary_h<h>.csv");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   AddModelOptions(app, &a->model_options);

@@ -22,7 +22,7 @@ namespace {
 
 struct PlaceArgs {
   std::string scene;
-  std::string out = ".";
+  std::string out;
   std::optional<std::uint64_t> seed;  ///< std::nullopt: the scene's placement.seed
   bool quiet = false;
   bool verbose = false;
@@ -30,6 +30,8 @@ struct PlaceArgs {
 
 int RunPlace(const PlaceArgs& a) {
   VerboseLog log("workcell place", a.verbose);
+  // Taken first: a second run to the same folder is refused before any work.
+  io::OutputSet outputs(OutputFolder(a.out, a.scene, "place"));
   ProgressBar sampling("HPA sampling", !a.quiet);
   const Cell cell =
       LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { sampling(done, total); });
@@ -39,18 +41,19 @@ int RunPlace(const PlaceArgs& a) {
   options.seed = a.seed.value_or(scene.placement.seed);
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(options.seed) + (a.seed ? "" : " (the scene's)") + ", out " + a.out);
+               std::to_string(options.seed) + (a.seed ? "" : " (the scene's)") + ", out " + outputs.dir().string());
   log.Step("load scene and HPA");
   ProgressBar searching("placement search", !a.quiet);
   const placement::PlacementResult result = placement::OptimizePlacement(
       scene, region, cell.profiles, options, [&](int done, int budget) { searching(done, budget); });
   log.Step("placement search");
 
-  const std::filesystem::path out = io::PrepareOutputDir(a.out);
-  io::WriteTextFile(out / "placement.json", io::PlacementJson(result, a.scene));
-  io::WriteTextFile(out / "scene.placed.yaml", io::PlacedSceneYaml(scene, result, out.string()));
-  io::WriteTextFile(out / "place.svg", io::PlaceSvg(scene, result, region));
-  io::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
+  const std::filesystem::path out = outputs.dir();
+  outputs.Write("placement.json", io::PlacementJson(result, a.scene));
+  outputs.Write("scene.placed.yaml", io::PlacedSceneYaml(scene, result, out.string()));
+  outputs.Write("place.svg", io::PlaceSvg(scene, result, region));
+  io::ExportPlacedCell(scene, result, region, outputs.Path("cell.glb").string());
+  outputs.Commit();
   log.Step("write outputs");
   std::cout << result.BriefReport() << "\n";
   std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "
@@ -74,7 +77,7 @@ Command AddPlaceCommand(CLI::App* workcell) {
       "fails by how much at the best point); 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output directory (default .): placement.json, scene.placed.yaml, place.svg, cell.glb");
+          "output folder (default: named after the input, e.g. weld_bracket_place): placement.json, scene.placed.yaml, place.svg, cell.glb");
   // The range of hpa --seed.
   AddWholeNumber(app, "--seed", &a->seed, 0, std::numeric_limits<std::int64_t>::max(), "S",
                  "seed of the search (default: the scene's placement.seed, else 1)");

@@ -182,7 +182,9 @@ void BM_WholeJobWorkcell(benchmark::State& state, SamplingKernel kernel) {
       (std::filesystem::temp_directory_path() / "workcell_bench_hpa").string();
   for (auto _ : state) {
     const HpaResult result = ComputeHpa(model, options);
-    io::WriteHpaOutputs(result, out);
+    io::OutputSet set(out);
+    io::WriteHpaOutputs(result, &set);
+    set.Commit();
   }
   ReportNsPerSample(state, state.iterations() * options.samples);
 }

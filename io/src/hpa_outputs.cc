@@ -12,13 +12,11 @@ namespace workcell::io {
 
 std::string ThresholdLabel(double threshold) { return FormatShortest(threshold); }
 
-void WriteHpaOutputs(const hpa::HpaResult& result, const std::string& dir) {
-  const std::filesystem::path out = io::PrepareOutputDir(dir);
-  io::WriteTextFile(out / "hpa.json", HpaJson(result));
-  io::WriteTextFile(out / "hpa.svg", HpaSvg(result));
+void WriteHpaOutputs(const hpa::HpaResult& result, OutputSet* set) {
+  set->Write("hpa.json", HpaJson(result));
+  set->Write("hpa.svg", HpaSvg(result));
   for (const hpa::HpaProfile& profile : result.profiles) {
-    io::WriteTextFile(out / ("boundary_h" + ThresholdLabel(profile.threshold) + ".csv"),
-              BoundaryCsv(profile));
+    set->Write("boundary_h" + ThresholdLabel(profile.threshold) + ".csv", BoundaryCsv(profile));
   }
 }
 

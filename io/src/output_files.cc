@@ -1,28 +1,172 @@
 #include "workcell/io/output_files.h"
 
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <set>
+#include <string>
 #include <system_error>
 
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {
+namespace {
 
-std::filesystem::path PrepareOutputDir(const std::string& dir) {
-  const std::filesystem::path out(dir);
+namespace fs = std::filesystem;
+
+// Lists a set's files inside its folder, so that the next run knows the folder is its own.
+constexpr char kManifest[] = ".workcell-set";
+
+// The mount point of the file system holding `path`: the last ancestor on the same device.
+std::string MountPoint(const fs::path& path) {
   std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw InputError(out.string() + ": cannot create output directory" +
-                     (ec ? " (" + ec.message() + ")" : ""));
+  fs::path p = fs::absolute(path, ec).lexically_normal();
+  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+  struct stat st {};
+  if (p.empty() || ::stat(p.c_str(), &st) != 0) return "/";
+  const dev_t dev = st.st_dev;
+  while (p.has_parent_path() && p.parent_path() != p) {
+    struct stat up {};
+    if (::stat(p.parent_path().c_str(), &up) != 0 || up.st_dev != dev) break;
+    p = p.parent_path();
   }
-  return out;
+  return p.string();
 }
 
-void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write file");
+[[noreturn]] void FailWrite(const fs::path& path, int error) {
+  if (error == ENOSPC || error == EDQUOT) {
+    throw InputError("no space left on the device holding " + MountPoint(path) + " writing " +
+                     path.string());
+  }
+  throw InputError(path.string() + ": cannot write file (" + std::strerror(error) + ")");
+}
+
+// `dir` holds only what a previous set wrote (its manifest's files and the manifest).
+bool OnlyOurFiles(const fs::path& dir) {
+  std::set<std::string> ours = {kManifest};
+  std::ifstream manifest(dir / kManifest);
+  for (std::string line; std::getline(manifest, line);) ours.insert(line);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!ours.count(entry.path().filename().string())) return false;
+  }
+  return !ec;
+}
+
+}  // namespace
+
+void WriteTextFile(const fs::path& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) FailWrite(path, errno);
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      FailWrite(path, error);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int error = errno;
+    ::close(fd);
+    FailWrite(path, error);
+  }
+  if (::close(fd) != 0) FailWrite(path, errno);
+}
+
+OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_normal()) {
+  if (dir_.empty() || dir_ == "." || dir_ == "..") dir_ = fs::absolute(dir_).lexically_normal();
+  if (dir_.filename().empty()) dir_ = dir_.parent_path();  // "out/" -> "out"
+  const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
+  const std::string name = dir_.filename().string();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent)) {
+    throw InputError(dir_.string() + ": cannot create output directory (" +
+                     (ec ? ec.message() : std::string("not a folder: ") + parent.string()) + ")");
+  }
+  if (fs::exists(dir_) && !fs::is_directory(dir_)) {
+    throw InputError(dir_.string() + ": cannot create output directory (a file of that name "
+                     "exists)");
+  }
+  const fs::path lock = parent / ("." + name + ".lock");
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) {
+    throw InputError(dir_.string() + ": cannot create output directory (cannot open its lock " +
+                     lock.string() + ": " + std::strerror(errno) + ")");
+  }
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw InputError(dir_.string() + ": another workcell run is writing to this folder (lock " +
+                     lock.string() + " held): wait for it or choose another output folder");
+  }
+  if (fs::is_directory(dir_) && !OnlyOurFiles(dir_)) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw InputError(dir_.string() + ": holds files workcell did not write there; outputs "
+                     "replace their folder whole, so choose a new or empty output folder");
+  }
+  staging_ = parent / ("." + name + ".staging-" + std::to_string(::getpid()));
+  fs::remove_all(staging_, ec);
+  fs::create_directories(staging_, ec);
+  if (ec) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
+  }
+}
+
+OutputSet::~OutputSet() {
+  std::error_code ec;
+  if (!staging_.empty()) fs::remove_all(staging_, ec);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+}
+
+fs::path OutputSet::Path(const std::string& name) {
+  if (std::find(names_.begin(), names_.end(), name) == names_.end()) names_.push_back(name);
+  return staging_ / name;
+}
+
+void OutputSet::Write(const std::string& name, const std::string& text) {
+  WriteTextFile(Path(name), text);
+}
+
+void OutputSet::Commit() {
+  std::string manifest;
+  for (const std::string& name : names_) manifest += name + "\n";
+  WriteTextFile(staging_ / kManifest, manifest);
+  if (const char* hook = std::getenv("WORKCELL_TEST_KILL_BEFORE_COMMIT")) {
+    if (*hook != '\0') ::raise(SIGKILL);  // tests: a kill with the new set staged, not in place
+  }
+  std::error_code ec;
+  if (fs::exists(dir_)) {
+    // One atomic swap: the folder holds the old set or the new one, never a mix.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
+      throw InputError(dir_.string() + ": cannot put the outputs in place (" +
+                       std::strerror(errno) + "); the previous outputs are untouched");
+    }
+  } else {
+    fs::rename(staging_, dir_, ec);
+    if (ec) {
+      throw InputError(dir_.string() + ": cannot put the outputs in place (" + ec.message() +
+                       ")");
+    }
+  }
+  committed_ = true;
+  fs::remove_all(staging_, ec);  // after the swap: the previous set
 }
 
 }  // namespace workcell::io

@@ -442,3 +442,41 @@ TEST(WorkcellTest, UrdfModelsThroughFkAndHpa) {
 
 }  // namespace
 }  // namespace workcell
+
+namespace workcell {
+namespace {
+
+TEST(WorkcellOutputsTest, OutputsReplaceTheirFolderWholeAndNeverAForeignOne) {
+  const fs::path out = ScratchDir("outputs_set");
+  const std::string hpa = "hpa models/puma560.yaml --samples 5000 --quiet --out ";
+  ASSERT_EQ(RunWorkcell(hpa + (out / "a").string()).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "a" / "hpa.json"));
+  // A second run with one threshold replaces the three-file set by a two-file one.
+  ASSERT_EQ(RunWorkcell(hpa + (out / "a").string() + " --threshold 0.6").exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "a" / "boundary_h0.6.csv"));
+  EXPECT_FALSE(fs::exists(out / "a" / "boundary_h0.5.csv"));
+  // A folder holding someone else's files is refused, and they stay.
+  fs::create_directories(out / "mine");
+  std::ofstream(out / "mine" / "notes.txt") << "keep";
+  const RunResult refused = RunWorkcell(hpa + (out / "mine").string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_TRUE(Has(refused.err, "holds files workcell did not write there")) << refused.err;
+  EXPECT_EQ(Slurp(out / "mine" / "notes.txt"), "keep");
+  // Bad input after the folder was locked leaves the previous set as it was.
+  const std::string before = Slurp(out / "a" / "hpa.json");
+  EXPECT_EQ(RunWorkcell("hpa models/nope.yaml --out " + (out / "a").string()).exit_code, 2);
+  EXPECT_EQ(Slurp(out / "a" / "hpa.json"), before);
+}
+
+TEST(WorkcellOutputsTest, WithoutOutTheFolderIsNamedAfterTheInput) {
+  const fs::path cwd = ScratchDir("default_out");
+  const std::string command = "cd '" + cwd.string() + "' && '" + WORKCELL_BINARY + "' hpa '" +
+                              WORKCELL_SOURCE_DIR + "/models/puma560.yaml' --samples 5000 -q "
+                              ">/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_TRUE(fs::exists(cwd / "puma560_hpa" / "hpa.json"));
+  EXPECT_FALSE(fs::exists(cwd / "hpa.json"));
+}
+
+}  // namespace
+}  // namespace workcell

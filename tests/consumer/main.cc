@@ -91,8 +91,10 @@ int main(int argc, char** argv) {
     Expect(deepest > 0.05, "some point lies at least 5 cm inside the region");
 
     // io (nlohmann_json): hpa.json written and read back.
-    const fs::path dir = io::PrepareOutputDir(work.string());
-    io::WriteTextFile(dir / "hpa.json", io::HpaJson(result));
+    io::OutputSet outputs((work / "hpa").string());
+    outputs.Write("hpa.json", io::HpaJson(result));
+    outputs.Commit();
+    const fs::path dir = outputs.dir();
     const placement::HpaProfileSet read = io::ReadHpaProfile((dir / "hpa.json").string(), 0.5);
     Expect(read.robot == puma.name, "hpa.json names the robot");
     Expect(read.front.size() == set.front.size() && read.back.size() == set.back.size(),

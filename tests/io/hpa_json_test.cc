@@ -250,7 +250,11 @@ TEST_F(HpaJsonTest, WritingAndReadingThroughTheOutputDirectory) {
   options.samples = 100000;
   options.thresholds = {0.5};
   const hpa::HpaResult result = hpa::ComputeHpa(model, options);
-  WriteHpaOutputs(result, (dir_ / "hpa_out").string());
+  {
+    OutputSet set((dir_ / "hpa_out").string());
+    WriteHpaOutputs(result, &set);
+    set.Commit();
+  }
   const placement::HpaProfileSet read =
       ReadHpaProfile((dir_ / "hpa_out" / "hpa.json").string(), 0.5);
   EXPECT_EQ(read.robot, model.name);

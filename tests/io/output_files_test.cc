@@ -1,5 +1,11 @@
 #include "workcell/io/output_files.h"
 
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,40 +20,168 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class OutputFilesTest : public ::testing::Test {
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream read;
+  read << in.rdbuf();
+  return read.str();
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The InputError message of f(), or "" when it throws none.
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class OutputSetTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("output_files_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+           ("output_files_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
+    fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  // A set of two files whose contents say which run wrote them.
+  void WriteSet(const fs::path& out, const std::string& run) {
+    OutputSet set(out.string());
+    set.Write("a.json", "{\"run\": \"" + run + "\"}\n");
+    set.Write("b.svg", "<svg>" + run + "</svg>\n");
+    set.Commit();
+  }
+  // Both files are of one run, and which.
+  std::string RunOf(const fs::path& out) {
+    const std::string a = Slurp(out / "a.json"), b = Slurp(out / "b.svg");
+    for (const std::string run : {"old", "new"}) {
+      if (a == "{\"run\": \"" + run + "\"}\n" && b == "<svg>" + run + "</svg>\n") return run;
+    }
+    return "mixed: " + a + " / " + b;
+  }
   fs::path dir_;
 };
 
-TEST_F(OutputFilesTest, CreatesNestedFoldersAndWritesBytes) {
-  const fs::path out = PrepareOutputDir((dir_ / "a/b").string());
-  EXPECT_TRUE(fs::is_directory(out));
-  const std::string text = std::string("line\n\0binary", 12);
-  WriteTextFile(out / "f.txt", text);
-  std::ifstream in(out / "f.txt", std::ios::binary);
-  std::stringstream read;
-  read << in.rdbuf();
-  EXPECT_EQ(read.str(), text);
+TEST_F(OutputSetTest, ACommittedSetReplacesThePreviousOneWhole) {
+  const fs::path out = dir_ / "out";
+  WriteSet(out, "old");
+  EXPECT_EQ(RunOf(out), "old");
+  {
+    OutputSet set(out.string());
+    set.Write("a.json", "{\"run\": \"new\"}\n");
+    set.Write("b.svg", "<svg>new</svg>\n");
+    EXPECT_EQ(RunOf(out), "old");  // nothing is in place before Commit
+    set.Commit();
+  }
+  EXPECT_EQ(RunOf(out), "new");
+  // No staging folder or previous set is left beside it.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) entries += e.path().filename() == "out" ? 0 : 1;
+  EXPECT_EQ(entries, 1);  // the lock file
 }
 
-TEST_F(OutputFilesTest, AFileInTheWayIsBadInputNamingIt) {
-  fs::create_directories(dir_);
-  std::ofstream(dir_ / "taken") << "x";
+TEST_F(OutputSetTest, ARunThatFailsLeavesThePreviousSetUntouched) {
+  const fs::path out = dir_ / "out";
+  WriteSet(out, "old");
   try {
-    PrepareOutputDir((dir_ / "taken").string());
-    FAIL() << "a file was taken for a folder";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("taken: cannot create output directory"),
-              std::string::npos)
-        << e.what();
+    OutputSet set(out.string());
+    set.Write("a.json", "{\"run\": \"new\"}\n");
+    throw InputError("the run fails half-way");
+  } catch (const InputError&) {
   }
-  EXPECT_THROW(WriteTextFile(dir_ / "missing" / "f.txt", "x"), InputError);
+  EXPECT_EQ(RunOf(out), "old");
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_FALSE(Has(e.path().filename().string(), "staging")) << e.path();
+  }
+}
+
+TEST_F(OutputSetTest, AKillDuringARunLeavesTheOldSetOrTheNewOne) {
+  const fs::path out = dir_ / "out";
+  WriteSet(out, "old");
+  // kill -9 with the new set staged (the hook raises SIGKILL just before the swap), and once
+  // during the write of a file.
+  for (const bool before_commit : {true, false}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      if (before_commit) ::setenv("WORKCELL_TEST_KILL_BEFORE_COMMIT", "1", 1);
+      OutputSet set(out.string());
+      set.Write("a.json", "{\"run\": \"new\"}\n");
+      if (!before_commit) ::raise(SIGKILL);
+      set.Write("b.svg", "<svg>new</svg>\n");
+      set.Commit();
+      ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    EXPECT_EQ(RunOf(out), "old");
+  }
+  // The killed runs' locks died with them: the next run goes ahead and replaces the set.
+  WriteSet(out, "new");
+  EXPECT_EQ(RunOf(out), "new");
+}
+
+TEST_F(OutputSetTest, ASecondRunToTheSameFolderIsRefused) {
+  const fs::path out = dir_ / "out";
+  OutputSet first(out.string());
+  const std::string message = ErrorOf([&] { OutputSet second(out.string()); });
+  EXPECT_TRUE(Has(message, "another workcell run is writing to this folder")) << message;
+  EXPECT_TRUE(Has(message, out.string())) << message;
+  // Another process too (flock locks belong to the open file, not the thread).
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const std::string m = ErrorOf([&] { OutputSet second(out.string()); });
+    ::_exit(Has(m, "another workcell run") ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+TEST_F(OutputSetTest, AFolderOfOtherFilesIsNotReplaced) {
+  std::ofstream(dir_ / "notes.txt") << "the user's own file";
+  const std::string message = ErrorOf([&] { OutputSet set(dir_.string()); });
+  EXPECT_TRUE(Has(message, "holds files workcell did not write there")) << message;
+  EXPECT_EQ(Slurp(dir_ / "notes.txt"), "the user's own file");
+  std::ofstream(dir_ / "taken") << "x";
+  EXPECT_TRUE(Has(ErrorOf([&] { OutputSet set((dir_ / "taken").string()); }),
+                  "a file of that name exists"));
+}
+
+TEST_F(OutputSetTest, AFullDiskSaysSoAndLeavesNoPartialFile) {
+  const fs::path mount = dir_ / "small";
+  fs::create_directories(mount);
+  if (::geteuid() != 0 ||
+      ::mount("tmpfs", mount.c_str(), "tmpfs", 0, "size=64k") != 0) {
+    GTEST_SKIP() << "cannot mount a 64 KB tmpfs here (needs root and mount(2)): the disk-full "
+                    "case is not checked";
+  }
+  const fs::path out = mount / "out";
+  WriteSet(out, "old");
+  const std::string message = ErrorOf([&] {
+    OutputSet set(out.string());
+    set.Write("a.json", std::string(200 * 1024, 'x'));
+    set.Commit();
+  });
+  EXPECT_TRUE(Has(message, "no space left on the device holding " + mount.string())) << message;
+  EXPECT_TRUE(Has(message, "a.json")) << message;
+  EXPECT_EQ(RunOf(out), "old");
+  for (const auto& e : fs::directory_iterator(mount)) {
+    EXPECT_FALSE(Has(e.path().filename().string(), "staging")) << e.path();
+  }
+  ::umount(mount.c_str());
 }
 
 }  // namespace

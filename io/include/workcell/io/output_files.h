@@ -2,14 +2,54 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace workcell::io {
 
-/// Creates `dir` (and its parents) for a command's outputs.
-/// @throws InputError naming the directory when it cannot be created.
-std::filesystem::path PrepareOutputDir(const std::string& dir);
+/// A command's outputs, written as one set so that a reader of the output folder never sees a
+/// mix of two runs, nor a half-written file:
+/// - the constructor takes a lock (a hidden `.NAME.lock` file beside the folder, held with
+///   flock(2) for the object's life, so a crashed run frees it) and creates a staging folder
+///   `.NAME.staging-PID` beside the output folder;
+/// - files are written into the staging folder (Write, or Path for writers that open files
+///   themselves);
+/// - Commit() swaps the staging folder with the output folder in one rename(2)
+///   (renameat2 RENAME_EXCHANGE when the folder exists), then removes the previous set.
+/// A run that ends without Commit() (an error, a kill) leaves the previous set as it was; a kill
+/// during Commit() leaves either the whole previous set or the whole new one. The output folder
+/// must hold only what workcell wrote there (a `.workcell-set` file lists it), since the swap
+/// replaces it whole.
+class OutputSet {
+ public:
+  /// @throws InputError naming the folder when it cannot be created or locked (another run
+  ///         writing to it: "another workcell run is writing to DIR"), or when it exists and
+  ///         holds files workcell did not write there.
+  explicit OutputSet(const std::string& dir);
+  /// Removes the staging folder when Commit() was not reached; the output folder is untouched.
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
 
-/// Writes `text` to `path`. @throws InputError naming the file when it cannot be written.
+  /// Where the file `name` of the set is written before Commit().
+  std::filesystem::path Path(const std::string& name);
+  /// Writes `text` as the set's file `name`. @throws InputError naming the file, with "no space
+  /// left on the device holding MOUNT" when the disk is full.
+  void Write(const std::string& name, const std::string& text);
+  /// Puts the set in place. @throws InputError when the folder cannot be swapped.
+  void Commit();
+
+  /// The output folder, as given.
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_, staging_;
+  std::vector<std::string> names_;
+  int lock_fd_ = -1;
+  bool committed_ = false;
+};
+
+/// Writes `text` to `path` in one go, syncing it. @throws InputError naming the file when it
+/// cannot be written, with "no space left on the device holding MOUNT" when the disk is full.
 void WriteTextFile(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace workcell::io
