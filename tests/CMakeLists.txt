@@ -20,8 +20,9 @@ foreach(name IN ITEMS check collision optimizer polyline profile_set region scen
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS figures hpa_json json mesh_file model_file output_files path_file reports
-                      ros_package scene_file svg_writer urdf_file yaml_reader)
+foreach(name IN ITEMS figures gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+                      path_file placed_scene reports ros_package scene_file svg_writer urdf_file
+                      yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
 # Tests of io's private headers, and nlohmann_json to parse what the serializer writes.

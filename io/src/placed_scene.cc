@@ -13,6 +13,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A deep copy in which every node is its own: YAML::Clone keeps anchors and aliases, so writing
+// the placed pose into `workpiece.pose: *base` would write it into the base's pose too (and the
+// emitter would write an alias instead of the pose). Styles (flow or block) are kept.
+YAML::Node Unaliased(const YAML::Node& node) {
+  YAML::Node copy;
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      copy = YAML::Node(YAML::NodeType::Map);
+      for (const auto& entry : node) copy[Unaliased(entry.first)] = Unaliased(entry.second);
+      break;
+    case YAML::NodeType::Sequence:
+      copy = YAML::Node(YAML::NodeType::Sequence);
+      for (const auto& item : node) copy.push_back(Unaliased(item));
+      break;
+    case YAML::NodeType::Scalar:
+      copy = YAML::Node(node.Scalar());
+      copy.SetTag(node.Tag());
+      break;
+    case YAML::NodeType::Null:
+      copy = YAML::Node(YAML::NodeType::Null);
+      break;
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  if (node.IsMap() || node.IsSequence()) copy.SetStyle(node.Style());
+  return copy;
+}
+
 // Writes a path relative to `out_dir` (or keeps it absolute when no relative path exists).
 std::string RelativeTo(const std::string& absolute, const fs::path& out_dir) {
   const fs::path rel = fs::relative(absolute, fs::absolute(out_dir));
@@ -25,7 +53,7 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
                             const std::string& out_dir) {
   const io::YamlReader in(scene.path, "scene");
   const io::Units units = in.ReadUnits(in.root());
-  YAML::Node root = YAML::Clone(in.root());
+  YAML::Node root = Unaliased(in.root());
   auto pose = [&](const Eigen::Isometry3d& X) {
     YAML::Node node(YAML::NodeType::Map);
     const Eigen::Vector3d xyz = X.translation() / units.length;
