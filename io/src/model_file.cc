@@ -23,11 +23,15 @@ namespace {
 
 using io::YamlReader;
 
-bool IsUrdfPath(const std::string& path) {
+std::string LowerExtension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".urdf";
+  return extension;
+}
+
+bool IsUrdfPath(const std::string& path) {
+  return LowerExtension(path) == ".urdf";
 }
 
 // What a model file may say: bounds on finite-but-absurd values (the README's limits table).
@@ -153,6 +157,12 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
 
 robot::RobotModel LoadRobotModel(const std::string& path, const ModelLoadOptions& options) {
   if (IsUrdfPath(path)) return LoadUrdfModel(path, options);
+  if (LowerExtension(path) == ".xacro") {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    const std::string urdf = stem.size() > 5 && LowerExtension(stem) == ".urdf" ? stem : stem + ".urdf";
+    throw InputError(path + ": xacro is not supported: expand it with `xacro " + path + " > " +
+                     urdf + "` and give the .urdf");
+  }
   if (!options.base_link.empty() || !options.tip_link.empty()) {
     const std::string given =
         options.base_link.empty() ? "tip link " + options.tip_link : "base link " + options.base_link;

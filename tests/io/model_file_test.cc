@@ -348,6 +348,13 @@ TEST_F(RobotModelLoaderTest, AbsurdFiniteValuesAreRejected) {
   EXPECT_TRUE(Contains(msg, "joints: expected at most 8 joint rows, found 9"));
 }
 
+TEST_F(RobotModelLoaderTest, XacroFilesSayHowToExpandThem) {
+  const std::string path = Write("arm.urdf.xacro", "<robot xmlns:xacro='http://ros.org/wiki/xacro'/>");
+  const std::string msg = LoadError(path);
+  EXPECT_TRUE(Contains(msg, path + ": xacro is not supported: expand it with `xacro " + path +
+                                " > arm.urdf`"));
+}
+
 TEST_F(RobotModelLoaderTest, MinEqualToMaxIsAllowed) {
   const std::string text = Replace(kGoodModel, "min: -85,  max: 150", "min: 20, max: 20");
   const robot::RobotModel dut = LoadRobotModel(Write("fixed.yaml", text));
