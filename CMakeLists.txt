@@ -10,6 +10,33 @@ endif()
 
 option(WORKCELL_BUILD_TESTS "Build the GoogleTest suite" OFF)
 option(WORKCELL_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(WORKCELL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WORKCELL_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang), every library instrumented" OFF)
+
+# Sanitizer builds (scripts/sanitize.sh, scripts/fuzz.sh), set before any target is added so that
+# every file is instrumented, the fast kernel's too (it keeps its own flags on top of these). An
+# undefined-behaviour report stops the program, as a memory error does.
+if(WORKCELL_SANITIZE AND WORKCELL_FUZZ)
+  message(FATAL_ERROR "WORKCELL_SANITIZE and WORKCELL_FUZZ are separate builds (the fuzz build "
+                      "has AddressSanitizer and UndefinedBehaviorSanitizer already): use one "
+                      "build folder for each")
+endif()
+if(WORKCELL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "WORKCELL_FUZZ=ON needs clang, whose libFuzzer the harnesses link: found "
+                      "the ${CMAKE_CXX_COMPILER_ID} compiler ${CMAKE_CXX_COMPILER}. Configure a "
+                      "new build folder with CC=clang CXX=clang++ (Debian: clang and "
+                      "libclang-rt-14-dev, scripts/install-deps.sh --fuzz)")
+endif()
+if(WORKCELL_SANITIZE OR WORKCELL_FUZZ)
+  set(workcell_sanitizers address,undefined)
+  if(WORKCELL_FUZZ)
+    # Coverage for libFuzzer in every library; the harnesses add -fsanitize=fuzzer (fuzz/).
+    set(workcell_sanitizers fuzzer-no-link,${workcell_sanitizers})
+  endif()
+  add_compile_options(-fsanitize=${workcell_sanitizers} -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # One warning level, set per target (workcell_warnings) so that consumers of the installed
 # package never inherit it.
@@ -36,6 +63,10 @@ if(WORKCELL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(cmake/WorkcellTest.cmake)
   add_subdirectory(tests)
+endif()
+
+if(WORKCELL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(WORKCELL_BUILD_BENCHMARKS)

@@ -4,12 +4,17 @@
 #
 #   scripts/install-deps.sh           what building the workcell tool needs
 #   scripts/install-deps.sh --tests   that, plus what the test suite and the benchmarks need
+#   scripts/install-deps.sh --fuzz    that of the tool, plus clang and its libFuzzer and
+#                                     sanitizer runtimes (scripts/fuzz.sh)
+# --tests and --fuzz may be given together.
 set -euo pipefail
-usage() { echo "usage: scripts/install-deps.sh [--tests]" >&2; }
+usage() { echo "usage: scripts/install-deps.sh [--tests] [--fuzz]" >&2; }
 tests=0
+fuzz=0
 for arg in "$@"; do
   case $arg in
     --tests) tests=1 ;;
+    --fuzz) fuzz=1 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "install-deps: unknown argument '$arg'" >&2; usage; exit 2 ;;
   esac
@@ -22,6 +27,11 @@ packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libnlop
 # The tests (GoogleTest) and the benchmarks (Google Benchmark, KDL as the kernel baseline).
 if [ "$tests" -eq 1 ]; then
   packages+=(libgtest-dev libbenchmark-dev liborocos-kdl-dev)
+fi
+# The fuzzers: clang 14 and libclang-rt-14-dev, which holds libFuzzer and clang's ASan and UBSan
+# runtimes (GCC's sanitizers, scripts/sanitize.sh, come with build-essential).
+if [ "$fuzz" -eq 1 ]; then
+  packages+=(clang libclang-rt-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,18 @@
+# libFuzzer harnesses, one per reader (WORKCELL_FUZZ=ON, clang only; the top-level CMakeLists
+# instruments the libraries with -fsanitize=fuzzer-no-link,address,undefined). Each harness
+# writes libFuzzer's bytes to a file with the reader's extension and calls the reader; run them
+# with scripts/fuzz.sh, which also prepares their seed corpora and uses the dictionaries in dict/.
+add_library(workcell_fuzz_support STATIC fuzz_support.cc)
+target_link_libraries(workcell_fuzz_support PUBLIC workcell::io)
+workcell_warnings(workcell_fuzz_support)
+
+foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json)
+  add_executable(fuzz_${name} ${name}_fuzzer.cc)
+  target_link_libraries(fuzz_${name} PRIVATE workcell_fuzz_support)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${name} PRIVATE
+    WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WORKCELL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  workcell_warnings(fuzz_${name})
+endforeach()
