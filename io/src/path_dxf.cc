@@ -1,10 +1,14 @@
 #include "path_formats.h"
 
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -35,11 +39,37 @@ Eigen::Matrix3d OcsToWcs(const Eigen::Vector3d& extrusion) {
   return r;
 }
 
+/// The most vertices, knots, control points or fit points one entity may declare. dxflib sizes
+/// an entity's arrays by the count the file gives before it reads a single vertex
+/// (`new double[4 * count]` in int arithmetic for an LWPOLYLINE, 3 * count for a SPLINE's
+/// control and fit points and a LEADER's vertices), so a larger count overflows that product or
+/// exhausts memory. Ten million vertices is far beyond any CAD path.
+constexpr long kMaxDeclaredCount = 10'000'000;
+
+/// What dxflib allocates from: the group codes that declare an entity's counts, by the entity
+/// kind dxflib is reading; nullptr for any other group.
+const char* DeclaredCount(const std::string& kind, unsigned int code) {
+  if (kind == "LWPOLYLINE" && code == 90) return "vertex count";
+  if (kind == "SPLINE" && code == 72) return "knot count";
+  if (kind == "SPLINE" && code == 73) return "control point count";
+  if (kind == "SPLINE" && code == 74) return "fit point count";
+  if (kind == "LEADER" && code == 76) return "vertex count";
+  // A polygon mesh's vertex counts and a smooth surface's densities: dxflib passes 71 and 72 on
+  // as DL_PolylineData::m and n, counts a reader would allocate by.
+  if (kind == "POLYLINE" && code >= 71 && code <= 74) return "mesh count";
+  return nullptr;
+}
+
 /// Receives dxflib's callbacks. dxflib gives no line numbers and parses numbers leniently
 /// ("abc" reads as 0, "1,5" as 1.5), so processCodeValuePair, which sees every group before the
 /// entity it belongs to is reported, counts lines and checks the numbers itself. dxflib reports
 /// an entity when it reads the group 0 of the next one, so the entity being reported is always
 /// `previous_`, and `current_` is the one after it.
+///
+/// processCodeValuePair also sees each group before dxflib acts on it, so it rejects, by
+/// throwing, the groups that dxflib would fail on: counts that overflow its arrays, a comment it
+/// cannot parse (LoadDxfPaths runs dxflib's read loop itself so that nothing leaks when a
+/// callback throws).
 class DxfReader : public DL_CreationAdapter {
  public:
   DxfReader(std::string path, double length_scale)
@@ -48,6 +78,7 @@ class DxfReader : public DL_CreationAdapter {
   void processCodeValuePair(unsigned int code, const std::string& value) override {
     ++groups_;
     const int line = 2 * groups_;  // every group is a code line and a value line
+    GuardDxflib(code, value, line);
     const std::string_view text = Trim(value);
     if (code == 0) {
       previous_ = current_;
@@ -138,9 +169,8 @@ class DxfReader : public DL_CreationAdapter {
       if (!(extrusion.norm() > 0.0)) {
         Fail(path_ + ": " + Place(open) +
              ": expected a non-zero extrusion direction (group codes 210, 220, 230)");
-      } else {
-        open.ocs_to_wcs = OcsToWcs(extrusion);
       }
+      open.ocs_to_wcs = OcsToWcs(extrusion);
     }
     open_ = std::move(open);
   }
@@ -164,7 +194,6 @@ class DxfReader : public DL_CreationAdapter {
   /// The polylines read, or throws the first problem found.
   std::vector<placement::Polyline> Result() {
     FinishPolyline();
-    if (!error_.empty()) throw InputError(error_);
     if (polylines_.empty()) {
       std::string found;
       for (const auto& [kind, count] : found_) {
@@ -201,6 +230,34 @@ class DxfReader : public DL_CreationAdapter {
     std::vector<double> bulges;
   };
 
+  /// Throws for a group that dxflib would fail on, before dxflib reads it. dxflib switches entity
+  /// kind at every group 0 or 9 whose value is exactly a kind it knows, whatever the section:
+  /// `dxflib_kind_` follows it the same way.
+  void GuardDxflib(unsigned int code, const std::string& value, int line) {
+    if (code == 999 && value == "dxflib") {
+      // dxflib reads the version after a comment "dxflib " with substr(7), which throws
+      // std::out_of_range when nothing follows.
+      throw InputError(path_ + ": line " + std::to_string(line) + ": group code 999: expected " +
+                       "a dxflib version after the comment 'dxflib' (dxflib cannot read it)");
+    }
+    if (code == 0 || code == 9) {
+      dxflib_kind_ = value;
+      dxflib_kind_line_ = line - 1;
+      return;
+    }
+    if (const char* what = DeclaredCount(dxflib_kind_, code)) {
+      // dxflib reads the count with strtol and keeps it in an int.
+      errno = 0;
+      const long count = std::strtol(value.c_str(), nullptr, 10);
+      if (errno == ERANGE || count < 0 || count > kMaxDeclaredCount) {
+        throw InputError(path_ + ": line " + std::to_string(line) + ": " + dxflib_kind_ +
+                         " starting at line " + std::to_string(dxflib_kind_line_) +
+                         ": group code " + std::to_string(code) + " (" + what + "): expected 0 to " +
+                         std::to_string(kMaxDeclaredCount) + " per entity, found " + Quote(value));
+      }
+    }
+  }
+
   static bool IsPathEntity(const std::string& kind) {
     return kind == "LINE" || kind == "LWPOLYLINE" || kind == "POLYLINE" || kind == "VERTEX";
   }
@@ -214,10 +271,7 @@ class DxfReader : public DL_CreationAdapter {
     return open.kind + " at line " + std::to_string(open.line) + " on layer " + Quote(open.layer);
   }
 
-  void Fail(const std::string& message) {
-    // Throwing through dxflib would leak its FILE*: keep the first problem, throw at the end.
-    if (error_.empty()) error_ = message;
-  }
+  [[noreturn]] static void Fail(const std::string& message) { throw InputError(message); }
 
   void FinishPolyline() {
     if (!open_) return;
@@ -229,12 +283,10 @@ class DxfReader : public DL_CreationAdapter {
       Fail(path_ + ": " + Place(open) + ": expected " + std::to_string(open.expected_vertices) +
            " vertices (group 10s), dxflib read " + std::to_string(n) +
            " (group 90 does not match the vertex count)");
-      return;
     }
     if (n < 2) {
       Fail(path_ + ": " + Place(open) + ": expected at least 2 vertices, found " +
            std::to_string(n));
-      return;
     }
     // A vertex's bulge makes the segment to the next vertex a circular arc.
     const std::size_t segments = open.polyline.closed ? n : n - 1;
@@ -245,7 +297,6 @@ class DxfReader : public DL_CreationAdapter {
         Fail(path_ + ": " + Place(open) + ": vertex " + std::to_string(i + 1) +
              ": expected straight segments, found an arc (bulge " + bulge.str() +
              "); convert arcs to line segments in the CAD tool");
-        return;
       }
     }
     DropRepeatedStart(&open.polyline);
@@ -263,7 +314,8 @@ class DxfReader : public DL_CreationAdapter {
   std::map<std::string, int> found_;  // entity kinds in ENTITIES, for the "no paths" message
   std::optional<OpenPolyline> open_;
   std::vector<placement::Polyline> polylines_;
-  std::string error_;
+  std::string dxflib_kind_;  // the entity kind dxflib is reading: the last group 0 or 9's value
+  int dxflib_kind_line_ = 0;
 };
 
 }  // namespace
@@ -279,10 +331,19 @@ std::vector<placement::Polyline> LoadDxfPaths(const std::string& path, double le
       throw InputError(path + ": expected an ASCII DXF, found a binary DXF (save as ASCII DXF)");
     }
   }
+  // DL_Dxf::in(path) would leave its FILE open when a callback throws, so the file is opened
+  // here and dxflib's read loop run as in() runs it. in() also resets the parser's state, which
+  // DL_Dxf's constructor leaves unset: in() on an empty stream does that and reads nothing.
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rt"),
+                                                             &std::fclose);
+  if (!file) {
+    throw InputError(path + ": expected an ASCII DXF file, found unreadable or non-DXF content");
+  }
   DxfReader reader(path, length_scale);
   DL_Dxf dxf;
-  if (!dxf.in(path, &reader)) {
-    throw InputError(path + ": expected an ASCII DXF file, found unreadable or non-DXF content");
+  std::istringstream nothing;
+  dxf.in(nothing, &reader);
+  while (dxf.readDxfGroups(file.get(), &reader)) {
   }
   return reader.Result();
 }

@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -414,6 +415,50 @@ TEST_F(PathsTest, DxfPolylineWithOneVertex) {
                                          "expected at least 2 vertices, found 1"}));
 }
 
+TEST_F(PathsTest, DxfCountsBeyondTheLimitAreRejectedBeforeDxflibAllocates) {
+  // dxflib would allocate 4 * 1073741825 doubles in int arithmetic (4 after the overflow) and
+  // write a billion vertices into them.
+  Groups loop = LwPolyline();
+  loop[2].second = "1073741825";
+  const std::string path = Write("huge.dxf", Dxf(EntitiesSection(loop)));
+  EXPECT_TRUE(Contains(LoadError(path), {path, "line 10", "LWPOLYLINE starting at line 5",
+                                         "group code 90 (vertex count)",
+                                         "expected 0 to 10000000 per entity",
+                                         "found '1073741825'"}));
+  // Counts of entities that are not paths too: a SPLINE's control points (3 * count doubles), a
+  // LEADER's vertices, whose 22147483647 dxflib's int keeps as 672647167; negative counts.
+  for (const auto& [kind, code, value] :
+       std::vector<std::tuple<std::string, int, std::string>>{
+           {"SPLINE", 73, "1431655766"}, {"SPLINE", 72, "10000001"},
+           {"LEADER", 76, "22147483647"}, {"POLYLINE", 71, "99999999999999999999"},
+           {"LWPOLYLINE", 90, "-1"}}) {
+    const Groups entity = {{0, kind}, {8, "layer"}, {code, value}};
+    const std::string file =
+        Write(kind + std::to_string(code) + ".dxf", Dxf(EntitiesSection(Concat({entity, Line()}))));
+    EXPECT_TRUE(Contains(LoadError(file), {file, kind + " starting at line 5",
+                                           "group code " + std::to_string(code), "'" + value + "'"}));
+  }
+  // dxflib also switches entity kind at a group 9 (a header variable's name).
+  const Groups header = {{0, "SECTION"}, {2, "HEADER"}, {9, "LWPOLYLINE"}, {90, "1073741825"},
+                         {0, "ENDSEC"}};
+  const std::string variable = Write("variable.dxf", Dxf(Concat({header, EntitiesSection(Line())})));
+  EXPECT_TRUE(Contains(LoadError(variable), {variable, "group code 90 (vertex count)"}));
+  // The limit itself is a count dxflib may allocate.
+  loop = LwPolyline();
+  loop[2].second = "4";
+  EXPECT_EQ(LoadPaths(Write("four.dxf", Dxf(EntitiesSection(loop))), 1.0).size(), 1u);
+}
+
+TEST_F(PathsTest, DxfCommentDxflibCannotParseIsAnError) {
+  // dxflib reads a version after a comment "dxflib" with substr(7): std::out_of_range.
+  const std::string path =
+      Write("comment.dxf", Dxf(Concat({{{999, "dxflib"}}, EntitiesSection(Line())})));
+  EXPECT_TRUE(Contains(LoadError(path), {path, "line 2", "group code 999"}));
+  const std::string versioned =
+      Write("versioned.dxf", Dxf(Concat({{{999, "dxflib 3.26.4.0"}}, EntitiesSection(Line())})));
+  EXPECT_EQ(LoadPaths(versioned, 1.0).size(), 1u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // OBJ (assimp)
 
@@ -569,6 +614,17 @@ TEST_F(PathsTest, ObjWithOnlyTriangles) {
   const std::string path = Write("part.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_TRUE(Contains(LoadError(path),
                        {path, "no line elements (paths need OBJ 'l' lines, a DXF or a CSV)"}));
+}
+
+TEST_F(PathsTest, ObjLinesOfZeroLengthHaveNoUsablePoint) {
+  // 'l 1 1', two vertices at one position (joined into one by assimp), and NaN vertices.
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"same_vertex.obj", "v 0 0 0\nv 1 0 0\nl 1 1\n"},
+           {"same_position.obj", "v 1 2 3\nv 1 2 3\nl 1 2\n"},
+           {"nan.obj", "v nan nan nan\nv nan nan nan\nl 1 2\n"}}) {
+    const std::string path = Write(name, text);
+    EXPECT_TRUE(Contains(LoadError(path), {path, "no usable point"}));
+  }
 }
 
 TEST_F(PathsTest, UnknownExtension) {
