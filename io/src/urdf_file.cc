@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -55,14 +55,82 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
+// How deeply XML elements may nest. TinyXML parses and frees elements recursively, so a
+// deeply nested file would overflow the stack; a URDF nests five levels.
+constexpr int kMaxXmlDepth = 1000;
+
+// Throws unless the elements of `text` nest at most kMaxXmlDepth deep: a scan of the tags
+// before TinyXML sees them (comments, CDATA, declarations and processing instructions skipped,
+// quoted attribute values honoured). It only has to bound what TinyXML will recurse into, so
+// text that is not well-formed is left for TinyXML to report.
+void CheckXmlDepth(const std::string& path, const std::string& text) {
+  int depth = 0;
+  int line = 1;
+  const std::size_t n = text.size();
+  const auto skip_past = [&](std::size_t from, const char* end) {
+    const std::size_t at = text.find(end, from);
+    const std::size_t stop = at == std::string::npos ? n : at + std::strlen(end);
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                        text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  for (std::size_t i = 0; i < n;) {
+    if (text[i] != '<') {
+      if (text[i] == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 4, "<!--") == 0) {
+      i = skip_past(i, "-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_past(i, "]]>");
+    } else if (text.compare(i, 2, "<?") == 0) {
+      i = skip_past(i, "?>");
+    } else if (text.compare(i, 2, "<!") == 0) {
+      i = skip_past(i, ">");
+    } else if (text.compare(i, 2, "</") == 0) {
+      --depth;
+      i = skip_past(i, ">");
+    } else {
+      // A start tag: its end is the first '>' outside quotes; "/>" closes it at once.
+      std::size_t j = i + 1;
+      char quote = 0;
+      for (; j < n && (quote != 0 || text[j] != '>'); ++j) {
+        if (text[j] == '\n') ++line;
+        if (quote != 0) {
+          if (text[j] == quote) quote = 0;
+        } else if (text[j] == '"' || text[j] == '\'') {
+          quote = text[j];
+        }
+      }
+      const bool empty_element = j < n && text[j - 1] == '/';
+      if (!empty_element && ++depth > kMaxXmlDepth) {
+        throw InputError(path + ": line " + std::to_string(line) + ": XML elements nested more " +
+                         "than " + std::to_string(kMaxXmlDepth) + " deep (a URDF needs five)");
+      }
+      i = j < n ? j + 1 : n;
+    }
+  }
+}
+
+std::string JointName(const TiXmlElement* joint) {
+  const char* name = joint->Attribute("name");
+  return name == nullptr ? "" : name;
+}
+
 // What the XML says that urdfdom does not report: revolute joints whose <limit> lacks lower or
 // upper (urdfdom silently makes them 0).
 struct XmlFacts {
   std::set<std::string> revolute_without_range;
 };
 
-// Checks that `text` is XML with a <robot> root and that every revolute joint has a <limit>.
+// Checks that `text` is XML with a <robot> root, that its joints link the links into a tree,
+// and that every revolute joint has a <limit>. urdfdom checks none of the tree: a link that is
+// the child of two joints is linked under both, and joints that form a loop (a joint from a link
+// to itself included) hold each other through shared pointers that are never freed; the walks
+// below the base and above the tip would not end.
 XmlFacts ScanXml(const std::string& path, const std::string& text) {
+  CheckXmlDepth(path, text);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {
@@ -78,10 +146,23 @@ XmlFacts ScanXml(const std::string& path, const std::string& text) {
                      (robot == nullptr ? std::string("none") : "<" + robot->ValueStr() + ">"));
   }
   XmlFacts facts;
+  std::map<std::string, const TiXmlElement*> parent_joint;  // child link -> its joint
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     const char* type = joint->Attribute("type");
     const char* name = joint->Attribute("name");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* child_link = child == nullptr ? nullptr : child->Attribute("link");
+    if (child_link != nullptr) {
+      const auto [first, inserted] = parent_joint.emplace(child_link, joint);
+      if (!inserted) {
+        throw InputError(path + ": link " + Quote(child_link) + " is the child of two joints, " +
+                         Quote(JointName(first->second)) + " (line " +
+                         std::to_string(first->second->Row()) + ") and " +
+                         Quote(JointName(joint)) + " (line " + std::to_string(joint->Row()) +
+                         "): the links of a URDF form a tree, each with one parent joint at most");
+      }
+    }
     if (type == nullptr || name == nullptr || std::string(type) != "revolute") continue;
     const TiXmlElement* limit = joint->FirstChildElement("limit");
     if (limit == nullptr) {
@@ -91,6 +172,29 @@ XmlFacts ScanXml(const std::string& path, const std::string& text) {
     }
     if (limit->Attribute("lower") == nullptr || limit->Attribute("upper") == nullptr) {
       facts.revolute_without_range.insert(name);
+    }
+  }
+  // Every link has one parent joint at most: following parents from any link either ends at a
+  // root or comes back to a link met on the same walk, a loop.
+  std::map<std::string, int> walk_of;  // link -> the walk that met it first
+  int walk = 0;
+  for (const auto& entry : parent_joint) {
+    ++walk;
+    for (std::string link = entry.first;;) {
+      const auto [met, inserted] = walk_of.emplace(link, walk);
+      if (!inserted) {
+        if (met->second != walk) break;  // joins a walk already made: no loop through here
+        throw InputError(path + ": the joints form a loop through link " + Quote(link) +
+                         " (joint " + Quote(JointName(parent_joint.at(link))) + ", line " +
+                         std::to_string(parent_joint.at(link)->Row()) +
+                         "): the links of a URDF form a tree");
+      }
+      const auto up = parent_joint.find(link);
+      if (up == parent_joint.end()) break;  // a root
+      const TiXmlElement* parent = up->second->FirstChildElement("parent");
+      const char* parent_link = parent == nullptr ? nullptr : parent->Attribute("link");
+      if (parent_link == nullptr) break;  // urdfdom reports the joint
+      link = parent_link;
     }
   }
   return facts;
@@ -198,25 +302,28 @@ urdf::LinkConstSharedPtr FindLink(const std::string& path, const urdf::ModelInte
   return link;
 }
 
-// The leaf below `base` reached through the most revolute and continuous joints.
+// The leaf below `base` reached through the most revolute and continuous joints. Depth-first
+// with a stack of its own: a chain may be as long as the file (the links form a tree: ScanXml).
 urdf::LinkConstSharedPtr DefaultTip(const std::string& path, const urdf::LinkConstSharedPtr& base) {
   int best = -1;
   std::vector<urdf::LinkConstSharedPtr> leaders;
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& link, int revolute) {
-        if (link->child_links.empty()) {
-          if (revolute > best) {
-            best = revolute;
-            leaders.clear();
-          }
-          if (revolute == best) leaders.push_back(link);
-          return;
-        }
-        for (const urdf::LinkSharedPtr& child : link->child_links) {
-          visit(child, revolute + (IsRevolute(*child->parent_joint) ? 1 : 0));
-        }
-      };
-  visit(base, 0);
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{base, 0}};
+  while (!stack.empty()) {
+    const auto [link, revolute] = stack.back();
+    stack.pop_back();
+    if (link->child_links.empty()) {
+      if (revolute > best) {
+        best = revolute;
+        leaders.clear();
+      }
+      if (revolute == best) leaders.push_back(link);
+      continue;
+    }
+    // Pushed in reverse so that children are visited in file order, as the leaders are listed.
+    for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child) {
+      stack.emplace_back(*child, revolute + (IsRevolute(*(*child)->parent_joint) ? 1 : 0));
+    }
+  }
   if (best <= 0) {
     throw InputError(path + ": no revolute chain: no revolute or continuous joint below link " +
                      Quote(base->name));

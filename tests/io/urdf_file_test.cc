@@ -720,6 +720,60 @@ TEST_F(UrdfFileTest, TiedLeavesNameTheCandidates) {
   EXPECT_EQ(LoadRobotModel(path, options).joints.at(0).name, "j_right");
 }
 
+TEST_F(UrdfFileTest, TheLinksMustFormATree) {
+  // l1 is the child of j1 and of j3: urdfdom links it under base and under l2, so the walk down
+  // from base for the default tip would never end.
+  const std::string two_parents =
+      Write("two_parents.urdf", Robot(Link("base") + Link("l1") + Link("l2") +
+                                      Joint("j1", "revolute", "base", "l1") +
+                                      Joint("j2", "revolute", "l1", "l2") +
+                                      Joint("j3", "revolute", "l2", "l1")));
+  EXPECT_TRUE(Contains(LoadError(two_parents),
+                       two_parents + ": link 'l1' is the child of two joints, 'j1' (line 6) and "
+                                     "'j3' (line 20)"));
+  // A loop that hangs apart from the root's tree, every link with one parent: a joint from a
+  // link to itself, and two links each the other's parent.
+  const std::string self =
+      Write("self.urdf", Robot(Link("base") + Link("l1") + Joint("j1", "revolute", "base", "l1") +
+                               Joint("weld", "fixed", "l1", "l1")));
+  EXPECT_TRUE(Contains(LoadError(self), self + ": link 'l1' is the child of two joints"));
+  const std::string loop =
+      Write("loop.urdf", Robot(Link("base") + Link("l1") + Link("a") + Link("b") +
+                               Joint("j1", "revolute", "base", "l1") +
+                               Joint("ja", "revolute", "a", "b") + Joint("jb", "revolute", "b", "a")));
+  EXPECT_TRUE(Contains(LoadError(loop), loop + ": the joints form a loop through link 'a'"));
+}
+
+TEST_F(UrdfFileTest, DeeplyNestedXmlIsRejectedBeforeTinyXmlRecurses) {
+  std::string deep = "<?xml version=\"1.0\"?>\n<robot name=\"r\">";
+  for (int k = 0; k < 100000; ++k) deep += "<a>";
+  for (int k = 0; k < 100000; ++k) deep += "</a>";
+  const std::string path = Write("deep.urdf", deep + "</robot>\n");
+  EXPECT_TRUE(Contains(LoadError(path), path + ": line 2: XML elements nested more than 1000 deep"));
+  // Comments, CDATA, quoted '>' and empty elements do not count as nesting.
+  std::string flat = "<!-- <a><a><a> -->";
+  for (int k = 0; k < 2000; ++k) flat += "<link name=\"x>" + std::to_string(k) + "\"/>";
+  const std::string shallow = Write(
+      "shallow.urdf", Robot(flat + "<![CDATA[<a><a>]]>" + Link("base") + Link("l1") +
+                            Joint("j1", "revolute", "base", "l1")));
+  EXPECT_EQ(LoadRobotModel(shallow).num_joints(), 1);
+}
+
+TEST_F(UrdfFileTest, AVeryLongChainDoesNotRecurse) {
+  // 100,000 fixed joints after one revolute joint: the default tip is found without recursion
+  // (a recursive walk overflowed the stack here).
+  constexpr int kLinks = 100000;
+  std::string body = Link("l0");
+  for (int k = 1; k <= kLinks; ++k) {
+    body += Link("l" + std::to_string(k));
+    body += Joint("j" + std::to_string(k), k == 1 ? "revolute" : "fixed",
+                  "l" + std::to_string(k - 1), "l" + std::to_string(k), "0 0 0.001");
+  }
+  const auto model = LoadRobotModel(Write("long.urdf", Robot(body)));
+  ASSERT_EQ(model.num_joints(), 1);
+  EXPECT_NEAR(model.X_NF.translation().z(), 0.001 * (kLinks - 1), 1e-9);
+}
+
 TEST_F(UrdfFileTest, YamlModelsRejectBaseAndTip) {
   ModelLoadOptions options;
   options.tip_link = "tool0";
