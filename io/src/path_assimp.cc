@@ -141,6 +141,12 @@ std::vector<placement::Polyline> LoadAssimpPaths(Assimp::Importer& importer, con
     throw InputError(path + ": no line elements (paths need OBJ 'l' lines, a DXF or a CSV); " +
                      "found only faces or points");
   }
+  if (walk.polylines.empty()) {
+    // Every segment joins a vertex to itself: an 'l 1 1', or two vertices at one position,
+    // which aiProcess_JoinIdenticalVertices makes one.
+    throw InputError(path + ": no usable point: every line element has zero length (its ends " +
+                     "are the same vertex or the same position)");
+  }
   return std::move(walk.polylines);
 }
 
