@@ -37,6 +37,8 @@ endforeach()
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 # --version prints it.
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
+# The catalogue of bad inputs, one test per record of tests/apps/bad_inputs/catalogue.txt.
+workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc)
 
 # The libraries' #include lines against their allowed dependencies (no PRIVATE dependency in a
 # public header, no library above its layer): a plain check over the source tree.

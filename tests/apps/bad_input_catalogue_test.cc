@@ -1,0 +1,241 @@
+// A data-driven catalogue of bad inputs to the `workcell` command (tests/apps/bad_inputs/
+// catalogue.txt): each record writes its files into a fresh folder, runs the command from the
+// source directory under `timeout`, and checks the exit code and that every `expect:` string is
+// in stderr. One test per record, named by its `case:`.
+//
+// Record format (lines starting with '#' outside a file body are comments):
+//   case: NAME            letters, digits and '_' (the test's name)
+//   file: NAME            a file in the case's folder (NAME may hold '/'); its content follows
+//   <<<                   between a line "<<<" and a line ">>>", verbatim; "\x1a"-style escapes
+//   ...                   are decoded in the body of a `binary:` file (use `binary:` for `file:`)
+//   >>>
+//   dir: NAME             an empty folder in the case's folder
+//   run: ARGS             `workcell ARGS`; {NAME} is replaced by the path of the case's file or
+//                         folder NAME, {dir} by the case's folder, {src} by the source directory
+//                         ({dir} and {src} are replaced in file bodies too)
+//   exit: N               the expected exit code
+//   expect: TEXT          a string stderr must contain ({NAME} replaced as in run:)
+//   timeout: S            seconds before the run is stopped (default 60; exit 124 then)
+//   known: WHY            today's behaviour is wrong (a bug): the test fails with this label
+#include <sys/wait.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace workcell {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CatalogueFile {
+  std::string name;
+  std::string content;
+  bool directory = false;
+};
+
+struct CatalogueCase {
+  std::string name;
+  int line = 0;  // of its "case:" line in the catalogue
+  std::vector<CatalogueFile> files;
+  std::string run;
+  int exit_code = -1;
+  int timeout = 60;  // seconds
+  std::vector<std::string> expects;
+  std::string known;
+  std::string parse_error;  // a malformed record: the test fails with this
+  bool bad_name = false;    // not usable as a test name
+};
+
+// GoogleTest names a failing case by this, not by a dump of its bytes.
+void PrintTo(const CatalogueCase& c, std::ostream* os) { *os << c.name; }
+
+const char* const kCatalogue = WORKCELL_SOURCE_DIR "/tests/apps/bad_inputs/catalogue.txt";
+
+std::string Decode(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 3 < text.size() && text[i + 1] == 'x') {
+      out += static_cast<char>(std::stoi(text.substr(i + 2, 2), nullptr, 16));
+      i += 3;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::vector<CatalogueCase> LoadCatalogue() {
+  std::vector<CatalogueCase> cases;
+  std::ifstream in(kCatalogue);
+  if (!in) {
+    CatalogueCase missing;
+    missing.name = "catalogue_missing";
+    missing.parse_error = std::string("cannot open ") + kCatalogue;
+    return {missing};
+  }
+  std::string line;
+  int number = 0;
+  auto fail = [&](const std::string& what) {
+    if (cases.empty()) cases.emplace_back().name = "catalogue_header";
+    if (cases.back().parse_error.empty()) {
+      cases.back().parse_error = "catalogue line " + std::to_string(number) + ": " + what;
+    }
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) {
+      fail("expected 'key: value', found '" + line + "'");
+      continue;
+    }
+    const std::string key = line.substr(0, colon);
+    std::string value = line.substr(colon + 1);
+    if (!value.empty() && value[0] == ' ') value.erase(0, 1);
+    if (key == "case") {
+      CatalogueCase c;
+      c.name = value;
+      c.line = number;
+      bool ok = !value.empty();
+      for (char ch : value) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+      for (const CatalogueCase& other : cases) ok = ok && other.name != value;
+      c.bad_name = !ok;
+      cases.push_back(c);
+      if (!ok) fail("case name '" + value + "' is empty, not [A-Za-z0-9_] or repeated");
+      continue;
+    }
+    if (cases.empty()) {
+      fail("'" + key + ":' before the first 'case:'");
+      continue;
+    }
+    CatalogueCase& c = cases.back();
+    if (key == "file" || key == "binary") {
+      std::string body;
+      if (!std::getline(in, line) || line != "<<<") {
+        ++number;
+        fail("expected '<<<' after 'file: " + value + "'");
+        continue;
+      }
+      ++number;
+      bool closed = false;
+      bool first = true;
+      while (std::getline(in, line)) {
+        ++number;
+        if (line == ">>>") {
+          closed = true;
+          break;
+        }
+        if (!first) body += '\n';
+        body += line;
+        first = false;
+      }
+      if (!first) body += '\n';
+      if (!closed) fail("file '" + value + "' has no closing '>>>'");
+      c.files.push_back({value, key == "binary" ? Decode(body) : body, false});
+    } else if (key == "dir") {
+      c.files.push_back({value, "", true});
+    } else if (key == "run") {
+      c.run = value;
+    } else if (key == "exit") {
+      c.exit_code = std::atoi(value.c_str());
+    } else if (key == "expect") {
+      c.expects.push_back(value);
+    } else if (key == "timeout") {
+      c.timeout = std::atoi(value.c_str());
+    } else if (key == "known") {
+      c.known = value;
+    } else {
+      fail("unknown key '" + key + "'");
+    }
+  }
+  for (CatalogueCase& c : cases) {
+    if (c.parse_error.empty() && (c.run.empty() && c.name != "catalogue_header")) {
+      c.parse_error = "case " + c.name + " has no 'run:'";
+    }
+  }
+  return cases;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Substitute(std::string text, const std::map<std::string, std::string>& names) {
+  for (const auto& [name, path] : names) {
+    const std::string token = "{" + name + "}";
+    for (std::size_t at = text.find(token); at != std::string::npos;
+         at = text.find(token, at + path.size())) {
+      text.replace(at, token.size(), path);
+    }
+  }
+  return text;
+}
+
+class BadInputCatalogueTest : public ::testing::TestWithParam<CatalogueCase> {};
+
+TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
+  const CatalogueCase& c = GetParam();
+  ASSERT_TRUE(c.parse_error.empty()) << c.parse_error;
+  const fs::path dir = fs::temp_directory_path() / ("workcell_catalogue_" + c.name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::map<std::string, std::string> names{{"dir", dir.string()}, {"src", WORKCELL_SOURCE_DIR}};
+  for (const CatalogueFile& f : c.files) {
+    const fs::path path = dir / f.name;
+    if (f.directory) {
+      fs::create_directories(path);
+    } else {
+      fs::create_directories(path.parent_path());
+      std::ofstream(path, std::ios::binary)
+          << Substitute(f.content, {{"dir", dir.string()}, {"src", WORKCELL_SOURCE_DIR}});
+    }
+    names[f.name] = path.string();
+  }
+  const std::string args = Substitute(c.run, names);
+  const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && timeout " +
+                              std::to_string(c.timeout) + " '" +
+                              WORKCELL_BINARY + "' " + args + " >'" + (dir / ".stdout").string() +
+                              "' 2>'" + (dir / ".stderr").string() + "' </dev/null";
+  const int status = std::system(command.c_str());
+  const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const std::string err = Slurp(dir / ".stderr");
+  const std::string where = "case " + c.name + " (catalogue.txt line " + std::to_string(c.line) +
+                            "): workcell " + args + "\nstderr: " + err;
+  if (!c.known.empty()) {
+    ADD_FAILURE() << "KNOWN BUG (" << c.name << "): " << c.known << "\n" << where
+                  << "exit code today: " << exit_code;
+  }
+  EXPECT_EQ(exit_code, c.exit_code)
+      << where << (exit_code == 124 ? "(timed out after " + std::to_string(c.timeout) + " s)" : "")
+      << (exit_code > 128 ? "(killed by a signal)" : "");
+  for (const std::string& expect : c.expects) {
+    const std::string text = Substitute(expect, names);
+    EXPECT_NE(err.find(text), std::string::npos) << "expected in stderr: " << text << "\n" << where;
+  }
+  if (c.exit_code == 2) {
+    // One line "workcell CMD: error: ..." as for every bad input.
+    EXPECT_EQ(err.find("error: "), err.rfind("error: ")) << "more than one error\n" << where;
+  }
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputCatalogueTest, ::testing::ValuesIn(LoadCatalogue()),
+                         [](const ::testing::TestParamInfo<CatalogueCase>& info) {
+                           return info.param.bad_name
+                                      ? "malformed_" + std::to_string(info.index)
+                                      : info.param.name;
+                         });
+
+}  // namespace
+}  // namespace workcell
