@@ -342,6 +342,23 @@ CLI::Option* AddChoice(CLI::App* command, const std::string& names,
       });
 }
 
+namespace {
+
+// Extra words after a command's arguments: too many positionals, or one where none is taken.
+[[noreturn]] void ReportExtras(const CLI::App& command, const std::vector<std::string>& extras) {
+  const std::string see = " (see " + CommandName(command) + " --help)";
+  const std::vector<const CLI::Option*> positionals = Positionals(command);
+  if (positionals.empty()) throw InputError("unexpected argument " + Quoted(extras.front()) + see);
+  std::vector<std::string> found = positionals.front()->results();
+  found.insert(found.end(), extras.begin(), extras.end());
+  std::string list;
+  for (const std::string& arg : found) list += (list.empty() ? "" : ", ") + Quoted(arg);
+  throw InputError("expected one " + positionals.front()->get_name(true) + " file, found " +
+                   std::to_string(found.size()) + " arguments (" + list + ")" + see);
+}
+
+}  // namespace
+
 void CheckArguments(const CLI::App& command) {
   const std::string see = " (see " + CommandName(command) + " --help)";
   std::vector<std::string> extras;
@@ -352,19 +369,16 @@ void CheckArguments(const CLI::App& command) {
   }
   if (extras.empty()) return;
   if (const auto subcommands = Subcommands(command); !subcommands.empty()) {
+    // CLI11 hands the words after `--` to the top level: they belong to the chosen command.
+    for (const CLI::App* sub : subcommands) {
+      if (sub->parsed()) ReportExtras(*sub, extras);
+    }
     std::vector<std::string> names;
     for (const CLI::App* sub : subcommands) names.push_back(sub->get_name());
     throw InputError("unknown command " + Quoted(extras.front()) + " (expected " +
                      JoinWithOr(names) + ")");
   }
-  const std::vector<const CLI::Option*> positionals = Positionals(command);
-  if (positionals.empty()) throw InputError("unexpected argument " + Quoted(extras.front()) + see);
-  std::vector<std::string> found = positionals.front()->results();
-  found.insert(found.end(), extras.begin(), extras.end());
-  std::string list;
-  for (const std::string& arg : found) list += (list.empty() ? "" : ", ") + Quoted(arg);
-  throw InputError("expected one " + positionals.front()->get_name(true) + " file, found " +
-                   std::to_string(found.size()) + " arguments (" + list + ")" + see);
+  ReportExtras(command, extras);
 }
 
 std::string ParseErrorMessage(const CLI::App& command, const CLI::ParseError& error) {

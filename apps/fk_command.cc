@@ -51,6 +51,13 @@ int RunFk(const FkArgs& a) {
   robot::JointVector q(model.num_joints());
   for (int i = 0; i < model.num_joints(); ++i) {
     q[i] = scale * values[i];
+    // Beyond the 10 turns a model's limits may span, sin and cos say nothing: bad input.
+    if (!(std::abs(q[i]) <= 20 * std::numbers::pi)) {
+      throw InputError("--joints: expected values within 10 turns (" +
+                       FormatNumber(20 * std::numbers::pi / scale) + (a.deg ? " deg" : " rad") +
+                       "), found " + FormatNumber(values[i]) + " for joint " +
+                       std::to_string(i + 1));
+    }
     const robot::RevoluteJoint& joint = model.joints[i];
     if (q[i] < joint.q_min - 1e-12 || q[i] > joint.q_max + 1e-12) {
       std::cerr << "workcell fk: warning: joint " << i + 1 << " (" << joint.name << ") at "

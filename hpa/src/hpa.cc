@@ -147,6 +147,11 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
     throw InputError(model.source + ": joints: the chain's reach is " + FormatNumber(reach) +
                      " m; expected a robot within " + FormatNumber(kMaxReach) + " m");
   }
+  if (options.cell > 0.5 * reach) {
+    throw InputError("cell: expected a cell smaller than half the robot's reach of " +
+                     FormatNumber(reach) + " m (" + model.source + "), found " +
+                     FormatNumber(options.cell) + " m");
+  }
   const double grid_reach = reach * (1.0 + 1e-9) + options.cell;
   // One grid per worker and the merged one: bound their memory before any is allocated.
   PerformanceGrid::CheckSize(options.cell, grid_reach);

@@ -317,6 +317,16 @@ class SceneReader {
         in_.Fail(file, key + ".file", e.what());
       }
       for (placement::Polyline& polyline : loaded) {
+        for (std::size_t i = 0; i < polyline.points_P.size(); ++i) {
+          const Eigen::Vector3d& p = polyline.points_P[i];
+          if (p.cwiseAbs().maxCoeff() > kMaxExtent) {
+            in_.Fail(file, key + ".file",
+                     resolved + ": point " + std::to_string(i + 1) + " of " + polyline.name +
+                         " lies " + FormatNumber(p.cwiseAbs().maxCoeff()) +
+                         " m out: expected path points within " + FormatNumber(kMaxExtent) +
+                         " m of the part frame");
+          }
+        }
         // Named as the scene file writes the path, not by the absolute path it resolved to.
         if (polyline.name.rfind(resolved, 0) == 0) {
           polyline.name = written + polyline.name.substr(resolved.size());

@@ -15,7 +15,7 @@ std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacin
   const std::size_t n = p.size();
   if (n < 2) return p;
   // Guards the allocation below against a spacing far too small for the path.
-  constexpr double kMaxPointsPerSegment = 1e8;
+  constexpr double kMaxPointsPerSegment = 1e7;
   const std::size_t segments = polyline.closed ? n : n - 1;
   std::vector<Eigen::Vector3d> out;
   for (std::size_t i = 0; i < segments; ++i) {
@@ -24,7 +24,7 @@ std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacin
     const double pieces = std::ceil((b - a).norm() / max_spacing);
     if (!std::isfinite(pieces) || pieces > kMaxPointsPerSegment) {
       throw InputError(polyline.name + ": segment " + std::to_string(i + 1) + " is " +
-                       FormatNumber((b - a).norm()) + " m long: more than 1e8 points at a spacing of " +
+                       FormatNumber((b - a).norm()) + " m long: more than 10000000 points at a spacing of " +
                        FormatNumber(max_spacing) + " m");
     }
     const auto k = static_cast<std::size_t>(std::max(pieces, 1.0));

@@ -752,7 +752,7 @@ TEST_F(UrdfFileTest, DeeplyNestedXmlIsRejectedBeforeTinyXmlRecurses) {
   EXPECT_TRUE(Contains(LoadError(path), path + ": line 2: XML elements nested more than 1000 deep"));
   // Comments, CDATA, quoted '>' and empty elements do not count as nesting.
   std::string flat = "<!-- <a><a><a> -->";
-  for (int k = 0; k < 2000; ++k) flat += "<link name=\"x>" + std::to_string(k) + "\"/>";
+  for (int k = 0; k < 2000; ++k) flat += "<gazebo reference=\"x>" + std::to_string(k) + "\"/>";
   const std::string shallow = Write(
       "shallow.urdf", Robot(flat + "<![CDATA[<a><a>]]>" + Link("base") + Link("l1") +
                             Joint("j1", "revolute", "base", "l1")));

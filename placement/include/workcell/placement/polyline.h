@@ -21,7 +21,7 @@ struct Polyline {
 /// subdivided so that consecutive points are at most `max_spacing` apart (m); the vertices are
 /// always among the points, in order, each once.
 /// @throws InputError naming the path and the segment when a segment would need more than
-///         1e8 points; std::logic_error unless max_spacing is finite and > 0.
+///         10,000,000 points; std::logic_error unless max_spacing is finite and > 0.
 std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacing);
 
 }  // namespace workcell::placement
