@@ -14,5 +14,6 @@ function(workcell_add_test name source)
     WORKCELL_BINARY="$<TARGET_FILE:workcell>")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
+    LABELS gtest
     ENVIRONMENT "GTEST_OUTPUT=xml:${CMAKE_BINARY_DIR}/test-results/")
 endfunction()

@@ -42,8 +42,9 @@ ctest --test-dir build --output-on-failure -j"$(nproc)" || ctest_rc=$?
 echo "test.sh: time ctest $((SECONDS - t0)) s"
 times+=("ctest $((SECONDS - t0)) s")
 
-# Every test program must have written its XML, or its skips could not be counted.
-mapfile -t programs < <(ctest --test-dir build -N | sed -n 's/^ *Test *#[0-9]*: *//p')
+# Every GoogleTest program (ctest label gtest) must have written its XML, or its skips could not
+# be counted; the plain ctest checks (include_rules, install_consumer) write none.
+mapfile -t programs < <(ctest --test-dir build -N -L gtest | sed -n 's/^ *Test *#[0-9]*: *//p')
 missing=()
 for p in "${programs[@]}"; do
   [ -s "$results/$p.xml" ] || missing+=("$p")
