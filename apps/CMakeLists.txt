@@ -2,6 +2,7 @@
 # in an internal library apart from main.cc.
 add_library(workcell_commands STATIC
   cell.cc
+  cell_options.cc
   check_command.cc
   command_line.cc
   fk_command.cc

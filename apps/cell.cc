@@ -1,12 +1,19 @@
 #include "cell.h"
 
+#include <cmath>
+
+#include "command_line.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 
 namespace workcell::cli {
 namespace {
+
+// The scene file's bound on lengths (io/scene_file.cc): within a kilometre.
+constexpr double kMaxExtent = 1000.0;
 
 // The scene's HPA profile set: read from its hpa.file, or computed with its settings. Computing
 // takes about 0.1 s for 2,000,000 samples, so nothing is cached.
@@ -24,13 +31,106 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
   return placement::ProfileSetFromResult(result, scene.hpa.threshold);
 }
 
+// Command-line overrides put into the scene, checked as the scene file's keys are; the settings
+// used, with where they came from.
+io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
+                               placement::Scene* scene) {
+  placement::SceneHpa& hpa = scene->hpa;
+  const bool saved = !hpa.file.empty();
+  auto not_applicable = [&](const char* flag) {
+    throw InputError(std::string(flag) + ": applies to an HPA computed from the scene's hpa: " +
+                     "settings, but " + scene->path + " reads its HPA from hpa.file " + hpa.file +
+                     " (drop " + flag + ", or hpa.file from the scene)");
+  };
+  if (saved && o.samples) not_applicable("--samples");
+  if (saved && o.cell) not_applicable("--cell");
+  if (saved && o.hpa_seed) not_applicable(o.hpa_seed_flag.c_str());
+  auto length = [](const char* flag, double v) {
+    if (!(std::abs(v) <= kMaxExtent)) {
+      throw InputError(std::string(flag) + ": expected a length within " +
+                       FormatNumber(kMaxExtent) + " m, found " + FormatNumber(v) + " m");
+    }
+    return v;
+  };
+
+  if (o.threshold) hpa.threshold = *o.threshold;
+  if (o.samples) hpa.options.samples = *o.samples;
+  if (o.cell) hpa.options.cell = length("--cell", *o.cell);
+  if (o.hpa_seed) hpa.options.seed = static_cast<std::uint64_t>(*o.hpa_seed);
+  placement::PlacementSettings& p = scene->placement;
+  if (o.margin) p.margin = length("--margin", *o.margin);
+  if (o.clearance) {
+    p.clearance = length("--clearance", *o.clearance);
+    if (p.clearance < 0.0) {
+      throw InputError("--clearance: expected a length >= 0, found " + FormatNumber(p.clearance) +
+                       " m");
+    }
+  }
+  if (o.place_seed) p.seed = static_cast<std::uint64_t>(*o.place_seed);
+  if (!saved) {
+    hpa.options.thresholds = {hpa.threshold};
+    std::string error;
+    // The scene's own values passed this check when it was read: a failure is an override's.
+    if (!hpa.options.IsValid(&error)) {
+      throw InputError(WithFlagName(error, {"threshold", "samples", "cell"}));
+    }
+  }
+
+  io::RunSettings settings;
+  auto add = [&](std::string key, auto value, bool given, const char* flag, bool is_length) {
+    io::RunSetting s;
+    s.key = std::move(key);
+    s.value = value;
+    s.is_length = is_length;
+    s.from_command_line = given;
+    s.flag = flag;
+    settings.push_back(std::move(s));
+  };
+  if (saved) add("hpa.file", hpa.file, false, "", false);
+  add("hpa.threshold", hpa.threshold, o.threshold.has_value(), "--threshold", false);
+  if (!saved) {
+    add("hpa.samples", hpa.options.samples, o.samples.has_value(), "--samples", false);
+    add("hpa.cell", hpa.options.cell, o.cell.has_value(), "--cell", true);
+    add("hpa.seed", static_cast<std::int64_t>(hpa.options.seed), o.hpa_seed.has_value(),
+        o.hpa_seed_flag.c_str(), false);
+  }
+  if (with_placement) {
+    add("placement.margin", p.margin, o.margin.has_value(), "--margin", true);
+    add("placement.clearance", p.clearance, o.clearance.has_value(), "--clearance", true);
+    add("placement.seed", static_cast<std::int64_t>(p.seed), o.place_seed.has_value(), "--seed",
+        false);
+  }
+  return settings;
+}
+
 }  // namespace
 
-Cell LoadCell(const std::string& scene_path, const hpa::ProgressCallback& progress) {
+Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
+              ProgressBar* sampling) {
   placement::Scene scene = io::LoadScene(scene_path);
-  placement::HpaProfileSet profiles = SceneProfiles(scene, progress);
+  io::RunSettings settings = ApplyOverrides(overrides, with_placement, &scene);
+  placement::HpaProfileSet profiles = [&] {
+    try {
+      return SceneProfiles(scene, sampling == nullptr
+                                      ? hpa::ProgressCallback()
+                                      : SamplingProgress(sampling, scene.hpa.options.samples));
+    } catch (const InputError& e) {
+      // hpa::ComputeHpa names its option ("cell: expected a cell smaller than half the robot's
+      // reach ..."): the flag when the value came from the command line, else the scene key.
+      const std::string what = e.what();
+      // The saved HPA holds no profile of the threshold asked for.
+      if (!scene.hpa.file.empty() && overrides.threshold) throw InputError("--threshold: " + what);
+      for (const io::RunSetting& s : settings) {
+        const std::string name = s.key.substr(s.key.find('.') + 1);
+        if (what.rfind(name + ": ", 0) != 0) continue;
+        throw InputError(s.from_command_line ? s.flag + what.substr(name.size())
+                                             : scene.path + ": hpa." + what);
+      }
+      throw;
+    }
+  }();
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);
-  return Cell{std::move(scene), std::move(profiles), std::move(region)};
+  return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings)};
 }
 
 }  // namespace workcell::cli

@@ -1,23 +1,53 @@
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
+#include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
+#include "workcell/io/run_settings.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
 
 namespace workcell::cli {
 
-/// What `check` and `place` start from: the scene, its HPA profile set and the revolved region.
-struct Cell {
-  placement::Scene scene;
-  placement::HpaProfileSet profiles;
-  placement::HpaRegion region;  ///< in the HPA frame H of the scene's robot
+/// The largest seed a scene file takes (a YAML number holds whole numbers exactly up to 2^53),
+/// and so the largest of the flags that stand for hpa.seed.
+constexpr std::int64_t kMaxSceneSeed = 9'000'000'000'000'000;
+
+/// Values given on the command line of `check` or `place` in place of the scene's; std::nullopt
+/// keeps the scene's. SI units, whatever the scene's `units:` say. Each is checked as the scene's
+/// key is (same bounds), with messages naming the flag.
+struct CellOverrides {
+  std::optional<double> threshold;         ///< --threshold: hpa.threshold
+  std::optional<std::int64_t> samples;     ///< --samples: hpa.samples (a computed HPA only)
+  std::optional<double> cell;              ///< --cell: hpa.cell, m (a computed HPA only)
+  std::optional<std::int64_t> hpa_seed;    ///< hpa.seed (a computed HPA only)
+  std::string hpa_seed_flag = "--hpa-seed";  ///< its flag: check's --seed, place's --hpa-seed
+  std::optional<double> margin;            ///< --margin: placement.margin, m
+  std::optional<double> clearance;         ///< --clearance: placement.clearance, m
+  std::optional<std::int64_t> place_seed;  ///< place --seed: placement.seed
 };
 
-/// Loads the scene, reads its hpa.file (matched to the scene's robot) or computes its HPA
-/// (`progress` reports the sampling), and builds the region. @throws InputError.
-Cell LoadCell(const std::string& scene_path, const hpa::ProgressCallback& progress);
+/// What `check` and `place` start from: the scene, its HPA profile set and the revolved region.
+struct Cell {
+  placement::Scene scene;  ///< with the overrides applied
+  placement::HpaProfileSet profiles;
+  placement::HpaRegion region;  ///< in the HPA frame H of the scene's robot
+  /// The HPA settings used (hpa.file and hpa.threshold for a saved HPA; threshold, samples,
+  /// cell, seed for a computed one) and, when `with_placement`, placement.margin, clearance and
+  /// seed, each with where it came from.
+  io::RunSettings settings;
+};
+
+/// Loads the scene, applies `overrides`, reads its hpa.file (matched to the scene's robot) or
+/// computes its HPA (`sampling`, when not null, shows the sampling: one bar a pass of the
+/// samples used), and builds the region.
+/// @throws InputError for a bad scene or override, or an override that does not apply (--samples,
+///         --cell, the HPA seed with hpa.file), naming the flag.
+Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides,
+              bool with_placement, ProgressBar* sampling);
 
 }  // namespace workcell::cli

@@ -1,8 +1,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cell.h"
+#include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
 #include "progress_bar.h"
@@ -18,18 +20,21 @@ namespace {
 struct CheckArgs {
   std::string scene;
   std::string out;
+  CellOverrides overrides;
+  bool json = false;
   bool quiet = false;
   bool verbose = false;
 };
 
 int RunCheck(const CheckArgs& a) {
   VerboseLog log("workcell check", a.verbose);
+  const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
-  io::OutputSet outputs(OutputFolder(a.out, a.scene, "check"));
-  log.Settings("scene " + a.scene + ", out " + outputs.dir().string());
-  ProgressBar bar("HPA sampling", !a.quiet);
-  const Cell cell =
-      LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  std::optional<io::OutputSet> outputs;
+  if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "check"));
+  log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
+  ProgressBar bar("HPA sampling", "samples", !a.quiet);
+  const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
   log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;
   placement::CheckResult result =
@@ -38,14 +43,22 @@ int RunCheck(const CheckArgs& a) {
   result.scene = a.scene;
   log.Step("check paths");
 
-  outputs.Write("check.json", io::CheckJson(result));
-  outputs.Write("check.svg", io::CheckSvg(result, cell.region));
-  outputs.Commit();
-  log.Step("write outputs");
-  const std::filesystem::path out = outputs.dir();
-  std::cout << io::CheckSummary(result);
-  std::cout << "wrote " << (out / "check.json").string() << " and "
-            << (out / "check.svg").string() << "\n";
+  const std::string json = io::CheckJson(result, cell.settings);
+  if (outputs) {
+    outputs->Write("check.json", json);
+    outputs->Write("check.svg", io::CheckSvg(result, cell.region));
+    outputs->Commit();
+    log.Step("write outputs");
+  }
+  // With the JSON on stdout, people's text goes to stderr: stdout stays one JSON document.
+  std::ostream& text = a.json || to_stdout ? std::cerr : std::cout;
+  if (a.json || to_stdout) std::cout << json << std::flush;
+  text << io::CheckSummary(result);
+  if (outputs) {
+    const std::filesystem::path out = outputs->dir();
+    text << "wrote " << (out / "check.json").string() << " and " << (out / "check.svg").string()
+         << "\n";
+  }
   return result.inside ? 0 : 1;
 }
 
@@ -53,15 +66,24 @@ int RunCheck(const CheckArgs& a) {
 
 Command AddCheckCommand(CLI::App* workcell) {
   auto a = std::make_shared<CheckArgs>();
+  a->overrides.hpa_seed_flag = "--seed";
   CLI::App* app = AddCommand(
       workcell, "check", "do the scene's workpiece paths lie in the revolved HPA region?",
       "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
       "lies in the robot's HPA region (the profile revolved about joint 1 within its limits).\n"
       "Paths are densified to at most half an HPA cell between points. Writes check.json and\n"
-      "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.");
+      "check.svg, prints a table per path. --threshold, --samples, --cell and --seed stand for\n"
+      "the scene's hpa: keys (lengths in m; --samples, --cell and --seed need a computed HPA,\n"
+      "not hpa.file); check.json's \"settings\" says which values were used and where they came\n"
+      "from. --out - writes check.json to stdout and no folder; --json writes it to stdout as\n"
+      "well as the folder; the table then goes to stderr.\n"
+      "Exit 0: all inside; 1: some outside; 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
+  AddCellOptions(app, &a->overrides, /*placement=*/false);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output folder (default: SCENE_FOLDER_check): check.json, check.svg");
+          "output folder (default: SCENE_FOLDER_check): check.json, check.svg; - for check.json "
+          "on stdout and no folder");
+  AddFlag(app, "--json", &a->json, "also write check.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   return {app, [a] { return RunCheck(*a); }};

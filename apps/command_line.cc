@@ -278,6 +278,32 @@ CLI::Option* AddPositiveNumber(CLI::App* command, const std::string& names, doub
       });
 }
 
+namespace {
+
+CLI::Option* AddNumberInto(CLI::App* command, const std::string& names,
+                           std::function<void(double)> store, const std::string& metavar,
+                           const std::string& help) {
+  return command
+      ->add_option_function<std::string>(
+          names, [store](const std::string& text) { store(*ParseNumber(text)); }, help)
+      ->type_name(metavar)
+      ->check([](const std::string& text) {
+        return ParseNumber(text) ? std::string() : "expected a number, found " + Quoted(text);
+      });
+}
+
+}  // namespace
+
+CLI::Option* AddNumber(CLI::App* command, const std::string& names, double* value,
+                       const std::string& metavar, const std::string& help) {
+  return AddNumberInto(command, names, [value](double v) { *value = v; }, metavar, help);
+}
+
+CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optional<double>* value,
+                       const std::string& metavar, const std::string& help) {
+  return AddNumberInto(command, names, [value](double v) { *value = v; }, metavar, help);
+}
+
 CLI::Option* AddNumberList(CLI::App* command, const std::string& names,
                            std::vector<double>* values, const std::string& metavar,
                            const std::string& help) {

@@ -24,6 +24,9 @@ std::string VersionText();
 std::string OutputFolder(const std::string& out, const std::string& input,
                          const std::string& command);
 
+/// `--out -`: the command writes its main JSON to stdout and no output folder.
+inline bool OutToStdout(const std::string& out) { return out == "-"; }
+
 /// "workcell" for the top level, "workcell hpa" for a subcommand.
 std::string CommandName(const CLI::App& command);
 
@@ -53,6 +56,14 @@ CLI::Option* AddText(CLI::App* command, const std::string& names, std::string* v
 /// A decimal number (std::from_chars: no locale, no leading '+'), finite and > 0.
 CLI::Option* AddPositiveNumber(CLI::App* command, const std::string& names, double* value,
                                const std::string& metavar, const std::string& help);
+
+/// A decimal number (std::from_chars: no locale, no leading '+'), finite, of either sign.
+CLI::Option* AddNumber(CLI::App* command, const std::string& names, double* value,
+                       const std::string& metavar, const std::string& help);
+
+/// AddNumber into an optional: std::nullopt until the option is given.
+CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optional<double>* value,
+                       const std::string& metavar, const std::string& help);
 
 /// Comma-separated decimal numbers, each finite.
 CLI::Option* AddNumberList(CLI::App* command, const std::string& names,

@@ -60,9 +60,11 @@ int RunFk(const FkArgs& a) {
     }
     const robot::RevoluteJoint& joint = model.joints[i];
     if (q[i] < joint.q_min - 1e-12 || q[i] > joint.q_max + 1e-12) {
+      const char* unit = a.deg ? " deg" : " rad";
       std::cerr << "workcell fk: warning: joint " << i + 1 << " (" << joint.name << ") at "
-                << values[i] << (a.deg ? " deg" : " rad") << " is outside its limits ["
-                << joint.q_min / scale << ", " << joint.q_max / scale << "]\n";
+                << FormatNumber(values[i]) << unit << " is outside its limits ["
+                << FormatFixed(joint.q_min / scale, 6) << ", " << FormatFixed(joint.q_max / scale, 6)
+                << "]" << unit << "\n";
     }
   }
   robot::KinematicsData data;
@@ -72,7 +74,7 @@ int RunFk(const FkArgs& a) {
   const robot::Indices indices = robot::ComputeIndices(J);
   log.Step("kinematics");
 
-  std::cout << io::FkJson(model.name, data.X_BT, J, indices);
+  std::cout << io::FkJson(model.name, q, a.deg, data.X_BT, J, indices);
   return 0;
 }
 
@@ -82,9 +84,10 @@ Command AddFkCommand(CLI::App* workcell) {
   auto a = std::make_shared<FkArgs>();
   CLI::App* app = AddCommand(
       workcell, "fk", "forward kinematics, Jacobian and performance indices at one joint vector",
-      "Prints, as JSON on stdout, the pose X_BT of the tool reference point in the base frame\n"
-      "(xyz in m, rpy in deg), the 6x6 geometric Jacobian at that point (rows vx vy vz wx wy wz,\n"
-      "SI units) and the performance indices. MODEL is a robot model file (models/*.yaml)\n"
+      "Prints, as JSON on stdout, the joint values, the pose X_BT of the tool reference point in\n"
+      "the base frame (xyz in m; joints and rpy in rad, or in deg with --deg, as \"units\" says),\n"
+      "the 6x6 geometric Jacobian at that point (rows vx vy vz wx wy wz, SI: per rad) and the\n"
+      "performance indices. MODEL is a robot model file (models/*.yaml)\n"
       "or a URDF (.urdf): B is then the base link's frame and T the tip link's frame, the joints\n"
       "the URDF's revolute joints from base to tip, in their own senses. A joint outside its\n"
       "limits is a warning on stderr. Exit 0: done; 2: bad input.");
@@ -92,7 +95,7 @@ Command AddFkCommand(CLI::App* workcell) {
   AddNumberList(app, "--joints", &a->joints, "q1,...,q6",
                 "joint values, comma-separated (radians, or degrees with --deg)")
       ->required();
-  AddFlag(app, "--deg", &a->deg, "read --joints in degrees");
+  AddFlag(app, "--deg", &a->deg, "angles in degrees: --joints read and joints, rpy written");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   AddModelOptions(app, &a->model_options);
   return {app, [a] { return RunFk(*a); }};

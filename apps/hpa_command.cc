@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "command_line.h"
 #include "commands.h"
@@ -11,6 +12,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa.h"
+#include "workcell/io/hpa_json.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 
@@ -29,6 +31,7 @@ struct HpaArgs {
   io::ModelLoadOptions model_options;
   hpa::HpaOptions options;
   std::string out;
+  bool json = false;
   bool quiet = false;
   bool verbose = false;
 };
@@ -46,7 +49,8 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
          " m, lists " + std::to_string(o.lists) + ", seed " + std::to_string(o.seed) + ", index " +
          std::string(robot::ToString(o.index)) + ", fit " + std::string(hpa::ToString(o.fit)) +
          ", kernel " + std::string(ToString(o.kernel)) + ", threads " +
-         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " + OutputFolder(a.out, a.model, "hpa");
+         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " +
+         (OutToStdout(a.out) ? std::string("stdout") : OutputFolder(a.out, a.model, "hpa"));
 }
 
 int RunHpa(const HpaArgs& a) {
@@ -54,19 +58,19 @@ int RunHpa(const HpaArgs& a) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
   VerboseLog log("workcell hpa", a.verbose);
+  const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
-  io::OutputSet outputs(OutputFolder(a.out, a.model, "hpa"));
-  const std::string out = outputs.dir().string();
+  std::optional<io::OutputSet> outputs;
+  if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.model, "hpa"));
   const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
   log.Settings(Settings(a, model));
   log.Step("load model");
 
-  ProgressBar bar("sampling", !a.quiet);
+  ProgressBar bar("sampling", "samples", !a.quiet);
   const auto start = std::chrono::steady_clock::now();
   const hpa::HpaResult result = [&] {
     try {
-      return hpa::ComputeHpa(model, options,
-                             [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+      return hpa::ComputeHpa(model, options, SamplingProgress(&bar, options.samples));
     } catch (const InputError& e) {
       throw InputError(WithFlagName(e.what(), kFlagKeys));
     }
@@ -74,18 +78,26 @@ int RunHpa(const HpaArgs& a) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.Step("sampling and profiles");
-  io::WriteHpaOutputs(result, &outputs);
-  outputs.Commit();
-  log.Step("write outputs");
+  if (outputs) {
+    io::WriteHpaOutputs(result, &*outputs);
+    outputs->Commit();
+    log.Step("write outputs");
+  }
+  // With hpa.json on stdout, the table goes to stderr: stdout stays one JSON document.
+  std::FILE* text = a.json || to_stdout ? stderr : stdout;
+  if (a.json || to_stdout) {
+    std::fputs(io::HpaJson(result).c_str(), stdout);
+    std::fflush(stdout);
+  }
 
   std::fprintf(stderr, "%s: %lld samples in %.3f s on %d threads (%s kernel), index_max %s\n",
                model.name.c_str(), static_cast<long long>(options.samples), seconds,
                result.options.threads, std::string(ToString(result.options.kernel)).c_str(),
                FormatShortest(result.index_max).c_str());
-  std::printf("%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area_m2", "loops",
-              "status");
+  std::fprintf(text, "%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]",
+               "loops", "status");
   for (const hpa::HpaProfile& p : result.profiles) {
-    std::printf("%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
+    std::fprintf(text, "%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
                 FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(),
                 p.empty() ? "empty" : "ok");
     if (p.empty()) {
@@ -100,8 +112,11 @@ int RunHpa(const HpaArgs& a) {
                    FormatShortest(p.threshold).c_str(), p.loops.size());
     }
   }
-  std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", out.c_str(),
-              out.c_str(), result.profiles.size());
+  if (outputs) {
+    const std::string out = outputs->dir().string();
+    std::fprintf(text, "wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n",
+                 out.c_str(), out.c_str(), result.profiles.size());
+  }
   return 0;
 }
 
@@ -119,7 +134,9 @@ Command AddHpaCommand(CLI::App* workcell) {
       "(models/*.yaml, a DH table) or a URDF (.urdf: the chain from --base to --tip). (r, z)\n"
       "are cylindrical coordinates about joint 1's axis; when that axis is not the base\n"
       "frame's +z (a URDF's joint 1 turning about -z, say), hpa.json gives the frame used as\n"
-      "X_BH. Exit 0: done (an empty profile too); 2: bad input.");
+      "X_BH. --out - writes hpa.json to stdout and no folder; --json writes it to stdout as\n"
+      "well as the folder; the table then goes to stderr.\n"
+      "Exit 0: done (an empty profile too); 2: bad input.");
   AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
   AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",
                 "thresholds h of Eq. 6 (default 0.5); fractions of index_max");
@@ -153,7 +170,9 @@ Command AddHpaCommand(CLI::App* workcell) {
                  "worker threads <= " + std::to_string(kMaxThreads) +
                      " (default 0: one per core); the result is the same");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output folder (default: named after the input, e.g. motoman_mh12_hpa): hpa.json, hpa.svg, boundary_h<h>.csv");
+          "output folder (default: named after the input, e.g. motoman_mh12_hpa): hpa.json, "
+          "hpa.svg, boundary_h<h>.csv; - for hpa.json on stdout and no folder");
+  AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   AddModelOptions(app, &a->model_options);

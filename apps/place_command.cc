@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cell.h"
+#include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
 #include "progress_bar.h"
@@ -23,41 +24,59 @@ namespace {
 struct PlaceArgs {
   std::string scene;
   std::string out;
-  std::optional<std::uint64_t> seed;  ///< std::nullopt: the scene's placement.seed
+  CellOverrides overrides;  ///< place_seed: --seed, the search's (std::nullopt: placement.seed)
+  bool json = false;
   bool quiet = false;
   bool verbose = false;
 };
 
 int RunPlace(const PlaceArgs& a) {
   VerboseLog log("workcell place", a.verbose);
+  const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
-  io::OutputSet outputs(OutputFolder(a.out, a.scene, "place"));
-  ProgressBar sampling("HPA sampling", !a.quiet);
-  const Cell cell =
-      LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { sampling(done, total); });
+  std::optional<io::OutputSet> outputs;
+  if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "place"));
+  ProgressBar sampling("HPA sampling", "samples", !a.quiet);
+  const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/true, &sampling);
   const placement::Scene& scene = cell.scene;
   const placement::HpaRegion& region = cell.region;
   placement::PlacementOptions options;
-  options.seed = a.seed.value_or(scene.placement.seed);
+  options.seed = scene.placement.seed;
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(options.seed) + (a.seed ? "" : " (the scene's)") + ", out " + outputs.dir().string());
+               std::to_string(options.seed) + (a.overrides.place_seed ? "" : " (the scene's)") +
+               ", out " + (outputs ? outputs->dir().string() : "stdout"));
   log.Step("load scene and HPA");
-  ProgressBar searching("placement search", !a.quiet);
+  ProgressBar searching("placement search", "evaluations", !a.quiet);
+  int budget = 0;
   const placement::PlacementResult result = placement::OptimizePlacement(
-      scene, region, cell.profiles, options, [&](int done, int budget) { searching(done, budget); });
+      scene, region, cell.profiles, options, [&](int done, int total) {
+        budget = total;
+        // The search's last report is its budget, whatever it used: Finish shows the count.
+        if (done < total) searching(done, total);
+      });
+  searching.Finish(result.evaluations, budget);
   log.Step("placement search");
 
-  const std::filesystem::path out = outputs.dir();
-  outputs.Write("placement.json", io::PlacementJson(result, a.scene));
-  outputs.Write("scene.placed.yaml", io::PlacedSceneYaml(scene, result, out.string()));
-  outputs.Write("place.svg", io::PlaceSvg(scene, result, region));
-  io::ExportPlacedCell(scene, result, region, outputs.Path("cell.glb").string());
-  outputs.Commit();
-  log.Step("write outputs");
-  std::cout << result.BriefReport() << "\n";
-  std::cout << "wrote " << (out / "placement.json").string() << ", scene.placed.yaml, place.svg "
-            << "and cell.glb\n";
+  const std::string json = io::PlacementJson(result, a.scene, cell.settings);
+  if (outputs) {
+    const std::filesystem::path out = outputs->dir();
+    outputs->Write("placement.json", json);
+    outputs->Write("scene.placed.yaml",
+                   io::PlacedSceneYaml(scene, result, out.string(), cell.settings));
+    outputs->Write("place.svg", io::PlaceSvg(scene, result, region));
+    io::ExportPlacedCell(scene, result, region, outputs->Path("cell.glb").string());
+    outputs->Commit();
+    log.Step("write outputs");
+  }
+  // With the JSON on stdout, people's text goes to stderr: stdout stays one JSON document.
+  std::ostream& text = a.json || to_stdout ? std::cerr : std::cout;
+  if (a.json || to_stdout) std::cout << json << std::flush;
+  text << io::PlacementSummary(result) << "\n";
+  if (outputs) {
+    text << "wrote " << (outputs->dir() / "placement.json").string()
+         << ", scene.placed.yaml, place.svg and cell.glb\n";
+  }
   return result.feasible() ? 0 : 1;
 }
 
@@ -65,6 +84,7 @@ int RunPlace(const PlaceArgs& a) {
 
 Command AddPlaceCommand(CLI::App* workcell) {
   auto a = std::make_shared<PlaceArgs>();
+  a->overrides.hpa_seed_flag = "--hpa-seed";
   CLI::App* app = AddCommand(
       workcell, "place",
       "place the workpiece or the robot base so that they do, without collisions",
@@ -73,13 +93,25 @@ Command AddPlaceCommand(CLI::App* workcell) {
       "and no two bodies (workpiece, obstacles, robot footprint) come closer than\n"
       "placement.clearance, optimising placement.objective. Halton points over the bounds,\n"
       "then NLopt's COBYLA from the best of them; FCL distances for the clearance.\n"
+      "--threshold, --samples, --cell, --hpa-seed, --margin, --clearance and --seed stand for\n"
+      "the scene's keys (lengths in m; --samples, --cell and --hpa-seed need a computed HPA,\n"
+      "not hpa.file); placement.json's \"settings\" says which values were used and where\n"
+      "they came from, and scene.placed.yaml holds them. --out - writes placement.json to\n"
+      "stdout and no folder; --json writes it to stdout as well as the folder; the summary\n"
+      "then goes to stderr.\n"
       "Exit 0: a feasible placement was found; 1: none (placement.json says which constraint\n"
       "fails by how much at the best point); 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
+  AddCellOptions(app, &a->overrides, /*placement=*/true);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output folder (default: named after the input, e.g. weld_bracket_place): placement.json, scene.placed.yaml, place.svg, cell.glb");
+          "output folder (default: named after the input, e.g. weld_bracket_place): "
+          "placement.json, scene.placed.yaml, place.svg, cell.glb; - for placement.json on "
+          "stdout and no folder");
+  AddFlag(app, "--json", &a->json,
+          "also write placement.json to stdout (the summary goes to stderr)");
   // The range of hpa --seed.
-  AddWholeNumber(app, "--seed", &a->seed, 0, std::numeric_limits<std::int64_t>::max(), "S",
+  AddWholeNumber(app, "--seed", &a->overrides.place_seed, 0,
+                 std::numeric_limits<std::int64_t>::max(), "S",
                  "seed of the search (default: the scene's placement.seed, else 1)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bars");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");

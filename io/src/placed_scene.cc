@@ -1,6 +1,7 @@
 #include "workcell/io/placed_scene.h"
 
 #include <filesystem>
+#include <variant>
 
 #include <yaml-cpp/yaml.h>
 
@@ -50,7 +51,7 @@ std::string RelativeTo(const std::string& absolute, const fs::path& out_dir) {
 }  // namespace
 
 std::string PlacedSceneYaml(const placement::Scene& scene, const placement::PlacementResult& result,
-                            const std::string& out_dir) {
+                            const std::string& out_dir, const RunSettings& settings) {
   const io::YamlReader in(scene.path, "scene");
   const io::Units units = in.ReadUnits(in.root());
   YAML::Node root = Unaliased(in.root());
@@ -88,10 +89,27 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
     }
   }
   if (!scene.hpa.file.empty()) root["hpa"]["file"] = RelativeTo(scene.hpa.file, out);
+  // The values the command line gave, in their keys: the placed scene reproduces the run.
+  std::string given;
+  for (const RunSetting& s : settings) {
+    if (!s.from_command_line) continue;
+    const std::size_t dot = s.key.find('.');
+    std::string text;
+    if (const double* v = std::get_if<double>(&s.value)) {
+      text = FormatShortest(s.is_length ? *v / units.length : *v);
+    } else if (const std::int64_t* n = std::get_if<std::int64_t>(&s.value)) {
+      text = std::to_string(*n);
+    } else {
+      text = std::get<std::string>(s.value);
+    }
+    root[s.key.substr(0, dot)][s.key.substr(dot + 1)] = text;
+    given += (given.empty() ? "" : ", ") + s.key + " (" + s.flag + ")";
+  }
   YAML::Emitter emitter;
   emitter << root;
-  return "# Placed by `workcell place` from " + scene.path + "\n" + std::string(emitter.c_str()) +
-         "\n";
+  return "# Placed by `workcell place` from " + scene.path + "\n" +
+         (given.empty() ? "" : "# From the command line: " + given + "\n") +
+         std::string(emitter.c_str()) + "\n";
 }
 
 }  // namespace workcell::io

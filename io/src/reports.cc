@@ -1,8 +1,10 @@
 #include "workcell/io/reports.h"
 
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <variant>
 
 #include "json.h"
 #include "workcell/common/number_format.h"
@@ -27,6 +29,21 @@ OrderedJson Pose(const Eigen::Isometry3d& X) {
   return pose;
 }
 
+// "settings": {"hpa.cell": {"value": 0.01, "unit": "m", "from": "scene"}, ...}: "from" is
+// "scene" (the scene's value or its default) or "command line" (then "flag" names it).
+OrderedJson SettingsJson(const RunSettings& settings) {
+  OrderedJson json = OrderedJson::object();
+  for (const RunSetting& s : settings) {
+    OrderedJson entry;
+    std::visit([&](const auto& v) { entry["value"] = v; }, s.value);
+    if (s.is_length) entry["unit"] = "m";
+    entry["from"] = s.from_command_line ? "command line" : "scene";
+    if (s.from_command_line) entry["flag"] = s.flag;
+    json[s.key] = std::move(entry);
+  }
+  return json;
+}
+
 }  // namespace
 
 std::string BoundaryCsv(const hpa::HpaProfile& profile) {
@@ -45,9 +62,10 @@ std::string BoundaryCsv(const hpa::HpaProfile& profile) {
   return out;
 }
 
-std::string CheckJson(const placement::CheckResult& result) {
+std::string CheckJson(const placement::CheckResult& result, const RunSettings& settings) {
   OrderedJson json;
   json["scene"] = result.scene;
+  if (!settings.empty()) json["settings"] = SettingsJson(settings);
   json["inside"] = result.inside;
   json["points"] = result.points;
   json["outside"] = result.outside;
@@ -100,9 +118,11 @@ std::string CheckSummary(const placement::CheckResult& result) {
   return out;
 }
 
-std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name) {
+std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name,
+                          const RunSettings& settings) {
   OrderedJson json;
   json["scene"] = scene_name;
+  if (!settings.empty()) json["settings"] = SettingsJson(settings);
   json["feasible"] = result.feasible();
   json["objective"] = placement::ToString(result.objective);
   json["value"] = result.value;
@@ -126,11 +146,59 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   return WriteJson(json, numbers);
 }
 
-std::string FkJson(const std::string& robot, const Eigen::Isometry3d& X_BT,
-                   const robot::Jacobian& J, const robot::Indices& indices) {
+std::string PlacementSummary(const placement::PlacementResult& result) {
+  // Fixed decimals, so that a table of runs lines up: "100.0 mm", not "100 mm".
+  auto fixed = [](double v, int decimals, const char* unit) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f %s", decimals, v, unit);
+    return std::string(text);
+  };
+  std::string value;
+  switch (result.objective) {
+    case placement::Objective::kMaxMargin:
+      value = fixed(1000.0 * result.value, 1, "mm");
+      break;
+    case placement::Objective::kMaxIndex:
+      value = fixed(result.value, 3, "of index_max");
+      break;
+    case placement::Objective::kMinDisplacement:  // a yaw radian counts as 0.5 m
+      value = fixed(result.value, 3, "m");
+      break;
+  }
+  const std::string margins = "min margin " + fixed(1000.0 * result.min_margin, 1, "mm") +
+                              ", min clearance " +
+                              (std::isfinite(result.min_clearance)
+                                   ? fixed(1000.0 * result.min_clearance, 1, "mm")
+                                   : std::string("none"));
+  const std::string tail = std::to_string(result.evaluations) + " evaluations, " +
+                           fixed(result.seconds, 2, "s");
+  if (result.feasible()) {
+    return "feasible: " + std::string(placement::ToString(result.objective)) + " " + value +
+           ", " + margins + " (" +
+           (result.clearance_pair.empty() ? std::string("no bodies") : result.clearance_pair) +
+           "), " + tail;
+  }
+  return "infeasible: no placement found; at the best point " + result.violated +
+         " is violated by " + fixed(1000.0 * result.violation, 1, "mm") + " (" + margins +
+         "), " + tail;
+}
+
+std::string FkJson(const std::string& robot, const Eigen::VectorXd& q, bool degrees,
+                   const Eigen::Isometry3d& X_BT, const robot::Jacobian& J,
+                   const robot::Indices& indices) {
+  const double angle = degrees ? kDeg : 1.0;
   OrderedJson json;
   json["robot"] = robot;
-  json["X_BT"] = Pose(X_BT);
+  json["units"] = {{"length", "m"}, {"angle", degrees ? "deg" : "rad"}};
+  OrderedJson joints = OrderedJson::array();
+  for (int i = 0; i < q.size(); ++i) joints.push_back(q[i] / angle);
+  json["joints"] = std::move(joints);
+  OrderedJson pose = Pose(X_BT);
+  if (!degrees) {
+    const Eigen::Vector3d rpy = robot::RpyFromRotation(X_BT.linear());
+    pose["rpy"] = {rpy.x(), rpy.y(), rpy.z()};
+  }
+  json["X_BT"] = std::move(pose);
   OrderedJson jacobian = OrderedJson::array();
   for (int r = 0; r < J.rows(); ++r) {
     OrderedJson row = OrderedJson::array();
@@ -143,7 +211,7 @@ std::string FkJson(const std::string& robot, const Eigen::Isometry3d& X_BT,
   json["indices"]["min_singular"] = indices.min_singular;
   // The pose and the Jacobian to 9 decimals; the indices in shortest round-trip form.
   static const JsonNumbers numbers{{"xyz", kFkDecimals}, {"rpy", kFkDecimals},
-                                   {"jacobian", kFkDecimals}};
+                                   {"joints", kFkDecimals}, {"jacobian", kFkDecimals}};
   return WriteJson(json, numbers);
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "workcell/hpa/hpa.h"
+#include "workcell/io/run_settings.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/placement/check.h"
@@ -18,19 +19,30 @@ namespace workcell::io {
 /// One profile's boundaries as CSV: `loop,kind,index,r,z` rows, kind rough or smoothed (m).
 std::string BoundaryCsv(const hpa::HpaProfile& profile);
 
-/// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres).
-std::string CheckJson(const placement::CheckResult& result);
+/// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres),
+/// with a "settings" object (SettingsJson) when `settings` is not empty.
+std::string CheckJson(const placement::CheckResult& result, const RunSettings& settings = {});
 
 /// A one-line-per-path summary table (points, outside, worst margin in mm).
 std::string CheckSummary(const placement::CheckResult& result);
 
 /// placement.json (design schema; lengths in m, rpy in deg), with the status, the variables
-/// searched and, when infeasible, which constraint was violated by how much.
-std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name);
+/// searched and, when infeasible, which constraint was violated by how much; a "settings"
+/// object (SettingsJson) when `settings` is not empty.
+std::string PlacementJson(const placement::PlacementResult& result, const std::string& scene_name,
+                          const RunSettings& settings = {});
 
-/// fk's JSON: the robot's name, X_BT (xyz in m, rpy in deg, 9 decimals), the Jacobian's rows
-/// (vx vy vz wx wy wz, SI, 9 decimals) and the indices (shortest round-trip form).
-std::string FkJson(const std::string& robot, const Eigen::Isometry3d& X_BT,
-                   const robot::Jacobian& J, const robot::Indices& indices);
+/// One line for people: the status, the objective's value with its unit (max_margin and
+/// min_displacement in mm and m, max_index as a fraction of index_max), the margin and the
+/// clearance in mm, the evaluations and the seconds.
+std::string PlacementSummary(const placement::PlacementResult& result);
+
+/// fk's JSON: the robot's name, "units" ({"length": "m", "angle": "deg" or "rad"}), the joint
+/// values used ("joints", in that angle unit), X_BT (xyz in m, rpy in that angle unit, 9
+/// decimals), the Jacobian's rows (vx vy vz wx wy wz, SI: per radian, 9 decimals) and the
+/// indices (shortest round-trip form). `q` in radians.
+std::string FkJson(const std::string& robot, const Eigen::VectorXd& q, bool degrees,
+                   const Eigen::Isometry3d& X_BT, const robot::Jacobian& J,
+                   const robot::Indices& indices);
 
 }  // namespace workcell::io
