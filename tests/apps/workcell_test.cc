@@ -1,6 +1,7 @@
 // End-to-end tests of the `workcell` command: exit codes, messages and files.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -107,12 +108,16 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
   const std::map<std::string, std::vector<std::string>> expected = {
       {"hpa",
        {"--threshold", "--threshold-mode", "--samples", "--cell", "--lists", "--seed", "--index",
-        "--fit", "--kernel", "--threads", "--out", "--quiet", "--verbose", "--base", "--tip",
-        "--package-path", "--help", "--version"}},
+        "--fit", "--kernel", "--threads", "--out", "--json", "--quiet", "--verbose", "--base",
+        "--tip", "--package-path", "--help", "--version"}},
       {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
               "--version"}},
-      {"check", {"--out", "--quiet", "--verbose", "--help", "--version"}},
-      {"place", {"--out", "--seed", "--quiet", "--verbose", "--help", "--version"}},
+      {"check",
+       {"--threshold", "--samples", "--cell", "--seed", "--out", "--json", "--quiet", "--verbose",
+        "--help", "--version"}},
+      {"place",
+       {"--threshold", "--samples", "--cell", "--hpa-seed", "--margin", "--clearance", "--out",
+        "--json", "--seed", "--quiet", "--verbose", "--help", "--version"}},
   };
   for (const auto& [command, options] : expected) {
     const RunResult r = RunWorkcell(command + " --help");
@@ -294,7 +299,7 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--bogus 1", "unknown option --bogus (see workcell hpa --help)"},
       {puma + "--bogus=1", "unknown option --bogus (see"},
       {puma + "-x", "unknown option -x (see"},
-      {"check " + weld + " --seed 1", "unknown option --seed (see workcell check --help)"},
+      {"check " + weld + " --lists 5", "unknown option --lists (see workcell check --help)"},
       {"--bogus", "unknown option --bogus (see workcell --help)"},
       {puma + "--threads", "--threads: expected N, found nothing"},
       {puma + "--out", "--out: expected DIR, found nothing"},
@@ -356,12 +361,14 @@ TEST(WorkcellTest, ShortOptionsQuietAndVerbose) {
   const std::string common = "hpa models/puma560.yaml --samples 20000 --threshold 0.5,0.6 ";
   const RunResult plain = RunWorkcell(common + "--out " + long_out.string());
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_TRUE(Has(plain.err, "sampling: ")) << plain.err;  // progress
+  // Progress counts the samples asked for, a bar a pass (relative thresholds take two).
+  EXPECT_TRUE(Has(plain.err, "sampling pass 2/2: 100% (20000/20000 samples)")) << plain.err;
+  EXPECT_FALSE(Has(plain.err, "40000")) << plain.err;
   EXPECT_FALSE(Has(plain.err, "settings:")) << plain.err;
 
   const RunResult quiet = RunWorkcell(common + "-q -o " + short_out.string());
   ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
-  EXPECT_FALSE(Has(quiet.err, "sampling: ")) << quiet.err;
+  EXPECT_FALSE(Has(quiet.err, "sampling pass")) << quiet.err;
   EXPECT_TRUE(Has(quiet.err, "20000 samples in ")) << quiet.err;  // the summary line stays
   // The same table; the files go to the other folder.
   const auto table = [](const std::string& out) { return out.substr(0, out.find("wrote ")); };
@@ -377,7 +384,7 @@ TEST(WorkcellTest, ShortOptionsQuietAndVerbose) {
   EXPECT_TRUE(Has(verbose.err, "samples 20000, threshold 0.5,0.6 (relative), cell 0.01 m"))
       << verbose.err;
   EXPECT_TRUE(Has(verbose.err, "workcell hpa: time: sampling and profiles ")) << verbose.err;
-  EXPECT_FALSE(Has(verbose.err, "sampling: ")) << verbose.err;
+  EXPECT_FALSE(Has(verbose.err, "sampling pass")) << verbose.err;
   EXPECT_EQ(table(verbose.out), table(plain.out));
 
   // The last of a repeated option counts, as --name=value or --name value.
@@ -399,7 +406,7 @@ TEST(WorkcellTest, ShortOptionsQuietAndVerbose) {
   EXPECT_TRUE(Has(check.err, "workcell check: settings: scene scenes/weld_bracket/scene.yaml"))
       << check.err;
   EXPECT_TRUE(Has(check.err, "workcell check: time: check paths ")) << check.err;
-  EXPECT_FALSE(Has(check.err, "HPA sampling: ")) << check.err;
+  EXPECT_FALSE(Has(check.err, "HPA sampling")) << check.err;
   EXPECT_TRUE(fs::is_regular_file(check_out / "check.json"));
 }
 
@@ -476,6 +483,251 @@ TEST(WorkcellOutputsTest, WithoutOutTheFolderIsNamedAfterTheInput) {
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_TRUE(fs::exists(cwd / "puma560_hpa" / "hpa.json"));
   EXPECT_FALSE(fs::exists(cwd / "hpa.json"));
+}
+
+// The number that follows the first `key` in `text` (0 when absent: the caller's EXPECT fails).
+double NumberAfter(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  return at == std::string::npos ? 0.0 : std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
+// The three numbers of `"KEY": [a, b, c]` in `json`.
+std::vector<double> Triple(const std::string& json, const std::string& key) {
+  std::vector<double> v;
+  const std::size_t at = json.find("\"" + key + "\": [");
+  if (at == std::string::npos) return v;
+  const char* p = json.c_str() + at + key.size() + 5;
+  for (int k = 0; k < 3; ++k) {
+    char* end = nullptr;
+    v.push_back(std::strtod(p, &end));
+    p = end + 1;  // past the comma
+  }
+  return v;
+}
+
+// A small cell: the MH12 at the origin, a 10 cm seam 1 m out in (r, z) = (1, 0), which lies in
+// its HPA (CheckWithPointsOutsideExitsOne). `units` m or mm; `hpa` and `placement` the keys.
+fs::path SmallCell(const std::string& name, const std::string& units, const std::string& hpa,
+                   const std::string& placement = "") {
+  const fs::path dir = ScratchDir(name);
+  const double k = units == "mm" ? 1000.0 : 1.0;
+  std::ofstream(dir / "seam.csv") << "0,0,0\n" << 0.1 * k << ",0,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "units: {length: " << units << ", angle: deg}\n"
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: " << hpa << "\n"
+      << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [" << 0.95 * k << ", 0, 0]}, "
+      << "bounds: {x: [" << 0.8 * k << ", " << 1.1 * k << "], y: [" << -0.2 * k << ", "
+      << 0.2 * k << "]}}\n"
+      << (placement.empty() ? "" : "placement: " + placement + "\n");
+  return dir;
+}
+
+// check.json from "inside" on: what the check found, without the scene's name and settings.
+std::string Findings(const std::string& check_json) {
+  return check_json.substr(check_json.find("\"inside\""));
+}
+
+TEST(WorkcellSettingsTest, CheckFlagsStandForTheSceneKeysAndAreRecorded) {
+  const fs::path flags = SmallCell("settings_flags", "m", "{samples: 300000}");
+  const fs::path keys = SmallCell("settings_keys", "m", "{samples: 200000, cell: 0.02, seed: 3}");
+  const RunResult by_flags =
+      RunWorkcell("check " + (flags / "scene.yaml").string() +
+                  " --samples 200000 --cell 0.02 --seed 3 -q --out " + (flags / "out").string());
+  ASSERT_EQ(by_flags.exit_code, 0) << by_flags.err;
+  const RunResult by_keys = RunWorkcell("check " + (keys / "scene.yaml").string() +
+                                        " -q --out " + (keys / "out").string());
+  ASSERT_EQ(by_keys.exit_code, 0) << by_keys.err;
+  const std::string flags_json = Slurp(flags / "out" / "check.json");
+  const std::string keys_json = Slurp(keys / "out" / "check.json");
+  // The same HPA, so the same points and margins; the 0.02 m cell spaces them 0.01 m apart.
+  EXPECT_EQ(Findings(flags_json), Findings(keys_json));
+  EXPECT_TRUE(Has(flags_json, "\"spacing\": 0.01,")) << flags_json;
+  EXPECT_TRUE(Has(flags_json, "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
+                              "\"command line\",\n      \"flag\": \"--samples\""))
+      << flags_json;
+  EXPECT_TRUE(Has(flags_json, "\"hpa.cell\": {\n      \"value\": 0.02,\n      \"unit\": \"m\",\n"
+                              "      \"from\": \"command line\""))
+      << flags_json;
+  EXPECT_TRUE(Has(flags_json, "\"hpa.threshold\": {\n      \"value\": 0.5,\n      \"from\": "
+                              "\"scene\""))
+      << flags_json;
+  EXPECT_TRUE(Has(keys_json, "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
+                             "\"scene\""))
+      << keys_json;
+  EXPECT_FALSE(Has(keys_json, "command line")) << keys_json;
+
+  // A threshold above the seam's index: the flag changes the result, not only the record.
+  const RunResult high = RunWorkcell("check " + (keys / "scene.yaml").string() +
+                                     " --threshold 0.9 -q --out " + (keys / "out").string());
+  EXPECT_NE(Findings(Slurp(keys / "out" / "check.json")), Findings(keys_json)) << high.err;
+}
+
+TEST(WorkcellSettingsTest, PlaceFlagsInMetresAndThePlacedSceneKeepsThemInItsUnits) {
+  // A scene in millimetres; --margin is in metres whatever the scene's units.
+  const fs::path dir = SmallCell("settings_place", "mm", "{samples: 300000}",
+                                 "{margin: 5, clearance: 1}");
+  const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() +
+                                  " --margin 0.05 --hpa-seed 4 -q --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string json = Slurp(dir / "out" / "placement.json");
+  const double kTol = 1e-6;  // placement.json's lengths are written to the micrometre
+  EXPECT_GE(NumberAfter(json, "\"min_margin\": "), 0.05 - kTol) << json;
+  EXPECT_TRUE(Has(json, "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": \"m\",\n"
+                        "      \"from\": \"command line\",\n      \"flag\": \"--margin\""))
+      << json;
+  EXPECT_TRUE(Has(json, "\"placement.clearance\": {\n      \"value\": 0.001,\n      \"unit\": "
+                        "\"m\",\n      \"from\": \"scene\""))
+      << json;
+  EXPECT_TRUE(Has(json, "\"hpa.seed\": {\n      \"value\": 4,\n      \"from\": \"command line\""))
+      << json;
+  const std::string placed = Slurp(dir / "out" / "scene.placed.yaml");
+  EXPECT_TRUE(Has(placed, "# From the command line: hpa.seed (--hpa-seed), placement.margin "
+                          "(--margin)\n"))
+      << placed;
+  EXPECT_TRUE(Has(placed, "margin: 50")) << placed;  // mm, the file's unit
+  EXPECT_TRUE(Has(placed, "seed: 4")) << placed;
+  // The placed scene, run without flags, uses what the flags gave, now as its own keys.
+  const RunResult again = RunWorkcell("place " + (dir / "out" / "scene.placed.yaml").string() +
+                                      " -q --out " + (dir / "again").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const std::string json2 = Slurp(dir / "again" / "placement.json");
+  EXPECT_TRUE(Has(json2, "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": "
+                         "\"m\",\n      \"from\": \"scene\""))
+      << json2;
+  EXPECT_TRUE(Has(json2, "\"hpa.seed\": {\n      \"value\": 4,\n      \"from\": \"scene\""))
+      << json2;
+}
+
+TEST(WorkcellSettingsTest, AnOverrideThatDoesNotApplyIsAnError) {
+  const fs::path dir = SmallCell("settings_saved", "m", "{samples: 20000}");
+  ASSERT_EQ(RunWorkcell("hpa models/motoman_mh12.yaml --samples 20000 --threshold 0.5,0.6 -q -o " +
+                        (dir / "hpa").string())
+                .exit_code,
+            0);
+  std::ofstream(dir / "saved.yaml")
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: {file: hpa/hpa.json, threshold: 0.5}\n"
+      << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [0.95, 0, 0]}}\n";
+  const std::string check = "check " + (dir / "saved.yaml").string() + " -q --out " +
+                            (dir / "out").string();
+  for (const char* flag : {"--samples 1000", "--cell 0.02", "--seed 2"}) {
+    const RunResult r = RunWorkcell(check + " " + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    const std::string name = std::string(flag).substr(0, std::string(flag).find(' '));
+    EXPECT_TRUE(Has(r.err, "workcell check: error: " + name + ": applies to an HPA computed "
+                           "from the scene's hpa: settings, but " +
+                           (dir / "saved.yaml").string() + " reads its HPA from hpa.file"))
+        << r.err;
+  }
+  // --threshold applies to a saved HPA: it picks another of its profiles.
+  const RunResult other = RunWorkcell(check + " --threshold 0.6");
+  EXPECT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_TRUE(Has(Slurp(dir / "out" / "check.json"), "\"hpa.file\": {")) << other.err;
+  const RunResult absent = RunWorkcell(check + " --threshold 0.7");
+  EXPECT_EQ(absent.exit_code, 2);
+  EXPECT_TRUE(Has(absent.err, "--threshold: ") && Has(absent.err, "0.5, 0.6")) << absent.err;
+}
+
+TEST(WorkcellJsonTest, OutDashWritesTheJsonToStdoutAndNoFolder) {
+  const fs::path dir = SmallCell("json_check", "m", "{samples: 200000}");
+  const std::string scene = (dir / "scene.yaml").string();
+  const RunResult to_folder = RunWorkcell("check " + scene + " -q --out " + (dir / "out").string());
+  ASSERT_EQ(to_folder.exit_code, 0) << to_folder.err;
+  const RunResult dash = RunWorkcell("check " + scene + " -q --out -");
+  ASSERT_EQ(dash.exit_code, 0) << dash.err;
+  EXPECT_EQ(dash.out, Slurp(dir / "out" / "check.json"));  // nothing else on stdout
+  EXPECT_TRUE(Has(dash.err, "every path point lies in the HPA region")) << dash.err;
+  EXPECT_FALSE(Has(dash.err, "wrote ")) << dash.err;
+  // No folder: neither "-" nor the default one named after the input.
+  EXPECT_FALSE(fs::exists(fs::path(WORKCELL_SOURCE_DIR) / "-"));
+  EXPECT_FALSE(fs::exists(fs::path(WORKCELL_SOURCE_DIR) / "workcell_e2e_json_check_check"));
+  // --json: stdout and the folder.
+  const RunResult both = RunWorkcell("check " + scene + " -q --json -o " + (dir / "b").string());
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_EQ(both.out, Slurp(dir / "b" / "check.json"));
+  EXPECT_TRUE(fs::exists(dir / "b" / "check.svg"));
+  EXPECT_TRUE(Has(both.err, "wrote ")) << both.err;
+
+  // Exit codes unchanged: points outside are exit 1 with the JSON on stdout.
+  const fs::path far = SmallCell("json_far", "m", "{samples: 200000}");
+  // 0.2 m from joint 1's axis (the part frame is 0.95 m out): beside the base, outside.
+  std::ofstream(far / "seam.csv") << "-0.75,0,0\n-0.75,0.002,0\n";
+  const RunResult outside = RunWorkcell("check " + (far / "scene.yaml").string() + " -q -o -");
+  EXPECT_EQ(outside.exit_code, 1) << outside.err;
+  EXPECT_EQ(outside.out.rfind("{\n  \"scene\": ", 0), 0u) << outside.out;
+
+  const RunResult hpa = RunWorkcell("hpa models/puma560.yaml --samples 20000 -q --out -");
+  ASSERT_EQ(hpa.exit_code, 0) << hpa.err;
+  EXPECT_EQ(hpa.out.rfind("{\n  \"robot\": ", 0), 0u) << hpa.out;
+  EXPECT_TRUE(Has(hpa.out, "\"samples\": 20000,")) << hpa.out;
+  EXPECT_EQ(hpa.out.substr(hpa.out.size() - 2), "}\n");
+  EXPECT_TRUE(Has(hpa.err, "threshold  h")) << hpa.err;  // the table on stderr
+  EXPECT_FALSE(fs::exists(fs::path(WORKCELL_SOURCE_DIR) / "puma560_hpa"));
+
+  const RunResult place =
+      RunWorkcell("place " + scene + " -q --json -o " + (dir / "p").string());
+  ASSERT_EQ(place.exit_code, 0) << place.err;
+  EXPECT_EQ(place.out, Slurp(dir / "p" / "placement.json"));
+  EXPECT_TRUE(Has(place.err, "feasible: max_margin ")) << place.err;
+  const RunResult place_dash = RunWorkcell("place " + scene + " -q -o -");
+  ASSERT_EQ(place_dash.exit_code, 0) << place_dash.err;
+  EXPECT_EQ(place_dash.out.rfind("{\n  \"scene\": ", 0), 0u) << place_dash.out;
+  EXPECT_EQ(Count(place_dash.out, "\n}\n"), 1u) << place_dash.out;
+  EXPECT_FALSE(fs::exists(fs::path(WORKCELL_SOURCE_DIR) / "workcell_e2e_json_check_place"));
+}
+
+TEST(WorkcellUnitsTest, FkJsonInTheAngleUnitOfJoints) {
+  const RunResult deg = RunWorkcell("fk models/motoman_mh12.yaml --joints 10,20,30,40,50,60 --deg");
+  ASSERT_EQ(deg.exit_code, 0) << deg.err;
+  const double kDegToRad = 3.14159265358979323846 / 180.0;
+  std::ostringstream q;
+  q.precision(17);
+  for (int k = 1; k <= 6; ++k) q << (k > 1 ? "," : "") << 10 * k * kDegToRad;
+  const RunResult rad = RunWorkcell("fk models/motoman_mh12.yaml --joints " + q.str());
+  ASSERT_EQ(rad.exit_code, 0) << rad.err;
+  EXPECT_TRUE(Has(deg.out, "\"units\": {\n    \"length\": \"m\",\n    \"angle\": \"deg\"\n  }"))
+      << deg.out;
+  EXPECT_TRUE(Has(rad.out, "\"angle\": \"rad\"")) << rad.out;
+  EXPECT_TRUE(Has(deg.out, "\"joints\": [10, 20, 30, 40, 50, 60]")) << deg.out;
+  const std::vector<double> rpy_deg = Triple(deg.out, "rpy"), rpy_rad = Triple(rad.out, "rpy");
+  ASSERT_EQ(rpy_deg.size(), 3u);
+  ASSERT_EQ(rpy_rad.size(), 3u);
+  const double kTol = 1e-8;  // 9 decimals written
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(rpy_rad[k], rpy_deg[k] * kDegToRad, kTol) << k;
+  EXPECT_GT(std::abs(rpy_deg[0]) + std::abs(rpy_deg[1]) + std::abs(rpy_deg[2]), 1.0);
+  EXPECT_EQ(Triple(deg.out, "xyz"), Triple(rad.out, "xyz"));  // lengths in m either way
+  // A joint beyond its limits is named in the unit it was given, limits too.
+  const RunResult beyond = RunWorkcell("fk models/motoman_mh12.yaml --joints 0,0,0,0,0,4");
+  EXPECT_TRUE(Has(beyond.err, "at 4 rad is outside its limits [-3.665191, 3.665191] rad"))
+      << beyond.err;
+}
+
+TEST(WorkcellUnitsTest, PlaceSummaryCarriesUnitsAndTheSearchBarEndsAtTheEvaluations) {
+  const fs::path dir = SmallCell("units_place", "m", "{samples: 200000}");
+  const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " -o " +
+                                  (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // "feasible: max_margin 123.4 mm, min margin 123.4 mm, min clearance none (no bodies), ..."
+  const double value = NumberAfter(r.out, "feasible: max_margin ");
+  EXPECT_GT(value, 0.0) << r.out;
+  EXPECT_TRUE(Has(r.out, "max_margin " + std::string(r.out.substr(
+                                             r.out.find("max_margin ") + 11,
+                                             r.out.find(" mm, min margin") - r.out.find("max_margin ") - 11)) +
+                             " mm, min margin "))
+      << r.out;
+  const std::string json = Slurp(dir / "out" / "placement.json");
+  const double kMm = 0.05;  // the summary rounds to 0.1 mm
+  EXPECT_NEAR(value, 1000.0 * NumberAfter(json, "\"min_margin\": "), kMm) << r.out;
+  const int evaluations = static_cast<int>(NumberAfter(json, "\"evaluations\": "));
+  EXPECT_GT(evaluations, 0);
+  EXPECT_TRUE(Has(r.err, "placement search: done, " + std::to_string(evaluations) +
+                             " evaluations (at most "))
+      << r.err;
+  EXPECT_TRUE(Has(r.out, ", " + std::to_string(evaluations) + " evaluations, ")) << r.out;
+  // The HPA sampling: one bar a pass, each of the samples asked for.
+  EXPECT_TRUE(Has(r.err, "HPA sampling pass 2/2: 100% (200000/200000 samples)")) << r.err;
+  EXPECT_FALSE(Has(r.err, "400000")) << r.err;
 }
 
 }  // namespace

@@ -168,9 +168,13 @@ TEST(ReportsTest, FkJsonWritesThePoseAndJacobianTo9DecimalsAndIndicesInFull) {
   indices.yoshikawa = 0.03555627560494569;
   indices.inverse_condition = 1e-7;
   indices.min_singular = 0.0;
-  const std::string json = FkJson("UR5", X_BT, J, indices);
+  Eigen::VectorXd q(6);
+  q << 0, 90 * kDeg, 0, 0, -45 * kDeg, 0;
+  const std::string json = FkJson("UR5", q, /*degrees=*/true, X_BT, J, indices);
   EXPECT_TRUE(Contains(json,
-                       "{\n  \"robot\": \"UR5\",\n  \"X_BT\": {\n"
+                       "{\n  \"robot\": \"UR5\",\n  \"units\": {\n    \"length\": \"m\",\n"
+                       "    \"angle\": \"deg\"\n  },\n  \"joints\": [0, 90, 0, 0, -45, 0],\n"
+                       "  \"X_BT\": {\n"
                        "    \"xyz\": [0.5, 0, 0.333333333],\n"
                        "    \"rpy\": [0, 45, 0]\n  },\n  \"jacobian\": [\n"
                        "    [1, 0, 0, 0, 0, 0],\n"
@@ -181,6 +185,60 @@ TEST(ReportsTest, FkJsonWritesThePoseAndJacobianTo9DecimalsAndIndicesInFull) {
                        "  \"indices\": {\n    \"yoshikawa\": 0.03555627560494569,\n"
                        "    \"inverse_condition\": 1e-07,\n    \"min_singular\": 0\n  }\n}\n"))
       << json;
+  // Without --deg every angle is in radians: 90 deg = 1.570796327 rad, 45 deg = 0.785398163.
+  const std::string radians = FkJson("UR5", q, /*degrees=*/false, X_BT, J, indices);
+  EXPECT_TRUE(Contains(radians, "\"angle\": \"rad\"")) << radians;
+  EXPECT_TRUE(Contains(radians, "\"joints\": [0, 1.570796327, 0, 0, -0.785398163, 0]")) << radians;
+  EXPECT_TRUE(Contains(radians, "\"rpy\": [0, 0.785398163, 0]")) << radians;
+}
+
+TEST(ReportsTest, SettingsSayWhereEachValueCameFrom) {
+  RunSettings settings(2);
+  settings[0].key = "hpa.samples";
+  settings[0].value = std::int64_t{300000};
+  settings[0].from_command_line = true;
+  settings[0].flag = "--samples";
+  settings[1].key = "placement.margin";
+  settings[1].value = 0.02;
+  settings[1].is_length = true;
+  const std::string json = PlacementJson(SmallPlacement(), "scene.yaml", settings);
+  EXPECT_TRUE(Contains(json,
+                       "{\n  \"scene\": \"scene.yaml\",\n  \"settings\": {\n"
+                       "    \"hpa.samples\": {\n      \"value\": 300000,\n"
+                       "      \"from\": \"command line\",\n      \"flag\": \"--samples\"\n    },\n"
+                       "    \"placement.margin\": {\n      \"value\": 0.02,\n"
+                       "      \"unit\": \"m\",\n      \"from\": \"scene\"\n    }\n  },\n"
+                       "  \"feasible\": "))
+      << json;
+  EXPECT_TRUE(Contains(CheckJson(SmallCheck(), settings), "\"settings\": {")) ;
+  EXPECT_FALSE(Contains(CheckJson(SmallCheck()), "settings"));
+}
+
+TEST(ReportsTest, PlacementSummaryGivesEveryLengthItsUnit) {
+  placement::PlacementResult result = SmallPlacement();
+  result.status = placement::PlacementStatus::kFeasible;
+  result.objective = placement::Objective::kMaxMargin;
+  result.value = 0.2481;
+  result.min_margin = 0.2481;
+  result.min_clearance = 0.1;
+  result.clearance_pair = "footprint/table";
+  result.evaluations = 1095;
+  result.seconds = 0.431;
+  EXPECT_EQ(PlacementSummary(result),
+            "feasible: max_margin 248.1 mm, min margin 248.1 mm, min clearance 100.0 mm "
+            "(footprint/table), 1095 evaluations, 0.43 s");
+  result.objective = placement::Objective::kMaxIndex;
+  result.value = 0.859;
+  EXPECT_TRUE(Contains(PlacementSummary(result), "max_index 0.859 of index_max,"));
+  result.objective = placement::Objective::kMinDisplacement;
+  result.value = 0.4712;
+  EXPECT_TRUE(Contains(PlacementSummary(result), "min_displacement 0.471 m,"));
+  result.status = placement::PlacementStatus::kInfeasible;
+  result.violated = "margin";
+  result.violation = 0.012;
+  EXPECT_TRUE(Contains(PlacementSummary(result),
+                       "infeasible: no placement found; at the best point margin is violated by "
+                       "12.0 mm (min margin 248.1 mm"));
 }
 
 TEST(ReportsTest, BoundaryCsvListsRoughThenSmoothedPerLoop) {
