@@ -1,6 +1,7 @@
 #include "cell.h"
 
 #include <cmath>
+#include <variant>
 
 #include "command_line.h"
 #include "workcell/common/input_error.h"
@@ -104,6 +105,23 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
 }
 
 }  // namespace
+
+std::string DescribeSettings(const io::RunSettings& settings) {
+  std::string text;
+  for (const io::RunSetting& s : settings) {
+    std::string value;
+    if (const double* v = std::get_if<double>(&s.value)) {
+      value = FormatNumber(*v) + (s.is_length ? " m" : "");
+    } else if (const std::int64_t* n = std::get_if<std::int64_t>(&s.value)) {
+      value = std::to_string(*n);
+    } else {
+      value = std::get<std::string>(s.value);
+    }
+    text += (text.empty() ? "" : ", ") + s.key + " " + value +
+            (s.from_command_line ? " (" + s.flag + ")" : "");
+  }
+  return text;
+}
 
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
               ProgressBar* sampling) {

@@ -42,6 +42,10 @@ struct Cell {
   io::RunSettings settings;
 };
 
+/// For -v: "hpa.samples 300000 (--samples), hpa.cell 0.01 m, ...": each setting, lengths in m,
+/// with the flag that gave it.
+std::string DescribeSettings(const io::RunSettings& settings);
+
 /// Loads the scene, applies `overrides`, reads its hpa.file (matched to the scene's robot) or
 /// computes its HPA (`sampling`, when not null, shows the sampling: one bar a pass of the
 /// samples used), and builds the region.

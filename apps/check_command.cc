@@ -35,6 +35,7 @@ int RunCheck(const CheckArgs& a) {
   log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
   ProgressBar bar("HPA sampling", "samples", !a.quiet);
   const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
+  log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;
   placement::CheckResult result =

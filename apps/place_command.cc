@@ -46,6 +46,7 @@ int RunPlace(const PlaceArgs& a) {
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
                std::to_string(options.seed) + (a.overrides.place_seed ? "" : " (the scene's)") +
                ", out " + (outputs ? outputs->dir().string() : "stdout"));
+  log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   ProgressBar searching("placement search", "evaluations", !a.quiet);
   int budget = 0;
