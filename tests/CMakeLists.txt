@@ -38,6 +38,8 @@ endforeach()
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 # --version prints it.
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
+# The progress bars of the command (apps/progress_bar.cc), from its internal library.
+workcell_add_test(apps_progress_bar_test apps/progress_bar_test.cc LIBS workcell_commands)
 # The catalogue of bad inputs, one test per record of tests/apps/bad_inputs/catalogue.txt.
 workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc)
 
