@@ -4,6 +4,9 @@
 # Standard DH; at q = 0 the upper arm stands vertical and the forearm points forward (+x), as in
 # ABB's calibration position. Axis working ranges: 1 +-180, 2 -100/+110, 3 -60/+65, 4 +-200,
 # 5 +-120, 6 +-400 degrees. The reference point is the flange centre (no tool).
+# The joint variables are those of ROS-Industrial's irb2400.urdf, joint for joint. DH frame 6
+# lies on the flange face with z out of it; the flange F (ISO 9787) is the URDF's tool0, half a
+# turn about that z axis from frame 6.
 name: ABB IRB 2400/16 (product specification)
 units: {length: mm, angle: deg}
 convention: standard_dh
@@ -14,3 +17,4 @@ joints:
   - {a: 0,   alpha: 90,  d: 755, offset: 0,   min: -200, max: 200}
   - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -120, max: 120}
   - {a: 0,   alpha: 0,   d: 85,  offset: 0,   min: -400, max: 400}
+flange: {xyz: [0, 0, 0], rpy: [0, 0, 180]}

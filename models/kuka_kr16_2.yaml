@@ -29,3 +29,5 @@ joints:
   - {a: 0,   alpha: 90,  d: 670, offset: 0,   min: -350, max: 350}
   - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -130, max: 130}
   - {a: 0,   alpha: 0,   d: 158, offset: 180, min: -350, max: 350}
+# DH frame 6 is already the flange F (ISO 9787, z out of the face) and the URDF's tool0.
+flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}

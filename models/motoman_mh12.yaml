@@ -1,7 +1,14 @@
 # Yaskawa Motoman MH12, exactly as Table 1 of "A Methodology to Determine the High Performance
 # Area of 6R Industrial Robot" (modified DH, Craig: a_{i-1}, alpha_{i-1}, d_i, theta_i).
-# Base frame B is DH frame 0 (at the height of joint 2: the paper sets d1 = 0); no tool, so the
-# reference point is the wrist centre.
+# Base frame B is DH frame 0 (at the height of joint 2: the paper sets d1 = 0, so B is 450 mm
+# above the URDF's base_link). The joint variables are the ROS-Industrial URDF's (mh12.urdf) up
+# to joint 2's zero: q2 = q2_URDF - 90 deg.
+#
+# The flange F (ISO 9787: z out of the flange face) is the URDF's tool0: 100 mm beyond the wrist
+# centre. The last DH frame's z axis points back towards the elbow at q5 = 0, so F lies at
+# -100 mm along it, turned half a turn about its x axis. The paper's reference point is the
+# wrist centre, so the tool leads from F back to it (X_FT = X_NF^-1: its translation and the
+# flange's cancel exactly, and the paper's HPA is the same to the byte).
 name: Motoman MH12 (paper, Table 1)
 units: {length: mm, angle: deg}
 convention: modified_dh
@@ -12,3 +19,5 @@ joints:
   - {a: 200, alpha: -90, d: -640, offset: 0, min: -150, max: 150}
   - {a: 0,   alpha: 90,  d: 0,    offset: 0, min: -135, max: 90}
   - {a: 0,   alpha: -90, d: 0,    offset: 0, min: -210, max: 210}
+flange: {xyz: [0, 0, -100], rpy: [180, 0, 0]}
+tool: {xyz: [0, 0, -100], rpy: [180, 0, 0]}

@@ -11,3 +11,6 @@ joints:
   - {a: 0,      alpha: 90,  d: 0.4318,  offset: 0, min: -110, max: 170}
   - {a: 0,      alpha: -90, d: 0,       offset: 0, min: -100, max: 100}
   - {a: 0,      alpha: 0,   d: 0,       offset: 0, min: -266, max: 266}
+# The source gives no flange offset (the Toolbox's model ends at the wrist centre): F is DH frame
+# 6, z along the approach axis, out of the wrist as ISO 9787 has it, and the reference point.
+flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}

@@ -12,3 +12,5 @@ joints:
   - {a: 0,        alpha: 90,  d: 0.10915,  offset: 0, min: -360, max: 360}
   - {a: 0,        alpha: -90, d: 0.09465,  offset: 0, min: -360, max: 360}
   - {a: 0,        alpha: 0,   d: 0.0823,   offset: 0, min: -360, max: 360}
+# DH frame 6 lies on the tool flange with z out of it (UR's own DH convention): the flange F.
+flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}

@@ -94,7 +94,7 @@ const HpaProfile* FindProfile(const HpaResult& result, double threshold) {
 }
 
 double ReachBound(const robot::RobotModel& model) {
-  double reach = model.X_NF.translation().norm() + model.X_FT.translation().norm();
+  double reach = (model.X_NF * model.X_FT).translation().norm();
   for (const robot::RevoluteJoint& joint : model.joints) reach += joint.X_PJ.translation().norm();
   return reach;
 }

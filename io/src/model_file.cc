@@ -45,7 +45,8 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
     throw InputError(path + ": expected a mapping with keys name, units, convention, joints, " +
                      "found " + YamlReader::Found(root));
   }
-  in.RequireMap(root, "", {"name", "units", "convention", "joints", "tool", "links"});
+  in.RequireMap(root, "",
+                {"name", "units", "convention", "joints", "flange", "tool", "links"});
   const io::Units units = in.ReadUnits(root);
   const double length = units.length;
   const double angle = units.angle;
@@ -117,17 +118,27 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
   model.name = root["name"].IsDefined() ? in.Text(root["name"], "name")
                                         : std::filesystem::path(path).stem().string();
 
-  if (const YAML::Node tool = root["tool"]; tool.IsDefined()) {
-    in.RequireMap(tool, "tool", {"xyz", "rpy"});
+  // flange: the last DH frame n -> the mechanical flange F (ISO 9787: z out of the face); a
+  // standard DH table's frame n already lies d_n, a_n beyond the last joint's frame N;
+  // tool: F -> the reference point T. Both {xyz, rpy} in the file's units.
+  const auto read_pose = [&](const YAML::Node& node, const std::string& key,
+                             const std::string& from) {
+    in.RequireMap(node, key, {"xyz", "rpy"});
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-    if (tool["xyz"].IsDefined()) xyz = in.Vector3(tool["xyz"], "tool.xyz", length);
+    if (node["xyz"].IsDefined()) xyz = in.Vector3(node["xyz"], key + ".xyz", length);
     if (xyz.norm() > kMaxLinkLength) {
-      in.Fail(tool["xyz"], "tool.xyz", "expected a tool within " + FormatNumber(kMaxLinkLength) +
-                                           " m of the flange, found " + FormatNumber(xyz.norm()) +
-                                           " m");
+      in.Fail(node["xyz"], key + ".xyz",
+              "expected a " + key + " within " + FormatNumber(kMaxLinkLength) + " m of " + from +
+                  ", found " + FormatNumber(xyz.norm()) + " m");
     }
-    if (tool["rpy"].IsDefined()) rpy = in.Vector3(tool["rpy"], "tool.rpy", angle);
-    model.X_FT = robot::PoseFromXyzRpy(xyz, rpy);
+    if (node["rpy"].IsDefined()) rpy = in.Vector3(node["rpy"], key + ".rpy", angle);
+    return robot::PoseFromXyzRpy(xyz, rpy);
+  };
+  if (const YAML::Node flange = root["flange"]; flange.IsDefined()) {
+    model.X_NF = model.X_NF * read_pose(flange, "flange", "the last DH frame");
+  }
+  if (const YAML::Node tool = root["tool"]; tool.IsDefined()) {
+    model.X_FT = read_pose(tool, "tool", "the flange");
   }
 
   if (const YAML::Node links = root["links"]; links.IsDefined()) {

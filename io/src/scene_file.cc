@@ -26,6 +26,8 @@ std::string Resolve(const std::string& scene, const std::string& relative) {
 
 // The largest length a scene may give (m): the README's limits table.
 constexpr double kMaxExtent = 1000.0;
+// The farthest a TCP may lie from the flange (m): as for a model file's tool.
+constexpr double kMaxToolLength = 20.0;
 
 class SceneReader {
  public:
@@ -86,6 +88,10 @@ class SceneReader {
   // {xyz: [..], rpy: [..]} in the scene's units; both optional.
   Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
     in_.RequireMap(node, key, {"xyz", "rpy"});
+    return PoseOf(node, key);
+  }
+  // The xyz and rpy of a mapping whose keys the caller has checked (a shape's, a tool's).
+  Eigen::Isometry3d PoseOf(const YAML::Node& node, const std::string& key) const {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
     if (node["xyz"].IsDefined()) xyz = Position(node["xyz"], key + ".xyz");
     if (node["rpy"].IsDefined()) rpy = in_.Vector3(node["rpy"], key + ".rpy", units_.angle);
@@ -160,7 +166,7 @@ class SceneReader {
   }
 
   void ReadRobot(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "robot", {"model", "base", "footprint", "bounds", "base_link",
+    in_.RequireMap(node, "robot", {"model", "base", "footprint", "tool", "bounds", "base_link",
                                    "tip_link", "package_path"});
     const YAML::Node model = in_.Required(node, "model", "robot.model");
     scene->model_path = Resolve(in_.path(), in_.Text(model, "robot.model"));
@@ -191,15 +197,9 @@ class SceneReader {
     if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
       in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});
       scene->footprint = ReadShape(footprint, "robot.footprint");
-      Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-      if (footprint["xyz"].IsDefined()) {
-        xyz = Position(footprint["xyz"], "robot.footprint.xyz");
-      }
-      if (footprint["rpy"].IsDefined()) {
-        rpy = in_.Vector3(footprint["rpy"], "robot.footprint.rpy", units_.angle);
-      }
-      scene->X_BFoot = robot::PoseFromXyzRpy(xyz, rpy);
+      scene->X_BFoot = PoseOf(footprint, "robot.footprint");
     }
+    if (const YAML::Node tool = node["tool"]; tool.IsDefined()) ReadTool(tool, scene);
     if (node["bounds"].IsDefined()) {
       scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
     }
@@ -215,6 +215,37 @@ class SceneReader {
       }
       for (Eigen::Vector3d& v : scene->footprint.mesh.vertices) v = v.cwiseProduct(mesh.scale);
       scene->X_BFoot = mesh.X_LM;
+    }
+  }
+
+  // robot.tool: {xyz, rpy} X_FT of the TCP in the flange F (overrides the model's tool),
+  // `contact` (mm, whatever the scene's units: the tool tip's length that may touch the part)
+  // and an optional `shape` posed in F.
+  void ReadTool(const YAML::Node& node, placement::Scene* scene) const {
+    placement::ToolSettings& tool = scene->tool;
+    tool.given = true;
+    in_.RequireMap(node, "robot.tool", {"xyz", "rpy", "contact", "shape"});
+    scene->robot.X_FT = PoseOf(node, "robot.tool");
+    if (scene->robot.X_FT.translation().norm() > kMaxToolLength) {
+      in_.Fail(node["xyz"], "robot.tool.xyz",
+               "expected a TCP within " + FormatNumber(kMaxToolLength) +
+                   " m of the flange, found " +
+                   FormatNumber(scene->robot.X_FT.translation().norm()) + " m");
+    }
+    if (const YAML::Node contact = node["contact"]; contact.IsDefined()) {
+      const double mm = in_.Number(contact, "robot.tool.contact");
+      if (!(mm >= 0.0) || mm > 1000.0 * kMaxToolLength) {
+        in_.Fail(contact, "robot.tool.contact",
+                 "expected a length in millimetres within [0, " +
+                     FormatNumber(1000.0 * kMaxToolLength) + "], found " +
+                     YamlReader::Found(contact));
+      }
+      tool.contact = mm / 1000.0;
+    }
+    if (const YAML::Node shape = node["shape"]; shape.IsDefined()) {
+      in_.RequireMap(shape, "robot.tool.shape", {"box", "cylinder", "mesh", "xyz", "rpy"});
+      tool.shape = ReadShape(shape, "robot.tool.shape");
+      tool.X_FS = PoseOf(shape, "robot.tool.shape");
     }
   }
 

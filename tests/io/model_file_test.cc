@@ -176,7 +176,7 @@ TEST_F(RobotModelLoaderTest, UnknownTopLevelKey) {
   const std::string msg = WriteAndLoadError(text, &path);
   EXPECT_TRUE(Contains(msg, path + ":" + std::to_string(LineOf(text, "colour")) + ": colour: "));
   EXPECT_TRUE(Contains(msg, "unknown key"));
-  EXPECT_TRUE(Contains(msg, "name, units, convention, joints, tool, links"));
+  EXPECT_TRUE(Contains(msg, "name, units, convention, joints, flange, tool, links"));
 }
 
 TEST_F(RobotModelLoaderTest, MissingConvention) {

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <numbers>
 
 #include "workcell/common/input_error.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::io {
 namespace {
@@ -114,6 +117,51 @@ TEST_F(SceneTest, DefaultsWhenOptionalSectionsAreAbsent) {
   EXPECT_NEAR(s.paths[0].points_P[1].x(), 100.0, kTol);
   EXPECT_EQ(s.placement.vary, placement::Vary::kWorkpiece);
   EXPECT_TRUE(s.obstacles.empty());
+}
+
+// robot.tool replaces the model's tool (the MH12 model's leads back to the wrist centre): X_FT
+// is the TCP in the flange F, the shape is posed in F, `contact` is in millimetres.
+TEST_F(SceneTest, RobotToolIsTheTcpInTheFlange) {
+  Write("scene.yaml",
+        SceneText("  tool: {xyz: [0, 0, 350], rpy: [0, 0, 90], contact: 8,\n"
+                  "         shape: {cylinder: {radius: 20, height: 350}, xyz: [0, 0, 175]}}\n"));
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_TRUE(s.tool.given);
+  EXPECT_LT((s.robot.X_FT.translation() - Eigen::Vector3d(0, 0, 0.35)).norm(), kTol);
+  EXPECT_LT((s.robot.X_FT.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(),
+            kTol);
+  EXPECT_EQ(s.tool.shape.kind, placement::Shape::Kind::kCylinder);
+  EXPECT_NEAR(s.tool.shape.radius, 0.02, kTol);
+  EXPECT_NEAR(s.tool.X_FS.translation().z(), 0.175, kTol);
+  EXPECT_NEAR(s.tool.contact, 0.008, kTol);
+  // The TCP is 350 mm out of the flange face, which is 100 mm beyond the wrist centre.
+  robot::KinematicsData data;
+  robot::JointVector q = robot::JointVector::Zero(6);
+  robot::ForwardKinematics(s.robot, q, &data);
+  EXPECT_NEAR((data.X_BT.translation() - data.X_BJ[5].translation()).norm(), 0.45, kTol);
+
+  // Without robot.tool the model's own tool stays: the MH12's wrist centre, contact 5 mm.
+  Write("plain.yaml", SceneText());
+  const placement::Scene plain = LoadScene((dir_ / "plain.yaml").string());
+  EXPECT_FALSE(plain.tool.given);
+  EXPECT_NEAR(plain.tool.contact, 0.005, kTol);
+  EXPECT_TRUE((plain.robot.X_NF * plain.robot.X_FT).matrix() == Eigen::Matrix4d::Identity());
+}
+
+TEST_F(SceneTest, BadToolsNameTheKey) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"  tool: {xyz: [0, 0, 30000]}\n", "robot.tool.xyz: expected a TCP within 20 m"},
+      {"  tool: {xyz: [0, 0, 100], contact: -1}\n", "robot.tool.contact: expected a length"},
+      {"  tool: {xyz: [0, 0, 100], length: 3}\n", "robot.tool.length: unknown key"},
+      {"  tool: {shape: {cylinder: {radius: 20}}}\n", "robot.tool.shape.cylinder.height"},
+      {"  tool: {shape: {mesh: nope.stl}}\n", "robot.tool.shape.mesh: cannot open mesh file"},
+      {"  tool: {shape: {xyz: [0, 0, 1]}}\n", "robot.tool.shape: expected exactly one of box"},
+  };
+  for (const auto& [robot_extra, words] : cases) {
+    const std::string message = Load(SceneText(robot_extra));
+    EXPECT_NE(message.find(words), std::string::npos) << robot_extra << " gave: " << message;
+    EXPECT_NE(message.find("scene.yaml"), std::string::npos) << message;
+  }
 }
 
 TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -789,6 +790,66 @@ TEST_F(UrdfFileTest, YamlModelsRejectBaseAndTip) {
   // The extension decides, in any case.
   const std::string upper = Write("ARM.URDF", TwoJointArm());
   EXPECT_EQ(LoadRobotModel(upper).num_joints(), 2);
+}
+
+// The shipped DH models' flange F (model file `flange`) is the ROS-Industrial URDF's tool0, in
+// position and orientation, at random joint values; the joint maps and base offsets are those
+// the model files state. The models' own reference point (the MH12's wrist centre) is set aside:
+// the flange is X_BN X_NF.
+struct FlangeCase {
+  std::string model;
+  std::string urdf;
+  std::function<std::vector<double>(const std::vector<double>&)> dh_joints;  // from the URDF's
+  Eigen::Vector3d p_UB;  // the DH base B in the URDF's base_link U
+  double rotation_tol;   // the URDF's own rounding of tool0's rpy
+};
+
+TEST(UrdfLoaderTest, DhModelsFlangeIsTheUrdfsTool0) {
+  SKIP_WITHOUT_SHARED_ROBOTS();
+  // mh12.urdf's tool0 rpy is (3.1415926, -1.570796, 0): 3e-7 rad from the half and quarter turns.
+  const std::vector<FlangeCase> cases = {
+      {"models/motoman_mh12.yaml", kMh12Urdf,
+       [](const std::vector<double>& q) {
+         return std::vector<double>{q[0], q[1] - 90 * kDeg, q[2], q[3], q[4], q[5]};
+       },
+       {0, 0, 0.450}, 1e-6},
+      {"models/kuka_kr16_2.yaml", kKukaUrdf, KukaDhJoints, {0, 0, 0}, 1e-9},
+      {"models/abb_irb2400.yaml", kAbbUrdf, [](const std::vector<double>& q) { return q; },
+       {0, 0, 0}, 1e-9},
+  };
+  const double kPositionTol = 1e-9;  // m: the URDFs and the models give the same lengths
+  for (const FlangeCase& c : cases) {
+    const robot::RobotModel urdf = LoadRobotModel(c.urdf);  // tip: tool0
+    robot::RobotModel flange = LoadRobotModel(test::SourcePath(c.model));
+    flange.X_FT = Eigen::Isometry3d::Identity();
+    ASSERT_FALSE(flange.X_NF.matrix().isIdentity(0) && c.model != "models/kuka_kr16_2.yaml")
+        << c.model << " has no flange";
+    std::mt19937_64 rng(9787);
+    double worst_position = 0.0, worst_rotation = 0.0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const std::vector<double> q = RandomJoints(urdf, &rng);
+      const Eigen::Matrix4d X_UT0 = ModelPose(urdf, q);
+      Eigen::Matrix4d X_UF = ModelPose(flange, c.dh_joints(q));
+      X_UF.block<3, 1>(0, 3) += c.p_UB;
+      worst_position =
+          std::max(worst_position, (X_UT0.block<3, 1>(0, 3) - X_UF.block<3, 1>(0, 3)).norm());
+      worst_rotation =
+          std::max(worst_rotation, (X_UT0.block<3, 3>(0, 0) - X_UF.block<3, 3>(0, 0)).norm());
+    }
+    EXPECT_LT(worst_position, kPositionTol) << c.model;
+    EXPECT_LT(worst_rotation, c.rotation_tol) << c.model;
+    RecordProperty(fs::path(c.model).stem().string() + "_worst_rotation", Sci(worst_rotation));
+  }
+}
+
+// The MH12 model keeps the paper's reference point: its tool leads from the flange back to the
+// wrist centre, exactly (the flange and the tool are quarter turns and whole millimetres).
+TEST(UrdfLoaderTest, Mh12ModelsToolUndoesItsFlangeExactly) {
+  const robot::RobotModel dh = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  EXPECT_NEAR(dh.X_NF.translation().norm(), 0.100, 1e-15);
+  EXPECT_TRUE((dh.X_NF * dh.X_FT).matrix() == Eigen::Matrix4d::Identity());
+  // F's z axis points away from the wrist centre, out of the flange face.
+  EXPECT_GT(dh.X_NF.linear().col(2).dot(dh.X_NF.translation()), 0.0);
 }
 
 }  // namespace

@@ -29,6 +29,18 @@ struct Shape {
   std::string mesh_file;
 };
 
+/// The scene's tool (`robot.tool`): its TCP is the robot model's X_FT (Scene::robot), the rest
+/// is kept here for the execution check's collisions.
+struct ToolSettings {
+  bool given = false;  ///< the scene has `robot.tool` (else the model file's tool is the TCP)
+  /// The tool's collision shape (kind kNone: none given), posed in the flange F by X_FS.
+  Shape shape;
+  Eigen::Isometry3d X_FS = Eigen::Isometry3d::Identity();
+  /// Length of the tool's tip (m, from the TCP back along the shape) that may touch the
+  /// workpiece: `contact` in millimetres, default 5.
+  double contact = 0.005;
+};
+
 /// Lower and upper limits of the placement variables (m, rad); absent means fixed.
 struct Bounds {
   std::optional<std::pair<double, double>> x, y, z, yaw;
@@ -84,12 +96,15 @@ struct Scene {
   /// robot.base_link, robot.tip_link (URDF; empty: the loader's defaults) and robot.package_path.
   std::string base_link, tip_link;
   std::vector<std::string> package_paths;
+  /// The robot, its tool X_FT the scene's `robot.tool` when given, else the model file's.
   robot::RobotModel robot;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   /// The robot's footprint (frame Foot) in B, posed by X_BFoot; for a URDF robot without
   /// robot.footprint, its base link's (first) collision mesh.
   Shape footprint;
   Eigen::Isometry3d X_BFoot = Eigen::Isometry3d::Identity();
+  /// robot.tool: its X_FT is already in `robot` (the HPA of the scene is its TCP's).
+  ToolSettings tool;
   Bounds robot_bounds;
   SceneHpa hpa;
   Shape workpiece_mesh;  ///< kind kNone when the scene names no mesh

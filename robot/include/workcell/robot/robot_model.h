@@ -49,7 +49,10 @@ struct RobotModel {
   /// Where the model came from (a file path), for messages.
   std::string source;
   std::vector<RevoluteJoint> joints;
-  /// Fixed pose of the flange F in the last joint's rotated frame N.
+  /// Fixed pose of the mechanical flange F in the last joint's rotated frame N: a DH table's
+  /// last frame (standard DH: d_n, a_n, alpha_n beyond N) then the model file's `flange`; a
+  /// URDF's fixed joints after the last revolute one. F follows ISO 9787: z out of the flange
+  /// face, as the ROS-Industrial URDFs' tool0.
   Eigen::Isometry3d X_NF = Eigen::Isometry3d::Identity();
   /// Tool reference point T in the flange frame F (Eq. 5's ^{dof}T_{end}).
   Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();
@@ -86,7 +89,8 @@ struct DhRow {
 ///   ^{i-1}T_i = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i),
 /// standard DH:
 ///   ^{i-1}T_i = RotZ(theta_i) TransZ(d_i) TransX(a_i) RotX(alpha_i).
-/// Both give B = DH frame 0 and F = DH frame n; the tool X_FT is left to the caller.
+/// Both give B = DH frame 0 and F = DH frame n (X_NF identity); the flange X_NF and the tool X_FT
+/// are left to the caller (the model file's `flange` and `tool`).
 RobotModel CompileDh(const std::vector<DhRow>& rows, DhConvention convention);
 
 /// @throws InputError (naming model.source and `joints`) unless `model` is a 6R arm, as the HPA
