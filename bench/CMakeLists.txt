@@ -16,3 +16,7 @@ endif()
 add_executable(region_bench region_bench.cc)
 target_link_libraries(region_bench PRIVATE workcell::placement workcell::io benchmark::benchmark)
 target_compile_definitions(region_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(ik_bench ik_bench.cc)
+target_link_libraries(ik_bench PRIVATE workcell::robot workcell::io benchmark::benchmark)
+target_compile_definitions(ik_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,7 @@ foreach(name IN ITEMS number_format check)
   workcell_add_test(common_${name}_test common/${name}_test.cc LIBS workcell::common)
 endforeach()
 
-foreach(name IN ITEMS kinematics performance_index pose robot_model)
+foreach(name IN ITEMS inverse_kinematics kinematics performance_index pose robot_model)
   workcell_add_test(robot_${name}_test robot/${name}_test.cc LIBS workcell::robot workcell::io)
 endforeach()
 

@@ -1,0 +1,179 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/robot/robot_model.h"
+
+namespace workcell::robot {
+
+/// Capacity of IkData's solution array. A 6R arm has at most 16 distinct solutions (8 for the
+/// ortho-parallel class); each joint whose range exceeds 2 pi adds copies q + 2 pi k (at most
+/// 2 per joint for a range below 4 pi, 3 at the boundary). 512 holds the generic UR5 case
+/// (8 branches x 2^6 copies, every joint +-360 deg); beyond it IkSummary::num_truncated counts
+/// the copies left out (the last ones of the deterministic order).
+inline constexpr int kMaxIkSolutions = 512;
+/// Capacity for distinct solutions modulo 2 pi (before the 2 pi copies): 16 >= any 6R arm.
+inline constexpr int kMaxIkBranches = 16;
+
+/// How SolveIk solves.
+enum class IkMethod {
+  kAuto,        ///< closed form when the chain qualifies (IkData::closed_form), else numerical.
+  kClosedForm,  ///< closed form only; a precondition that the chain qualifies.
+  kNumerical,   ///< damped least squares from seeds, for any 6R chain.
+};
+
+/// "auto", "closed_form", "numerical".
+std::string_view ToString(IkMethod method);
+
+/// Outcome of one solve. Never an exception: "no solution" is a status.
+enum class IkStatus {
+  kSolved,           ///< at least one solution within the joint limits.
+  kUnreachable,      ///< no configuration reaches the pose (closed form: the position or wrist
+                     ///< subproblem has no root; numerical: the pose is beyond the reach bound).
+  kOutsideLimits,    ///< closed form: solutions exist, none within the joint limits.
+  kDidNotConverge,   ///< numerical: no seed converged; the pose may or may not be reachable.
+};
+
+/// "solved", "unreachable", "outside_limits", "did_not_converge".
+std::string_view ToString(IkStatus status);
+
+/// Options of SolveIk (Ceres-style: documented defaults; IsValid says what is wrong).
+struct IkOptions {
+  /// Closed form when possible, else numerical.
+  IkMethod method = IkMethod::kAuto;
+  /// Index stored with every solution. Yoshikawa on the closed form is |det J| from the
+  /// factorisation at the wrist centre (det J does not depend on the reference point); the others
+  /// cost one FK, one Jacobian and one SVD per distinct solution.
+  PerformanceIndex index = PerformanceIndex::kYoshikawa;
+  /// Also return every q + 2 pi k copy that fits the limits (joints with ranges > 2 pi).
+  bool enumerate_turns = true;
+  /// Two solutions are the same when every joint differs by less than this modulo 2 pi (rad).
+  double duplicate_tolerance = 1e-8;
+
+  // Numerical solver (Levenberg-Marquardt on the 6D pose error, base frame, SI).
+  /// Pseudo-random seeds (uniform within the joint limits) tried after the caller's seeds.
+  int num_random_seeds = 32;
+  /// Seed of the generator of those seeds (SplitMix64: the same numbers on every platform).
+  std::uint64_t seed = 1;
+  /// Iteration cap per seed.
+  int max_iterations = 100;
+  /// Converged when |p_T - p_target| < position_tolerance (m) ...
+  double position_tolerance = 1e-10;
+  /// ... and the rotation error angle < orientation_tolerance (rad).
+  double orientation_tolerance = 1e-10;
+  /// Initial Levenberg-Marquardt damping lambda (J^T J + lambda I), adapted per step.
+  double initial_damping = 1e-3;
+
+  /// True when every value is usable; else false and a message in *error naming the field.
+  bool IsValid(std::string* error) const;
+};
+
+/// Brandstoetter et al. (2014) parameters of an ortho-parallel arm with a spherical wrist, as
+/// measured on the compiled chain at q = 0 (metres). S is the shoulder frame: origin on axis 1,
+/// z along axis 1, y along axis 2.
+struct OrthoParallelParameters {
+  double a1 = 0.0;  ///< distance of axis 2 from axis 1, along S's x.
+  double c1 = 0.0;  ///< height of axis 2 along axis 1 (S's z).
+  double b = 0.0;   ///< shoulder offset: the wrist centre's constant y in S.
+  double c2 = 0.0;  ///< distance from axis 2 to axis 3 (upper arm).
+  double c3 = 0.0;  ///< axis 3 to the wrist centre along axis 4 (forearm).
+  double a2 = 0.0;  ///< axis 3 to the wrist centre perpendicular to axis 4 (elbow offset).
+  double c4 = 0.0;  ///< wrist centre to the flange F's origin along axis 6.
+};
+
+/// Reusable scratch and cached chain geometry of SolveIk (Pinocchio's Model/Data split): build
+/// one from the model (with the tool it will solve for), one per thread; SolveIk fills it without
+/// allocating. Rebuild it when the model's joints, X_NF or X_FT change.
+struct IkData {
+  /// Analyses `model` at q = 0: axes and points of every joint in B (product of exponentials)
+  /// and the closed-form detection. @throws InputError (RequireSixJoints) unless 6 joints.
+  explicit IkData(const RobotModel& model);
+
+  /// One solution: joints (rad, within the limits), the index, the branch.
+  struct Solution {
+    JointVector q;
+    /// options.index at q.
+    double index = 0.0;
+    /// Closed-form class: bit 0 shoulder (wrist centre behind axis 1 in S), bit 1 elbow,
+    /// bit 2 wrist flip; the same flags for numerical solutions of a qualifying chain. -1 for
+    /// a chain that does not qualify.
+    int branch = -1;
+  };
+
+  /// True when the chain is ortho-parallel with a spherical wrist (closed form applies).
+  bool closed_form = false;
+  /// Why it does not qualify (empty when it does), e.g. "axes 4, 5, 6 do not meet".
+  std::string detection;
+  /// The chain's parameters when closed_form.
+  OrthoParallelParameters parameters;
+
+  /// Results of the last SolveIk: solutions[0 .. num_solutions).
+  std::array<Solution, kMaxIkSolutions> solutions;
+  int num_solutions = 0;
+
+  // Cached geometry at q = 0, in B (internal to SolveIk).
+  int num_joints = 0;
+  std::array<Eigen::Vector3d, 6> w;  ///< joint axes (unit)
+  std::array<Eigen::Vector3d, 6> o;  ///< a point on each axis (the joint frame's origin)
+  std::array<double, 6> q_min{}, q_max{};
+  Eigen::Matrix3d R_BN0 = Eigen::Matrix3d::Identity();  ///< last joint frame N at q = 0
+  Eigen::Isometry3d X_TN = Eigen::Isometry3d::Identity();  ///< (X_NF X_FT)^-1
+  double reach = 0.0;  ///< upper bound of |p_T - o_1| over all q (m)
+  // Closed form: shoulder frame and planar arm (complex z + i x in S), wrist.
+  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_NC = Eigen::Vector3d::Zero();  ///< wrist centre in N
+  double s3 = 1.0;                                 ///< axis 3 = s3 * axis 2
+  std::array<double, 2> A2{}, l2{}, l3{};          ///< (re, im) = (z, x) in S
+  Eigen::Vector3d v6 = Eigen::Vector3d::UnitX();   ///< a unit vector normal to axis 6
+  // Scratch of one solve.
+  std::array<Solution, kMaxIkBranches> branches;
+  int num_branches = 0;
+  KinematicsData kinematics;
+};
+
+/// What one SolveIk did (Ceres's Summary).
+struct IkSummary {
+  IkStatus status = IkStatus::kUnreachable;
+  /// The method that ran (never kAuto).
+  IkMethod method = IkMethod::kClosedForm;
+  /// Distinct solutions modulo 2 pi before the joint limits (closed form) / converged seeds'
+  /// distinct solutions (numerical).
+  int num_branches = 0;
+  /// Solutions returned (IkData::num_solutions).
+  int num_solutions = 0;
+  /// 2 pi copies left out for lack of capacity (kMaxIkSolutions).
+  int num_truncated = 0;
+  /// Numerical: seeds tried, seeds converged, iterations over all seeds.
+  int num_seeds = 0;
+  int num_converged = 0;
+  int num_iterations = 0;
+
+  /// One line: method, status and the counts.
+  std::string BriefReport() const;
+};
+
+/// Every joint configuration of `model` whose tool point T has pose X_BT (T in the base frame B,
+/// metres), within the joint limits, de-duplicated, each with options.index and its branch,
+/// ordered by (branch, joints lexicographic) with each solution's 2 pi copies (ascending) after it.
+/// Results in data->solutions; `seeds` (rad, size 6 each) are tried first by the numerical
+/// solver (e.g. the previous path point's solutions) and ignored by the closed form.
+/// The closed form (chain detected in IkData) solves the wrist centre from
+/// X_BN = X_BT (X_NF X_FT)^-1, then joints 1-3 (shoulder, elbow) and 4-6 (Paden-Kahan
+/// subproblems 2 and 1 on the axes at q = 0). At a singularity the free joint is set to 0
+/// (clamped into its limits): joint 4 when axes 4 and 6 align, joint 1 when the wrist centre is
+/// on axis 1, joint 2 when it is on axis 2.
+/// Allocates nothing. @throws std::logic_error (WORKCELL_CHECK) when data was built for another
+/// chain, options are invalid, kClosedForm is asked of a chain that does not qualify, a seed has
+/// the wrong size, or X_BT is not finite.
+IkSummary SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_BT, const IkOptions& options,
+                  IkData* data, std::span<const JointVector> seeds = {});
+
+}  // namespace workcell::robot

@@ -1,0 +1,580 @@
+#include "workcell/robot/inverse_kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+
+#include "workcell/common/check.h"
+
+namespace workcell::robot {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Geometry at q = 0 counts as perpendicular, parallel or meeting within these (rad, m): compiled
+// DH tables are exact to ~1e-15; a URDF rounded to 4 digits does not qualify and goes numerical.
+constexpr double kGeometryAngleTolerance = 1e-9;
+constexpr double kGeometryLengthTolerance = 1e-9;
+// Round-off allowed beyond a subproblem's reach before it counts as unreachable: kappa = cos of
+// the elbow angle (dimensionless), the wrist's gamma^2 (dimensionless), the shoulder radius (m).
+// At the boundary (elbow stretched, a wrist or shoulder singularity) the value is clamped.
+constexpr double kElbowTolerance = 1e-9;
+constexpr double kWristTolerance = 1e-9;
+constexpr double kShoulderTolerance = 1e-9;
+// Below this the projection of a vector onto a rotation's plane is zero: the angle is free.
+constexpr double kSingularTolerance = 1e-12;
+// A joint value this far beyond a limit still counts as at the limit (and is clamped onto it).
+constexpr double kLimitTolerance = 1e-12;
+// The LM damping is kept within these.
+constexpr double kMinDamping = 1e-12;
+constexpr double kMaxDamping = 1e10;
+// Gauss-Newton steps after convergence, while they lower the error.
+constexpr int kPolishSteps = 3;
+
+double Wrap(double angle) {  // to (-pi, pi]
+  angle = std::remainder(angle, kTwoPi);
+  return angle <= -std::numbers::pi ? angle + kTwoPi : angle;
+}
+
+// Rodrigues: rotation by angle about the unit axis w.
+Eigen::Matrix3d Rot(const Eigen::Vector3d& w, double angle) {
+  return Eigen::AngleAxisd(angle, w).toRotationMatrix();
+}
+
+Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, double angle, const Eigen::Vector3d& v) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return c * v + s * w.cross(v) + (1.0 - c) * w.dot(v) * w;
+}
+
+// Paden-Kahan subproblem 1: the angle about the unit axis w taking p to q (both as directions).
+// *singular when p lies on the axis (any angle does); the angle is then `fallback`.
+double Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                   double fallback, bool* singular) {
+  const Eigen::Vector3d pp = p - w * w.dot(p);
+  const Eigen::Vector3d qp = q - w * w.dot(q);
+  if (pp.norm() < kSingularTolerance || qp.norm() < kSingularTolerance) {
+    *singular = true;
+    return fallback;
+  }
+  *singular = false;
+  return std::atan2(w.dot(pp.cross(qp)), pp.dot(qp));
+}
+
+struct SplitMix64 {  // the same sequence on every platform, unlike std::uniform_real_distribution
+  std::uint64_t state;
+  double Uniform() {  // [0, 1)
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+};
+
+double ClampIntoLimits(double value, double q_min, double q_max) {
+  return std::clamp(value, q_min, q_max);
+}
+
+// The value q + 2 pi k nearest to [q_min, q_max], clamped into it (the numerical solver's
+// projection: a joint that has wrapped past pi comes back, one at a limit stays there).
+double Project(double q, double q_min, double q_max) {
+  if (q >= q_min && q <= q_max) return q;
+  const double centre = 0.5 * (q_min + q_max);
+  const double shifted = centre + std::remainder(q - centre, kTwoPi);
+  if (shifted >= q_min && shifted <= q_max) return shifted;
+  // Outside on both sides: the nearer limit, measured around the circle.
+  const double to_min = std::abs(std::remainder(q - q_min, kTwoPi));
+  const double to_max = std::abs(std::remainder(q - q_max, kTwoPi));
+  return to_min < to_max ? q_min : q_max;
+}
+
+bool SameModuloTwoPi(const JointVector& a, const JointVector& b, double tolerance) {
+  for (int i = 0; i < a.size(); ++i) {
+    if (std::abs(Wrap(a[i] - b[i])) >= tolerance) return false;
+  }
+  return true;
+}
+
+bool BranchLess(const IkData::Solution& a, const IkData::Solution& b) {
+  if (a.branch != b.branch) return a.branch < b.branch;
+  for (int i = 0; i < a.q.size(); ++i) {
+    if (a.q[i] != b.q[i]) return a.q[i] < b.q[i];
+  }
+  return false;
+}
+
+// Adds a solution modulo 2 pi (joints wrapped to (-pi, pi]) unless it is already there.
+void AddBranch(const JointVector& q, double index, int branch, double tolerance, IkData* data,
+               int* overflow) {
+  JointVector wrapped(q.size());
+  for (int i = 0; i < q.size(); ++i) wrapped[i] = Wrap(q[i]);
+  for (int k = 0; k < data->num_branches; ++k) {
+    if (SameModuloTwoPi(data->branches[k].q, wrapped, tolerance)) return;
+  }
+  if (data->num_branches == kMaxIkBranches) {
+    ++*overflow;
+    return;
+  }
+  IkData::Solution& s = data->branches[data->num_branches++];
+  s.q = wrapped;
+  s.index = index;
+  s.branch = branch;
+}
+
+// Sorts the branches and writes every copy q + 2 pi k within the limits into data->solutions.
+// Returns the number of copies that did not fit.
+int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
+  std::sort(data->branches.begin(), data->branches.begin() + data->num_branches, BranchLess);
+  data->num_solutions = 0;
+  int truncated = 0;
+  for (int b = 0; b < data->num_branches; ++b) {
+    const IkData::Solution& base = data->branches[b];
+    // Per joint, the first copy and how many copies fit.
+    std::array<double, 6> first{};
+    std::array<int, 6> count{};
+    int total = 1;
+    for (int j = 0; j < 6; ++j) {
+      const double lo = data->q_min[j] - kLimitTolerance, hi = data->q_max[j] + kLimitTolerance;
+      const double k_min = std::ceil((lo - base.q[j]) / kTwoPi);
+      const double k_max = std::floor((hi - base.q[j]) / kTwoPi);
+      count[j] = k_max >= k_min ? static_cast<int>(k_max - k_min) + 1 : 0;
+      if (!enumerate_turns && count[j] > 0) {
+        // Only the copy nearest to 0 (the wrapped value when it fits).
+        const double k0 = std::clamp(0.0, k_min, k_max);
+        first[j] = base.q[j] + kTwoPi * k0;
+        count[j] = 1;
+      } else {
+        first[j] = base.q[j] + kTwoPi * k_min;
+      }
+      total *= count[j];
+    }
+    // Odometer over the copies, joint 1 slowest: ascending lexicographic order.
+    for (int n = 0; n < total; ++n) {
+      if (data->num_solutions == kMaxIkSolutions) {
+        truncated += total - n;
+        break;
+      }
+      IkData::Solution& s = data->solutions[data->num_solutions++];
+      s.q.resize(6);
+      int rest = n;
+      for (int j = 5; j >= 0; --j) {
+        const int k = rest % count[j];
+        rest /= count[j];
+        s.q[j] = ClampIntoLimits(first[j] + kTwoPi * k, data->q_min[j], data->q_max[j]);
+      }
+      s.index = base.index;
+      s.branch = base.branch;
+    }
+  }
+  return truncated;
+}
+
+double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,
+               IkData* data) {
+  ForwardKinematics(model, q, &data->kinematics);
+  Jacobian J;
+  GeometricJacobian(model, data->kinematics, &J);
+  return EvaluateIndex(index, J);
+}
+
+// The branch flags of the closed form, recovered from joint values (for numerical solutions).
+int ClassifyBranch(const IkData& data, const JointVector& q, const Eigen::Vector3d& p_BC) {
+  const Eigen::Vector3d s = data.R_BS.transpose() * (p_BC - data.o[0]);
+  const double u = std::cos(q[0]) * s.x() + std::sin(q[0]) * s.y();
+  const double phi = data.s3 * q[2];
+  // sin(phi + beta) with beta = arg(conj(l2) l3).
+  const double g_re = data.l2[0] * data.l3[0] + data.l2[1] * data.l3[1];
+  const double g_im = data.l2[0] * data.l3[1] - data.l2[1] * data.l3[0];
+  const double sin_elbow = std::sin(phi) * g_re + std::cos(phi) * g_im;
+  const Eigen::Vector3d c = RotateVector(data.w[4], q[4], data.w[5]);
+  const double gamma = data.w[3].cross(data.w[4]).dot(c);
+  return (u < 0.0 ? 1 : 0) | (sin_elbow < 0.0 ? 2 : 0) | (gamma < 0.0 ? 4 : 0);
+}
+
+std::string Detect(const RobotModel& model, IkData* d) {
+  const auto& w = d->w;
+  const auto& o = d->o;
+  if (std::abs(w[0].dot(w[1])) > kGeometryAngleTolerance) {
+    return "axes 1 and 2 are not perpendicular";
+  }
+  if (w[1].cross(w[2]).norm() > kGeometryAngleTolerance) return "axes 2 and 3 are not parallel";
+  const Eigen::Vector3d n45 = w[3].cross(w[4]);
+  if (n45.norm() < kGeometryAngleTolerance) return "axes 4 and 5 are parallel";
+  if (w[4].cross(w[5]).norm() < kGeometryAngleTolerance) return "axes 5 and 6 are parallel";
+  // Closest points of lines 4 and 5: o3 + t w3 and o4 + s w4.
+  const Eigen::Vector3d r = o[4] - o[3];
+  const double k = w[3].dot(w[4]);
+  const double denominator = 1.0 - k * k;
+  const double t = (r.dot(w[3]) - k * r.dot(w[4])) / denominator;
+  const double s = (k * r.dot(w[3]) - r.dot(w[4])) / denominator;
+  const Eigen::Vector3d on4 = o[3] + t * w[3], on5 = o[4] + s * w[4];
+  if ((on4 - on5).norm() > kGeometryLengthTolerance) return "axes 4 and 5 do not meet";
+  const Eigen::Vector3d C = 0.5 * (on4 + on5);
+  const Eigen::Vector3d from6 = C - o[5];
+  if ((from6 - w[5] * w[5].dot(from6)).norm() > kGeometryLengthTolerance) {
+    return "axis 6 does not pass through the point where axes 4 and 5 meet";
+  }
+  // Shoulder frame S: z along axis 1, y along axis 2.
+  const Eigen::Vector3d e_z = w[0];
+  const Eigen::Vector3d e_y = (w[1] - e_z * e_z.dot(w[1])).normalized();
+  d->R_BS.col(0) = e_y.cross(e_z);
+  d->R_BS.col(1) = e_y;
+  d->R_BS.col(2) = e_z;
+  d->s3 = w[1].dot(w[2]) > 0.0 ? 1.0 : -1.0;
+  const auto planar = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d p_S = d->R_BS.transpose() * (p - o[0]);
+    return std::array<double, 2>{p_S.z(), p_S.x()};
+  };
+  const auto A2 = planar(o[1]), A3 = planar(o[2]), Cp = planar(C);
+  d->A2 = A2;
+  d->l2 = {A3[0] - A2[0], A3[1] - A2[1]};
+  d->l3 = {Cp[0] - A3[0], Cp[1] - A3[1]};
+  const double n2 = std::hypot(d->l2[0], d->l2[1]), n3 = std::hypot(d->l3[0], d->l3[1]);
+  if (n2 < kGeometryLengthTolerance) return "axes 2 and 3 coincide";
+  if (n3 < kGeometryLengthTolerance) return "the wrist centre lies on axis 3";
+  const Eigen::Isometry3d& X_BN0 = d->kinematics.X_BJ[5];
+  d->p_NC = X_BN0.inverse() * C;
+  d->v6 = w[5].unitOrthogonal();
+  // Brandstoetter's parameters, for the report.
+  OrthoParallelParameters& P = d->parameters;
+  const Eigen::Vector3d o2_S = d->R_BS.transpose() * (o[1] - o[0]);
+  P.a1 = o2_S.x();
+  P.c1 = o2_S.z();
+  P.b = (d->R_BS.transpose() * (C - o[0])).y();
+  P.c2 = n2;
+  Eigen::Vector3d forearm = C - o[2];
+  forearm -= e_y * e_y.dot(forearm);
+  P.c3 = std::abs(w[3].dot(forearm));
+  P.a2 = (forearm - w[3] * w[3].dot(forearm)).norm();
+  const Eigen::Vector3d p_BF0 = (X_BN0 * model.X_NF).translation();
+  P.c4 = w[5].dot(p_BF0 - C);
+  return {};
+}
+
+IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT,
+                          const IkOptions& options, IkData* d) {
+  IkSummary summary;
+  summary.method = IkMethod::kClosedForm;
+  d->num_branches = 0;
+  d->num_solutions = 0;
+  int overflow = 0;
+  const auto& w = d->w;
+  const Eigen::Isometry3d X_BN = X_BT * d->X_TN;
+  const Eigen::Vector3d p_BC = X_BN * d->p_NC;
+  const Eigen::Matrix3d R_target = X_BN.linear() * d->R_BN0.transpose();
+  const Eigen::Vector3d s = d->R_BS.transpose() * (p_BC - d->o[0]);
+  const double b = d->parameters.b;
+  // Joint 1: rotate the wrist centre into the arm's plane y_S = b.
+  const double radius2 = s.x() * s.x() + s.y() * s.y();
+  if (std::sqrt(radius2) < std::abs(b) - kShoulderTolerance) {
+    summary.status = IkStatus::kUnreachable;
+    return summary;
+  }
+  const double rho = std::sqrt(std::max(0.0, radius2 - b * b));
+  const double l2_2 = d->l2[0] * d->l2[0] + d->l2[1] * d->l2[1];
+  const double l3_2 = d->l3[0] * d->l3[0] + d->l3[1] * d->l3[1];
+  const double g_re = d->l2[0] * d->l3[0] + d->l2[1] * d->l3[1];
+  const double g_im = d->l2[0] * d->l3[1] - d->l2[1] * d->l3[0];
+  const double g_abs = std::hypot(g_re, g_im), beta = std::atan2(g_im, g_re);
+  const double k45 = w[3].dot(w[4]);
+  const Eigen::Vector3d n45 = w[3].cross(w[4]);
+  const double n45_2 = n45.squaredNorm();
+  const double azimuth = std::atan2(s.y(), s.x());
+  const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
+  JointVector q(6);
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    if (shoulder == 1 && rho == 0.0) break;  // both shoulders coincide
+    const double u = shoulder == 0 ? rho : -rho;
+    q[0] = azimuth - std::atan2(b, u);
+    // Joints 2 and 3: planar two-link arm in (z, x) of S turned by q1, as complex numbers
+    // (re, im) = (z, x): D = e^{i q2} (l2 + e^{i phi} l3), phi = s3 q3.
+    const double D_re = s.z() - d->A2[0], D_im = u - d->A2[1];
+    const double kappa = (D_re * D_re + D_im * D_im - l2_2 - l3_2) / (2.0 * g_abs);
+    if (std::abs(kappa) > 1.0 + kElbowTolerance) continue;
+    const double elbow = std::acos(std::clamp(kappa, -1.0, 1.0));
+    const Eigen::Matrix3d R1 = Rot(w[0], q[0]);
+    for (int up = 0; up < 2; ++up) {
+      if (up == 1 && elbow == 0.0) break;  // elbow stretched or folded: one solution
+      const double phi = (up == 0 ? elbow : -elbow) - beta;
+      const double e_re = d->l2[0] + std::cos(phi) * d->l3[0] - std::sin(phi) * d->l3[1];
+      const double e_im = d->l2[1] + std::sin(phi) * d->l3[0] + std::cos(phi) * d->l3[1];
+      q[1] = std::atan2(D_im, D_re) - std::atan2(e_im, e_re);
+      q[2] = d->s3 * phi;
+      const Eigen::Matrix3d R2 = Rot(w[1], q[1]);
+      const Eigen::Matrix3d R03 = R1 * R2 * Rot(w[2], q[2]);
+      // det of J's linear block at the wrist centre (joints 1-3), in the frame turned by -q1.
+      double det_arm = 0.0;
+      if (yoshikawa) {
+        const Eigen::Vector3d C1 = R1.transpose() * (p_BC - d->o[0]) + d->o[0];
+        const Eigen::Vector3d o3 = d->o[1] + R2 * (d->o[2] - d->o[1]);
+        const Eigen::Vector3d c1 = w[0].cross(C1 - d->o[0]);
+        const Eigen::Vector3d c2 = w[1].cross(C1 - d->o[1]);
+        const Eigen::Vector3d c3 = (R2 * w[2]).cross(C1 - o3);
+        det_arm = c1.dot(c2.cross(c3));
+      }
+      // Joints 4-6: e^{w4 q4} e^{w5 q5} e^{w6 q6} = M (axes at q = 0).
+      const Eigen::Matrix3d M = R03.transpose() * R_target;
+      const Eigen::Vector3d p = w[5];
+      const Eigen::Vector3d target = M * w[5];
+      // Subproblem 2: c = e^{w5 q5} p = e^{-w4 q4} target = alpha w4 + beta w5 + gamma w4 x w5.
+      const double alpha = (w[3].dot(target) - k45 * w[4].dot(p)) / (1.0 - k45 * k45);
+      const double beta2 = (w[4].dot(p) - k45 * w[3].dot(target)) / (1.0 - k45 * k45);
+      // gamma^2 |w4 x w5|^2 = 1 - alpha^2 - beta^2 - 2 alpha beta k. With w4 perpendicular to w5
+      // (every shipped wrist) that is |w4 x target|^2 - beta^2, which keeps its precision at the
+      // wrist singularity (target on axis 4) where 1 - alpha^2 would leave ~1e-16, i.e. a
+      // spurious q5 of ~1e-8 rad.
+      const double gamma2 =
+          std::abs(k45) < kSingularTolerance
+              ? (w[3].cross(target).squaredNorm() - beta2 * beta2) / n45_2
+              : (1.0 - alpha * alpha - beta2 * beta2 - 2.0 * alpha * beta2 * k45) / n45_2;
+      if (gamma2 < -kWristTolerance) continue;
+      const double gamma = std::sqrt(std::max(0.0, gamma2));
+      const Eigen::Vector3d Mv6 = M * d->v6;
+      for (int flip = 0; flip < 2; ++flip) {
+        if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
+        const double g = flip == 0 ? gamma : -gamma;
+        const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
+        bool singular = false;
+        q[4] = Subproblem1(w[4], p, c, 0.0, &singular);
+        // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
+        q[3] = Subproblem1(w[3], c, target, ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]),
+                           &singular);
+        const Eigen::Vector3d v = RotateVector(w[4], -q[4], RotateVector(w[3], -q[3], Mv6));
+        q[5] = Subproblem1(w[5], d->v6, v, 0.0, &singular);
+        const double index = yoshikawa ? std::abs(det_arm * g * n45_2) : 0.0;
+        AddBranch(q, index, shoulder | (up << 1) | (flip << 2), options.duplicate_tolerance, d,
+                  &overflow);
+      }
+    }
+  }
+  summary.num_branches = d->num_branches;
+  if (d->num_branches == 0) {
+    summary.status = IkStatus::kUnreachable;
+    return summary;
+  }
+  if (!yoshikawa) {
+    for (int k = 0; k < d->num_branches; ++k) {
+      d->branches[k].index = IndexAt(model, d->branches[k].q, options.index, d);
+    }
+  }
+  summary.num_truncated = ExpandWithinLimits(options.enumerate_turns, d) + overflow;
+  summary.num_solutions = d->num_solutions;
+  summary.status = d->num_solutions > 0 ? IkStatus::kSolved : IkStatus::kOutsideLimits;
+  return summary;
+}
+
+// 6D pose error (p_target - p, log(R_target R^T)) in B.
+Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& X_target,
+                                      const Eigen::Isometry3d& X) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = X_target.translation() - X.translation();
+  const Eigen::AngleAxisd dR(X_target.linear() * X.linear().transpose());
+  e.tail<3>() = dR.axis() * dR.angle();
+  return e;
+}
+
+IkSummary SolveNumerical(const RobotModel& model, const Eigen::Isometry3d& X_BT,
+                         const IkOptions& options, IkData* d,
+                         std::span<const JointVector> seeds) {
+  IkSummary summary;
+  summary.method = IkMethod::kNumerical;
+  d->num_branches = 0;
+  d->num_solutions = 0;
+  if ((X_BT.translation() - d->o[0]).norm() > d->reach + kGeometryLengthTolerance) {
+    summary.status = IkStatus::kUnreachable;
+    return summary;
+  }
+  int overflow = 0;
+  SplitMix64 rng{options.seed};
+  const int num_seeds = static_cast<int>(seeds.size()) + options.num_random_seeds;
+  JointVector q(6), trial(6);
+  Jacobian J;
+  for (int seed = 0; seed < num_seeds; ++seed) {
+    for (int j = 0; j < 6; ++j) {
+      const double raw = seed < static_cast<int>(seeds.size())
+                             ? seeds[seed][j]
+                             : d->q_min[j] + rng.Uniform() * (d->q_max[j] - d->q_min[j]);
+      q[j] = Project(raw, d->q_min[j], d->q_max[j]);
+    }
+    ++summary.num_seeds;
+    ForwardKinematics(model, q, &d->kinematics);
+    Eigen::Matrix<double, 6, 1> e = PoseError(X_BT, d->kinematics.X_BT);
+    double cost = e.squaredNorm();
+    double lambda = options.initial_damping;
+    bool converged = false;
+    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+      if (e.head<3>().norm() < options.position_tolerance &&
+          e.tail<3>().norm() < options.orientation_tolerance) {
+        converged = true;
+        break;
+      }
+      ++summary.num_iterations;
+      GeometricJacobian(model, d->kinematics, &J);
+      const Eigen::Matrix<double, 6, 6> J6 = J;
+      const Eigen::Matrix<double, 6, 6> JtJ = J6.transpose() * J6;
+      const Eigen::Matrix<double, 6, 1> Jte = J6.transpose() * e;
+      // Levenberg-Marquardt: shrink lambda after a step that lowers the cost, grow it after one
+      // that does not (the step is then retried from the same point).
+      bool improved = false;
+      while (!improved && lambda <= kMaxDamping) {
+        const Eigen::Matrix<double, 6, 6> A =
+            JtJ + lambda * Eigen::Matrix<double, 6, 6>::Identity();
+        const Eigen::Matrix<double, 6, 1> step = A.ldlt().solve(Jte);
+        for (int j = 0; j < 6; ++j) trial[j] = Project(q[j] + step[j], d->q_min[j], d->q_max[j]);
+        ForwardKinematics(model, trial, &d->kinematics);
+        const Eigen::Matrix<double, 6, 1> e_trial = PoseError(X_BT, d->kinematics.X_BT);
+        if (e_trial.squaredNorm() < cost) {
+          q = trial;
+          e = e_trial;
+          cost = e.squaredNorm();
+          lambda = std::max(kMinDamping, lambda * 0.1);
+          improved = true;
+        } else {
+          lambda *= 10.0;
+        }
+      }
+      if (!improved) {
+        ForwardKinematics(model, q, &d->kinematics);  // restore the frames at q
+        break;  // stuck (a local minimum or a joint limit)
+      }
+    }
+    if (!converged) {
+      converged = e.head<3>().norm() < options.position_tolerance &&
+                  e.tail<3>().norm() < options.orientation_tolerance;
+    }
+    if (!converged) continue;
+    ++summary.num_converged;
+    // Polish: Gauss-Newton steps while they still lower the error, so that two seeds that found
+    // the same solution agree to round-off (near a singularity the tolerance alone leaves
+    // joints ~1e-8 rad apart and the de-duplication would keep both).
+    for (int polish = 0; polish < kPolishSteps; ++polish) {
+      GeometricJacobian(model, d->kinematics, &J);
+      const Eigen::Matrix<double, 6, 6> J6 = J;
+      const Eigen::Matrix<double, 6, 1> step =
+          (J6.transpose() * J6 + kMinDamping * Eigen::Matrix<double, 6, 6>::Identity())
+              .ldlt()
+              .solve(J6.transpose() * e);
+      for (int j = 0; j < 6; ++j) trial[j] = Project(q[j] + step[j], d->q_min[j], d->q_max[j]);
+      ForwardKinematics(model, trial, &d->kinematics);
+      const Eigen::Matrix<double, 6, 1> e_trial = PoseError(X_BT, d->kinematics.X_BT);
+      if (!(e_trial.squaredNorm() < cost)) {
+        ForwardKinematics(model, q, &d->kinematics);
+        break;
+      }
+      q = trial;
+      e = e_trial;
+      cost = e.squaredNorm();
+    }
+    // d->kinematics holds the frames at q: the wrist centre for the branch flags.
+    const int branch =
+        d->closed_form ? ClassifyBranch(*d, q, d->kinematics.X_BJ[5] * d->p_NC) : -1;
+    AddBranch(q, 0.0, branch, options.duplicate_tolerance, d, &overflow);
+  }
+  summary.num_branches = d->num_branches;
+  for (int k = 0; k < d->num_branches; ++k) {
+    d->branches[k].index = IndexAt(model, d->branches[k].q, options.index, d);
+  }
+  summary.num_truncated = ExpandWithinLimits(options.enumerate_turns, d) + overflow;
+  summary.num_solutions = d->num_solutions;
+  summary.status = d->num_solutions > 0 ? IkStatus::kSolved : IkStatus::kDidNotConverge;
+  return summary;
+}
+
+}  // namespace
+
+std::string_view ToString(IkMethod method) {
+  switch (method) {
+    case IkMethod::kAuto:
+      return "auto";
+    case IkMethod::kClosedForm:
+      return "closed_form";
+    case IkMethod::kNumerical:
+      return "numerical";
+  }
+  return "unknown";
+}
+
+std::string_view ToString(IkStatus status) {
+  switch (status) {
+    case IkStatus::kSolved:
+      return "solved";
+    case IkStatus::kUnreachable:
+      return "unreachable";
+    case IkStatus::kOutsideLimits:
+      return "outside_limits";
+    case IkStatus::kDidNotConverge:
+      return "did_not_converge";
+  }
+  return "unknown";
+}
+
+bool IkOptions::IsValid(std::string* error) const {
+  const auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (!(duplicate_tolerance > 0.0 && duplicate_tolerance < 1.0)) {
+    return fail("duplicate_tolerance: expected a value in (0, 1) rad");
+  }
+  if (num_random_seeds < 0) return fail("num_random_seeds: expected >= 0");
+  if (max_iterations < 1) return fail("max_iterations: expected >= 1");
+  if (!(position_tolerance > 0.0)) return fail("position_tolerance: expected > 0 m");
+  if (!(orientation_tolerance > 0.0)) return fail("orientation_tolerance: expected > 0 rad");
+  if (!(initial_damping > 0.0 && initial_damping <= kMaxDamping)) {
+    return fail("initial_damping: expected a value in (0, 1e10]");
+  }
+  return true;
+}
+
+std::string IkSummary::BriefReport() const {
+  std::ostringstream out;
+  out << "IK " << ToString(method) << ": " << ToString(status) << ", " << num_solutions
+      << " solutions from " << num_branches << " branches";
+  if (num_truncated > 0) out << " (" << num_truncated << " left out)";
+  if (method == IkMethod::kNumerical) {
+    out << "; " << num_converged << " of " << num_seeds << " seeds converged in "
+        << num_iterations << " iterations";
+  }
+  return out.str();
+}
+
+IkData::IkData(const RobotModel& model) {
+  RequireSixJoints(model);
+  num_joints = model.num_joints();
+  const JointVector zero = JointVector::Zero(num_joints);
+  ForwardKinematics(model, zero, &kinematics);
+  for (int i = 0; i < 6; ++i) {
+    w[i] = kinematics.X_BJ[i].linear() * model.joints[i].axis_J.normalized();
+    o[i] = kinematics.X_BJ[i].translation();
+    q_min[i] = model.joints[i].q_min;
+    q_max[i] = model.joints[i].q_max;
+  }
+  R_BN0 = kinematics.X_BJ[5].linear();
+  const Eigen::Isometry3d X_NT = model.X_NF * model.X_FT;
+  X_TN = X_NT.inverse();
+  // |o_{i+1} - o_i| = |p_PJ| of joint i + 1 whatever q: the chain's reach from axis 1's origin.
+  reach = X_NT.translation().norm();
+  for (int i = 1; i < 6; ++i) reach += model.joints[i].X_PJ.translation().norm();
+  detection = Detect(model, this);
+  closed_form = detection.empty();
+  if (!closed_form) parameters = {};
+}
+
+IkSummary SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_BT, const IkOptions& options,
+                  IkData* data, std::span<const JointVector> seeds) {
+  WORKCELL_CHECK(data != nullptr);
+  WORKCELL_CHECK(data->num_joints == model.num_joints());
+  WORKCELL_CHECK(options.IsValid(nullptr));
+  WORKCELL_CHECK(X_BT.matrix().allFinite());
+  for (const JointVector& seed : seeds) WORKCELL_CHECK(seed.size() == 6 && seed.allFinite());
+  const bool closed = options.method == IkMethod::kClosedForm ||
+                      (options.method == IkMethod::kAuto && data->closed_form);
+  WORKCELL_CHECK(!closed || data->closed_form);
+  IkSummary summary = closed ? SolveClosedForm(model, X_BT, options, data)
+                             : SolveNumerical(model, X_BT, options, data, seeds);
+  return summary;
+}
+
+}  // namespace workcell::robot
