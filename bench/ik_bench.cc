@@ -7,6 +7,7 @@
 // within the limits (fixed seed), cycled through a table of 1024.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>

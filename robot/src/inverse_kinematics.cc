@@ -34,32 +34,52 @@ constexpr double kMaxDamping = 1e10;
 constexpr int kPolishSteps = 3;
 
 double Wrap(double angle) {  // to (-pi, pi]
+  if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the usual case
   angle = std::remainder(angle, kTwoPi);
   return angle <= -std::numbers::pi ? angle + kTwoPi : angle;
 }
 
-// Rodrigues: rotation by angle about the unit axis w.
-Eigen::Matrix3d Rot(const Eigen::Vector3d& w, double angle) {
-  return Eigen::AngleAxisd(angle, w).toRotationMatrix();
+// An angle with its cosine and sine: the closed form carries (c, s) from the geometry and
+// calls atan2 once per joint, never sin or cos.
+struct Angle {
+  double c = 1.0, s = 0.0;
+  double value() const { return std::atan2(s, c); }
+  static Angle Of(double angle) { return {std::cos(angle), std::sin(angle)}; }
+  // The direction of (c, s), whatever its length; (1, 0) for the zero vector.
+  static Angle Direction(double c, double s) {
+    const double n = std::sqrt(c * c + s * s);  // not hypot: 4x slower, and no overflow here
+    return n > 0.0 ? Angle{c / n, s / n} : Angle{};
+  }
+  Angle Inverse() const { return {c, -s}; }
+};
+
+// Rodrigues: R = c I + s [w]x + (1 - c) w w^T, rotation about the unit axis w.
+Eigen::Matrix3d Rot(const Eigen::Vector3d& w, const Angle& a) {
+  Eigen::Matrix3d R = (1.0 - a.c) * w * w.transpose();
+  R.diagonal().array() += a.c;
+  R(0, 1) -= a.s * w.z();
+  R(0, 2) += a.s * w.y();
+  R(1, 0) += a.s * w.z();
+  R(1, 2) -= a.s * w.x();
+  R(2, 0) -= a.s * w.y();
+  R(2, 1) += a.s * w.x();
+  return R;
 }
 
-Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, double angle, const Eigen::Vector3d& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return c * v + s * w.cross(v) + (1.0 - c) * w.dot(v) * w;
+Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, const Angle& a, const Eigen::Vector3d& v) {
+  return a.c * v + a.s * w.cross(v) + (1.0 - a.c) * w.dot(v) * w;
 }
 
-// Paden-Kahan subproblem 1: the angle about the unit axis w taking p to q (both as directions).
-// *singular when p lies on the axis (any angle does); the angle is then `fallback`.
-double Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
-                   double fallback, bool* singular) {
+// Paden-Kahan subproblem 1: the rotation about the unit axis w taking p to q (as directions).
+// When p or q lies on the axis any angle does: false, and *a is left as it was (the fallback).
+bool Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                 Angle* a) {
   const Eigen::Vector3d pp = p - w * w.dot(p);
   const Eigen::Vector3d qp = q - w * w.dot(q);
-  if (pp.norm() < kSingularTolerance || qp.norm() < kSingularTolerance) {
-    *singular = true;
-    return fallback;
-  }
-  *singular = false;
-  return std::atan2(w.dot(pp.cross(qp)), pp.dot(qp));
+  constexpr double kTol2 = kSingularTolerance * kSingularTolerance;
+  if (pp.squaredNorm() < kTol2 || qp.squaredNorm() < kTol2) return false;
+  *a = Angle::Direction(pp.dot(qp), w.dot(pp.cross(qp)));
+  return true;
 }
 
 struct SplitMix64 {  // the same sequence on every platform, unlike std::uniform_real_distribution
@@ -90,9 +110,13 @@ double Project(double q, double q_min, double q_max) {
   return to_min < to_max ? q_min : q_max;
 }
 
+// a and b wrapped to (-pi, pi], so a - b lies in (-2 pi, 2 pi).
 bool SameModuloTwoPi(const JointVector& a, const JointVector& b, double tolerance) {
   for (int i = 0; i < a.size(); ++i) {
-    if (std::abs(Wrap(a[i] - b[i])) >= tolerance) return false;
+    double difference = a[i] - b[i];
+    if (difference > std::numbers::pi) difference -= kTwoPi;
+    if (difference <= -std::numbers::pi) difference += kTwoPi;
+    if (std::abs(difference) >= tolerance) return false;
   }
   return true;
 }
@@ -137,8 +161,9 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
     int total = 1;
     for (int j = 0; j < 6; ++j) {
       const double lo = data->q_min[j] - kLimitTolerance, hi = data->q_max[j] + kLimitTolerance;
-      const double k_min = std::ceil((lo - base.q[j]) / kTwoPi);
-      const double k_max = std::floor((hi - base.q[j]) / kTwoPi);
+      constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
+      const double k_min = std::ceil((lo - base.q[j]) * kTurnsPerRadian);
+      const double k_max = std::floor((hi - base.q[j]) * kTurnsPerRadian);
       count[j] = k_max >= k_min ? static_cast<int>(k_max - k_min) + 1 : 0;
       if (!enumerate_turns && count[j] > 0) {
         // Only the copy nearest to 0 (the wrapped value when it fits).
@@ -171,6 +196,14 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
   return truncated;
 }
 
+// Whether some copy q + 2 pi k of joint j's value lies within its limits.
+bool Fits(const IkData& data, int j, double q) {
+  constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
+  if (q >= data.q_min[j] - kLimitTolerance && q <= data.q_max[j] + kLimitTolerance) return true;
+  return std::floor((data.q_max[j] + kLimitTolerance - q) * kTurnsPerRadian) >=
+         std::ceil((data.q_min[j] - kLimitTolerance - q) * kTurnsPerRadian);
+}
+
 double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,
                IkData* data) {
   ForwardKinematics(model, q, &data->kinematics);
@@ -188,7 +221,7 @@ int ClassifyBranch(const IkData& data, const JointVector& q, const Eigen::Vector
   const double g_re = data.l2[0] * data.l3[0] + data.l2[1] * data.l3[1];
   const double g_im = data.l2[0] * data.l3[1] - data.l2[1] * data.l3[0];
   const double sin_elbow = std::sin(phi) * g_re + std::cos(phi) * g_im;
-  const Eigen::Vector3d c = RotateVector(data.w[4], q[4], data.w[5]);
+  const Eigen::Vector3d c = RotateVector(data.w[4], Angle::Of(q[4]), data.w[5]);
   const double gamma = data.w[3].cross(data.w[4]).dot(c);
   return (u < 0.0 ? 1 : 0) | (sin_elbow < 0.0 ? 2 : 0) | (gamma < 0.0 ? 4 : 0);
 }
@@ -237,6 +270,8 @@ std::string Detect(const RobotModel& model, IkData* d) {
   const Eigen::Isometry3d& X_BN0 = d->kinematics.X_BJ[5];
   d->p_NC = X_BN0.inverse() * C;
   d->v6 = w[5].unitOrthogonal();
+  d->wrist_complete = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
+                      std::abs(w[4].dot(w[5])) < kGeometryAngleTolerance;
   // Brandstoetter's parameters, for the report.
   OrthoParallelParameters& P = d->parameters;
   const Eigen::Vector3d o2_S = d->R_BS.transpose() * (o[1] - o[0]);
@@ -277,33 +312,56 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   const double l3_2 = d->l3[0] * d->l3[0] + d->l3[1] * d->l3[1];
   const double g_re = d->l2[0] * d->l3[0] + d->l2[1] * d->l3[1];
   const double g_im = d->l2[0] * d->l3[1] - d->l2[1] * d->l3[0];
-  const double g_abs = std::hypot(g_re, g_im), beta = std::atan2(g_im, g_re);
+  const double g_abs = std::sqrt(g_re * g_re + g_im * g_im);
   const double k45 = w[3].dot(w[4]);
   const Eigen::Vector3d n45 = w[3].cross(w[4]);
   const double n45_2 = n45.squaredNorm();
-  const double azimuth = std::atan2(s.y(), s.x());
   const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
+  const double cos_beta = g_re / g_abs, sin_beta = g_im / g_abs;
+  const Angle q4_free = Angle::Of(ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]));
+  bool outside_limits = false;
   JointVector q(6);
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
     if (shoulder == 1 && rho == 0.0) break;  // both shoulders coincide
     const double u = shoulder == 0 ? rho : -rho;
-    q[0] = azimuth - std::atan2(b, u);
+    // e^{i q1} (u + i b) = x + i y; on axis 1 (x = y = 0, b = 0) joint 1 is free: 0.
+    const Angle a1 = Angle::Direction(u * s.x() + b * s.y(), u * s.y() - b * s.x());
+    q[0] = a1.value();
     // Joints 2 and 3: planar two-link arm in (z, x) of S turned by q1, as complex numbers
     // (re, im) = (z, x): D = e^{i q2} (l2 + e^{i phi} l3), phi = s3 q3.
     const double D_re = s.z() - d->A2[0], D_im = u - d->A2[1];
     const double kappa = (D_re * D_re + D_im * D_im - l2_2 - l3_2) / (2.0 * g_abs);
     if (std::abs(kappa) > 1.0 + kElbowTolerance) continue;
-    const double elbow = std::acos(std::clamp(kappa, -1.0, 1.0));
-    const Eigen::Matrix3d R1 = Rot(w[0], q[0]);
+    // Branches are pruned at the first joint that fits no copy within its limits (once the
+    // position is known to be reachable, so that the status tells the two apart).
+    if (!Fits(*d, 0, q[0])) {
+      outside_limits = true;
+      continue;
+    }
+    // cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
+    const double cos_elbow = std::clamp(kappa, -1.0, 1.0);
+    const double sin_elbow = std::sqrt(std::max(0.0, 1.0 - cos_elbow * cos_elbow));
+    const Eigen::Matrix3d R1 = Rot(w[0], a1);
     for (int up = 0; up < 2; ++up) {
-      if (up == 1 && elbow == 0.0) break;  // elbow stretched or folded: one solution
-      const double phi = (up == 0 ? elbow : -elbow) - beta;
-      const double e_re = d->l2[0] + std::cos(phi) * d->l3[0] - std::sin(phi) * d->l3[1];
-      const double e_im = d->l2[1] + std::sin(phi) * d->l3[0] + std::cos(phi) * d->l3[1];
-      q[1] = std::atan2(D_im, D_re) - std::atan2(e_im, e_re);
-      q[2] = d->s3 * phi;
-      const Eigen::Matrix3d R2 = Rot(w[1], q[1]);
-      const Eigen::Matrix3d R03 = R1 * R2 * Rot(w[2], q[2]);
+      if (up == 1 && sin_elbow == 0.0) break;  // elbow stretched or folded: one solution
+      const double se = up == 0 ? sin_elbow : -sin_elbow;
+      // e^{i phi} = e^{i (phi + beta)} e^{-i beta}
+      const Angle phi{cos_elbow * cos_beta + se * sin_beta, se * cos_beta - cos_elbow * sin_beta};
+      const double e_re = d->l2[0] + phi.c * d->l3[0] - phi.s * d->l3[1];
+      const double e_im = d->l2[1] + phi.s * d->l3[0] + phi.c * d->l3[1];
+      // e^{i q2} = D / e; on axis 2 (D = 0) joint 2 is free: 0.
+      const Angle a2 = Angle::Direction(D_re * e_re + D_im * e_im, D_im * e_re - D_re * e_im);
+      const Angle a3{phi.c, d->s3 * phi.s};
+      q[1] = a2.value();
+      q[2] = a3.value();
+      // A wrist with axis 5 normal to axes 4 and 6 reaches every orientation, so the arm's
+      // joints can be pruned before it; other wrists are checked first.
+      if (d->wrist_complete && (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]))) {
+        outside_limits = true;
+        continue;
+      }
+      const Eigen::Matrix3d R2 = Rot(w[1], a2);
+      const Eigen::Matrix3d R03 = R1 * R2 * Rot(w[2], a3);
       // det of J's linear block at the wrist centre (joints 1-3), in the frame turned by -q1.
       double det_arm = 0.0;
       if (yoshikawa) {
@@ -316,7 +374,7 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
       }
       // Joints 4-6: e^{w4 q4} e^{w5 q5} e^{w6 q6} = M (axes at q = 0).
       const Eigen::Matrix3d M = R03.transpose() * R_target;
-      const Eigen::Vector3d p = w[5];
+      const Eigen::Vector3d& p = w[5];
       const Eigen::Vector3d target = M * w[5];
       // Subproblem 2: c = e^{w5 q5} p = e^{-w4 q4} target = alpha w4 + beta w5 + gamma w4 x w5.
       const double alpha = (w[3].dot(target) - k45 * w[4].dot(p)) / (1.0 - k45 * k45);
@@ -336,13 +394,21 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
         if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
         const double g = flip == 0 ? gamma : -gamma;
         const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
-        bool singular = false;
-        q[4] = Subproblem1(w[4], p, c, 0.0, &singular);
+        Angle a5, a4 = q4_free, a6;
+        Subproblem1(w[4], p, c, &a5);
         // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
-        q[3] = Subproblem1(w[3], c, target, ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]),
-                           &singular);
-        const Eigen::Vector3d v = RotateVector(w[4], -q[4], RotateVector(w[3], -q[3], Mv6));
-        q[5] = Subproblem1(w[5], d->v6, v, 0.0, &singular);
+        Subproblem1(w[3], c, target, &a4);
+        const Eigen::Vector3d v =
+            RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
+        Subproblem1(w[5], d->v6, v, &a6);
+        q[3] = a4.value();
+        q[4] = a5.value();
+        q[5] = a6.value();
+        if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) ||
+            !Fits(*d, 4, q[4]) || !Fits(*d, 5, q[5])) {
+          outside_limits = true;
+          continue;
+        }
         const double index = yoshikawa ? std::abs(det_arm * g * n45_2) : 0.0;
         AddBranch(q, index, shoulder | (up << 1) | (flip << 2), options.duplicate_tolerance, d,
                   &overflow);
@@ -351,7 +417,7 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   }
   summary.num_branches = d->num_branches;
   if (d->num_branches == 0) {
-    summary.status = IkStatus::kUnreachable;
+    summary.status = outside_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
     return summary;
   }
   if (!yoshikawa) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <new>
 #include <numbers>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -395,7 +396,7 @@ TEST(InverseKinematicsTest, ReachableOnlyOutsideTheLimits) {
   IkData dut(model);
   const IkSummary summary = SolveIk(model, X_BT, IkOptions{}, &dut);
   EXPECT_EQ(summary.status, IkStatus::kOutsideLimits);
-  EXPECT_GT(summary.num_branches, 0);
+  EXPECT_EQ(summary.num_branches, 0);
   EXPECT_EQ(dut.num_solutions, 0);
 }
 

@@ -133,6 +133,7 @@ struct IkData {
   double s3 = 1.0;                                 ///< axis 3 = s3 * axis 2
   std::array<double, 2> A2{}, l2{}, l3{};          ///< (re, im) = (z, x) in S
   Eigen::Vector3d v6 = Eigen::Vector3d::UnitX();   ///< a unit vector normal to axis 6
+  bool wrist_complete = false;  ///< axis 5 normal to axes 4 and 6: every orientation reachable
   // Scratch of one solve.
   std::array<Solution, kMaxIkBranches> branches;
   int num_branches = 0;
@@ -144,8 +145,8 @@ struct IkSummary {
   IkStatus status = IkStatus::kUnreachable;
   /// The method that ran (never kAuto).
   IkMethod method = IkMethod::kClosedForm;
-  /// Distinct solutions modulo 2 pi before the joint limits (closed form) / converged seeds'
-  /// distinct solutions (numerical).
+  /// Distinct solutions modulo 2 pi with a copy within the limits (closed form: a branch is
+  /// pruned at its first joint that fits no copy; numerical: the converged seeds' solutions).
   int num_branches = 0;
   /// Solutions returned (IkData::num_solutions).
   int num_solutions = 0;
