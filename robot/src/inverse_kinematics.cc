@@ -175,7 +175,8 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
       }
       total *= count[j];
     }
-    // Odometer over the copies, joint 1 slowest: ascending lexicographic order.
+    // Odometer over the copies, joint 6 fastest: ascending lexicographic order.
+    std::array<int, 6> k{};
     for (int n = 0; n < total; ++n) {
       if (data->num_solutions == kMaxIkSolutions) {
         truncated += total - n;
@@ -183,14 +184,12 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
       }
       IkData::Solution& s = data->solutions[data->num_solutions++];
       s.q.resize(6);
-      int rest = n;
-      for (int j = 5; j >= 0; --j) {
-        const int k = rest % count[j];
-        rest /= count[j];
-        s.q[j] = ClampIntoLimits(first[j] + kTwoPi * k, data->q_min[j], data->q_max[j]);
+      for (int j = 0; j < 6; ++j) {
+        s.q[j] = ClampIntoLimits(first[j] + kTwoPi * k[j], data->q_min[j], data->q_max[j]);
       }
       s.index = base.index;
       s.branch = base.branch;
+      for (int j = 5; j >= 0 && ++k[j] == count[j]; --j) k[j] = 0;
     }
   }
   return truncated;
