@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <numbers>
 #include <memory>
@@ -110,6 +111,27 @@ TEST(InverseKinematicsTest, DetectsOrthoParallelChainsWithASphericalWrist) {
   // UR5: axis 5 (z4) meets axis 4 (z3) at frame 4's origin, but axis 6 (z5) starts d5 = 94.65 mm
   // along axis 5 from there.
   EXPECT_EQ(ur5.detection, "axis 6 does not pass through the point where axes 4 and 5 meet");
+}
+
+TEST(InverseKinematicsTest, RosIndustrialUrdfsQualifyAndRoundTrip) {
+  // The same arms as ROS-Industrial URDFs: another X_PJ representation of the same geometry
+  // (joint origins with rpy, axes along y or x), so the closed form must come from the geometry.
+  std::mt19937_64 rng(37);
+  for (const char* file : {"motoman_mh12/urdf/mh12.urdf", "kuka_kr16_2/urdf/kr16_2.urdf",
+                           "abb_irb2400/urdf/irb2400.urdf"}) {
+    const std::string path = std::string(WORKCELL_SHARED_DIR) + "/data/robots/" + file;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+    const RobotModel model = io::LoadRobotModel(path);
+    IkData dut(model);
+    EXPECT_TRUE(dut.closed_form) << file << ": " << dut.detection;
+    for (int t = 0; t < 100; ++t) {
+      const JointVector q = RandomJoints(model, &rng);
+      const Eigen::Isometry3d X_BT = PoseAt(model, q);
+      ASSERT_EQ(SolveIk(model, X_BT, IkOptions{}, &dut).status, IkStatus::kSolved) << file;
+      EXPECT_TRUE(Contains(dut, q, kJointTol)) << file << " trial " << t;
+      ExpectValidSolutions(model, X_BT, dut);
+    }
+  }
 }
 
 TEST(InverseKinematicsTest, Mh12ParametersAreTable1s) {
