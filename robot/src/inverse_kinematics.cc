@@ -269,6 +269,8 @@ std::string Detect(const RobotModel& model, IkData* d) {
   const Eigen::Isometry3d& X_BN0 = d->kinematics.X_BJ[5];
   d->p_NC = X_BN0.inverse() * C;
   d->v6 = w[5].unitOrthogonal();
+  d->wrist_flip_by_pi = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
+                       w[3].cross(w[5]).norm() < kGeometryAngleTolerance;
   d->wrist_complete = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
                       std::abs(w[4].dot(w[5])) < kGeometryAngleTolerance;
   // Brandstoetter's parameters, for the report.
@@ -389,20 +391,29 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
       if (gamma2 < -kWristTolerance) continue;
       const double gamma = std::sqrt(std::max(0.0, gamma2));
       const Eigen::Vector3d Mv6 = M * d->v6;
+      bool wrist_singular = false;  // joint 4 was free in the first wrist solution
       for (int flip = 0; flip < 2; ++flip) {
         if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
         const double g = flip == 0 ? gamma : -gamma;
-        const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
-        Angle a5, a4 = q4_free, a6;
-        Subproblem1(w[4], p, c, &a5);
-        // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
-        Subproblem1(w[3], c, target, &a4);
-        const Eigen::Vector3d v =
-            RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
-        Subproblem1(w[5], d->v6, v, &a6);
-        q[3] = a4.value();
-        q[4] = a5.value();
-        q[5] = a6.value();
+        if (flip == 1 && d->wrist_flip_by_pi && !wrist_singular) {
+          // e^{w4 pi} e^{-w5 q5} e^{w6 pi} = e^{w5 q5} when w4 is normal to w5 and w6 = +-w4:
+          // the flipped wrist is (q4 + pi, -q5, q6 + pi), no subproblem needed.
+          q[3] = Wrap(q[3] + std::numbers::pi);
+          q[4] = -q[4];
+          q[5] = Wrap(q[5] + std::numbers::pi);
+        } else {
+          const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
+          Angle a5, a4 = q4_free, a6;
+          Subproblem1(w[4], p, c, &a5);
+          // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
+          wrist_singular = !Subproblem1(w[3], c, target, &a4);
+          const Eigen::Vector3d v =
+              RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
+          Subproblem1(w[5], d->v6, v, &a6);
+          q[3] = a4.value();
+          q[4] = a5.value();
+          q[5] = a6.value();
+        }
         if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) ||
             !Fits(*d, 4, q[4]) || !Fits(*d, 5, q[5])) {
           outside_limits = true;

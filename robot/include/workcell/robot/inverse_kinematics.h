@@ -134,6 +134,7 @@ struct IkData {
   std::array<double, 2> A2{}, l2{}, l3{};          ///< (re, im) = (z, x) in S
   Eigen::Vector3d v6 = Eigen::Vector3d::UnitX();   ///< a unit vector normal to axis 6
   bool wrist_complete = false;  ///< axis 5 normal to axes 4 and 6: every orientation reachable
+  bool wrist_flip_by_pi = false;  ///< axis 5 normal to axis 4, axis 6 = +-axis 4 at q = 0
   // Scratch of one solve.
   std::array<Solution, kMaxIkBranches> branches;
   int num_branches = 0;
