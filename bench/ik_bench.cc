@@ -23,7 +23,8 @@ const RobotModel& Model(const std::string& file) {
   for (const auto& [name, model] : cache) {
     if (name == file) return model;
   }
-  cache.emplace_back(file, io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/" + file));
+  cache.emplace_back(file,
+                     io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/" + file));
   return cache.back().second;
 }
 

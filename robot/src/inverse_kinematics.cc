@@ -1,11 +1,10 @@
 #include "workcell/robot/inverse_kinematics.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
-
-#include <Eigen/Cholesky>
 
 #include "workcell/common/check.h"
 
@@ -33,7 +32,7 @@ constexpr double kMaxDamping = 1e10;
 // Gauss-Newton steps after convergence, while they lower the error.
 constexpr int kPolishSteps = 3;
 
-double Wrap(double angle) {  // to (-pi, pi]
+double Wrap(double angle) {                                                  // to (-pi, pi]
   if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the usual case
   angle = std::remainder(angle, kTwoPi);
   return angle <= -std::numbers::pi ? angle + kTwoPi : angle;
@@ -270,7 +269,7 @@ std::string Detect(const RobotModel& model, IkData* d) {
   d->p_NC = X_BN0.inverse() * C;
   d->v6 = w[5].unitOrthogonal();
   d->wrist_flip_by_pi = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
-                       w[3].cross(w[5]).norm() < kGeometryAngleTolerance;
+                        w[3].cross(w[5]).norm() < kGeometryAngleTolerance;
   d->wrist_complete = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
                       std::abs(w[4].dot(w[5])) < kGeometryAngleTolerance;
   // Brandstoetter's parameters, for the report.
@@ -414,8 +413,8 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
           q[4] = a5.value();
           q[5] = a6.value();
         }
-        if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) ||
-            !Fits(*d, 4, q[4]) || !Fits(*d, 5, q[5])) {
+        if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 4, q[4]) ||
+            !Fits(*d, 5, q[5])) {
           outside_limits = true;
           continue;
         }
@@ -452,8 +451,7 @@ Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& X_target,
 }
 
 IkSummary SolveNumerical(const RobotModel& model, const Eigen::Isometry3d& X_BT,
-                         const IkOptions& options, IkData* d,
-                         std::span<const JointVector> seeds) {
+                         const IkOptions& options, IkData* d, std::span<const JointVector> seeds) {
   IkSummary summary;
   summary.method = IkMethod::kNumerical;
   d->num_branches = 0;
@@ -513,7 +511,7 @@ IkSummary SolveNumerical(const RobotModel& model, const Eigen::Isometry3d& X_BT,
       }
       if (!improved) {
         ForwardKinematics(model, q, &d->kinematics);  // restore the frames at q
-        break;  // stuck (a local minimum or a joint limit)
+        break;                                        // stuck (a local minimum or a joint limit)
       }
     }
     if (!converged) {
@@ -544,8 +542,7 @@ IkSummary SolveNumerical(const RobotModel& model, const Eigen::Isometry3d& X_BT,
       cost = e.squaredNorm();
     }
     // d->kinematics holds the frames at q: the wrist centre for the branch flags.
-    const int branch =
-        d->closed_form ? ClassifyBranch(*d, q, d->kinematics.X_BJ[5] * d->p_NC) : -1;
+    const int branch = d->closed_form ? ClassifyBranch(*d, q, d->kinematics.X_BJ[5] * d->p_NC) : -1;
     AddBranch(q, 0.0, branch, options.duplicate_tolerance, d, &overflow);
   }
   summary.num_branches = d->num_branches;
@@ -610,8 +607,8 @@ std::string IkSummary::BriefReport() const {
       << " solutions from " << num_branches << " branches";
   if (num_truncated > 0) out << " (" << num_truncated << " left out)";
   if (method == IkMethod::kNumerical) {
-    out << "; " << num_converged << " of " << num_seeds << " seeds converged in "
-        << num_iterations << " iterations";
+    out << "; " << num_converged << " of " << num_seeds << " seeds converged in " << num_iterations
+        << " iterations";
   }
   return out.str();
 }

@@ -1,17 +1,17 @@
 #include "workcell/robot/inverse_kinematics.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <new>
 #include <numbers>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -168,8 +168,8 @@ TEST(InverseKinematicsTest, FkRoundTripOnEveryShippedModel) {
       const IkSummary summary = SolveIk(model, X_BT, IkOptions{}, &dut, seeds);
       ASSERT_EQ(summary.status, IkStatus::kSolved) << path << " " << summary.BriefReport();
       EXPECT_EQ(summary.num_truncated, 0) << path << " " << summary.BriefReport();
-      EXPECT_TRUE(Contains(dut, q, kJointTol)) << path << " trial " << t << " q = "
-                                               << q.transpose() / kDeg << " deg";
+      EXPECT_TRUE(Contains(dut, q, kJointTol))
+          << path << " trial " << t << " q = " << q.transpose() / kDeg << " deg";
       ExpectValidSolutions(model, X_BT, dut);
     }
   }
@@ -330,8 +330,7 @@ TEST(InverseKinematicsTest, ShoulderSingularityWristCentreOnAxis1) {
   // MH12 (b = 0): the wrist centre on axis 1 makes joint 1 free; it is set to 0.
   const RobotModel model = Load("motoman_mh12.yaml");
   IkData dut(model);
-  const JointVector q_nominal =
-      (JointVector(6) << 0.0, -0.3, 0.2, 0.1, -0.5, 0.3).finished();
+  const JointVector q_nominal = (JointVector(6) << 0.0, -0.3, 0.2, 0.1, -0.5, 0.3).finished();
   KinematicsData kd;
   ForwardKinematics(model, q_nominal, &kd);
   // The wrist centre is the origin of joint 5's frame (a4 = d5 = 0 in Table 1).
@@ -373,7 +372,8 @@ TEST(InverseKinematicsTest, ElbowStretchedGivesOneElbowSolution) {
   EXPECT_TRUE(Contains(dut, q, 1e-6));
   // Just beyond the stretched reach: unreachable.
   Eigen::Isometry3d beyond = X_BT;
-  const Eigen::Vector3d outward = (kd.X_BJ[4].translation() - kd.X_BJ[1].translation()).normalized();
+  const Eigen::Vector3d outward =
+      (kd.X_BJ[4].translation() - kd.X_BJ[1].translation()).normalized();
   beyond.translation() += 1e-3 * outward;
   EXPECT_EQ(SolveIk(model, beyond, IkOptions{}, &dut).status, IkStatus::kUnreachable);
   EXPECT_EQ(dut.num_solutions, 0);

@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
@@ -35,11 +34,11 @@ std::string_view ToString(IkMethod method);
 
 /// Outcome of one solve. Never an exception: "no solution" is a status.
 enum class IkStatus {
-  kSolved,           ///< at least one solution within the joint limits.
-  kUnreachable,      ///< no configuration reaches the pose (closed form: the position or wrist
-                     ///< subproblem has no root; numerical: the pose is beyond the reach bound).
-  kOutsideLimits,    ///< closed form: solutions exist, none within the joint limits.
-  kDidNotConverge,   ///< numerical: no seed converged; the pose may or may not be reachable.
+  kSolved,          ///< at least one solution within the joint limits.
+  kUnreachable,     ///< no configuration reaches the pose (closed form: the position or wrist
+                    ///< subproblem has no root; numerical: the pose is beyond the reach bound).
+  kOutsideLimits,   ///< closed form: solutions exist, none within the joint limits.
+  kDidNotConverge,  ///< numerical: no seed converged; the pose may or may not be reachable.
 };
 
 /// "solved", "unreachable", "outside_limits", "did_not_converge".
@@ -124,7 +123,7 @@ struct IkData {
   std::array<Eigen::Vector3d, 6> w;  ///< joint axes (unit)
   std::array<Eigen::Vector3d, 6> o;  ///< a point on each axis (the joint frame's origin)
   std::array<double, 6> q_min{}, q_max{};
-  Eigen::Matrix3d R_BN0 = Eigen::Matrix3d::Identity();  ///< last joint frame N at q = 0
+  Eigen::Matrix3d R_BN0 = Eigen::Matrix3d::Identity();     ///< last joint frame N at q = 0
   Eigen::Isometry3d X_TN = Eigen::Isometry3d::Identity();  ///< (X_NF X_FT)^-1
   double reach = 0.0;  ///< upper bound of |p_T - o_1| over all q (m)
   // Closed form: shoulder frame and planar arm (complex z + i x in S), wrist.
@@ -133,7 +132,7 @@ struct IkData {
   double s3 = 1.0;                                 ///< axis 3 = s3 * axis 2
   std::array<double, 2> A2{}, l2{}, l3{};          ///< (re, im) = (z, x) in S
   Eigen::Vector3d v6 = Eigen::Vector3d::UnitX();   ///< a unit vector normal to axis 6
-  bool wrist_complete = false;  ///< axis 5 normal to axes 4 and 6: every orientation reachable
+  bool wrist_complete = false;    ///< axis 5 normal to axes 4 and 6: every orientation reachable
   bool wrist_flip_by_pi = false;  ///< axis 5 normal to axis 4, axis 6 = +-axis 4 at q = 0
   // Scratch of one solve.
   std::array<Solution, kMaxIkBranches> branches;
