@@ -1,10 +1,11 @@
 #include "workcell/robot/inverse_kinematics.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+
+#include <Eigen/Cholesky>
 
 #include "workcell/common/check.h"
 

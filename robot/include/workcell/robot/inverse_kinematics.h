@@ -1,11 +1,12 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
