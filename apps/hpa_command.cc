@@ -99,6 +99,10 @@ int RunHpa(const HpaArgs& a) {
                    "in 'rough'/'smoothed', the rest in 'other_loops')\n",
                    FormatShortest(p.threshold).c_str(), p.loops.size());
     }
+    // A warning, not an error: the profile is still the paper's method on these samples.
+    if (const std::string warning = hpa::CoverageWarning(result, p); !warning.empty()) {
+      std::fprintf(stderr, "workcell hpa: warning: %s\n", warning.c_str());
+    }
   }
   std::printf("wrote %s/hpa.json, %s/hpa.svg and %zu boundary CSV file(s)\n", out.c_str(),
               out.c_str(), result.profiles.size());

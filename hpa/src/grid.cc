@@ -38,6 +38,18 @@ PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
   max_index_.assign(size, -std::numeric_limits<double>::infinity());
 }
 
+PerformanceGrid PerformanceGrid::WithHalfRows(double cell, int half_rows) {
+  if (half_rows < 1) {
+    throw InputError("cell: expected a grid of at least one row each side of z = 0, found " +
+                     std::to_string(half_rows));
+  }
+  // reach = half_rows cells less a little gives ceil(reach / cell) = half_rows exactly.
+  const double reach = (half_rows - 0.5) * cell;
+  PerformanceGrid grid(cell, reach);
+  if (grid.n_r_ != half_rows + 1) throw InputError("cell: cannot rebuild a grid of that lattice");
+  return grid;
+}
+
 void PerformanceGrid::Merge(const PerformanceGrid& other) {
   for (std::size_t c = 0; c < count_.size(); ++c) {
     count_[c] += other.count_[c];

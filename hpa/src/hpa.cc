@@ -118,6 +118,30 @@ std::vector<HpaLoop> ExtractLoops(const Occupancy& occupancy, int lists, LineFit
   return loops;
 }
 
+double BoundaryCoverage(const Occupancy& occupancy) {
+  std::int64_t inside = 0, sampled = 0;
+  for (std::vector<RowExtent>& run : SplitIntoRuns(SweepRows(occupancy))) {
+    CorrectNeighbours(&run);
+    for (const RowExtent& row : run) {
+      for (int i = row.first; i <= row.last; ++i) {
+        ++inside;
+        if (occupancy.at(i, row.row)) ++sampled;
+      }
+    }
+  }
+  return inside == 0 ? 1.0 : static_cast<double>(sampled) / static_cast<double>(inside);
+}
+
+std::string CoverageWarning(const HpaResult& result, const HpaProfile& profile) {
+  if (profile.coverage >= kMinCoverage) return "";
+  return "threshold " + FormatShortest(profile.threshold) + ": " +
+         FormatFixed(100.0 * profile.coverage, 1) + " % of the cells inside the boundary hold a " +
+         "sample above h (expected at least " + FormatNumber(100.0 * kMinCoverage) + " %): " +
+         std::to_string(result.options.samples) + " samples are too few for " +
+         FormatNumber(result.options.cell) + " m cells; the profile is speckled with empty " +
+         "cells (raise the samples or the cell size)";
+}
+
 HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      const ProgressCallback& progress) {
   std::string error;
@@ -127,6 +151,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   HpaResult result;
   result.robot = model.name;
   result.options = options;
+  result.chain = RecordChain(model);
   const int threads =
       options.threads > 0 ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -265,6 +290,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
     for (int t = 0; t < threads; ++t) profile.points += counts[t][k];
     const Occupancy occupancy = Threshold(result.grid, profile.h);
     profile.cells = occupancy.num_flagged();
+    profile.coverage = BoundaryCoverage(occupancy);
     profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
     profile.front =
         ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kFront), options.lists, options.fit);

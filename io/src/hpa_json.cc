@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "json.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/io/performance_map.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
@@ -24,6 +27,8 @@ constexpr int kLengthDecimals = 6;
 constexpr int kAreaDecimals = 9;
 // Angles of the HPA frame's pose, in degrees.
 constexpr int kAngleDecimals = 9;
+// Coverage, a share in [0, 1].
+constexpr int kCoverageDecimals = 6;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // hpa.json nests 8 lists and objects deep (the root, profiles, a profile, front, other_loops,
 // a loop, rough, a point); anything much deeper is not one, and is refused while parsing.
@@ -36,7 +41,9 @@ const JsonNumbers& HpaNumbers() {
                                    {"smoothed", kLengthDecimals},
                                    {"area_m2", kAreaDecimals},
                                    {"xyz", kLengthDecimals + 3},
-                                   {"rpy", kAngleDecimals}};
+                                   {"rpy", kAngleDecimals},
+                                   {"rpy_deg", kAngleDecimals},
+                                   {"coverage", kCoverageDecimals}};
   return numbers;
 }
 
@@ -77,6 +84,45 @@ void WriteLoops(OrderedJson* out, const std::vector<hpa::HpaLoop>& loops, bool w
     }
     json["other_loops"] = std::move(others);
   }
+}
+
+OrderedJson Vector3Json(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
+
+// A pose of the chain record: xyz_m and R exactly (shortest round-trip numbers, so a file read
+// back writes the same bytes), rpy_deg for people, derived from R.
+OrderedJson ExactPose(const Eigen::Isometry3d& X) {
+  OrderedJson out;
+  out["xyz_m"] = Vector3Json(X.translation());
+  out["rpy_deg"] = Vector3Json(robot::RpyFromRotation(X.linear()) * kDegPerRad);
+  OrderedJson R = OrderedJson::array();
+  for (int row = 0; row < 3; ++row) R.push_back(Vector3Json(X.linear().row(row).transpose()));
+  out["R"] = std::move(R);
+  return out;
+}
+
+OrderedJson ChainJson(const hpa::ChainRecord& chain) {
+  OrderedJson out;
+  out["format"] = chain.format;
+  if (!chain.base_link.empty() || !chain.tip_link.empty()) {
+    out["base_link"] = chain.base_link;
+    out["tip_link"] = chain.tip_link;
+  }
+  out["hash"] = chain.hash;
+  out["X_FT"] = ExactPose(chain.X_FT);
+  OrderedJson limits = OrderedJson::array();
+  for (const Eigen::Vector2d& l : chain.limits) limits.push_back(OrderedJson::array({l.x(), l.y()}));
+  out["limits_rad"] = std::move(limits);
+  OrderedJson joints = OrderedJson::array();
+  for (const hpa::ChainJointRecord& j : chain.joints) {
+    OrderedJson joint;
+    joint["axis_B"] = Vector3Json(j.axis_B);
+    joint["point_B"] = Vector3Json(j.point_B);
+    joint["limits_rad"] = OrderedJson::array({j.q_min, j.q_max});
+    joints.push_back(std::move(joint));
+  }
+  out["joints_at_zero"] = std::move(joints);
+  out["X_BT0"] = ExactPose(chain.X_BT0);
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -266,6 +312,86 @@ std::vector<hpa::HpaLoop> ReadLoops(const Node& object, double total_area) {
   return loops;
 }
 
+Eigen::Isometry3d ReadExactPose(const Node& node) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = node["xyz_m"].Vector3("[x, y, z] in m");
+  const Node R = node["R"];
+  if (R.ListSize("a 3 x 3 rotation matrix") != 3) R.Fail("expected 3 rows of a rotation matrix");
+  for (int row = 0; row < 3; ++row) {
+    X.linear().row(row) = R.Element(row).Vector3("a row [r0, r1, r2]").transpose();
+  }
+  constexpr double kOrthonormal = 1e-6;
+  if (!(X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).isZero(kOrthonormal) ||
+      X.linear().determinant() < 0.0) {
+    R.Fail("expected a rotation matrix (orthonormal, determinant +1)");
+  }
+  return X;
+}
+
+Eigen::Vector2d ReadLimits(const Node& node) {
+  if (node.ListSize("[min, max] in rad") != 2) node.Fail("expected [min, max] in rad");
+  const Eigen::Vector2d l(node.Element(0).Number(), node.Element(1).Number());
+  if (l.x() > l.y()) node.Fail("expected min <= max");
+  return l;
+}
+
+hpa::ChainRecord ReadChain(const Node& chain) {
+  hpa::ChainRecord record;
+  record.format = chain["format"].String();
+  if (const std::optional<Node> base = chain.Find("base_link")) record.base_link = base->String();
+  if (const std::optional<Node> tip = chain.Find("tip_link")) record.tip_link = tip->String();
+  record.hash = chain["hash"].String();
+  record.X_FT = ReadExactPose(chain["X_FT"]);
+  const Node limits = chain["limits_rad"];
+  const std::size_t n = limits.ListSize("a list of [min, max] per joint");
+  for (std::size_t k = 0; k < n; ++k) record.limits.push_back(ReadLimits(limits.Element(k)));
+  const Node joints = chain["joints_at_zero"];
+  if (joints.ListSize("a list of joints") != n) {
+    joints.Fail("expected " + std::to_string(n) + " joints (as limits_rad lists), found " +
+                std::to_string(joints.ListSize("a list of joints")));
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Node joint = joints.Element(k);
+    hpa::ChainJointRecord j;
+    j.axis_B = joint["axis_B"].Vector3("a unit axis [x, y, z]");
+    j.point_B = joint["point_B"].Vector3("[x, y, z] in m");
+    const Eigen::Vector2d l = ReadLimits(joint["limits_rad"]);
+    j.q_min = l.x();
+    j.q_max = l.y();
+    record.joints.push_back(j);
+  }
+  record.X_BT0 = ReadExactPose(chain["X_BT0"]);
+  return record;
+}
+
+// The performance map file named by `node` ("performance_map"), beside the hpa.json at `path`.
+hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
+  const std::string& file = node["file"].String();
+  if (file.empty() || std::filesystem::path(file).has_parent_path()) {
+    node["file"].Fail("expected a file name beside the hpa.json, found a path");
+  }
+  const std::string map_path =
+      (std::filesystem::path(path).parent_path() / file).string();
+  const std::int64_t bytes = node["bytes"].Integer(0, std::numeric_limits<std::int64_t>::max());
+  const std::string& checksum = node["fnv1a64"].String();
+  if (!std::filesystem::is_regular_file(map_path)) {
+    node.Fail("the performance map " + map_path +
+              " is missing (copy it beside the hpa.json, or compute the HPA again)");
+  }
+  std::ifstream in(map_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string data = text.str();
+  if (!in && !in.eof()) throw InputError(map_path + ": cannot read the performance map");
+  if (static_cast<std::int64_t>(data.size()) != bytes || Fnv1a64Hex(data) != checksum) {
+    node.Fail(map_path + " is not the map this hpa.json was written with (expected " +
+              std::to_string(bytes) + " bytes with checksum " + checksum + ", found " +
+              std::to_string(data.size()) + " bytes with " + Fnv1a64Hex(data) +
+              "): compute the HPA again");
+  }
+  return ParsePerformanceMap(data, map_path);
+}
+
 hpa::HpaProfile ReadProfile(const Node& p) {
   hpa::HpaProfile profile;
   profile.threshold = p["threshold"].Positive();
@@ -276,6 +402,8 @@ hpa::HpaProfile ReadProfile(const Node& p) {
   profile.points = p["points"].Integer(0, std::numeric_limits<std::int64_t>::max());
   profile.cells = p["cells"].Int(0);
   profile.area_m2 = p["area_m2"].Number(0.0);
+  profile.coverage = p["coverage"].Number(0.0);
+  if (profile.coverage > 1.0) p["coverage"].Fail("expected a share in [0, 1], found more than 1");
   profile.loops = ReadLoops(p, profile.area_m2);
   const auto half = [](const Node& object) {
     return ReadLoops(object, object["area_m2"].Number(0.0));
@@ -350,6 +478,19 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
     result.joint1_sense = static_cast<int>(sense->Integer(-1, 1));
     if (result.joint1_sense == 0) sense->Fail("expected 1 or -1, found 0");
   }
+  const std::optional<Node> chain = root.Find("chain");
+  if (!chain) {
+    root.Fail("no \"chain\" (the robot, tool and limits it was computed for): the file predates "
+              "them; compute it again with workcell hpa");
+  }
+  result.chain = ReadChain(*chain);
+  if (const std::optional<Node> map = root.Find("performance_map")) {
+    result.grid = ReadMap(*map, path);
+    if (result.grid.cell() != o.cell) {
+      (*map).Fail("the map's cell (" + FormatShortest(result.grid.cell()) +
+                  " m) is not the file's cell (" + FormatShortest(o.cell) + " m)");
+    }
+  }
   const Node profiles = root["profiles"];
   const std::size_t n = profiles.ListSize("a list of profiles");
   if (n == 0) profiles.Fail("expected at least one profile, found none");
@@ -391,6 +532,14 @@ std::string HpaJson(const hpa::HpaResult& result) {
     // Joint 1 turns about -z: the profiles reach the azimuths [-q1_max, -q1_min].
     json["joint1_sense"] = -1;
   }
+  json["chain"] = ChainJson(result.chain);
+  if (result.has_grid()) {
+    // The performance map (what `max_index` needs) is too large for JSON: a binary file beside.
+    const std::string map = PerformanceMapBytes(result.grid);
+    json["performance_map"]["file"] = std::string(kPerformanceMapFile);
+    json["performance_map"]["bytes"] = static_cast<std::int64_t>(map.size());
+    json["performance_map"]["fnv1a64"] = Fnv1a64Hex(map);
+  }
   OrderedJson profiles = OrderedJson::array();
   for (const hpa::HpaProfile& profile : result.profiles) {
     OrderedJson p;
@@ -399,6 +548,7 @@ std::string HpaJson(const hpa::HpaResult& result) {
     p["points"] = profile.points;
     p["cells"] = profile.cells;
     p["area_m2"] = profile.area_m2;
+    p["coverage"] = profile.coverage;
     WriteLoops(&p, profile.loops, false);
     WriteLoops(&p["front"], profile.front, true);
     WriteLoops(&p["back"], profile.back, true);
@@ -419,7 +569,11 @@ hpa::HpaResult ReadHpaJson(const std::string& path) {
 }
 
 placement::HpaProfileSet ReadHpaProfile(const std::string& path, double threshold) {
-  const hpa::HpaResult result = ReadHpaJson(path);
+  return ReadHpaProfile(ReadHpaJson(path), path, threshold);
+}
+
+placement::HpaProfileSet ReadHpaProfile(const hpa::HpaResult& result, const std::string& path,
+                                        double threshold) {
   if (hpa::FindProfile(result, threshold) == nullptr) {
     std::string available;
     for (const hpa::HpaProfile& p : result.profiles) {

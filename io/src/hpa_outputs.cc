@@ -6,6 +6,7 @@
 #include "workcell/io/figures.h"
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/output_files.h"
+#include "workcell/io/performance_map.h"
 #include "workcell/io/reports.h"
 
 namespace workcell::io {
@@ -14,6 +15,8 @@ std::string ThresholdLabel(double threshold) { return FormatShortest(threshold);
 
 void WriteHpaOutputs(const hpa::HpaResult& result, OutputSet* set) {
   set->Write("hpa.json", HpaJson(result));
+  // hpa.json names it and holds its size and checksum (PerformanceMapBytes).
+  if (result.has_grid()) set->Write(std::string(kPerformanceMapFile), PerformanceMapBytes(result.grid));
   set->Write("hpa.svg", HpaSvg(result));
   for (const hpa::HpaProfile& profile : result.profiles) {
     set->Write("boundary_h" + ThresholdLabel(profile.threshold) + ".csv", BoundaryCsv(profile));

@@ -114,6 +114,7 @@ robot::RobotModel LoadYamlModel(const std::string& path) {
 
   robot::RobotModel model = robot::CompileDh(rows, convention);
   model.source = path;
+  model.format = convention_name;
   model.name = root["name"].IsDefined() ? in.Text(root["name"], "name")
                                         : std::filesystem::path(path).stem().string();
 

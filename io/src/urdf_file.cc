@@ -478,6 +478,9 @@ robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions&
     X_PJ = Eigen::Isometry3d::Identity();
   }
   model.X_NF = X_PJ;
+  model.format = "urdf";
+  model.base_link = base->name;
+  model.tip_link = tip->name;
   if (model.joints.empty()) {
     throw InputError(path + ": no revolute chain: no revolute or continuous joint between " +
                      Quote(base->name) + " and " + Quote(tip->name));

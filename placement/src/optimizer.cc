@@ -115,7 +115,8 @@ class Problem {
     if (scene.placement.objective == Objective::kMaxIndex) {
       if (!profiles.grid) {
         throw InputError(scene.path + ": placement.objective: max_index needs the performance "
-                         "map, which an hpa.file does not hold: let the scene compute the HPA");
+                         "map: the hpa.file has none (no performance_map, or an hpa.json older than it): "
+                         "compute it again with workcell hpa, or let the scene compute the HPA");
       }
       grid_ = &*profiles.grid;
       index_max_ = profiles.index_max > 0 ? profiles.index_max : 1.0;

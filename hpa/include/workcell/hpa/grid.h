@@ -29,6 +29,22 @@ class PerformanceGrid {
   /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 100 million cells (1.2 GB).
   PerformanceGrid(double cell, double reach);
 
+  /// The lattice PerformanceGrid(cell, reach) builds for ceil(reach / cell) = half_rows, with
+  /// no samples: n_r() = half_rows + 1, n_z() = 2 half_rows, z0() = -half_rows cell. For a grid
+  /// read back from a file (SetCell fills it). @throws InputError as the constructor does.
+  static PerformanceGrid WithHalfRows(double cell, int half_rows);
+
+  /// Cells by flat index c in [0, num_cells()): half, then row j, then column i, as Add() fills
+  /// them. For storing a grid and reading it back exactly.
+  std::size_t num_cells() const { return count_.size(); }
+  std::uint32_t count_at(std::size_t c) const { return count_[c]; }
+  double max_index_at(std::size_t c) const { return max_index_[c]; }
+  /// Sets cell c's sample count and largest index value (-infinity for no sample).
+  void SetCell(std::size_t c, std::uint32_t count, double max_index) {
+    count_[c] = count;
+    max_index_[c] = max_index;
+  }
+
   /// Adds one sample: reference point (x, y, z) in the HPA frame H with index value w. Points
   /// outside the lattice are counted in `dropped()` (cannot happen when reach bounds the
   /// workspace).

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "workcell/hpa/chain_record.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/robot_model.h"
@@ -93,6 +94,10 @@ struct HpaProfile {
   /// sample passes the threshold (an empty profile: a result, not an error).
   std::vector<HpaLoop> loops;
   double area_m2 = 0.0;  ///< sum of the loops' smoothed areas
+  /// BoundaryCoverage of this threshold: the share of the cells inside the rough boundary that
+  /// hold at least one sample above h, in [0, 1] (1 for an empty profile). Below kMinCoverage the
+  /// profile is speckled with holes no sample above h reached: too few samples for the cell.
+  double coverage = 1.0;
   /// The same threshold on the front half-plane alone (samples with x_H >= 0 at q1 = 0) and on the
   /// back half-plane (x < 0: reached over or behind the base), as the revolved region needs when
   /// joint 1 does not turn fully. Their union folded onto r >= 0 is `loops`.
@@ -114,17 +119,37 @@ struct HpaResult {
   int joint1_sense = 1;
   /// The performance grid over H's (r, z) plane; front/back is x_H >= 0 / x_H < 0 at q1 = 0.
   /// Empty (a default PerformanceGrid, n_r() == 0: see has_grid()) in a result read from an
-  /// hpa.json, which does not store it.
+  /// hpa.json without a performance_map (io/performance_map.h).
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
+  /// What the region was computed for: the chain, its tool (X_FT), limits and hash.
+  ChainRecord chain;
 
-  /// False when the result holds no performance grid (it was read from an hpa.json).
+  /// False when the result holds no performance grid (read from an hpa.json without its map).
   bool has_grid() const { return grid.n_r() > 0; }
 };
 
 /// The profile of `threshold` (as given in options.thresholds, equal to 1e-12 relative), or
 /// nullptr when the result holds none.
 const HpaProfile* FindProfile(const HpaResult& result, double threshold);
+
+/// The coverage below which `workcell hpa` warns that the sample count is too low for the cell
+/// size: more than 1 % of the cells inside the boundary are holes. Measured at 10 mm cells,
+/// thresholds 0.5/0.6/0.7 (README, "Coverage"): at 2,000,000 samples the KUKA KR 16-2
+/// (0.977/0.971/0.963) and the UR5 (0.989/0.984/0.977) are below it, the MH12 (0.999/0.999/0.997)
+/// above; the MH12 at 5,000,000 is at 0.999 and the KUKA at 10,000,000 at 0.994 or more.
+inline constexpr double kMinCoverage = 0.99;
+
+/// The share of the cells inside the rough boundary of `occupancy` (its rows' extents after the
+/// neighbour correction, Eq. 11-14, over every run of rows) that are coloured: that hold at
+/// least one sample above the threshold (Eq. 6, 10). 1 when no cell is coloured. An uncoloured
+/// cell inside is a speckle: with more samples its largest index value would almost always
+/// pass h, as its neighbours' do.
+double BoundaryCoverage(const Occupancy& occupancy);
+
+/// A warning for `profile` of `result` when its coverage is below kMinCoverage ("threshold 0.5:
+/// only 91.2 % of the cells inside the boundary hold a sample ..."), else empty.
+std::string CoverageWarning(const HpaResult& result, const HpaProfile& profile);
 
 /// Called from the calling thread with samples done and total, a few times a second (relative
 /// thresholds take two passes over the samples: total is then twice their number).

@@ -34,4 +34,9 @@ hpa::HpaResult ReadHpaJson(const std::string& path);
 ///         `threshold` (the message lists the thresholds it holds).
 placement::HpaProfileSet ReadHpaProfile(const std::string& path, double threshold);
 
+/// ReadHpaProfile on a result already read from the hpa.json at `path` (named in messages).
+/// @throws InputError naming `path` when `result` holds no profile of `threshold`.
+placement::HpaProfileSet ReadHpaProfile(const hpa::HpaResult& result, const std::string& path,
+                                        double threshold);
+
 }  // namespace workcell::io

@@ -48,6 +48,12 @@ struct RobotModel {
   std::string name;
   /// Where the model came from (a file path), for messages.
   std::string source;
+  /// What the chain was compiled from: "modified_dh", "standard_dh" or "urdf"; empty for a
+  /// model built in code. Recorded in hpa.json (its "chain").
+  std::string format;
+  /// URDF: the links whose frames are B (base) and F (tip) of the chain; empty for DH models.
+  std::string base_link;
+  std::string tip_link;
   std::vector<RevoluteJoint> joints;
   /// Fixed pose of the flange F in the last joint's rotated frame N.
   Eigen::Isometry3d X_NF = Eigen::Isometry3d::Identity();
