@@ -8,7 +8,7 @@ foreach(name IN ITEMS kinematics performance_index pose robot_model)
   workcell_add_test(robot_${name}_test robot/${name}_test.cc LIBS workcell::robot workcell::io)
 endforeach()
 
-foreach(name IN ITEMS boundary fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler
+foreach(name IN ITEMS boundary chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler
                       smoothing)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
 endforeach()
@@ -21,6 +21,7 @@ foreach(name IN ITEMS check collision optimizer polyline profile_set region scen
 endforeach()
 
 foreach(name IN ITEMS figures gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+                      performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file
                       yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
@@ -38,6 +39,8 @@ endforeach()
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 # --version prints it.
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
+# A saved HPA matched to the scene's robot (apps/cell.cc), end to end.
+workcell_add_test(apps_cell_test apps/cell_test.cc)
 # The catalogue of bad inputs, one test per record of tests/apps/bad_inputs/catalogue.txt.
 workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc)
 

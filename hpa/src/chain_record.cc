@@ -27,9 +27,10 @@ std::string Vector(const Eigen::Vector3d& v) {
   return Rounded(v.x()) + "," + Rounded(v.y()) + "," + Rounded(v.z());
 }
 
-// Short form for messages.
+// Short form for messages, to the rounding: a DH table's 6e-17 reads 0.
 std::string Short(const Eigen::Vector3d& v) {
-  return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
+  const auto f = [](double x) { return FormatNumber(std::round(x / kChainRounding) * kChainRounding + 0.0); };
+  return "[" + f(v.x()) + ", " + f(v.y()) + ", " + f(v.z()) + "]";
 }
 
 }  // namespace

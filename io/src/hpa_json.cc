@@ -402,8 +402,11 @@ hpa::HpaProfile ReadProfile(const Node& p) {
   profile.points = p["points"].Integer(0, std::numeric_limits<std::int64_t>::max());
   profile.cells = p["cells"].Int(0);
   profile.area_m2 = p["area_m2"].Number(0.0);
-  profile.coverage = p["coverage"].Number(0.0);
-  if (profile.coverage > 1.0) p["coverage"].Fail("expected a share in [0, 1], found more than 1");
+  // Required once "chain" is present (ReadResult checks): both came in the same version.
+  if (const std::optional<Node> coverage = p.Find("coverage")) {
+    profile.coverage = coverage->Number(0.0);
+    if (profile.coverage > 1.0) coverage->Fail("expected a share in [0, 1], found more than 1");
+  }
   profile.loops = ReadLoops(p, profile.area_m2);
   const auto half = [](const Node& object) {
     return ReadLoops(object, object["area_m2"].Number(0.0));
@@ -478,6 +481,16 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
     result.joint1_sense = static_cast<int>(sense->Integer(-1, 1));
     if (result.joint1_sense == 0) sense->Fail("expected 1 or -1, found 0");
   }
+  const Node profiles = root["profiles"];
+  const std::size_t n = profiles.ListSize("a list of profiles");
+  if (n == 0) profiles.Fail("expected at least one profile, found none");
+  o.thresholds.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    result.profiles.push_back(ReadProfile(profiles.Element(k)));
+    o.thresholds.push_back(result.profiles.back().threshold);
+  }
+  // After the profiles, so that a broken file's first error stays where it was; an older file
+  // is told to be computed again rather than read without what the region was made for.
   const std::optional<Node> chain = root.Find("chain");
   if (!chain) {
     root.Fail("no \"chain\" (the robot, tool and limits it was computed for): the file predates "
@@ -491,13 +504,8 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
                   " m) is not the file's cell (" + FormatShortest(o.cell) + " m)");
     }
   }
-  const Node profiles = root["profiles"];
-  const std::size_t n = profiles.ListSize("a list of profiles");
-  if (n == 0) profiles.Fail("expected at least one profile, found none");
-  o.thresholds.clear();
   for (std::size_t k = 0; k < n; ++k) {
-    result.profiles.push_back(ReadProfile(profiles.Element(k)));
-    o.thresholds.push_back(result.profiles.back().threshold);
+    if (!profiles.Element(k).Find("coverage")) profiles.Element(k)["coverage"];  // missing key
   }
   return result;
 }

@@ -1,9 +1,13 @@
 #include "workcell/io/placed_scene.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/robot/pose.h"
 #include "yaml_reader.h"
@@ -41,10 +45,142 @@ YAML::Node Unaliased(const YAML::Node& node) {
   return copy;
 }
 
-// Writes a path relative to `out_dir` (or keeps it absolute when no relative path exists).
-std::string RelativeTo(const std::string& absolute, const fs::path& out_dir) {
-  const fs::path rel = fs::relative(absolute, fs::absolute(out_dir));
-  return rel.empty() ? absolute : rel.generic_string();
+// Where the placed scene names `resolved` (the absolute path the scene's `written` resolved
+// to): an absolute path stays absolute; a relative one is made relative to the output folder,
+// unless that climbs to the file system's root (an output folder in /tmp for a scene in
+// /home): then the absolute path, which reads better and survives moving the output folder.
+std::string PlacedPath(const std::string& written, const std::string& resolved,
+                       const fs::path& out_dir) {
+  if (fs::path(written).is_absolute()) return written;
+  const fs::path target = fs::weakly_canonical(fs::absolute(resolved));
+  const fs::path base = fs::weakly_canonical(fs::absolute(out_dir));
+  const fs::path rel = target.lexically_relative(base);
+  if (rel.empty()) return target.generic_string();
+  // Up as far as the root: no folder in common but "/".
+  std::size_t ups = 0;
+  for (const fs::path& part : rel) ups += part == ".." ? 1 : 0;
+  std::size_t depth = 0;
+  for (const fs::path& part : base.relative_path()) depth += part.empty() ? 0 : 1;
+  if (ups > 0 && ups >= depth) return target.generic_string();
+  return rel.generic_string();
+}
+
+// A scalar as YAML text: plain when that reads back as the same string, else double-quoted.
+std::string ScalarText(const std::string& value) {
+  YAML::Emitter out;
+  out << value;
+  return out.c_str();
+}
+
+// The pose as the placed scene writes it: in the file's units, to the nanometre (length in m)
+// and micro-degree; yaml-cpp would print 17 digits.
+YAML::Node PoseNode(const Eigen::Isometry3d& X, const Units& units) {
+  YAML::Node node(YAML::NodeType::Map);
+  const Eigen::Vector3d xyz = X.translation() / units.length;
+  const Eigen::Vector3d rpy = robot::RpyFromRotation(X.linear()) / units.angle;
+  for (int k = 0; k < 3; ++k) {
+    node["xyz"].push_back(FormatFixed(xyz[k], 9));
+    node["rpy"].push_back(FormatFixed(rpy[k], 6));
+  }
+  node["xyz"].SetStyle(YAML::EmitterStyle::Flow);
+  node["rpy"].SetStyle(YAML::EmitterStyle::Flow);
+  node.SetStyle(YAML::EmitterStyle::Flow);
+  return node;
+}
+
+std::string PoseText(const YAML::Node& pose) {
+  std::string text = "{xyz: [";
+  for (std::size_t k = 0; k < 3; ++k) text += (k ? ", " : "") + pose["xyz"][k].Scalar();
+  text += "], rpy: [";
+  for (std::size_t k = 0; k < 3; ++k) text += (k ? ", " : "") + pose["rpy"][k].Scalar();
+  return text + "]}";
+}
+
+// One replacement of the original text: [begin, end) by `text`.
+struct Splice {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  std::string text;
+};
+
+// The end of the flow collection opening at `begin` ('{' or '['), quoted strings skipped;
+// npos when it does not close.
+std::size_t FlowEnd(const std::string& text, std::size_t begin) {
+  int depth = 0;
+  for (std::size_t k = begin; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '"' || c == '\'') {
+      for (++k; k < text.size() && text[k] != c; ++k) {
+        if (c == '"' && text[k] == '\\') ++k;
+      }
+      continue;
+    }
+    if (c == '#' && k > 0 && (text[k - 1] == ' ' || text[k - 1] == '\t')) {
+      while (k < text.size() && text[k] != '\n') ++k;
+      continue;
+    }
+    if (c == '{' || c == '[') ++depth;
+    if (c == '}' || c == ']') {
+      if (--depth == 0) return k + 1;
+    }
+  }
+  return std::string::npos;
+}
+
+// The extent of the scalar `node` in the original text; false when it cannot be found (a
+// multi-line or block scalar, an alias, a tag): the caller then re-emits the whole file.
+bool ScalarExtent(const std::string& text, const YAML::Node& node, Splice* splice) {
+  const int pos = node.Mark().pos;
+  if (pos < 0 || static_cast<std::size_t>(pos) >= text.size() || !node.IsScalar()) return false;
+  const std::size_t begin = static_cast<std::size_t>(pos);
+  const char c = text[begin];
+  if (c == '"' || c == '\'') {
+    std::size_t k = begin + 1;
+    for (; k < text.size() && text[k] != c && text[k] != '\n'; ++k) {
+      if (c == '"' && text[k] == '\\') ++k;
+    }
+    if (k >= text.size() || text[k] != c) return false;
+    splice->begin = begin;
+    splice->end = k + 1;
+    return true;
+  }
+  if (text.compare(begin, node.Scalar().size(), node.Scalar()) != 0) return false;
+  splice->begin = begin;
+  splice->end = begin + node.Scalar().size();
+  return true;
+}
+
+// Equal trees: maps by key, sequences by position, scalars by their text.
+bool SameTree(const YAML::Node& a, const YAML::Node& b) {
+  if (a.Type() != b.Type()) return false;
+  switch (a.Type()) {
+    case YAML::NodeType::Scalar:
+      return a.Scalar() == b.Scalar();
+    case YAML::NodeType::Sequence:
+      if (a.size() != b.size()) return false;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        if (!SameTree(a[k], b[k])) return false;
+      }
+      return true;
+    case YAML::NodeType::Map:
+      if (a.size() != b.size()) return false;
+      for (const auto& entry : a) {
+        if (!entry.first.IsScalar()) return false;
+        const YAML::Node other = b[entry.first.Scalar()];
+        if (!other.IsDefined() || !SameTree(entry.second, other)) return false;
+      }
+      return true;
+    default:
+      return true;
+  }
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the scene file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace
@@ -53,45 +189,125 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
                             const std::string& out_dir) {
   const io::YamlReader in(scene.path, "scene");
   const io::Units units = in.ReadUnits(in.root());
-  YAML::Node root = Unaliased(in.root());
-  auto pose = [&](const Eigen::Isometry3d& X) {
-    YAML::Node node(YAML::NodeType::Map);
-    const Eigen::Vector3d xyz = X.translation() / units.length;
-    const Eigen::Vector3d rpy = robot::RpyFromRotation(X.linear()) / units.angle;
-    // Numbers as text, to the micrometre and micro-degree: yaml-cpp would print 17 digits.
-    for (int k = 0; k < 3; ++k) {
-      node["xyz"].push_back(FormatFixed(xyz[k], 9));
-      node["rpy"].push_back(FormatFixed(rpy[k], 6));
+  const YAML::Node& original = in.root();
+  const std::string text = ReadText(scene.path);
+  // The placed tree (what the file must hold), and the same changes as splices of the original
+  // text, which keep its comments, order and layout. Any change that cannot be spliced safely
+  // makes `spliced` false: the tree is then emitted whole, without the comments.
+  YAML::Node root = Unaliased(original);
+  std::vector<Splice> splices;
+  bool spliced = true;
+  const auto set_scalar = [&](const YAML::Node& node, YAML::Node target, const std::string& value) {
+    target = value;
+    Splice s;
+    if (spliced && ScalarExtent(text, node, &s)) {
+      s.text = ScalarText(value);
+      splices.push_back(std::move(s));
+    } else {
+      spliced = false;
     }
-    node["xyz"].SetStyle(YAML::EmitterStyle::Flow);
-    node["rpy"].SetStyle(YAML::EmitterStyle::Flow);
-    node.SetStyle(YAML::EmitterStyle::Flow);
-    return node;
   };
-  root["workpiece"]["pose"] = pose(result.X_WP);
-  root["robot"]["base"] = pose(result.X_WB);
+  const auto set_pose = [&](const char* parent, const char* key, const Eigen::Isometry3d& X) {
+    const YAML::Node pose = PoseNode(X, units);
+    const YAML::Node node = original[parent][key];
+    root[parent][key] = pose;
+    const int pos = node.IsDefined() ? node.Mark().pos : -1;
+    if (!spliced || pos < 0 || static_cast<std::size_t>(pos) >= text.size() ||
+        text[static_cast<std::size_t>(pos)] != '{') {
+      spliced = false;  // absent, or written as a block: not replaceable in place
+      return;
+    }
+    const std::size_t end = FlowEnd(text, static_cast<std::size_t>(pos));
+    if (end == std::string::npos) {
+      spliced = false;
+      return;
+    }
+    splices.push_back({static_cast<std::size_t>(pos), end, PoseText(pose)});
+  };
+  // A pose the search varied, or one that differs from the scene's: the others stay as written.
+  const placement::Vary vary = scene.placement.vary;
+  const auto moved = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return !a.matrix().isApprox(b.matrix(), 1e-12);
+  };
+  if (vary != placement::Vary::kBase || moved(result.X_WP, scene.X_WP)) {
+    set_pose("workpiece", "pose", result.X_WP);
+  }
+  if (vary != placement::Vary::kWorkpiece || moved(result.X_WB, scene.X_WB)) {
+    set_pose("robot", "base", result.X_WB);
+  }
+
   // Every file the scene names, relative to where the placed scene is written.
   const fs::path out(out_dir);
-  root["robot"]["model"] = RelativeTo(scene.model_path, out);
+  const auto set_path = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
+    if (!node.IsDefined() || !node.IsScalar()) return;
+    const std::string placed = PlacedPath(node.Scalar(), resolved, out);
+    if (placed != node.Scalar()) set_scalar(node, target, placed);
+  };
+  set_path(original["robot"]["model"], root["robot"]["model"], scene.model_path);
   if (scene.footprint.kind == placement::Shape::Kind::kMesh) {
-    root["robot"]["footprint"]["mesh"] = RelativeTo(scene.footprint.mesh_file, out);
+    set_path(original["robot"]["footprint"]["mesh"], root["robot"]["footprint"]["mesh"],
+             scene.footprint.mesh_file);
   }
   if (scene.workpiece_mesh.kind == placement::Shape::Kind::kMesh) {
-    root["workpiece"]["mesh"] = RelativeTo(scene.workpiece_mesh.mesh_file, out);
+    set_path(original["workpiece"]["mesh"], root["workpiece"]["mesh"],
+             scene.workpiece_mesh.mesh_file);
   }
   for (std::size_t k = 0; k < scene.path_files.size(); ++k) {
-    root["workpiece"]["paths"][k]["file"] = RelativeTo(scene.path_files[k], out);
+    const YAML::Node entry = original["workpiece"]["paths"][k];
+    const YAML::Node file = entry["file"];
+    set_path(file, root["workpiece"]["paths"][k]["file"], scene.path_files[k]);
+    // Reports name a path as the scene writes it: keep the original's name for them.
+    if (!entry["name"].IsDefined() && file.IsScalar() &&
+        PlacedPath(file.Scalar(), scene.path_files[k], out) != file.Scalar()) {
+      root["workpiece"]["paths"][k]["name"] = file.Scalar();
+      Splice s;
+      if (spliced && ScalarExtent(text, file, &s)) {
+        const bool flow = entry.Style() == YAML::EmitterStyle::Flow;
+        std::string indent;
+        for (const auto& member : entry) {
+          if (member.first.Scalar() == "file") indent.assign(member.first.Mark().column, ' ');
+        }
+        s.begin = s.end;
+        s.text = (flow ? ", name: " : "\n" + indent + "name: ") + ScalarText(file.Scalar());
+        splices.push_back(std::move(s));
+      } else {
+        spliced = false;
+      }
+    }
   }
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     if (scene.obstacles[k].shape.kind == placement::Shape::Kind::kMesh) {
-      root["obstacles"][k]["mesh"] = RelativeTo(scene.obstacles[k].shape.mesh_file, out);
+      set_path(original["obstacles"][k]["mesh"], root["obstacles"][k]["mesh"],
+               scene.obstacles[k].shape.mesh_file);
     }
   }
-  if (!scene.hpa.file.empty()) root["hpa"]["file"] = RelativeTo(scene.hpa.file, out);
+  if (!scene.hpa.file.empty()) set_path(original["hpa"]["file"], root["hpa"]["file"], scene.hpa.file);
+
+  const std::string header = "# Placed by `workcell place` from " + scene.path + "\n";
+  if (spliced) {
+    std::sort(splices.begin(), splices.end(),
+              [](const Splice& a, const Splice& b) { return a.begin < b.begin; });
+    std::string placed;
+    std::size_t at = 0;
+    bool overlap = false;
+    for (const Splice& s : splices) {
+      if (s.begin < at) overlap = true;
+      if (overlap) break;
+      placed += text.substr(at, s.begin - at) + s.text;
+      at = s.end;
+    }
+    placed += text.substr(at);
+    if (!placed.empty() && placed.back() != '\n') placed += "\n";
+    // The splices are checked, not trusted: the text must read back as the placed tree.
+    try {
+      if (!overlap && SameTree(YAML::Load(placed), root)) return header + placed;
+    } catch (const YAML::Exception&) {
+    }
+  }
   YAML::Emitter emitter;
   emitter << root;
-  return "# Placed by `workcell place` from " + scene.path + "\n" + std::string(emitter.c_str()) +
-         "\n";
+  return header + "# (re-written by yaml-cpp: the original's comments could not be kept)\n" +
+         std::string(emitter.c_str()) + "\n";
 }
 
 }  // namespace workcell::io

@@ -302,9 +302,13 @@ class SceneReader {
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file"});
+      in_.RequireMap(paths[k], key, {"file", "name"});
       const YAML::Node file = in_.Required(paths[k], "file", key + ".file");
       const std::string written = in_.Text(file, key + ".file");
+      // Reports name the path by `name` (scene.placed.yaml keeps its scene's names so), else
+      // as the file is written here.
+      const std::string shown =
+          paths[k]["name"].IsDefined() ? in_.Text(paths[k]["name"], key + ".name") : written;
       const std::string resolved = Resolve(in_.path(), written);
       if (!fs::is_regular_file(resolved)) {
         in_.Fail(file, key + ".file", "cannot open path file " + resolved);
@@ -329,7 +333,7 @@ class SceneReader {
         }
         // Named as the scene file writes the path, not by the absolute path it resolved to.
         if (polyline.name.rfind(resolved, 0) == 0) {
-          polyline.name = written + polyline.name.substr(resolved.size());
+          polyline.name = shown + polyline.name.substr(resolved.size());
         }
         scene->paths.push_back(std::move(polyline));
       }

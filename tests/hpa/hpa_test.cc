@@ -231,5 +231,54 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
   }
 }
 
+// A 7 x 9 occupancy with the cells `on` coloured, (i, j) = (column, row).
+Occupancy Cells(const std::vector<std::pair<int, int>>& on) {
+  Occupancy o;
+  o.n_r = 7;
+  o.n_z = 9;
+  o.cell = 0.01;
+  o.flag.assign(static_cast<std::size_t>(o.n_r) * o.n_z, 0);
+  for (const auto& [i, j] : on) o.flag[static_cast<std::size_t>(j) * o.n_r + i] = 1;
+  return o;
+}
+
+TEST(HpaTest, CoverageIsTheShareOfColouredCellsInsideTheBoundary) {
+  std::vector<std::pair<int, int>> block;  // columns 1-5, rows 1-5: 25 cells
+  for (int j = 1; j <= 5; ++j) {
+    for (int i = 1; i <= 5; ++i) block.emplace_back(i, j);
+  }
+  EXPECT_EQ(BoundaryCoverage(Cells(block)), 1.0);
+  std::vector<std::pair<int, int>> holed = block;
+  holed.erase(std::find(holed.begin(), holed.end(), std::pair(3, 3)));  // one speckle inside
+  EXPECT_DOUBLE_EQ(BoundaryCoverage(Cells(holed)), 24.0 / 25.0);
+  // A second run of rows (row 7, columns 2-4, one hole) after an empty row 6: counted too.
+  holed.emplace_back(2, 7);
+  holed.emplace_back(4, 7);
+  EXPECT_DOUBLE_EQ(BoundaryCoverage(Cells(holed)), (24.0 + 2.0) / (25.0 + 3.0));
+  EXPECT_EQ(BoundaryCoverage(Cells({})), 1.0);  // an empty profile has no holes
+}
+
+TEST(HpaTest, CoverageWarnsWhenTheSamplesAreTooFewForTheCell) {
+  // The observation: the KUKA's map at 2,000,000 samples and 10 mm cells is speckled,
+  // the MH12's is not (the rule and its measurements: kMinCoverage).
+  HpaOptions options;
+  options.samples = 2'000'000;
+  options.thresholds = {0.5};
+  options.threads = 2;
+  const HpaResult kuka =
+      ComputeHpa(io::LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml")), options);
+  const HpaResult mh12 =
+      ComputeHpa(io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml")), options);
+  EXPECT_LT(kuka.profiles[0].coverage, kMinCoverage);
+  EXPECT_GE(mh12.profiles[0].coverage, kMinCoverage);
+  const std::string warning = CoverageWarning(kuka, kuka.profiles[0]);
+  EXPECT_NE(warning.find("threshold 0.5: "), std::string::npos) << warning;
+  EXPECT_NE(warning.find("2000000 samples are too few for 0.01 m cells"), std::string::npos)
+      << warning;
+  EXPECT_EQ(CoverageWarning(mh12, mh12.profiles[0]), "");
+  // The profiles do not depend on the coverage: it is computed beside them.
+  EXPECT_GT(kuka.profiles[0].area_m2, 0.0);
+}
+
 }  // namespace
 }  // namespace workcell::hpa

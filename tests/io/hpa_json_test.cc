@@ -15,6 +15,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
+#include "workcell/io/performance_map.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/robot/pose.h"
 
@@ -44,6 +45,9 @@ class HpaJsonTest : public ::testing::Test {
     options.threads = 2;
     computed_ = new hpa::HpaResult(hpa::ComputeHpa(model, options));
     text_ = HpaJson(*computed_);
+    // Every file written here finds the computed map beside it, as WriteHpaOutputs leaves it.
+    std::ofstream(dir_ / kPerformanceMapFile, std::ios::binary)
+        << PerformanceMapBytes(computed_->grid);
   }
   static void TearDownTestSuite() {
     delete computed_;
@@ -101,9 +105,30 @@ TEST_F(HpaJsonTest, ReadingBackGivesTheSameBytesAndResult) {
   EXPECT_EQ(read.index_max, c.index_max);
   EXPECT_TRUE(read.X_BH.matrix().isIdentity(0));
   EXPECT_EQ(read.joint1_sense, 1);
-  EXPECT_TRUE(c.has_grid());
-  EXPECT_FALSE(read.has_grid());  // not stored
-  EXPECT_EQ(read.grid.n_r(), 0);
+  // The performance map, from hpa_map.bin, cell for cell.
+  ASSERT_TRUE(c.has_grid());
+  ASSERT_TRUE(read.has_grid());
+  EXPECT_EQ(read.grid.cell(), c.grid.cell());
+  EXPECT_EQ(read.grid.n_r(), c.grid.n_r());
+  EXPECT_EQ(read.grid.n_z(), c.grid.n_z());
+  EXPECT_EQ(read.grid.z0(), c.grid.z0());
+  ASSERT_EQ(read.grid.num_cells(), c.grid.num_cells());
+  for (std::size_t k = 0; k < c.grid.num_cells(); ++k) {
+    ASSERT_EQ(read.grid.count_at(k), c.grid.count_at(k)) << k;
+    ASSERT_EQ(read.grid.max_index_at(k), c.grid.max_index_at(k)) << k;
+  }
+  // The chain record, exactly (shortest round-trip numbers).
+  EXPECT_EQ(read.chain.hash, c.chain.hash);
+  EXPECT_EQ(read.chain.format, "standard_dh");
+  EXPECT_TRUE(read.chain.X_FT.isApprox(c.chain.X_FT, 0));
+  EXPECT_TRUE(read.chain.X_BT0.isApprox(c.chain.X_BT0, 0));
+  ASSERT_EQ(read.chain.joints.size(), 6u);
+  EXPECT_EQ(read.chain.limits, c.chain.limits);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(read.chain.joints[k].axis_B, c.chain.joints[k].axis_B);
+    EXPECT_EQ(read.chain.joints[k].point_B, c.chain.joints[k].point_B);
+  }
+  EXPECT_EQ(hpa::ChainHash(read.chain), c.chain.hash);
   ASSERT_EQ(read.profiles.size(), c.profiles.size());
   for (std::size_t k = 0; k < c.profiles.size(); ++k) {
     const hpa::HpaProfile& r = read.profiles[k];
@@ -113,6 +138,7 @@ TEST_F(HpaJsonTest, ReadingBackGivesTheSameBytesAndResult) {
     EXPECT_EQ(r.points, p.points);
     EXPECT_EQ(r.cells, p.cells);
     EXPECT_NEAR(r.area_m2, p.area_m2, 1e-9);
+    EXPECT_NEAR(r.coverage, p.coverage, 1e-6);  // written to 6 decimals
     ASSERT_EQ(r.loops.size(), p.loops.size());
     ASSERT_EQ(r.front.size(), p.front.size());
     ASSERT_EQ(r.back.size(), p.back.size());
@@ -192,11 +218,16 @@ TEST_F(HpaJsonTest, EveryOptionalPartSurvivesTheRoundTrip) {
 }
 
 TEST_F(HpaJsonTest, TheDesignSchemaAloneIsEnough) {
-  // fit, kernel, status, loops and lists_used are optional; the profile of one loop.
+  // fit, kernel, status, loops, lists_used and performance_map are optional; the profile of
+  // one loop.
   const std::string path = Write("minimal.json", R"({
     "robot": "r", "index": "yoshikawa", "threshold_mode": "relative", "index_max": 0.5,
     "samples": 10, "seed": 1, "cell": 0.01, "lists": 100,
+    "chain": {"format": "", "hash": "h", "limits_rad": [], "joints_at_zero": [],
+              "X_FT": {"xyz_m": [0, 0, 0.1], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]},
+              "X_BT0": {"xyz_m": [1, 0, 0], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}},
     "profiles": [{"threshold": 0.5, "h": 0.25, "points": 3, "cells": 2, "area_m2": 0.02,
+                  "coverage": 0.5,
                   "rough": [[1, 0], [1.1, 0]], "smoothed": [[1, 0], [1.2, 0], [1.1, 0.1]],
                   "front": {"area_m2": 0, "rough": [], "smoothed": []},
                   "back": {"area_m2": 0.02, "rough": [[1, 0]], "smoothed": [[1, 0]]}}]})");
@@ -208,6 +239,55 @@ TEST_F(HpaJsonTest, TheDesignSchemaAloneIsEnough) {
   EXPECT_EQ(read.profiles[0].back.size(), 1u);
   EXPECT_EQ(read.options.fit, hpa::LineFit::kTotalLeastSquares);
   EXPECT_EQ(read.options.kernel, hpa::SamplingKernel::kFast);
+  EXPECT_FALSE(read.has_grid());
+  EXPECT_EQ(read.profiles[0].coverage, 0.5);
+  EXPECT_EQ(read.chain.X_FT.translation().z(), 0.1);
+}
+
+TEST_F(HpaJsonTest, AFileWithoutItsChainIsRefusedAsOlder) {
+  const std::size_t begin = text_.find("  \"chain\": {");
+  const std::size_t end = text_.find("\n  \"profiles\"");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  const std::string old = text_.substr(0, begin) + text_.substr(end + 1);
+  ExpectError("no_chain.json", old, "no \"chain\"");
+  ExpectError("no_chain2.json", old, "the file predates them; compute it again with workcell hpa");
+  ExpectError("no_coverage.json", Edited("\"coverage\": ", "\"cover\": "),
+              ": profiles[0].coverage: missing key");
+  ExpectError("coverage_big.json", Edited("\"coverage\": ", "\"coverage\": 2, \"x\": "),
+              ": profiles[0].coverage: expected a share in [0, 1]");
+  ExpectError("hash_number.json", Edited("\"hash\": \"", "\"hash\": 7, \"x\": \""),
+              ": chain.hash: expected a string, found 7");
+  ExpectError("rotation.json", Edited("\"R\": [\n", "\"R\": [[2, 0, 0], [0, 1, 0], [0, 0, 1]], \"x\": [\n"),
+              ": chain.X_FT.R: expected a rotation matrix");
+}
+
+TEST_F(HpaJsonTest, ThePerformanceMapMustBeBesideAndMatch) {
+  const fs::path alone = dir_ / "alone";
+  fs::create_directories(alone);
+  const std::string path = (alone / "hpa.json").string();
+  std::ofstream(path, std::ios::binary) << text_;
+  try {
+    static_cast<void>(ReadHpaJson(path));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(Contains(e.what(), path + ": performance_map: the performance map " +
+                                       (alone / "hpa_map.bin").string() + " is missing"))
+        << e.what();
+  }
+  // Another computation's map: refused by its size and checksum.
+  hpa::PerformanceGrid other = computed_->grid;
+  other.SetCell(0, 5, 0.1);
+  std::ofstream(alone / kPerformanceMapFile, std::ios::binary) << PerformanceMapBytes(other);
+  try {
+    static_cast<void>(ReadHpaJson(path));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(Contains(e.what(), "is not the map this hpa.json was written with")) << e.what();
+  }
+  // Not a file name beside it.
+  ExpectError("map_path.json", Edited("\"file\": \"hpa_map.bin\"", "\"file\": \"../hpa_map.bin\""),
+              ": performance_map.file: expected a file name beside the hpa.json");
 }
 
 TEST_F(HpaJsonTest, ReadHpaProfileIsTheComputedProfileSet) {
@@ -221,8 +301,9 @@ TEST_F(HpaJsonTest, ReadHpaProfileIsTheComputedProfileSet) {
     EXPECT_EQ(read.h, computed.h);
     EXPECT_EQ(read.cell, 0.02);
     EXPECT_EQ(read.index_max, computed.index_max);
-    EXPECT_FALSE(read.grid.has_value());  // an hpa.json holds no performance map
-    EXPECT_TRUE(computed.grid.has_value());
+    ASSERT_TRUE(read.grid.has_value());  // from hpa_map.bin beside the file
+    ASSERT_TRUE(computed.grid.has_value());
+    EXPECT_EQ(read.grid->num_cells(), computed.grid->num_cells());
     for (const auto& [r, c] :
          {std::pair(&read.folded, &computed.folded), std::pair(&read.front, &computed.front),
           std::pair(&read.back, &computed.back)}) {
@@ -259,6 +340,9 @@ TEST_F(HpaJsonTest, WritingAndReadingThroughTheOutputDirectory) {
       ReadHpaProfile((dir_ / "hpa_out" / "hpa.json").string(), 0.5);
   EXPECT_EQ(read.robot, model.name);
   EXPECT_EQ(read.front.size(), result.profiles[0].front.size());
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "hpa_out" / kPerformanceMapFile));
+  ASSERT_TRUE(read.grid.has_value());
+  EXPECT_EQ(PerformanceMapBytes(*read.grid), PerformanceMapBytes(result.grid));
 }
 
 TEST_F(HpaJsonTest, MissingFileAndDirectoryAreNamed) {

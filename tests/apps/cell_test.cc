@@ -1,0 +1,141 @@
+// End-to-end tests of LoadCell's saved HPA (apps/cell.cc): a `hpa: {file: ...}` is matched to
+// the scene's robot by its chain and tool, and keeps the performance map `max_index` needs.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace workcell {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+class CellTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("workcell_cell_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static RunResult Run(const std::string& args) {
+    const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && '" +
+                                WORKCELL_BINARY + "' " + args + " >'" + (dir_ / "out").string() +
+                                "' 2>'" + (dir_ / "err").string() + "' </dev/null";
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = Slurp(dir_ / "out");
+    result.err = Slurp(dir_ / "err");
+    return result;
+  }
+  // hpa.json (and its map) of `model` in dir_/name.
+  static fs::path Hpa(const std::string& model, const std::string& name) {
+    const fs::path out = dir_ / name;
+    const RunResult r =
+        Run("hpa " + model + " --samples 100000 --cell 0.02 --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out / "hpa.json";
+  }
+  // A scene of `model` reading `hpa`, the weld bracket's bead as its path.
+  static fs::path Scene(const std::string& name, const std::string& model, const fs::path& hpa,
+                        const std::string& objective = "max_margin") {
+    const fs::path path = dir_ / (name + ".yaml");
+    std::ofstream(path) << "robot:\n  model: " << model << "\n  base: {xyz: [0, 0, 0.45]}\n"
+                        << "hpa: {file: " << hpa.string() << ", threshold: 0.5}\n"
+                        << "workpiece:\n  paths: [{file: " << WORKCELL_SOURCE_DIR
+                        << "/scenes/weld_bracket/bead.csv}]\n"
+                        << "  pose: {xyz: [1.0, 0.1, 0.35], rpy: [0, 0, 30]}\n"
+                        << "  bounds: {x: [0.6, 1.45], y: [-0.3, 0.3], yaw: [-180, 180]}\n"
+                        << "placement: {vary: workpiece, objective: " << objective << "}\n";
+    return path;
+  }
+
+  static fs::path dir_;
+};
+fs::path CellTest::dir_;
+
+const std::string kKukaDh = std::string(WORKCELL_SOURCE_DIR) + "/models/kuka_kr16_2.yaml";
+const std::string kMh12 = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
+const std::string kKukaUrdf =
+    std::string(WORKCELL_SHARED_DIR) + "/data/robots/kuka_kr16_2/urdf/kr16_2.urdf";
+
+TEST_F(CellTest, TheKukaUrdfsHpaServesTheKukaDhModel) {
+  if (!fs::exists(kKukaUrdf)) GTEST_SKIP() << kKukaUrdf << " is absent";
+  // Named 'kuka_kr16_2' and 'KUKA KR 16-2 (specification)': once refused by the name.
+  const fs::path hpa = Hpa(kKukaUrdf, "kuka_urdf");
+  EXPECT_TRUE(Has(Slurp(hpa), "\"format\": \"urdf\""));
+  EXPECT_TRUE(Has(Slurp(hpa), "\"tip_link\": \"tool0\""));
+  const RunResult r = Run("check " + Scene("kuka_dh", kKukaDh, hpa).string() + " --quiet --out " +
+                          (dir_ / "check_kuka").string());
+  EXPECT_NE(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(Has(r.err, "another chain")) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "check_kuka" / "check.json"));
+}
+
+TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
+  const fs::path mh12 = Hpa("models/motoman_mh12.yaml", "mh12");
+  const RunResult robot = Run("check " + Scene("kuka_mh12", kKukaDh, mh12).string() +
+                              " --quiet --out " + (dir_ / "c1").string());
+  EXPECT_EQ(robot.exit_code, 2) << robot.err;
+  EXPECT_TRUE(Has(robot.err, "hpa.file: " + mh12.string() + " was computed for another chain"))
+      << robot.err;
+  EXPECT_TRUE(Has(robot.err, "joint 2 axis position (m, in B at q = 0): [0.26, 0, 0.675] here, "
+                             "[0.155, 0, 0] there"))
+      << robot.err;
+  // The same robot with a tool: the reference point differs.
+  const fs::path tool_model = dir_ / "mh12_tool.yaml";
+  std::ofstream(tool_model) << Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml")
+                            << "tool: {xyz: [0, 0, 200], rpy: [0, 0, 0]}\n";
+  const RunResult tool = Run("check " + Scene("mh12_tool", tool_model.string(), mh12).string() +
+                             " --quiet --out " + (dir_ / "c2").string());
+  EXPECT_EQ(tool.exit_code, 2) << tool.err;
+  EXPECT_TRUE(Has(tool.err, "reference point (TCP) at q = 0")) << tool.err;
+  // The same robot as computed: accepted.
+  const RunResult same = Run("check " + Scene("mh12", kMh12, mh12).string() +
+                             " --quiet --out " + (dir_ / "c3").string());
+  EXPECT_NE(same.exit_code, 2) << same.err;
+}
+
+TEST_F(CellTest, MaxIndexWorksWithASavedHpaAndNeedsItsMap) {
+  const fs::path hpa = Hpa("models/motoman_mh12.yaml", "mh12_map");
+  const fs::path scene = Scene("mh12_max_index", kMh12, hpa, "max_index");
+  const RunResult r = Run("place " + scene.string() + " --quiet --out " + (dir_ / "p1").string());
+  EXPECT_NE(r.exit_code, 2) << r.err;
+  const std::string placement = Slurp(dir_ / "p1" / "placement.json");
+  EXPECT_TRUE(Has(placement, "\"objective\": \"max_index\"")) << placement;
+  // Without hpa_map.bin beside it, the file says where the map should be.
+  fs::remove(hpa.parent_path() / "hpa_map.bin");
+  const RunResult missing =
+      Run("place " + scene.string() + " --quiet --out " + (dir_ / "p2").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(Has(missing.err, "the performance map " + (hpa.parent_path() / "hpa_map.bin").string() +
+                                   " is missing"))
+      << missing.err;
+}
+
+}  // namespace
+}  // namespace workcell
