@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,7 +108,7 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
                              "[0.155, 0, 0] there"))
       << robot.err;
   // The same robot with a tool: the reference point differs.
-  const fs::path tool_model = dir_ / "mh12_tool.yaml";
+  const fs::path tool_model = dir_ / "mh12_with_a_tool_model.yaml";
   std::ofstream(tool_model) << Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml")
                             << "tool: {xyz: [0, 0, 200], rpy: [0, 0, 0]}\n";
   const RunResult tool = Run("check " + Scene("mh12_tool", tool_model.string(), mh12).string() +
@@ -135,6 +136,38 @@ TEST_F(CellTest, MaxIndexWorksWithASavedHpaAndNeedsItsMap) {
   EXPECT_TRUE(Has(missing.err, "the performance map " + (hpa.parent_path() / "hpa_map.bin").string() +
                                    " is missing"))
       << missing.err;
+}
+
+// The "name" values of a check.json's paths, in order.
+std::vector<std::string> PathNames(const std::string& json) {
+  std::vector<std::string> names;
+  const std::string key = "\"name\": \"";
+  for (std::size_t at = json.find(key); at != std::string::npos; at = json.find(key, at + 1)) {
+    const std::size_t begin = at + key.size();
+    names.push_back(json.substr(begin, json.find('"', begin) - begin));
+  }
+  return names;
+}
+
+TEST_F(CellTest, ThePlacedSceneChecksWithTheOriginalsPathNames) {
+  const fs::path out = dir_ / "placed";
+  const RunResult place =
+      Run("place scenes/weld_bracket/scene.yaml --quiet --out " + out.string());
+  ASSERT_EQ(place.exit_code, 0) << place.err;
+  const std::string placed = Slurp(out / "scene.placed.yaml");
+  // The original's comments survive.
+  EXPECT_TRUE(Has(placed, "# Welding the seams of a bracket")) << placed;
+  const RunResult a = Run("check scenes/weld_bracket/scene.yaml --quiet --out " +
+                          (dir_ / "check_original").string());
+  const RunResult b = Run("check " + (out / "scene.placed.yaml").string() + " --quiet --out " +
+                          (dir_ / "check_placed").string());
+  ASSERT_NE(a.exit_code, 2) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;  // placed: every point inside
+  const std::vector<std::string> original = PathNames(Slurp(dir_ / "check_original" / "check.json"));
+  const std::vector<std::string> names = PathNames(Slurp(dir_ / "check_placed" / "check.json"));
+  ASSERT_EQ(original.size(), 5u);  // part.obj's two seams, seams.dxf's two layers, bead.csv
+  EXPECT_EQ(names, original);
+  EXPECT_EQ(original.back(), "bead.csv");
 }
 
 }  // namespace
