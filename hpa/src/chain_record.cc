@@ -30,7 +30,15 @@ std::string Vector(const Eigen::Vector3d& v) {
 // Short form for messages, to the rounding: a DH table's 6e-17 reads 0.
 std::string Short(const Eigen::Vector3d& v) {
   const auto f = [](double x) { return FormatNumber(std::round(x / kChainRounding) * kChainRounding + 0.0); };
-  return "[" + f(v.x()) + ", " + f(v.y()) + ", " + f(v.z()) + "]";
+  // Appended, not "[" + ...: g++ 12 warns (-Wrestrict, a false positive) on the latter here.
+  std::string out = "[";
+  out += f(v.x());
+  out += ", ";
+  out += f(v.y());
+  out += ", ";
+  out += f(v.z());
+  out += "]";
+  return out;
 }
 
 }  // namespace
