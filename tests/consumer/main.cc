@@ -17,6 +17,7 @@
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/output_files.h"
+#include "workcell/io/performance_map.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
@@ -90,15 +91,17 @@ int main(int argc, char** argv) {
     const double deepest = DeepestMargin(region);
     Expect(deepest > 0.05, "some point lies at least 5 cm inside the region");
 
-    // io (nlohmann_json): hpa.json written and read back.
+    // io (nlohmann_json): hpa.json and the performance map it names, written and read back.
     io::OutputSet outputs((work / "hpa").string());
     outputs.Write("hpa.json", io::HpaJson(result));
+    outputs.Write(std::string(io::kPerformanceMapFile), io::PerformanceMapBytes(result.grid));
     outputs.Commit();
     const fs::path dir = outputs.dir();
     const placement::HpaProfileSet read = io::ReadHpaProfile((dir / "hpa.json").string(), 0.5);
     Expect(read.robot == puma.name, "hpa.json names the robot");
     Expect(read.front.size() == set.front.size() && read.back.size() == set.back.size(),
            "hpa.json gives back the same loops");
+    Expect(read.grid.has_value(), "hpa.json gives back the performance map");
 
     // io (yaml-cpp, assimp, dxflib): a scene with OBJ, DXF and CSV paths and an OBJ mesh;
     // placement (FCL, NLopt): its check, clearance and a short placement search.
