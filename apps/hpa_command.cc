@@ -111,6 +111,10 @@ int RunHpa(const HpaArgs& a) {
                    "in 'rough'/'smoothed', the rest in 'other_loops')\n",
                    FormatShortest(p.threshold).c_str(), p.loops.size());
     }
+    // A warning, not an error: the profile is still the paper's method on these samples.
+    if (const std::string warning = hpa::CoverageWarning(result, p); !warning.empty()) {
+      std::fprintf(stderr, "workcell hpa: warning: %s\n", warning.c_str());
+    }
   }
   if (outputs) {
     const std::string out = outputs->dir().string();
