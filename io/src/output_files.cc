@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "workcell/common/input_error.h"
 
@@ -60,6 +61,29 @@ bool OnlyOurFiles(const fs::path& dir) {
     if (!ours.count(entry.path().filename().string())) return false;
   }
   return !ec;
+}
+
+// Tests only: WORKCELL_TEST_KILL_AFTER_FILE=K kills the process (SIGKILL) as soon as the set's
+// first K files are written, to check what a kill -9 mid-run leaves behind.
+void KillHookAfterFiles(std::size_t written) {
+  const char* hook = std::getenv("WORKCELL_TEST_KILL_AFTER_FILE");
+  if (hook == nullptr || *hook == '\0') return;
+  char* end = nullptr;
+  const unsigned long long k = std::strtoull(hook, &end, 10);
+  if (*end == '\0' && k == written) ::raise(SIGKILL);
+}
+
+// Removes the staging folders `.NAME.staging-PID` that runs killed before or during their commit
+// left beside `dir` (a kill after the swap leaves the previous set there). Called with the
+// folder's lock held, so that no live run owns any of them.
+void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".staging-";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) stale.push_back(entry.path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
 }
 
 }  // namespace
@@ -119,8 +143,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
     throw InputError(dir_.string() + ": holds files workcell did not write there; outputs "
                      "replace their folder whole, so choose a new or empty output folder");
   }
+  RemoveStaleStaging(parent, name);
   staging_ = parent / ("." + name + ".staging-" + std::to_string(::getpid()));
-  fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) {
     ::close(lock_fd_);
@@ -135,16 +159,29 @@ OutputSet::~OutputSet() {
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
-fs::path OutputSet::Path(const std::string& name) {
+fs::path OutputSet::Stage(const std::string& name) {
   if (std::find(names_.begin(), names_.end(), name) == names_.end()) names_.push_back(name);
   return staging_ / name;
 }
 
+fs::path OutputSet::Path(const std::string& name) {
+  // The files asked for before this one are written by now.
+  if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+    KillHookAfterFiles(names_.size());
+  }
+  return Stage(name);
+}
+
 void OutputSet::Write(const std::string& name, const std::string& text) {
-  WriteTextFile(Path(name), text);
+  if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+    KillHookAfterFiles(names_.size());
+  }
+  WriteTextFile(Stage(name), text);
+  KillHookAfterFiles(names_.size());
 }
 
 void OutputSet::Commit() {
+  KillHookAfterFiles(names_.size());  // the last file was a Path() one
   std::string manifest;
   for (const std::string& name : names_) manifest += name + "\n";
   WriteTextFile(staging_ / kManifest, manifest);

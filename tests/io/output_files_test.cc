@@ -133,6 +133,23 @@ TEST_F(OutputSetTest, AKillDuringARunLeavesTheOldSetOrTheNewOne) {
   EXPECT_EQ(RunOf(out), "new");
 }
 
+TEST_F(OutputSetTest, TheNextRunRemovesTheStagingFoldersOfKilledRuns) {
+  const fs::path out = dir_ / "out";
+  WriteSet(out, "old");
+  // What two killed runs left: one staged half a set, the other had swapped and held the old one.
+  for (const char* pid : {"999999998", "999999999"}) {
+    fs::create_directories(dir_ / (std::string(".out.staging-") + pid));
+    std::ofstream(dir_ / (std::string(".out.staging-") + pid) / "a.json") << "{\"run\": \"dead\"";
+  }
+  // Another folder's staging is not this set's to remove.
+  fs::create_directories(dir_ / ".other.staging-999999999");
+  WriteSet(out, "new");
+  EXPECT_EQ(RunOf(out), "new");
+  EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999998"));
+  EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999999"));
+  EXPECT_TRUE(fs::exists(dir_ / ".other.staging-999999999"));
+}
+
 TEST_F(OutputSetTest, ASecondRunToTheSameFolderIsRefused) {
   const fs::path out = dir_ / "out";
   OutputSet first(out.string());

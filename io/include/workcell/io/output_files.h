@@ -18,7 +18,11 @@ namespace workcell::io {
 /// A run that ends without Commit() (an error, a kill) leaves the previous set as it was; a kill
 /// during Commit() leaves either the whole previous set or the whole new one. The output folder
 /// must hold only what workcell wrote there (a `.workcell-set` file lists it), since the swap
-/// replaces it whole.
+/// replaces it whole. The staging folders that killed runs left beside it are removed by the next
+/// run to the folder, once it holds the lock.
+/// Tests may kill the process (SIGKILL) at chosen points through two environment variables:
+/// WORKCELL_TEST_KILL_AFTER_FILE=K once the set's first K files are written (0: before any),
+/// WORKCELL_TEST_KILL_BEFORE_COMMIT=1 with the whole set staged, just before the swap.
 class OutputSet {
  public:
   /// @throws InputError naming the folder when it cannot be created or locked (another run
@@ -42,6 +46,9 @@ class OutputSet {
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
+  // Records `name` as one of the set's files; returns its path in the staging folder.
+  std::filesystem::path Stage(const std::string& name);
+
   std::filesystem::path dir_, staging_;
   std::vector<std::string> names_;
   int lock_fd_ = -1;

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds workcell and its tests with GCC's AddressSanitizer and UndefinedBehaviorSanitizer and
+# runs the test suite under them:
+#
+#   scripts/sanitize.sh
+#
+# Installs the missing packages first (scripts/install-deps.sh --tests; GCC's sanitizer runtimes
+# come with build-essential), configures build-sanitize/ with -DWORKCELL_SANITIZE=ON (every
+# target compiled with -fsanitize=address,undefined -fno-sanitize-recover=undefined, so that an
+# undefined-behaviour report fails its test as a memory error does), the tests on and the
+# benchmarks off, builds with every core and runs ctest. LeakSanitizer is on (GCC's default on
+# Linux): a leak fails the program that leaks, the workcell runs of the end-to-end tests too,
+# except leaks inside assimp itself (fuzz/lsan.supp says which and why).
+#
+# Two ctest checks are left out, since they test packaging, not code, and have nothing to
+# sanitize: include_rules (a CMake script reading #include lines) and install_consumer (installs
+# the build and builds a consumer against it, which would need the sanitizer flags passed on to
+# the consumer's own build and only re-runs what the other tests run).
+# Prints how long each step took ("sanitize.sh: time STEP N s").
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+build=build-sanitize
+
+times=()
+started=$SECONDS
+print_times() {
+  local line="" t
+  for t in "${times[@]}"; do line+="${line:+, }$t"; done
+  echo "sanitize.sh: times: ${line:-none}${line:+, }total $((SECONDS - started)) s"
+}
+trap print_times EXIT
+# step NAME COMMAND...: runs COMMAND, prints how long it took, and stops the script if it fails.
+step() {
+  local name=$1 t0=$SECONDS rc=0
+  shift
+  "$@" || rc=$?
+  echo "sanitize.sh: time $name $((SECONDS - t0)) s"
+  times+=("$name $((SECONDS - t0)) s")
+  if [ "$rc" -ne 0 ]; then
+    echo "sanitize.sh: $name failed (exit $rc)" >&2
+    exit "$rc"
+  fi
+}
+
+# halt_on_error: the first report ends the program (ctest then fails it); detect_leaks=1 says
+# what GCC's default already is, so that it holds wherever the script runs.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$repo/fuzz/lsan.supp:print_suppressions=0}
+
+launcher=()
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+step install-deps scripts/install-deps.sh --tests
+# GCC, whatever CC/CXX say: WORKCELL_SANITIZE is the GCC build (the clang one is scripts/fuzz.sh).
+step configure env CC=gcc CXX=g++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DWORKCELL_SANITIZE=ON -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=OFF "${launcher[@]}"
+step build cmake --build "$build" -j"$(nproc)"
+step ctest ctest --test-dir "$build" --output-on-failure -j"$(nproc)" \
+  -E '^(include_rules|install_consumer)$'
+echo "sanitize.sh: the suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
