@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include "workcell/robot/pose.h"
 #include "workcell/io/mesh_file.h"
@@ -226,6 +227,10 @@ class SceneReader {
     if (node["threshold"].IsDefined()) h.threshold = in_.Number(node["threshold"], "hpa.threshold");
     if (node["file"].IsDefined()) {
       h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
+      // Here, where the scene's line is known: the hpa.json reader would name only the folder.
+      if (std::error_code ec; fs::is_directory(h.file, ec)) {
+        in_.Fail(node["file"], "hpa.file", "expected a hpa.json file, found a directory: " + h.file);
+      }
       for (const char* computed : {"samples", "cell", "lists", "seed", "index", "fit",
                                    "threshold_mode"}) {
         if (node[computed].IsDefined()) {
