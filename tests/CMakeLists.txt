@@ -40,6 +40,8 @@ workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
 # The catalogue of bad inputs, one test per record of tests/apps/bad_inputs/catalogue.txt.
 workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc)
+# kill -9 of `workcell hpa` and `workcell place` mid-run: the old set or the new one, never a mix.
+workcell_add_test(apps_kill_test apps/kill_test.cc)
 
 # The libraries' #include lines against their allowed dependencies (no PRIVATE dependency in a
 # public header, no library above its layer): a plain check over the source tree.
