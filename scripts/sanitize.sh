@@ -1,26 +1,30 @@
 #!/usr/bin/env bash
-# Builds workcell and its tests with GCC's AddressSanitizer and UndefinedBehaviorSanitizer and
+# Builds workcell and its tests with clang's AddressSanitizer and UndefinedBehaviorSanitizer and
 # runs the test suite under them:
 #
 #   scripts/sanitize.sh
 #
-# Installs the missing packages first (scripts/install-deps.sh --tests; GCC's sanitizer runtimes
-# come with build-essential), configures build-sanitize/ with -DWORKCELL_SANITIZE=ON (every
-# target compiled with -fsanitize=address,undefined -fno-sanitize-recover=undefined, so that an
-# undefined-behaviour report fails its test as a memory error does), the tests on and the
-# benchmarks off, builds with every core and runs ctest. LeakSanitizer is on (GCC's default on
-# Linux): a leak fails the program that leaks, the workcell runs of the end-to-end tests too,
-# except leaks inside assimp itself (fuzz/lsan.supp says which and why).
+# Installs the missing packages first (scripts/install-deps.sh --tests --fuzz: clang and
+# libclang-rt-14-dev hold the sanitizer runtimes), configures build-fuzz/ with CC=clang
+# CXX=clang++ -DWORKCELL_FUZZ=ON -DWORKCELL_BUILD_TESTS=ON (every library compiled with
+# -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined, so that an
+# undefined-behaviour report fails its test as a memory error does), builds the tests and runs
+# ctest. It is the build scripts/fuzz.sh uses: the fuzzers that CI runs next need no second
+# build. LeakSanitizer is on (clang's default on Linux): a leak fails the program that leaks, the
+# workcell runs of the end-to-end tests too, except leaks inside assimp itself (fuzz/lsan.supp
+# says which and why). (-DWORKCELL_SANITIZE=ON is the same suite with GCC's sanitizers, for a
+# build folder of one's own.)
 #
-# Two ctest checks are left out, since they test packaging, not code, and have nothing to
-# sanitize: include_rules (a CMake script reading #include lines) and install_consumer (installs
-# the build and builds a consumer against it, which would need the sanitizer flags passed on to
-# the consumer's own build and only re-runs what the other tests run).
+# Three ctest checks are left out. include_rules (a CMake script reading #include lines) and
+# install_consumer (installs the build and builds a consumer against it) test packaging, not
+# code. apps_kill_test kills workcell runs with SIGKILL at chosen points and compares folders:
+# it tests the file system's renames, runs workcell some 40 times, and under the sanitizers takes
+# about 9 minutes while the same workcell code runs sanitized in the other end-to-end tests.
 # Prints how long each step took ("sanitize.sh: time STEP N s").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
-build=build-sanitize
+build=build-fuzz
 
 times=()
 started=$SECONDS
@@ -54,11 +58,10 @@ if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
-step install-deps scripts/install-deps.sh --tests
-# GCC, whatever CC/CXX say: WORKCELL_SANITIZE is the GCC build (the clang one is scripts/fuzz.sh).
-step configure env CC=gcc CXX=g++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DWORKCELL_SANITIZE=ON -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=OFF "${launcher[@]}"
+step install-deps scripts/install-deps.sh --tests --fuzz
+step configure env CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DWORKCELL_FUZZ=ON -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 step build cmake --build "$build" -j"$(nproc)"
 step ctest ctest --test-dir "$build" --output-on-failure -j"$(nproc)" \
-  -E '^(include_rules|install_consumer)$'
+  -E '^(include_rules|install_consumer|apps_kill_test)$'
 echo "sanitize.sh: the suite passes under AddressSanitizer and UndefinedBehaviorSanitizer"
