@@ -19,7 +19,8 @@ constexpr double kMaxExtent = 1000.0;
 // The scene's HPA profile set: read from its hpa.file, or computed with its settings. Computing
 // takes about 0.1 s for 2,000,000 samples, so nothing is cached.
 placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
-                                       const hpa::ProgressCallback& progress) {
+                                       const hpa::ProgressCallback& progress,
+                                       std::string* coverage_warning) {
   if (!scene.hpa.file.empty()) {
     // Matched by kinematics and tool, not by name: a DH table and a URDF of one robot (named
     // differently) share an HPA; a renamed copy of another robot does not.
@@ -42,6 +43,10 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
     return io::ReadHpaProfile(saved, scene.hpa.file, scene.hpa.threshold);
   }
   const hpa::HpaResult result = hpa::ComputeHpa(scene.robot, scene.hpa.options, progress);
+  // As `workcell hpa` warns: the scene's sample count may be too low for its cell size.
+  if (const hpa::HpaProfile* profile = hpa::FindProfile(result, scene.hpa.threshold)) {
+    *coverage_warning = hpa::CoverageWarning(result, *profile);
+  }
   return placement::ProfileSetFromResult(result, scene.hpa.threshold);
 }
 
@@ -140,11 +145,14 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
               ProgressBar* sampling) {
   placement::Scene scene = io::LoadScene(scene_path);
   io::RunSettings settings = ApplyOverrides(overrides, with_placement, &scene);
+  std::string coverage_warning;
   placement::HpaProfileSet profiles = [&] {
     try {
-      return SceneProfiles(scene, sampling == nullptr
-                                      ? hpa::ProgressCallback()
-                                      : SamplingProgress(sampling, scene.hpa.options.samples));
+      return SceneProfiles(scene,
+                           sampling == nullptr
+                               ? hpa::ProgressCallback()
+                               : SamplingProgress(sampling, scene.hpa.options.samples),
+                           &coverage_warning);
     } catch (const InputError& e) {
       // hpa::ComputeHpa names its option ("cell: expected a cell smaller than half the robot's
       // reach ..."): the flag when the value came from the command line, else the scene key.
@@ -161,7 +169,8 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
     }
   }();
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);
-  return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings)};
+  return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings),
+              std::move(coverage_warning)};
 }
 
 }  // namespace workcell::cli

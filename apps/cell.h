@@ -40,6 +40,9 @@ struct Cell {
   /// cell, seed for a computed one) and, when `with_placement`, placement.margin, clearance and
   /// seed, each with where it came from.
   io::RunSettings settings;
+  /// hpa::CoverageWarning of the computed HPA at the scene's threshold (too few samples for the
+  /// cell size), or empty; the commands print it as `workcell hpa` does.
+  std::string coverage_warning;
 };
 
 /// For -v: "hpa.samples 300000 (--samples), hpa.cell 0.01 m, ...": each setting, lengths in m,

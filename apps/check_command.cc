@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -35,6 +36,9 @@ int RunCheck(const CheckArgs& a) {
   log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
   ProgressBar bar("HPA sampling", "samples", !a.quiet);
   const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
+  if (!cell.coverage_warning.empty()) {
+    std::fprintf(stderr, "workcell check: warning: %s\n", cell.coverage_warning.c_str());
+  }
   log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;

@@ -38,6 +38,9 @@ int RunPlace(const PlaceArgs& a) {
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "place"));
   ProgressBar sampling("HPA sampling", "samples", !a.quiet);
   const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/true, &sampling);
+  if (!cell.coverage_warning.empty()) {
+    std::fprintf(stderr, "workcell place: warning: %s\n", cell.coverage_warning.c_str());
+  }
   const placement::Scene& scene = cell.scene;
   const placement::HpaRegion& region = cell.region;
   placement::PlacementOptions options;

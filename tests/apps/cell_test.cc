@@ -109,8 +109,11 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
       << robot.err;
   // The same robot with a tool: the reference point differs.
   const fs::path tool_model = dir_ / "mh12_with_a_tool_model.yaml";
-  std::ofstream(tool_model) << Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml")
-                            << "tool: {xyz: [0, 0, 200], rpy: [0, 0, 0]}\n";
+  std::string text = Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  const std::string wrist_centre = "tool: {xyz: [0, 0, -100], rpy: [180, 0, 0]}";
+  ASSERT_NE(text.find(wrist_centre), std::string::npos);
+  text.replace(text.find(wrist_centre), wrist_centre.size(), "tool: {xyz: [0, 0, 200]}");
+  std::ofstream(tool_model) << text;
   const RunResult tool = Run("check " + Scene("mh12_tool", tool_model.string(), mh12).string() +
                              " --quiet --out " + (dir_ / "c2").string());
   EXPECT_EQ(tool.exit_code, 2) << tool.err;

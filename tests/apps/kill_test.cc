@@ -176,9 +176,10 @@ void KillRunsInto(const std::string& name, const std::string& args_a, const std:
 }
 
 TEST(KillTest, HpaKilledLeavesTheOldSetOrTheNewOne) {
+  // The first set's 4 files: hpa.json, hpa_map.bin, hpa.svg, boundary_h0.5.csv.
   // Different thresholds: the sets' boundary files have different names too.
   KillRunsInto("hpa", "hpa models/puma560.yaml --samples 20000 --seed 1 --quiet",
-               "hpa models/puma560.yaml --samples 30000 --seed 2 --threshold 0.6,0.7 --quiet", 3);
+               "hpa models/puma560.yaml --samples 30000 --seed 2 --threshold 0.6,0.7 --quiet", 4);
 }
 
 TEST(KillTest, PlaceKilledLeavesTheOldSetOrTheNewOne) {

@@ -177,6 +177,26 @@ TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
   EXPECT_TRUE(Has(r1.out, "threshold"));  // summary table on stdout
 }
 
+// check and place warn, as hpa does, when the scene's HPA has too few samples for its cells (the
+// share of the cells inside the boundary that hold a sample, hpa::kMinCoverage); a warning only.
+TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
+  const fs::path out = ScratchDir("coverage");
+  for (const std::string command : {"check", "place"}) {
+    const RunResult sparse =
+        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --samples 20000 --cell 0.01 -q --out " +
+                    (out / (command + "_sparse")).string());
+    EXPECT_TRUE(sparse.exit_code == 0 || sparse.exit_code == 1) << sparse.err;
+    EXPECT_TRUE(Has(sparse.err, "workcell " + command + ": warning: threshold 0.5")) << sparse.err;
+    EXPECT_TRUE(Has(sparse.err, "of the cells inside the boundary hold a")) << sparse.err;
+    // 20 mm cells at 2,000,000 samples: every cell inside the boundary holds samples.
+    const RunResult dense =
+        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --cell 0.02 -q --out " +
+                    (out / (command + "_dense")).string());
+    EXPECT_EQ(dense.exit_code, 0) << dense.err;
+    EXPECT_FALSE(Has(dense.err, "warning")) << dense.err;
+  }
+}
+
 TEST(WorkcellTest, EmptyProfileIsAResultWithExitZero) {
   const fs::path out = ScratchDir("empty");
   const RunResult r =

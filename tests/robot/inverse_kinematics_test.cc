@@ -136,7 +136,9 @@ TEST(InverseKinematicsTest, RosIndustrialUrdfsQualifyAndRoundTrip) {
 
 TEST(InverseKinematicsTest, Mh12ParametersAreTable1s) {
   // Table 1 (mm): a1 = 155 (joint 2 ahead of axis 1), a2 = 614 (upper arm), a3 = 200 (elbow
-  // offset), d4 = 640 (forearm), d1 = 0, no shoulder offset, the wrist centre is the flange.
+  // offset), d4 = 640 (forearm), d1 = 0, no shoulder offset; the flange F (the URDF's tool0) is
+  // 100 mm beyond the wrist centre, against axis 6 (the last DH frame's z points back at the
+  // elbow).
   const double kTol = 1e-12;
   const IkData dut(Load("motoman_mh12.yaml"));
   ASSERT_TRUE(dut.closed_form);
@@ -146,7 +148,7 @@ TEST(InverseKinematicsTest, Mh12ParametersAreTable1s) {
   EXPECT_NEAR(dut.parameters.c2, 0.614, kTol);
   EXPECT_NEAR(dut.parameters.a2, 0.200, kTol);
   EXPECT_NEAR(dut.parameters.c3, 0.640, kTol);
-  EXPECT_NEAR(dut.parameters.c4, 0.0, kTol);
+  EXPECT_NEAR(dut.parameters.c4, -0.100, kTol);
   // Puma 560: d3 = 0.15005 m is the shoulder offset b.
   const IkData puma(Load("puma560.yaml"));
   EXPECT_NEAR(std::abs(puma.parameters.b), 0.15005, kTol);
