@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -15,7 +16,7 @@
 namespace workcell::io::internal {
 namespace {
 
-constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
+constexpr std::array<const char*, 6> kFieldNames = {"x", "y", "z", "ax", "ay", "az"};
 
 std::vector<std::string_view> SplitFields(std::string_view row) {
   std::vector<std::string_view> fields;
@@ -52,6 +53,8 @@ std::vector<placement::Polyline> LoadCsvPaths(const std::string& path, double le
   std::string line;
   int line_number = 0;
   bool seen_row = false;
+  std::size_t columns = 0;  // of the first data row
+  int columns_line = 0;
   while (std::getline(in, line)) {
     ++line_number;
     std::string_view row = line;
@@ -64,23 +67,42 @@ std::vector<placement::Polyline> LoadCsvPaths(const std::string& path, double le
     seen_row = true;
     if (first_row && LooksLikeHeader(fields)) continue;
     const std::string place = path + ": line " + std::to_string(line_number) + ": ";
-    if (fields.size() != 3) {
-      throw InputError(place + "expected three numbers x,y,z, found " +
+    // x,y,z or x,y,z,ax,ay,az (a per-point tool axis, unit-free); every row alike.
+    if (fields.size() != 3 && fields.size() != 6) {
+      throw InputError(place + "expected three numbers x,y,z or six x,y,z,ax,ay,az, found " +
                        std::to_string(fields.size()) + (fields.size() == 1 ? " field" : " fields") +
                        " in " + Quote(row));
     }
-    Eigen::Vector3d p;
-    for (int i = 0; i < 3; ++i) {
-      switch (ParseDouble(fields[i], &p[i])) {
+    if (columns == 0) {
+      columns = fields.size();
+      columns_line = line_number;
+    } else if (fields.size() != columns) {
+      throw InputError(place + "expected " + std::to_string(columns) + " numbers as on line " +
+                       std::to_string(columns_line) + ", found " + std::to_string(fields.size()) +
+                       " in " + Quote(row));
+    }
+    std::array<double, 6> v{};
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      switch (ParseDouble(fields[i], &v[i])) {
         case NumberStatus::kOk:
           break;
         case NumberStatus::kNotANumber:
-          throw InputError(place + "expected a number for " + kAxisNames[i] + ", found " +
+          throw InputError(place + "expected a number for " + kFieldNames[i] + ", found " +
                            Quote(fields[i]) + " in " + Quote(row));
         case NumberStatus::kNotFinite:
-          throw InputError(place + "expected a finite number for " + kAxisNames[i] + ", found " +
+          throw InputError(place + "expected a finite number for " + kFieldNames[i] + ", found " +
                            Quote(fields[i]) + " in " + Quote(row));
       }
+    }
+    const Eigen::Vector3d p(v[0], v[1], v[2]);
+    if (columns == 6) {
+      const Eigen::Vector3d axis(v[3], v[4], v[5]);
+      // A zero axis, or one whose square overflows, has no direction.
+      const double norm = axis.norm();
+      if (!(norm > 1e-12) || !std::isfinite(norm)) {
+        throw InputError(place + "expected a non-zero tool axis ax,ay,az, found " + Quote(row));
+      }
+      polyline.axes_P.push_back(axis / norm);
     }
     polyline.points_P.push_back(p * length_scale);
   }
@@ -93,6 +115,7 @@ std::vector<placement::Polyline> LoadCsvPaths(const std::string& path, double le
   if (polyline.points_P.size() > 3 && polyline.points_P.back() == polyline.points_P.front()) {
     polyline.closed = true;
     DropRepeatedStart(&polyline);
+    if (!polyline.axes_P.empty()) polyline.axes_P.resize(polyline.points_P.size());
   }
   return {std::move(polyline)};
 }

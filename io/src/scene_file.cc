@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
+#include <numbers>
 
 #include "workcell/robot/pose.h"
 #include "workcell/io/mesh_file.h"
@@ -24,6 +26,10 @@ std::string Resolve(const std::string& scene, const std::string& relative) {
   return (fs::absolute(fs::path(scene)).parent_path() / p).lexically_normal().string();
 }
 
+// The process keys, of `process:` and of a path entry (design notes, "Scene keys for the process").
+#define WORKCELL_PROCESS_KEYS "tool_axis", "travel_angle", "tilt", "spin", "min_index", "max_joint_step"
+constexpr std::initializer_list<const char*> kProcessKeys = {WORKCELL_PROCESS_KEYS};
+
 // The largest length a scene may give (m): the README's limits table.
 constexpr double kMaxExtent = 1000.0;
 
@@ -37,12 +43,18 @@ class SceneReader {
       in_.Fail(root, "", "expected a mapping with keys robot, hpa, workpiece, found " +
                              YamlReader::Found(root));
     }
-    in_.RequireMap(root, "", {"units", "robot", "hpa", "workpiece", "obstacles", "placement"});
+    in_.RequireMap(root, "", {"units", "robot", "hpa", "process", "workpiece", "obstacles",
+                                "placement"});
     units_ = in_.ReadUnits(root);
     placement::Scene scene;
     scene.path = in_.path();
     ReadRobot(in_.Required(root, "robot", "robot"), &scene);
     ReadHpa(root["hpa"], &scene);
+    if (const YAML::Node process = root["process"]; process.IsDefined()) {
+      in_.RequireMap(process, "process", kProcessKeys);
+      ReadProcess(process, "process", &scene.process);
+      process_node_ = process;
+    }
     ReadWorkpiece(in_.Required(root, "workpiece", "workpiece"), &scene);
     if (const YAML::Node obstacles = root["obstacles"]; obstacles.IsDefined()) {
       if (!obstacles.IsSequence()) {
@@ -218,6 +230,89 @@ class SceneReader {
     }
   }
 
+  // The process keys present in `node` (`process:` or a path entry) over *p.
+  void ReadProcess(const YAML::Node& node, const std::string& key,
+                   placement::ProcessSettings* p) const {
+    constexpr double kDeg = std::numbers::pi / 180.0;
+    if (const YAML::Node axis = node["tool_axis"]; axis.IsDefined()) {
+      const std::string k = key + ".tool_axis";
+      if (axis.IsScalar()) {
+        if (axis.Scalar() != "normal") {
+          in_.Fail(axis, k, "expected [x, y, z] (a direction in the part frame) or normal, found " +
+                                YamlReader::Found(axis));
+        }
+        p->tool_axis.kind = placement::ToolAxis::Kind::kNormal;
+      } else {
+        const Eigen::Vector3d v = in_.Vector3(axis, k, 1.0);
+        const double norm = v.norm();
+        if (!(norm > 1e-12) || !std::isfinite(norm)) {
+          in_.Fail(axis, k, "expected a non-zero direction [x, y, z], found [" + axis[0].Scalar() +
+                                ", " + axis[1].Scalar() + ", " + axis[2].Scalar() + "]");
+        }
+        p->tool_axis.kind = placement::ToolAxis::Kind::kDirection;
+        p->tool_axis.direction_P = v / norm;
+      }
+    }
+    if (const YAML::Node travel = node["travel_angle"]; travel.IsDefined()) {
+      const double v = units_.angle * in_.Number(travel, key + ".travel_angle");
+      if (!(std::abs(v) < 90.0 * kDeg)) {
+        in_.Fail(travel, key + ".travel_angle", "expected an angle between -90 and 90 deg, found " +
+                                                    YamlReader::Found(travel));
+      }
+      p->travel_angle = v;
+    }
+    if (const YAML::Node tilt = node["tilt"]; tilt.IsDefined()) {
+      const double v = units_.angle * in_.Number(tilt, key + ".tilt");
+      if (!(v >= 0.0 && v < 90.0 * kDeg)) {
+        in_.Fail(tilt, key + ".tilt", "expected a cone half-angle >= 0 and < 90 deg, found " +
+                                          YamlReader::Found(tilt));
+      }
+      p->tilt = v;
+    }
+    if (const YAML::Node spin = node["spin"]; spin.IsDefined()) {
+      if (spin.IsScalar() && spin.Scalar() == "free") {
+        p->spin.reset();
+      } else if (spin.IsSequence()) {
+        p->spin = Range(spin, key + ".spin", units_.angle);
+        if (p->spin->second - p->spin->first > 360.0 * kDeg) {
+          in_.Fail(spin, key + ".spin", "expected [min, max] at most 360 deg apart (or free), found " +
+                                            spin[0].Scalar() + " to " + spin[1].Scalar());
+        }
+      } else {
+        in_.Fail(spin, key + ".spin", "expected free or [min, max] (deg from the path direction), found " +
+                                          YamlReader::Found(spin));
+      }
+    }
+    if (const YAML::Node index = node["min_index"]; index.IsDefined()) {
+      const double v = in_.Number(index, key + ".min_index");
+      if (!(v >= 0.0 && v <= 1.0)) {
+        in_.Fail(index, key + ".min_index", "expected a fraction of index_max in [0, 1], found " +
+                                                YamlReader::Found(index));
+      }
+      p->min_index = v;
+    }
+    if (const YAML::Node step = node["max_joint_step"]; step.IsDefined()) {
+      const double v = units_.angle * in_.Number(step, key + ".max_joint_step");
+      if (!(v > 0.0 && v <= 360.0 * kDeg)) {
+        in_.Fail(step, key + ".max_joint_step", "expected an angle > 0 and <= 360 deg, found " +
+                                                    YamlReader::Found(step));
+      }
+      p->max_joint_step = v;
+    }
+  }
+
+  // `tool_axis: normal` needs the surface it is normal to.
+  void RequireMeshForNormal(const placement::ProcessSettings& p, const YAML::Node& node,
+                            const std::string& key, const placement::Scene& scene) const {
+    if (p.tool_axis.kind != placement::ToolAxis::Kind::kNormal ||
+        scene.workpiece_mesh.kind != placement::Shape::Kind::kNone) {
+      return;
+    }
+    const YAML::Node axis = node["tool_axis"];
+    in_.Fail(axis.IsDefined() ? axis : node, key + ".tool_axis",
+             "normal needs the workpiece's surface: expected workpiece.mesh, found none");
+  }
+
   void ReadHpa(const YAML::Node& node, placement::Scene* scene) const {
     placement::SceneHpa& h = scene->hpa;
     if (!node.IsDefined()) return;  // defaults: computed, threshold 0.5
@@ -295,6 +390,7 @@ class SceneReader {
   void ReadWorkpiece(const YAML::Node& node, placement::Scene* scene) const {
     in_.RequireMap(node, "workpiece", {"mesh", "paths", "pose", "bounds"});
     if (node["mesh"].IsDefined()) scene->workpiece_mesh = ReadShape(node, "workpiece");
+    if (process_node_.IsDefined()) RequireMeshForNormal(scene->process, process_node_, "process", *scene);
     const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
     if (!paths.IsSequence() || paths.size() == 0) {
       in_.Fail(paths, "workpiece.paths", "expected a non-empty list of {file: ...}, found " +
@@ -302,7 +398,10 @@ class SceneReader {
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file"});
+      in_.RequireMap(paths[k], key, {"file", WORKCELL_PROCESS_KEYS});
+      placement::ProcessSettings process = scene->process;
+      ReadProcess(paths[k], key, &process);
+      RequireMeshForNormal(process, paths[k], key, *scene);
       const YAML::Node file = in_.Required(paths[k], "file", key + ".file");
       const std::string written = in_.Text(file, key + ".file");
       const std::string resolved = Resolve(in_.path(), written);
@@ -332,6 +431,7 @@ class SceneReader {
           polyline.name = written + polyline.name.substr(resolved.size());
         }
         scene->paths.push_back(std::move(polyline));
+        scene->path_process.push_back(process);
       }
     }
     if (node["pose"].IsDefined()) scene->X_WP = Pose(node["pose"], "workpiece.pose");
@@ -388,6 +488,7 @@ class SceneReader {
 
   YamlReader in_;
   io::Units units_;
+  YAML::Node process_node_;  // the scene's `process:`, for messages
 };
 
 }  // namespace

@@ -175,6 +175,30 @@ TEST_F(PathsTest, CsvLastRowRepeatingTheFirstClosesTheLoop) {
   EXPECT_EQ(polylines[0].points_P[2], Eigen::Vector3d(1, 1, 0));
 }
 
+TEST_F(PathsTest, CsvSixColumnsCarryAUnitAxisPerPointAndKeepItOnALoop) {
+  const std::string path = Write("axes.csv", "x,y,z,ax,ay,az\n0,0,0,0,0,-2\n1,0,0,3,0,4\n1,1,0,0,1,0\n0,0,0,0,0,-2\n");
+  const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.001);
+  ASSERT_EQ(polylines.size(), 1u);
+  EXPECT_TRUE(polylines[0].closed);
+  ASSERT_EQ(polylines[0].axes_P.size(), polylines[0].points_P.size());
+  ASSERT_EQ(polylines[0].axes_P.size(), 3u);
+  EXPECT_EQ(polylines[0].axes_P[0], Eigen::Vector3d(0, 0, -1));
+  EXPECT_LT((polylines[0].axes_P[1] - Eigen::Vector3d(0.6, 0, 0.8)).norm(), 1e-15);
+  EXPECT_EQ(polylines[0].points_P[1], Eigen::Vector3d(0.001, 0, 0));  // lengths scaled, axes not
+  EXPECT_TRUE(LoadPaths(Write("plain.csv", "0,0,0\n1,0,0\n"), 1.0)[0].axes_P.empty());
+}
+
+TEST_F(PathsTest, CsvAxisErrorsNameTheLine) {
+  EXPECT_TRUE(Contains(LoadError(Write("five.csv", "0,0,0\n1,0,0,1,0\n")),
+                       {"line 2", "three numbers x,y,z or six", "5 fields"}));
+  EXPECT_TRUE(Contains(LoadError(Write("mixed.csv", "0,0,0,0,0,1\n1,0,0\n")),
+                       {"line 2", "expected 6 numbers as on line 1, found 3"}));
+  EXPECT_TRUE(Contains(LoadError(Write("zero.csv", "0,0,0,0,0,1\n1,0,0,0,0,0\n")),
+                       {"line 2", "non-zero tool axis"}));
+  EXPECT_TRUE(Contains(LoadError(Write("nan.csv", "0,0,0,0,0,1\n1,0,0,0,nan,1\n")),
+                       {"line 2", "finite number for ay"}));
+}
+
 TEST_F(PathsTest, CsvRowWithTwoFieldsNamesTheLine) {
   const std::string path = Write("bad.csv", "x,y,z\n1,2,3\n1,2\n4,5,6\n");
   EXPECT_TRUE(Contains(LoadError(path), {path, "line 3", "three numbers", "2 fields", "'1,2'"}));

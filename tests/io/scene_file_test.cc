@@ -202,5 +202,98 @@ TEST_F(SceneTest, ErrorsCarryTheLine) {
       << message;
 }
 
+
+// The scene text with its one path entry replaced by `entry` (a flow mapping's inner keys).
+std::string WithPathEntry(std::string text, const std::string& entry) {
+  const std::string from = "    - {file: parts/bead.csv}\n";
+  text.replace(text.find(from), from.size(), "    - {file: parts/bead.csv" + entry + "}\n");
+  return text;
+}
+
+TEST_F(SceneTest, ProcessDefaultsAndPerPathOverridesInSiUnits) {
+  Write("scene.yaml", WithPathEntry(SceneText("", "process: {tool_axis: [0, 0, -2], tilt: 15, "
+                                                  "spin: [-30, 30], min_index: 0.4, "
+                                                  "max_joint_step: 10, travel_angle: 5}\n"),
+                                    ", tool_axis: normal, tilt: 5, spin: free"));
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_EQ(s.process.tool_axis.kind, placement::ToolAxis::Kind::kDirection);
+  EXPECT_LT((s.process.tool_axis.direction_P - Eigen::Vector3d(0, 0, -1)).norm(), kTol);
+  EXPECT_NEAR(s.process.tilt, 15 * kDeg, kTol);
+  ASSERT_TRUE(s.process.spin.has_value());
+  EXPECT_NEAR(s.process.spin->first, -30 * kDeg, kTol);
+  EXPECT_NEAR(s.process.spin->second, 30 * kDeg, kTol);
+  EXPECT_EQ(s.process.min_index, 0.4);
+  EXPECT_NEAR(s.process.max_joint_step, 10 * kDeg, kTol);
+  EXPECT_NEAR(s.process.travel_angle, 5 * kDeg, kTol);
+  ASSERT_EQ(s.path_process.size(), s.paths.size());
+  const placement::ProcessSettings& p = s.path_process[0];
+  EXPECT_EQ(p.tool_axis.kind, placement::ToolAxis::Kind::kNormal);
+  EXPECT_NEAR(p.tilt, 5 * kDeg, kTol);
+  EXPECT_FALSE(p.spin.has_value());
+  EXPECT_EQ(p.min_index, 0.4);  // inherited
+  EXPECT_NEAR(p.max_joint_step, 10 * kDeg, kTol);
+}
+
+TEST_F(SceneTest, NoProcessMeansNoOrientationAndTheDefaults) {
+  Write("scene.yaml", SceneText());
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  ASSERT_EQ(s.path_process.size(), 1u);
+  EXPECT_EQ(s.path_process[0].tool_axis.kind, placement::ToolAxis::Kind::kNone);
+  EXPECT_EQ(s.path_process[0].tilt, 0.0);
+  EXPECT_FALSE(s.path_process[0].spin.has_value());
+  EXPECT_FALSE(s.path_process[0].min_index.has_value());
+  EXPECT_NEAR(s.path_process[0].max_joint_step, 20 * kDeg, kTol);
+}
+
+TEST_F(SceneTest, CsvRowsWithAnAxisGiveUnitAxesPerPoint) {
+  Write("parts/bead.csv", "0,0,0,0,0,-5\n100,0,0,1,0,-1\n");
+  Write("scene.yaml", SceneText());
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  ASSERT_EQ(s.paths[0].axes_P.size(), 2u);
+  EXPECT_LT((s.paths[0].axes_P[0] - Eigen::Vector3d(0, 0, -1)).norm(), kTol);
+  EXPECT_LT((s.paths[0].axes_P[1] - Eigen::Vector3d(1, 0, -1).normalized()).norm(), kTol);
+  EXPECT_LT((s.paths[0].points_P[1] - Eigen::Vector3d(0.1, 0, 0)).norm(), kTol);  // mm, axes unit-free
+}
+
+TEST_F(SceneTest, BadProcessValuesNameTheKeyAndLine) {
+  struct Case {
+    std::string process, entry;
+    std::vector<std::string> words;
+  };
+  const std::vector<Case> cases = {
+      {"process: {tool_axis: [0, 0, 0]}\n", "", {"scene.yaml:17", "process.tool_axis", "non-zero"}},
+      {"process: {tool_axis: up}\n", "", {"process.tool_axis", "normal", "'up'"}},
+      {"process: {tilt: -1}\n", "", {"process.tilt", ">= 0 and < 90", "-1"}},
+      {"process: {tilt: 90}\n", "", {"process.tilt", "< 90"}},
+      {"process: {spin: [30, -30]}\n", "", {"process.spin", "min <= max"}},
+      {"process: {spin: fixed}\n", "", {"process.spin", "free or [min, max]", "'fixed'"}},
+      {"process: {max_joint_step: 0}\n", "", {"process.max_joint_step", "> 0"}},
+      {"process: {min_index: 1.5}\n", "", {"process.min_index", "[0, 1]"}},
+      {"process: {travel_angle: 95}\n", "", {"process.travel_angle", "-90 and 90"}},
+      {"process: {tool_axis: [0, 0, -1], speed: 3}\n", "", {"process.speed", "unknown key"}},
+      {"", ", tilt: -5", {"scene.yaml:10", "workpiece.paths[0].tilt", ">= 0"}},
+      {"", ", max_joint_step: -1", {"workpiece.paths[0].max_joint_step", "> 0"}},
+      {"", ", colour: red", {"workpiece.paths[0].colour", "unknown key", "tool_axis"}},
+  };
+  for (const Case& c : cases) {
+    const std::string error = Load(WithPathEntry(SceneText("", c.process), c.entry));
+    for (const std::string& word : c.words) {
+      EXPECT_NE(error.find(word), std::string::npos) << c.process << c.entry << ": " << error;
+    }
+  }
+}
+
+TEST_F(SceneTest, NormalNeedsTheWorkpieceMesh) {
+  std::string text = SceneText("", "process: {tool_axis: normal}\n");
+  text.erase(text.find("  mesh: parts/part.obj\n"), std::string("  mesh: parts/part.obj\n").size());
+  const std::string error = Load(text);
+  EXPECT_NE(error.find("process.tool_axis"), std::string::npos) << error;
+  EXPECT_NE(error.find("workpiece.mesh"), std::string::npos) << error;
+  std::string entry = WithPathEntry(SceneText(), ", tool_axis: normal");
+  entry.erase(entry.find("  mesh: parts/part.obj\n"), std::string("  mesh: parts/part.obj\n").size());
+  const std::string per_path = Load(entry);
+  EXPECT_NE(per_path.find("workpiece.paths[0].tool_axis"), std::string::npos) << per_path;
+}
+
 }  // namespace
 }  // namespace workcell::io

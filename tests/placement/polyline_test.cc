@@ -30,6 +30,33 @@ TEST(DensifyTest, HandComputedOpenPolyline) {
   EXPECT_EQ(points, expected);
 }
 
+TEST(DensifyAxesTest, AxesFollowThePointsInterpolatedAndNormalised) {
+  // The same subdivision as HandComputedOpenPolyline; the axis turns from -z to +x on the first
+  // segment and stays +x on the second.
+  Polyline polyline = MakePolyline({{0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}}, /*closed=*/false);
+  polyline.axes_P = {{0, 0, -1}, {1, 0, 0}, {1, 0, 0}};
+  const std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, 0.3);
+  ASSERT_EQ(axes.size(), Densify(polyline, 0.3).size());
+  const double tol = 1e-15;
+  EXPECT_LT((axes[0] - Eigen::Vector3d(0, 0, -1)).norm(), tol);
+  EXPECT_LT((axes[2] - Eigen::Vector3d(1, 0, -1).normalized()).norm(), tol);  // half way
+  EXPECT_LT((axes[1] - Eigen::Vector3d(0.25, 0, -0.75).normalized()).norm(), tol);
+  for (std::size_t i = 4; i < axes.size(); ++i) EXPECT_EQ(axes[i], Eigen::Vector3d(1, 0, 0));
+  polyline.axes_P.clear();
+  EXPECT_TRUE(DensifyAxes(polyline, 0.3).empty());
+}
+
+TEST(DensifyAxesTest, ClosedPolylineInterpolatesTheClosingSegment) {
+  Polyline polyline = MakePolyline({{0, 0, 0}, {1, 0, 0}}, /*closed=*/true);
+  polyline.axes_P = {{0, 0, -1}, {0, 0, 1}};
+  // Opposite axes: no mean direction half way, the nearer vertex's axis.
+  const std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, 0.5);
+  ASSERT_EQ(axes.size(), 4u);
+  EXPECT_EQ(axes[1], Eigen::Vector3d(0, 0, 1));   // t = 0.5 of segment 1 -> the far vertex's
+  EXPECT_EQ(axes[2], Eigen::Vector3d(0, 0, 1));   // vertex 2
+  EXPECT_EQ(axes[3], Eigen::Vector3d(0, 0, -1));  // back towards vertex 1
+}
+
 TEST(DensifyTest, SpacingThatDividesTheSegmentExactly) {
   const Polyline polyline = MakePolyline({{0, 0, 0}, {0, 0, 1}}, false);
   const std::vector<Eigen::Vector3d> points = Densify(polyline, 0.25);

@@ -15,6 +15,9 @@ struct Polyline {
   std::vector<Eigen::Vector3d> points_P;
   /// True when the last vertex joins the first (DXF closed flag, or an OBJ loop).
   bool closed = false;
+  /// Optional per-vertex tool axes a_PV (unit, in P; CSV rows x,y,z,ax,ay,az): empty, or one
+  /// per vertex of points_P.
+  std::vector<Eigen::Vector3d> axes_P;
 };
 
 /// The points of `polyline` with every segment (including the closing one of a closed polyline)
@@ -23,5 +26,11 @@ struct Polyline {
 /// @throws InputError naming the path and the segment when a segment would need more than
 ///         10,000,000 points; std::logic_error unless max_spacing is finite and > 0.
 std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacing);
+
+/// The per-point tool axes at the points Densify returns (same count and order): between two
+/// vertices the axis is interpolated linearly and normalised (a vertex's own axis at a vertex).
+/// Empty when the polyline has no axes_P. Same throws as Densify; std::logic_error when axes_P
+/// is neither empty nor one per vertex.
+std::vector<Eigen::Vector3d> DensifyAxes(const Polyline& polyline, double max_spacing);
 
 }  // namespace workcell::placement

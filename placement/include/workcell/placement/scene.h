@@ -12,6 +12,7 @@
 #include "workcell/hpa/hpa.h"
 #include "workcell/robot/robot_model.h"
 #include "workcell/placement/polyline.h"
+#include "workcell/placement/process.h"
 #include "workcell/placement/triangle_mesh.h"
 
 namespace workcell::placement {
@@ -95,6 +96,10 @@ struct Scene {
   Shape workpiece_mesh;  ///< kind kNone when the scene names no mesh
   std::vector<std::string> path_files;
   std::vector<Polyline> paths;  ///< in the part frame P
+  /// The scene's `process:` block (defaults of every path).
+  ProcessSettings process;
+  /// One per entry of `paths`: `process:` with its path entry's overrides.
+  std::vector<ProcessSettings> path_process;
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   Bounds workpiece_bounds;
   std::vector<Obstacle> obstacles;
