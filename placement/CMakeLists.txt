@@ -6,6 +6,7 @@ find_package(NLopt REQUIRED)
 add_library(workcell_placement
   src/check.cc
   src/collision.cc
+  src/execution.cc
   src/optimizer.cc
   src/polyline.cc
   src/profile_set.cc

@@ -127,4 +127,122 @@ Clearance CollisionWorld::Query(const Eigen::Isometry3d& X_WP, const Eigen::Isom
   return clearance;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The arm.
+
+namespace {
+
+// A segment with a radius in B: a capsule (a sphere when the ends coincide).
+struct Segment {
+  Eigen::Vector3d a, b;
+  double radius = 0.0;
+};
+
+// Ends of link i's segment in B at the frames of `data`.
+Segment LinkSegment(const robot::RobotModel& model, const robot::KinematicsData& data, int i) {
+  Segment s;
+  s.radius = model.links[i].radius;
+  s.a = data.X_BJ[i].translation();
+  const int n = model.num_joints();
+  s.b = i + 1 < n ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
+                  : Eigen::Vector3d((data.X_BJ[n - 1] * model.X_NF).translation());
+  return s;
+}
+
+// The capsule's pose: centred, z along the segment.
+Eigen::Isometry3d CapsulePose(const Segment& s) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = 0.5 * (s.a + s.b);
+  const Eigen::Vector3d d = s.b - s.a;
+  if (d.norm() > 1e-12) {
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  }
+  return X;
+}
+
+bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&a, &b, request, result);
+  return result.isCollision();
+}
+
+}  // namespace
+
+struct ArmCollisionWorld::Impl {
+  std::vector<Body> obstacles;  // in W
+  Body workpiece;               // in W (posed once)
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double contact = 0.0;
+};
+
+ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                                     const Eigen::Isometry3d& X_WP, double contact)
+    : impl_(std::make_unique<Impl>()) {
+  for (const Obstacle& obstacle : scene.obstacles) {
+    impl_->obstacles.push_back(MakeBody(obstacle.name, obstacle.shape, obstacle.X_WO));
+  }
+  impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, X_WP);
+  impl_->X_WB = X_WB;
+  impl_->contact = contact;
+  // Sized by the model in Query; a model without links has nothing to check.
+  has_links_ = !scene.robot.links.empty();
+}
+
+ArmCollisionWorld::~ArmCollisionWorld() = default;
+
+bool ArmCollisionWorld::empty() const {
+  return !has_links_ || (impl_->obstacles.empty() && !impl_->workpiece.object);
+}
+
+ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
+                                    const robot::KinematicsData& data) const {
+  ArmContact contact;
+  if (model.links.empty()) return contact;
+  const Eigen::Vector3d p_BT = data.X_BT.translation();
+  for (int i = 0; i < static_cast<int>(model.links.size()); ++i) {
+    const Segment s = LinkSegment(model, data, i);
+    if (s.radius <= 0.0) continue;
+    const double length = (s.b - s.a).norm();
+    auto make = [&](const Segment& seg) {
+      const double l = (seg.b - seg.a).norm();
+      std::shared_ptr<fcl::CollisionGeometryd> g;
+      if (l > 1e-9) {
+        g = std::make_shared<fcl::Capsuled>(seg.radius, l);
+      } else {
+        g = std::make_shared<fcl::Sphered>(seg.radius);
+      }
+      return fcl::CollisionObjectd(g, fcl::Transform3d(impl_->X_WB * CapsulePose(seg)));
+    };
+    const fcl::CollisionObjectd link = make(s);
+    const std::string name = "link " + std::to_string(i + 1);
+    for (const Body& obstacle : impl_->obstacles) {
+      if (obstacle.object && Hits(link, *obstacle.object)) return {name, obstacle.name};
+    }
+    if (!impl_->workpiece.object) continue;
+    // The part of the segment farther than contact + radius from the TCP.
+    const double keep = impl_->contact + s.radius;
+    Segment trimmed = s;
+    auto distance_to_tcp = [&](const Eigen::Vector3d& p) { return (p - p_BT).norm(); };
+    if (distance_to_tcp(s.a) < keep && distance_to_tcp(s.b) < keep) continue;
+    if (length > 1e-9 && distance_to_tcp(s.b) < keep) {
+      // Walk back from b along the segment to the sphere |p - p_T| = keep.
+      const Eigen::Vector3d d = (s.a - s.b) / length;
+      const Eigen::Vector3d m = s.b - p_BT;
+      const double bq = m.dot(d), cq = m.squaredNorm() - keep * keep;
+      const double t = -bq + std::sqrt(std::max(0.0, bq * bq - cq));
+      trimmed.b = s.b + std::min(t, length) * d;
+    } else if (length > 1e-9 && distance_to_tcp(s.a) < keep) {
+      const Eigen::Vector3d d = (s.b - s.a) / length;
+      const Eigen::Vector3d m = s.a - p_BT;
+      const double bq = m.dot(d), cq = m.squaredNorm() - keep * keep;
+      const double t = -bq + std::sqrt(std::max(0.0, bq * bq - cq));
+      trimmed.a = s.a + std::min(t, length) * d;
+    }
+    const fcl::CollisionObjectd part = make(trimmed);
+    if (Hits(part, *impl_->workpiece.object)) return {name, "workpiece"};
+  }
+  return contact;
+}
+
 }  // namespace workcell::placement

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
 #include <Eigen/Geometry>
 
+#include "workcell/robot/kinematics.h"
 #include "workcell/placement/scene.h"
 
 namespace workcell::placement {
@@ -39,6 +41,42 @@ class CollisionWorld {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+/// What an arm configuration hits: the moving body and the other body, empty when nothing.
+struct ArmContact {
+  std::string body;   ///< "link 3" (the body after joint 3)
+  std::string other;  ///< an obstacle's name, or "workpiece"
+  bool hit() const { return !body.empty(); }
+};
+
+/// FCL geometry of the robot's moving links against the scene's obstacles and workpiece, for the
+/// execution check. DH models: one capsule per link from RobotModel::links (radius, m) between
+/// consecutive joint origins (link i from joint i's origin to joint i + 1's; the last to the
+/// flange F's origin), a sphere where they coincide (a spherical wrist); no links, no bodies.
+/// Against the workpiece a capsule is trimmed where it comes within `contact` + its radius of
+/// the TCP: the tool end may touch the part it works on (the issue's `contact`, default 5 mm).
+/// Poses of the base and the workpiece are fixed per instance. Not thread-safe: one per thread.
+class ArmCollisionWorld {
+ public:
+  /// @param contact (m) >= 0: how far from the TCP the arm may touch the workpiece.
+  ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                    const Eigen::Isometry3d& X_WP, double contact = 0.005);
+  ~ArmCollisionWorld();
+  ArmCollisionWorld(const ArmCollisionWorld&) = delete;
+  ArmCollisionWorld& operator=(const ArmCollisionWorld&) = delete;
+
+  /// Whether there is anything to check (link bodies, and obstacles or a workpiece mesh).
+  bool empty() const;
+
+  /// The first body pair in contact (links in chain order, obstacles in scene order, then the
+  /// workpiece) with the arm at the frames ForwardKinematics left in `data` (X_BJ, X_BT).
+  ArmContact Query(const robot::RobotModel& model, const robot::KinematicsData& data) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool has_links_ = false;
 };
 
 }  // namespace workcell::placement

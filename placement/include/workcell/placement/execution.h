@@ -1,0 +1,146 @@
+#pragma once
+
+#include <array>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "workcell/robot/performance_index.h"
+#include "workcell/placement/polyline.h"
+#include "workcell/placement/process.h"
+#include "workcell/placement/scene.h"
+
+namespace workcell::placement {
+
+/// How ExecutePaths samples the allowed orientations and rates the solutions (Ceres-style
+/// options: documented defaults, IsValid).
+///
+/// Orientation samples at a path point: the cone about the tool axis a (ProcessSettings::tilt)
+/// is sampled on rings at polar angles alpha_k = tilt k / n, n = ceil(tilt / ring_step)
+/// (alpha_0 = 0: the axis itself; with tilt 0 only it), ring k with
+/// max(1, ceil(2 pi sin(alpha_k) / ring_step)) azimuths, so neighbouring axes are about
+/// ring_step apart. About each axis the spin psi (the TCP x axis's angle from the path direction)
+/// takes every spin_step over 360 deg when free, or [min, max] in ceil((max - min) / spin_step)
+/// equal steps, both ends included. Every sample is solved by robot::SolveIk.
+struct ExecutionOptions {
+  /// Spacing of the cone's rings and of the axes along a ring (rad). Default 5 deg.
+  double ring_step = 5.0 * std::numbers::pi / 180.0;
+  /// Spacing of the spin samples (rad). Default 15 deg (below the default max_joint_step, so
+  /// that a free spin never forces a joint-6 jump).
+  double spin_step = 15.0 * std::numbers::pi / 180.0;
+  /// The index every solution is rated by (the HPA's), and its largest value over the joint
+  /// space (index units, > 0): solutions carry index / index_max.
+  robot::PerformanceIndex index = robot::PerformanceIndex::kYoshikawa;
+  double index_max = 0.0;
+  /// The fraction of index_max a point must reach when its ProcessSettings give no min_index
+  /// (the HPA threshold h / index_max), in [0, 1].
+  double default_min_index = 0.5;
+  /// How far from the TCP the arm (the tool end) may touch the workpiece (m), >= 0. Default 5 mm.
+  double contact = 0.005;
+
+  /// True when every value is usable; else false and a message in *error naming the field.
+  bool IsValid(std::string* error) const;
+};
+
+/// Why a path does not execute.
+enum class ExecutionFailureReason {
+  kNone,           ///< it executes
+  kNoIk,           ///< no inverse kinematics for any allowed orientation at the point
+  kJointLimit,     ///< solutions exist, none with every joint within its limits
+  kIndexBelowMin,  ///< no in-limit solution reaches min_index
+  kJointJump,      ///< no solution at point + 1 within max_joint_step of one reachable at point
+  kCollision,      ///< every remaining solution has a link (or the tool) hitting a body
+};
+
+/// "none", "no_ik", "joint_limit", "index_below_min", "joint_jump", "collision".
+std::string_view ToString(ExecutionFailureReason reason);
+
+/// Where and why a path does not execute: its first failing point.
+struct ExecutionFailure {
+  ExecutionFailureReason reason = ExecutionFailureReason::kNone;
+  /// Index of the failing point among the path's (densified) points, from 0; for kJointJump
+  /// the jump is between `point` and `point + 1`.
+  int point = -1;
+  /// The point in the world (m).
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  /// kJointLimit, kJointJump: the joint, from 1; -1 otherwise.
+  int joint = -1;
+  /// kJointLimit: the joint's value nearest its range (rad) and the limit it crosses (rad);
+  /// kJointJump: the least step the joint needs (rad) and max_joint_step (rad);
+  /// kIndexBelowMin: the best index at the point and min_index (fractions of index_max).
+  double value = 0.0;
+  double limit = 0.0;
+  /// kCollision: the moving body ("link 3", "tool") and what it hits (an obstacle's name or
+  /// "workpiece").
+  std::string body, other;
+  /// One sentence naming the point, the reason and the joint or bodies.
+  std::string message;
+};
+
+/// The chosen solution at one path point.
+struct ExecutedPoint {
+  /// Joints (rad): the chain's solution when the path executes, else the point's best-index
+  /// solution (zeros when it has none).
+  std::array<double, 6> q{};
+  /// index / index_max at q (0 when the point has no solution).
+  double index = 0.0;
+  /// The point has an in-limit, collision-free solution with index >= min_index (and, when the
+  /// path executes, the chain passes through it).
+  bool executable = false;
+  /// Kept solutions at the point (the layer's size in the graph).
+  int candidates = 0;
+};
+
+/// One path's execution.
+struct PathExecution {
+  std::string name;
+  /// False when the path has no orientation (no tool_axis and no per-point axes): not checked.
+  bool checked = false;
+  bool executable = false;
+  /// The smallest index / index_max along the chosen chain (executable), else over the
+  /// points' best solutions.
+  double worst_index = 0.0;
+  /// The settings applied (min_index resolved to a fraction).
+  double min_index = 0.0;
+  double max_joint_step = 0.0;  ///< rad
+  /// Orientation samples per point (the cone's axes times the spins).
+  int orientations = 0;
+  ExecutionFailure failure;
+  std::vector<ExecutedPoint> points;
+};
+
+/// What the execution check of a scene found.
+struct ExecutionResult {
+  /// Whether any path had an orientation to check.
+  bool checked = false;
+  /// Every checked path executes (true when none was checked).
+  bool executable = true;
+  std::vector<PathExecution> paths;
+};
+
+/// The unit tool axes a_P (into the surface) of the workpiece mesh at points p_P (part frame):
+/// per point the triangles within 0.1 mm of the nearest one, their distinct outward normals
+/// averaged and negated (a face's normal on a face, the bisector on an edge). The mesh's
+/// triangles are counter-clockwise seen from outside. @throws std::logic_error for an empty mesh.
+std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh_P,
+                                               const std::vector<Eigen::Vector3d>& points_P);
+
+/// Executes every path of `scene` with its ProcessSettings (scene.path_process, one per path)
+/// with the workpiece at X_WP and the base at X_WB: densifies it as CheckPaths does (at most
+/// `spacing` m between points), samples the orientations at each point, solves the IK of
+/// X_BT = X_WB^-1 X_WP X_PT, keeps every in-limit solution with its index, and chooses one per
+/// point by dynamic programming over the layered graph (an edge where every joint moves at most
+/// max_joint_step): first the largest smallest index (a bottleneck pass), then, among chains
+/// reaching it, the least total joint motion (sum of |dq|, rad), ties to the earlier sample.
+/// The arm's links (ArmCollisionWorld) are checked against the obstacles and the workpiece along
+/// the chosen chain; a colliding solution leaves the graph and the chain is chosen again.
+/// Exact, not greedy; deterministic. "Not executable" is a result (PathExecution::failure).
+/// @throws std::logic_error for invalid options or a scene without path_process per path.
+ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                             const Eigen::Isometry3d& X_WP, double spacing,
+                             const ExecutionOptions& options);
+
+}  // namespace workcell::placement

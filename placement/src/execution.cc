@@ -1,0 +1,655 @@
+#include "workcell/placement/execution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "workcell/common/check.h"
+#include "workcell/common/number_format.h"
+#include "workcell/placement/collision.h"
+#include "workcell/robot/inverse_kinematics.h"
+
+namespace workcell::placement {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+// Triangles this close to the nearest one share the point (an edge, a vertex): 0.1 mm.
+constexpr double kSurfaceTolerance = 1e-4;
+// Two face normals whose dot product exceeds this are one face (coplanar triangles).
+constexpr double kSameNormal = 1.0 - 1e-9;
+// A direction shorter than this has none (projections of parallel vectors).
+constexpr double kTinyLength = 1e-9;
+
+std::string Deg(double rad) { return FormatFixed(rad / kDeg, 1) + " deg"; }
+
+// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// A unit vector normal to a.
+Eigen::Vector3d AnyNormal(const Eigen::Vector3d& a) {
+  const Eigen::Vector3d e =
+      std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return a.cross(e).normalized();
+}
+
+// The component of t normal to the unit a, normalised; any normal when t is (anti)parallel.
+Eigen::Vector3d NormalPart(const Eigen::Vector3d& t, const Eigen::Vector3d& a) {
+  const Eigen::Vector3d v = t - t.dot(a) * a;
+  const double n = v.norm();
+  return n > kTinyLength ? Eigen::Vector3d(v / n) : AnyNormal(a);
+}
+
+// Orientation samples about one point, in P: rotations R_PT whose z is the TCP axis.
+void SampleOrientations(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& tangent_P,
+                        const ProcessSettings& process, const ExecutionOptions& options,
+                        std::vector<Eigen::Matrix3d>* out) {
+  out->clear();
+  // The travel angle tilts the axis towards the travel direction (push > 0).
+  const Eigen::Vector3d t0 = NormalPart(tangent_P, axis_P);
+  const Eigen::Vector3d a =
+      (std::cos(process.travel_angle) * axis_P + std::sin(process.travel_angle) * t0).normalized();
+  const Eigen::Vector3d u = NormalPart(tangent_P, a);
+  const Eigen::Vector3d v = a.cross(u);
+  const int rings = process.tilt > 0.0 ? static_cast<int>(std::ceil(process.tilt / options.ring_step - 1e-9)) : 0;
+  std::vector<double> spins;
+  if (process.spin) {
+    const auto [lo, hi] = *process.spin;
+    const int n = hi > lo ? static_cast<int>(std::ceil((hi - lo) / options.spin_step - 1e-9)) : 0;
+    for (int k = 0; k <= n; ++k) spins.push_back(n == 0 ? lo : lo + (hi - lo) * k / n);
+  } else {
+    const int n = static_cast<int>(std::ceil(kTwoPi / options.spin_step - 1e-9));
+    for (int k = 0; k < n; ++k) spins.push_back(kTwoPi * k / n);
+  }
+  for (int k = 0; k <= rings; ++k) {
+    const double alpha = rings == 0 ? 0.0 : process.tilt * k / rings;
+    const int azimuths =
+        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / options.ring_step - 1e-9)));
+    for (int m = 0; m < azimuths; ++m) {
+      const double phi = kTwoPi * m / azimuths;
+      const Eigen::Vector3d z =
+          std::cos(alpha) * a + std::sin(alpha) * (std::cos(phi) * u + std::sin(phi) * v);
+      // Spin 0: the TCP x axis along the path direction projected normal to z.
+      const Eigen::Vector3d x0 = NormalPart(tangent_P, z);
+      const Eigen::Vector3d y0 = z.cross(x0);
+      for (const double psi : spins) {
+        Eigen::Matrix3d R;
+        R.col(0) = std::cos(psi) * x0 + std::sin(psi) * y0;
+        R.col(2) = z;
+        R.col(1) = z.cross(R.col(0));
+        out->push_back(R);
+      }
+    }
+  }
+}
+
+// One kept solution: a node of the layered graph.
+struct Node {
+  std::array<double, 6> q;
+  double index;        // fraction of index_max
+  bool clear = false;  // checked against the arm's collisions, and free
+};
+
+// Whether every joint moves at most `step` from a to b; adds the motion to *motion.
+bool Within(const Node& a, const Node& b, double step, double* motion) {
+  double sum = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    const double d = std::abs(a.q[j] - b.q[j]);
+    if (d > step) return false;
+    sum += d;
+  }
+  *motion = sum;
+  return true;
+}
+
+// Predecessor candidates of a node: layer i sorted by one joint's value (the one with the
+// largest spread), so that only a window of +- step is compared.
+struct SortedLayer {
+  int key = 0;
+  std::vector<int> order;      // node indices sorted by q[key]
+  std::vector<double> values;  // q[key] in that order
+};
+
+SortedLayer Sort(const std::vector<Node>& layer) {
+  SortedLayer s;
+  double best_spread = -1.0;
+  for (int j = 0; j < 6; ++j) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Node& n : layer) {
+      lo = std::min(lo, n.q[j]);
+      hi = std::max(hi, n.q[j]);
+    }
+    if (hi - lo > best_spread) {
+      best_spread = hi - lo;
+      s.key = j;
+    }
+  }
+  s.order.resize(layer.size());
+  std::iota(s.order.begin(), s.order.end(), 0);
+  std::stable_sort(s.order.begin(), s.order.end(),
+                   [&](int a, int b) { return layer[a].q[s.key] < layer[b].q[s.key]; });
+  for (int k : s.order) s.values.push_back(layer[k].q[s.key]);
+  return s;
+}
+
+// Calls f(m, motion) for every node m of `prev` within step of `node`, in ascending m.
+template <typename F>
+void ForEachPredecessor(const std::vector<Node>& prev, const SortedLayer& sorted, const Node& node,
+                        double step, std::vector<int>* scratch, F&& f) {
+  const double key = node.q[sorted.key];
+  auto lo = std::lower_bound(sorted.values.begin(), sorted.values.end(), key - step);
+  auto hi = std::upper_bound(sorted.values.begin(), sorted.values.end(), key + step);
+  scratch->assign(sorted.order.begin() + (lo - sorted.values.begin()),
+                  sorted.order.begin() + (hi - sorted.values.begin()));
+  std::sort(scratch->begin(), scratch->end());
+  for (int m : *scratch) {
+    double motion = 0.0;
+    if (Within(prev[m], node, step, &motion)) f(m, motion);
+  }
+}
+
+// Which joint keeps an out-of-limit solution out, for the failure message: solutions of the
+// same pose with every limit at [-pi, pi] (each joint modulo 2 pi), then per solution the copy
+// of each joint nearest its range.
+void DiagnoseLimits(const robot::RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
+                    ExecutionFailure* failure) {
+  robot::RobotModel open = model;
+  for (robot::RevoluteJoint& joint : open.joints) {
+    joint.q_min = -kPi;
+    joint.q_max = kPi;
+  }
+  robot::IkData data(open);
+  robot::IkOptions options;
+  options.enumerate_turns = false;
+  double best_excess = std::numeric_limits<double>::infinity();
+  for (const Eigen::Isometry3d& X_BT : poses) {
+    robot::SolveIk(open, X_BT, options, &data);
+    for (int s = 0; s < data.num_solutions; ++s) {
+      const robot::JointVector& q = data.solutions[s].q;
+      double total = 0.0, worst = 0.0;
+      int worst_joint = -1;
+      double worst_value = 0.0, worst_limit = 0.0;
+      for (int j = 0; j < 6; ++j) {
+        const robot::RevoluteJoint& joint = model.joints[j];
+        // The copy q + 2 pi k nearest the range [min, max].
+        double excess = std::numeric_limits<double>::infinity(), value = q[j], limit = 0.0;
+        for (int k = -2; k <= 2; ++k) {
+          const double c = q[j] + kTwoPi * k;
+          const double e = c < joint.q_min ? joint.q_min - c : (c > joint.q_max ? c - joint.q_max : 0.0);
+          if (e < excess) {
+            excess = e;
+            value = c;
+            limit = c < joint.q_min ? joint.q_min : joint.q_max;
+          }
+        }
+        total += excess;
+        if (excess > worst) {
+          worst = excess;
+          worst_joint = j;
+          worst_value = value;
+          worst_limit = limit;
+        }
+      }
+      if (worst_joint >= 0 && total < best_excess) {
+        best_excess = total;
+        failure->joint = worst_joint + 1;
+        failure->value = worst_value;
+        failure->limit = worst_limit;
+      }
+    }
+  }
+}
+
+std::string PointName(int point) { return "point " + std::to_string(point); }
+
+}  // namespace
+
+bool ExecutionOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(ring_step > 0.0 && ring_step <= kPi)) return fail("ring_step: expected (0, pi] rad");
+  if (!(spin_step > 0.0 && spin_step <= kTwoPi)) return fail("spin_step: expected (0, 2 pi] rad");
+  if (!(index_max > 0.0 && std::isfinite(index_max))) return fail("index_max: expected > 0");
+  if (!(default_min_index >= 0.0 && default_min_index <= 1.0)) {
+    return fail("default_min_index: expected [0, 1]");
+  }
+  if (!(contact >= 0.0 && std::isfinite(contact))) return fail("contact: expected >= 0 m");
+  return true;
+}
+
+std::string_view ToString(ExecutionFailureReason reason) {
+  switch (reason) {
+    case ExecutionFailureReason::kNone: return "none";
+    case ExecutionFailureReason::kNoIk: return "no_ik";
+    case ExecutionFailureReason::kJointLimit: return "joint_limit";
+    case ExecutionFailureReason::kIndexBelowMin: return "index_below_min";
+    case ExecutionFailureReason::kJointJump: return "joint_jump";
+    case ExecutionFailureReason::kCollision: return "collision";
+  }
+  return "none";
+}
+
+std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh,
+                                               const std::vector<Eigen::Vector3d>& points_P) {
+  WORKCELL_CHECK(!mesh.triangles.empty());
+  const std::size_t n = mesh.triangles.size();
+  std::vector<double> distance(n);
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points_P.size());
+  for (const Eigen::Vector3d& p : points_P) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < n; ++t) {
+      const Eigen::Vector3i& tri = mesh.triangles[t];
+      const Eigen::Vector3d c = ClosestOnTriangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                                  mesh.vertices[tri[2]]);
+      distance[t] = (c - p).norm();
+      nearest = std::min(nearest, distance[t]);
+    }
+    normals.clear();
+    for (std::size_t t = 0; t < n; ++t) {
+      if (distance[t] > nearest + kSurfaceTolerance) continue;
+      const Eigen::Vector3i& tri = mesh.triangles[t];
+      const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+      const Eigen::Vector3d normal = (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a);
+      if (normal.norm() < kTinyLength * kTinyLength) continue;  // a degenerate triangle
+      const Eigen::Vector3d unit = normal.normalized();
+      const bool seen = std::any_of(normals.begin(), normals.end(), [&](const Eigen::Vector3d& m) {
+        return m.dot(unit) > kSameNormal;
+      });
+      if (!seen) normals.push_back(unit);
+    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& m : normals) mean += m;
+    // Opposite faces (a thin sheet) have no mean: the first face's.
+    if (mean.norm() < kTinyLength && !normals.empty()) mean = normals.front();
+    out.push_back(mean.norm() < kTinyLength ? Eigen::Vector3d(-Eigen::Vector3d::UnitZ())
+                                            : Eigen::Vector3d(-mean.normalized()));
+  }
+  return out;
+}
+
+namespace {
+
+// The chosen chain (one node index per layer), or why there is none.
+struct Chain {
+  std::vector<int> nodes;  // empty: no chain
+  double bottleneck = 0.0;
+  // No chain: the jump between points jump_point and jump_point + 1, the joint (from 1) and
+  // the least step it needs (rad).
+  int jump_point = -1, jump_joint = -1;
+  double jump_value = 0.0;
+};
+
+Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
+  Chain chain;
+  const int n = static_cast<int>(layers.size());
+  std::vector<int> scratch;
+  // Pass 1 (bottleneck): best[i][k] = the largest smallest index of a chain ending at node k,
+  // -1 where none reaches it.
+  std::vector<std::vector<double>> best(n);
+  best[0].resize(layers[0].size());
+  for (std::size_t k = 0; k < layers[0].size(); ++k) best[0][k] = layers[0][k].index;
+  for (int i = 1; i < n; ++i) {
+    const SortedLayer sorted = Sort(layers[i - 1]);
+    best[i].assign(layers[i].size(), -1.0);
+    bool any = false;
+    for (std::size_t k = 0; k < layers[i].size(); ++k) {
+      double b = -1.0;
+      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step, &scratch,
+                         [&](int m, double) { b = std::max(b, best[i - 1][m]); });
+      if (b >= 0.0) {
+        best[i][k] = std::min(b, layers[i][k].index);
+        any = true;
+      }
+    }
+    if (!any) {
+      // No node of point i follows a reachable one of point i - 1: the least jump needed.
+      chain.jump_point = i - 1;
+      double least = std::numeric_limits<double>::infinity();
+      for (std::size_t m = 0; m < layers[i - 1].size(); ++m) {
+        if (best[i - 1][m] < 0.0) continue;
+        for (const Node& node : layers[i]) {
+          double worst = 0.0;
+          int joint = 0;
+          for (int j = 0; j < 6; ++j) {
+            const double d = std::abs(layers[i - 1][m].q[j] - node.q[j]);
+            if (d > worst) {
+              worst = d;
+              joint = j;
+            }
+          }
+          if (worst < least) {
+            least = worst;
+            chain.jump_joint = joint + 1;
+            chain.jump_value = worst;
+          }
+        }
+      }
+      return chain;
+    }
+  }
+  const double bottleneck = *std::max_element(best[n - 1].begin(), best[n - 1].end());
+  // Pass 2: the least total motion over chains whose every node reaches the bottleneck.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(n);
+  std::vector<std::vector<int>> parent(n);
+  cost[0].assign(layers[0].size(), kInf);
+  parent[0].assign(layers[0].size(), -1);
+  for (std::size_t k = 0; k < layers[0].size(); ++k) {
+    if (layers[0][k].index >= bottleneck) cost[0][k] = 0.0;
+  }
+  for (int i = 1; i < n; ++i) {
+    const SortedLayer sorted = Sort(layers[i - 1]);
+    cost[i].assign(layers[i].size(), kInf);
+    parent[i].assign(layers[i].size(), -1);
+    for (std::size_t k = 0; k < layers[i].size(); ++k) {
+      if (layers[i][k].index < bottleneck) continue;
+      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step, &scratch,
+                         [&](int m, double motion) {
+                           const double c = cost[i - 1][m] + motion;
+                           if (c < cost[i][k]) {
+                             cost[i][k] = c;
+                             parent[i][k] = m;
+                           }
+                         });
+    }
+  }
+  int k = static_cast<int>(std::min_element(cost[n - 1].begin(), cost[n - 1].end()) -
+                           cost[n - 1].begin());
+  WORKCELL_CHECK(cost[n - 1][k] < kInf);
+  chain.nodes.resize(n);
+  for (int i = n - 1; i >= 0; --i) {
+    chain.nodes[i] = k;
+    k = parent[i][k];
+  }
+  chain.bottleneck = bottleneck;
+  return chain;
+}
+
+void Accept(const std::vector<std::vector<Node>>& layers, const Chain& chain,
+            PathExecution* result) {
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const Node& node = layers[i][chain.nodes[i]];
+    result->points[i].q = node.q;
+    result->points[i].index = node.index;
+    result->points[i].executable = true;
+  }
+  result->executable = true;
+  result->worst_index = chain.bottleneck;
+}
+
+PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
+                         const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_WP,
+                         double spacing, const ExecutionOptions& options, robot::IkData* ik,
+                         const ArmCollisionWorld* arm) {
+  PathExecution result;
+  result.name = polyline.name;
+  result.max_joint_step = process.max_joint_step;
+  result.min_index = process.min_index.value_or(options.default_min_index);
+  const std::vector<Eigen::Vector3d> points = Densify(polyline, spacing);
+  std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, spacing);
+  if (axes.empty()) {
+    if (process.tool_axis.kind == ToolAxis::Kind::kNone) return result;  // not checked
+    if (process.tool_axis.kind == ToolAxis::Kind::kNormal) {
+      axes = SurfaceNormalAxes(scene.workpiece_mesh.mesh, points);
+    } else {
+      axes.assign(points.size(), process.tool_axis.direction_P);
+    }
+  }
+  result.checked = true;
+  const int n = static_cast<int>(points.size());
+  result.points.resize(n);
+
+  robot::IkOptions ik_options;
+  ik_options.index = options.index;
+  std::vector<Eigen::Matrix3d> rotations;
+  std::vector<std::vector<Node>> layers(n);
+  // Per point: whether some sample had a solution outside the limits only, and none at all.
+  ExecutionFailure& failure = result.failure;
+  auto fail = [&](ExecutionFailureReason reason, int point) {
+    failure.reason = reason;
+    failure.point = point;
+    failure.p_W = X_WP * points[point];
+  };
+  for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+    // The path direction at the point: central difference, one-sided at the ends.
+    const Eigen::Vector3d& before = points[std::max(i - 1, 0)];
+    const Eigen::Vector3d& after = points[std::min(i + 1, n - 1)];
+    Eigen::Vector3d tangent = after - before;
+    if (tangent.norm() < kTinyLength) tangent = Eigen::Vector3d::UnitX();
+    SampleOrientations(axes[i], tangent, process, options, &rotations);
+    result.orientations = static_cast<int>(rotations.size());
+    bool outside_limits = false;
+    std::vector<Node>& layer = layers[i];
+    for (const Eigen::Matrix3d& R_PT : rotations) {
+      Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
+      X_PT.linear() = R_PT;
+      X_PT.translation() = points[i];
+      const robot::IkSummary summary = robot::SolveIk(scene.robot, X_BP * X_PT, ik_options, ik);
+      if (summary.status == robot::IkStatus::kOutsideLimits) outside_limits = true;
+      for (int s = 0; s < ik->num_solutions; ++s) {
+        Node node{};
+        for (int j = 0; j < 6; ++j) node.q[j] = ik->solutions[s].q[j];
+        node.index = ik->solutions[s].index / options.index_max;
+        layer.push_back(node);
+      }
+    }
+    result.points[i].candidates = static_cast<int>(layer.size());
+    double best = -1.0;
+    for (const Node& node : layer) {
+      if (node.index > best) {
+        best = node.index;
+        result.points[i].q = node.q;
+        result.points[i].index = node.index;
+      }
+    }
+    if (layer.empty()) {
+      fail(outside_limits ? ExecutionFailureReason::kJointLimit : ExecutionFailureReason::kNoIk, i);
+      if (outside_limits) {
+        std::vector<Eigen::Isometry3d> poses;
+        for (const Eigen::Matrix3d& R_PT : rotations) {
+          Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
+          X_PT.linear() = R_PT;
+          X_PT.translation() = points[i];
+          poses.push_back(X_BP * X_PT);
+        }
+        DiagnoseLimits(scene.robot, poses, &failure);
+      }
+      break;
+    }
+    if (best < result.min_index) {
+      fail(ExecutionFailureReason::kIndexBelowMin, i);
+      failure.value = best;
+      failure.limit = result.min_index;
+      break;
+    }
+    // Solutions below min_index are no candidates.
+    std::erase_if(layer, [&](const Node& node) { return node.index < result.min_index; });
+    result.points[i].executable = true;
+  }
+
+  const double step = process.max_joint_step;
+  // The chain, with the arm's collisions checked lazily: the chosen chain's nodes are checked,
+  // colliding ones leave the graph and the chain is chosen again, until it is clear (each
+  // round removes at least one node, so it ends; after kLazyRounds every remaining node is
+  // checked at once). Exact: the result is the optimum over the collision-free graph.
+  constexpr int kLazyRounds = 64;
+  robot::KinematicsData kinematics;
+  std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
+  auto collides = [&](int i, Node* node) {
+    if (node->clear) return false;
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) q[j] = node->q[j];
+    robot::ForwardKinematics(scene.robot, q, &kinematics);
+    const ArmContact contact = arm->Query(scene.robot, kinematics);
+    if (contact.hit()) {
+      contacts[i] = contact;
+      return true;
+    }
+    node->clear = true;
+    return false;
+  };
+  auto collision_failure = [&](int i) {
+    fail(ExecutionFailureReason::kCollision, i);
+    failure.body = contacts[i].body;
+    failure.other = contacts[i].other;
+  };
+  bool all_checked = false;
+  for (int round = 0; failure.reason == ExecutionFailureReason::kNone; ++round) {
+    Chain chain = ChooseChain(layers, step);
+    if (!chain.nodes.empty() && (arm == nullptr || arm->empty())) {
+      Accept(layers, chain, &result);
+      return result;
+    }
+    if (chain.nodes.empty() && arm != nullptr && !arm->empty() && !all_checked &&
+        std::any_of(contacts.begin(), contacts.end(), [](const ArmContact& c) { return c.hit(); })) {
+      // Collisions broke the chain somewhere: check every node once, so that the failure is
+      // the first point the collision-free graph cannot pass, and choose again.
+      all_checked = true;
+      for (int i = 0; i < n; ++i) {
+        for (Node& node : layers[i]) {
+          if (collides(i, &node)) node.index = -1.0;
+        }
+      }
+      for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+        std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+        if (layers[i].empty()) {
+          collision_failure(i);
+          result.points[i].executable = false;
+        }
+      }
+      continue;
+    }
+    if (chain.nodes.empty()) {
+      fail(ExecutionFailureReason::kJointJump, chain.jump_point);
+      failure.joint = chain.jump_joint;
+      failure.value = chain.jump_value;
+      failure.limit = step;
+      break;
+    }
+    bool removed = false;
+    if (round < kLazyRounds && !all_checked) {
+      for (int i = 0; i < n; ++i) {
+        Node& node = layers[i][chain.nodes[i]];
+        if (collides(i, &node)) {
+          node.index = -1.0;  // marked, erased below
+          removed = true;
+        }
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        for (Node& node : layers[i]) {
+          if (collides(i, &node)) {
+            node.index = -1.0;
+            removed = true;
+          }
+        }
+      }
+    }
+    if (!removed) {
+      Accept(layers, chain, &result);
+      return result;
+    }
+    for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+      std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+      if (layers[i].empty()) {
+        collision_failure(i);
+        result.points[i].executable = false;
+      }
+    }
+  }
+  // Over the points solved before the failure stopped the search.
+  result.worst_index = std::numeric_limits<double>::infinity();
+  for (const ExecutedPoint& point : result.points) {
+    if (point.candidates > 0) result.worst_index = std::min(result.worst_index, point.index);
+  }
+  if (!std::isfinite(result.worst_index)) result.worst_index = 0.0;
+  const int i = failure.point;
+  const std::string where = PointName(i) + " at [" + FormatFixed(failure.p_W.x(), 3) + ", " +
+                            FormatFixed(failure.p_W.y(), 3) + ", " + FormatFixed(failure.p_W.z(), 3) +
+                            "] m";
+  switch (failure.reason) {
+    case ExecutionFailureReason::kNoIk:
+      failure.message = where + ": no inverse kinematics with the orientation (" +
+                        std::to_string(result.orientations) + " orientations tried)";
+      break;
+    case ExecutionFailureReason::kJointLimit:
+      failure.message = where + ": joint " + std::to_string(failure.joint) + " beyond its limit (" +
+                        Deg(failure.value) + ", limit " + Deg(failure.limit) + ")";
+      break;
+    case ExecutionFailureReason::kIndexBelowMin:
+      failure.message = where + ": index " + FormatFixed(failure.value, 3) + " below min_index " +
+                        FormatFixed(failure.limit, 3);
+      break;
+    case ExecutionFailureReason::kJointJump:
+      failure.message = "joint jump needed between points " + std::to_string(i) + " and " +
+                        std::to_string(i + 1) + " (" + where + "): joint " +
+                        std::to_string(failure.joint) + " must move at least " + Deg(failure.value) +
+                        ", max_joint_step " + Deg(failure.limit);
+      for (const int k : {i, i + 1}) {
+        if (k < n && contacts[k].hit()) {
+          failure.message += "; solutions at point " + std::to_string(k) + " were dropped as " +
+                             contacts[k].body + " hits " + contacts[k].other;
+        }
+      }
+      break;
+    case ExecutionFailureReason::kCollision:
+      failure.message = where + ": " + failure.body + " hits " + failure.other +
+                        " in every remaining solution";
+      break;
+    case ExecutionFailureReason::kNone:
+      break;
+  }
+  return result;
+}
+
+}  // namespace
+
+ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                             const Eigen::Isometry3d& X_WP, double spacing,
+                             const ExecutionOptions& options) {
+  std::string error;
+  WORKCELL_CHECK(options.IsValid(&error));
+  WORKCELL_CHECK(scene.path_process.size() == scene.paths.size());
+  ExecutionResult result;
+  robot::IkData ik(scene.robot);
+  const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
+  const Eigen::Isometry3d X_BP = X_WB.inverse() * X_WP;
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    result.paths.push_back(
+        ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP, spacing, options, &ik,
+                   &arm));
+    const PathExecution& path = result.paths.back();
+    result.checked = result.checked || path.checked;
+    if (path.checked && !path.executable) result.executable = false;
+  }
+  return result;
+}
+
+}  // namespace workcell::placement

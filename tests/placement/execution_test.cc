@@ -1,0 +1,262 @@
+#include "workcell/placement/execution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_models.h"
+#include "workcell/io/model_file.h"
+#include "workcell/robot/inverse_kinematics.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
+
+namespace workcell::placement {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// The re-check tolerances: the TCP on the point within 1e-6 m; angles to 1e-9 rad.
+const double kPositionTol = 1e-6;
+const double kAngleTol = 1e-9;
+// Index fractions recomputed from FK agree with the stored ones to round-off.
+const double kIndexTol = 1e-9;
+
+// The largest Yoshikawa index over random joint vectors within the limits: an index_max
+// independent of the code under test (a lower bound of the true one, which is all a ratio needs).
+double SampledIndexMax(const robot::RobotModel& model) {
+  std::mt19937_64 random(7);
+  robot::KinematicsData data;
+  robot::Jacobian J;
+  double best = 0.0;
+  for (int s = 0; s < 20000; ++s) {
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) {
+      std::uniform_real_distribution<double> u(model.joints[j].q_min, model.joints[j].q_max);
+      q[j] = u(random);
+    }
+    robot::ForwardKinematics(model, q, &data);
+    robot::GeometricJacobian(model, data, &J);
+    best = std::max(best, robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J));
+  }
+  return best;
+}
+
+class ExecutionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene_.robot = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+    // A 150 mm tool: the wrist centre then moves with the orientation. The Table 1 model's last
+    // frame has z pointing back at the elbow (at q5 = 0), so the tool's z is its reverse.
+    scene_.robot.X_FT = Eigen::Isometry3d::Identity();
+    scene_.robot.X_FT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+    scene_.robot.X_FT.translation() = Eigen::Vector3d(0, 0, -0.15);
+    options_.index_max = SampledIndexMax(scene_.robot);
+    options_.default_min_index = 0.05;
+    Polyline line;
+    line.name = "line";
+    line.points_P = {Eigen::Vector3d(0.9, -0.15, -0.2), Eigen::Vector3d(0.9, 0.15, -0.2)};
+    scene_.paths = {line};
+    ProcessSettings down;
+    down.tool_axis.kind = ToolAxis::Kind::kDirection;
+    down.tool_axis.direction_P = -Eigen::Vector3d::UnitZ();
+    scene_.path_process = {down};
+  }
+
+  ExecutionResult Run() const {
+    return ExecutePaths(scene_, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                        kSpacing, options_);
+  }
+
+  // Every chosen solution re-checked by forward kinematics, as trajectory.csv rows would be.
+  void ExpectExecutes(const PathExecution& path, const ProcessSettings& process) const {
+    ASSERT_TRUE(path.checked);
+    ASSERT_TRUE(path.executable) << path.failure.message;
+    const std::vector<Eigen::Vector3d> points = Densify(scene_.paths[0], kSpacing);
+    ASSERT_EQ(path.points.size(), points.size());
+    robot::KinematicsData data;
+    robot::Jacobian J;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ExecutedPoint& point = path.points[i];
+      robot::JointVector q(6);
+      for (int j = 0; j < 6; ++j) {
+        q[j] = point.q[j];
+        EXPECT_GE(q[j], scene_.robot.joints[j].q_min - kAngleTol) << "point " << i;
+        EXPECT_LE(q[j], scene_.robot.joints[j].q_max + kAngleTol) << "point " << i;
+      }
+      robot::ForwardKinematics(scene_.robot, q, &data);
+      EXPECT_LT((data.X_BT.translation() - points[i]).norm(), kPositionTol) << "point " << i;
+      const double angle = std::acos(std::clamp(
+          data.X_BT.linear().col(2).dot(process.tool_axis.direction_P), -1.0, 1.0));
+      EXPECT_LE(angle, process.tilt + 1e-6) << "point " << i;
+      robot::GeometricJacobian(scene_.robot, data, &J);
+      const double index =
+          robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J) / options_.index_max;
+      EXPECT_NEAR(index, point.index, kIndexTol) << "point " << i;
+      EXPECT_GE(index, path.min_index - kIndexTol) << "point " << i;
+      if (i > 0) {
+        for (int j = 0; j < 6; ++j) {
+          EXPECT_LE(std::abs(point.q[j] - path.points[i - 1].q[j]), process.max_joint_step + kAngleTol)
+              << "point " << i << " joint " << j + 1;
+        }
+      }
+    }
+  }
+
+  static constexpr double kSpacing = 0.01;
+  Scene scene_;
+  ExecutionOptions options_;
+};
+
+TEST_F(ExecutionTest, StraightDownAlongALineExecutesAndEveryPointPassesForwardKinematics) {
+  const ExecutionResult result = Run();
+  EXPECT_TRUE(result.checked);
+  EXPECT_TRUE(result.executable);
+  ASSERT_EQ(result.paths.size(), 1u);
+  ExpectExecutes(result.paths[0], scene_.path_process[0]);
+  // Free spin in 15 deg steps: 24 orientations about the one axis.
+  EXPECT_EQ(result.paths[0].orientations, 24);
+}
+
+TEST_F(ExecutionTest, TiltConeKeepsTheAxisInsideAndRaisesTheBestIndex) {
+  const double fixed = Run().paths[0].worst_index;
+  scene_.path_process[0].tilt = 20 * kDeg;
+  scene_.path_process[0].max_joint_step = 10 * kDeg;
+  const ExecutionResult result = Run();
+  ExpectExecutes(result.paths[0], scene_.path_process[0]);
+  // The cone contains the axis: the best smallest index can only rise.
+  EXPECT_GE(result.paths[0].worst_index, fixed - kIndexTol);
+  // Rings at 0, 5, 10, 15, 20 deg with 1, 7, 13, 19, 25 axes, times 24 spins.
+  EXPECT_EQ(result.paths[0].orientations, (1 + 7 + 13 + 19 + 25) * 24);
+}
+
+TEST_F(ExecutionTest, MinIndexReachableOnlyWithTheConeFailsWithoutIt) {
+  const double fixed = Run().paths[0].worst_index;
+  scene_.path_process[0].tilt = 20 * kDeg;
+  const double cone = Run().paths[0].worst_index;
+  ASSERT_GT(cone, fixed + 1e-3) << "the cone should reach a higher index somewhere";
+  scene_.path_process[0].min_index = 0.5 * (fixed + cone);
+  const ExecutionResult tilted = Run();
+  ExpectExecutes(tilted.paths[0], scene_.path_process[0]);
+  scene_.path_process[0].tilt = 0.0;
+  const ExecutionResult straight = Run();
+  EXPECT_FALSE(straight.executable);
+  const ExecutionFailure& failure = straight.paths[0].failure;
+  EXPECT_TRUE(failure.reason == ExecutionFailureReason::kIndexBelowMin ||
+              failure.reason == ExecutionFailureReason::kJointJump)
+      << failure.message;
+  EXPECT_GE(failure.point, 0);
+  EXPECT_NE(failure.message.find("point " + std::to_string(failure.point)), std::string::npos);
+}
+
+TEST_F(ExecutionTest, PointBeyondReachHasNoInverseKinematics) {
+  scene_.paths[0].points_P[1] = Eigen::Vector3d(3.0, 0.0, -0.2);
+  const ExecutionResult result = Run();
+  EXPECT_FALSE(result.executable);
+  const ExecutionFailure& failure = result.paths[0].failure;
+  EXPECT_EQ(failure.reason, ExecutionFailureReason::kNoIk) << failure.message;
+  // The first point beyond the reach (1.4 m from the shoulder, with the 0.15 m tool ~1.6 m).
+  const std::vector<Eigen::Vector3d> points = Densify(scene_.paths[0], kSpacing);
+  EXPECT_GT(points[failure.point].norm(), 1.4);
+  EXPECT_LT(points[failure.point - 1].norm(), 1.7 + kSpacing);
+  EXPECT_LT((failure.p_W - points[failure.point]).norm(), kPositionTol);
+  EXPECT_NE(failure.message.find("no inverse kinematics with the orientation"), std::string::npos);
+}
+
+TEST_F(ExecutionTest, TinyJointStepNeedsAJumpBetweenTheFirstPoints) {
+  scene_.path_process[0].max_joint_step = 0.001 * kDeg;
+  const ExecutionResult result = Run();
+  const ExecutionFailure& failure = result.paths[0].failure;
+  ASSERT_EQ(failure.reason, ExecutionFailureReason::kJointJump) << failure.message;
+  EXPECT_EQ(failure.point, 0);
+  EXPECT_GT(failure.value, 0.001 * kDeg);
+  EXPECT_GE(failure.joint, 1);
+  EXPECT_NE(failure.message.find("between points 0 and 1"), std::string::npos) << failure.message;
+}
+
+TEST_F(ExecutionTest, JointOneOutsideItsNarrowedRangeIsNamedWithItsValue) {
+  // Joint 1 confined to [10, 20] deg: the line lies at -9.5 .. +9.5 deg about joint 1 (the
+  // wrist centre is the point raised by the tool, 0.9 m out), or behind at 170.5 .. 189.5 deg.
+  scene_.robot.joints[0].q_min = 10 * kDeg;
+  scene_.robot.joints[0].q_max = 20 * kDeg;
+  const ExecutionResult result = Run();
+  const ExecutionFailure& failure = result.paths[0].failure;
+  ASSERT_EQ(failure.reason, ExecutionFailureReason::kJointLimit) << failure.message;
+  EXPECT_EQ(failure.point, 0);
+  EXPECT_EQ(failure.joint, 1);
+  EXPECT_NEAR(failure.value, std::atan2(-0.15, 0.9), 1e-9);
+  EXPECT_NEAR(failure.limit, 10 * kDeg, 1e-12);
+  EXPECT_NE(failure.message.find("joint 1 beyond its limit (-9.5 deg, limit 10 deg)"),
+            std::string::npos) << failure.message;
+}
+
+TEST_F(ExecutionTest, ForearmThroughAWallIsNotExecutableAndNamesTheLinkAndTheWall) {
+  // Capsules around every link (m): shoulder, upper arm, forearm, wrist spheres.
+  scene_.robot.links = {{0.1}, {0.08}, {0.05}, {0.04}, {0.04}, {0.03}};
+  ExpectExecutes(Run().paths[0], scene_.path_process[0]);  // nothing to hit yet
+  // With the axis fixed, the wrist centre is too (the point minus the tool along the axis), so
+  // each arm branch has one forearm: a block of the wall around the middle of every in-limit
+  // branch's forearm at the path's middle, long enough along y for the whole path.
+  robot::IkData ik(scene_.robot);
+  Eigen::Isometry3d X_BT = Eigen::Isometry3d::Identity();
+  X_BT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // z down
+  X_BT.translation() = Eigen::Vector3d(0.9, 0.0, -0.2);
+  robot::SolveIk(scene_.robot, X_BT, robot::IkOptions{}, &ik);
+  ASSERT_GT(ik.num_solutions, 0);
+  robot::KinematicsData data;
+  for (int s = 0; s < ik.num_solutions; ++s) {
+    robot::ForwardKinematics(scene_.robot, ik.solutions[s].q, &data);
+    Obstacle wall;
+    wall.name = "wall";
+    wall.shape.kind = Shape::Kind::kBox;
+    wall.shape.box_size = Eigen::Vector3d(0.04, 0.5, 0.04);
+    wall.X_WO.translation() = 0.5 * (data.X_BJ[2].translation() + data.X_BJ[3].translation());
+    scene_.obstacles.push_back(wall);
+  }
+  const ExecutionResult result = Run();
+  EXPECT_FALSE(result.executable);
+  const ExecutionFailure& failure = result.paths[0].failure;
+  EXPECT_EQ(failure.reason, ExecutionFailureReason::kCollision) << failure.message;
+  EXPECT_EQ(failure.point, 0);
+  EXPECT_EQ(failure.body, "link 3");
+  EXPECT_EQ(failure.other, "wall");
+  EXPECT_NE(failure.message.find("link 3 hits wall"), std::string::npos) << failure.message;
+}
+
+TEST_F(ExecutionTest, NoOrientationIsNotChecked) {
+  scene_.path_process[0].tool_axis.kind = ToolAxis::Kind::kNone;
+  const ExecutionResult result = Run();
+  EXPECT_FALSE(result.checked);
+  EXPECT_TRUE(result.executable);
+  EXPECT_FALSE(result.paths[0].checked);
+}
+
+TEST(SurfaceNormalAxesTest, FaceNormalOnAFaceAndTheBisectorOnAnEdge) {
+  // An L of two unit squares: the floor z = 0 (normal +z) and the wall x = 0 (normal +x).
+  TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 1}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {0, 5, 4}};
+  const std::vector<Eigen::Vector3d> axes =
+      SurfaceNormalAxes(mesh, {{0.6, 0.3, 0.0}, {0.0, 0.5, 0.4}, {0.0, 0.5, 0.0}});
+  ASSERT_EQ(axes.size(), 3u);
+  EXPECT_LT((axes[0] - Eigen::Vector3d(0, 0, -1)).norm(), kAngleTol);
+  EXPECT_LT((axes[1] - Eigen::Vector3d(-1, 0, 0)).norm(), kAngleTol);
+  // On the seam (the shared edge, two triangles of the floor there): the bisector.
+  EXPECT_LT((axes[2] - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), kAngleTol);
+}
+
+TEST(ExecutionOptionsTest, IsValidNamesTheField) {
+  ExecutionOptions options;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));  // index_max unset
+  EXPECT_NE(error.find("index_max"), std::string::npos);
+  options.index_max = 1.0;
+  EXPECT_TRUE(options.IsValid(&error));
+  options.spin_step = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("spin_step"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace workcell::placement
