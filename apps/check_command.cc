@@ -20,7 +20,39 @@ struct CheckArgs {
   std::string out;
   bool quiet = false;
   bool verbose = false;
+  bool no_execution = false;
 };
+
+// Whether any path has a tool orientation (process tool_axis or per-point axes).
+bool HasOrientation(const placement::Scene& scene) {
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    if (!scene.paths[k].axes_P.empty()) return true;
+    if (k < scene.path_process.size() &&
+        scene.path_process[k].tool_axis.kind != placement::ToolAxis::Kind::kNone) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Execution of the scene's paths at the check's spacing, rated against the HPA's index_max.
+void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) {
+  const placement::Scene& scene = cell.scene;
+  if (off) {
+    result->execution_skipped = "--no-execution";
+    return;
+  }
+  if (!HasOrientation(scene)) {
+    result->execution_skipped = "no orientation given (no process.tool_axis, per-path tool_axis "
+                                "or per-point axis)";
+    return;
+  }
+  placement::ExecutionOptions options;
+  options.index = scene.hpa.options.index;
+  options.index_max = cell.profiles.index_max;
+  options.default_min_index = cell.profiles.h / cell.profiles.index_max;
+  result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing, options);
+}
 
 int RunCheck(const CheckArgs& a) {
   VerboseLog log("workcell check", a.verbose);
@@ -37,16 +69,20 @@ int RunCheck(const CheckArgs& a) {
                             0.5 * cell.profiles.cell);
   result.scene = a.scene;
   log.Step("check paths");
+  CheckExecution(cell, a.no_execution, &result);
+  const bool executed = result.execution && result.execution->checked;
+  if (executed) log.Step("check execution");
 
   outputs.Write("check.json", io::CheckJson(result));
   outputs.Write("check.svg", io::CheckSvg(result, cell.region));
+  if (executed) outputs.Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
   outputs.Commit();
   log.Step("write outputs");
   const std::filesystem::path out = outputs.dir();
   std::cout << io::CheckSummary(result);
   std::cout << "wrote " << (out / "check.json").string() << " and "
-            << (out / "check.svg").string() << "\n";
-  return result.inside ? 0 : 1;
+            << (out / "check.svg").string() << (executed ? " and trajectory.csv" : "") << "\n";
+  return result.inside && (!executed || result.execution->executable) ? 0 : 1;
 }
 
 }  // namespace
@@ -58,10 +94,15 @@ Command AddCheckCommand(CLI::App* workcell) {
       "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
       "lies in the robot's HPA region (the profile revolved about joint 1 within its limits).\n"
       "Paths are densified to at most half an HPA cell between points. Writes check.json and\n"
-      "check.svg, prints a table per path. Exit 0: all inside; 1: some outside; 2: bad input.");
+      "check.svg, prints a table per path. With a process orientation (process.tool_axis, a\n"
+      "path's tool_axis or per-point axes) it also solves the inverse kinematics along every\n"
+      "path and chooses one joint solution per point (trajectory.csv); --no-execution skips it.\n"
+      "Exit 0: all inside and executable; 1: some outside or not executable; 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
           "output folder (default: SCENE_FOLDER_check): check.json, check.svg");
+  AddFlag(app, "--no-execution", &a->no_execution,
+          "check the region only, not the inverse kinematics along the paths");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   return {app, [a] { return RunCheck(*a); }};

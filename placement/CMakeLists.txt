@@ -2,6 +2,7 @@
 # search (NLopt). FCL and NLopt are PRIVATE: none of their types cross the public headers.
 find_package(fcl REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(workcell_placement
   src/check.cc
@@ -20,5 +21,5 @@ target_include_directories(workcell_placement PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_placement
   PUBLIC workcell::hpa workcell::robot
-  PRIVATE fcl NLopt::nlopt)
+  PRIVATE fcl NLopt::nlopt Threads::Threads)
 workcell_warnings(workcell_placement)

@@ -36,6 +36,8 @@ foreach(name IN ITEMS hpa_json json reports)
 endforeach()
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
+# check.json of the execution check parsed back.
+target_link_libraries(apps_workcell_test PRIVATE nlohmann_json::nlohmann_json)
 # --version prints it.
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
 # The catalogue of bad inputs, one test per record of tests/apps/bad_inputs/catalogue.txt.

@@ -27,6 +27,47 @@ OrderedJson Pose(const Eigen::Isometry3d& X) {
   return pose;
 }
 
+// Joints (deg) and joint steps to 1e-9 deg: FK of a written row is within 3e-8 m of the
+// computed TCP at a 1.5 m reach, far below the 1e-6 m a re-check asks.
+constexpr int kJointDecimals = 9;
+// Index fractions to 1e-9.
+constexpr int kIndexDecimals = 9;
+
+// A path's execution: executable, worst_index, the settings and, when it fails, where and why
+// (angles in deg, index values as fractions).
+void AddExecution(const placement::PathExecution& path, OrderedJson* p) {
+  (*p)["executable"] = path.executable;
+  (*p)["worst_index"] = path.worst_index;
+  (*p)["min_index"] = path.min_index;
+  (*p)["max_joint_step"] = path.max_joint_step / kDeg;
+  (*p)["orientations"] = path.orientations;
+  if (path.executable) return;
+  const placement::ExecutionFailure& f = path.failure;
+  OrderedJson failure;
+  failure["point"] = f.point;
+  failure["p_W"] = {f.p_W.x(), f.p_W.y(), f.p_W.z()};
+  failure["reason"] = std::string(placement::ToString(f.reason));
+  switch (f.reason) {
+    case placement::ExecutionFailureReason::kJointLimit:
+    case placement::ExecutionFailureReason::kJointJump:
+      failure["joint"] = f.joint;
+      failure["value"] = f.value / kDeg;
+      failure["limit"] = f.limit / kDeg;
+      break;
+    case placement::ExecutionFailureReason::kIndexBelowMin:
+      failure["value"] = f.value;
+      failure["limit"] = f.limit;
+      break;
+    case placement::ExecutionFailureReason::kCollision:
+      failure["bodies"] = {f.body, f.other};
+      break;
+    default:
+      break;
+  }
+  failure["message"] = f.message;
+  (*p)["failure"] = std::move(failure);
+}
+
 }  // namespace
 
 std::string BoundaryCsv(const hpa::HpaProfile& profile) {
@@ -53,20 +94,42 @@ std::string CheckJson(const placement::CheckResult& result) {
   json["outside"] = result.outside;
   json["worst_margin"] = result.worst_margin;
   json["spacing"] = result.spacing;
+  const placement::ExecutionResult* execution =
+      result.execution && result.execution->checked ? &*result.execution : nullptr;
+  if (execution) {
+    json["executable"] = execution->executable;
+    json["execution"] = "checked";
+  } else if (!result.execution_skipped.empty()) {
+    json["execution"] = "not checked: " + result.execution_skipped;
+  }
   OrderedJson paths = OrderedJson::array();
-  for (const placement::CheckedPath& path : result.paths) {
+  for (std::size_t k = 0; k < result.paths.size(); ++k) {
+    const placement::CheckedPath& path = result.paths[k];
+    const placement::PathExecution* executed =
+        execution && k < execution->paths.size() && execution->paths[k].checked
+            ? &execution->paths[k] : nullptr;
     OrderedJson p;
     p["name"] = path.name;
     p["outside"] = path.outside;
     p["worst_margin"] = path.worst_margin;
+    if (executed) AddExecution(*executed, &p);
     OrderedJson points = OrderedJson::array();
-    for (const placement::CheckedPoint& point : path.points) {
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      const placement::CheckedPoint& point = path.points[i];
       OrderedJson q;
       q["p_W"] = {point.p_W.x(), point.p_W.y(), point.p_W.z()};
       q["r"] = point.r;
       q["z"] = point.z;
       q["inside"] = point.inside;
       q["margin"] = point.margin;
+      if (executed && i < executed->points.size()) {
+        const placement::ExecutedPoint& e = executed->points[i];
+        OrderedJson joints = OrderedJson::array();
+        for (const double qj : e.q) joints.push_back(qj / kDeg);
+        q["joints"] = std::move(joints);
+        q["index"] = e.index;
+        q["executable"] = e.executable;
+      }
       points.push_back(std::move(q));
     }
     p["points"] = std::move(points);
@@ -75,8 +138,26 @@ std::string CheckJson(const placement::CheckResult& result) {
   json["paths"] = std::move(paths);
   static const JsonNumbers numbers{{"worst_margin", kLengthDecimals}, {"spacing", kLengthDecimals},
                                    {"p_W", kLengthDecimals},          {"r", kLengthDecimals},
-                                   {"z", kLengthDecimals},            {"margin", kLengthDecimals}};
+                                   {"z", kLengthDecimals},            {"margin", kLengthDecimals},
+                                   {"joints", kJointDecimals},        {"index", kIndexDecimals},
+                                   {"worst_index", kIndexDecimals},   {"min_index", kIndexDecimals},
+                                   {"max_joint_step", kJointDecimals}, {"value", kJointDecimals},
+                                   {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
+}
+
+std::string TrajectoryCsv(const placement::ExecutionResult& execution) {
+  std::string out = "path,point,q1,q2,q3,q4,q5,q6,index\n";
+  for (std::size_t k = 0; k < execution.paths.size(); ++k) {
+    const placement::PathExecution& path = execution.paths[k];
+    if (!path.checked || !path.executable) continue;
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      out += std::to_string(k) + "," + std::to_string(i);
+      for (const double q : path.points[i].q) out += "," + FormatFixed(q / kDeg, kJointDecimals);
+      out += "," + FormatFixed(path.points[i].index, kIndexDecimals) + "\n";
+    }
+  }
+  return out;
 }
 
 std::string CheckSummary(const placement::CheckResult& result) {
@@ -97,6 +178,20 @@ std::string CheckSummary(const placement::CheckResult& result) {
   out += line;
   out += result.inside ? "every path point lies in the HPA region\n"
                        : std::to_string(result.outside) + " path point(s) lie outside the HPA region\n";
+  if (result.execution && result.execution->checked) {
+    for (const placement::PathExecution& path : result.execution->paths) {
+      if (!path.checked) {
+        out += path.name + ": execution not checked: no orientation given\n";
+      } else if (path.executable) {
+        out += path.name + ": executable, worst index " + FormatFixed(path.worst_index, 3) +
+               " (min_index " + FormatFixed(path.min_index, 3) + ")\n";
+      } else {
+        out += path.name + ": not executable: " + path.failure.message + "\n";
+      }
+    }
+  } else if (!result.execution_skipped.empty()) {
+    out += "execution not checked: " + result.execution_skipped + "\n";
+  }
   return out;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <exception>
+#include <thread>
 
 #include "workcell/common/check.h"
 #include "workcell/common/number_format.h"
@@ -155,17 +157,17 @@ SortedLayer Sort(const std::vector<Node>& layer) {
   return s;
 }
 
-// Calls f(m, motion) for every node m of `prev` within step of `node`, in ascending m.
+// Calls f(m, motion) for every node m of `prev` within step of `node`, in the order of the
+// sorted key (callers break ties by m, so the order does not matter).
 template <typename F>
 void ForEachPredecessor(const std::vector<Node>& prev, const SortedLayer& sorted, const Node& node,
-                        double step, std::vector<int>* scratch, F&& f) {
+                        double step, F&& f) {
   const double key = node.q[sorted.key];
-  auto lo = std::lower_bound(sorted.values.begin(), sorted.values.end(), key - step);
-  auto hi = std::upper_bound(sorted.values.begin(), sorted.values.end(), key + step);
-  scratch->assign(sorted.order.begin() + (lo - sorted.values.begin()),
-                  sorted.order.begin() + (hi - sorted.values.begin()));
-  std::sort(scratch->begin(), scratch->end());
-  for (int m : *scratch) {
+  const auto begin = sorted.values.begin();
+  const std::size_t lo = std::lower_bound(begin, sorted.values.end(), key - step) - begin;
+  const std::size_t hi = std::upper_bound(begin, sorted.values.end(), key + step) - begin;
+  for (std::size_t w = lo; w < hi; ++w) {
+    const int m = sorted.order[w];
     double motion = 0.0;
     if (Within(prev[m], node, step, &motion)) f(m, motion);
   }
@@ -309,7 +311,6 @@ struct Chain {
 Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
   Chain chain;
   const int n = static_cast<int>(layers.size());
-  std::vector<int> scratch;
   // Pass 1 (bottleneck): best[i][k] = the largest smallest index of a chain ending at node k,
   // -1 where none reaches it.
   std::vector<std::vector<double>> best(n);
@@ -321,7 +322,7 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
     bool any = false;
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
       double b = -1.0;
-      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step, &scratch,
+      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step,
                          [&](int m, double) { b = std::max(b, best[i - 1][m]); });
       if (b >= 0.0) {
         best[i][k] = std::min(b, layers[i][k].index);
@@ -370,10 +371,11 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
     parent[i].assign(layers[i].size(), -1);
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
       if (layers[i][k].index < bottleneck) continue;
-      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step, &scratch,
+      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step,
                          [&](int m, double motion) {
                            const double c = cost[i - 1][m] + motion;
-                           if (c < cost[i][k]) {
+                           // Ties to the earlier node: the same chain whatever the window order.
+                           if (c < cost[i][k] || (c == cost[i][k] && m < parent[i][k])) {
                              cost[i][k] = c;
                              parent[i][k] = m;
                            }
@@ -638,14 +640,35 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   WORKCELL_CHECK(options.IsValid(&error));
   WORKCELL_CHECK(scene.path_process.size() == scene.paths.size());
   ExecutionResult result;
-  robot::IkData ik(scene.robot);
-  const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
   const Eigen::Isometry3d X_BP = X_WB.inverse() * X_WP;
-  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
-    result.paths.push_back(
-        ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP, spacing, options, &ik,
-                   &arm));
-    const PathExecution& path = result.paths.back();
+  const int paths = static_cast<int>(scene.paths.size());
+  result.paths.resize(paths);
+  // Paths are independent: each thread owns its IK scratch and collision objects and takes
+  // every threads-th path, so the result does not depend on the thread count.
+  const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
+  std::vector<std::exception_ptr> errors(threads);
+  auto work = [&](int t) {
+    try {
+      robot::IkData ik(scene.robot);
+      const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
+      for (int k = t; k < paths; k += threads) {
+        result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
+                                     spacing, options, &ik, &arm);
+      }
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (std::thread& worker : workers) worker.join();
+  // The first thread's error, as a serial run would have thrown the first path's.
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+  for (const PathExecution& path : result.paths) {
     result.checked = result.checked || path.checked;
     if (path.checked && !path.executable) result.executable = false;
   }

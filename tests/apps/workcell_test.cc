@@ -10,6 +10,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "workcell/io/model_file.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
 
 namespace workcell {
 namespace {
@@ -226,6 +231,121 @@ TEST(WorkcellTest, CheckWithPointsOutsideExitsOne) {
   const std::string json = Slurp(dir / "out" / "check.json");
   EXPECT_TRUE(Has(json, "\"inside\": false"));
   EXPECT_TRUE(Has(json, "\"outside\": 4"));
+}
+
+// A scene with the MH12 at the origin, a 10 cm line 1 m in front at shoulder height (inside its
+// HPA) and the given process block.
+fs::path ProcessScene(const std::string& name, const std::string& process) {
+  const fs::path dir = ScratchDir(name);
+  std::ofstream(dir / "line.csv") << "x,y,z\n1.0,-0.05,0\n1.0,0.05,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: {samples: 300000}\n"
+      << "process: " << process << "\n"
+      << "workpiece: {paths: [{file: line.csv}]}\n";
+  return dir;
+}
+
+double WorstIndex(const fs::path& check_json) {
+  const nlohmann::json json = nlohmann::json::parse(Slurp(check_json));
+  return json["paths"][0]["worst_index"].get<double>();
+}
+
+TEST(WorkcellTest, CheckExecutionFailsWithTheFixedAxisAndPassesWithATiltCone) {
+  // The Table 1 model's flange z points back at the elbow at q5 = 0, so an axis of -x points
+  // the wrist back along the forearm, near its singularity. The best smallest index with the
+  // axis fixed, and with a 30 deg cone about it (which contains the axis: never lower).
+  const std::string fixed = "{tool_axis: [-1, 0, 0], min_index: 0}";
+  const std::string cone = "{tool_axis: [-1, 0, 0], min_index: 0, tilt: 30}";
+  const fs::path a = ProcessScene("exec_fixed0", fixed);
+  ASSERT_EQ(RunWorkcell("check " + (a / "scene.yaml").string() + " --quiet --out " + (a / "out").string()).exit_code, 0);
+  const fs::path b = ProcessScene("exec_cone0", cone);
+  ASSERT_EQ(RunWorkcell("check " + (b / "scene.yaml").string() + " --quiet --out " + (b / "out").string()).exit_code, 0);
+  const double w_fixed = WorstIndex(a / "out" / "check.json");
+  const double w_cone = WorstIndex(b / "out" / "check.json");
+  ASSERT_GT(w_cone, w_fixed + 0.01) << "the cone should let the wrist bend away from the singularity";
+  // A min_index between the two: inside the HPA, not executable with the fixed axis ...
+  const double min_index = 0.5 * (w_fixed + w_cone);
+  const fs::path c = ProcessScene("exec_fixed", "{tool_axis: [-1, 0, 0], min_index: " + std::to_string(min_index) + "}");
+  const RunResult r = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " + (c / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "every path point lies in the HPA region")) << r.out;
+  EXPECT_TRUE(Has(r.out, "line.csv: not executable: point 0 at [1, -0.05, 0] m: index")) << r.out;
+  EXPECT_TRUE(Has(r.out, "below min_index")) << r.out;
+  const nlohmann::json failed = nlohmann::json::parse(Slurp(c / "out" / "check.json"));
+  EXPECT_EQ(failed["executable"], false);
+  EXPECT_EQ(failed["paths"][0]["failure"]["reason"], "index_below_min");
+  EXPECT_EQ(failed["paths"][0]["failure"]["point"], 0);
+  // ... executable with a 30 deg tilt tolerance, every trajectory row re-checked by FK.
+  const fs::path d = ProcessScene("exec_cone", "{tool_axis: [-1, 0, 0], tilt: 30, min_index: " + std::to_string(min_index) + "}");
+  const RunResult ok = RunWorkcell("check " + (d / "scene.yaml").string() + " --quiet --out " + (d / "out").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.err << ok.out;
+  const nlohmann::json json = nlohmann::json::parse(Slurp(d / "out" / "check.json"));
+  EXPECT_EQ(json["executable"], true);
+  const nlohmann::json& points = json["paths"][0]["points"];
+  const robot::RobotModel model =
+      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  std::istringstream rows(Slurp(d / "out" / "trajectory.csv"));
+  std::string row;
+  std::getline(rows, row);
+  EXPECT_EQ(row, "path,point,q1,q2,q3,q4,q5,q6,index");
+  const double kDeg = 3.14159265358979323846 / 180.0;
+  const double kPositionTol = 1e-6;  // m, the issue's
+  const double kAngleTol = 1e-7;     // rad: the rows carry 1e-9 deg
+  robot::KinematicsData data;
+  robot::Jacobian J;
+  std::vector<double> previous;
+  double ratio = 0.0;  // index / |det J|: 1 / index_max, the same on every row
+  std::size_t count = 0;
+  while (std::getline(rows, row)) {
+    std::vector<double> v;
+    std::istringstream fields(row);
+    for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
+    ASSERT_EQ(v.size(), 9u) << row;
+    EXPECT_EQ(v[0], 0);
+    EXPECT_EQ(v[1], static_cast<double>(count));
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) {
+      q[j] = v[2 + j] * kDeg;
+      EXPECT_GE(q[j], model.joints[j].q_min - kAngleTol) << row;
+      EXPECT_LE(q[j], model.joints[j].q_max + kAngleTol) << row;
+      if (!previous.empty()) EXPECT_LE(std::abs(v[2 + j] - previous[2 + j]), 20.0 + 1e-6) << row;
+    }
+    robot::ForwardKinematics(model, q, &data);
+    const std::vector<double> p_W = points[count]["p_W"].get<std::vector<double>>();
+    EXPECT_LT((data.X_BT.translation() - Eigen::Vector3d(p_W[0], p_W[1], p_W[2])).norm(), kPositionTol) << row;
+    const double cos_angle = data.X_BT.linear().col(2).dot(-Eigen::Vector3d::UnitX());
+    EXPECT_GE(cos_angle, std::cos(30 * kDeg) - 1e-9) << row;
+    EXPECT_GE(v[8], min_index - 1e-9) << row;
+    robot::GeometricJacobian(model, data, &J);
+    const double det = robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J);
+    if (count == 0) ratio = v[8] / det;
+    EXPECT_NEAR(v[8] / det, ratio, 1e-6 * ratio) << row;
+    previous = v;
+    ++count;
+  }
+  EXPECT_EQ(count, points.size());
+  EXPECT_GT(count, 2u);
+}
+
+TEST(WorkcellTest, CheckWithoutOrientationOrWithNoExecutionSaysSo) {
+  const fs::path dir = ScratchDir("exec_none");
+  std::ofstream(dir / "line.csv") << "x,y,z\n1.0,-0.05,0\n1.0,0.05,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
+      << "hpa: {samples: 300000}\n"
+      << "workpiece: {paths: [{file: line.csv}]}\n";
+  const RunResult r = RunWorkcell("check " + (dir / "scene.yaml").string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Has(r.out, "execution not checked: no orientation given")) << r.out;
+  EXPECT_TRUE(Has(Slurp(dir / "out" / "check.json"), "\"execution\": \"not checked: no orientation given"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "trajectory.csv"));
+  const fs::path c = ProcessScene("exec_off", "{tool_axis: [-1, 0, 0], min_index: 1}");
+  const RunResult off = RunWorkcell("check " + (c / "scene.yaml").string() + " --no-execution --quiet --out " + (c / "out").string());
+  EXPECT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_TRUE(Has(off.out, "execution not checked: --no-execution")) << off.out;
+  const RunResult on = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " + (c / "out2").string());
+  EXPECT_EQ(on.exit_code, 1) << on.err << on.out;
 }
 
 TEST(WorkcellTest, PlaceWritesItsFilesAndThePlacedSceneChecks) {

@@ -21,8 +21,14 @@ std::string BoundaryCsv(const hpa::HpaProfile& profile);
 /// check.json (design schema: every point with p_W, r, z, inside, margin; lengths in metres).
 std::string CheckJson(const placement::CheckResult& result);
 
-/// A one-line-per-path summary table (points, outside, worst margin in mm).
+/// A one-line-per-path summary table (points, outside, worst margin in mm); with an execution
+/// check, per path whether it executes, its worst index and the failure.
 std::string CheckSummary(const placement::CheckResult& result);
+
+/// trajectory.csv: `path,point,q1,...,q6,index` rows (path and point from 0, as in check.json;
+/// joints in deg to 9 decimals; index as a fraction of index_max) of the chosen solutions of
+/// every executable path; the header alone when there is none.
+std::string TrajectoryCsv(const placement::ExecutionResult& execution);
 
 /// placement.json (design schema; lengths in m, rpy in deg), with the status, the variables
 /// searched and, when infeasible, which constraint was violated by how much.

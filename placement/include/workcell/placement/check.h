@@ -1,10 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "workcell/placement/execution.h"
 #include "workcell/placement/polyline.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
@@ -43,6 +45,11 @@ struct CheckResult {
   double worst_margin = 0.0;
   double spacing = 0.0;  ///< densification spacing used (m)
   std::vector<CheckedPath> paths;
+  /// The execution check (ExecutePaths at the same spacing, paths in the same order), when it ran.
+  std::optional<ExecutionResult> execution;
+  /// Why it did not run, when it was asked for ("no orientation given", "--no-execution");
+  /// empty otherwise.
+  std::string execution_skipped;
 };
 
 /// Densifies each path (at most `spacing` between points, vertices kept), maps its points

@@ -38,6 +38,9 @@ struct ExecutionOptions {
   /// The fraction of index_max a point must reach when its ProcessSettings give no min_index
   /// (the HPA threshold h / index_max), in [0, 1].
   double default_min_index = 0.5;
+  /// Threads over the paths (0: one per core, at most one per path); the result is the same
+  /// for any count.
+  int threads = 0;
   /// How far from the TCP the arm (the tool end) may touch the workpiece (m), >= 0. Default 5 mm.
   double contact = 0.005;
 
