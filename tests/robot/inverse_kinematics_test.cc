@@ -1,16 +1,17 @@
 #include "workcell/robot/inverse_kinematics.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <memory>
 #include <new>
 #include <numbers>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -112,6 +113,27 @@ TEST(InverseKinematicsTest, DetectsOrthoParallelChainsWithASphericalWrist) {
   EXPECT_EQ(ur5.detection, "axis 6 does not pass through the point where axes 4 and 5 meet");
 }
 
+TEST(InverseKinematicsTest, RosIndustrialUrdfsQualifyAndRoundTrip) {
+  // The same arms as ROS-Industrial URDFs: another X_PJ representation of the same geometry
+  // (joint origins with rpy, axes along y or x), so the closed form must come from the geometry.
+  std::mt19937_64 rng(37);
+  for (const char* file : {"motoman_mh12/urdf/mh12.urdf", "kuka_kr16_2/urdf/kr16_2.urdf",
+                           "abb_irb2400/urdf/irb2400.urdf"}) {
+    const std::string path = std::string(WORKCELL_SHARED_DIR) + "/data/robots/" + file;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+    const RobotModel model = io::LoadRobotModel(path);
+    IkData dut(model);
+    EXPECT_TRUE(dut.closed_form) << file << ": " << dut.detection;
+    for (int t = 0; t < 100; ++t) {
+      const JointVector q = RandomJoints(model, &rng);
+      const Eigen::Isometry3d X_BT = PoseAt(model, q);
+      ASSERT_EQ(SolveIk(model, X_BT, IkOptions{}, &dut).status, IkStatus::kSolved) << file;
+      EXPECT_TRUE(Contains(dut, q, kJointTol)) << file << " trial " << t;
+      ExpectValidSolutions(model, X_BT, dut);
+    }
+  }
+}
+
 TEST(InverseKinematicsTest, Mh12ParametersAreTable1s) {
   // Table 1 (mm): a1 = 155 (joint 2 ahead of axis 1), a2 = 614 (upper arm), a3 = 200 (elbow
   // offset), d4 = 640 (forearm), d1 = 0, no shoulder offset, the wrist centre is the flange.
@@ -146,8 +168,8 @@ TEST(InverseKinematicsTest, FkRoundTripOnEveryShippedModel) {
       const IkSummary summary = SolveIk(model, X_BT, IkOptions{}, &dut, seeds);
       ASSERT_EQ(summary.status, IkStatus::kSolved) << path << " " << summary.BriefReport();
       EXPECT_EQ(summary.num_truncated, 0) << path << " " << summary.BriefReport();
-      EXPECT_TRUE(Contains(dut, q, kJointTol)) << path << " trial " << t << " q = "
-                                               << q.transpose() / kDeg << " deg";
+      EXPECT_TRUE(Contains(dut, q, kJointTol))
+          << path << " trial " << t << " q = " << q.transpose() / kDeg << " deg";
       ExpectValidSolutions(model, X_BT, dut);
     }
   }
@@ -308,8 +330,7 @@ TEST(InverseKinematicsTest, ShoulderSingularityWristCentreOnAxis1) {
   // MH12 (b = 0): the wrist centre on axis 1 makes joint 1 free; it is set to 0.
   const RobotModel model = Load("motoman_mh12.yaml");
   IkData dut(model);
-  const JointVector q_nominal =
-      (JointVector(6) << 0.0, -0.3, 0.2, 0.1, -0.5, 0.3).finished();
+  const JointVector q_nominal = (JointVector(6) << 0.0, -0.3, 0.2, 0.1, -0.5, 0.3).finished();
   KinematicsData kd;
   ForwardKinematics(model, q_nominal, &kd);
   // The wrist centre is the origin of joint 5's frame (a4 = d5 = 0 in Table 1).
@@ -351,7 +372,8 @@ TEST(InverseKinematicsTest, ElbowStretchedGivesOneElbowSolution) {
   EXPECT_TRUE(Contains(dut, q, 1e-6));
   // Just beyond the stretched reach: unreachable.
   Eigen::Isometry3d beyond = X_BT;
-  const Eigen::Vector3d outward = (kd.X_BJ[4].translation() - kd.X_BJ[1].translation()).normalized();
+  const Eigen::Vector3d outward =
+      (kd.X_BJ[4].translation() - kd.X_BJ[1].translation()).normalized();
   beyond.translation() += 1e-3 * outward;
   EXPECT_EQ(SolveIk(model, beyond, IkOptions{}, &dut).status, IkStatus::kUnreachable);
   EXPECT_EQ(dut.num_solutions, 0);
