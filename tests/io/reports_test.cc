@@ -99,6 +99,85 @@ TEST(ReportsTest, CheckSummaryHasOneLinePerPathAndATotal) {
   EXPECT_TRUE(Contains(summary, "1 path point(s) lie outside the HPA region\n")) << summary;
 }
 
+// SmallCheck with an execution: the path fails at point 1 on joint 5's limit.
+placement::CheckResult SmallExecutedCheck(bool executable) {
+  placement::CheckResult result = SmallCheck();
+  placement::ExecutionResult execution;
+  execution.checked = true;
+  execution.executable = executable;
+  placement::PathExecution path;
+  path.name = result.paths[0].name;
+  path.checked = true;
+  path.executable = executable;
+  path.worst_index = 0.25;
+  path.min_index = 0.5;
+  path.max_joint_step = 20 * kDeg;
+  path.orientations = 24;
+  placement::ExecutedPoint point;
+  point.q = {0, 10 * kDeg, -20 * kDeg, 30 * kDeg, 45 * kDeg, -90 * kDeg};
+  point.index = 0.75;
+  point.executable = true;
+  path.points = {point, point};
+  path.points[1].executable = executable;
+  if (!executable) {
+    path.failure.reason = placement::ExecutionFailureReason::kJointLimit;
+    path.failure.point = 1;
+    path.failure.p_W = {1.0, 0.25, 0.0};
+    path.failure.joint = 5;
+    path.failure.value = 100 * kDeg;
+    path.failure.limit = 90 * kDeg;
+    path.failure.message = "point 1 at [1, 0.25, 0] m: joint 5 beyond its limit (100 deg, limit 90 deg)";
+  }
+  execution.paths = {path};
+  result.execution = execution;
+  return result;
+}
+
+TEST(ReportsTest, CheckJsonCarriesTheExecutionInDegreesAndTheFailure) {
+  const nlohmann::json ok = nlohmann::json::parse(CheckJson(SmallExecutedCheck(true)));
+  EXPECT_EQ(ok["executable"], true);
+  EXPECT_EQ(ok["execution"], "checked");
+  EXPECT_EQ(ok["paths"][0]["executable"], true);
+  EXPECT_FALSE(ok["paths"][0].contains("failure"));
+  const std::vector<double> joints = ok["paths"][0]["points"][1]["joints"].get<std::vector<double>>();
+  const std::vector<double> expected = {0, 10, -20, 30, 45, -90};
+  ASSERT_EQ(joints.size(), expected.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) EXPECT_NEAR(joints[j], expected[j], 1e-9);
+  EXPECT_EQ(ok["paths"][0]["points"][0]["index"], 0.75);
+  EXPECT_EQ(ok["paths"][0]["max_joint_step"], 20.0);
+  const nlohmann::json failed = nlohmann::json::parse(CheckJson(SmallExecutedCheck(false)));
+  EXPECT_EQ(failed["executable"], false);
+  const nlohmann::json& failure = failed["paths"][0]["failure"];
+  EXPECT_EQ(failure["reason"], "joint_limit");
+  EXPECT_EQ(failure["point"], 1);
+  EXPECT_EQ(failure["joint"], 5);
+  EXPECT_NEAR(failure["value"].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(failure["limit"].get<double>(), 90.0, 1e-9);
+  EXPECT_EQ(failed["paths"][0]["points"][1]["executable"], false);
+  const std::string summary = CheckSummary(SmallExecutedCheck(false));
+  EXPECT_TRUE(Contains(summary, "seam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5")) << summary;
+}
+
+TEST(ReportsTest, CheckJsonWithoutExecutionSaysWhyAndKeepsTodaysKeys) {
+  placement::CheckResult result = SmallCheck();
+  EXPECT_FALSE(Contains(CheckJson(result), "execution"));  // nobody asked: today's bytes
+  result.execution_skipped = "no orientation given";
+  const nlohmann::json json = nlohmann::json::parse(CheckJson(result));
+  EXPECT_EQ(json["execution"], "not checked: no orientation given");
+  EXPECT_FALSE(json.contains("executable"));
+  EXPECT_FALSE(json["paths"][0]["points"][0].contains("joints"));
+  EXPECT_TRUE(Contains(CheckSummary(result), "execution not checked: no orientation given"));
+}
+
+TEST(ReportsTest, TrajectoryCsvHasTheRowsOfExecutablePathsOnly) {
+  const placement::CheckResult ok = SmallExecutedCheck(true);
+  EXPECT_EQ(TrajectoryCsv(*ok.execution),
+            "path,point,q1,q2,q3,q4,q5,q6,index\n"
+            "0,0,0,10,-20,30,45,-90,0.75\n"
+            "0,1,0,10,-20,30,45,-90,0.75\n");
+  EXPECT_EQ(TrajectoryCsv(*SmallExecutedCheck(false).execution), "path,point,q1,q2,q3,q4,q5,q6,index\n");
+}
+
 placement::PlacementResult SmallPlacement() {
   placement::PlacementResult result;
   result.status = placement::PlacementStatus::kFeasible;

@@ -224,6 +224,29 @@ TEST_F(ExecutionTest, ForearmThroughAWallIsNotExecutableAndNamesTheLinkAndTheWal
   EXPECT_NE(failure.message.find("link 3 hits wall"), std::string::npos) << failure.message;
 }
 
+TEST_F(ExecutionTest, SameResultForAnyThreadCount) {
+  Polyline second = scene_.paths[0];
+  second.name = "second";
+  for (Eigen::Vector3d& p : second.points_P) p.z() += 0.1;
+  scene_.paths.push_back(second);
+  scene_.path_process.push_back(scene_.path_process[0]);
+  scene_.path_process[1].tilt = 10 * kDeg;
+  options_.threads = 1;
+  const ExecutionResult one = Run();
+  options_.threads = 2;
+  const ExecutionResult two = Run();
+  ASSERT_EQ(one.paths.size(), 2u);
+  ASSERT_EQ(two.paths.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(one.paths[k].name, two.paths[k].name);
+    EXPECT_EQ(one.paths[k].worst_index, two.paths[k].worst_index);
+    ASSERT_EQ(one.paths[k].points.size(), two.paths[k].points.size());
+    for (std::size_t i = 0; i < one.paths[k].points.size(); ++i) {
+      EXPECT_EQ(one.paths[k].points[i].q, two.paths[k].points[i].q);
+    }
+  }
+}
+
 TEST_F(ExecutionTest, NoOrientationIsNotChecked) {
   scene_.path_process[0].tool_axis.kind = ToolAxis::Kind::kNone;
   const ExecutionResult result = Run();

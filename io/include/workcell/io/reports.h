@@ -26,7 +26,7 @@ std::string CheckJson(const placement::CheckResult& result);
 std::string CheckSummary(const placement::CheckResult& result);
 
 /// trajectory.csv: `path,point,q1,...,q6,index` rows (path and point from 0, as in check.json;
-/// joints in deg to 9 decimals; index as a fraction of index_max) of the chosen solutions of
+/// joints in deg rounded to 9 decimals, trailing zeros dropped; index as a fraction of index_max) of the chosen solutions of
 /// every executable path; the header alone when there is none.
 std::string TrajectoryCsv(const placement::ExecutionResult& execution);
 
