@@ -116,7 +116,7 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
         "--package-path", "--help", "--version"}},
       {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
               "--version"}},
-      {"check", {"--out", "--quiet", "--verbose", "--help", "--version"}},
+      {"check", {"--out", "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
       {"place", {"--out", "--seed", "--quiet", "--verbose", "--help", "--version"}},
   };
   for (const auto& [command, options] : expected) {
