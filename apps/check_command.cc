@@ -1,8 +1,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cell.h"
+#include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
 #include "progress_bar.h"
@@ -18,6 +20,8 @@ namespace {
 struct CheckArgs {
   std::string scene;
   std::string out;
+  CellOverrides overrides;
+  bool json = false;
   bool quiet = false;
   bool verbose = false;
   bool no_execution = false;
@@ -51,17 +55,20 @@ void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) 
   options.index = scene.hpa.options.index;
   options.index_max = cell.profiles.index_max;
   options.default_min_index = cell.profiles.h / cell.profiles.index_max;
+  options.contact = scene.tool.contact;
   result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing, options);
 }
 
 int RunCheck(const CheckArgs& a) {
   VerboseLog log("workcell check", a.verbose);
+  const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
-  io::OutputSet outputs(OutputFolder(a.out, a.scene, "check"));
-  log.Settings("scene " + a.scene + ", out " + outputs.dir().string());
-  ProgressBar bar("HPA sampling", !a.quiet);
-  const Cell cell =
-      LoadCell(a.scene, [&](std::int64_t done, std::int64_t total) { bar(done, total); });
+  std::optional<io::OutputSet> outputs;
+  if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "check"));
+  log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
+  ProgressBar bar("HPA sampling", "samples", !a.quiet);
+  const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
+  log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;
   placement::CheckResult result =
@@ -73,15 +80,23 @@ int RunCheck(const CheckArgs& a) {
   const bool executed = result.execution && result.execution->checked;
   if (executed) log.Step("check execution");
 
-  outputs.Write("check.json", io::CheckJson(result));
-  outputs.Write("check.svg", io::CheckSvg(result, cell.region));
-  if (executed) outputs.Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
-  outputs.Commit();
-  log.Step("write outputs");
-  const std::filesystem::path out = outputs.dir();
-  std::cout << io::CheckSummary(result);
-  std::cout << "wrote " << (out / "check.json").string() << " and "
-            << (out / "check.svg").string() << (executed ? " and trajectory.csv" : "") << "\n";
+  const std::string json = io::CheckJson(result, cell.settings);
+  if (outputs) {
+    outputs->Write("check.json", json);
+    outputs->Write("check.svg", io::CheckSvg(result, cell.region));
+    if (executed) outputs->Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
+    outputs->Commit();
+    log.Step("write outputs");
+  }
+  // With the JSON on stdout, people's text goes to stderr: stdout stays one JSON document.
+  std::ostream& text = a.json || to_stdout ? std::cerr : std::cout;
+  if (a.json || to_stdout) std::cout << json << std::flush;
+  text << io::CheckSummary(result);
+  if (outputs) {
+    const std::filesystem::path out = outputs->dir();
+    text << "wrote " << (out / "check.json").string() << " and " << (out / "check.svg").string()
+         << (executed ? " and trajectory.csv" : "") << "\n";
+  }
   return result.inside && (!executed || result.execution->executable) ? 0 : 1;
 }
 
@@ -89,6 +104,7 @@ int RunCheck(const CheckArgs& a) {
 
 Command AddCheckCommand(CLI::App* workcell) {
   auto a = std::make_shared<CheckArgs>();
+  a->overrides.hpa_seed_flag = "--seed";
   CLI::App* app = AddCommand(
       workcell, "check", "do the scene's workpiece paths lie in the revolved HPA region?",
       "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"
@@ -97,10 +113,18 @@ Command AddCheckCommand(CLI::App* workcell) {
       "check.svg, prints a table per path. With a process orientation (process.tool_axis, a\n"
       "path's tool_axis or per-point axes) it also solves the inverse kinematics along every\n"
       "path and chooses one joint solution per point (trajectory.csv); --no-execution skips it.\n"
+      "--threshold, --samples, --cell and --seed stand for\n"
+      "the scene's hpa: keys (lengths in m; --samples, --cell and --seed need a computed HPA,\n"
+      "not hpa.file); check.json's \"settings\" says which values were used and where they came\n"
+      "from. --out - writes check.json to stdout and no folder; --json writes it to stdout as\n"
+      "well as the folder; the table then goes to stderr.\n"
       "Exit 0: all inside and executable; 1: some outside or not executable; 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
+  AddCellOptions(app, &a->overrides, /*placement=*/false);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
-          "output folder (default: SCENE_FOLDER_check): check.json, check.svg");
+          "output folder (default: SCENE_FOLDER_check): check.json, check.svg, trajectory.csv; - "
+          "for check.json on stdout and no folder");
+  AddFlag(app, "--json", &a->json, "also write check.json to stdout (the table goes to stderr)");
   AddFlag(app, "--no-execution", &a->no_execution,
           "check the region only, not the inverse kinematics along the paths");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");

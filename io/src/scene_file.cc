@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <numbers>
+#include <system_error>
 
 #include "workcell/robot/pose.h"
 #include "workcell/io/mesh_file.h"
@@ -32,6 +33,8 @@ constexpr std::initializer_list<const char*> kProcessKeys = {WORKCELL_PROCESS_KE
 
 // The largest length a scene may give (m): the README's limits table.
 constexpr double kMaxExtent = 1000.0;
+// The farthest a TCP may lie from the flange (m): as for a model file's tool.
+constexpr double kMaxToolLength = 20.0;
 
 class SceneReader {
  public:
@@ -98,6 +101,10 @@ class SceneReader {
   // {xyz: [..], rpy: [..]} in the scene's units; both optional.
   Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
     in_.RequireMap(node, key, {"xyz", "rpy"});
+    return PoseOf(node, key);
+  }
+  // The xyz and rpy of a mapping whose keys the caller has checked (a shape's, a tool's).
+  Eigen::Isometry3d PoseOf(const YAML::Node& node, const std::string& key) const {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
     if (node["xyz"].IsDefined()) xyz = Position(node["xyz"], key + ".xyz");
     if (node["rpy"].IsDefined()) rpy = in_.Vector3(node["rpy"], key + ".rpy", units_.angle);
@@ -172,7 +179,7 @@ class SceneReader {
   }
 
   void ReadRobot(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "robot", {"model", "base", "footprint", "bounds", "base_link",
+    in_.RequireMap(node, "robot", {"model", "base", "footprint", "tool", "bounds", "base_link",
                                    "tip_link", "package_path"});
     const YAML::Node model = in_.Required(node, "model", "robot.model");
     scene->model_path = Resolve(in_.path(), in_.Text(model, "robot.model"));
@@ -203,15 +210,9 @@ class SceneReader {
     if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
       in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});
       scene->footprint = ReadShape(footprint, "robot.footprint");
-      Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-      if (footprint["xyz"].IsDefined()) {
-        xyz = Position(footprint["xyz"], "robot.footprint.xyz");
-      }
-      if (footprint["rpy"].IsDefined()) {
-        rpy = in_.Vector3(footprint["rpy"], "robot.footprint.rpy", units_.angle);
-      }
-      scene->X_BFoot = robot::PoseFromXyzRpy(xyz, rpy);
+      scene->X_BFoot = PoseOf(footprint, "robot.footprint");
     }
+    if (const YAML::Node tool = node["tool"]; tool.IsDefined()) ReadTool(tool, scene);
     if (node["bounds"].IsDefined()) {
       scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
     }
@@ -313,6 +314,37 @@ class SceneReader {
              "normal needs the workpiece's surface: expected workpiece.mesh, found none");
   }
 
+  // robot.tool: {xyz, rpy} X_FT of the TCP in the flange F (overrides the model's tool),
+  // `contact` (mm, whatever the scene's units: the tool tip's length that may touch the part)
+  // and an optional `shape` posed in F.
+  void ReadTool(const YAML::Node& node, placement::Scene* scene) const {
+    placement::ToolSettings& tool = scene->tool;
+    tool.given = true;
+    in_.RequireMap(node, "robot.tool", {"xyz", "rpy", "contact", "shape"});
+    scene->robot.X_FT = PoseOf(node, "robot.tool");
+    if (scene->robot.X_FT.translation().norm() > kMaxToolLength) {
+      in_.Fail(node["xyz"], "robot.tool.xyz",
+               "expected a TCP within " + FormatNumber(kMaxToolLength) +
+                   " m of the flange, found " +
+                   FormatNumber(scene->robot.X_FT.translation().norm()) + " m");
+    }
+    if (const YAML::Node contact = node["contact"]; contact.IsDefined()) {
+      const double mm = in_.Number(contact, "robot.tool.contact");
+      if (!(mm >= 0.0) || mm > 1000.0 * kMaxToolLength) {
+        in_.Fail(contact, "robot.tool.contact",
+                 "expected a length in millimetres within [0, " +
+                     FormatNumber(1000.0 * kMaxToolLength) + "], found " +
+                     YamlReader::Found(contact));
+      }
+      tool.contact = mm / 1000.0;
+    }
+    if (const YAML::Node shape = node["shape"]; shape.IsDefined()) {
+      in_.RequireMap(shape, "robot.tool.shape", {"box", "cylinder", "mesh", "xyz", "rpy"});
+      tool.shape = ReadShape(shape, "robot.tool.shape");
+      tool.X_FS = PoseOf(shape, "robot.tool.shape");
+    }
+  }
+
   void ReadHpa(const YAML::Node& node, placement::Scene* scene) const {
     placement::SceneHpa& h = scene->hpa;
     if (!node.IsDefined()) return;  // defaults: computed, threshold 0.5
@@ -321,6 +353,10 @@ class SceneReader {
     if (node["threshold"].IsDefined()) h.threshold = in_.Number(node["threshold"], "hpa.threshold");
     if (node["file"].IsDefined()) {
       h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
+      // Here, where the scene's line is known: the hpa.json reader would name only the folder.
+      if (std::error_code ec; fs::is_directory(h.file, ec)) {
+        in_.Fail(node["file"], "hpa.file", "expected a hpa.json file, found a directory: " + h.file);
+      }
       for (const char* computed : {"samples", "cell", "lists", "seed", "index", "fit",
                                    "threshold_mode"}) {
         if (node[computed].IsDefined()) {
@@ -398,12 +434,16 @@ class SceneReader {
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file", WORKCELL_PROCESS_KEYS});
+      in_.RequireMap(paths[k], key, {"file", "name", WORKCELL_PROCESS_KEYS});
       placement::ProcessSettings process = scene->process;
       ReadProcess(paths[k], key, &process);
       RequireMeshForNormal(process, paths[k], key, *scene);
       const YAML::Node file = in_.Required(paths[k], "file", key + ".file");
       const std::string written = in_.Text(file, key + ".file");
+      // Reports name the path by `name` (scene.placed.yaml keeps its scene's names so), else
+      // as the file is written here.
+      const std::string shown =
+          paths[k]["name"].IsDefined() ? in_.Text(paths[k]["name"], key + ".name") : written;
       const std::string resolved = Resolve(in_.path(), written);
       if (!fs::is_regular_file(resolved)) {
         in_.Fail(file, key + ".file", "cannot open path file " + resolved);
@@ -428,7 +468,7 @@ class SceneReader {
         }
         // Named as the scene file writes the path, not by the absolute path it resolved to.
         if (polyline.name.rfind(resolved, 0) == 0) {
-          polyline.name = written + polyline.name.substr(resolved.size());
+          polyline.name = shown + polyline.name.substr(resolved.size());
         }
         scene->paths.push_back(std::move(polyline));
         scene->path_process.push_back(process);

@@ -172,6 +172,7 @@ bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
 struct ArmCollisionWorld::Impl {
   std::vector<Body> obstacles;  // in W
   Body workpiece;               // in W (posed once)
+  Body tool;                    // in F (X_FS), posed per query
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double contact = 0.0;
 };
@@ -183,10 +184,11 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
     impl_->obstacles.push_back(MakeBody(obstacle.name, obstacle.shape, obstacle.X_WO));
   }
   impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, X_WP);
+  impl_->tool = MakeBody("tool", scene.tool.shape, scene.tool.X_FS);
   impl_->X_WB = X_WB;
   impl_->contact = contact;
-  // Sized by the model in Query; a model without links has nothing to check.
-  has_links_ = !scene.robot.links.empty();
+  // A model without links and a scene without a tool shape have nothing to check.
+  has_links_ = !scene.robot.links.empty() || impl_->tool.object != nullptr;
 }
 
 ArmCollisionWorld::~ArmCollisionWorld() = default;
@@ -198,6 +200,14 @@ bool ArmCollisionWorld::empty() const {
 ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
                                     const robot::KinematicsData& data) const {
   ArmContact contact;
+  // The tool against the obstacles (not the workpiece: its tip works on it).
+  if (Body& tool = impl_->tool; tool.object) {
+    const Eigen::Isometry3d X_BF = data.X_BJ[model.num_joints() - 1] * model.X_NF;
+    tool.object->setTransform(fcl::Transform3d(impl_->X_WB * X_BF * tool.X_FrameBody));
+    for (const Body& obstacle : impl_->obstacles) {
+      if (obstacle.object && Hits(*tool.object, *obstacle.object)) return {"tool", obstacle.name};
+    }
+  }
   if (model.links.empty()) return contact;
   const Eigen::Vector3d p_BT = data.X_BT.translation();
   for (int i = 0; i < static_cast<int>(model.links.size()); ++i) {

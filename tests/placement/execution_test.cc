@@ -47,11 +47,10 @@ class ExecutionTest : public ::testing::Test {
  protected:
   void SetUp() override {
     scene_.robot = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-    // A 150 mm tool: the wrist centre then moves with the orientation. The Table 1 model's last
-    // frame has z pointing back at the elbow (at q5 = 0), so the tool's z is its reverse.
+    // A 150 mm tool along the flange's z (ISO 9787: out of the flange face): the wrist centre
+    // then moves with the orientation.
     scene_.robot.X_FT = Eigen::Isometry3d::Identity();
-    scene_.robot.X_FT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-    scene_.robot.X_FT.translation() = Eigen::Vector3d(0, 0, -0.15);
+    scene_.robot.X_FT.translation() = Eigen::Vector3d(0, 0, 0.15);
     options_.index_max = SampledIndexMax(scene_.robot);
     options_.default_min_index = 0.05;
     Polyline line;

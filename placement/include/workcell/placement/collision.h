@@ -56,6 +56,7 @@ struct ArmContact {
 /// flange F's origin), a sphere where they coincide (a spherical wrist); no links, no bodies.
 /// Against the workpiece a capsule is trimmed where it comes within `contact` + its radius of
 /// the TCP: the tool end may touch the part it works on (the issue's `contact`, default 5 mm).
+/// The scene's tool shape (Scene::tool, posed in F) is checked against the obstacles only.
 /// Poses of the base and the workpiece are fixed per instance. Not thread-safe: one per thread.
 class ArmCollisionWorld {
  public:
@@ -66,11 +67,12 @@ class ArmCollisionWorld {
   ArmCollisionWorld(const ArmCollisionWorld&) = delete;
   ArmCollisionWorld& operator=(const ArmCollisionWorld&) = delete;
 
-  /// Whether there is anything to check (link bodies, and obstacles or a workpiece mesh).
+  /// Whether there is anything to check (link bodies or a tool shape, and obstacles or a
+  /// workpiece mesh).
   bool empty() const;
 
-  /// The first body pair in contact (links in chain order, obstacles in scene order, then the
-  /// workpiece) with the arm at the frames ForwardKinematics left in `data` (X_BJ, X_BT).
+  /// The first body pair in contact (the tool, then links in chain order; obstacles in scene
+  /// order, then the workpiece) with the arm at the frames ForwardKinematics left in `data` (X_BJ, X_BT).
   ArmContact Query(const robot::RobotModel& model, const robot::KinematicsData& data) const;
 
  private:
