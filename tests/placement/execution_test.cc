@@ -223,6 +223,26 @@ TEST_F(ExecutionTest, ForearmThroughAWallIsNotExecutableAndNamesTheLinkAndTheWal
   EXPECT_NE(failure.message.find("link 3 hits wall"), std::string::npos) << failure.message;
 }
 
+TEST_F(ExecutionTest, ToolShapeThroughAnObstacleNamesTheTool) {
+  // A 150 mm torch (the tool's shape, posed in F) and a bar across its middle along the line.
+  scene_.tool.shape.kind = Shape::Kind::kCylinder;
+  scene_.tool.shape.radius = 0.01;
+  scene_.tool.shape.height = 0.15;
+  scene_.tool.X_FS.translation() = Eigen::Vector3d(0, 0, 0.075);
+  ExpectExecutes(Run().paths[0], scene_.path_process[0]);  // nothing to hit yet
+  Obstacle bar;
+  bar.name = "bar";
+  bar.shape.kind = Shape::Kind::kBox;
+  bar.shape.box_size = Eigen::Vector3d(0.03, 0.5, 0.03);
+  bar.X_WO.translation() = Eigen::Vector3d(0.9, 0.0, -0.2 + 0.075);
+  scene_.obstacles.push_back(bar);
+  const ExecutionFailure& failure = Run().paths[0].failure;
+  EXPECT_EQ(failure.reason, ExecutionFailureReason::kCollision) << failure.message;
+  EXPECT_EQ(failure.point, 0);
+  EXPECT_EQ(failure.body, "tool");
+  EXPECT_EQ(failure.other, "bar");
+}
+
 TEST_F(ExecutionTest, SameResultForAnyThreadCount) {
   Polyline second = scene_.paths[0];
   second.name = "second";
