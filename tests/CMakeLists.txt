@@ -16,7 +16,7 @@ endforeach()
 target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
-foreach(name IN ITEMS check collision optimizer polyline profile_set region scene tessellation)
+foreach(name IN ITEMS check collision execution optimizer polyline profile_set region scene tessellation)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
@@ -37,6 +37,8 @@ foreach(name IN ITEMS hpa_json json reports)
 endforeach()
 
 workcell_add_test(apps_workcell_test apps/workcell_test.cc LIBS workcell::io)
+# check.json of the execution check parsed back.
+target_link_libraries(apps_workcell_test PRIVATE nlohmann_json::nlohmann_json)
 # --version prints it.
 target_compile_definitions(apps_workcell_test PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
 # The progress bars of the command (apps/progress_bar.cc), from its internal library.
