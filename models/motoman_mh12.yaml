@@ -7,8 +7,9 @@
 # The flange F (ISO 9787: z out of the flange face) is the URDF's tool0: 100 mm beyond the wrist
 # centre. The last DH frame's z axis points back towards the elbow at q5 = 0, so F lies at
 # -100 mm along it, turned half a turn about its x axis. The paper's reference point is the
-# wrist centre, so the tool leads from F back to it (X_FT = X_NF^-1: its translation and the
-# flange's cancel exactly, and the paper's HPA is the same to the byte).
+# wrist centre, so the tool leads from F back to it, 100 mm behind the flange face, keeping F's
+# axes (the TCP's z points out of the flange, as a tool's does): its translation and the
+# flange's cancel exactly, and the paper's HPA is the same to the byte.
 name: Motoman MH12 (paper, Table 1)
 units: {length: mm, angle: deg}
 convention: modified_dh
@@ -20,4 +21,4 @@ joints:
   - {a: 0,   alpha: 90,  d: 0,    offset: 0, min: -135, max: 90}
   - {a: 0,   alpha: -90, d: 0,    offset: 0, min: -210, max: 210}
 flange: {xyz: [0, 0, -100], rpy: [180, 0, 0]}
-tool: {xyz: [0, 0, -100], rpy: [180, 0, 0]}
+tool: {xyz: [0, 0, -100], rpy: [0, 0, 0]}

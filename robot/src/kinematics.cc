@@ -12,8 +12,8 @@ void ForwardKinematics(const RobotModel& model, const JointVector& q, Kinematics
     data->X_BJ[i] = X_BP * joint.X_PJ * rotation;
     X_BP = data->X_BJ[i];
   }
-  // X_NF X_FT first: a tool that undoes the flange (the MH12's wrist centre) is then exactly
-  // the identity, and X_BT is X_BN bit for bit.
+  // X_NF X_FT first: a tool that leads back from the flange (the MH12's, to the wrist centre)
+  // then has exactly zero offset, and p_BT is p_BN bit for bit.
   data->X_BT = X_BP * (model.X_NF * model.X_FT);
 }
 

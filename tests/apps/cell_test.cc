@@ -110,7 +110,7 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
   // The same robot with a tool: the reference point differs.
   const fs::path tool_model = dir_ / "mh12_with_a_tool_model.yaml";
   std::string text = Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
-  const std::string wrist_centre = "tool: {xyz: [0, 0, -100], rpy: [180, 0, 0]}";
+  const std::string wrist_centre = "tool: {xyz: [0, 0, -100], rpy: [0, 0, 0]}";
   ASSERT_NE(text.find(wrist_centre), std::string::npos);
   text.replace(text.find(wrist_centre), wrist_centre.size(), "tool: {xyz: [0, 0, 200]}");
   std::ofstream(tool_model) << text;

@@ -145,7 +145,7 @@ TEST_F(SceneTest, RobotToolIsTheTcpInTheFlange) {
   const placement::Scene plain = LoadScene((dir_ / "plain.yaml").string());
   EXPECT_FALSE(plain.tool.given);
   EXPECT_NEAR(plain.tool.contact, 0.005, kTol);
-  EXPECT_TRUE((plain.robot.X_NF * plain.robot.X_FT).matrix() == Eigen::Matrix4d::Identity());
+  EXPECT_TRUE((plain.robot.X_NF * plain.robot.X_FT).translation() == Eigen::Vector3d::Zero());
 }
 
 TEST_F(SceneTest, BadToolsNameTheKey) {

@@ -843,11 +843,13 @@ TEST(UrdfLoaderTest, DhModelsFlangeIsTheUrdfsTool0) {
 }
 
 // The MH12 model keeps the paper's reference point: its tool leads from the flange back to the
-// wrist centre, exactly (the flange and the tool are quarter turns and whole millimetres).
+// wrist centre, exactly (the flange and the tool are quarter turns and whole millimetres), with
+// the flange's axes: the TCP's z points out of the flange face.
 TEST(UrdfLoaderTest, Mh12ModelsToolUndoesItsFlangeExactly) {
   const robot::RobotModel dh = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   EXPECT_NEAR(dh.X_NF.translation().norm(), 0.100, 1e-15);
-  EXPECT_TRUE((dh.X_NF * dh.X_FT).matrix() == Eigen::Matrix4d::Identity());
+  EXPECT_TRUE((dh.X_NF * dh.X_FT).translation() == Eigen::Vector3d::Zero());
+  EXPECT_TRUE(dh.X_FT.linear() == Eigen::Matrix3d::Identity());
   // F's z axis points away from the wrist centre, out of the flange face.
   EXPECT_GT(dh.X_NF.linear().col(2).dot(dh.X_NF.translation()), 0.0);
 }
