@@ -56,7 +56,7 @@ inline void SinCos(Vd x, Vd* s, Vd* c) {
   const Vd s0 = odd ? cos_r : sin_r;
   const Vd c0 = odd ? sin_r : cos_r;
   *s = quadrant >= 2 ? -s0 : s0;
-  *c = (quadrant == 1) | (quadrant == 2) ? -c0 : c0;
+  *c = ((quadrant == 1) | (quadrant == 2)) ? -c0 : c0;
 }
 
 // Philox4x32-10 (philox.h) on kWidth counters at once; 32-bit words held in 64-bit lanes.
