@@ -118,7 +118,8 @@ int RunHpa(const HpaArgs& a) {
   }
   if (outputs) {
     const std::string out = outputs->dir().string();
-    std::fprintf(text, "wrote %s/hpa.json, %s/hpa_map.bin, %s/hpa.svg and %zu boundary CSV file(s)\n",
+    std::fprintf(text,
+                 "wrote %s/hpa.json, %s/hpa_map.bin, %s/hpa.svg and %zu boundary CSV file(s)\n",
                  out.c_str(), out.c_str(), out.c_str(), result.profiles.size());
   }
   return 0;
