@@ -605,10 +605,18 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       failure.message = where + ": joint " + std::to_string(failure.joint) + " beyond its limit (" +
                         Deg(failure.value) + ", limit " + Deg(failure.limit) + ")";
       break;
-    case ExecutionFailureReason::kIndexBelowMin:
-      failure.message = where + ": index " + FormatFixed(failure.value, 3) + " below min_index " +
-                        FormatFixed(failure.limit, 3);
+    case ExecutionFailureReason::kIndexBelowMin: {
+      // Both to enough decimals that the index reads as below min_index (0.2996 below 0.3000,
+      // not 0.300 below 0.300).
+      int digits = 3;
+      while (digits < 12 &&
+             FormatFixed(failure.value, digits) == FormatFixed(failure.limit, digits)) {
+        ++digits;
+      }
+      failure.message = where + ": index " + FormatFixed(failure.value, digits) +
+                        " below min_index " + FormatFixed(failure.limit, digits);
       break;
+    }
     case ExecutionFailureReason::kJointJump:
       failure.message = "joint jump needed between points " + std::to_string(i) + " and " +
                         std::to_string(i + 1) + " (" + where + "): joint " +

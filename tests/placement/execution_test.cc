@@ -149,6 +149,24 @@ TEST_F(ExecutionTest, MinIndexReachableOnlyWithTheConeFailsWithoutIt) {
   EXPECT_NE(failure.message.find("point " + std::to_string(failure.point)), std::string::npos);
 }
 
+// A min_index a hair above the best smallest index: the message prints both to enough decimals
+// that the index reads as below it (not "index 0.3 below min_index 0.3").
+TEST_F(ExecutionTest, IndexBelowMinReadsAsBelow) {
+  const double fixed = Run().paths[0].worst_index;
+  scene_.path_process[0].min_index = fixed + 1e-7;
+  const ExecutionResult result = Run();
+  ASSERT_FALSE(result.executable);
+  const ExecutionFailure& failure = result.paths[0].failure;
+  ASSERT_EQ(failure.reason, ExecutionFailureReason::kIndexBelowMin) << failure.message;
+  const std::string& m = failure.message;
+  const std::size_t at = m.find(": index "), below = m.find(" below min_index ");
+  ASSERT_NE(at, std::string::npos) << m;
+  ASSERT_NE(below, std::string::npos) << m;
+  const double index = std::stod(m.substr(at + 8, below - at - 8));
+  const double min_index = std::stod(m.substr(below + 17));
+  EXPECT_LT(index, min_index) << m;
+}
+
 TEST_F(ExecutionTest, PointBeyondReachHasNoInverseKinematics) {
   scene_.paths[0].points_P[1] = Eigen::Vector3d(3.0, 0.0, -0.2);
   const ExecutionResult result = Run();
