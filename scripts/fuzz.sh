@@ -52,6 +52,10 @@ step() {
 }
 
 step install-deps scripts/install-deps.sh --fuzz
+# Sanitizer reports with file:line stacks: llvm-14's symbolizer (just installed).
+if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+fi
 step configure env CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DWORKCELL_FUZZ=ON
 targets=()

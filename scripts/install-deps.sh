@@ -32,7 +32,8 @@ fi
 # The fuzzers: clang 14 and libclang-rt-14-dev, which holds libFuzzer and clang's ASan and UBSan
 # runtimes (GCC's sanitizers, scripts/sanitize.sh, come with build-essential).
 if [ "$fuzz" -eq 1 ]; then
-  packages+=(clang libclang-rt-14-dev)
+  # llvm-14: llvm-symbolizer, which turns sanitizer reports into file:line stacks.
+  packages+=(clang libclang-rt-14-dev llvm-14)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -59,6 +59,10 @@ if command -v ccache > /dev/null; then
 fi
 
 step install-deps scripts/install-deps.sh --tests --fuzz
+# Sanitizer reports with file:line stacks: llvm-14's symbolizer (just installed).
+if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+fi
 step configure env CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DWORKCELL_FUZZ=ON -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 step build cmake --build "$build" -j"$(nproc)"

@@ -254,7 +254,8 @@ TEST_F(ExecutionTest, ToolShapeThroughAnObstacleNamesTheTool) {
   bar.shape.box_size = Eigen::Vector3d(0.03, 0.5, 0.03);
   bar.X_WO.translation() = Eigen::Vector3d(0.9, 0.0, -0.2 + 0.075);
   scene_.obstacles.push_back(bar);
-  const ExecutionFailure& failure = Run().paths[0].failure;
+  const ExecutionResult result = Run();  // kept: the failure below refers into it
+  const ExecutionFailure& failure = result.paths[0].failure;
   EXPECT_EQ(failure.reason, ExecutionFailureReason::kCollision) << failure.message;
   EXPECT_EQ(failure.point, 0);
   EXPECT_EQ(failure.body, "tool");
