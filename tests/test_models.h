@@ -1,10 +1,14 @@
 #pragma once
 
-// Shared by tests: paths of the shipped model files.
+// Shared by tests: paths of the shipped model files, random joint values within a model's limits.
 #include <algorithm>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
+
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::test {
 
@@ -20,6 +24,16 @@ inline std::vector<std::string> ShippedModels() {
   }
   std::sort(paths.begin(), paths.end());
   return paths;
+}
+
+/// Joint values drawn uniformly within each joint's limits.
+inline robot::JointVector RandomJoints(const robot::RobotModel& model, std::mt19937_64* rng) {
+  robot::JointVector q(model.num_joints());
+  for (int i = 0; i < model.num_joints(); ++i) {
+    std::uniform_real_distribution<double> u(model.joints[i].q_min, model.joints[i].q_max);
+    q[i] = u(*rng);
+  }
+  return q;
 }
 
 }  // namespace workcell::test

@@ -48,14 +48,7 @@ RobotModel Load(const std::string& file) {
   return io::LoadRobotModel(test::SourcePath("models/" + file));
 }
 
-JointVector RandomJoints(const RobotModel& model, std::mt19937_64* rng) {
-  JointVector q(model.num_joints());
-  for (int i = 0; i < model.num_joints(); ++i) {
-    std::uniform_real_distribution<double> u(model.joints[i].q_min, model.joints[i].q_max);
-    q[i] = u(*rng);
-  }
-  return q;
-}
+using test::RandomJoints;
 
 Eigen::Isometry3d PoseAt(const RobotModel& model, const JointVector& q) {
   KinematicsData data;

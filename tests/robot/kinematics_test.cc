@@ -17,14 +17,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-JointVector RandomJoints(const RobotModel& model, std::mt19937_64* rng) {
-  JointVector q(model.num_joints());
-  for (int i = 0; i < model.num_joints(); ++i) {
-    std::uniform_real_distribution<double> u(model.joints[i].q_min, model.joints[i].q_max);
-    q[i] = u(*rng);
-  }
-  return q;
-}
+using test::RandomJoints;
 
 Jacobian JacobianAt(const RobotModel& model, const JointVector& q) {
   KinematicsData data;
