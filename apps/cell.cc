@@ -173,4 +173,13 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
               std::move(coverage_warning)};
 }
 
+placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell) {
+  placement::ExecutionOptions options;
+  options.index = cell.scene.hpa.options.index;
+  options.index_max = cell.profiles.index_max;
+  options.default_min_index = cell.profiles.h / cell.profiles.index_max;
+  options.contact = cell.scene.tool.contact;
+  return options;
+}
+
 }  // namespace workcell::cli

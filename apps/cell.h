@@ -7,6 +7,7 @@
 #include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
+#include "workcell/placement/execution.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
@@ -44,6 +45,10 @@ struct Cell {
   /// cell size), or empty; the commands print it as `workcell hpa` does.
   std::string coverage_warning;
 };
+
+/// The execution settings of the cell's paths: the HPA's index and index_max, its threshold as
+/// the default min_index, the tool's contact length.
+placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell);
 
 /// For -v: "hpa.samples 300000 (--samples), hpa.cell 0.01 m, ...": each setting, lengths in m,
 /// with the flag that gave it.

@@ -28,18 +28,6 @@ struct CheckArgs {
   bool no_execution = false;
 };
 
-// Whether any path has a tool orientation (process tool_axis or per-point axes).
-bool HasOrientation(const placement::Scene& scene) {
-  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
-    if (!scene.paths[k].axes_P.empty()) return true;
-    if (k < scene.path_process.size() &&
-        scene.path_process[k].tool_axis.kind != placement::ToolAxis::Kind::kNone) {
-      return true;
-    }
-  }
-  return false;
-}
-
 // Execution of the scene's paths at the check's spacing, rated against the HPA's index_max.
 void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) {
   const placement::Scene& scene = cell.scene;
@@ -47,17 +35,13 @@ void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) 
     result->execution_skipped = "--no-execution";
     return;
   }
-  if (!HasOrientation(scene)) {
+  if (!placement::HasOrientation(scene)) {
     result->execution_skipped = "no orientation given (no process.tool_axis, per-path tool_axis "
                                 "or per-point axis)";
     return;
   }
-  placement::ExecutionOptions options;
-  options.index = scene.hpa.options.index;
-  options.index_max = cell.profiles.index_max;
-  options.default_min_index = cell.profiles.h / cell.profiles.index_max;
-  options.contact = scene.tool.contact;
-  result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing, options);
+  result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing,
+                                            ExecutionOptionsFor(cell));
 }
 
 int RunCheck(const CheckArgs& a) {
@@ -98,8 +82,8 @@ int RunCheck(const CheckArgs& a) {
   text << io::CheckSummary(result);
   if (outputs) {
     const std::filesystem::path out = outputs->dir();
-    text << "wrote " << (out / "check.json").string() << " and " << (out / "check.svg").string()
-         << (executed ? " and trajectory.csv" : "") << "\n";
+    text << "wrote " << (out / "check.json").string()
+         << (executed ? ", check.svg and trajectory.csv\n" : " and check.svg\n");
   }
   return result.inside && (!executed || result.execution->executable) ? 0 : 1;
 }

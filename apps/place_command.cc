@@ -28,6 +28,8 @@ struct PlaceArgs {
   bool json = false;
   bool quiet = false;
   bool verbose = false;
+  bool no_execution = false;
+  int candidates = placement::PlacementOptions{}.alternatives;
 };
 
 int RunPlace(const PlaceArgs& a) {
@@ -45,6 +47,7 @@ int RunPlace(const PlaceArgs& a) {
   const placement::HpaRegion& region = cell.region;
   placement::PlacementOptions options;
   options.seed = scene.placement.seed;
+  options.alternatives = a.candidates;
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
                std::to_string(options.seed) + (a.overrides.place_seed ? "" : " (the scene's)") +
@@ -53,7 +56,7 @@ int RunPlace(const PlaceArgs& a) {
   log.Step("load scene and HPA");
   ProgressBar searching("placement search", "evaluations", !a.quiet);
   int budget = 0;
-  const placement::PlacementResult result = placement::OptimizePlacement(
+  placement::PlacementResult result = placement::OptimizePlacement(
       scene, region, cell.profiles, options, [&](int done, int total) {
         budget = total;
         // The search's last report is its budget, whatever it used: Finish shows the count.
@@ -61,6 +64,19 @@ int RunPlace(const PlaceArgs& a) {
       });
   searching.Finish(result.evaluations, budget);
   log.Step("placement search");
+  if (a.no_execution) {
+    result.execution_skipped = "--no-execution";
+  } else {
+    ProgressBar executing("execution check", "candidates", !a.quiet);
+    placement::VerifyPlacementByExecution(
+        scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell,
+        ExecutionOptionsFor(cell), &result,
+        [&](int done, int total) { executing(done, total); });
+    if (result.candidates_verified > 0) {
+      executing.Finish(result.candidates_verified, static_cast<int>(result.alternatives.size()));
+    }
+    log.Step("execution check");
+  }
 
   const std::string json = io::PlacementJson(result, a.scene, cell.settings);
   if (outputs) {
@@ -70,6 +86,9 @@ int RunPlace(const PlaceArgs& a) {
                    io::PlacedSceneYaml(scene, result, out.string(), cell.settings));
     outputs->Write("place.svg", io::PlaceSvg(scene, result, region));
     io::ExportPlacedCell(scene, result, region, outputs->Path("cell.glb").string());
+    if (result.execution && result.execution->checked) {
+      outputs->Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
+    }
     outputs->Commit();
     log.Step("write outputs");
   }
@@ -79,7 +98,8 @@ int RunPlace(const PlaceArgs& a) {
   text << io::PlacementSummary(result) << "\n";
   if (outputs) {
     text << "wrote " << (outputs->dir() / "placement.json").string()
-         << ", scene.placed.yaml, place.svg and cell.glb\n";
+         << ", scene.placed.yaml, place.svg, cell.glb"
+         << (result.execution && result.execution->checked ? " and trajectory.csv\n" : "\n");
   }
   return result.feasible() ? 0 : 1;
 }
@@ -103,8 +123,14 @@ Command AddPlaceCommand(CLI::App* workcell) {
       "they came from, and scene.placed.yaml holds them. --out - writes placement.json to\n"
       "stdout and no folder; --json writes it to stdout as well as the folder; the summary\n"
       "then goes to stderr.\n"
-      "Exit 0: a feasible placement was found; 1: none (placement.json says which constraint\n"
-      "fails by how much at the best point); 2: bad input.");
+      "When the paths give the tool an orientation (process.tool_axis, a per-path tool_axis or\n"
+      "per-point axes), the distinct candidates that meet region and clearance are then\n"
+      "executed as `workcell check` does (inverse kinematics, joint steps, index, the arm's\n"
+      "collisions), best first, and the first that executes is the result; trajectory.csv\n"
+      "holds its joints. --no-execution skips that.\n"
+      "Exit 0: a feasible placement was found (and it executes); 1: none (placement.json says\n"
+      "which constraint fails by how much at the best point, or which path does not execute,\n"
+      "where and why); 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddCellOptions(app, &a->overrides, /*placement=*/true);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
@@ -117,6 +143,11 @@ Command AddPlaceCommand(CLI::App* workcell) {
   AddWholeNumber(app, "--seed", &a->overrides.place_seed, 0,
                  std::numeric_limits<std::int64_t>::max(), "S",
                  "seed of the search (default: the scene's placement.seed, else 1)");
+  AddWholeNumber(app, "--candidates", &a->candidates, 1, 1000, "N",
+                 "distinct candidates meeting region and clearance to execute, best first "
+                 "(default 32)");
+  AddFlag(app, "--no-execution", &a->no_execution,
+          "do not execute the candidates: region and clearance only");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bars");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   return {app, [a] { return RunPlace(*a); }};

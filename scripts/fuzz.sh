@@ -6,6 +6,9 @@
 # SECONDS_PER_READER (default 60) bounds each harness's time (-max_total_time; 0: no bound),
 # RUNS (default: none) its number of inputs (-runs); given both, whichever comes first ends it.
 # FUZZ_READERS="csv model_yaml ..." picks some of the readers (default: all seven).
+# FUZZ_TIMEOUT (default 10) is libFuzzer's -timeout: the wall-clock seconds one input may take
+# before it counts as a hang. Raise it for a long campaign on a machine busy with other work,
+# where a starved process can stall that long between two inputs.
 #
 # Installs clang and its libFuzzer runtime when missing (scripts/install-deps.sh --fuzz),
 # configures and builds build-fuzz/ (CC=clang CXX=clang++, -DWORKCELL_FUZZ=ON: every library
@@ -14,7 +17,7 @@
 # from the repository's sample files (models, scenes, their DXF, CSV and OBJ paths, the URDFs in
 # ../shared/data/robots when present, an hpa.json computed by this build's workcell), reads the
 # small committed seeds of fuzz/corpus/NAME/ beside it and the dictionary fuzz/dict/*.dict, and
-# runs each harness with -timeout=10 -rss_limit_mb=2048. The corpus folders keep what libFuzzer
+# runs each harness with -timeout=10 (FUZZ_TIMEOUT) -rss_limit_mb=2048. The corpus folders keep what libFuzzer
 # adds, for the next run. Prints per reader the inputs run, the seconds, inputs per second and
 # the crashes, leaks, timeouts and out-of-memory inputs found; each finding's input is kept in
 # build-fuzz/findings/NAME/ and its path printed, the harness's whole output in
@@ -32,6 +35,9 @@ done
 if [ "$seconds" -eq 0 ] && [ -z "$runs" ]; then
   echo "fuzz.sh: neither a time nor a number of runs bounds the fuzzing" >&2; usage; exit 2
 fi
+timeout=${FUZZ_TIMEOUT:-10}
+[[ $timeout =~ ^[1-9][0-9]*$ ]] || {
+  echo "fuzz.sh: FUZZ_TIMEOUT: expected a whole number of seconds >= 1, found '$timeout'" >&2; exit 2; }
 all_readers=(model_yaml urdf scene dxf csv obj hpa_json)
 read -r -a readers <<< "${FUZZ_READERS:-${all_readers[*]}}"
 for r in "${readers[@]}"; do
@@ -100,7 +106,7 @@ for r in "${readers[@]}"; do
   log=$build/logs/$r.log
   findings=$build/findings/$r
   mkdir -p "$build/logs" "$findings"
-  args=(-timeout=10 -rss_limit_mb=2048 -max_total_time="$seconds" -print_final_stats=1
+  args=(-timeout="$timeout" -rss_limit_mb=2048 -max_total_time="$seconds" -print_final_stats=1
         -dict="fuzz/dict/$(dict_of "$r").dict" -artifact_prefix="$findings/")
   [ -n "$runs" ] && args+=(-runs="$runs")
   touch "$findings/.start"  # what libFuzzer writes after this is this run's

@@ -49,6 +49,9 @@ workcell_add_test(apps_cell_test apps/cell_test.cc)
 workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc)
 # kill -9 of `workcell hpa` and `workcell place` mid-run: the old set or the new one, never a mix.
 workcell_add_test(apps_kill_test apps/kill_test.cc)
+# The sample cells of scenes/: place, execute, check the placed scene.
+workcell_add_test(apps_sample_cells_test apps/sample_cells_test.cc LIBS workcell::io)
+target_link_libraries(apps_sample_cells_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The libraries' #include lines against their allowed dependencies (no PRIVATE dependency in a
 # public header, no library above its layer): a plain check over the source tree.

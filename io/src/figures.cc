@@ -375,7 +375,11 @@ std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementRe
     outlines.push_back({body.name, placement::ConvexHull(xy), body.colour});
   }
   return CheckSvg(check, region, outlines,
-                  std::string(result.feasible() ? "Placed" : "Best infeasible placement") + ": " +
+                  std::string(result.feasible() ? "Placed"
+                              : result.status == placement::PlacementStatus::kNotExecutable
+                                  ? "Best placement, not executable"
+                                  : "Best infeasible placement") +
+                      ": " +
                       scene.path);
 }
 

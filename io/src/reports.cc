@@ -219,6 +219,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   json["scene"] = scene_name;
   if (!settings.empty()) json["settings"] = SettingsJson(settings);
   json["feasible"] = result.feasible();
+  json["status"] = std::string(placement::ToString(result.status));
   json["objective"] = placement::ToString(result.objective);
   json["value"] = result.value;
   json["X_WP"] = Pose(result.X_WP);
@@ -228,16 +229,41 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   json["clearance_pair"] = result.clearance_pair;
   json["min_index"] = result.min_index;
   json["varied"] = result.varied;
-  if (!result.feasible()) {
+  if (result.status == placement::PlacementStatus::kInfeasible) {
     json["violated"] = result.violated;
     json["violation"] = result.violation;
+  }
+  if (result.execution && result.execution->checked) {
+    // Execution at the returned placement: the first alternative that executes, else the best
+    // one, whose failing paths say where and why.
+    OrderedJson execution;
+    execution["executable"] = result.execution->executable;
+    execution["candidates_verified"] = result.candidates_verified;
+    execution["alternatives"] = static_cast<int>(result.alternatives.size());
+    OrderedJson paths = OrderedJson::array();
+    for (const placement::PathExecution& path : result.execution->paths) {
+      OrderedJson p;
+      p["name"] = path.name;
+      if (path.checked) {
+        AddExecution(path, &p);
+      } else {
+        p["execution"] = "not checked: no orientation given";
+      }
+      paths.push_back(std::move(p));
+    }
+    execution["paths"] = std::move(paths);
+    json["execution"] = std::move(execution);
+  } else if (!result.execution_skipped.empty()) {
+    json["execution"] = "not checked: " + result.execution_skipped;
   }
   json["evaluations"] = result.evaluations;
   json["seconds"] = result.seconds;
   // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
   static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
                                    {"min_margin", 6},    {"min_clearance", 6},
-                                   {"min_index", 6},     {"violation", 6}, {"seconds", 3}};
+                                   {"min_index", 6},     {"violation", 6}, {"seconds", 3},
+                                   {"worst_index", kIndexDecimals},   {"p_W", kLengthDecimals},
+                                   {"max_joint_step", kJointDecimals}, {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
 }
 
@@ -267,11 +293,36 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
                                    : std::string("none"));
   const std::string tail = std::to_string(result.evaluations) + " evaluations, " +
                            fixed(result.seconds, 2, "s");
+  const std::string placed = std::string(placement::ToString(result.objective)) + " " + value +
+                             ", " + margins + " (" +
+                             (result.clearance_pair.empty() ? std::string("no bodies")
+                                                            : result.clearance_pair) +
+                             "), " + tail;
+  const std::string verified = std::to_string(result.candidates_verified) + " of " +
+                               std::to_string(result.alternatives.size()) +
+                               (result.alternatives.size() == 1 ? " candidate" : " candidates");
   if (result.feasible()) {
-    return "feasible: " + std::string(placement::ToString(result.objective)) + " " + value +
-           ", " + margins + " (" +
-           (result.clearance_pair.empty() ? std::string("no bodies") : result.clearance_pair) +
-           "), " + tail;
+    std::string out = "feasible: " + placed;
+    if (result.execution && result.execution->checked) {
+      out += "\nexecutes every path (" + verified + " executed to find it)";
+    } else if (!result.execution_skipped.empty()) {
+      out += "\nexecution not checked: " + result.execution_skipped;
+    }
+    return out;
+  }
+  if (result.status == placement::PlacementStatus::kNotExecutable) {
+    std::string out = "not executable: region and clearance hold at " +
+                      std::to_string(result.candidates_verified) +
+                      (result.candidates_verified == 1 ? " candidate" : " candidates") +
+                      ", none of which executes its paths; the best: " + placed;
+    if (result.execution) {
+      for (const placement::PathExecution& path : result.execution->paths) {
+        if (path.checked && !path.executable) {
+          out += "\n" + path.name + ": not executable: " + path.failure.message;
+        }
+      }
+    }
+    return out;
   }
   return "infeasible: no placement found; at the best point " + result.violated +
          " is violated by " + fixed(1000.0 * result.violation, 1, "mm") + " (" + margins +

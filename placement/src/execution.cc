@@ -1,6 +1,7 @@
 #include "workcell/placement/execution.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -641,6 +642,17 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
 
 }  // namespace
 
+bool HasOrientation(const Scene& scene) {
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    if (!scene.paths[k].axes_P.empty()) return true;
+    if (k < scene.path_process.size() &&
+        scene.path_process[k].tool_axis.kind != ToolAxis::Kind::kNone) {
+      return true;
+    }
+  }
+  return false;
+}
+
 ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
                              const Eigen::Isometry3d& X_WP, double spacing,
                              const ExecutionOptions& options) {
@@ -656,13 +668,16 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
   std::vector<std::exception_ptr> errors(threads);
+  std::atomic<bool> one_failed{false};
   auto work = [&](int t) {
     try {
       robot::IkData ik(scene.robot);
       const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
       for (int k = t; k < paths; k += threads) {
+        if (options.stop_when_one_fails && one_failed.load()) break;
         result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
                                      spacing, options, &ik, &arm);
+        if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
       }
     } catch (...) {
       errors[t] = std::current_exception();
@@ -676,10 +691,12 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   for (const std::exception_ptr& error : errors) {
     if (error) std::rethrow_exception(error);
   }
-  for (const PathExecution& path : result.paths) {
+  for (std::size_t k = 0; k < result.paths.size(); ++k) {
+    const PathExecution& path = result.paths[k];
     result.checked = result.checked || path.checked;
     if (path.checked && !path.executable) result.executable = false;
   }
+  if (one_failed.load()) result.executable = false;
   return result;
 }
 

@@ -14,6 +14,7 @@
 
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/pose.h"
+#include "workcell/common/check.h"
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
@@ -305,7 +306,20 @@ bool PlacementOptions::IsValid(std::string* error) const {
   if (!(spacing >= 0.0) || !std::isfinite(spacing)) return fail("spacing: expected >= 0 m");
   if (!(table_step >= 0.0) || !std::isfinite(table_step)) return fail("table_step: expected >= 0 m");
   if (!std::isfinite(boundary_allowance)) return fail("boundary_allowance: expected a finite length");
+  if (alternatives < 1) return fail("alternatives: expected >= 1");
+  if (!(alternative_separation >= 0.0 && alternative_separation <= 1.0)) {
+    return fail("alternative_separation: expected a fraction in [0, 1]");
+  }
   return true;
+}
+
+std::string_view ToString(PlacementStatus status) {
+  switch (status) {
+    case PlacementStatus::kFeasible: return "feasible";
+    case PlacementStatus::kInfeasible: return "infeasible";
+    case PlacementStatus::kNotExecutable: return "not_executable";
+  }
+  return "?";
 }
 
 std::string PlacementResult::BriefReport() const {
@@ -392,25 +406,57 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
                    [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
 
   // The answer is checked with the exact region distance; the tables only guided the search.
+  // Feasible candidates are exact-checked best first, and the distinct ones that pass are kept
+  // as alternatives (a later check, such as execution, may reject the best).
   PlacementResult result;
   result.objective = scene.placement.objective;
   for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
   std::optional<Candidate> chosen;
+  std::vector<Candidate> kept;
+  auto distinct = [&](const std::vector<double>& u) {
+    for (const Candidate& k : kept) {
+      double d = 0.0;
+      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(u[i] - k.u[i]));
+      if (d <= options.alternative_separation) return false;
+    }
+    return true;
+  };
   for (const Candidate& c : refined) {
+    if (static_cast<int>(kept.size()) >= options.alternatives) break;
+    if (!kept.empty() && !c.e.feasible()) break;  // the rest are no better
+    if (!kept.empty() && !distinct(c.u)) continue;
     Candidate exact{c.u, problem.Evaluate(c.u, /*exact=*/true)};
     if (exact.e.feasible()) {
-      chosen = exact;
-      break;
+      if (kept.empty()) chosen = exact;
+      kept.push_back(exact);
+      continue;
     }
-    if (!chosen || exact.e.violation() < chosen->e.violation()) chosen = exact;
-    if (!c.e.feasible()) break;  // the rest are no better
+    if (kept.empty() && (!chosen || exact.e.violation() < chosen->e.violation())) chosen = exact;
+    if (!c.e.feasible()) break;
+  }
+  auto value_of = [&](const Evaluation& e) {
+    return result.objective == Objective::kMaxMargin  ? e.min_margin
+           : result.objective == Objective::kMaxIndex ? e.min_index
+                                                      : e.objective;
+  };
+  for (const Candidate& k : kept) {
+    PlacementCandidate a;
+    problem.Poses(k.u, &a.X_WP, &a.X_WB);
+    a.value = value_of(k.e);
+    a.min_margin = k.e.min_margin;
+    a.min_clearance = problem.has_collision() ? k.e.clearance : kInf;
+    a.clearance_pair = k.e.pair;
+    a.min_index = k.e.min_index;
+    for (int i = 0; i < n; ++i) {
+      const Variable& v = problem.variables()[i];
+      a.values.push_back(v.lo + std::clamp(k.u[i], 0.0, 1.0) * (v.hi - v.lo));
+    }
+    result.alternatives.push_back(std::move(a));
   }
   const Evaluation& e = chosen->e;
   problem.Poses(chosen->u, &result.X_WP, &result.X_WB);
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
-  result.value = result.objective == Objective::kMaxMargin  ? e.min_margin
-                 : result.objective == Objective::kMaxIndex ? e.min_index
-                                                            : e.objective;
+  result.value = value_of(e);
   result.min_margin = e.min_margin;
   result.min_clearance = problem.has_collision() ? e.clearance : kInf;
   result.clearance_pair = e.pair;
@@ -426,6 +472,53 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress(budget, budget);
   return result;
+}
+
+void VerifyPlacementByExecution(const Scene& scene, double spacing,
+                                const ExecutionOptions& execution, PlacementResult* result,
+                                const PlacementProgress& progress) {
+  WORKCELL_CHECK(result != nullptr);
+  std::string error;
+  WORKCELL_CHECK(execution.IsValid(&error));
+  if (!HasOrientation(scene)) {
+    result->execution_skipped = "no orientation given (no process.tool_axis, per-path tool_axis "
+                                "or per-point axis)";
+    return;
+  }
+  if (result->status == PlacementStatus::kInfeasible || result->alternatives.empty()) {
+    result->execution_skipped = "no placement meets the region and clearance";
+    return;
+  }
+  const int total = static_cast<int>(result->alternatives.size());
+  std::optional<ExecutionResult> best;  // the best alternative's, reported when none executes
+  int chosen = -1;
+  result->candidates_verified = 0;
+  for (int k = 0; k < total; ++k) {
+    const PlacementCandidate& a = result->alternatives[k];
+    // The best candidate is executed in full (its failures are the report when none
+    // executes); the others only need a yes or no.
+    ExecutionOptions options = execution;
+    options.stop_when_one_fails = k > 0;
+    ExecutionResult executed = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    ++result->candidates_verified;
+    if (progress) progress(k + 1, total);
+    if (k == 0) best = executed;
+    if (executed.executable) {
+      chosen = k;
+      best = std::move(executed);
+      break;
+    }
+  }
+  const PlacementCandidate& a = result->alternatives[chosen >= 0 ? chosen : 0];
+  result->X_WP = a.X_WP;
+  result->X_WB = a.X_WB;
+  result->value = a.value;
+  result->min_margin = a.min_margin;
+  result->min_clearance = a.min_clearance;
+  result->clearance_pair = a.clearance_pair;
+  result->min_index = a.min_index;
+  result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
+  result->execution = std::move(best);
 }
 
 }  // namespace workcell::placement

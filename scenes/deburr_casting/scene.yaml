@@ -5,9 +5,15 @@ units: {length: m, angle: deg}
 robot:
   model: ../../models/motoman_mh12.yaml
   base: {xyz: [0.3, 0.35, 0.45], rpy: [0, 0, 0]}
+  # A deburring spindle: the TCP at the burr, 250 mm out of the flange; the motor an 80 mm
+  # cylinder to 30 mm short of it, whose last 10 mm (the burr) may touch the casting.
+  tool:
+    xyz: [0, 0, 0.25]
+    contact: 10
+    shape: {cylinder: {radius: 0.04, height: 0.22}, xyz: [0, 0, 0.11]}
   footprint: {cylinder: {radius: 0.3, height: 0.45}, xyz: [0, 0, -0.225]}
   bounds: {x: [-0.6, 0.6], y: [-0.9, 0.9], yaw: [-180, 180]}
-hpa: {threshold: 0.5, samples: 2000000, cell: 0.01, lists: 100, seed: 1}
+hpa: {threshold: 0.5, samples: 8000000, cell: 0.02, lists: 100, seed: 1}
 workpiece:
   mesh: casting.obj
   paths:
@@ -17,6 +23,9 @@ workpiece:
 obstacles:
   - {name: fixture_stand, box: [0.5, 0.4, 0.78], pose: {xyz: [1.1, 0, 0.39]}}
   - {name: column, cylinder: {radius: 0.15, height: 2.5}, pose: {xyz: [0.3, 0.35, 1.25]}}
+# The spindle upright over the edges (a side-cutting burr), leaning up to 20 deg; deburring asks
+# less of the arm's dexterity than welding: 0.3 of index_max.
+process: {tool_axis: [0, 0, -1], tilt: 20, min_index: 0.3}
 placement:
   vary: base
   margin: 0.03

@@ -5,8 +5,14 @@ units: {length: m, angle: deg}
 robot:
   model: ../../models/abb_irb2400.yaml
   base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  # A dispensing nozzle: the TCP at its tip, 250 mm out of the flange; the nozzle body a 40 mm
+  # cylinder to 20 mm short of the tip, whose last 5 mm may touch the panel.
+  tool:
+    xyz: [0, 0, 0.25]
+    contact: 5
+    shape: {cylinder: {radius: 0.02, height: 0.23}, xyz: [0, 0, 0.115]}
   footprint: {cylinder: {radius: 0.35, height: 0.6}, xyz: [0, 0, 0.3]}
-hpa: {threshold: 0.5, samples: 2000000, cell: 0.01, lists: 100, seed: 1}
+hpa: {threshold: 0.5, samples: 8000000, cell: 0.02, lists: 100, seed: 1}
 workpiece:
   mesh: panel.stl
   paths:
@@ -16,6 +22,8 @@ workpiece:
 obstacles:
   - {name: table, box: [1.2, 1.4, 0.05], pose: {xyz: [1.05, 0, 0.72]}}
   - {name: conveyor, box: [0.6, 3.0, 0.85], pose: {xyz: [1.95, 0, 0.425]}}
+# The nozzle normal to the panel (into its top face), within 5 deg.
+process: {tool_axis: normal, tilt: 5}
 placement:
   vary: workpiece
   margin: 0.02

@@ -4,8 +4,18 @@ units: {length: m, angle: deg}
 robot:
   model: ../../models/motoman_mh12.yaml
   base: {xyz: [0, 0, 0.45], rpy: [0, 0, 0]}
+  # A straight MIG torch: the TCP (the wire's stick-out point) 350 mm out of the flange along
+  # its z axis; the torch body a 50 mm cylinder to 20 mm short of the TCP. The last 5 mm of the
+  # tool may touch the part.
+  tool:
+    xyz: [0, 0, 0.35]
+    rpy: [0, 0, 0]
+    contact: 5
+    shape: {cylinder: {radius: 0.025, height: 0.33}, xyz: [0, 0, 0.165]}
   footprint: {cylinder: {radius: 0.3, height: 0.45}, xyz: [0, 0, -0.225]}
-hpa: {threshold: 0.5, samples: 2000000, cell: 0.01, lists: 100, seed: 1}
+# The torch's TCP sweeps a larger region than the wrist centre: 8,000,000 samples fill its
+# 20 mm cells (hpa's coverage check).
+hpa: {threshold: 0.5, samples: 8000000, cell: 0.02, lists: 100, seed: 1}
 workpiece:
   mesh: part.obj
   paths:
@@ -17,6 +27,9 @@ workpiece:
 obstacles:
   - {name: table, box: [1.2, 0.8, 0.05], pose: {xyz: [1.0, 0, 0.3]}}
   - {name: fence, box: [0.05, 2.0, 1.8], pose: {xyz: [1.9, 0, 0.9]}}
+# The torch at the fillets: along the mean of the two faces' normals at each seam (`normal`),
+# pushed 10 deg towards the travel direction, and free to lean 15 deg from that.
+process: {tool_axis: normal, travel_angle: 10, tilt: 15}
 placement:
   vary: workpiece
   margin: 0.02

@@ -1,7 +1,5 @@
 // End-to-end tests of LoadCell's saved HPA (apps/cell.cc): a `hpa: {file: ...}` is matched to
 // the scene's robot by its chain and tool, and keeps the performance map `max_index` needs.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,27 +9,16 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/run_workcell.h"
+
 namespace workcell {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool Has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::Has;
+using test::RunResult;
+using test::Slurp;
 
 class CellTest : public ::testing::Test {
  protected:
@@ -42,17 +29,7 @@ class CellTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
-  static RunResult Run(const std::string& args) {
-    const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && '" +
-                                WORKCELL_BINARY + "' " + args + " >'" + (dir_ / "out").string() +
-                                "' 2>'" + (dir_ / "err").string() + "' </dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = Slurp(dir_ / "out");
-    result.err = Slurp(dir_ / "err");
-    return result;
-  }
+  static RunResult Run(const std::string& args) { return test::RunWorkcell(args); }
   // hpa.json (and its map) of `model` in dir_/name.
   static fs::path Hpa(const std::string& model, const std::string& name) {
     const fs::path out = dir_ / name;

@@ -22,6 +22,8 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/run_workcell.h"
+
 namespace workcell {
 namespace {
 
@@ -29,12 +31,7 @@ namespace fs = std::filesystem;
 using Set = std::map<std::string, std::string>;  // file name -> bytes
 using Env = std::vector<std::pair<std::string, std::string>>;
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::Slurp;
 
 // Every file of `dir` with its bytes. placement.json's "seconds" (the optimizer's wall time) is
 // the one value two runs of the same input may differ in: it is blanked.
@@ -184,7 +181,7 @@ TEST(KillTest, HpaKilledLeavesTheOldSetOrTheNewOne) {
 
 TEST(KillTest, PlaceKilledLeavesTheOldSetOrTheNewOne) {
   KillRunsInto("place", "place scenes/deburr_casting/scene.yaml --quiet",
-               "place scenes/weld_bracket/scene.yaml --quiet", 4);
+               "place scenes/weld_bracket/scene.yaml --quiet", 5);  // with trajectory.csv
 }
 
 }  // namespace

@@ -1,6 +1,4 @@
 // End-to-end tests of the `workcell` command: exit codes, messages and files.
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/run_workcell.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
@@ -22,49 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path ScratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("workcell_e2e_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs `workcell ARGS` from the source directory, capturing stdout and stderr.
-RunResult RunWorkcell(const std::string& args) {
-  const fs::path dir = ScratchDir("capture");
-  const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && '" +
-                              WORKCELL_BINARY + "' " + args + " >'" + (dir / "out").string() +
-                              "' 2>'" + (dir / "err").string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  RunResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = Slurp(dir / "out");
-  result.err = Slurp(dir / "err");
-  return result;
-}
-
-bool Has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-std::size_t Count(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
+using test::Count;
+using test::Has;
+using test::RunResult;
+using test::RunWorkcell;
+using test::ScratchDir;
+using test::Slurp;
 
 // The long option names ("--out") of a help text's "options:" section.
 std::vector<std::string> OptionsSection(const std::string& help) {
@@ -122,7 +84,7 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
         "--verbose", "--help", "--version"}},
       {"place",
        {"--threshold", "--samples", "--cell", "--hpa-seed", "--margin", "--clearance", "--out",
-        "--json", "--seed", "--quiet", "--verbose", "--help", "--version"}},
+        "--json", "--seed", "--candidates", "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
   };
   for (const auto& [command, options] : expected) {
     const RunResult r = RunWorkcell(command + " --help");

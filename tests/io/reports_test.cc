@@ -199,6 +199,7 @@ TEST(ReportsTest, PlacementJsonOfAFeasiblePlacement) {
             R"({
   "scene": "scene.yaml",
   "feasible": true,
+  "status": "feasible",
   "objective": "max_margin",
   "value": 0.061235,
   "X_WP": {
@@ -236,6 +237,47 @@ TEST(ReportsTest, PlacementJsonOfAnInfeasibleOneNamesTheViolatedConstraint) {
                        "  \"violation\": 0.765432,\n  \"evaluations\": 1840,"))
       << json;
   EXPECT_FALSE(Contains(PlacementJson(SmallPlacement(), "x"), "violat"));
+}
+
+// A placement whose region and clearance hold but whose paths do not execute: the status, no
+// violated constraint, and which path fails, where and why (angles in deg).
+TEST(ReportsTest, PlacementJsonOfANotExecutablePlacementNamesThePathPointAndReason) {
+  placement::PlacementResult result = SmallPlacement();
+  result.status = placement::PlacementStatus::kNotExecutable;
+  result.execution = SmallExecutedCheck(false).execution;
+  result.alternatives.resize(3);
+  result.candidates_verified = 3;
+  const nlohmann::json json = nlohmann::json::parse(PlacementJson(result, "x"));
+  EXPECT_EQ(json["feasible"], false);
+  EXPECT_EQ(json["status"], "not_executable");
+  EXPECT_FALSE(json.contains("violated"));
+  EXPECT_EQ(json["execution"]["executable"], false);
+  EXPECT_EQ(json["execution"]["candidates_verified"], 3);
+  EXPECT_EQ(json["execution"]["alternatives"], 3);
+  const nlohmann::json& failure = json["execution"]["paths"][0]["failure"];
+  EXPECT_EQ(failure["reason"], "joint_limit");
+  EXPECT_EQ(failure["point"], 1);
+  EXPECT_EQ(failure["joint"], 5);
+  EXPECT_NEAR(failure["value"].get<double>(), 100.0, 1e-6);
+  EXPECT_NEAR(failure["limit"].get<double>(), 90.0, 1e-6);
+  const std::string summary = PlacementSummary(result);
+  EXPECT_TRUE(Contains(summary, "not executable: region and clearance hold at 3 candidates, none "
+                                "of which executes its paths; the best: max_margin 61.2 mm"))
+      << summary;
+  EXPECT_TRUE(Contains(summary, "\nseam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5"))
+      << summary;
+  // Executed and feasible: how many candidates it took; not checked: why.
+  result.status = placement::PlacementStatus::kFeasible;
+  result.execution = SmallExecutedCheck(true).execution;
+  result.candidates_verified = 2;
+  EXPECT_TRUE(Contains(PlacementSummary(result),
+                       "\nexecutes every path (2 of 3 candidates executed to find it)"));
+  EXPECT_EQ(nlohmann::json::parse(PlacementJson(result, "x"))["execution"]["executable"], true);
+  result.execution.reset();
+  result.execution_skipped = "--no-execution";
+  EXPECT_TRUE(Contains(PlacementSummary(result), "\nexecution not checked: --no-execution"));
+  EXPECT_EQ(nlohmann::json::parse(PlacementJson(result, "x"))["execution"],
+            "not checked: --no-execution");
 }
 
 TEST(ReportsTest, FkJsonWritesThePoseAndJacobianTo9DecimalsAndIndicesInFull) {

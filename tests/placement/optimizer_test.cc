@@ -157,6 +157,32 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   EXPECT_GT(clearance, 0.0) << GetParam();
   EXPECT_GE(clearance, scene.placement.clearance - 1e-3) << GetParam();
 
+  // The alternatives: the first is the result, each meets margin and clearance by the exact
+  // distance, and no two lie within the separation of each other.
+  ASSERT_FALSE(result.alternatives.empty());
+  EXPECT_LE(static_cast<int>(result.alternatives.size()), options.alternatives);
+  EXPECT_TRUE(result.alternatives[0].X_WP.isApprox(result.X_WP, 0.0));
+  EXPECT_TRUE(result.alternatives[0].X_WB.isApprox(result.X_WB, 0.0));
+  const double kFeasibilityTol = 1e-6;  // m: a constraint this near its bound is met (optimizer.cc)
+  for (std::size_t a = 0; a < result.alternatives.size(); ++a) {
+    const PlacementCandidate& c = result.alternatives[a];
+    EXPECT_GE(c.min_margin, scene.placement.margin - kFeasibilityTol) << GetParam() << " alternative " << a;
+    EXPECT_GE(c.min_clearance, scene.placement.clearance - kFeasibilityTol) << GetParam() << " alternative " << a;
+    ASSERT_EQ(c.values.size(), result.varied.size());
+    for (std::size_t b = 0; b < a; ++b) {
+      double apart = 0.0;  // the largest difference, as a fraction of the bound range
+      for (std::size_t v = 0; v < c.values.size(); ++v) {
+        const std::string& name = result.varied[v];
+        const Bounds& bounds = name.rfind("robot.", 0) == 0 ? scene.robot_bounds : scene.workpiece_bounds;
+        const char axis = name.back();
+        const auto& range = axis == 'x' ? bounds.x : axis == 'y' ? bounds.y : axis == 'z' ? bounds.z : bounds.yaw;
+        apart = std::max(apart, std::abs(c.values[v] - result.alternatives[b].values[v]) /
+                                    (range->second - range->first));
+      }
+      EXPECT_GT(apart, options.alternative_separation) << GetParam() << " alternatives " << b << ", " << a;
+    }
+  }
+
   // The same seed gives the same placement.
   const PlacementResult again = OptimizePlacement(scene, region, profiles, options);
   EXPECT_TRUE(again.X_WP.isApprox(result.X_WP, 0.0));
@@ -205,14 +231,15 @@ TEST(OptimizerTest, StartsOutOfReachAndInCollisionAndStillFindsAPlacement) {
 
 TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
   Scene scene = io::LoadScene(SamplePath("weld_bracket"));
-  // Bounds that keep the part 2.5 m or more from the robot: nothing can be reached.
-  scene.workpiece_bounds.x = std::make_pair(2.5, 3.0);
+  // Bounds that keep the part 2.8 m or more from the robot: nothing can be reached.
+  scene.workpiece_bounds.x = std::make_pair(2.8, 3.3);
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   const PlacementResult result = OptimizePlacement(scene, region, profiles, PlacementOptions());
   EXPECT_FALSE(result.feasible());
   EXPECT_EQ(result.violated, "margin");
-  // The nearest a path point can come is about 2.5 - 0.15 - 1.42 m outside the front profile.
+  // The nearest a path point can come is about 2.8 - 0.15 - 1.8 m (the torch's TCP reaches
+  // about 1.8 m) outside the front profile.
   EXPECT_GT(result.violation, 0.5);
   EXPECT_NE(result.BriefReport().find("infeasible"), std::string::npos);
 }
@@ -226,6 +253,68 @@ TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {
   EXPECT_FALSE(result.feasible());
   EXPECT_EQ(result.violated, "clearance (workpiece/fixture_stand)");
   EXPECT_NEAR(result.violation, 0.03, 1e-3);
+}
+
+// The glue panel's nozzle normal to the panel: the candidates best by the performance map lie
+// where the arm cannot point the nozzle down. Verification executes them best first and keeps
+// the first that executes; every one before it, executed again in full, does not.
+TEST(OptimizerTest, VerificationKeepsTheBestCandidateThatExecutes) {
+  const Scene scene = io::LoadScene(SamplePath("glue_panel"));
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  PlacementOptions options;
+  options.seed = scene.placement.seed;
+  const PlacementResult searched = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(searched.feasible()) << searched.BriefReport();
+  ExecutionOptions execution;
+  execution.index = scene.hpa.options.index;
+  execution.index_max = profiles.index_max;
+  execution.default_min_index = profiles.h / profiles.index_max;
+  execution.contact = scene.tool.contact;
+  const double spacing = 0.5 * profiles.cell;
+
+  PlacementResult verified = searched;
+  VerifyPlacementByExecution(scene, spacing, execution, &verified);
+  ASSERT_EQ(verified.status, PlacementStatus::kFeasible);
+  ASSERT_TRUE(verified.execution && verified.execution->executable);
+  const int k = verified.candidates_verified;
+  ASSERT_GE(k, 2) << "the best candidate executes: the test needs one that does not";
+  EXPECT_TRUE(verified.X_WP.isApprox(searched.alternatives[k - 1].X_WP, 0.0));
+  EXPECT_EQ(verified.value, searched.alternatives[k - 1].value);
+  EXPECT_LE(verified.value, searched.value);  // max_index: the later candidates are worse
+  for (int j = 0; j + 1 < k; ++j) {
+    const PlacementCandidate& c = searched.alternatives[j];
+    EXPECT_FALSE(ExecutePaths(scene, c.X_WB, c.X_WP, spacing, execution).executable) << j;
+  }
+  const ExecutionResult again = ExecutePaths(scene, verified.X_WB, verified.X_WP, spacing, execution);
+  EXPECT_TRUE(again.executable);
+  EXPECT_EQ(again.paths[0].worst_index, verified.execution->paths[0].worst_index);
+
+  // A min_index no point reaches: none executes; the result is the best candidate, and its
+  // execution says where and why.
+  Scene demanding = scene;
+  for (ProcessSettings& p : demanding.path_process) p.min_index = 1.0;
+  PlacementResult none = searched;
+  VerifyPlacementByExecution(demanding, spacing, execution, &none);
+  EXPECT_EQ(none.status, PlacementStatus::kNotExecutable);
+  EXPECT_FALSE(none.feasible());
+  EXPECT_EQ(none.candidates_verified, static_cast<int>(searched.alternatives.size()));
+  EXPECT_TRUE(none.X_WP.isApprox(searched.alternatives[0].X_WP, 0.0));
+  ASSERT_TRUE(none.execution);
+  EXPECT_FALSE(none.execution->executable);
+  EXPECT_NE(none.execution->paths[0].failure.reason, ExecutionFailureReason::kNone);
+  EXPECT_GE(none.execution->paths[0].failure.point, 0);
+
+  // No orientation: nothing executed, the result untouched, and why.
+  Scene unoriented = scene;
+  for (ProcessSettings& p : unoriented.path_process) p.tool_axis = ToolAxis();
+  PlacementResult skipped = searched;
+  VerifyPlacementByExecution(unoriented, spacing, execution, &skipped);
+  EXPECT_EQ(skipped.status, PlacementStatus::kFeasible);
+  EXPECT_FALSE(skipped.execution);
+  EXPECT_EQ(skipped.candidates_verified, 0);
+  EXPECT_TRUE(skipped.X_WP.isApprox(searched.X_WP, 0.0));
+  EXPECT_NE(skipped.execution_skipped.find("no orientation"), std::string::npos);
 }
 
 TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {

@@ -43,6 +43,10 @@ struct ExecutionOptions {
   int threads = 0;
   /// How far from the TCP the arm (the tool end) may touch the workpiece (m), >= 0. Default 5 mm.
   double contact = 0.005;
+  /// Stop as soon as one path is found not executable (for a yes/no answer, as
+  /// VerifyPlacementByExecution asks of its later candidates): paths not yet started are left
+  /// with checked = false and no points. Whether the result is executable does not depend on it.
+  bool stop_when_one_fails = false;
 
   /// True when every value is usable; else false and a message in *error naming the field.
   bool IsValid(std::string* error) const;
@@ -130,6 +134,10 @@ struct ExecutionResult {
 /// triangles are counter-clockwise seen from outside. @throws std::logic_error for an empty mesh.
 std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh_P,
                                                const std::vector<Eigen::Vector3d>& points_P);
+
+/// Whether any path of `scene` gives the tool an orientation to execute with: a tool_axis in
+/// its ProcessSettings (scene.path_process) or per-point axes (Polyline::axes_P).
+bool HasOrientation(const Scene& scene);
 
 /// Executes every path of `scene` with its ProcessSettings (scene.path_process, one per path)
 /// with the workpiece at X_WP and the base at X_WB: densifies it as CheckPaths does (at most

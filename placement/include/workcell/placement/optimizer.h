@@ -2,11 +2,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "workcell/placement/execution.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
@@ -30,6 +33,13 @@ struct PlacementOptions {
   /// Margin added to placement.margin (m), because the HPA's boundary is known only to about
   /// half a grid cell (the boundary runs through cell centres); negative: half the HPA cell.
   double boundary_allowance = -1.0;
+  /// Distinct candidates kept in PlacementResult::alternatives (region and clearance met by the
+  /// exact distance, best first, at least `alternative_separation` apart), for a later check
+  /// such as VerifyPlacementByExecution; >= 1. Default 32.
+  int alternatives = 32;
+  /// Two candidates are distinct when some varied value differs by more than this fraction of
+  /// its bound range, in [0, 1]. Default 0.1.
+  double alternative_separation = 0.1;
 
   bool IsValid(std::string* error) const;
 };
@@ -37,6 +47,25 @@ struct PlacementOptions {
 enum class PlacementStatus {
   kFeasible,    ///< every constraint holds at the returned placement
   kInfeasible,  ///< none found: the returned placement is the least violating one
+  /// Region and clearance hold at some candidates, but none of those verified executes its
+  /// paths (VerifyPlacementByExecution): the returned placement is the best candidate and
+  /// PlacementResult::execution says which path fails, where and why.
+  kNotExecutable,
+};
+
+/// "feasible", "infeasible", "not_executable".
+std::string_view ToString(PlacementStatus status);
+
+/// One placement the search found, with what the exact region distance and FCL say of it.
+struct PlacementCandidate {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double value = 0.0;          ///< objective at the candidate (as PlacementResult::value)
+  double min_margin = 0.0;     ///< smallest path-point margin (m), exact region distance
+  double min_clearance = 0.0;  ///< least distance between bodies that must not touch (m)
+  std::string clearance_pair;
+  double min_index = 0.0;      ///< smallest performance-map value along the paths / index_max
+  std::vector<double> values;  ///< the varied values (m, rad), in PlacementResult::varied order
 };
 
 /// What the search found.
@@ -57,6 +86,17 @@ struct PlacementResult {
   int evaluations = 0;
   double seconds = 0.0;
   std::vector<std::string> varied;  ///< names of the variables searched, e.g. "workpiece.x"
+  /// Candidates meeting region and clearance (exact), best first, distinct
+  /// (PlacementOptions::alternative_separation): the first is the result when status is
+  /// kFeasible; empty when it is kInfeasible.
+  std::vector<PlacementCandidate> alternatives;
+  /// Set by VerifyPlacementByExecution: the execution at the returned placement, and how many
+  /// alternatives were executed to find it (0 when the paths give no orientation).
+  std::optional<ExecutionResult> execution;
+  int candidates_verified = 0;
+  /// Why execution was not checked (no orientation given, --no-execution, no feasible
+  /// placement), or empty.
+  std::string execution_skipped;
 
   bool feasible() const { return status == PlacementStatus::kFeasible; }
   /// One line: status, objective value, margin, clearance, evaluations, time.
@@ -75,5 +115,17 @@ using PlacementProgress = std::function<void(int done, int budget)>;
 PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
                                   const HpaProfileSet& profiles, const PlacementOptions& options,
                                   const PlacementProgress& progress = {});
+
+/// Executes the paths (ExecutePaths, points at most `spacing` m apart) at result->alternatives,
+/// best first, and makes the first that executes the result (status kFeasible, its poses and
+/// values); when none does, the result is the best alternative with status kNotExecutable, its
+/// execution naming the failing path, point and reason. Sets result->execution and
+/// candidates_verified. Does nothing for an infeasible result or a scene whose paths give no
+/// orientation (HasOrientation). `progress` is called with the candidates executed and their
+/// number. Deterministic.
+/// @throws std::logic_error for invalid execution options.
+void VerifyPlacementByExecution(const Scene& scene, double spacing,
+                                const ExecutionOptions& execution, PlacementResult* result,
+                                const PlacementProgress& progress = {});
 
 }  // namespace workcell::placement

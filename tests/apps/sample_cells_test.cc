@@ -1,0 +1,155 @@
+// The sample cells of scenes/, end to end: each places and executes its real process (the
+// torch, the nozzle, the spindle), and its placed scene checks, every trajectory row re-checked
+// by forward kinematics.
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/run_workcell.h"
+#include "workcell/io/scene_file.h"
+#include "workcell/robot/kinematics.h"
+
+namespace workcell {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Has;
+using test::RunWorkcell;
+using test::ScratchDir;
+using test::Slurp;
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kPositionTol = 1e-6;  // m: the TCP on its path point (the issue's)
+constexpr double kAngleTol = 1e-7;     // rad: trajectory.csv carries 1e-9 deg
+constexpr double kIndexTol = 1e-9;     // the rows' index carries 9 decimals
+
+// Re-checks `check_dir`'s trajectory.csv against its check.json and the scene: a row per point
+// of every path, the TCP on the point, joints within limits, steps within max_joint_step, index
+// at least min_index.
+void ExpectTrajectoryHolds(const fs::path& scene_file, const fs::path& check_dir) {
+  const placement::Scene scene = io::LoadScene(scene_file.string());
+  const nlohmann::json json = nlohmann::json::parse(Slurp(check_dir / "check.json"));
+  std::istringstream rows(Slurp(check_dir / "trajectory.csv"));
+  std::string row;
+  std::getline(rows, row);
+  ASSERT_EQ(row, "path,point,q1,q2,q3,q4,q5,q6,index");
+  std::vector<std::size_t> counts(json["paths"].size(), 0);
+  std::vector<double> previous;
+  robot::KinematicsData data;
+  const Eigen::Isometry3d X_BW = scene.X_WB.inverse();
+  while (std::getline(rows, row)) {
+    std::vector<double> v;
+    std::istringstream fields(row);
+    for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
+    ASSERT_EQ(v.size(), 9u) << row;
+    const std::size_t path = static_cast<std::size_t>(v[0]), point = static_cast<std::size_t>(v[1]);
+    ASSERT_LT(path, counts.size()) << row;
+    EXPECT_EQ(point, counts[path]) << row;
+    const nlohmann::json& p = json["paths"][path];
+    if (point == 0) previous.clear();
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) {
+      q[j] = v[2 + j] * kDeg;
+      EXPECT_GE(q[j], scene.robot.joints[j].q_min - kAngleTol) << p["name"] << " " << row;
+      EXPECT_LE(q[j], scene.robot.joints[j].q_max + kAngleTol) << p["name"] << " " << row;
+      if (!previous.empty()) {
+        EXPECT_LE(std::abs(v[2 + j] - previous[2 + j]), p["max_joint_step"].get<double>() + 1e-6)
+            << p["name"] << " " << row;
+      }
+    }
+    robot::ForwardKinematics(scene.robot, q, &data);
+    const std::vector<double> p_W = p["points"][point]["p_W"].get<std::vector<double>>();
+    const Eigen::Vector3d p_B = X_BW * Eigen::Vector3d(p_W[0], p_W[1], p_W[2]);
+    // check.json's p_W carries 6 decimals: half a micrometre per coordinate on top.
+    EXPECT_LT((data.X_BT.translation() - p_B).norm(), kPositionTol + 1e-6) << p["name"] << " " << row;
+    EXPECT_GE(v[8], p["min_index"].get<double>() - kIndexTol) << p["name"] << " " << row;
+    previous = v;
+    ++counts[path];
+  }
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    EXPECT_EQ(counts[k], json["paths"][k]["points"].size()) << json["paths"][k]["name"];
+    EXPECT_GT(counts[k], 1u) << json["paths"][k]["name"];
+  }
+}
+
+class SampleCellTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SampleCellTest, PlacesExecutesAndThePlacedSceneChecks) {
+  const std::string name = GetParam();
+  const fs::path out = ScratchDir("sample_" + name);
+  const test::RunResult place =
+      RunWorkcell("place scenes/" + name + "/scene.yaml --quiet --out " + (out / "place").string());
+  ASSERT_EQ(place.exit_code, 0) << place.err << place.out;
+  EXPECT_TRUE(Has(place.out, "executes every path")) << place.out;
+  const nlohmann::json placement = nlohmann::json::parse(Slurp(out / "place" / "placement.json"));
+  EXPECT_EQ(placement["status"], "feasible");
+  ASSERT_TRUE(placement["execution"].is_object()) << placement["execution"];
+  EXPECT_EQ(placement["execution"]["executable"], true);
+  EXPECT_GE(placement["execution"]["candidates_verified"].get<int>(), 1);
+  for (const nlohmann::json& path : placement["execution"]["paths"]) {
+    EXPECT_EQ(path["executable"], true) << path["name"];
+    EXPECT_GE(path["worst_index"].get<double>(), path["min_index"].get<double>()) << path["name"];
+  }
+  EXPECT_TRUE(fs::exists(out / "place" / "trajectory.csv"));
+
+  const fs::path placed = out / "place" / "scene.placed.yaml";
+  const test::RunResult check =
+      RunWorkcell("check " + placed.string() + " --quiet --out " + (out / "check").string());
+  ASSERT_EQ(check.exit_code, 0) << check.err << check.out;
+  const nlohmann::json checked = nlohmann::json::parse(Slurp(out / "check" / "check.json"));
+  EXPECT_EQ(checked["inside"], true);
+  EXPECT_EQ(checked["executable"], true);
+  ExpectTrajectoryHolds(placed, out / "check");
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SampleCellTest,
+                         ::testing::Values("weld_bracket", "glue_panel", "deburr_casting"));
+
+// The glue panel as drawn: every bead point lies in the IRB 2400's HPA, but with the nozzle
+// normal to the panel its far corner is out of reach: check exits 1 naming the path, the point
+// and the reason. The placement search's best candidate (the largest index) is no better: with
+// one candidate verified place exits 1 and says why; with the default it finds one that executes.
+TEST(SampleCellsTest, TheGluePanelAsDrawnIsInsideButNotExecutable) {
+  const fs::path out = ScratchDir("glue_as_drawn");
+  const test::RunResult check =
+      RunWorkcell("check scenes/glue_panel/scene.yaml --quiet --out " + (out / "check").string());
+  EXPECT_EQ(check.exit_code, 1) << check.err << check.out;
+  EXPECT_TRUE(Has(check.out, "every path point lies in the HPA region")) << check.out;
+  EXPECT_TRUE(Has(check.out, "bead.dxf:bead: not executable: point 0 at")) << check.out;
+  EXPECT_TRUE(Has(check.out, "no inverse kinematics with the orientation")) << check.out;
+
+  const test::RunResult one = RunWorkcell("place scenes/glue_panel/scene.yaml --candidates 1 "
+                                          "--quiet --out " + (out / "one").string());
+  EXPECT_EQ(one.exit_code, 1) << one.err << one.out;
+  EXPECT_TRUE(Has(one.out, "not executable: region and clearance hold at 1 candidate, none of which")) << one.out;
+  const nlohmann::json json = nlohmann::json::parse(Slurp(out / "one" / "placement.json"));
+  EXPECT_EQ(json["feasible"], false);
+  EXPECT_EQ(json["status"], "not_executable");
+  const nlohmann::json& path = json["execution"]["paths"][0];
+  EXPECT_EQ(path["name"], "bead.dxf:bead");
+  EXPECT_EQ(path["failure"]["reason"], "no_ik");
+  EXPECT_TRUE(path["failure"]["point"].is_number_integer());
+  EXPECT_FALSE(json.contains("violated"));  // region and clearance hold
+
+  const test::RunResult all = RunWorkcell("place scenes/glue_panel/scene.yaml --quiet --out " +
+                                          (out / "all").string());
+  EXPECT_EQ(all.exit_code, 0) << all.err << all.out;
+  const nlohmann::json found = nlohmann::json::parse(Slurp(out / "all" / "placement.json"));
+  EXPECT_GT(found["execution"]["candidates_verified"].get<int>(), 1);
+  // Region-only, the best candidate is the answer, as before execution was checked.
+  const test::RunResult region = RunWorkcell("place scenes/glue_panel/scene.yaml --no-execution "
+                                             "--quiet --out " + (out / "region").string());
+  EXPECT_EQ(region.exit_code, 0) << region.err << region.out;
+  const nlohmann::json r = nlohmann::json::parse(Slurp(out / "region" / "placement.json"));
+  EXPECT_EQ(r["execution"], "not checked: --no-execution");
+  EXPECT_EQ(r["X_WP"], json["X_WP"]);
+  EXPECT_NE(r["X_WP"], found["X_WP"]);
+}
+
+}  // namespace
+}  // namespace workcell
