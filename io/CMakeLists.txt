@@ -10,6 +10,7 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 add_library(workcell_io
   src/figures.cc
+  src/figures_execution.cc
   src/file_util.cc
   src/gltf_export.cc
   src/hpa_json.cc

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "figures_execution.h"
 #include "svg_writer.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/check.h"
@@ -208,8 +209,13 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   return svg.Finish();
 }
 
-std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
-                     const std::vector<Outline>& outlines, const std::string& title) {
+namespace {
+
+// check.svg and place.svg's views; with `robot`, the execution panels of result.execution
+// below them (when it was checked).
+std::string CheckFigure(const placement::CheckResult& result, const placement::HpaRegion& region,
+                        const std::vector<Outline>& outlines, const std::string& title,
+                        const robot::RobotModel* robot) {
   // Extents of both views from the profiles and the points.
   double r_hi = region.max_r(), z_lo = 0.0, z_hi = 0.0;
   for (const placement::Loops* loops : {&region.front(), &region.back()}) {
@@ -236,7 +242,10 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
   const double panel = 420.0, top = 50.0, gap = 70.0, left = 60.0;
   const double side_scale = panel / std::max(r_hi, z_hi - z_lo);
   const double top_scale = panel / (2 * r_hi);
-  const double width = left + 2 * panel + gap + 40, height = top + panel + 90;
+  const double views_height = top + panel + 90;
+  const bool panels = robot != nullptr && result.execution && result.execution->checked;
+  const double width = left + 2 * panel + gap + 40,
+               height = views_height + (panels ? ExecutionPanelsHeight(*result.execution) : 0.0);
   // Side view: (r, z) -> svg; top view: (x, y) of B -> svg, centred.
   auto SX = [&](double r) { return left + r * side_scale; };
   auto SY = [&](double z) { return top + (z_hi - z) * side_scale; };
@@ -357,7 +366,23 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
   svg.Text({{"x", cx - 140}, {"y", ly + 18}},
            "outside (also: in the profile but in joint 1's dead sector)")
       .Newline();
+  if (panels) {
+    WriteExecutionPanels(*result.execution, *robot,
+                         {.top = views_height, .left = left, .plot_width = panel, .gap = gap}, &svg);
+  }
   return svg.Finish();
+}
+
+}  // namespace
+
+std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
+                     const std::vector<Outline>& outlines, const std::string& title) {
+  return CheckFigure(result, region, outlines, title, nullptr);
+}
+
+std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
+                     const robot::RobotModel& robot) {
+  return CheckFigure(result, region, {}, "", &robot);
 }
 
 std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region) {

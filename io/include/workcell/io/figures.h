@@ -10,6 +10,7 @@
 #include "workcell/placement/optimizer.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::io {
 
@@ -29,6 +30,18 @@ struct Outline {
 /// replaces the default heading when not empty.
 std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
                      const std::vector<Outline>& outlines = {}, const std::string& title = "");
+
+/// check.svg as `workcell check` writes it: CheckSvg(result, region) and, when result.execution
+/// was checked, below the views a block per checked path, titled with its name, of two plots
+/// against the point number along the (densified) path: the index of each point's solution
+/// (fraction of index_max) with a dashed line at min_index, a red marker on every point below it
+/// and the failing point labelled with its reason; and the six joints, each normalised to
+/// `robot`'s limits for it (0% = q_min, 100% = q_max, both drawn; the legend gives them in deg).
+/// Polylines of long paths are decimated (the smallest and largest value of each bucket kept, at
+/// most about 400 points). Without a checked execution the bytes are CheckSvg(result, region)'s.
+/// @throws std::logic_error when there are panels to draw and `robot` has not 6 joints.
+std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
+                     const robot::RobotModel& robot);
 
 /// place.svg: a top view of the placed cell (obstacles, footprint, workpiece, the reachable
 /// sectors of the HPA, path points) and the (r, z) side view with the profiles and the points.
