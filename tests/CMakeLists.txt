@@ -20,7 +20,7 @@ foreach(name IN ITEMS check collision execution optimizer polyline profile_set r
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS figures gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+foreach(name IN ITEMS figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file
                       yaml_reader)
