@@ -300,12 +300,19 @@ TEST(WorkcellTest, CheckExecutionFailsWithTheFixedAxisAndPassesWithATiltCone) {
   EXPECT_EQ(failed["executable"], false);
   EXPECT_EQ(failed["paths"][0]["failure"]["reason"], "index_below_min");
   EXPECT_EQ(failed["paths"][0]["failure"]["point"], 0);
+  // check.svg shows the path's execution, the failing point labelled with its reason.
+  const std::string failed_svg = Slurp(c / "out" / "check.svg");
+  EXPECT_EQ(Count(failed_svg, "class=\"execution-path\""), 1u);
+  EXPECT_TRUE(Has(failed_svg, ">point 0: index_below_min<"));
   // ... executable with a 30 deg tilt tolerance, every trajectory row re-checked by FK.
   const fs::path d = ProcessScene("exec_cone", "{tool_axis: [-1, 0, 0], tilt: 30, min_index: " + std::to_string(min_index) + "}");
   const RunResult ok = RunWorkcell("check " + (d / "scene.yaml").string() + " --quiet --out " + (d / "out").string());
   EXPECT_EQ(ok.exit_code, 0) << ok.err << ok.out;
   const nlohmann::json json = nlohmann::json::parse(Slurp(d / "out" / "check.json"));
   EXPECT_EQ(json["executable"], true);
+  const std::string svg = Slurp(d / "out" / "check.svg");
+  EXPECT_EQ(Count(svg, "class=\"execution-path\""), 1u);
+  EXPECT_FALSE(Has(svg, "class=\"failure\""));
   const nlohmann::json& points = json["paths"][0]["points"];
   const robot::RobotModel model =
       io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
@@ -364,10 +371,12 @@ TEST(WorkcellTest, CheckWithoutOrientationOrWithNoExecutionSaysSo) {
   EXPECT_TRUE(Has(r.out, "execution not checked: no orientation given")) << r.out;
   EXPECT_TRUE(Has(Slurp(dir / "out" / "check.json"), "\"execution\": \"not checked: no orientation given"));
   EXPECT_FALSE(fs::exists(dir / "out" / "trajectory.csv"));
+  EXPECT_FALSE(Has(Slurp(dir / "out" / "check.svg"), "execution-path"));
   const fs::path c = ProcessScene("exec_off", "{tool_axis: [-1, 0, 0], min_index: 1}");
   const RunResult off = RunWorkcell("check " + (c / "scene.yaml").string() + " --no-execution --quiet --out " + (c / "out").string());
   EXPECT_EQ(off.exit_code, 0) << off.err;
   EXPECT_TRUE(Has(off.out, "execution not checked: --no-execution")) << off.out;
+  EXPECT_FALSE(Has(Slurp(c / "out" / "check.svg"), "execution-path"));
   const RunResult on = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " + (c / "out2").string());
   EXPECT_EQ(on.exit_code, 1) << on.err << on.out;
 }
