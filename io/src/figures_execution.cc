@@ -123,8 +123,7 @@ void Axes(const Plot& plot, const std::vector<std::pair<double, std::string>>& y
                           {"x2", plot.X(p)},
                           {"y2", bottom + 4},
                           {"stroke", "black"}});
-    svg->Text({{"x", plot.X(p)}, {"y", bottom + 16}, {"text-anchor", "middle"}},
-              FormatFixed(p, 0));
+    svg->Text({{"x", plot.X(p)}, {"y", bottom + 16}, {"text-anchor", "middle"}}, FormatFixed(p, 0));
     svg->End().Newline();
   }
   for (const auto& [value, label] : y_ticks) {
@@ -153,8 +152,9 @@ void Polylines(const std::vector<std::vector<Eigen::Vector2d>>& runs, const Plot
     std::vector<Eigen::Vector2d> xy;
     for (const Eigen::Vector2d& v : run) xy.emplace_back(plot.X(v.x()), plot.Y(v.y()));
     if (xy.size() == 1) {  // a lone point: a dot, as a polyline of one point draws nothing
-      svg->Begin("circle", {{"class", cls}, {"cx", xy[0].x()}, {"cy", xy[0].y()}, {"r", 1.6},
-                            {"fill", colour}});
+      svg->Begin(
+          "circle",
+          {{"class", cls}, {"cx", xy[0].x()}, {"cy", xy[0].y()}, {"r", 1.6}, {"fill", colour}});
     } else {
       svg->Begin("polyline", {{"class", cls},
                               {"fill", "none"},
@@ -209,14 +209,14 @@ void FailureLine(const placement::PathExecution& path, const Plot& plot, SvgWrit
       .Newline();
 }
 
-void IndexPlot(const placement::PathExecution& path, const Plot& plot, int bucket,
-               SvgWriter* svg) {
+void IndexPlot(const placement::PathExecution& path, const Plot& plot, int bucket, SvgWriter* svg) {
   const placement::ExecutionFailure& failure = path.failure;
   const int n = static_cast<int>(path.points.size());
   svg->BeginGroup({{"class", "execution-index"}}).Newline();
   Frame(plot, svg);
   std::vector<std::pair<double, std::string>> ticks;
-  for (int k = 0; k * 0.2 <= plot.y_hi + 1e-9; ++k) ticks.emplace_back(k * 0.2, FormatFixed(k * 0.2, 1));
+  for (int k = 0; k * 0.2 <= plot.y_hi + 1e-9; ++k)
+    ticks.emplace_back(k * 0.2, FormatFixed(k * 0.2, 1));
   Axes(plot, ticks, "point along the path (from 0)", "index / index_max (fraction)", svg);
   svg->Element("line", {{"class", "min-index"},
                         {"x1", plot.x0},
@@ -281,7 +281,9 @@ void JointsPlot(const placement::PathExecution& path, const robot::RobotModel& r
                           {"stroke", "#555"},
                           {"stroke-dasharray", "2 3"}})
         .Newline();
-    svg->Text({{"x", plot.x0 + 4}, {"y", plot.Y(v) + (v > 50.0 ? -4 : 12)}, {"font-size", 10},
+    svg->Text({{"x", plot.x0 + 4},
+               {"y", plot.Y(v) + (v > 50.0 ? -4 : 12)},
+               {"font-size", 10},
                {"fill", "#555"}},
               v > 50.0 ? "q_max" : "q_min")
         .Newline();
@@ -304,12 +306,11 @@ void JointsPlot(const placement::PathExecution& path, const robot::RobotModel& r
 }
 
 std::string Heading(const placement::PathExecution& path) {
-  std::string status =
-      path.executable ? "executes, worst index " + FormatFixed(path.worst_index, 3)
-                      : "does not execute (" + FailureLabel(path) + ")";
+  std::string status = path.executable ? "executes, worst index " + FormatFixed(path.worst_index, 3)
+                                       : "does not execute (" + FailureLabel(path) + ")";
   std::string heading = "Path " + path.name + ": " + status + ", min_index " +
-                        FormatFixed(path.min_index, 3) + ", " +
-                        std::to_string(path.points.size()) + " points";
+                        FormatFixed(path.min_index, 3) + ", " + std::to_string(path.points.size()) +
+                        " points";
   // Without a chain the joints are each point's best-index solution: jumps there are no motion.
   if (!path.executable) heading += "; joints: each point's best solution";
   return heading;
@@ -318,8 +319,8 @@ std::string Heading(const placement::PathExecution& path) {
 void Legend(const robot::RobotModel& robot, const Plot& index, const Plot& joints, double y,
             SvgWriter* svg) {
   auto sample_line = [&](double x, double ly, const char* colour, const char* dash) {
-    SvgAttributes a = {{"x1", x}, {"y1", ly}, {"x2", x + 22}, {"y2", ly}, {"stroke", colour},
-                       {"stroke-width", 1.6}};
+    SvgAttributes a = {{"x1", x},  {"y1", ly},         {"x2", x + 22},
+                       {"y2", ly}, {"stroke", colour}, {"stroke-width", 1.6}};
     if (dash[0] != '\0') a.emplace_back("stroke-dasharray", dash);
     svg->Element("line", a);
   };
@@ -337,8 +338,7 @@ void Legend(const robot::RobotModel& robot, const Plot& index, const Plot& joint
   for (int j = 0; j < 6; ++j) {
     const double jx = joints.x0 + (j % 3) * (joints.w / 3), jy = y + (j / 3) * 16;
     sample_line(jx, jy - 4, kJointColours[j], "");
-    svg->Text({{"x", jx + 28}, {"y", jy}, {"font-size", 11}},
-              JointLabel(robot, j));
+    svg->Text({{"x", jx + 28}, {"y", jy}, {"font-size", 11}}, JointLabel(robot, j));
   }
   svg->Newline();
 }

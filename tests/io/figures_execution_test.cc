@@ -1,4 +1,5 @@
-// The execution panels of check.svg (io/src/figures_execution.cc), through CheckSvg.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,13 +10,12 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "workcell/io/figures.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
 #include "xml_well_formed.h"
 
+// The execution panels of check.svg (io/src/figures_execution.cc), through CheckSvg.
 namespace workcell::io {
 namespace {
 
@@ -123,8 +123,7 @@ Scale StatedScale(const std::vector<Tag>& panel, const std::string& tick_class) 
     if (line == nullptr || text == nullptr) continue;
     std::string label = text->text;
     if (!label.empty() && label.back() == '%') label.pop_back();
-    ticks.emplace_back(std::stod(label),
-                       line->Number(tick_class == "tick-y" ? "y1" : "x1"));
+    ticks.emplace_back(std::stod(label), line->Number(tick_class == "tick-y" ? "y1" : "x1"));
   }
   EXPECT_GE(ticks.size(), 2u) << tick_class;
   if (ticks.size() < 2) return {};
@@ -243,7 +242,7 @@ TEST(ExecutionPanelsTest, WithoutACheckedExecutionTheFigureIsUnchanged) {
   const robot::RobotModel robot = TestRobot();
   const std::string plain = CheckSvg(result, region);
   EXPECT_EQ(CheckSvg(result, region, robot), plain);  // no execution
-  result.execution = placement::ExecutionResult{};  // ran, nothing had an orientation
+  result.execution = placement::ExecutionResult{};    // ran, nothing had an orientation
   result.execution->paths.push_back({});
   result.execution->paths.back().name = "unchecked";
   EXPECT_EQ(CheckSvg(result, region, robot), plain);
@@ -293,7 +292,7 @@ TEST(ExecutionPanelsTest, MinIndexLineAndMarkersSitAtTheStatedScale) {
   const auto panels = Elements(tags, "execution-index");
   ASSERT_EQ(panels.size(), 2u);
   const placement::PathExecution* checked[2] = {&result.execution->paths[0],
-                                                 &result.execution->paths[2]};
+                                                &result.execution->paths[2]};
   for (int k = 0; k < 2; ++k) {
     const placement::PathExecution& path = *checked[k];
     const std::vector<Tag>& panel = panels[k];
@@ -307,7 +306,8 @@ TEST(ExecutionPanelsTest, MinIndexLineAndMarkersSitAtTheStatedScale) {
     // The red markers: one per point with a solution below min_index, where the scales say.
     std::vector<int> below;
     for (int i = 0; i < static_cast<int>(path.points.size()); ++i) {
-      if (path.points[i].candidates > 0 && path.points[i].index < path.min_index) below.push_back(i);
+      if (path.points[i].candidates > 0 && path.points[i].index < path.min_index)
+        below.push_back(i);
     }
     const auto markers = Elements(panel, "below-min");
     ASSERT_EQ(markers.size(), below.size()) << path.name;
@@ -369,13 +369,11 @@ TEST(ExecutionPanelsTest, JointsAreNormalisedToTheirLimits) {
   const auto joints = Elements(panel, "joint");
   ASSERT_EQ(joints.size(), 6u);
   for (int j = 0; j < 6; ++j) {
-    EXPECT_EQ(joints[j][1].text, "q" + std::to_string(j + 1) + " [" +
-                                     std::to_string(static_cast<int>(std::lround(
-                                         robot.joints[j].q_min / kDeg))) +
-                                     ", " +
-                                     std::to_string(static_cast<int>(std::lround(
-                                         robot.joints[j].q_max / kDeg))) +
-                                     "] deg");
+    EXPECT_EQ(
+        joints[j][1].text,
+        "q" + std::to_string(j + 1) + " [" +
+            std::to_string(static_cast<int>(std::lround(robot.joints[j].q_min / kDeg))) + ", " +
+            std::to_string(static_cast<int>(std::lround(robot.joints[j].q_max / kDeg))) + "] deg");
     const auto points = Points(joints[j][0]);
     ASSERT_EQ(points.size(), a.points.size()) << "q" << j + 1;
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -466,7 +464,8 @@ TEST(ExecutionPanelsTest, PathNamesAreEscaped) {
   result.execution->paths[0].name = "R&D <seam> \"7\" caf\xE9";
   const std::string svg = CheckSvg(result, region, TestRobot());
   EXPECT_EQ(test::XmlWellFormedError(svg), "");
-  EXPECT_NE(svg.find(">Path R&amp;D &lt;seam&gt; \"7\" caf\xEF\xBF\xBD: executes"), std::string::npos);
+  EXPECT_NE(svg.find(">Path R&amp;D &lt;seam&gt; \"7\" caf\xEF\xBF\xBD: executes"),
+            std::string::npos);
 }
 
 TEST(ExecutionPanelsTest, ARobotWithoutSixJointsIsAProgrammingError) {
