@@ -186,8 +186,8 @@ std::string FailureLabel(const placement::PathExecution& path) {
   return label;
 }
 
-// The failing point: a dashed vertical line across the plot with its label at the top (on the
-// side with room) and the failure's message as its tooltip.
+// The failing point: a dashed vertical line across the plot with its label near the top (on the
+// side with room, below the q_max label) and the failure's message as its tooltip.
 void FailureLine(const placement::PathExecution& path, const Plot& plot, SvgWriter* svg) {
   const placement::ExecutionFailure& f = path.failure;
   const double x = plot.X(f.point);
@@ -202,9 +202,13 @@ void FailureLine(const placement::PathExecution& path, const Plot& plot, SvgWrit
   svg->Title(f.message).End().Newline();
   const bool right_half = x > plot.x0 + plot.w / 2;
   svg->Text({{"x", right_half ? x - 4 : x + 4},
-             {"y", plot.y0 + 14},
+             {"y", plot.y0 + 30},
              {"text-anchor", right_half ? "end" : "start"},
-             {"font-size", 11}},
+             {"font-size", 11},
+             // A white halo: the label crosses curves and the min_index line.
+             {"stroke", "white"},
+             {"stroke-width", 3},
+             {"paint-order", "stroke"}},
             FailureLabel(path))
       .Newline();
 }
