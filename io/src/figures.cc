@@ -399,13 +399,16 @@ std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementRe
     for (const Eigen::Vector3d& v : body.mesh_W.vertices) xy.push_back((X_HW * v).head<2>());
     outlines.push_back({body.name, placement::ConvexHull(xy), body.colour});
   }
-  return CheckSvg(check, region, outlines,
-                  std::string(result.feasible() ? "Placed"
-                              : result.status == placement::PlacementStatus::kNotExecutable
-                                  ? "Best placement, not executable"
-                                  : "Best infeasible placement") +
-                      ": " +
-                      scene.path);
+  // The execution of the placed paths (VerifyPlacementByExecution's), drawn as check.svg draws
+  // its own.
+  check.execution = result.execution;
+  return CheckFigure(check, region, outlines,
+                     std::string(result.feasible() ? "Placed"
+                                 : result.status == placement::PlacementStatus::kNotExecutable
+                                     ? "Best placement, not executable"
+                                     : "Best infeasible placement") +
+                         ": " + scene.path,
+                     &scene.robot);
 }
 
 }  // namespace workcell::io

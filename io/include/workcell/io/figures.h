@@ -44,7 +44,8 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
                      const robot::RobotModel& robot);
 
 /// place.svg: a top view of the placed cell (obstacles, footprint, workpiece, the reachable
-/// sectors of the HPA, path points) and the (r, z) side view with the profiles and the points.
+/// sectors of the HPA, path points) and the (r, z) side view with the profiles and the points;
+/// when result.execution was checked, its index and joint plots per path as in check.svg.
 std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result,
                      const placement::HpaRegion& region);
 
