@@ -16,3 +16,6 @@ foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json)
     WORKCELL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   workcell_warnings(fuzz_${name})
 endforeach()
+# assimp's OBJ importer allocates a 16 MiB buffer per file: served from one reused block, so that
+# the OBJ harness is not bound by AddressSanitizer's fresh mapping of it (reused_large_block.cc).
+target_sources(fuzz_obj PRIVATE reused_large_block.cc)
