@@ -182,4 +182,37 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
   return std::move(walk.mesh);
 }
 
+std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model) {
+  std::vector<placement::TriangleMesh> links;
+  if (model.link_meshes.empty()) return links;
+  // Robots often name one file twice (a link's two collision elements, or mirrored links).
+  std::unordered_map<std::string, placement::TriangleMesh> files;
+  links.resize(model.link_meshes.size());
+  for (std::size_t i = 0; i < model.link_meshes.size(); ++i) {
+    placement::TriangleMesh& link = links[i];
+    for (const robot::LinkMesh& mesh : model.link_meshes[i]) {
+      auto it = files.find(mesh.file);
+      if (it == files.end()) {
+        try {
+          it = files.emplace(mesh.file, LoadMesh(mesh.file, 1.0)).first;
+        } catch (const InputError& e) {
+          throw InputError(model.source + ": collision mesh of the link after joint " +
+                           std::to_string(i + 1) + ": " + e.what());
+        }
+      }
+      const int offset = static_cast<int>(link.vertices.size());
+      for (const Eigen::Vector3d& v : it->second.vertices) {
+        link.vertices.push_back(mesh.X_LM * v.cwiseProduct(mesh.scale));
+      }
+      // A mirroring scale (an odd number of negative factors) turns the faces inside out.
+      const bool mirrored = mesh.scale.prod() < 0.0;
+      for (const Eigen::Vector3i& t : it->second.triangles) {
+        link.triangles.push_back(mirrored ? Eigen::Vector3i(t[0], t[2], t[1]) + Eigen::Vector3i::Constant(offset)
+                                          : t + Eigen::Vector3i::Constant(offset));
+      }
+    }
+  }
+  return links;
+}
+
 }  // namespace workcell::io

@@ -206,6 +206,12 @@ class SceneReader {
       in_.Fail(model, "robot.model", e.what());
     }
     robot::RequireSixJoints(scene->robot);
+    // URDF robots: the moving links' collision meshes, for the execution check.
+    try {
+      scene->link_meshes = LoadLinkMeshes(scene->robot);
+    } catch (const InputError& e) {
+      in_.Fail(model, "robot.model", e.what());
+    }
     if (node["base"].IsDefined()) scene->X_WB = Pose(node["base"], "robot.base");
     if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
       in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});

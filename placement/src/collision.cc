@@ -2,6 +2,8 @@
 #include "workcell/placement/collision.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <limits>
 #include <vector>
 
@@ -167,12 +169,115 @@ bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   return result.isCollision();
 }
 
+// The part of `mesh` where n . p <= c (Sutherland-Hodgman per triangle, fans for the
+// quadrilaterals a cut leaves). Open where it was cut: FCL tests surfaces, not volumes.
+TriangleMesh ClipMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double c) {
+  TriangleMesh out;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    std::array<Eigen::Vector3d, 4> polygon;
+    int size = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& p = mesh.vertices[t[k]];
+      const Eigen::Vector3d& q = mesh.vertices[t[(k + 1) % 3]];
+      const double sp = n.dot(p) - c, sq = n.dot(q) - c;
+      if (sp <= 0.0) polygon[size++] = p;
+      if ((sp < 0.0 && sq > 0.0) || (sp > 0.0 && sq < 0.0)) {
+        polygon[size++] = p + (sp / (sp - sq)) * (q - p);
+      }
+    }
+    for (int k = 1; k + 1 < size; ++k) {
+      const int base = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(polygon[0]);
+      out.vertices.push_back(polygon[k]);
+      out.vertices.push_back(polygon[k + 1]);
+      out.triangles.emplace_back(base, base + 1, base + 2);
+    }
+  }
+  return out;
+}
+
+// A box or a cylinder as triangles, in the shape's frame: for cutting it across.
+TriangleMesh Tessellate(const Shape& shape) {
+  TriangleMesh mesh;
+  if (shape.kind == Shape::Kind::kBox) {
+    const Eigen::Vector3d h = 0.5 * shape.box_size;
+    for (int k = 0; k < 8; ++k) {
+      mesh.vertices.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(),
+                                 k & 4 ? h.z() : -h.z());
+    }
+    mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  } else if (shape.kind == Shape::Kind::kCylinder) {
+    // Circumscribed polygon (vertex radius r / cos(pi/n)): it holds the whole cylinder.
+    constexpr int kSides = 32;
+    const double pi = 3.14159265358979323846;
+    const double r = shape.radius / std::cos(pi / kSides), z = 0.5 * shape.height;
+    mesh.vertices = {{0, 0, -z}, {0, 0, z}};
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * pi * k / kSides;
+      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), -z);
+      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+    for (int k = 0; k < kSides; ++k) {
+      const int a0 = 2 + 2 * k, a1 = a0 + 1, b0 = 2 + 2 * ((k + 1) % kSides), b1 = b0 + 1;
+      mesh.triangles.insert(mesh.triangles.end(),
+                            {{0, b0, a0}, {1, a1, b1}, {a0, b0, b1}, {a0, b1, a1}});
+    }
+  } else if (shape.kind == Shape::Kind::kMesh) {
+    mesh = shape.mesh;
+  }
+  return mesh;
+}
+
+// What of a body fixed to the TCP may not touch the workpiece: the body in frame S (posed by
+// X_AS in a frame A that also holds the TCP, X_AT) with the slab within `contact` behind the
+// TCP along its z axis, and everything beyond, cut away. A box or cylinder with an axis along
+// the TCP's z is shortened exactly; anything else is cut as triangles (a cylinder's
+// circumscribed 32-gon).
+Body TrimmedBody(const std::string& name, const Shape& shape, const Eigen::Isometry3d& X_AS,
+                 const Eigen::Isometry3d& X_AT, double contact) {
+  const Eigen::Isometry3d X_ST = X_AS.inverse() * X_AT;
+  const Eigen::Vector3d n_S = X_ST.linear().col(2);                  // the TCP's z, in S
+  const double c = n_S.dot(X_ST.translation()) - contact;           // keep n_S . p <= c
+  constexpr double kParallel = 1e-9;
+  auto shortened = [&](int axis, double half) -> std::optional<Body> {
+    const double sigma = n_S[axis];
+    if (std::abs(std::abs(sigma) - 1.0) > kParallel) return std::nullopt;
+    // Along the axis t in [-half, half], kept where sigma t <= c.
+    double lo = -half, hi = half;
+    if (sigma > 0.0) hi = std::min(hi, c); else lo = std::max(lo, -c);
+    if (!(hi > lo)) return MakeBody(name, Shape{}, Eigen::Isometry3d::Identity());
+    Shape cut = shape;
+    if (shape.kind == Shape::Kind::kBox) cut.box_size[axis] = hi - lo; else cut.height = hi - lo;
+    Eigen::Isometry3d X_SC = Eigen::Isometry3d::Identity();
+    X_SC.translation()[axis] = 0.5 * (lo + hi);
+    return MakeBody(name, cut, X_AS * X_SC);
+  };
+  if (shape.kind == Shape::Kind::kCylinder) {
+    if (auto body = shortened(2, 0.5 * shape.height)) return std::move(*body);
+  } else if (shape.kind == Shape::Kind::kBox) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (auto body = shortened(axis, 0.5 * shape.box_size[axis])) return std::move(*body);
+    }
+  }
+  Shape cut;
+  cut.kind = Shape::Kind::kMesh;
+  cut.mesh = ClipMesh(Tessellate(shape), n_S, c);
+  if (cut.mesh.triangles.empty()) return MakeBody(name, Shape{}, Eigen::Isometry3d::Identity());
+  return MakeBody(name, cut, X_AS);
+}
+
 }  // namespace
 
 struct ArmCollisionWorld::Impl {
   std::vector<Body> obstacles;  // in W
   Body workpiece;               // in W (posed once)
   Body tool;                    // in F (X_FS), posed per query
+  Body tool_near_part;          // the tool without its last `contact` (in F), against the workpiece
+  // URDF robots: link i's collision meshes in J_i, and the last one's without the part within
+  // `contact` of the TCP (the flange face of a robot without a tool), against the workpiece.
+  std::vector<Body> links;
+  Body last_link_near_part;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double contact = 0.0;
 };
@@ -185,10 +290,28 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
   }
   impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, X_WP);
   impl_->tool = MakeBody("tool", scene.tool.shape, scene.tool.X_FS);
+  impl_->tool_near_part =
+      TrimmedBody("tool", scene.tool.shape, scene.tool.X_FS, scene.robot.X_FT, contact);
+  const int n = static_cast<int>(scene.link_meshes.size());
+  for (int i = 0; i < n; ++i) {
+    Shape shape;
+    if (!scene.link_meshes[i].triangles.empty()) {
+      shape.kind = Shape::Kind::kMesh;
+      shape.mesh = scene.link_meshes[i];
+    }
+    impl_->links.push_back(MakeBody("link " + std::to_string(i + 1), shape,
+                                    Eigen::Isometry3d::Identity()));
+    if (i + 1 == scene.robot.num_joints()) {
+      // The TCP in the last joint's frame N: X_NF X_FT.
+      impl_->last_link_near_part = TrimmedBody(impl_->links.back().name, shape,
+                                               Eigen::Isometry3d::Identity(),
+                                               scene.robot.X_NF * scene.robot.X_FT, contact);
+    }
+  }
   impl_->X_WB = X_WB;
   impl_->contact = contact;
   // A model without links and a scene without a tool shape have nothing to check.
-  has_links_ = !scene.robot.links.empty() || impl_->tool.object != nullptr;
+  has_links_ = !scene.robot.links.empty() || n > 0 || impl_->tool.object != nullptr;
 }
 
 ArmCollisionWorld::~ArmCollisionWorld() = default;
@@ -200,13 +323,37 @@ bool ArmCollisionWorld::empty() const {
 ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
                                     const robot::KinematicsData& data) const {
   ArmContact contact;
-  // The tool against the obstacles (not the workpiece: its tip works on it).
+  const Eigen::Isometry3d X_WF = impl_->X_WB * data.X_BJ[model.num_joints() - 1] * model.X_NF;
+  // The tool against the obstacles, and but for its last `contact` (its tip works on the part)
+  // against the workpiece.
   if (Body& tool = impl_->tool; tool.object) {
-    const Eigen::Isometry3d X_BF = data.X_BJ[model.num_joints() - 1] * model.X_NF;
-    tool.object->setTransform(fcl::Transform3d(impl_->X_WB * X_BF * tool.X_FrameBody));
+    tool.object->setTransform(fcl::Transform3d(X_WF * tool.X_FrameBody));
     for (const Body& obstacle : impl_->obstacles) {
       if (obstacle.object && Hits(*tool.object, *obstacle.object)) return {"tool", obstacle.name};
     }
+    if (Body& near = impl_->tool_near_part; near.object && impl_->workpiece.object) {
+      near.object->setTransform(fcl::Transform3d(X_WF * near.X_FrameBody));
+      if (Hits(*near.object, *impl_->workpiece.object)) return {"tool", "workpiece"};
+    }
+  }
+  // URDF robots: every moving link's meshes, posed by its joint frame.
+  const int meshes = std::min(static_cast<int>(impl_->links.size()), model.num_joints());
+  for (int i = 0; i < meshes; ++i) {
+    Body& link = impl_->links[i];
+    if (!link.object) continue;
+    const fcl::Transform3d X_WJ(impl_->X_WB * data.X_BJ[i]);
+    link.object->setTransform(X_WJ);
+    for (const Body& obstacle : impl_->obstacles) {
+      if (obstacle.object && Hits(*link.object, *obstacle.object)) return {link.name, obstacle.name};
+    }
+    if (!impl_->workpiece.object) continue;
+    Body* near = &link;
+    if (i + 1 == model.num_joints()) {
+      near = &impl_->last_link_near_part;
+      if (!near->object) continue;
+      near->object->setTransform(X_WJ);
+    }
+    if (Hits(*near->object, *impl_->workpiece.object)) return {link.name, "workpiece"};
   }
   if (model.links.empty()) return contact;
   const Eigen::Vector3d p_BT = data.X_BT.translation();

@@ -1,9 +1,12 @@
 #include "workcell/placement/collision.h"
 
 #include "workcell/io/mesh_file.h"
+#include "workcell/io/model_file.h"
+#include "workcell/robot/kinematics.h"
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +88,153 @@ TEST_F(CollisionTest, NothingToCollide) {
   only_obstacles.workpiece_mesh = Shape();
   only_obstacles.footprint = Shape();
   EXPECT_TRUE(CollisionWorld(only_obstacles).empty());
+}
+
+// The real MH12's collision meshes (ROS-Industrial's URDF): a thin wall across the middle of the
+// forearm (the body after joint 4), placed from that mesh's own vertices, is reported with that
+// link; 2 m away, nothing is.
+TEST(ArmCollisionWorldTest, UrdfForearmMeshThroughAWallNamesTheLinkAndTheWall) {
+  const std::string urdf = WORKCELL_SHARED_DIR "/data/robots/motoman_mh12/urdf/mh12.urdf";
+  if (!fs::exists(urdf)) {
+    GTEST_SKIP() << urdf << " is absent: the real URDFs are read from ../shared, never copied";
+  }
+  Scene scene;
+  scene.robot = io::LoadRobotModel(urdf);
+  scene.link_meshes = io::LoadLinkMeshes(scene.robot);
+  ASSERT_EQ(scene.link_meshes.size(), 6u);
+  for (const TriangleMesh& mesh : scene.link_meshes) EXPECT_FALSE(mesh.triangles.empty());
+  // Upper arm tilted forward, forearm down a little: the forearm is in the open, clear of the
+  // upper arm's mesh along most of its length.
+  robot::JointVector q(6);
+  q << 0.3, 0.4, -0.2, 0.5, -0.6, 0.2;
+  robot::KinematicsData data;
+  robot::ForwardKinematics(scene.robot, q, &data);
+  // Joint 4's axis in B and the forearm mesh's extent along it.
+  const Eigen::Isometry3d& X_BJ4 = data.X_BJ[3];
+  const Eigen::Vector3d axis_B = X_BJ4.linear() * scene.robot.joints[3].axis_J;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Eigen::Vector3d& v : scene.link_meshes[3].vertices) {
+    const double t = axis_B.dot(X_BJ4 * v - X_BJ4.translation());
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  ASSERT_GT(hi - lo, 0.3);  // a forearm, not a stub
+  // A wall 0.01 m thick, 0.5 m square, across the axis halfway along the mesh.
+  const double kThickness = 0.01, kSide = 0.5;
+  const Eigen::Vector3d p_BWall = X_BJ4.translation() + 0.5 * (lo + hi) * axis_B;
+  Obstacle wall;
+  wall.name = "wall";
+  wall.shape.kind = Shape::Kind::kBox;
+  wall.shape.box_size = Eigen::Vector3d(kSide, kSide, kThickness);
+  wall.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_B)
+                           .toRotationMatrix();
+  wall.X_WO.translation() = p_BWall;
+  // Independent of the code under test: the forearm's vertices lie on both sides of the wall's
+  // plane within its square, no vertex of links 1 to 3 comes within 0.05 m of the wall's box, and
+  // the TCP is well away from it.
+  const Eigen::Isometry3d X_OB = wall.X_WO.inverse();  // B = W here
+  const double kAway = 0.05;
+  bool before = false, after = false;
+  for (const Eigen::Vector3d& v : scene.link_meshes[3].vertices) {
+    const Eigen::Vector3d p_O = X_OB * (X_BJ4 * v);
+    if (std::abs(p_O.x()) < 0.5 * kSide && std::abs(p_O.y()) < 0.5 * kSide) {
+      (p_O.z() < 0 ? before : after) = true;
+    }
+  }
+  EXPECT_TRUE(before && after);
+  for (int i = 0; i < 3; ++i) {
+    for (const Eigen::Vector3d& v : scene.link_meshes[i].vertices) {
+      const Eigen::Vector3d p_O = X_OB * (data.X_BJ[i] * v);
+      const Eigen::Vector3d outside =
+          (p_O.cwiseAbs() - 0.5 * wall.shape.box_size).cwiseMax(0.0);
+      ASSERT_GT(outside.norm(), kAway) << "link " << i + 1 << " is near the wall";
+    }
+  }
+  EXPECT_GT((X_OB * data.X_BT.translation()).norm(), 0.2);
+  scene.obstacles.push_back(wall);
+  {
+    const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+    EXPECT_FALSE(dut.empty());
+    const ArmContact contact = dut.Query(scene.robot, data);
+    EXPECT_EQ(contact.body, "link 4");
+    EXPECT_EQ(contact.other, "wall");
+  }
+  scene.obstacles[0].X_WO.translation() += Eigen::Vector3d(0, 0, 2.0);
+  const ArmCollisionWorld away(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  EXPECT_FALSE(away.Query(scene.robot, data).hit());
+}
+
+// A 0.3 m torch along the flange's z with its TCP at the tip, and the workpiece cube: the tip
+// dipping `contact` into the cube is allowed, the torch's body through it is not; the same
+// torch given as a mesh (a tessellated tool) is cut the same way.
+class ToolContactTest : public CollisionTest {
+ protected:
+  void SetUp() override {
+    CollisionTest::SetUp();
+    scene_.obstacles.clear();
+    // A one-joint-frame chain is enough: Query reads X_BJ[n - 1], X_NF and the TCP's X_FT.
+    robot::RevoluteJoint joint;
+    scene_.robot.joints.assign(6, joint);
+    scene_.robot.X_FT.translation() = Eigen::Vector3d(0, 0, kLength);
+    scene_.tool.shape.kind = Shape::Kind::kCylinder;
+    scene_.tool.shape.radius = 0.01;
+    scene_.tool.shape.height = kLength;
+    scene_.tool.X_FS.translation() = Eigen::Vector3d(0, 0, 0.5 * kLength);
+    for (Eigen::Isometry3d& X : data_.X_BJ) X.setIdentity();
+  }
+  // The flange above the cube's top face (z = 0.05) with the tool pointing down, its tip
+  // `depth` below the face.
+  ArmContact QueryAtDepth(const Scene& scene, double depth) {
+    Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
+    X_BF.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // z down
+    X_BF.translation() = Eigen::Vector3d(0, 0, 0.05 - depth + kLength);
+    data_.X_BJ[5] = X_BF;
+    const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                                kContact);
+    return dut.Query(scene.robot, data_);
+  }
+  static constexpr double kLength = 0.3, kContact = 0.005;
+  robot::KinematicsData data_;
+};
+
+TEST_F(ToolContactTest, TipWithinContactMayTouchTheBodyMayNot) {
+  EXPECT_FALSE(QueryAtDepth(scene_, -0.01).hit());           // 1 cm above the face
+  EXPECT_FALSE(QueryAtDepth(scene_, 0.5 * kContact).hit());  // the tip in by half of contact
+  const ArmContact body = QueryAtDepth(scene_, 0.03);        // 3 cm of the body in the part
+  EXPECT_EQ(body.body, "tool");
+  EXPECT_EQ(body.other, "workpiece");
+}
+
+TEST_F(ToolContactTest, ToolBodyAcrossThePartIsCaughtForPrimitiveAndMeshTools) {
+  // The torch lying across the cube's top: its body, 0.1 m from the TCP, cuts through the part.
+  Scene tilted = scene_;
+  Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
+  // F's z along +x: the tool from x = -0.2 to the TCP at x = 0.1, at the cube's top face height.
+  X_BF.linear() = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitY())
+                      .toRotationMatrix();
+  X_BF.translation() = Eigen::Vector3d(-0.2, 0, 0.045);
+  data_.X_BJ[5] = X_BF;
+  {
+    const ArmCollisionWorld dut(tilted, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                                kContact);
+    const ArmContact contact = dut.Query(tilted.robot, data_);
+    EXPECT_EQ(contact.body, "tool");
+    EXPECT_EQ(contact.other, "workpiece");
+  }
+  // The same torch as a mesh (the cube's mesh as a 0.3 m long bar, through io like a tool file).
+  Scene meshed = tilted;
+  meshed.tool.shape.kind = Shape::Kind::kMesh;
+  meshed.tool.shape.mesh = scene_.workpiece_mesh.mesh;
+  for (Eigen::Vector3d& v : meshed.tool.shape.mesh.vertices) {
+    v = Eigen::Vector3d(v.x() * 0.2, v.y() * 0.2, v.z() * kLength / 0.1);  // 0.02 x 0.02 x 0.3
+  }
+  const ArmCollisionWorld dut(meshed, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                              kContact);
+  const ArmContact contact = dut.Query(meshed.robot, data_);
+  EXPECT_EQ(contact.body, "tool");
+  EXPECT_EQ(contact.other, "workpiece");
+  // And its tip alone in the part (pointing down, in by half of contact) is allowed.
+  EXPECT_FALSE(QueryAtDepth(meshed, 0.5 * kContact).hit());
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "workcell/placement/triangle_mesh.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::io {
 
@@ -13,5 +15,13 @@ namespace workcell::io {
 /// @throws InputError naming the file for a missing or unreadable file, bytes that are no mesh
 ///         (assimp may return an empty scene without an error), or a mesh without triangles.
 placement::TriangleMesh LoadMesh(const std::string& path, double length_scale);
+
+/// The collision meshes of a robot's moving bodies (RobotModel::link_meshes, a URDF's), loaded
+/// for the arm's collision check: entry i merges the meshes of link_meshes[i] into one mesh with
+/// each file's URDF scale and pose X_LM applied, so its vertices are in joint i's rotated frame
+/// (KinematicsData::X_BJ[i]), metres. Each file is read once however many links name it. Empty
+/// when the model has no link meshes (DH models); an entry with no meshes stays empty.
+/// @throws InputError naming the file and the joint, as LoadMesh does.
+std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model);
 
 }  // namespace workcell::io

@@ -104,6 +104,11 @@ struct Scene {
   /// robot.footprint, its base link's (first) collision mesh.
   Shape footprint;
   Eigen::Isometry3d X_BFoot = Eigen::Isometry3d::Identity();
+  /// URDF robots: the collision meshes of the moving bodies (io::LoadLinkMeshes), one per joint:
+  /// entry i holds the links rigidly attached after joint i merged, vertices in joint i's
+  /// rotated frame (KinematicsData::X_BJ[i]), m. Empty for DH models (RobotModel::links gives
+  /// their capsules). Read once, by the scene loader: placement reads no files.
+  std::vector<TriangleMesh> link_meshes;
   /// robot.tool: its X_FT is already in `robot` (the HPA of the scene is its TCP's).
   ToolSettings tool;
   Bounds robot_bounds;
