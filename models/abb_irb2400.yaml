@@ -18,3 +18,20 @@ joints:
   - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -120, max: 120}
   - {a: 0,   alpha: 0,   d: 85,  offset: 0,   min: -400, max: 400}
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 180]}
+# Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
+# link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
+# they coincide. Radii measured from ROS-Industrial's collision meshes (irb2400.urdf in
+# ../shared/data/robots), the URDF posed at the same joint values as this table (their flanges
+# agree to 1e-6 m), at q = 0 and 1999 uniform random joint vectors within the limits: each vertex
+# of link k's mesh goes to the nearer of segments k and k - 1 (k on a tie); radius i is the
+# largest distance from segment i of the vertices it got whose nearest point on it is not an
+# end (the cross-section: the round caps cover the ends; a sphere has no ends), rounded up to
+# 5 mm. Measured (mm): 465, 276, 276, 99.8, 64, 32.
+# Link 1's capsule starts at B, on the mounting face, so it reaches 465 mm below that face.
+links:
+  - {radius: 465}
+  - {radius: 280}
+  - {radius: 280}
+  - {radius: 100}
+  - {radius: 65}
+  - {radius: 35}

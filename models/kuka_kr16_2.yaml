@@ -31,3 +31,20 @@ joints:
   - {a: 0,   alpha: 0,   d: 158, offset: 180, min: -350, max: 350}
 # DH frame 6 is already the flange F (ISO 9787, z out of the face) and the URDF's tool0.
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+# Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
+# link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
+# they coincide. Radii measured from ROS-Industrial's collision meshes (kr16_2.urdf in
+# ../shared/data/robots), the URDF posed at the same joint values as this table (their flanges
+# agree to 1e-6 m), at q = 0 and 1999 uniform random joint vectors within the limits: each vertex
+# of link k's mesh goes to the nearer of segments k and k - 1 (k on a tie); radius i is the
+# largest distance from segment i of the vertices it got whose nearest point on it is not an
+# end (the cross-section: the round caps cover the ends; a sphere has no ends), rounded up to
+# 5 mm. Measured (mm): 402, 410.2, 410.2, 153, 153, 39.
+# Link 1's capsule starts at B, on the mounting face, so it reaches 405 mm below that face.
+links:
+  - {radius: 405}
+  - {radius: 415}
+  - {radius: 415}
+  - {radius: 155}
+  - {radius: 155}
+  - {radius: 40}

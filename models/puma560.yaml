@@ -14,3 +14,15 @@ joints:
 # The source gives no flange offset (the Toolbox's model ends at the wrist centre): F is DH frame
 # 6, z along the approach axis, out of the wrist as ISO 9787 has it, and the reference point.
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+# Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
+# link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
+# they coincide (here the wrist: links 4 and 5 are spheres at the wrist centre). No collision
+# mesh of the PUMA 560 is in ../shared/data/robots: the radii (m) are estimates of its castings'
+# half-widths, not measurements.
+links:
+  - {radius: 0.12}
+  - {radius: 0.1}
+  - {radius: 0.08}
+  - {radius: 0.06}
+  - {radius: 0.06}
+  - {radius: 0.04}

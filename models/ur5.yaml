@@ -14,3 +14,14 @@ joints:
   - {a: 0,        alpha: 0,   d: 0.0823,   offset: 0, min: -360, max: 360}
 # DH frame 6 lies on the tool flange with z out of it (UR's own DH convention): the flange F.
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+# Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
+# link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
+# they coincide. No collision mesh of the UR5 is in ../shared/data/robots: the radii (m) are
+# estimates from the outer diameters of UR's joint housings and tubes, not measurements.
+links:
+  - {radius: 0.075}
+  - {radius: 0.065}
+  - {radius: 0.06}
+  - {radius: 0.05}
+  - {radius: 0.05}
+  - {radius: 0.045}

@@ -13,6 +13,8 @@
 #include <numbers>
 
 #include "workcell/common/input_error.h"
+#include "workcell/io/mesh_file.h"
+#include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
 #include "workcell/robot/robot_model.h"
 
@@ -434,8 +436,90 @@ TEST_F(RobotModelLoaderTest, ShippedModelsLoad) {
     }
     EXPECT_TRUE(dut.X_NF.matrix().allFinite());
     EXPECT_TRUE(dut.X_FT.matrix().allFinite());
+    // A collision capsule per moving link, of an arm's size.
+    ASSERT_EQ(dut.links.size(), 6u);
+    for (const robot::LinkCapsule& link : dut.links) {
+      EXPECT_GT(link.radius, 0.02);
+      EXPECT_LT(link.radius, 0.5);
+    }
   }
   EXPECT_GE(count, 3);
+}
+
+// The capsules of the DH models cover the real arms' cross-sections, by the rule the model files
+// state, at joint vectors other than those the radii were measured at (another seed): every
+// vertex of link k's ROS-Industrial collision mesh, given to the nearer of segments k and k - 1,
+// lies within that segment's radius unless its nearest point on it is an end.
+TEST_F(RobotModelLoaderTest, ShippedCapsulesCoverTheUrdfCollisionMeshes) {
+  const std::string robots = WORKCELL_SHARED_DIR "/data/robots";
+  if (!fs::exists(robots)) GTEST_SKIP() << robots << " is absent: the URDFs are read from there";
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  struct Arm {
+    std::string model, urdf;
+    std::vector<double> sign, offset;  // q_DH = sign q_URDF + offset, per joint (model files)
+    Eigen::Vector3d p_BuBd;            // the DH base B in the URDF's base_link
+  };
+  const std::vector<Arm> arms = {
+      {"motoman_mh12.yaml", "/motoman_mh12/urdf/mh12.urdf", {1, 1, 1, 1, 1, 1},
+       {0, -90 * kDeg, 0, 0, 0, 0}, {0, 0, 0.45}},
+      {"kuka_kr16_2.yaml", "/kuka_kr16_2/urdf/kr16_2.urdf", {-1, 1, 1, -1, 1, -1},
+       {0, 0, 0, 0, 0, 0}, {0, 0, 0}},
+      {"abb_irb2400.yaml", "/abb_irb2400/urdf/irb2400.urdf", {1, 1, 1, 1, 1, 1},
+       {0, 0, 0, 0, 0, 0}, {0, 0, 0}}};
+  const double kFlangeTol = 1e-5;   // m: the tables round the URDFs' lengths to 1 um or better
+  const double kCoverTol = 1e-6;    // m
+  for (const Arm& arm : arms) {
+    SCOPED_TRACE(arm.model);
+    const robot::RobotModel dh =
+        LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/" + arm.model);
+    const robot::RobotModel urdf = LoadRobotModel(robots + arm.urdf);
+    const std::vector<placement::TriangleMesh> meshes = LoadLinkMeshes(urdf);
+    ASSERT_EQ(meshes.size(), 6u);
+    ASSERT_EQ(dh.links.size(), 6u);
+    std::mt19937_64 random(11);
+    robot::KinematicsData du, dd;
+    for (int c = 0; c < 10; ++c) {
+      robot::JointVector qu(6), qd(6);
+      for (int j = 0; j < 6; ++j) {
+        std::uniform_real_distribution<double> u(urdf.joints[j].q_min, urdf.joints[j].q_max);
+        qu[j] = u(random);
+        qd[j] = arm.sign[j] * qu[j] + arm.offset[j];
+      }
+      robot::ForwardKinematics(urdf, qu, &du);
+      robot::ForwardKinematics(dh, qd, &dd);
+      const Eigen::Vector3d p_F_dh = (dd.X_BJ[5] * dh.X_NF).translation() + arm.p_BuBd;
+      ASSERT_LT((p_F_dh - (du.X_BJ[5] * urdf.X_NF).translation()).norm(), kFlangeTol);
+      for (int k = 0; k < 6; ++k) {
+        for (const Eigen::Vector3d& v : meshes[k].vertices) {
+          const Eigen::Vector3d p = du.X_BJ[k] * v - arm.p_BuBd;  // in the DH model's B
+          // Distance from segment i and whether its nearest point is inside (a point segment,
+          // a sphere, has no ends).
+          auto from = [&](int i, bool* inside) {
+            const Eigen::Vector3d a = dd.X_BJ[i].translation();
+            const Eigen::Vector3d b = i < 5 ? Eigen::Vector3d(dd.X_BJ[i + 1].translation())
+                                            : Eigen::Vector3d((dd.X_BJ[5] * dh.X_NF).translation());
+            const Eigen::Vector3d d = b - a;
+            if (d.squaredNorm() == 0.0) {
+              *inside = true;
+              return (p - a).norm();
+            }
+            const double t = (p - a).dot(d) / d.squaredNorm();
+            *inside = t > 0.0 && t < 1.0;
+            return (p - (a + std::clamp(t, 0.0, 1.0) * d)).norm();
+          };
+          bool inside_k = false, inside_before = false;
+          const double to_k = from(k, &inside_k);
+          const double to_before = k > 0 ? from(k - 1, &inside_before) : 1e9;
+          const int nearer = to_before < to_k ? k - 1 : k;  // k on a tie
+          const double distance = nearer == k ? to_k : to_before;
+          if (nearer == k ? inside_k : inside_before) {
+            EXPECT_LE(distance, dh.links[nearer].radius + kCoverTol)
+                << "a vertex of link " << k + 1 << " outside capsule " << nearer + 1;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST_F(RobotModelLoaderTest, UnitConversion) {
