@@ -262,6 +262,43 @@ TEST_F(ExecutionTest, ToolShapeThroughAnObstacleNamesTheTool) {
   EXPECT_EQ(failure.other, "bar");
 }
 
+// A horizontal plate (the workpiece) under the line, as a closed box mesh, its top face at z_top.
+TriangleMesh Plate(double z_top) {
+  TriangleMesh plate;
+  const double kThickness = 0.02;
+  for (int k = 0; k < 8; ++k) {
+    plate.vertices.emplace_back(k & 1 ? 1.2 : 0.6, k & 2 ? 0.3 : -0.3,
+                                k & 4 ? z_top : z_top - kThickness);
+  }
+  plate.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                     {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return plate;
+}
+
+TEST_F(ExecutionTest, ToolBodyThroughTheWorkpieceNamesTheToolAndTheWorkpiece) {
+  // The 150 mm torch pointing straight down (no tilt: every solution holds it vertical).
+  scene_.tool.shape.kind = Shape::Kind::kCylinder;
+  scene_.tool.shape.radius = 0.01;
+  scene_.tool.shape.height = 0.15;
+  scene_.tool.X_FS.translation() = Eigen::Vector3d(0, 0, 0.075);
+  options_.contact = 0.005;
+  scene_.workpiece_mesh.kind = Shape::Kind::kMesh;
+  // The line 2 mm into the plate's top face: within the tip's `contact`, allowed.
+  scene_.workpiece_mesh.mesh = Plate(-0.2 + 0.002);
+  ExpectExecutes(Run().paths[0], scene_.path_process[0]);
+  // The top face 50 mm above the line: the torch's body passes through the plate.
+  scene_.workpiece_mesh.mesh = Plate(-0.2 + 0.05);
+  const ExecutionResult result = Run();  // kept: the failure below refers into it
+  const ExecutionFailure& failure = result.paths[0].failure;
+  EXPECT_FALSE(result.executable);
+  EXPECT_EQ(failure.reason, ExecutionFailureReason::kCollision) << failure.message;
+  EXPECT_EQ(failure.point, 0);
+  EXPECT_EQ(failure.body, "tool");
+  EXPECT_EQ(failure.other, "workpiece");
+  EXPECT_NE(failure.message.find("tool hits workpiece in every remaining solution"),
+            std::string::npos) << failure.message;
+}
+
 TEST_F(ExecutionTest, SameResultForAnyThreadCount) {
   Polyline second = scene_.paths[0];
   second.name = "second";
