@@ -20,3 +20,7 @@ target_compile_definitions(region_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_S
 add_executable(ik_bench ik_bench.cc)
 target_link_libraries(ik_bench PRIVATE workcell::robot workcell::io benchmark::benchmark)
 target_compile_definitions(ik_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(arm_collision_bench arm_collision_bench.cc)
+target_link_libraries(arm_collision_bench PRIVATE workcell::placement workcell::io benchmark::benchmark)
+target_compile_definitions(arm_collision_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -497,10 +497,11 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   }
 
   const double step = process.max_joint_step;
-  // The chain, with the arm's collisions checked lazily: the chosen chain's nodes are checked,
-  // colliding ones leave the graph and the chain is chosen again, until it is clear (each
-  // round removes at least one node, so it ends; after kLazyRounds every remaining node is
-  // checked at once). Exact: the result is the optimum over the collision-free graph.
+  // The chain, with the arm's collisions checked lazily: the chosen chain's nodes are checked;
+  // at a point where one collides every node of that point is checked, the colliding ones
+  // leave the graph and the chain is chosen again, until it is clear (each round removes at
+  // least one node, so it ends; after kLazyRounds every remaining node is checked at once).
+  // Exact: the result is the optimum over the collision-free graph.
   constexpr int kLazyRounds = 64;
   robot::KinematicsData kinematics;
   std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
@@ -522,6 +523,26 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     failure.body = contacts[i].body;
     failure.other = contacts[i].other;
   };
+  // Every node checked, point by point; the first point left without one is the failure, and
+  // the points after it need no checking (the failure is the same, at a fraction of the cost
+  // when the arm hits something in every solution). Whether any node was removed.
+  auto check_every_node = [&]() {
+    bool removed = false;
+    for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+      for (Node& node : layers[i]) {
+        if (collides(i, &node)) {
+          node.index = -1.0;
+          removed = true;
+        }
+      }
+      std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+      if (layers[i].empty()) {
+        collision_failure(i);
+        result.points[i].executable = false;
+      }
+    }
+    return removed;
+  };
   bool all_checked = false;
   for (int round = 0; failure.reason == ExecutionFailureReason::kNone; ++round) {
     Chain chain = ChooseChain(layers, step);
@@ -534,18 +555,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       // Collisions broke the chain somewhere: check every node once, so that the failure is
       // the first point the collision-free graph cannot pass, and choose again.
       all_checked = true;
-      for (int i = 0; i < n; ++i) {
-        for (Node& node : layers[i]) {
-          if (collides(i, &node)) node.index = -1.0;
-        }
-      }
-      for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-        std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
-        if (layers[i].empty()) {
-          collision_failure(i);
-          result.points[i].executable = false;
-        }
-      }
+      check_every_node();
       continue;
     }
     if (chain.nodes.empty()) {
@@ -557,22 +567,25 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
     bool removed = false;
     if (round < kLazyRounds && !all_checked) {
-      for (int i = 0; i < n; ++i) {
-        Node& node = layers[i][chain.nodes[i]];
-        if (collides(i, &node)) {
-          node.index = -1.0;  // marked, erased below
-          removed = true;
-        }
-      }
-    } else {
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+        if (!collides(i, &layers[i][chain.nodes[i]])) continue;
+        // Where the chain's node hits something, the point's other solutions (its neighbours
+        // in the orientation cone) mostly do too: check them all now rather than one a round,
+        // as each round chooses the chain over every layer again (the expensive part).
+        removed = true;
         for (Node& node : layers[i]) {
-          if (collides(i, &node)) {
-            node.index = -1.0;
-            removed = true;
-          }
+          if (collides(i, &node)) node.index = -1.0;
+        }
+        std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+        if (layers[i].empty()) {
+          collision_failure(i);
+          result.points[i].executable = false;
         }
       }
+      if (failure.reason != ExecutionFailureReason::kNone) break;
+    } else {
+      removed = check_every_node();
+      if (failure.reason != ExecutionFailureReason::kNone) break;
     }
     if (!removed) {
       Accept(layers, chain, &result);
