@@ -11,6 +11,8 @@
 #include <numbers>
 
 #include "workcell/common/input_error.h"
+#include "workcell/io/mesh_file.h"
+#include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"
 
 namespace workcell::io {
@@ -341,6 +343,56 @@ TEST_F(SceneTest, NormalNeedsTheWorkpieceMesh) {
   entry.erase(entry.find("  mesh: parts/part.obj\n"), std::string("  mesh: parts/part.obj\n").size());
   const std::string per_path = Load(entry);
   EXPECT_NE(per_path.find("workpiece.paths[0].tool_axis"), std::string::npos) << per_path;
+}
+
+TEST_F(SceneTest, UrdfRobotBringsItsLinkMeshesDhRobotNone) {
+  Write("scene.yaml", SceneText());
+  EXPECT_TRUE(LoadScene((dir_ / "scene.yaml").string()).link_meshes.empty());
+  const std::string urdf = WORKCELL_SHARED_DIR "/data/robots/kuka_kr16_2/urdf/kr16_2.urdf";
+  if (!fs::exists(urdf)) GTEST_SKIP() << urdf << " is absent: the URDFs are read from ../shared";
+  Write("urdf.yaml", "robot: {model: " + urdf + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
+  const placement::Scene scene = LoadScene((dir_ / "urdf.yaml").string());
+  ASSERT_EQ(scene.link_meshes.size(), 6u);
+  ASSERT_EQ(scene.robot.link_meshes.size(), 6u);
+  const double kTol = 1e-12;
+  for (std::size_t i = 0; i < 6; ++i) {
+    SCOPED_TRACE("link " + std::to_string(i + 1));
+    // The files read on their own and posed by X_LM (scale 1 in this URDF): the same vertices.
+    std::vector<Eigen::Vector3d> expected;
+    for (const robot::LinkMesh& mesh : scene.robot.link_meshes[i]) {
+      for (const Eigen::Vector3d& v : LoadMesh(mesh.file, 1.0).vertices) {
+        expected.push_back(mesh.X_LM * v.cwiseProduct(mesh.scale));
+      }
+    }
+    ASSERT_FALSE(expected.empty());
+    ASSERT_EQ(scene.link_meshes[i].vertices.size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_LT((scene.link_meshes[i].vertices[k] - expected[k]).norm(), kTol);
+    }
+    EXPECT_FALSE(scene.link_meshes[i].triangles.empty());
+  }
+}
+
+TEST_F(SceneTest, UnreadableLinkMeshNamesTheFileAndTheJoint) {
+  // A two-link URDF whose moving link's collision mesh is no mesh.
+  Write("junk.stl", "this is not a mesh\n");
+  Write("arm.urdf",
+        "<robot name='arm'><link name='base'/>"
+        "<link name='arm'><collision><geometry><mesh filename='junk.stl'/></geometry></collision>"
+        "</link><joint name='j1' type='revolute'><parent link='base'/><child link='arm'/>"
+        "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>\n");
+  // LoadLinkMeshes is what the scene loader calls; here straight on the one-joint model.
+  const robot::RobotModel model = LoadRobotModel((dir_ / "arm.urdf").string());
+  ASSERT_EQ(model.link_meshes.size(), 1u);
+  try {
+    LoadLinkMeshes(model);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("arm.urdf"), std::string::npos) << message;
+    EXPECT_NE(message.find("the link after joint 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("junk.stl"), std::string::npos) << message;
+  }
 }
 
 }  // namespace
