@@ -50,13 +50,19 @@ struct ArmContact {
   bool hit() const { return !body.empty(); }
 };
 
-/// FCL geometry of the robot's moving links against the scene's obstacles and workpiece, for the
-/// execution check. DH models: one capsule per link from RobotModel::links (radius, m) between
-/// consecutive joint origins (link i from joint i's origin to joint i + 1's; the last to the
-/// flange F's origin), a sphere where they coincide (a spherical wrist); no links, no bodies.
-/// Against the workpiece a capsule is trimmed where it comes within `contact` + its radius of
-/// the TCP: the tool end may touch the part it works on (the issue's `contact`, default 5 mm).
-/// The scene's tool shape (Scene::tool, posed in F) is checked against the obstacles only.
+/// FCL geometry of the robot's moving links and its tool against the scene's obstacles and
+/// workpiece, for the execution check (not against the robot's base or footprint, not link
+/// against link).
+/// - URDF robots (Scene::link_meshes): link i is its collision meshes, posed by X_BJ[i].
+/// - DH models: one capsule per link from RobotModel::links (radius, m) between consecutive
+///   joint origins (link i from joint i's origin to joint i + 1's; the last to the flange F's
+///   origin), a sphere where they coincide (a spherical wrist); no links, no bodies.
+/// - The tool (Scene::tool.shape, posed in F by X_FS).
+/// The tool end may touch the part it works on (the issue's `contact`, default 5 mm): against
+/// the workpiece the tool and the last link's meshes leave out the slab within `contact` behind
+/// the TCP along its z axis (z_T >= -contact; a box or cylinder with an axis along z_T is
+/// shortened exactly, anything else is cut as triangles, a cylinder as its circumscribed
+/// 32-gon), and a capsule is trimmed where it comes within `contact` + its radius of the TCP.
 /// Poses of the base and the workpiece are fixed per instance. Not thread-safe: one per thread.
 class ArmCollisionWorld {
  public:
@@ -67,12 +73,14 @@ class ArmCollisionWorld {
   ArmCollisionWorld(const ArmCollisionWorld&) = delete;
   ArmCollisionWorld& operator=(const ArmCollisionWorld&) = delete;
 
-  /// Whether there is anything to check (link bodies or a tool shape, and obstacles or a
-  /// workpiece mesh).
+  /// Whether there is anything to check (link capsules or meshes or a tool shape, and
+  /// obstacles or a workpiece mesh).
   bool empty() const;
 
-  /// The first body pair in contact (the tool, then links in chain order; obstacles in scene
-  /// order, then the workpiece) with the arm at the frames ForwardKinematics left in `data` (X_BJ, X_BT).
+  /// The first body pair in contact (the tool, then link meshes, then link capsules, each in
+  /// chain order; obstacles in scene order, then the workpiece) with the arm at the frames
+  /// ForwardKinematics left in `data` (X_BJ, X_BT). `model` is the scene's robot (the one the
+  /// instance was built from: its link meshes are per joint).
   ArmContact Query(const robot::RobotModel& model, const robot::KinematicsData& data) const;
 
  private:

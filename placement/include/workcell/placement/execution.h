@@ -138,8 +138,9 @@ std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh_P,
 /// point by dynamic programming over the layered graph (an edge where every joint moves at most
 /// max_joint_step): first the largest smallest index (a bottleneck pass), then, among chains
 /// reaching it, the least total joint motion (sum of |dq|, rad), ties to the earlier sample.
-/// The arm's links (ArmCollisionWorld) are checked against the obstacles and the workpiece along
-/// the chosen chain; a colliding solution leaves the graph and the chain is chosen again.
+/// The arm's links and tool (ArmCollisionWorld) are checked against the obstacles and the
+/// workpiece along the chosen chain, and at a point where the chain's solution collides, every
+/// solution of that point; colliding solutions leave the graph and the chain is chosen again.
 /// Exact, not greedy; deterministic. "Not executable" is a result (PathExecution::failure).
 /// @throws std::logic_error for invalid options or a scene without path_process per path.
 ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
