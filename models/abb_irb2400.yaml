@@ -20,18 +20,19 @@ joints:
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 180]}
 # Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
 # link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
-# they coincide. Radii measured from ROS-Industrial's collision meshes (irb2400.urdf in
-# ../shared/data/robots), the URDF posed at the same joint values as this table (their flanges
-# agree to 1e-6 m), at q = 0 and 1999 uniform random joint vectors within the limits: each vertex
-# of link k's mesh goes to the nearer of segments k and k - 1 (k on a tie); radius i is the
-# largest distance from segment i of the vertices it got whose nearest point on it is not an
-# end (the cross-section: the round caps cover the ends; a sphere has no ends), rounded up to
-# 5 mm. Measured (mm): 465, 276, 276, 99.8, 64, 32.
-# Link 1's capsule starts at B, on the mounting face, so it reaches 465 mm below that face.
+# they coincide. A capsule is a coarse stand-in for a cast link whose cross-section varies along
+# it: for an exact arm, give the robot as its URDF, whose collision meshes the check then uses.
+# Radii from ROS-Industrial's collision meshes (irb2400.urdf in ../shared/data/robots), posed at the
+# same joint values as this table, at 200 random joint vectors within the limits: each vertex of
+# link k's mesh goes to the nearer of segments k and k - 1; radius i is the median distance from
+# segment i of the vertices it got whose nearest point on it is not an end (the link's typical
+# cross-section), rounded up to 5 mm. Motor housings, covers and the turret's base stand out to
+# the largest distance (mm): 465, 274, 276, 100, 64, 32. So the capsules are not conservative: a
+# clearance finer than that difference needs the URDF.
 links:
-  - {radius: 465}
-  - {radius: 280}
-  - {radius: 280}
-  - {radius: 100}
+  - {radius: 295}
+  - {radius: 150}
+  - {radius: 255}
+  - {radius: 85}
   - {radius: 65}
   - {radius: 35}

@@ -33,18 +33,19 @@ joints:
 flange: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 # Collision capsules (`links`, one per moving link, for the execution check's arm collisions):
 # link i runs from joint i's origin to joint i + 1's (the last to the flange F), a sphere where
-# they coincide. Radii measured from ROS-Industrial's collision meshes (kr16_2.urdf in
-# ../shared/data/robots), the URDF posed at the same joint values as this table (their flanges
-# agree to 1e-6 m), at q = 0 and 1999 uniform random joint vectors within the limits: each vertex
-# of link k's mesh goes to the nearer of segments k and k - 1 (k on a tie); radius i is the
-# largest distance from segment i of the vertices it got whose nearest point on it is not an
-# end (the cross-section: the round caps cover the ends; a sphere has no ends), rounded up to
-# 5 mm. Measured (mm): 402, 410.2, 410.2, 153, 153, 39.
-# Link 1's capsule starts at B, on the mounting face, so it reaches 405 mm below that face.
+# they coincide. A capsule is a coarse stand-in for a cast link whose cross-section varies along
+# it: for an exact arm, give the robot as its URDF, whose collision meshes the check then uses.
+# Radii from ROS-Industrial's collision meshes (kr16_2.urdf in ../shared/data/robots), posed at the
+# same joint values as this table, at 200 random joint vectors within the limits: each vertex of
+# link k's mesh goes to the nearer of segments k and k - 1; radius i is the median distance from
+# segment i of the vertices it got whose nearest point on it is not an end (the link's typical
+# cross-section), rounded up to 5 mm. Motor housings, covers and the turret's base stand out to
+# the largest distance (mm): 402, 410, 410, 153, 153, 39. So the capsules are not conservative: a
+# clearance finer than that difference needs the URDF.
 links:
-  - {radius: 405}
-  - {radius: 415}
-  - {radius: 415}
+  - {radius: 265}
   - {radius: 155}
-  - {radius: 155}
+  - {radius: 410}
+  - {radius: 80}
+  - {radius: 135}
   - {radius: 40}

@@ -59,11 +59,43 @@ def write_ascii_stl(path, name, verts, quads):
         f.write("\n".join(out) + "\n")
 
 
+def write_ascii_stl_triangles(path, name, verts, tris):
+    out = ["solid " + name]
+    for tri in tris:
+        a, b, c = (verts[i] for i in tri)
+        u = [b[k] - a[k] for k in range(3)]
+        w = [c[k] - a[k] for k in range(3)]
+        n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
+        s = math.sqrt(sum(x * x for x in n)) or 1.0
+        out.append("  facet normal %.6f %.6f %.6f" % tuple(x / s for x in n))
+        out.append("    outer loop")
+        for p in (a, b, c):
+            out.append("      vertex %.5f %.5f %.5f" % p)
+        out.append("    endloop")
+        out.append("  endfacet")
+    out.append("endsolid " + name)
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def frustum(r0, z0, r1, z1, n=24):
+    """A closed frustum about z from radius r0 at z0 to r1 at z1: vertices and outward triangles."""
+    v = [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n), z)
+         for r, z in ((r0, z0), (r1, z1)) for k in range(n)]
+    v += [(0.0, 0.0, z0), (0.0, 0.0, z1)]
+    t = []
+    for k in range(n):
+        a, b = k, (k + 1) % n
+        t += [(a, b, n + b), (a, n + b, n + a)]  # side
+        t += [(2 * n, b, a), (2 * n + 1, n + a, n + b)]  # bottom (-z), top (+z)
+    return v, t
+
+
 def weld_bracket(d):
     # Base plate 0.30 x 0.20 x 0.01 and an upright 0.30 x 0.012 x 0.15; P at the base's bottom
-    # centre. Fillet seams on both sides of the upright (OBJ lines), a stitch seam around the
-    # base plate (DXF LWPOLYLINE at elevation 0.01, closed) and a tack line (DXF LINE), a glue
-    # bead as CSV.
+    # centre. Fillet seams on both sides of the upright (OBJ lines), a stitch seam round the
+    # front half of the base plate, 19 mm clear of the upright (DXF LWPOLYLINE at elevation 0.01,
+    # open) and a tack line (DXF LINE), a glue bead as CSV.
     seams = [(name, [(-0.14, y, 0.015), (0.0, y, 0.015), (0.14, y, 0.015)], False)
              for name, y in (("seam_front", -0.011), ("seam_back", 0.011))]
     write_obj(os.path.join(d, "part.obj"),
@@ -72,9 +104,9 @@ def weld_bracket(d):
               [("bracket", [box(-0.15, 0.15, -0.10, 0.10, 0.0, 0.01),
                             box(-0.15, 0.15, -0.006, 0.006, 0.01, 0.16)])], seams)
     dxf = ["0", "SECTION", "2", "ENTITIES",
-           "0", "LWPOLYLINE", "8", "stitch", "90", "4", "70", "1", "38", "0.01",
-           "10", "-0.14", "20", "-0.09", "10", "0.14", "20", "-0.09",
-           "10", "0.14", "20", "0.09", "10", "-0.14", "20", "0.09",
+           "0", "LWPOLYLINE", "8", "stitch", "90", "4", "70", "0", "38", "0.01",
+           "10", "-0.14", "20", "-0.025", "10", "-0.14", "20", "-0.09",
+           "10", "0.14", "20", "-0.09", "10", "0.14", "20", "-0.025",
            "0", "LINE", "8", "tack", "10", "-0.14", "20", "0.0", "30", "0.16",
            "11", "0.14", "21", "0.0", "31", "0.16",
            "0", "ENDSEC", "0", "EOF"]
@@ -82,6 +114,10 @@ def weld_bracket(d):
         f.write("\n".join(dxf) + "\n")
     rows = ["x,y,z"] + ["%.4f,%.4f,%.4f" % (-0.14 + 0.28 * k / 14, -0.08, 0.01 + 0.002 * math.sin(k))
                         for k in range(15)]
+    # The MIG torch, in the flange frame F (z out of the flange): a neck tapering from 30 mm
+    # radius at the flange to the 9 mm nozzle, whose tip stands 15 mm short of the TCP (the
+    # wire's stick-out) at z = 0.35 m.
+    write_ascii_stl_triangles(os.path.join(d, "torch.stl"), "torch", *frustum(0.03, 0.0, 0.009, 0.335))
     with open(os.path.join(d, "bead.csv"), "w") as f:
         f.write("\n".join(rows) + "\n")
 

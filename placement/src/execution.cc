@@ -440,6 +440,46 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     failure.point = point;
     failure.p_W = X_WP * points[point];
   };
+  robot::KinematicsData kinematics;
+  std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
+  auto collides = [&](int i, Node* node) {
+    if (node->clear) return false;
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) q[j] = node->q[j];
+    robot::ForwardKinematics(scene.robot, q, &kinematics);
+    const ArmContact contact = arm->Query(scene.robot, kinematics);
+    if (contact.hit()) {
+      contacts[i] = contact;
+      return true;
+    }
+    node->clear = true;
+    return false;
+  };
+  auto collision_failure = [&](int i) {
+    fail(ExecutionFailureReason::kCollision, i);
+    failure.body = contacts[i].body;
+    failure.other = contacts[i].other;
+  };
+  // Every node checked, point by point; the first point left without one is the failure, and
+  // the points after it need no checking (the failure is the same, at a fraction of the cost
+  // when the arm hits something in every solution). Whether any node was removed.
+  auto check_every_node = [&]() {
+    bool removed = false;
+    for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+      for (Node& node : layers[i]) {
+        if (collides(i, &node)) {
+          node.index = -1.0;
+          removed = true;
+        }
+      }
+      std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+      if (layers[i].empty()) {
+        collision_failure(i);
+        result.points[i].executable = false;
+      }
+    }
+    return removed;
+  };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
     // The path direction at the point: central difference, one-sided at the ends.
     const Eigen::Vector3d& before = points[std::max(i - 1, 0)];
@@ -494,6 +534,28 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
     // Solutions below min_index are no candidates.
     std::erase_if(layer, [&](const Node& node) { return node.index < result.min_index; });
+    if (options.stop_when_one_fails && arm != nullptr && !arm->empty()) {
+      // A yes or no is asked: a point where every solution collides ends it here, before the
+      // inverse kinematics of the points after it. Best index first, so that a clear point
+      // costs one query; the colliding solutions found leave the layer, the clear one is marked.
+      std::vector<int> order(layer.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return layer[a].index > layer[b].index; });
+      bool any_clear = false;
+      for (const int k : order) {
+        if (!collides(i, &layer[k])) {
+          any_clear = true;
+          break;
+        }
+        layer[k].index = -1.0;
+      }
+      std::erase_if(layer, [](const Node& node) { return node.index < 0.0; });
+      if (!any_clear) {
+        collision_failure(i);
+        break;
+      }
+    }
     result.points[i].executable = true;
   }
 
@@ -504,46 +566,6 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   // least one node, so it ends; after kLazyRounds every remaining node is checked at once).
   // Exact: the result is the optimum over the collision-free graph.
   constexpr int kLazyRounds = 64;
-  robot::KinematicsData kinematics;
-  std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
-  auto collides = [&](int i, Node* node) {
-    if (node->clear) return false;
-    robot::JointVector q(6);
-    for (int j = 0; j < 6; ++j) q[j] = node->q[j];
-    robot::ForwardKinematics(scene.robot, q, &kinematics);
-    const ArmContact contact = arm->Query(scene.robot, kinematics);
-    if (contact.hit()) {
-      contacts[i] = contact;
-      return true;
-    }
-    node->clear = true;
-    return false;
-  };
-  auto collision_failure = [&](int i) {
-    fail(ExecutionFailureReason::kCollision, i);
-    failure.body = contacts[i].body;
-    failure.other = contacts[i].other;
-  };
-  // Every node checked, point by point; the first point left without one is the failure, and
-  // the points after it need no checking (the failure is the same, at a fraction of the cost
-  // when the arm hits something in every solution). Whether any node was removed.
-  auto check_every_node = [&]() {
-    bool removed = false;
-    for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-      for (Node& node : layers[i]) {
-        if (collides(i, &node)) {
-          node.index = -1.0;
-          removed = true;
-        }
-      }
-      std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
-      if (layers[i].empty()) {
-        collision_failure(i);
-        result.points[i].executable = false;
-      }
-    }
-    return removed;
-  };
   bool all_checked = false;
   for (int round = 0; failure.reason == ExecutionFailureReason::kNone; ++round) {
     Chain chain = ChooseChain(layers, step);
@@ -553,6 +575,19 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
     if (chain.nodes.empty() && arm != nullptr && !arm->empty() && !all_checked &&
         std::any_of(contacts.begin(), contacts.end(), [](const ArmContact& c) { return c.hit(); })) {
+      if (options.stop_when_one_fails) {
+        // A yes or no is asked: removing colliding nodes never makes a chain, so there is
+        // none; the failure names the first point where a collision removed a node, not
+        // necessarily the first the collision-free graph cannot pass (which checking every
+        // node would find, at the cost of an FCL query per node).
+        for (int i = 0; i < n; ++i) {
+          if (contacts[i].hit()) {
+            collision_failure(i);
+            break;
+          }
+        }
+        break;
+      }
       // Collisions broke the chain somewhere: check every node once, so that the failure is
       // the first point the collision-free graph cannot pass, and choose again.
       all_checked = true;

@@ -5,12 +5,13 @@ units: {length: m, angle: deg}
 robot:
   model: ../../models/motoman_mh12.yaml
   base: {xyz: [0.3, 0.35, 0.45], rpy: [0, 0, 0]}
-  # A deburring spindle: the TCP at the burr, 250 mm out of the flange; the motor an 80 mm
-  # cylinder to 30 mm short of it, whose last 10 mm (the burr) may touch the casting.
+  # A deburring spindle on a holder: the TCP at the burr, 350 mm out of the flange; spindle and
+  # holder an 80 mm cylinder to 30 mm short of it, whose last 10 mm (the burr) may touch the
+  # casting. (On a 250 mm holder the forearm meets the casting's far edge.)
   tool:
-    xyz: [0, 0, 0.25]
+    xyz: [0, 0, 0.35]
     contact: 10
-    shape: {cylinder: {radius: 0.04, height: 0.22}, xyz: [0, 0, 0.11]}
+    shape: {cylinder: {radius: 0.04, height: 0.32}, xyz: [0, 0, 0.16]}
   footprint: {cylinder: {radius: 0.3, height: 0.45}, xyz: [0, 0, -0.225]}
   bounds: {x: [-0.6, 0.6], y: [-0.9, 0.9], yaw: [-180, 180]}
 hpa: {threshold: 0.5, samples: 8000000, cell: 0.02, lists: 100, seed: 1}

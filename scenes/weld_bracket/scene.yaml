@@ -5,13 +5,14 @@ robot:
   model: ../../models/motoman_mh12.yaml
   base: {xyz: [0, 0, 0.45], rpy: [0, 0, 0]}
   # A straight MIG torch: the TCP (the wire's stick-out point) 350 mm out of the flange along
-  # its z axis; the torch body a 50 mm cylinder to 20 mm short of the TCP. The last 5 mm of the
-  # tool may touch the part.
+  # its z axis; the torch body (torch.stl, in F) a neck tapering from 30 mm radius at the flange
+  # to the 9 mm nozzle, whose tip stands 15 mm short of the TCP. The last 5 mm of the tool may
+  # touch the part.
   tool:
     xyz: [0, 0, 0.35]
     rpy: [0, 0, 0]
     contact: 5
-    shape: {cylinder: {radius: 0.025, height: 0.33}, xyz: [0, 0, 0.165]}
+    shape: {mesh: torch.stl}
   footprint: {cylinder: {radius: 0.3, height: 0.45}, xyz: [0, 0, -0.225]}
 # The torch's TCP sweeps a larger region than the wrist centre: 8,000,000 samples fill its
 # 20 mm cells (hpa's coverage check).

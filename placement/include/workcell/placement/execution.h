@@ -45,7 +45,9 @@ struct ExecutionOptions {
   double contact = 0.005;
   /// Stop as soon as one path is found not executable (for a yes/no answer, as
   /// VerifyPlacementByExecution asks of its later candidates): paths not yet started are left
-  /// with checked = false and no points. Whether the result is executable does not depend on it.
+  /// with checked = false and no points, and a failing path's failure may name a later point
+  /// than its first failing one (the arm's collisions are not checked at every solution to
+  /// find it). Whether the result is executable does not depend on it.
   bool stop_when_one_fails = false;
 
   /// True when every value is usable; else false and a message in *error naming the field.
