@@ -39,26 +39,6 @@ def write_obj(path, comment, solids, polylines):
         f.write("\n".join(lines) + "\n")
 
 
-def write_ascii_stl(path, name, verts, quads):
-    out = ["solid " + name]
-    for q in quads:
-        for tri in ((q[0], q[1], q[2]), (q[0], q[2], q[3])):
-            a, b, c = (verts[i] for i in tri)
-            u = [b[k] - a[k] for k in range(3)]
-            w = [c[k] - a[k] for k in range(3)]
-            n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
-            s = math.sqrt(sum(x * x for x in n)) or 1.0
-            out.append("  facet normal %.6f %.6f %.6f" % tuple(x / s for x in n))
-            out.append("    outer loop")
-            for p in (a, b, c):
-                out.append("      vertex %.5f %.5f %.5f" % p)
-            out.append("    endloop")
-            out.append("  endfacet")
-    out.append("endsolid " + name)
-    with open(path, "w") as f:
-        f.write("\n".join(out) + "\n")
-
-
 def write_ascii_stl_triangles(path, name, verts, tris):
     out = ["solid " + name]
     for tri in tris:
@@ -76,6 +56,11 @@ def write_ascii_stl_triangles(path, name, verts, tris):
     out.append("endsolid " + name)
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
+
+
+def write_ascii_stl(path, name, verts, quads):
+    write_ascii_stl_triangles(path, name, verts,
+                              [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
 
 
 def frustum(r0, z0, r1, z1, n=24):

@@ -1,5 +1,6 @@
 // The only file that knows FCL.
 #include "workcell/placement/collision.h"
+#include "workcell/placement/tessellation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -196,38 +197,6 @@ TriangleMesh ClipMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double
   return out;
 }
 
-// A box or a cylinder as triangles, in the shape's frame: for cutting it across.
-TriangleMesh Tessellate(const Shape& shape) {
-  TriangleMesh mesh;
-  if (shape.kind == Shape::Kind::kBox) {
-    const Eigen::Vector3d h = 0.5 * shape.box_size;
-    for (int k = 0; k < 8; ++k) {
-      mesh.vertices.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(),
-                                 k & 4 ? h.z() : -h.z());
-    }
-    mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  } else if (shape.kind == Shape::Kind::kCylinder) {
-    // Circumscribed polygon (vertex radius r / cos(pi/n)): it holds the whole cylinder.
-    constexpr int kSides = 32;
-    const double pi = 3.14159265358979323846;
-    const double r = shape.radius / std::cos(pi / kSides), z = 0.5 * shape.height;
-    mesh.vertices = {{0, 0, -z}, {0, 0, z}};
-    for (int k = 0; k < kSides; ++k) {
-      const double a = 2.0 * pi * k / kSides;
-      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), -z);
-      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
-    }
-    for (int k = 0; k < kSides; ++k) {
-      const int a0 = 2 + 2 * k, a1 = a0 + 1, b0 = 2 + 2 * ((k + 1) % kSides), b1 = b0 + 1;
-      mesh.triangles.insert(mesh.triangles.end(),
-                            {{0, b0, a0}, {1, a1, b1}, {a0, b0, b1}, {a0, b1, a1}});
-    }
-  } else if (shape.kind == Shape::Kind::kMesh) {
-    mesh = shape.mesh;
-  }
-  return mesh;
-}
 
 // What of a body fixed to the TCP may not touch the workpiece: the body in frame S (posed by
 // X_AS in a frame A that also holds the TCP, X_AT) with the slab within `contact` behind the
@@ -262,7 +231,8 @@ Body TrimmedBody(const std::string& name, const Shape& shape, const Eigen::Isome
   }
   Shape cut;
   cut.kind = Shape::Kind::kMesh;
-  cut.mesh = ClipMesh(Tessellate(shape), n_S, c);
+  // A cylinder as its circumscribed 32-gon: the triangles hold the whole cylinder.
+  cut.mesh = ClipMesh(ShapeMesh(shape, 32, /*circumscribed=*/true), n_S, c);
   if (cut.mesh.triangles.empty()) return MakeBody(name, Shape{}, Eigen::Isometry3d::Identity());
   return MakeBody(name, cut, X_AS);
 }

@@ -1,5 +1,7 @@
 #include "workcell/placement/tessellation.h"
 
+#include "workcell/common/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,7 +14,7 @@ constexpr double kDeg = kPi / 180.0;
 
 }  // namespace
 
-TriangleMesh ShapeMesh(const Shape& shape) {
+TriangleMesh ShapeMesh(const Shape& shape, int cylinder_sides, bool circumscribed) {
   TriangleMesh mesh;
   if (shape.kind == Shape::Kind::kBox) {
     const Eigen::Vector3d h = 0.5 * shape.box_size;
@@ -27,11 +29,13 @@ TriangleMesh ShapeMesh(const Shape& shape) {
       mesh.triangles.emplace_back(q[0], q[2], q[3]);
     }
   } else if (shape.kind == Shape::Kind::kCylinder) {
-    const int n = 48;
+    const int n = cylinder_sides;
+    WORKCELL_CHECK(n >= 3);
+    const double r = circumscribed ? shape.radius / std::cos(kPi / n) : shape.radius;
     for (int side = 0; side < 2; ++side) {
       for (int k = 0; k < n; ++k) {
         const double a = 2 * kPi * k / n;
-        mesh.vertices.emplace_back(shape.radius * std::cos(a), shape.radius * std::sin(a),
+        mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a),
                                    (side == 0 ? -0.5 : 0.5) * shape.height);
       }
     }

@@ -13,9 +13,12 @@
 
 namespace workcell::placement {
 
-/// A shape as triangles in its own frame: boxes (12 triangles) and cylinders (48 sides, capped)
-/// centred as FCL has them, a mesh as loaded; empty for Shape::Kind::kNone.
-TriangleMesh ShapeMesh(const Shape& shape);
+/// A shape as triangles in its own frame, counter-clockwise seen from outside: boxes (12
+/// triangles) and cylinders (`cylinder_sides` sides >= 3, capped) centred as FCL has them, a mesh
+/// as loaded; empty for Shape::Kind::kNone. A cylinder's polygon is inscribed (its vertices on
+/// the circle), or with `circumscribed` its sides touch the circle (vertices at r / cos(pi / n)),
+/// so that the triangles hold the whole cylinder.
+TriangleMesh ShapeMesh(const Shape& shape, int cylinder_sides = 48, bool circumscribed = false);
 
 /// The convex hull of points (Andrew's monotone chain), counter-clockwise, without repeated
 /// points; fewer than 3 points are returned as they are.
