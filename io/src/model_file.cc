@@ -13,6 +13,7 @@
 
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "input_limits.h"
 #include "yaml_reader.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
@@ -35,7 +36,7 @@ bool IsUrdfPath(const std::string& path) {
 }
 
 // What a model file may say: bounds on finite-but-absurd values (the README's limits table).
-constexpr double kMaxLinkLength = 20.0;                     // m, per DH length and tool offset
+constexpr double kMaxLinkLength = kMaxRobotLength;  // m, per DH length and tool offset
 constexpr double kMaxJointAngle = 20 * std::numbers::pi;  // rad: 10 turns
 
 robot::RobotModel LoadYamlModel(const std::string& path) {

@@ -12,6 +12,7 @@
 #include "workcell/io/path_file.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "input_limits.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -34,7 +35,7 @@ constexpr std::initializer_list<const char*> kProcessKeys = {WORKCELL_PROCESS_KE
 // The largest length a scene may give (m): the README's limits table.
 constexpr double kMaxExtent = 1000.0;
 // The farthest a TCP may lie from the flange (m): as for a model file's tool.
-constexpr double kMaxToolLength = 20.0;
+constexpr double kMaxToolLength = kMaxRobotLength;
 
 class SceneReader {
  public:
