@@ -36,8 +36,7 @@ void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) 
     return;
   }
   if (!placement::HasOrientation(scene)) {
-    result->execution_skipped = "no orientation given (no process.tool_axis, per-path tool_axis "
-                                "or per-point axis)";
+    result->execution_skipped = std::string(placement::kNoOrientationGiven);
     return;
   }
   result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing,

@@ -460,23 +460,30 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     failure.body = contacts[i].body;
     failure.other = contacts[i].other;
   };
+  // Every node of point i checked: the colliding ones leave its layer, and a layer left empty
+  // is the failure. Whether any node was removed.
+  auto check_point = [&](int i) {
+    bool removed = false;
+    for (Node& node : layers[i]) {
+      if (collides(i, &node)) {
+        node.index = -1.0;
+        removed = true;
+      }
+    }
+    std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
+    if (layers[i].empty()) {
+      collision_failure(i);
+      result.points[i].executable = false;
+    }
+    return removed;
+  };
   // Every node checked, point by point; the first point left without one is the failure, and
   // the points after it need no checking (the failure is the same, at a fraction of the cost
   // when the arm hits something in every solution). Whether any node was removed.
   auto check_every_node = [&]() {
     bool removed = false;
     for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-      for (Node& node : layers[i]) {
-        if (collides(i, &node)) {
-          node.index = -1.0;
-          removed = true;
-        }
-      }
-      std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
-      if (layers[i].empty()) {
-        collision_failure(i);
-        result.points[i].executable = false;
-      }
+      removed = check_point(i) || removed;
     }
     return removed;
   };
@@ -609,14 +616,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
         // in the orientation cone) mostly do too: check them all now rather than one a round,
         // as each round chooses the chain over every layer again (the expensive part).
         removed = true;
-        for (Node& node : layers[i]) {
-          if (collides(i, &node)) node.index = -1.0;
-        }
-        std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
-        if (layers[i].empty()) {
-          collision_failure(i);
-          result.points[i].executable = false;
-        }
+        check_point(i);
       }
       if (failure.reason != ExecutionFailureReason::kNone) break;
     } else {
@@ -739,12 +739,10 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   for (const std::exception_ptr& error : errors) {
     if (error) std::rethrow_exception(error);
   }
-  for (std::size_t k = 0; k < result.paths.size(); ++k) {
-    const PathExecution& path = result.paths[k];
+  for (const PathExecution& path : result.paths) {
     result.checked = result.checked || path.checked;
     if (path.checked && !path.executable) result.executable = false;
   }
-  if (one_failed.load()) result.executable = false;
   return result;
 }
 

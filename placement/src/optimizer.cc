@@ -130,14 +130,19 @@ class Problem {
   bool has_collision() const { return !collision_.empty(); }
   double table_error() const { return table_error_; }
 
+  // Variable k's value (m or rad) at unit coordinate u_k, clamped into its bounds.
+  double Value(int k, const std::vector<double>& u) const {
+    const Variable& v = variables_[k];
+    return v.lo + std::clamp(u[k], 0.0, 1.0) * (v.hi - v.lo);
+  }
+
   // Unit coordinates u in [0, 1]^dim to poses.
   void Poses(const std::vector<double>& u, Eigen::Isometry3d* X_WP, Eigen::Isometry3d* X_WB) const {
     *X_WP = scene_.X_WP;
     *X_WB = scene_.X_WB;
     for (int k = 0; k < dim(); ++k) {
-      const Variable& v = variables_[k];
-      const double value = v.lo + std::clamp(u[k], 0.0, 1.0) * (v.hi - v.lo);
-      switch (v.which) {
+      const double value = Value(k, u);
+      switch (variables_[k].which) {
         case Var::kPx: X_WP->translation().x() = value; break;
         case Var::kPy: X_WP->translation().y() = value; break;
         case Var::kPz: X_WP->translation().z() = value; break;
@@ -195,8 +200,7 @@ class Problem {
       double sum = 0.0;
       for (int k = 0; k < dim(); ++k) {
         const Variable& v = variables_[k];
-        const double value = v.lo + std::clamp(u[k], 0.0, 1.0) * (v.hi - v.lo);
-        const double d = (value - v.initial) * (v.angle ? kYawWeight : 1.0);
+        const double d = (Value(k, u) - v.initial) * (v.angle ? kYawWeight : 1.0);
         sum += d * d;
       }
       e.objective = Finite(std::sqrt(sum));
@@ -285,6 +289,17 @@ struct Candidate {
   std::vector<double> u;
   Evaluation e;
 };
+
+// Makes `c` the placement `result` reports (its poses and values; status and violation apart).
+void ReportCandidate(const PlacementCandidate& c, PlacementResult* result) {
+  result->X_WP = c.X_WP;
+  result->X_WB = c.X_WB;
+  result->value = c.value;
+  result->min_margin = c.min_margin;
+  result->min_clearance = c.min_clearance;
+  result->clearance_pair = c.clearance_pair;
+  result->min_index = c.min_index;
+}
 
 // Feasible before infeasible; then by objective, or by violation.
 bool Better(const Evaluation& a, const Evaluation& b) {
@@ -434,33 +449,24 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     if (kept.empty() && (!chosen || exact.e.violation() < chosen->e.violation())) chosen = exact;
     if (!c.e.feasible()) break;
   }
-  auto value_of = [&](const Evaluation& e) {
-    return result.objective == Objective::kMaxMargin  ? e.min_margin
-           : result.objective == Objective::kMaxIndex ? e.min_index
-                                                      : e.objective;
-  };
-  for (const Candidate& k : kept) {
+  // A candidate as the result reports it: poses, the objective's value, margin, clearance.
+  auto reported = [&](const Candidate& c) {
     PlacementCandidate a;
-    problem.Poses(k.u, &a.X_WP, &a.X_WB);
-    a.value = value_of(k.e);
-    a.min_margin = k.e.min_margin;
-    a.min_clearance = problem.has_collision() ? k.e.clearance : kInf;
-    a.clearance_pair = k.e.pair;
-    a.min_index = k.e.min_index;
-    for (int i = 0; i < n; ++i) {
-      const Variable& v = problem.variables()[i];
-      a.values.push_back(v.lo + std::clamp(k.u[i], 0.0, 1.0) * (v.hi - v.lo));
-    }
-    result.alternatives.push_back(std::move(a));
-  }
+    problem.Poses(c.u, &a.X_WP, &a.X_WB);
+    a.value = result.objective == Objective::kMaxMargin  ? c.e.min_margin
+              : result.objective == Objective::kMaxIndex ? c.e.min_index
+                                                         : c.e.objective;
+    a.min_margin = c.e.min_margin;
+    a.min_clearance = problem.has_collision() ? c.e.clearance : kInf;
+    a.clearance_pair = c.e.pair;
+    a.min_index = c.e.min_index;
+    for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
+    return a;
+  };
+  for (const Candidate& k : kept) result.alternatives.push_back(reported(k));
   const Evaluation& e = chosen->e;
-  problem.Poses(chosen->u, &result.X_WP, &result.X_WB);
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
-  result.value = value_of(e);
-  result.min_margin = e.min_margin;
-  result.min_clearance = problem.has_collision() ? e.clearance : kInf;
-  result.clearance_pair = e.pair;
-  result.min_index = e.min_index;
+  ReportCandidate(reported(*chosen), &result);
   if (!result.feasible()) {
     const double margin_violation = std::max(0.0, e.g_margin);
     const double clearance_violation = std::max(0.0, e.g_clearance);
@@ -481,8 +487,7 @@ void VerifyPlacementByExecution(const Scene& scene, double spacing,
   std::string error;
   WORKCELL_CHECK(execution.IsValid(&error));
   if (!HasOrientation(scene)) {
-    result->execution_skipped = "no orientation given (no process.tool_axis, per-path tool_axis "
-                                "or per-point axis)";
+    result->execution_skipped = std::string(kNoOrientationGiven);
     return;
   }
   if (result->status == PlacementStatus::kInfeasible || result->alternatives.empty()) {
@@ -509,14 +514,7 @@ void VerifyPlacementByExecution(const Scene& scene, double spacing,
       break;
     }
   }
-  const PlacementCandidate& a = result->alternatives[chosen >= 0 ? chosen : 0];
-  result->X_WP = a.X_WP;
-  result->X_WB = a.X_WB;
-  result->value = a.value;
-  result->min_margin = a.min_margin;
-  result->min_clearance = a.min_clearance;
-  result->clearance_pair = a.clearance_pair;
-  result->min_index = a.min_index;
+  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
   result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
   result->execution = std::move(best);
 }

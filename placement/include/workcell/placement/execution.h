@@ -141,6 +141,11 @@ std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh_P,
 /// its ProcessSettings (scene.path_process) or per-point axes (Polyline::axes_P).
 bool HasOrientation(const Scene& scene);
 
+/// Why execution is not checked when HasOrientation is false, as check.json and placement.json
+/// say it (after "not checked: ").
+inline constexpr std::string_view kNoOrientationGiven =
+    "no orientation given (no process.tool_axis, per-path tool_axis or per-point axis)";
+
 /// Executes every path of `scene` with its ProcessSettings (scene.path_process, one per path)
 /// with the workpiece at X_WP and the base at X_WB: densifies it as CheckPaths does (at most
 /// `spacing` m between points), samples the orientations at each point, solves the IK of
