@@ -9,6 +9,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 add_library(workcell_io
+  src/assimp_read.cc
   src/figures.cc
   src/figures_execution.cc
   src/file_util.cc

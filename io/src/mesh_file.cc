@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "assimp_read.h"
 #include "file_util.h"
 #include "workcell/common/check.h"
 #include "workcell/common/input_error.h"
@@ -34,6 +35,7 @@ namespace {
 using internal::AssimpFormats;
 using internal::CheckReadableFile;
 using internal::LowerExtension;
+using internal::ReadAssimpScene;
 using internal::ToEigen;
 
 namespace fs = std::filesystem;
@@ -150,8 +152,8 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
   // COLLADA: assimp applies <unit> itself; the up axis is applied below (ColladaUpAxis).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_ValidateDataStructure);
+      ReadAssimpScene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                          aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     const std::string why = importer.GetErrorString();
     // aiProcess_ValidateDataStructure turns the empty scene that bytes which are no mesh give

@@ -10,6 +10,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "assimp_read.h"
 #include "file_util.h"
 #include "workcell/common/input_error.h"
 
@@ -117,7 +118,7 @@ std::vector<placement::Polyline> LoadAssimpPaths(Assimp::Importer& importer, con
   // No aiProcess_Triangulate or SortByPType: line elements must stay 2-index faces, and
   // JoinIdenticalVertices makes consecutive segments share their vertex index.
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+      ReadAssimpScene(importer, path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     const std::string why = importer.GetErrorString();
     // aiProcess_ValidateDataStructure turns the empty scene that bytes which are no mesh give

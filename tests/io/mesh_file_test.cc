@@ -302,7 +302,9 @@ TEST_F(MeshTest, Directory) {
 TEST_F(MeshTest, BinaryGarbageNamedObj) {
   std::mt19937 random(54321);
   std::string bytes(4096, '\0');
+  // No 'l' bytes: a statement starting with one is the line-element check's (a test of its own).
   for (char& byte : bytes) byte = static_cast<char>(random() & 0xff);
+  for (char& byte : bytes) byte = byte == 'l' ? 'k' : byte;
   const std::string path = Write("garbage.obj", bytes);
   EXPECT_TRUE(Contains(LoadError(path), {path, "expected a mesh file"}));
 }
@@ -315,6 +317,14 @@ TEST_F(MeshTest, TextFileNamedStl) {
 TEST_F(MeshTest, ObjWithOnlyLines) {
   const std::string path = Write("seam.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");
   EXPECT_TRUE(Contains(LoadError(path), {path, "expected triangles", "line or point"}));
+}
+
+// The OBJ check of the path reader guards meshes too: assimp's OBJ reader is the same
+// (tests/io/path_file_test.cc has the cases).
+TEST_F(MeshTest, ObjLineOfOneVertexIsRejectedBeforeAssimpReadsIt) {
+  const std::string path =
+      Write("part.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1\nl 1\nl 1 2 3\n");
+  EXPECT_TRUE(Contains(LoadError(path), {path + ": line 5: 'l 1': expected a line element"}));
 }
 
 TEST_F(MeshTest, UnknownExtension) {

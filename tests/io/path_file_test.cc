@@ -624,9 +624,44 @@ TEST_F(PathsTest, Directory) {
 TEST_F(PathsTest, BinaryGarbageNamedObj) {
   std::mt19937 random(12345);
   std::string bytes(4096, '\0');
+  // No 'l' bytes: a statement starting with one is the line-element check's (a test of its own).
   for (char& byte : bytes) byte = static_cast<char>(random() & 0xff);
+  for (char& byte : bytes) byte = byte == 'l' ? 'k' : byte;
   const std::string path = Write("garbage.obj", bytes);
   EXPECT_TRUE(Contains(LoadError(path), {path, "expected a mesh file"}));
+}
+
+// assimp 5.2 reserves no vertex for a line of one vertex but stores one: a later line of 3 or
+// more vertices then writes past the vertex array (heap corruption, found by the OBJ fuzzer).
+TEST_F(PathsTest, ObjLineOfOneVertexIsRejectedBeforeAssimpReadsIt) {
+  const std::string vertices = "v 1 1 1\nv 2 2 2\nv 3 3 3\n";
+  const std::string path = Write("short.obj", vertices + "l 1\nl 1\nl 1 2 3\n");
+  EXPECT_TRUE(Contains(LoadError(path),
+                       {path + ": line 4: 'l 1': expected a line element ('l') of at least 2 "
+                               "vertices, found 1"}));
+  // Texture-only references ("/2") are no vertices; the keyword may be glued to more letters.
+  EXPECT_TRUE(Contains(LoadError(Write("slash.obj", vertices + "l 1 2\nlx 3 /2\n")),
+                       {"line 5:", "found 1"}));
+  EXPECT_TRUE(Contains(LoadError(Write("empty.obj", vertices + "l 1 2\nl\n")),
+                       {"line 5:", "found 0"}));
+  // A continuation ('\\' before the line end) joins the next line to the statement, so that
+  // "l 1 \\" + "2" is a line of two vertices, and a continued line's first byte starts
+  // nothing.
+  const std::vector<placement::Polyline> joined =
+      LoadPaths(Write("joined.obj", vertices + "l 1 \\\n2 3\n# a note \\\nl 3\n"), 1.0);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].points_P.size(), 3u);
+  // ... but a continuation onto an empty line ends the statement there: one vertex.
+  EXPECT_TRUE(Contains(LoadError(Write("cont.obj", vertices + "l 1 2\nl 3 \\\n\nl 1 2 3\n")),
+                       {"line 5:", "found 1"}));
+}
+
+// Two readers claim .gltf (glTF 1 and 2): when neither recognises the bytes assimp 5.2 offers
+// them to every reader, the OBJ reader among them, which would read these as OBJ.
+TEST_F(PathsTest, GltfThatNoGltfReaderRecognisesIsNotHandedToOtherReaders) {
+  const std::string path = Write("paths.gltf", "v 1 1 1\nv 2 2 2\nl 1 2\n");
+  EXPECT_TRUE(Contains(LoadError(path), {path, "expected a .gltf file that one of assimp's "
+                                               "readers of the extension (", "glTF"}));
 }
 
 TEST_F(PathsTest, TextFileNamedStl) {
