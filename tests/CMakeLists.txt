@@ -4,9 +4,11 @@ foreach(name IN ITEMS number_format check)
   workcell_add_test(common_${name}_test common/${name}_test.cc LIBS workcell::common)
 endforeach()
 
-foreach(name IN ITEMS inverse_kinematics kinematics performance_index pose robot_model)
+foreach(name IN ITEMS atan2 inverse_kinematics kinematics performance_index pose robot_model)
   workcell_add_test(robot_${name}_test robot/${name}_test.cc LIBS workcell::robot workcell::io)
 endforeach()
+# The closed form's atan2, an internal header.
+target_include_directories(robot_atan2_test PRIVATE ${PROJECT_SOURCE_DIR}/robot/src)
 
 foreach(name IN ITEMS boundary chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler
                       smoothing)

@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "atan2.h"
 #include "workcell/common/check.h"
 
 namespace workcell::robot {
@@ -35,38 +36,35 @@ constexpr int kPolishSteps = 3;
 
 double Wrap(double angle) {                                                  // to (-pi, pi]
   if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the usual case
+  // One turn off (a wrist flipped by pi): x -+ 2 pi is exact there (Sterbenz), as remainder is.
+  if (angle > std::numbers::pi && angle <= 3.0 * std::numbers::pi) return angle - kTwoPi;
+  if (angle > -3.0 * std::numbers::pi && angle <= -std::numbers::pi) return angle + kTwoPi;
   angle = std::remainder(angle, kTwoPi);
   return angle <= -std::numbers::pi ? angle + kTwoPi : angle;
 }
 
 // An angle with its cosine and sine: the closed form carries (c, s) from the geometry and
-// calls atan2 once per joint, never sin or cos.
+// calls atan2 once per joint, never sin or cos (internal::Atan2: a quarter of a solve's time
+// went to glibc's).
 struct Angle {
   double c = 1.0, s = 0.0;
-  double value() const { return std::atan2(s, c); }
+  double value() const { return internal::Atan2(s, c); }
   static Angle Of(double angle) { return {std::cos(angle), std::sin(angle)}; }
   // The direction of (c, s), whatever its length; (1, 0) for the zero vector.
   static Angle Direction(double c, double s) {
-    const double n = std::sqrt(c * c + s * s);  // not hypot: 4x slower, and no overflow here
-    return n > 0.0 ? Angle{c / n, s / n} : Angle{};
+    const double n2 = c * c + s * s;  // not hypot: 4x slower, and no overflow here
+    if (!(n2 > 0.0)) return Angle{};
+    const double inverse = 1.0 / std::sqrt(n2);  // one division, not two
+    return {c * inverse, s * inverse};
   }
   Angle Inverse() const { return {c, -s}; }
+  // The angle of the sum: (c1 + i s1)(c2 + i s2).
+  Angle operator*(const Angle& o) const { return {c * o.c - s * o.s, s * o.c + c * o.s}; }
 };
 
-// Rodrigues: R = c I + s [w]x + (1 - c) w w^T, rotation about the unit axis w.
-Eigen::Matrix3d Rot(const Eigen::Vector3d& w, const Angle& a) {
-  Eigen::Matrix3d R = (1.0 - a.c) * w * w.transpose();
-  R.diagonal().array() += a.c;
-  R(0, 1) -= a.s * w.z();
-  R(0, 2) += a.s * w.y();
-  R(1, 0) += a.s * w.z();
-  R(1, 2) -= a.s * w.x();
-  R(2, 0) -= a.s * w.y();
-  R(2, 1) += a.s * w.x();
-  return R;
-}
-
-Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, const Angle& a, const Eigen::Vector3d& v) {
+// Rodrigues: v rotated about the unit axis w, c v + s w x v + (1 - c) (w . v) w.
+inline Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, const Angle& a,
+                                    const Eigen::Vector3d& v) {
   return a.c * v + a.s * w.cross(v) + (1.0 - a.c) * w.dot(v) * w;
 }
 
@@ -150,32 +148,55 @@ void AddBranch(const JointVector& q, double index, int branch, double tolerance,
 // Sorts the branches and writes every copy q + 2 pi k within the limits into data->solutions.
 // Returns the number of copies that did not fit.
 int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
-  std::sort(data->branches.begin(), data->branches.begin() + data->num_branches, BranchLess);
+  // Insertion sort of indices: at most 16 branches, and no Solution copied to order them.
+  std::array<int, kMaxIkBranches> order{};
+  for (int b = 0; b < data->num_branches; ++b) {
+    int i = b;
+    for (; i > 0 && BranchLess(data->branches[b], data->branches[order[i - 1]]); --i) {
+      order[i] = order[i - 1];
+    }
+    order[i] = b;
+  }
   data->num_solutions = 0;
   int truncated = 0;
   for (int b = 0; b < data->num_branches; ++b) {
-    const IkData::Solution& base = data->branches[b];
+    const IkData::Solution& base = data->branches[order[b]];
     // Per joint, the first copy and how many copies fit.
     std::array<double, 6> first{};
     std::array<int, 6> count{};
     int total = 1;
     for (int j = 0; j < 6; ++j) {
       const double lo = data->q_min[j] - kLimitTolerance, hi = data->q_max[j] + kLimitTolerance;
+      const double value = base.q[j];
+      if (value >= lo && value <= hi && (!enumerate_turns || (value - kTwoPi < lo &&
+                                                              value + kTwoPi > hi))) {
+        // The usual case, without floor and ceil (library calls on baseline x86-64): the
+        // wrapped value fits and is the only copy asked for or the only one that fits.
+        first[j] = value;
+        count[j] = 1;
+        continue;
+      }
       constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
-      const double k_min = std::ceil((lo - base.q[j]) * kTurnsPerRadian);
-      const double k_max = std::floor((hi - base.q[j]) * kTurnsPerRadian);
+      const double k_min = std::ceil((lo - value) * kTurnsPerRadian);
+      const double k_max = std::floor((hi - value) * kTurnsPerRadian);
       count[j] = k_max >= k_min ? static_cast<int>(k_max - k_min) + 1 : 0;
       if (!enumerate_turns && count[j] > 0) {
         // Only the copy nearest to 0 (the wrapped value when it fits).
         const double k0 = std::clamp(0.0, k_min, k_max);
-        first[j] = base.q[j] + kTwoPi * k0;
+        first[j] = value + kTwoPi * k0;
         count[j] = 1;
       } else {
-        first[j] = base.q[j] + kTwoPi * k_min;
+        first[j] = value + kTwoPi * k_min;
       }
       total *= count[j];
     }
-    // Odometer over the copies, joint 6 fastest: ascending lexicographic order.
+    // Odometer over the copies, joint 6 fastest: ascending lexicographic order. `current` is
+    // the copy at the odometer's reading; a step changes the joints that turn over.
+    const auto copy = [&](int j, int k) {
+      return ClampIntoLimits(first[j] + kTwoPi * k, data->q_min[j], data->q_max[j]);
+    };
+    JointVector current(6);
+    for (int j = 0; j < 6; ++j) current[j] = copy(j, 0);
     std::array<int, 6> k{};
     for (int n = 0; n < total; ++n) {
       if (data->num_solutions == kMaxIkSolutions) {
@@ -183,13 +204,17 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
         break;
       }
       IkData::Solution& s = data->solutions[data->num_solutions++];
-      s.q.resize(6);
-      for (int j = 0; j < 6; ++j) {
-        s.q[j] = ClampIntoLimits(first[j] + kTwoPi * k[j], data->q_min[j], data->q_max[j]);
-      }
+      s.q = current;
       s.index = base.index;
       s.branch = base.branch;
-      for (int j = 5; j >= 0 && ++k[j] == count[j]; --j) k[j] = 0;
+      for (int j = 5; j >= 0; --j) {
+        if (++k[j] < count[j]) {
+          current[j] = copy(j, k[j]);
+          break;
+        }
+        k[j] = 0;
+        current[j] = copy(j, 0);
+      }
     }
   }
   return truncated;
@@ -269,6 +294,10 @@ std::string Detect(const RobotModel& model, IkData* d) {
   const Eigen::Isometry3d& X_BN0 = d->kinematics.X_BJ[5];
   d->p_NC = X_BN0.inverse() * C;
   d->v6 = w[5].unitOrthogonal();
+  const Eigen::Matrix3d R_TB0 = d->X_TN.linear() * d->R_BN0.transpose();
+  d->w6_T = R_TB0 * w[5];
+  d->v6_T = R_TB0 * d->v6;
+  d->p_TC = d->X_TN * d->p_NC;
   d->wrist_flip_by_pi = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
                         w[3].cross(w[5]).norm() < kGeometryAngleTolerance;
   d->wrist_complete = std::abs(w[3].dot(w[4])) < kGeometryAngleTolerance &&
@@ -297,9 +326,19 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   d->num_solutions = 0;
   int overflow = 0;
   const auto& w = d->w;
-  const Eigen::Isometry3d X_BN = X_BT * d->X_TN;
-  const Eigen::Vector3d p_BC = X_BN * d->p_NC;
-  const Eigen::Matrix3d R_target = X_BN.linear() * d->R_BN0.transpose();
+  // Wrist centre C and R_target = R_BN R_BN0^T, the rotation the joints must make. The wrist
+  // needs M = R03^T R_target only on w6 and v6: M w6 = R03^T (R_target w6), and
+  // R_target w6 = R_BT (R_TN R_BN0^T w6) = R_BT w6_T.
+  const Eigen::Vector3d p_BC = X_BT * d->p_TC;
+  const Eigen::Vector3d R_target_w6 = X_BT.linear() * d->w6_T;
+  const Eigen::Vector3d R_target_v6 = X_BT.linear() * d->v6_T;
+  // Subproblem 1 for joint 5 (axis w5 taking w6 to c) and joint 6 (axis w6 taking v6 to v),
+  // whose first vectors are fixed: with p_perp = p - w (w . p), the angle is that of
+  // (p_perp . x, (w x p_perp) . x) for any x, projected or not. Neither can be singular: w6 is
+  // not parallel to w5 (Detect) and v6 is normal to w6.
+  const Eigen::Vector3d w6_perp5 = w[5] - w[4] * w[4].dot(w[5]);
+  const Eigen::Vector3d w5_x_w6_perp5 = w[4].cross(w6_perp5);
+  const Eigen::Vector3d w6_x_v6 = w[5].cross(d->v6);
   const Eigen::Vector3d s = d->R_BS.transpose() * (p_BC - d->o[0]);
   const double b = d->parameters.b;
   // Joint 1: rotate the wrist centre into the arm's plane y_S = b.
@@ -342,7 +381,13 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
     // cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
     const double cos_elbow = std::clamp(kappa, -1.0, 1.0);
     const double sin_elbow = std::sqrt(std::max(0.0, 1.0 - cos_elbow * cos_elbow));
-    const Eigen::Matrix3d R1 = Rot(w[0], a1);
+    // Per shoulder: R1^T applied to what the wrist and the Jacobian's determinant need.
+    const Eigen::Vector3d R1t_w6 = RotateVector(w[0], a1.Inverse(), R_target_w6);
+    const Eigen::Vector3d R1t_v6 = RotateVector(w[0], a1.Inverse(), R_target_v6);
+    // The wrist centre in the frame turned by -q1, and columns 1 and 2 of the linear block.
+    const Eigen::Vector3d C1 = RotateVector(w[0], a1.Inverse(), p_BC - d->o[0]) + d->o[0];
+    const Eigen::Vector3d c1 = w[0].cross(C1 - d->o[0]);
+    const Eigen::Vector3d c2 = w[1].cross(C1 - d->o[1]);
     for (int up = 0; up < 2; ++up) {
       if (up == 1 && sin_elbow == 0.0) break;  // elbow stretched or folded: one solution
       const double se = up == 0 ? sin_elbow : -sin_elbow;
@@ -361,22 +406,19 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
         outside_limits = true;
         continue;
       }
-      const Eigen::Matrix3d R2 = Rot(w[1], a2);
-      const Eigen::Matrix3d R03 = R1 * R2 * Rot(w[2], a3);
-      // det of J's linear block at the wrist centre (joints 1-3), in the frame turned by -q1.
+      // det of J's linear block at the wrist centre (joints 1-3), in the frame turned by -q1;
+      // axis 3 is parallel to axis 2, so R2 leaves its direction.
       double det_arm = 0.0;
       if (yoshikawa) {
-        const Eigen::Vector3d C1 = R1.transpose() * (p_BC - d->o[0]) + d->o[0];
-        const Eigen::Vector3d o3 = d->o[1] + R2 * (d->o[2] - d->o[1]);
-        const Eigen::Vector3d c1 = w[0].cross(C1 - d->o[0]);
-        const Eigen::Vector3d c2 = w[1].cross(C1 - d->o[1]);
-        const Eigen::Vector3d c3 = (R2 * w[2]).cross(C1 - o3);
+        const Eigen::Vector3d o3 = d->o[1] + RotateVector(w[1], a2, d->o[2] - d->o[1]);
+        const Eigen::Vector3d c3 = w[2].cross(C1 - o3);
         det_arm = c1.dot(c2.cross(c3));
       }
-      // Joints 4-6: e^{w4 q4} e^{w5 q5} e^{w6 q6} = M (axes at q = 0).
-      const Eigen::Matrix3d M = R03.transpose() * R_target;
+      // Joints 4-6: e^{w4 q4} e^{w5 q5} e^{w6 q6} = M = R03^T R_target (axes at q = 0). Axes 2
+      // and 3 are parallel: R2 R3 is one rotation about axis 2 by q2 + s3 q3 = q2 + phi.
+      const Angle a23 = a2 * phi;
       const Eigen::Vector3d& p = w[5];
-      const Eigen::Vector3d target = M * w[5];
+      const Eigen::Vector3d target = RotateVector(w[1], a23.Inverse(), R1t_w6);
       // Subproblem 2: c = e^{w5 q5} p = e^{-w4 q4} target = alpha w4 + beta w5 + gamma w4 x w5.
       const double alpha = (w[3].dot(target) - k45 * w[4].dot(p)) / (1.0 - k45 * k45);
       const double beta2 = (w[4].dot(p) - k45 * w[3].dot(target)) / (1.0 - k45 * k45);
@@ -390,7 +432,7 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
               : (1.0 - alpha * alpha - beta2 * beta2 - 2.0 * alpha * beta2 * k45) / n45_2;
       if (gamma2 < -kWristTolerance) continue;
       const double gamma = std::sqrt(std::max(0.0, gamma2));
-      const Eigen::Vector3d Mv6 = M * d->v6;
+      const Eigen::Vector3d Mv6 = RotateVector(w[1], a23.Inverse(), R1t_v6);
       bool wrist_singular = false;  // joint 4 was free in the first wrist solution
       for (int flip = 0; flip < 2; ++flip) {
         if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
@@ -403,16 +445,15 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
           q[5] = Wrap(q[5] + std::numbers::pi);
         } else {
           const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
-          Angle a5, a4 = q4_free, a6;
-          Subproblem1(w[4], p, c, &a5);
+          const Angle a5 = Angle::Direction(w6_perp5.dot(c), w5_x_w6_perp5.dot(c));
           // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
+          Angle a4 = q4_free;
           wrist_singular = !Subproblem1(w[3], c, target, &a4);
           const Eigen::Vector3d v =
               RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
-          Subproblem1(w[5], d->v6, v, &a6);
           q[3] = a4.value();
           q[4] = a5.value();
-          q[5] = a6.value();
+          q[5] = internal::Atan2(w6_x_v6.dot(v), d->v6.dot(v));  // scale-free: not normalised
         }
         if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 4, q[4]) ||
             !Fits(*d, 5, q[5])) {

@@ -133,6 +133,11 @@ struct IkData {
   double s3 = 1.0;                                 ///< axis 3 = s3 * axis 2
   std::array<double, 2> A2{}, l2{}, l3{};          ///< (re, im) = (z, x) in S
   Eigen::Vector3d v6 = Eigen::Vector3d::UnitX();   ///< a unit vector normal to axis 6
+  // The same in T at q = 0 (R_TN R_BN0^T w6, R_TN R_BN0^T v6, X_TN p_NC): a solve then needs
+  // only R_BT and p_BT times them.
+  Eigen::Vector3d w6_T = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d v6_T = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d p_TC = Eigen::Vector3d::Zero();
   bool wrist_complete = false;    ///< axis 5 normal to axes 4 and 6: every orientation reachable
   bool wrist_flip_by_pi = false;  ///< axis 5 normal to axis 4, axis 6 = +-axis 4 at q = 0
   // Scratch of one solve.
