@@ -91,6 +91,22 @@ struct SplitMix64 {  // the same sequence on every platform, unlike std::uniform
   }
 };
 
+// ceil and floor of a number of turns (of a joint limit from a joint value: |t| <= 10 from a
+// model file): a truncating conversion and one correction, where the library's versions are a
+// longer sequence on baseline x86-64 (no SSE4.1 round instruction). Beyond 2^52 every double is
+// an integer, and the conversion would overflow.
+constexpr double kIntegral = 0x1p52;
+double CeilTurns(double t) {
+  if (!(std::abs(t) < kIntegral)) return t;
+  const double i = static_cast<double>(static_cast<std::int64_t>(t));
+  return i < t ? i + 1.0 : i;
+}
+double FloorTurns(double t) {
+  if (!(std::abs(t) < kIntegral)) return t;
+  const double i = static_cast<double>(static_cast<std::int64_t>(t));
+  return i > t ? i - 1.0 : i;
+}
+
 double ClampIntoLimits(double value, double q_min, double q_max) {
   return std::clamp(value, q_min, q_max);
 }
@@ -158,13 +174,15 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
     order[i] = b;
   }
   data->num_solutions = 0;
-  int truncated = 0;
+  // Copies of all branches, counted up to this (IkSummary::num_truncated is an int).
+  constexpr long long kMaxCopies = 1LL << 30;
+  long long truncated = 0;
   for (int b = 0; b < data->num_branches; ++b) {
     const IkData::Solution& base = data->branches[order[b]];
     // Per joint, the first copy and how many copies fit.
     std::array<double, 6> first{};
     std::array<int, 6> count{};
-    int total = 1;
+    long long total = 1;
     for (int j = 0; j < 6; ++j) {
       const double lo = data->q_min[j] - kLimitTolerance, hi = data->q_max[j] + kLimitTolerance;
       const double value = base.q[j];
@@ -177,9 +195,11 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
         continue;
       }
       constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
-      const double k_min = std::ceil((lo - value) * kTurnsPerRadian);
-      const double k_max = std::floor((hi - value) * kTurnsPerRadian);
-      count[j] = k_max >= k_min ? static_cast<int>(k_max - k_min) + 1 : 0;
+      const double k_min = CeilTurns((lo - value) * kTurnsPerRadian);
+      const double k_max = FloorTurns((hi - value) * kTurnsPerRadian);
+      // A URDF may give any finite range: counts beyond 2^20 copies a joint are cut there, so
+      // that the conversion and the product below cannot overflow.
+      count[j] = k_max >= k_min ? static_cast<int>(std::min(k_max - k_min + 1.0, 0x1p20)) : 0;
       if (!enumerate_turns && count[j] > 0) {
         // Only the copy nearest to 0 (the wrapped value when it fits).
         const double k0 = std::clamp(0.0, k_min, k_max);
@@ -188,7 +208,7 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
       } else {
         first[j] = value + kTwoPi * k_min;
       }
-      total *= count[j];
+      total = std::min(total * count[j], kMaxCopies);
     }
     // Odometer over the copies, joint 6 fastest: ascending lexicographic order. `current` is
     // the copy at the odometer's reading; a step changes the joints that turn over.
@@ -198,9 +218,9 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
     JointVector current(6);
     for (int j = 0; j < 6; ++j) current[j] = copy(j, 0);
     std::array<int, 6> k{};
-    for (int n = 0; n < total; ++n) {
+    for (long long n = 0; n < total; ++n) {
       if (data->num_solutions == kMaxIkSolutions) {
-        truncated += total - n;
+        truncated = std::min(truncated + (total - n), kMaxCopies);
         break;
       }
       IkData::Solution& s = data->solutions[data->num_solutions++];
@@ -217,15 +237,15 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
       }
     }
   }
-  return truncated;
+  return static_cast<int>(truncated);
 }
 
 // Whether some copy q + 2 pi k of joint j's value lies within its limits.
 bool Fits(const IkData& data, int j, double q) {
   constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
   if (q >= data.q_min[j] - kLimitTolerance && q <= data.q_max[j] + kLimitTolerance) return true;
-  return std::floor((data.q_max[j] + kLimitTolerance - q) * kTurnsPerRadian) >=
-         std::ceil((data.q_min[j] - kLimitTolerance - q) * kTurnsPerRadian);
+  return FloorTurns((data.q_max[j] + kLimitTolerance - q) * kTurnsPerRadian) >=
+         CeilTurns((data.q_min[j] - kLimitTolerance - q) * kTurnsPerRadian);
 }
 
 double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,
