@@ -295,6 +295,28 @@ TEST(InverseKinematicsTest, TwoPiCopiesOfWideJoints) {
   EXPECT_LT(dut.num_solutions, with_turns);
 }
 
+TEST(InverseKinematicsTest, HugeFiniteRangeFillsTheCapacityAndCountsTheRest) {
+  // A URDF may give any finite range: +-1e7 rad on joint 6 is 3.2 million copies a solution.
+  // The capacity fills with the first ones, in order; the rest are counted, at most 2^20 a
+  // joint (the count would otherwise overflow an int).
+  RobotModel model = Load("motoman_mh12.yaml");
+  model.joints[5].q_min = -1e7;
+  model.joints[5].q_max = 1e7;
+  IkData dut(model);
+  const JointVector q =
+      (JointVector(6) << 10 * kDeg, -20 * kDeg, 30 * kDeg, 40 * kDeg, -50 * kDeg, 60 * kDeg)
+          .finished();
+  const IkSummary summary = SolveIk(model, PoseAt(model, q), IkOptions{}, &dut);
+  EXPECT_EQ(summary.status, IkStatus::kSolved);
+  EXPECT_EQ(summary.num_solutions, kMaxIkSolutions);
+  EXPECT_EQ(summary.num_truncated, summary.num_branches * (1 << 20) - kMaxIkSolutions)
+      << summary.BriefReport();
+  for (int k = 1; k < dut.num_solutions; ++k) {
+    // The first branch's copies of joint 6, ascending 2 pi apart.
+    EXPECT_NEAR(dut.solutions[k].q[5] - dut.solutions[k - 1].q[5], 2 * std::numbers::pi, 1e-6);
+  }
+}
+
 TEST(InverseKinematicsTest, WristSingularityGivesFiniteSolutions) {
   std::mt19937_64 rng(23);
   for (const char* file : {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml"}) {
