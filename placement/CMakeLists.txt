@@ -13,6 +13,7 @@ add_library(workcell_placement
   src/profile_set.cc
   src/region.cc
   src/scene.cc
+  src/support.cc
   src/tessellation.cc)
 add_library(workcell::placement ALIAS workcell_placement)
 set_target_properties(workcell_placement PROPERTIES EXPORT_NAME placement)  # installed as workcell::placement

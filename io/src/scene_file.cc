@@ -12,6 +12,7 @@
 #include "workcell/io/path_file.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/placement/support.h"
 #include "input_limits.h"
 #include "yaml_reader.h"
 
@@ -48,7 +49,7 @@ class SceneReader {
                              YamlReader::Found(root));
     }
     in_.RequireMap(root, "", {"units", "robot", "hpa", "process", "workpiece", "obstacles",
-                                "placement"});
+                                "allowed_contacts", "placement"});
     units_ = in_.ReadUnits(root);
     placement::Scene scene;
     scene.path = in_.path();
@@ -65,11 +66,35 @@ class SceneReader {
         in_.Fail(obstacles, "obstacles", "expected a list, found " + YamlReader::Found(obstacles));
       }
       for (std::size_t k = 0; k < obstacles.size(); ++k) {
-        scene.obstacles.push_back(ReadObstacle(obstacles[k], "obstacles[" + std::to_string(k) + "]"));
+        const std::string key = "obstacles[" + std::to_string(k) + "]";
+        placement::Obstacle obstacle = ReadObstacle(obstacles[k], key);
+        // Names are how supports, allowed contacts and reports refer to bodies: one each.
+        const YAML::Node where = obstacles[k]["name"].IsDefined() ? obstacles[k]["name"] : obstacles[k];
+        for (std::string_view reserved : {placement::kWorkpieceBody, placement::kFootprintBody,
+                                          placement::kPathsBody}) {
+          if (obstacle.name == reserved) {
+            in_.Fail(where, key + ".name", "'" + obstacle.name + "' names the " +
+                                               (reserved == placement::kPathsBody
+                                                    ? std::string("path points")
+                                                    : std::string(reserved)) +
+                                               " in allowed contacts and reports: expected another name");
+          }
+        }
+        for (const placement::Obstacle& other : scene.obstacles) {
+          if (other.name == obstacle.name) {
+            in_.Fail(where, key + ".name", "expected a name of its own, found '" + obstacle.name +
+                                               "', which an earlier obstacle has");
+          }
+        }
+        scene.obstacles.push_back(std::move(obstacle));
       }
     }
     if (const YAML::Node placement = root["placement"]; placement.IsDefined()) {
       ReadPlacement(placement, &scene.placement);
+    }
+    ReadSupport(root["workpiece"], &scene);
+    if (const YAML::Node allowed = root["allowed_contacts"]; allowed.IsDefined()) {
+      ReadAllowedContacts(allowed, &scene);
     }
     return scene;
   }
@@ -431,7 +456,8 @@ class SceneReader {
   }
 
   void ReadWorkpiece(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "workpiece", {"mesh", "paths", "pose", "bounds"});
+    in_.RequireMap(node, "workpiece", {"mesh", "paths", "pose", "bounds", "support",
+                                       "support_inset"});
     if (node["mesh"].IsDefined()) scene->workpiece_mesh = ReadShape(node, "workpiece");
     if (process_node_.IsDefined()) RequireMeshForNormal(scene->process, process_node_, "process", *scene);
     const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
@@ -488,12 +514,96 @@ class SceneReader {
   }
 
   placement::Obstacle ReadObstacle(const YAML::Node& node, const std::string& key) const {
-    in_.RequireMap(node, key, {"name", "box", "cylinder", "mesh", "pose"});
+    in_.RequireMap(node, key, {"name", "box", "cylinder", "mesh", "pose", "attach"});
     placement::Obstacle obstacle;
     obstacle.name = node["name"].IsDefined() ? in_.Text(node["name"], key + ".name") : key;
     obstacle.shape = ReadShape(node, key);
-    if (node["pose"].IsDefined()) obstacle.X_WO = Pose(node["pose"], key + ".pose");
+    if (const YAML::Node attach = node["attach"]; attach.IsDefined()) {
+      const std::string to = in_.Text(attach, key + ".attach");
+      if (to == "workpiece") {
+        obstacle.attach = placement::Frame::kWorkpiece;
+      } else if (to == "robot") {
+        obstacle.attach = placement::Frame::kRobot;
+      } else if (to != "world") {
+        in_.Fail(attach, key + ".attach",
+                 "expected workpiece (posed in the part frame, moving with the part), robot "
+                 "(posed in the base frame, moving with the base) or world, found '" + to + "'");
+      }
+    }
+    if (node["pose"].IsDefined()) obstacle.X_AO = Pose(node["pose"], key + ".pose");
     return obstacle;
+  }
+
+  // workpiece.support and support_inset, once the obstacles are known.
+  void ReadSupport(const YAML::Node& workpiece, placement::Scene* scene) const {
+    if (const YAML::Node inset = workpiece["support_inset"]; inset.IsDefined()) {
+      if (!workpiece["support"].IsDefined()) {
+        in_.Fail(inset, "workpiece.support_inset", "applies to workpiece.support, which is not given");
+      }
+      scene->support_inset = Length(inset, "workpiece.support_inset");
+      if (scene->support_inset < 0.0) {
+        in_.Fail(inset, "workpiece.support_inset", "expected a length >= 0, found " +
+                                                      YamlReader::Found(inset));
+      }
+    }
+    const YAML::Node support = workpiece["support"];
+    if (!support.IsDefined()) return;
+    const std::string name = in_.Text(support, "workpiece.support");
+    for (std::size_t k = 0; k < scene->obstacles.size(); ++k) {
+      if (scene->obstacles[k].name == name) scene->support = static_cast<int>(k);
+    }
+    if (scene->support < 0) {
+      in_.Fail(support, "workpiece.support", "expected the name of an obstacle, found '" + name +
+                                                 "' (obstacles: " + ObstacleNames(*scene) + ")");
+    }
+    if (const YAML::Node bounds = workpiece["bounds"]; bounds.IsDefined() && bounds["z"].IsDefined()) {
+      in_.Fail(bounds["z"], "workpiece.bounds.z",
+               "the part rests on its support '" + name + "', which sets its z: expected no z "
+               "bound (an adjustable fixture height is not supported yet: give the support the "
+               "height it has)");
+    }
+    placement::SupportGeometry geometry;
+    std::string why;
+    if (!placement::SupportGeometry::Make(*scene, &geometry, &why)) {
+      in_.Fail(support, "workpiece.support", why);
+    }
+  }
+
+  static std::string ObstacleNames(const placement::Scene& scene) {
+    std::string names;
+    for (const placement::Obstacle& o : scene.obstacles) names += (names.empty() ? "" : ", ") + o.name;
+    return names.empty() ? std::string("none") : names;
+  }
+
+  // allowed_contacts: [[A, B], ...], each a body the scene has.
+  void ReadAllowedContacts(const YAML::Node& node, placement::Scene* scene) const {
+    if (!node.IsSequence()) {
+      in_.Fail(node, "allowed_contacts", "expected a list of pairs [A, B], found " +
+                                             YamlReader::Found(node));
+    }
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      const std::string key = "allowed_contacts[" + std::to_string(k) + "]";
+      const YAML::Node pair = node[k];
+      if (!pair.IsSequence() || pair.size() != 2) {
+        in_.Fail(pair, key, "expected a pair [A, B] of body names, found " + YamlReader::Found(pair));
+      }
+      std::string names[2];
+      for (int i = 0; i < 2; ++i) {
+        names[i] = in_.Text(pair[i], key + "[" + std::to_string(i) + "]");
+        bool known = names[i] == placement::kWorkpieceBody ||
+                     names[i] == placement::kFootprintBody || names[i] == placement::kPathsBody;
+        for (const placement::Obstacle& o : scene->obstacles) known = known || o.name == names[i];
+        if (!known) {
+          in_.Fail(pair[i], key + "[" + std::to_string(i) + "]",
+                   "expected a body of the scene (workpiece, footprint, paths or an obstacle: " +
+                       ObstacleNames(*scene) + "), found '" + names[i] + "'");
+        }
+      }
+      if (names[0] == names[1]) {
+        in_.Fail(pair, key, "expected two different bodies, found '" + names[0] + "' twice");
+      }
+      scene->allowed_contacts.emplace_back(names[0], names[1]);
+    }
   }
 
   void ReadPlacement(const YAML::Node& node, placement::PlacementSettings* p) const {
@@ -506,14 +616,39 @@ class SceneReader {
       }
       p->seed = static_cast<std::uint64_t>(seed);
     }
-    if (node["vary"].IsDefined()) {
-      const std::string vary = in_.Text(node["vary"], "placement.vary");
-      const auto parsed = placement::VaryFromString(vary);
-      if (!parsed) {
-        in_.Fail(node["vary"], "placement.vary",
-                 "expected workpiece, base or both, found '" + vary + "'");
+    if (const YAML::Node vary = node["vary"]; vary.IsDefined()) {
+      if (vary.IsSequence()) {
+        // A list of what varies: [workpiece], [base], [workpiece, base].
+        bool workpiece = false, base = false;
+        for (std::size_t k = 0; k < vary.size(); ++k) {
+          const std::string key = "placement.vary[" + std::to_string(k) + "]";
+          const std::string word = in_.Text(vary[k], key);
+          if (word != "workpiece" && word != "base") {
+            in_.Fail(vary[k], key, "expected workpiece or base, found '" + word + "'");
+          }
+          bool& seen = word == "workpiece" ? workpiece : base;
+          if (seen) {
+            in_.Fail(vary[k], key, "expected each of workpiece and base at most once, found '" +
+                                       word + "' twice");
+          }
+          seen = true;
+        }
+        if (!workpiece && !base) {
+          in_.Fail(vary, "placement.vary", "expected [workpiece], [base] or [workpiece, base], found []");
+        }
+        p->vary = workpiece && base ? placement::Vary::kBoth
+                  : workpiece       ? placement::Vary::kWorkpiece
+                                    : placement::Vary::kBase;
+      } else {
+        const std::string word = in_.Text(vary, "placement.vary");
+        const auto parsed = placement::VaryFromString(word);
+        if (!parsed) {
+          in_.Fail(vary, "placement.vary",
+                   "expected workpiece, base or both (or a list of workpiece and base), found '" +
+                       word + "'");
+        }
+        p->vary = *parsed;
       }
-      p->vary = *parsed;
     }
     if (node["margin"].IsDefined()) p->margin = Length(node["margin"], "placement.margin");
     if (node["clearance"].IsDefined()) {

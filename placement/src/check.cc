@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+
+#include "workcell/common/check.h"
 
 #include "workcell/hpa/hpa_frame.h"
+#include "workcell/placement/support.h"
 
 namespace workcell::placement {
 
@@ -49,6 +54,44 @@ CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
   }
   result.inside = result.outside == 0;
   return result;
+}
+
+CollisionCheck CheckCollisions(const Scene& scene, double spacing) {
+  CollisionCheck check;
+  check.clearance = scene.placement.clearance;
+  const CollisionWorld world(scene);
+  check.pairs = world.Violations(scene.X_WP, scene.X_WB, check.clearance);
+  std::vector<Eigen::Vector3d> points_P;
+  std::vector<std::pair<int, int>> which;  // (path, point) of each
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    const std::vector<Eigen::Vector3d> dense = Densify(scene.paths[k], spacing);
+    for (std::size_t i = 0; i < dense.size(); ++i) {
+      points_P.push_back(dense[i]);
+      which.emplace_back(static_cast<int>(k), static_cast<int>(i));
+    }
+  }
+  for (const Clearance& c : world.PointViolations(points_P, scene.X_WP, scene.X_WB,
+                                                  check.clearance)) {
+    PointContact contact;
+    contact.path = scene.paths[which[c.point].first].name;
+    contact.point = which[c.point].second + 1;
+    contact.obstacle = c.pair.substr(c.pair.find('/') + 1);
+    contact.distance = c.distance;
+    contact.p_W = scene.X_WP * points_P[c.point];
+    check.points.push_back(std::move(contact));
+  }
+  if (scene.support >= 0) {
+    SupportGeometry support;
+    std::string why;
+    WORKCELL_CHECK(SupportGeometry::Make(scene, &support, &why));
+    check.support = support.name;
+    check.support_gap = scene.X_WP.translation().z() - support.SupportedZ();
+    check.footprint_inside = support.FootprintInside(scene.X_WP);
+    check.support_inset = support.inset;
+    check.rests = std::abs(check.support_gap) <= kRestTolerance &&
+                  check.footprint_inside >= support.inset - kRestTolerance;
+  }
+  return check;
 }
 
 }  // namespace workcell::placement

@@ -84,50 +84,223 @@ double PairDistance(const Body& a, const Body& b) {
 
 }  // namespace
 
+namespace {
+
+// Signed distance of p to a centred box of half extents h (negative inside).
+double BoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
+  const Eigen::Vector3d q = p.cwiseAbs() - h;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+// Signed distance of p to a centred cylinder about z (negative inside).
+double CylinderDistance(const Eigen::Vector3d& p, double radius, double height) {
+  const Eigen::Vector2d q(p.head<2>().norm() - radius, std::abs(p.z()) - 0.5 * height);
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+}  // namespace
+
 struct CollisionWorld::Impl {
-  std::vector<Body> obstacles;
-  Body workpiece;  // in P
-  Body footprint;  // in B
+  struct Entry {
+    Body body;
+    Frame frame = Frame::kWorld;
+    Shape::Kind kind = Shape::Kind::kNone;
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents
+    double radius = 0.0, height = 0.0;               // cylinder
+  };
+  struct Pair {
+    int a, b;
+    bool moving;
+  };
+  // The workpiece, the footprint, then the obstacles in scene order (so that pairs read
+  // "workpiece/table", "footprint/fence", "workpiece/footprint").
+  std::vector<Entry> bodies;
+  static constexpr int kFirstObstacle = 2;
+  int obstacles = 0;
+  std::vector<Pair> pairs;
+  // Per obstacle: whether path points are checked against it, and whether that pair moves.
+  std::vector<bool> point_checked, point_moving;
+  std::unique_ptr<fcl::CollisionObjectd> probe;  // a tiny sphere, for points against meshes
+  bool has_points = false;                        // the scene has paths
+
+  void Pose(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) {
+    for (Entry& e : bodies) {
+      if (!e.body.object) continue;
+      const Eigen::Isometry3d X = e.frame == Frame::kWorkpiece ? X_WP * e.body.X_FrameBody
+                                  : e.frame == Frame::kRobot   ? X_WB * e.body.X_FrameBody
+                                                               : e.body.X_FrameBody;
+      e.body.object->setTransform(fcl::Transform3d(X));
+    }
+  }
+
+  Clearance OfPair(const Pair& p) const {
+    return {PairDistance(bodies[p.a].body, bodies[p.b].body),
+            bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
+  }
+
+  // Signed distance of a point in W to obstacle k as posed by Pose().
+  double PointDistance(const Eigen::Vector3d& p_W, int k) const {
+    const Entry& e = bodies[k];
+    const fcl::Transform3d& X_WO = e.body.object->getTransform();
+    const Eigen::Vector3d p_O = X_WO.inverse() * p_W;
+    if (e.kind == Shape::Kind::kBox) return BoxDistance(p_O, e.half);
+    if (e.kind == Shape::Kind::kCylinder) return CylinderDistance(p_O, e.radius, e.height);
+    probe->setTransform(fcl::Transform3d(Eigen::Translation3d(p_W)));
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(probe.get(), e.body.object.get(), request, result);
+    return std::max(0.0, result.min_distance);
+  }
 };
 
 CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  const bool part_varies = scene.placement.vary != Vary::kBase;
+  const bool base_varies = scene.placement.vary != Vary::kWorkpiece;
+  const auto varies = [&](Frame f) {
+    return f == Frame::kWorkpiece ? part_varies : f == Frame::kRobot ? base_varies : false;
+  };
+  auto add = [&](const std::string& name, const Shape& shape, Frame frame,
+                 const Eigen::Isometry3d& X) {
+    Impl::Entry e;
+    e.body = MakeBody(name, shape, X);
+    e.frame = frame;
+    e.kind = shape.kind;
+    e.half = 0.5 * shape.box_size;
+    e.radius = shape.radius;
+    e.height = shape.height;
+    impl_->bodies.push_back(std::move(e));
+  };
+  add(std::string(kWorkpieceBody), scene.workpiece_mesh, Frame::kWorkpiece,
+      Eigen::Isometry3d::Identity());
+  add(std::string(kFootprintBody), scene.footprint, Frame::kRobot, scene.X_BFoot);
   for (const Obstacle& obstacle : scene.obstacles) {
-    impl_->obstacles.push_back(MakeBody(obstacle.name, obstacle.shape, obstacle.X_WO));
+    add(obstacle.name, obstacle.shape, obstacle.attach, obstacle.X_AO);
   }
-  impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, Eigen::Isometry3d::Identity());
-  impl_->footprint = MakeBody("footprint", scene.footprint, scene.X_BFoot);
+  impl_->obstacles = static_cast<int>(scene.obstacles.size());
+  const int n = static_cast<int>(impl_->bodies.size());
+  constexpr int workpiece = 0, footprint = 1, first = Impl::kFirstObstacle;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const Impl::Entry& A = impl_->bodies[a];
+      const Impl::Entry& B = impl_->bodies[b];
+      if (!A.body.object || !B.body.object) continue;
+      if (a >= first && A.frame == B.frame) continue;  // two obstacles in one frame
+      // A body and what it is attached to.
+      if ((a == workpiece && B.frame == Frame::kWorkpiece) ||
+          (a == footprint && B.frame == Frame::kRobot)) {
+        continue;
+      }
+      if (scene.ContactAllowed(A.body.name, B.body.name)) continue;
+      // P and B vary independently, so one varied frame against any other moves the pair.
+      const bool moving = A.frame != B.frame && (varies(A.frame) || varies(B.frame));
+      impl_->pairs.push_back({a, b, moving});
+    }
+  }
+  for (int k = first; k < n; ++k) {
+    const Impl::Entry& e = impl_->bodies[k];
+    impl_->point_checked.push_back(e.body.object != nullptr &&
+                                   !scene.ContactAllowed(kPathsBody, e.body.name));
+    impl_->point_moving.push_back(e.frame != Frame::kWorkpiece &&
+                                  (part_varies || varies(e.frame)));
+  }
+  impl_->probe = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(1e-9));
+  impl_->has_points = !scene.paths.empty();
 }
 
 CollisionWorld::~CollisionWorld() = default;
 
 bool CollisionWorld::empty() const {
-  const bool workpiece = impl_->workpiece.object != nullptr;
-  const bool footprint = impl_->footprint.object != nullptr;
-  const bool obstacles = !impl_->obstacles.empty();
-  return !((workpiece && (obstacles || footprint)) || (footprint && obstacles));
+  for (const Impl::Pair& p : impl_->pairs) {
+    if (p.moving) return false;
+  }
+  for (int k = 0; k < impl_->obstacles && impl_->has_points; ++k) {
+    if (impl_->point_checked[k] && impl_->point_moving[k]) return false;
+  }
+  return true;
+}
+
+bool CollisionWorld::anything_checked() const {
+  if (!impl_->pairs.empty()) return true;
+  for (int k = 0; k < impl_->obstacles && impl_->has_points; ++k) {
+    if (impl_->point_checked[k]) return true;
+  }
+  return false;
 }
 
 Clearance CollisionWorld::Query(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const {
-  Clearance clearance;
-  clearance.distance = std::numeric_limits<double>::infinity();
-  Body& workpiece = impl_->workpiece;
-  Body& footprint = impl_->footprint;
-  if (workpiece.object) workpiece.object->setTransform(fcl::Transform3d(X_WP));
-  if (footprint.object) footprint.object->setTransform(fcl::Transform3d(X_WB * footprint.X_FrameBody));
-  auto consider = [&](const Body& a, const Body& b) {
-    if (!a.object || !b.object) return;
-    const double d = PairDistance(a, b);
-    if (d < clearance.distance) {
-      clearance.distance = d;
-      clearance.pair = a.name + "/" + b.name;
-    }
-  };
-  for (const Body& obstacle : impl_->obstacles) {
-    consider(workpiece, obstacle);
-    consider(footprint, obstacle);
+  Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+  impl_->Pose(X_WP, X_WB);
+  for (const Impl::Pair& p : impl_->pairs) {
+    if (!p.moving) continue;
+    const Clearance c = impl_->OfPair(p);
+    if (c.distance < least.distance) least = c;
   }
-  consider(workpiece, footprint);
-  return clearance;
+  return least;
+}
+
+Clearance CollisionWorld::QueryFixed(const Eigen::Isometry3d& X_WP,
+                                     const Eigen::Isometry3d& X_WB) const {
+  Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+  impl_->Pose(X_WP, X_WB);
+  for (const Impl::Pair& p : impl_->pairs) {
+    if (p.moving) continue;
+    const Clearance c = impl_->OfPair(p);
+    if (c.distance < least.distance) least = c;
+  }
+  return least;
+}
+
+std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,
+                                                  const Eigen::Isometry3d& X_WB,
+                                                  double clearance) const {
+  std::vector<Clearance> out;
+  impl_->Pose(X_WP, X_WB);
+  for (const Impl::Pair& p : impl_->pairs) {
+    const Clearance c = impl_->OfPair(p);
+    if (c.distance < clearance) out.push_back(c);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
+  return out;
+}
+
+Clearance CollisionWorld::QueryPoints(const std::vector<Eigen::Vector3d>& points_P,
+                                      const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB,
+                                      bool moving) const {
+  Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+  impl_->Pose(X_WP, X_WB);
+  for (int k = 0; k < impl_->obstacles; ++k) {
+    if (!impl_->point_checked[k] || impl_->point_moving[k] != moving) continue;
+    for (std::size_t i = 0; i < points_P.size(); ++i) {
+      const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
+      if (d < least.distance) {
+        least = {d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
+                 static_cast<int>(i)};
+      }
+    }
+  }
+  return least;
+}
+
+std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::Vector3d>& points_P,
+                                                       const Eigen::Isometry3d& X_WP,
+                                                       const Eigen::Isometry3d& X_WB,
+                                                       double clearance) const {
+  std::vector<Clearance> out;
+  impl_->Pose(X_WP, X_WB);
+  for (std::size_t i = 0; i < points_P.size(); ++i) {
+    Clearance nearest{std::numeric_limits<double>::infinity(), "", static_cast<int>(i)};
+    for (int k = 0; k < impl_->obstacles; ++k) {
+      if (!impl_->point_checked[k]) continue;
+      const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
+      if (d < nearest.distance) {
+        nearest.distance = d;
+        nearest.pair = std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name;
+      }
+    }
+    if (nearest.distance < clearance) out.push_back(nearest);
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -256,9 +429,10 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
                                      const Eigen::Isometry3d& X_WP, double contact)
     : impl_(std::make_unique<Impl>()) {
   for (const Obstacle& obstacle : scene.obstacles) {
-    impl_->obstacles.push_back(MakeBody(obstacle.name, obstacle.shape, obstacle.X_WO));
+    impl_->obstacles.push_back(
+        MakeBody(obstacle.name, obstacle.shape, obstacle.PoseInWorld(X_WP, X_WB)));
   }
-  impl_->workpiece = MakeBody("workpiece", scene.workpiece_mesh, X_WP);
+  impl_->workpiece = MakeBody(std::string(kWorkpieceBody), scene.workpiece_mesh, X_WP);
   impl_->tool = MakeBody("tool", scene.tool.shape, scene.tool.X_FS);
   impl_->tool_near_part =
       TrimmedBody("tool", scene.tool.shape, scene.tool.X_FS, scene.robot.X_FT, contact);

@@ -18,6 +18,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
+#include "workcell/placement/support.h"
 
 namespace workcell::placement {
 namespace {
@@ -69,9 +70,14 @@ struct Evaluation {
   double objective = kPenalty;
   double g_margin = kPenalty;  // <= 0 when the margin constraint holds
   double g_clearance = -kInf;  // <= 0 when the clearance constraint holds
-  double violation() const { return std::max(0.0, g_margin) + std::max(0.0, g_clearance); }
+  double footprint = kInf;     // how far the part's footprint lies inside its support's edge
+  double g_support = -kInf;    // <= 0 when the footprint is on the support, inset
+  double violation() const {
+    return std::max(0.0, g_margin) + std::max(0.0, g_clearance) + std::max(0.0, g_support);
+  }
   bool feasible() const {
-    return g_margin <= kFeasibilityTol && g_clearance <= kFeasibilityTol;
+    return g_margin <= kFeasibilityTol && g_clearance <= kFeasibilityTol &&
+           g_support <= kFeasibilityTol;
   }
 };
 
@@ -92,12 +98,19 @@ class Problem {
     for (const Polyline& path : scene.paths) {
       for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
     }
+    if (scene.support >= 0) {
+      std::string why;
+      support_.emplace();
+      WORKCELL_CHECK(SupportGeometry::Make(scene, &*support_, &why));  // the loader checked it
+    }
     const Vary vary = scene.placement.vary;
     if (vary == Vary::kWorkpiece || vary == Vary::kBoth) {
       const Bounds& b = scene.workpiece_bounds;
       Add(Var::kPx, "workpiece.x", b.x, scene.X_WP.translation().x(), false);
       Add(Var::kPy, "workpiece.y", b.y, scene.X_WP.translation().y(), false);
-      Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
+      // On a support the part's z follows from its top face (an adjustable height is not a
+      // variable here: the loader rejects workpiece.bounds.z with a support).
+      if (!support_) Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
       Add(Var::kPyaw, "workpiece.yaw", b.yaw, Yaw(scene.X_WP), true);
     }
     if (vary == Vary::kBase || vary == Vary::kBoth) {
@@ -128,6 +141,7 @@ class Problem {
   const std::vector<Variable>& variables() const { return variables_; }
   int evaluations() const { return evaluations_; }
   bool has_collision() const { return !collision_.empty(); }
+  bool has_support() const { return support_.has_value(); }
   double table_error() const { return table_error_; }
 
   // Variable k's value (m or rad) at unit coordinate u_k, clamped into its bounds.
@@ -140,6 +154,7 @@ class Problem {
   void Poses(const std::vector<double>& u, Eigen::Isometry3d* X_WP, Eigen::Isometry3d* X_WB) const {
     *X_WP = scene_.X_WP;
     *X_WB = scene_.X_WB;
+    if (support_) X_WP->translation().z() = support_->SupportedZ();
     for (int k = 0; k < dim(); ++k) {
       const double value = Value(k, u);
       switch (variables_[k].which) {
@@ -152,6 +167,20 @@ class Problem {
         case Var::kByaw: *X_WB = WithYaw(*X_WB, value); break;
       }
     }
+  }
+
+  // The fixed pairs (bodies, and path points against obstacles) at the scene's own pose.
+  Clearance FixedClearance() const {
+    Eigen::Isometry3d X_WP, X_WB;
+    Poses(InitialUnit(), &X_WP, &X_WB);
+    Clearance c = collision_.QueryFixed(X_WP, X_WB);
+    if (const Clearance p = collision_.QueryPoints(points_P_, X_WP, X_WB, /*moving=*/false);
+        p.distance < c.distance) {
+      c = p;
+      c.pair += " (path point " + std::to_string(p.point + 1) + " of " +
+                std::to_string(points_P_.size()) + ")";
+    }
+    return c;
   }
 
   // The scene's own pose in unit coordinates, clamped into the bounds.
@@ -184,12 +213,23 @@ class Problem {
     const double required = scene_.placement.margin + allowance_ + (exact ? 0.0 : table_error_);
     e.g_margin = Finite(required - e.min_margin);
     if (has_collision()) {
-      const Clearance c = collision_.Query(X_WP, X_WB);
+      // Bodies against bodies, and path points against obstacles (the tool must reach them).
+      Clearance c = collision_.Query(X_WP, X_WB);
+      if (const Clearance p = collision_.QueryPoints(points_P_, X_WP, X_WB, /*moving=*/true);
+          p.distance < c.distance) {
+        c = p;
+        c.pair += " (path point " + std::to_string(p.point + 1) + " of " +
+                  std::to_string(points_P_.size()) + ")";
+      }
       e.clearance = c.distance;
       e.pair = c.pair;
       e.g_clearance = Finite(scene_.placement.clearance - c.distance);
     } else {
       e.g_clearance = -kPenalty;
+    }
+    if (support_) {
+      e.footprint = support_->FootprintInside(X_WP);
+      e.g_support = Finite(support_->inset - e.footprint);
     }
     const Objective objective = scene_.placement.objective;
     if (objective == Objective::kMaxMargin) {
@@ -232,6 +272,7 @@ class Problem {
   }
 
   const Scene& scene_;
+  std::optional<SupportGeometry> support_;
   const HpaRegion& region_;
   FastRegionDistance table_;
   CollisionWorld collision_;
@@ -284,6 +325,10 @@ double ClearanceConstraint(const std::vector<double>& u, std::vector<double>& /*
   auto* c = static_cast<LocalContext*>(data);
   return Guarded(c, [&] { return c->At(u).g_clearance; });
 }
+double SupportConstraint(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+  auto* c = static_cast<LocalContext*>(data);
+  return Guarded(c, [&] { return c->At(u).g_support; });
+}
 
 struct Candidate {
   std::vector<double> u;
@@ -299,6 +344,7 @@ void ReportCandidate(const PlacementCandidate& c, PlacementResult* result) {
   result->min_clearance = c.min_clearance;
   result->clearance_pair = c.clearance_pair;
   result->min_index = c.min_index;
+  result->footprint_inside = c.footprint_inside;
 }
 
 // Feasible before infeasible; then by objective, or by violation.
@@ -333,12 +379,20 @@ std::string_view ToString(PlacementStatus status) {
     case PlacementStatus::kFeasible: return "feasible";
     case PlacementStatus::kInfeasible: return "infeasible";
     case PlacementStatus::kNotExecutable: return "not_executable";
+    case PlacementStatus::kFixedCollision: return "fixed_collision";
   }
   return "?";
 }
 
 std::string PlacementResult::BriefReport() const {
   char line[512];
+  if (status == PlacementStatus::kFixedCollision) {
+    std::snprintf(line, sizeof line,
+                  "fixed collision: %s %.1f mm apart (clearance %.1f mm), and nothing that varies "
+                  "can separate them: allow the contact or move one of them",
+                  clearance_pair.c_str(), 1000 * min_clearance, 1000 * (min_clearance + violation));
+    return line;
+  }
   if (feasible()) {
     std::snprintf(line, sizeof line,
                   "feasible: %s %.4g, min margin %.1f mm, min clearance %.1f mm (%s), %d "
@@ -364,6 +418,22 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   const auto start = std::chrono::steady_clock::now();
   Problem problem(scene, region, profiles, options);
   const int n = problem.dim();
+  // Pairs no variable moves are what they are at any placement: checked once, at the scene's.
+  if (const Clearance fixed = problem.FixedClearance();
+      fixed.distance < scene.placement.clearance - kFeasibilityTol) {
+    PlacementResult result;
+    result.status = PlacementStatus::kFixedCollision;
+    result.objective = scene.placement.objective;
+    for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
+    problem.Poses(problem.InitialUnit(), &result.X_WP, &result.X_WB);
+    result.min_clearance = fixed.distance;
+    result.clearance_pair = fixed.pair;
+    result.violated = "clearance (" + fixed.pair + ")";
+    result.violation = scene.placement.clearance - fixed.distance;
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
   const int budget = options.global_samples + (options.starts + 1) * options.local_evaluations;
 
   // Global phase: a Halton sequence, shifted by a seeded random vector (Cranley-Patterson).
@@ -398,6 +468,9 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     opt.add_inequality_constraint(MarginConstraint, &context, kFeasibilityTol);
     if (problem.has_collision()) {
       opt.add_inequality_constraint(ClearanceConstraint, &context, kFeasibilityTol);
+    }
+    if (problem.has_support()) {
+      opt.add_inequality_constraint(SupportConstraint, &context, kFeasibilityTol);
     }
     opt.set_maxeval(options.local_evaluations);
     opt.set_xtol_abs(1e-5);
@@ -460,6 +533,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     a.min_clearance = problem.has_collision() ? c.e.clearance : kInf;
     a.clearance_pair = c.e.pair;
     a.min_index = c.e.min_index;
+    a.footprint_inside = c.e.footprint;
     for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
     return a;
   };
@@ -470,8 +544,14 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   if (!result.feasible()) {
     const double margin_violation = std::max(0.0, e.g_margin);
     const double clearance_violation = std::max(0.0, e.g_clearance);
-    result.violated = margin_violation >= clearance_violation ? "margin" : "clearance (" + e.pair + ")";
-    result.violation = std::max(margin_violation, clearance_violation);
+    const double support_violation = std::max(0.0, e.g_support);
+    result.violated = margin_violation >= std::max(clearance_violation, support_violation)
+                          ? "margin"
+                      : clearance_violation >= support_violation
+                          ? "clearance (" + e.pair + ")"
+                          : "support (the part's footprint leaves " + scene.obstacles[scene.support].name +
+                                "'s top face)";
+    result.violation = std::max({margin_violation, clearance_violation, support_violation});
   }
   result.evaluations = problem.evaluations();
   result.seconds =
@@ -490,7 +570,8 @@ void VerifyPlacementByExecution(const Scene& scene, double spacing,
     result->execution_skipped = std::string(kNoOrientationGiven);
     return;
   }
-  if (result->status == PlacementStatus::kInfeasible || result->alternatives.empty()) {
+  if (result->status == PlacementStatus::kInfeasible ||
+      result->status == PlacementStatus::kFixedCollision || result->alternatives.empty()) {
     result->execution_skipped = "no placement meets the region and clearance";
     return;
   }

@@ -2,6 +2,29 @@
 
 namespace workcell::placement {
 
+std::string_view ToString(Frame frame) {
+  switch (frame) {
+    case Frame::kWorld:
+      return "world";
+    case Frame::kWorkpiece:
+      return "workpiece";
+    case Frame::kRobot:
+      break;
+  }
+  return "robot";
+}
+
+bool Scene::ContactAllowed(std::string_view a, std::string_view b) const {
+  const auto is = [&](std::string_view x, std::string_view y) {
+    return (a == x && b == y) || (a == y && b == x);
+  };
+  if (support >= 0 && is(kWorkpieceBody, obstacles[support].name)) return true;
+  for (const auto& [x, y] : allowed_contacts) {
+    if (is(x, y)) return true;
+  }
+  return false;
+}
+
 std::string_view ToString(Vary vary) {
   switch (vary) {
     case Vary::kWorkpiece:

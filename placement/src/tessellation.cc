@@ -85,7 +85,9 @@ std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& 
     for (Eigen::Vector3d& v : mesh.vertices) v = X_W * v;
     bodies.push_back({name, std::move(mesh), colour});
   };
-  for (const Obstacle& o : scene.obstacles) add(o.name, o.shape, o.X_WO, "#8c8c8c");
+  for (const Obstacle& o : scene.obstacles) {
+    add(o.name, o.shape, o.PoseInWorld(result.X_WP, result.X_WB), "#8c8c8c");
+  }
   add("robot footprint", scene.footprint, result.X_WB * scene.X_BFoot, "#ff7f0e");
   add("workpiece", scene.workpiece_mesh, result.X_WP, "#9467bd");
   return bodies;

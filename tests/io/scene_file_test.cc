@@ -208,7 +208,7 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
        {"obstacles[0].box: expected three edge lengths > 0"}},
       {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
        "placement: {vary: table}\n",
-       {"placement.vary: expected workpiece, base or both, found 'table'"}},
+       {"placement.vary: expected workpiece, base or both (or a list of workpiece and base), found 'table'"}},
       {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
        "placement: {objective: fastest}\n",
        {"placement.objective"}},

@@ -41,11 +41,13 @@ class CollisionTest : public ::testing::Test {
     box.name = "box";
     box.shape.kind = Shape::Kind::kBox;
     box.shape.box_size = Eigen::Vector3d(0.2, 0.2, 0.2);
-    box.X_WO = At(0.5, 0, 0);
+    box.X_AO = At(0.5, 0, 0);
     scene_.obstacles.push_back(box);
     scene_.footprint.kind = Shape::Kind::kCylinder;
     scene_.footprint.radius = 0.1;
     scene_.footprint.height = 0.2;
+    // Both poses vary, so that every pair is one the search moves (Query).
+    scene_.placement.vary = Vary::kBoth;
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -126,13 +128,13 @@ TEST(ArmCollisionWorldTest, UrdfForearmMeshThroughAWallNamesTheLinkAndTheWall) {
   wall.name = "wall";
   wall.shape.kind = Shape::Kind::kBox;
   wall.shape.box_size = Eigen::Vector3d(kSide, kSide, kThickness);
-  wall.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_B)
+  wall.X_AO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_B)
                            .toRotationMatrix();
-  wall.X_WO.translation() = p_BWall;
+  wall.X_AO.translation() = p_BWall;
   // Independent of the code under test: the forearm's vertices lie on both sides of the wall's
   // plane within its square, no vertex of links 1 to 3 comes within 0.05 m of the wall's box, and
   // the TCP is well away from it.
-  const Eigen::Isometry3d X_OB = wall.X_WO.inverse();  // B = W here
+  const Eigen::Isometry3d X_OB = wall.X_AO.inverse();  // B = W here
   const double kAway = 0.05;
   bool before = false, after = false;
   for (const Eigen::Vector3d& v : scene.link_meshes[3].vertices) {
@@ -159,7 +161,7 @@ TEST(ArmCollisionWorldTest, UrdfForearmMeshThroughAWallNamesTheLinkAndTheWall) {
     EXPECT_EQ(contact.body, "link 4");
     EXPECT_EQ(contact.other, "wall");
   }
-  scene.obstacles[0].X_WO.translation() += Eigen::Vector3d(0, 0, 2.0);
+  scene.obstacles[0].X_AO.translation() += Eigen::Vector3d(0, 0, 2.0);
   const ArmCollisionWorld away(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
   EXPECT_FALSE(away.Query(scene.robot, data).hit());
 }

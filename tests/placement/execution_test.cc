@@ -228,7 +228,7 @@ TEST_F(ExecutionTest, ForearmThroughAWallIsNotExecutableAndNamesTheLinkAndTheWal
     wall.name = "wall";
     wall.shape.kind = Shape::Kind::kBox;
     wall.shape.box_size = Eigen::Vector3d(0.04, 0.5, 0.04);
-    wall.X_WO.translation() = 0.5 * (data.X_BJ[2].translation() + data.X_BJ[3].translation());
+    wall.X_AO.translation() = 0.5 * (data.X_BJ[2].translation() + data.X_BJ[3].translation());
     scene_.obstacles.push_back(wall);
   }
   const ExecutionResult result = Run();
@@ -252,7 +252,7 @@ TEST_F(ExecutionTest, ToolShapeThroughAnObstacleNamesTheTool) {
   bar.name = "bar";
   bar.shape.kind = Shape::Kind::kBox;
   bar.shape.box_size = Eigen::Vector3d(0.03, 0.5, 0.03);
-  bar.X_WO.translation() = Eigen::Vector3d(0.9, 0.0, -0.2 + 0.075);
+  bar.X_AO.translation() = Eigen::Vector3d(0.9, 0.0, -0.2 + 0.075);
   scene_.obstacles.push_back(bar);
   const ExecutionResult result = Run();  // kept: the failure below refers into it
   const ExecutionFailure& failure = result.paths[0].failure;

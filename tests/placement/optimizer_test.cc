@@ -1,5 +1,6 @@
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/optimizer.h"
+#include "workcell/placement/support.h"
 
 #include <algorithm>
 #include <cmath>
@@ -115,8 +116,8 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
   const PlacedBody workpiece{scene.workpiece_mesh, result.X_WP};
   const PlacedBody footprint{scene.footprint, result.X_WB * scene.X_BFoot};
   for (const Obstacle& o : scene.obstacles) {
-    if (workpiece.shape.kind != Shape::Kind::kNone) pairs.push_back({workpiece, {o.shape, o.X_WO}});
-    if (footprint.shape.kind != Shape::Kind::kNone) pairs.push_back({footprint, {o.shape, o.X_WO}});
+    if (workpiece.shape.kind != Shape::Kind::kNone) pairs.push_back({workpiece, {o.shape, o.X_AO}});
+    if (footprint.shape.kind != Shape::Kind::kNone) pairs.push_back({footprint, {o.shape, o.X_AO}});
   }
   if (workpiece.shape.kind != Shape::Kind::kNone && footprint.shape.kind != Shape::Kind::kNone) {
     pairs.push_back({workpiece, footprint});
@@ -244,15 +245,32 @@ TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
   EXPECT_NE(result.BriefReport().find("infeasible"), std::string::npos);
 }
 
-TEST(OptimizerTest, ClearanceThatCannotBeKeptIsReported) {
+TEST(OptimizerTest, FixedPairCloserThanTheClearanceIsReportedBeforeAnySearch) {
   Scene scene = io::LoadScene(SamplePath("deburr_casting"));
-  scene.placement.clearance = 0.05;  // the casting sits 20 mm above its fixture and cannot move
+  // The casting 20 mm above its fixture stand's top, not resting on it, and vary: base moves
+  // neither.
+  scene.support = 0;
+  ASSERT_EQ(scene.obstacles[0].name, "fixture_stand");
+  SupportGeometry stand;
+  ASSERT_TRUE(SupportGeometry::Make(scene, &stand, nullptr));
+  scene.support = -1;
+  scene.X_WP.translation().z() = stand.SupportedZ() + 0.02;
+  scene.placement.clearance = 0.05;
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   const PlacementResult result = OptimizePlacement(scene, region, profiles, PlacementOptions());
-  EXPECT_FALSE(result.feasible());
+  EXPECT_EQ(result.status, PlacementStatus::kFixedCollision);
+  EXPECT_EQ(result.evaluations, 0);
   EXPECT_EQ(result.violated, "clearance (workpiece/fixture_stand)");
   EXPECT_NEAR(result.violation, 0.03, 1e-3);
+  EXPECT_NE(result.BriefReport().find("nothing that varies can separate them: allow the contact "
+                                      "or move one of them"),
+            std::string::npos)
+      << result.BriefReport();
+  // Allowed, the pair is not checked and the search runs.
+  scene.allowed_contacts.emplace_back("fixture_stand", "workpiece");
+  EXPECT_NE(OptimizePlacement(scene, region, profiles, PlacementOptions()).status,
+            PlacementStatus::kFixedCollision);
 }
 
 // The glue panel's nozzle normal to the panel: the candidates best by the performance map lie

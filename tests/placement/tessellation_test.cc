@@ -77,7 +77,7 @@ TEST(TessellationTest, PlacedBodiesArePosedInTheWorld) {
   table.name = "table";
   table.shape.kind = Shape::Kind::kBox;
   table.shape.box_size = {1, 1, 1};
-  table.X_WO.translation() = Eigen::Vector3d(2, 0, 0);
+  table.X_AO.translation() = Eigen::Vector3d(2, 0, 0);
   scene.obstacles.push_back(table);
   PlacementResult result;
   const std::vector<PlacedBody> bodies = PlacedBodies(scene, result);

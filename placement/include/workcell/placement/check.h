@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "workcell/placement/collision.h"
 #include "workcell/placement/execution.h"
 #include "workcell/placement/polyline.h"
 #include "workcell/placement/profile_set.h"
@@ -36,6 +37,41 @@ struct CheckedPath {
   double worst_margin = 0.0;
 };
 
+/// A path point closer than the clearance to an obstacle.
+struct PointContact {
+  std::string path;      ///< the path's name
+  int point = 0;         ///< 1-based, along the densified path
+  std::string obstacle;  ///< the obstacle's name
+  double distance = 0.0;  ///< signed (m, negative inside)
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+};
+
+/// The collisions of a scene at its poses as given (`workcell check`).
+struct CollisionCheck {
+  double clearance = 0.0;  ///< placement.clearance (m)
+  /// Body pairs closer than the clearance (CollisionWorld::Violations), nearest first.
+  std::vector<Clearance> pairs;
+  /// Path points closer than the clearance to an obstacle, in path order.
+  std::vector<PointContact> points;
+  /// With workpiece.support: its name, the height of the part's lowest point above its top face
+  /// (m; 0 when it rests on it, negative when it sinks in) and how far its footprint lies inside
+  /// the face's edge (m, >= support_inset when it stands on it).
+  std::string support;
+  double support_gap = 0.0;
+  double footprint_inside = 0.0;
+  double support_inset = 0.0;
+  /// Whether the part rests on its support: |gap| within 0.1 mm and the footprint inset.
+  bool rests = true;
+  /// Nothing closer than the clearance and the part on its support.
+  bool ok() const { return pairs.empty() && points.empty() && rests; }
+};
+
+/// Checks the scene's bodies, path points (densified at `spacing`) and support at its own poses.
+CollisionCheck CheckCollisions(const Scene& scene, double spacing);
+
+/// The part's lowest point may lie this far from its support's top face and still rest (m).
+inline constexpr double kRestTolerance = 1e-4;
+
 /// What `workcell check` reports.
 struct CheckResult {
   std::string scene;
@@ -50,6 +86,8 @@ struct CheckResult {
   /// Why it did not run, when it was asked for ("no orientation given", "--no-execution");
   /// empty otherwise.
   std::string execution_skipped;
+  /// The collision check of the scene as given (CheckCollisions).
+  std::optional<CollisionCheck> collisions;
 };
 
 /// Densifies each path (at most `spacing` between points, vertices kept), maps its points

@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -14,14 +15,28 @@ namespace workcell::placement {
 /// The least distance between the bodies of a cell that must not touch, and which pair it is.
 struct Clearance {
   /// Least distance (m) over the checked pairs: positive when all are apart; when a pair
-  /// overlaps, minus its penetration depth as FCL estimates it (at least 1 mm).
+  /// overlaps, minus its penetration depth as FCL estimates it (at least 1 mm). Infinite when
+  /// there is no pair.
   double distance = 0.0;
-  std::string pair;  ///< "workpiece/table", "footprint/fence", "workpiece/footprint"
+  std::string pair;  ///< "workpiece/table", "footprint/fence", "paths/screen"
+  /// For a path point against an obstacle: the point's index in the points queried, else -1.
+  int point = -1;
 };
 
-/// FCL geometry of a scene: obstacles (boxes, cylinders, meshes), the workpiece mesh and the
-/// robot footprint (primitive or mesh), built once; poses of the workpiece and the robot base
-/// vary per query. Pairs checked: workpiece-obstacle, footprint-obstacle, workpiece-footprint.
+/// FCL geometry of a scene, built once: the obstacles (boxes, cylinders, meshes; each in the
+/// frame it is attached to), the workpiece (in P) and the robot footprint (in B); the poses of
+/// the workpiece and the base vary per query.
+///
+/// Pairs checked: every two bodies except two obstacles in the same frame (the cell's own
+/// furniture, which may touch: a column on its base plate), a body and what it is attached to,
+/// and the contacts the scene allows (Scene::ContactAllowed: allowed_contacts, the part and its
+/// support). A pair is *moving* when placement.vary moves one of its frames and not the other
+/// frame with it (P with `workpiece`, B with `base`, W never), else *fixed*: the search can
+/// change only the moving pairs; the fixed ones are checked once, before it.
+/// Path points (in P) are checked against every obstacle but the allowed ones (a pair
+/// `[paths, NAME]`): a point's distance to a box or cylinder is exact and signed (negative
+/// inside); to a mesh it is the distance to its triangles (0 on them; a point inside a closed
+/// mesh is not seen).
 /// A query is const but not thread-safe (FCL objects carry their transforms): one per thread.
 class CollisionWorld {
  public:
@@ -31,12 +46,31 @@ class CollisionWorld {
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
-  /// Least distance with the workpiece at X_WP and the robot base at X_WB. Mesh pairs are
-  /// tested for overlap first (FCL's distance returns 0 or -1 for overlapping meshes).
+  /// Least distance over the moving pairs with the workpiece at X_WP and the robot base at
+  /// X_WB. Mesh pairs are tested for overlap first (FCL's distance returns 0 or -1 for
+  /// overlapping meshes).
   Clearance Query(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const;
+  /// The same over the fixed pairs.
+  Clearance QueryFixed(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const;
+  /// Every checked pair (moving or fixed) closer than `clearance` (m), nearest first.
+  std::vector<Clearance> Violations(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB,
+                                    double clearance) const;
 
-  /// Whether the scene has anything to collide (a workpiece mesh or footprint, and obstacles).
+  /// Least distance of the points p_P (in P) to the obstacles they are checked against, over
+  /// the moving point-obstacle pairs (`moving`: the part's or the obstacle's frame varies
+  /// without the other) or the fixed ones; Clearance::point says which point.
+  Clearance QueryPoints(const std::vector<Eigen::Vector3d>& points_P, const Eigen::Isometry3d& X_WP,
+                        const Eigen::Isometry3d& X_WB, bool moving) const;
+  /// Every point closer than `clearance` to an obstacle, moving or fixed, per point its nearest
+  /// such obstacle, in point order.
+  std::vector<Clearance> PointViolations(const std::vector<Eigen::Vector3d>& points_P,
+                                         const Eigen::Isometry3d& X_WP,
+                                         const Eigen::Isometry3d& X_WB, double clearance) const;
+
+  /// Whether any moving pair exists (of bodies, or of path points and obstacles).
   bool empty() const;
+  /// Whether any body pair or point-obstacle pair is checked at all.
+  bool anything_checked() const;
 
  private:
   struct Impl;

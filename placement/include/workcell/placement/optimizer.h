@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -51,9 +52,14 @@ enum class PlacementStatus {
   /// paths (VerifyPlacementByExecution): the returned placement is the best candidate and
   /// PlacementResult::execution says which path fails, where and why.
   kNotExecutable,
+  /// A pair that no varied pose moves (two bodies, or a path point and an obstacle) is closer
+  /// than the clearance at the scene's poses, so no placement can help: found before any search
+  /// (PlacementResult::clearance_pair, min_clearance, violation say which, how close, by how
+  /// much). Allow the contact or move one of them.
+  kFixedCollision,
 };
 
-/// "feasible", "infeasible", "not_executable".
+/// "feasible", "infeasible", "not_executable", "fixed_collision".
 std::string_view ToString(PlacementStatus status);
 
 /// One placement the search found, with what the exact region distance and FCL say of it.
@@ -65,6 +71,9 @@ struct PlacementCandidate {
   double min_clearance = 0.0;  ///< least distance between bodies that must not touch (m)
   std::string clearance_pair;
   double min_index = 0.0;      ///< smallest performance-map value along the paths / index_max
+  /// With a support: how far the part's footprint lies inside the support's top face edge (m),
+  /// else infinity.
+  double footprint_inside = std::numeric_limits<double>::infinity();
   std::vector<double> values;  ///< the varied values (m, rad), in PlacementResult::varied order
 };
 
@@ -79,6 +88,9 @@ struct PlacementResult {
   double min_clearance = 0.0;  ///< least distance between bodies that must not touch (m)
   std::string clearance_pair;  ///< which pair that is
   double min_index = 0.0;      ///< smallest performance-map value along the paths / index_max
+  /// With a support: how far the part's footprint lies inside its top face's edge (m), else
+  /// infinity.
+  double footprint_inside = std::numeric_limits<double>::infinity();
   /// For an infeasible result: the constraint violated most ("margin" or "clearance") and by
   /// how much (m, positive).
   std::string violated;

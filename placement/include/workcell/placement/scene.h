@@ -47,12 +47,33 @@ struct Bounds {
   std::optional<std::pair<double, double>> x, y, z, yaw;
 };
 
-/// An obstacle: a shape posed in the world, X_WO.
+/// The frame a body is posed in, and so what moves it: the world W (nothing), the part frame
+/// P (the workpiece's pose) or the robot base B (the base's pose).
+enum class Frame { kWorld, kWorkpiece, kRobot };
+/// "world", "workpiece", "robot" (an obstacle's `attach`, world when absent).
+std::string_view ToString(Frame frame);
+
+/// An obstacle: a shape posed in the frame it is attached to (`attach`), X_AO: in W, in P (a
+/// fixture, clamps, a riser: it moves with the part) or in B (a pedestal, a cabinet on the
+/// robot's plate: it moves with the base).
 struct Obstacle {
   std::string name;
   Shape shape;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Frame attach = Frame::kWorld;
+  Eigen::Isometry3d X_AO = Eigen::Isometry3d::Identity();
+  /// Its pose in W with the part at X_WP and the base at X_WB.
+  Eigen::Isometry3d PoseInWorld(const Eigen::Isometry3d& X_WP,
+                                const Eigen::Isometry3d& X_WB) const {
+    return attach == Frame::kWorkpiece ? X_WP * X_AO : attach == Frame::kRobot ? X_WB * X_AO : X_AO;
+  }
 };
+
+/// The names a scene's bodies go by in allowed contacts and in reports: every obstacle's name,
+/// and these three.
+inline constexpr std::string_view kWorkpieceBody = "workpiece";
+inline constexpr std::string_view kFootprintBody = "footprint";
+/// The path points (they keep `clearance` from every obstacle, as the tool must reach them).
+inline constexpr std::string_view kPathsBody = "paths";
 
 /// The scene's HPA: computed with `options` (threshold taken from `threshold`), or read from
 /// `file` (an hpa.json) when that is set.
@@ -62,7 +83,8 @@ struct SceneHpa {
   hpa::HpaOptions options;
 };
 
-/// Which poses the placement search varies (`placement.vary`).
+/// Which poses the placement search varies (`placement.vary`: a word, or a list of
+/// `workpiece` and `base`).
 enum class Vary {
   kWorkpiece,  ///< X_WP within workpiece.bounds
   kBase,       ///< X_WB within robot.bounds
@@ -123,7 +145,20 @@ struct Scene {
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   Bounds workpiece_bounds;
   std::vector<Obstacle> obstacles;
+  /// workpiece.support: the index in `obstacles` of the body the part rests on, or -1. The part's
+  /// lowest points lie on its top face (the part's z follows from it) and its footprint within
+  /// the face, `support_inset` (m) from its edge (placement/support.h).
+  int support = -1;
+  double support_inset = 0.0;
+  /// allowed_contacts: pairs of body names (obstacles, kWorkpieceBody, kFootprintBody,
+  /// kPathsBody) that may touch, besides a body and what it is attached to and the part and its
+  /// support.
+  std::vector<std::pair<std::string, std::string>> allowed_contacts;
   PlacementSettings placement;
+
+  /// Whether the pair of bodies named a and b (either order) may touch: listed in
+  /// allowed_contacts, or the workpiece and its support.
+  bool ContactAllowed(std::string_view a, std::string_view b) const;
 };
 
 }  // namespace workcell::placement
