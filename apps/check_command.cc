@@ -63,6 +63,8 @@ int RunCheck(const CheckArgs& a) {
                             0.5 * cell.profiles.cell);
   result.scene = a.scene;
   log.Step("check paths");
+  result.collisions = placement::CheckCollisions(scene, result.spacing);
+  log.Step("check collisions");
   CheckExecution(cell, a.no_execution, &result);
   const bool executed = result.execution && result.execution->checked;
   if (executed) log.Step("check execution");
@@ -84,7 +86,9 @@ int RunCheck(const CheckArgs& a) {
     text << "wrote " << (out / "check.json").string()
          << (executed ? ", check.svg and trajectory.csv\n" : " and check.svg\n");
   }
-  return result.inside && (!executed || result.execution->executable) ? 0 : 1;
+  return result.inside && (!executed || result.execution->executable) && result.collisions->ok()
+             ? 0
+             : 1;
 }
 
 }  // namespace
@@ -105,7 +109,11 @@ Command AddCheckCommand(CLI::App* workcell) {
       "not hpa.file); check.json's \"settings\" says which values were used and where they came\n"
       "from. --out - writes check.json to stdout and no folder; --json writes it to stdout as\n"
       "well as the folder; the table then goes to stderr.\n"
-      "Exit 0: all inside and executable; 1: some outside or not executable; 2: bad input.");
+      "It also checks the collisions of the scene as given: no two bodies closer than\n"
+      "placement.clearance (but the allowed contacts), no path point that close to an obstacle,\n"
+      "and a part on its workpiece.support resting on it.\n"
+      "Exit 0: all inside, executable and clear; 1: some outside, not executable or colliding;\n"
+      "2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddCellOptions(app, &a->overrides, /*placement=*/false);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",

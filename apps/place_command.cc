@@ -45,6 +45,11 @@ int RunPlace(const PlaceArgs& a) {
   }
   const placement::Scene& scene = cell.scene;
   const placement::HpaRegion& region = cell.region;
+  if (scene.placement.vary != placement::Vary::kBase &&
+      scene.workpiece_mesh.kind == placement::Shape::Kind::kNone) {
+    std::fprintf(stderr, "workcell place: warning: %s: the workpiece has no mesh: the part itself "
+                         "is not collision-checked (its paths are)\n", a.scene.c_str());
+  }
   placement::PlacementOptions options;
   options.seed = scene.placement.seed;
   options.alternatives = a.candidates;

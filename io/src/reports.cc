@@ -154,7 +154,38 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
     paths.push_back(std::move(p));
   }
   json["paths"] = std::move(paths);
+  if (result.collisions) {
+    const placement::CollisionCheck& c = *result.collisions;
+    OrderedJson collisions;
+    collisions["ok"] = c.ok();
+    collisions["clearance"] = c.clearance;
+    OrderedJson pairs = OrderedJson::array();
+    for (const placement::Clearance& pair : c.pairs) {
+      pairs.push_back({{"pair", pair.pair}, {"distance", pair.distance}});
+    }
+    collisions["pairs"] = std::move(pairs);
+    OrderedJson points = OrderedJson::array();
+    for (const placement::PointContact& point : c.points) {
+      points.push_back({{"path", point.path},
+                        {"point", point.point},
+                        {"obstacle", point.obstacle},
+                        {"distance", point.distance},
+                        {"p_W", {point.p_W.x(), point.p_W.y(), point.p_W.z()}}});
+    }
+    collisions["path_points"] = std::move(points);
+    if (!c.support.empty()) {
+      collisions["support"] = {{"obstacle", c.support},
+                               {"rests", c.rests},
+                               {"gap", c.support_gap},
+                               {"footprint_inside", c.footprint_inside},
+                               {"inset", c.support_inset}};
+    }
+    json["collisions"] = std::move(collisions);
+  }
   static const JsonNumbers numbers{{"worst_margin", kLengthDecimals}, {"spacing", kLengthDecimals},
+                                   {"clearance", kLengthDecimals},    {"distance", kLengthDecimals},
+                                   {"gap", kLengthDecimals},          {"footprint_inside", kLengthDecimals},
+                                   {"inset", kLengthDecimals},
                                    {"p_W", kLengthDecimals},          {"r", kLengthDecimals},
                                    {"z", kLengthDecimals},            {"margin", kLengthDecimals},
                                    {"joints", kJointDecimals},        {"index", kIndexDecimals},
@@ -210,6 +241,29 @@ std::string CheckSummary(const placement::CheckResult& result) {
   } else if (!result.execution_skipped.empty()) {
     out += "execution not checked: " + result.execution_skipped + "\n";
   }
+  if (result.collisions) {
+    const placement::CollisionCheck& c = *result.collisions;
+    const std::string clearance = FormatFixed(1000.0 * c.clearance, 1) + " mm";
+    for (const placement::Clearance& pair : c.pairs) {
+      out += "collision: " + pair.pair + " " + FormatFixed(1000.0 * pair.distance, 1) +
+             " mm apart (clearance " + clearance + ")\n";
+    }
+    for (const placement::PointContact& point : c.points) {
+      out += "collision: " + point.path + " point " + std::to_string(point.point) + " " +
+             FormatFixed(1000.0 * point.distance, 1) + " mm from " + point.obstacle +
+             " (clearance " + clearance + ")\n";
+    }
+    if (!c.support.empty() && !c.rests) {
+      out += "support: the part does not rest on " + c.support + ": its lowest point " +
+             FormatFixed(1000.0 * c.support_gap, 1) + " mm above the top face, its footprint " +
+             FormatFixed(1000.0 * c.footprint_inside, 1) + " mm inside the face's edge (inset " +
+             FormatFixed(1000.0 * c.support_inset, 1) + " mm)\n";
+    }
+    if (c.ok()) {
+      out += "no collision: no two bodies, and no path point and obstacle, closer than " +
+             clearance + (c.support.empty() ? "" : "; the part rests on " + c.support) + "\n";
+    }
+  }
   return out;
 }
 
@@ -229,7 +283,9 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   json["clearance_pair"] = result.clearance_pair;
   json["min_index"] = result.min_index;
   json["varied"] = result.varied;
-  if (result.status == placement::PlacementStatus::kInfeasible) {
+  if (std::isfinite(result.footprint_inside)) json["footprint_inside"] = result.footprint_inside;
+  if (result.status == placement::PlacementStatus::kInfeasible ||
+      result.status == placement::PlacementStatus::kFixedCollision) {
     json["violated"] = result.violated;
     json["violation"] = result.violation;
   }
@@ -262,6 +318,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
                                    {"min_margin", 6},    {"min_clearance", 6},
                                    {"min_index", 6},     {"violation", 6}, {"seconds", 3},
+                                   {"footprint_inside", 6},
                                    {"worst_index", kIndexDecimals},   {"p_W", kLengthDecimals},
                                    {"max_joint_step", kJointDecimals}, {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
@@ -323,6 +380,13 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
       }
     }
     return out;
+  }
+  if (result.status == placement::PlacementStatus::kFixedCollision) {
+    return "fixed collision: " + result.clearance_pair + " " +
+           fixed(1000.0 * result.min_clearance, 1, "mm") + " apart, closer than the clearance (" +
+           fixed(1000.0 * (result.min_clearance + result.violation), 1, "mm") +
+           "), and nothing that varies can separate them: allow the contact (allowed_contacts) "
+           "or move one of them; no search was run";
   }
   return "infeasible: no placement found; at the best point " + result.violated +
          " is violated by " + fixed(1000.0 * result.violation, 1, "mm") + " (" + margins +

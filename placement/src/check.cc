@@ -60,7 +60,9 @@ CollisionCheck CheckCollisions(const Scene& scene, double spacing) {
   CollisionCheck check;
   check.clearance = scene.placement.clearance;
   const CollisionWorld world(scene);
-  check.pairs = world.Violations(scene.X_WP, scene.X_WB, check.clearance);
+  // Closer than the clearance by more than the search's tolerance.
+  const double limit = check.clearance - kClearanceTolerance;
+  check.pairs = world.Violations(scene.X_WP, scene.X_WB, limit);
   std::vector<Eigen::Vector3d> points_P;
   std::vector<std::pair<int, int>> which;  // (path, point) of each
   for (std::size_t k = 0; k < scene.paths.size(); ++k) {
@@ -70,8 +72,7 @@ CollisionCheck CheckCollisions(const Scene& scene, double spacing) {
       which.emplace_back(static_cast<int>(k), static_cast<int>(i));
     }
   }
-  for (const Clearance& c : world.PointViolations(points_P, scene.X_WP, scene.X_WB,
-                                                  check.clearance)) {
+  for (const Clearance& c : world.PointViolations(points_P, scene.X_WP, scene.X_WB, limit)) {
     PointContact contact;
     contact.path = scene.paths[which[c.point].first].name;
     contact.point = which[c.point].second + 1;

@@ -25,7 +25,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A constraint within this of its bound counts as met (m).
-constexpr double kFeasibilityTol = 1e-6;
+constexpr double kFeasibilityTol = kClearanceTolerance;
 // In min_displacement, one radian of yaw weighs as much as half a metre.
 constexpr double kYawWeight = 0.5;
 // A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).

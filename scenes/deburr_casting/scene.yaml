@@ -20,7 +20,9 @@ workpiece:
   paths:
     - {file: casting.obj}
     - {file: flange_edge.csv}
-  pose: {xyz: [1.1, 0, 0.8], rpy: [0, 0, 0]}
+  pose: {xyz: [1.1, 0, 0.78], rpy: [0, 0, 0]}
+  # The casting stands on its fixture stand (vary: base: it stays where it is).
+  support: fixture_stand
 obstacles:
   - {name: fixture_stand, box: [0.5, 0.4, 0.78], pose: {xyz: [1.1, 0, 0.39]}}
   - {name: column, cylinder: {radius: 0.15, height: 2.5}, pose: {xyz: [0.3, 0.35, 1.25]}}

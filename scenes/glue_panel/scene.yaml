@@ -17,7 +17,10 @@ workpiece:
   mesh: panel.stl
   paths:
     - {file: bead.dxf}
-  pose: {xyz: [1.3, 0.4, 0.76], rpy: [0, 0, 0]}
+  pose: {xyz: [1.2, 0.3, 0.745], rpy: [0, 0, 0]}
+  # The panel lies on the work table, 10 mm inside its edge.
+  support: table
+  support_inset: 0.01
   bounds: {x: [0.6, 1.5], y: [-0.6, 0.6], yaw: [-90, 90]}
 obstacles:
   - {name: table, box: [1.2, 1.4, 0.05], pose: {xyz: [1.05, 0, 0.72]}}

@@ -23,8 +23,12 @@ workpiece:
     - {file: part.obj}
     - {file: seams.dxf}
     - {file: bead.csv}
-  pose: {xyz: [1.0, 0.1, 0.35], rpy: [0, 0, 30]}
-  bounds: {x: [0.6, 1.45], y: [-0.3, 0.3], z: [0.3, 0.6], yaw: [-180, 180]}
+  pose: {xyz: [1.0, 0.1, 0.325], rpy: [0, 0, 30]}
+  # The bracket stands on the table: its z follows from the table's top, its footprint stays
+  # 10 mm inside the table's edge while it slides and turns.
+  support: table
+  support_inset: 0.01
+  bounds: {x: [0.6, 1.45], y: [-0.3, 0.3], yaw: [-180, 180]}
 obstacles:
   - {name: table, box: [1.2, 0.8, 0.05], pose: {xyz: [1.0, 0, 0.3]}}
   - {name: fence, box: [0.05, 2.0, 1.8], pose: {xyz: [1.9, 0, 0.9]}}

@@ -132,7 +132,9 @@ TEST(SampleCellsTest, TheGluePanelAsDrawnIsInsideButNotExecutable) {
   EXPECT_EQ(json["status"], "not_executable");
   const nlohmann::json& path = json["execution"]["paths"][0];
   EXPECT_EQ(path["name"], "bead.dxf:bead");
-  EXPECT_EQ(path["failure"]["reason"], "no_ik");
+  // On the table, the best candidate's failure is the index (session 5; before the panel had
+  // a support, it was the inverse kinematics).
+  EXPECT_EQ(path["failure"]["reason"], "index_below_min");
   EXPECT_TRUE(path["failure"]["point"].is_number_integer());
   EXPECT_FALSE(json.contains("violated"));  // region and clearance hold
 

@@ -116,8 +116,16 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
   const PlacedBody workpiece{scene.workpiece_mesh, result.X_WP};
   const PlacedBody footprint{scene.footprint, result.X_WB * scene.X_BFoot};
   for (const Obstacle& o : scene.obstacles) {
-    if (workpiece.shape.kind != Shape::Kind::kNone) pairs.push_back({workpiece, {o.shape, o.X_AO}});
-    if (footprint.shape.kind != Shape::Kind::kNone) pairs.push_back({footprint, {o.shape, o.X_AO}});
+    const PlacedBody obstacle{o.shape, o.PoseInWorld(result.X_WP, result.X_WB)};
+    // The part may touch its support (and what the scene allows); a body what it is attached to.
+    if (workpiece.shape.kind != Shape::Kind::kNone && !scene.ContactAllowed("workpiece", o.name) &&
+        o.attach != Frame::kWorkpiece) {
+      pairs.push_back({workpiece, obstacle});
+    }
+    if (footprint.shape.kind != Shape::Kind::kNone && !scene.ContactAllowed("footprint", o.name) &&
+        o.attach != Frame::kRobot) {
+      pairs.push_back({footprint, obstacle});
+    }
   }
   if (workpiece.shape.kind != Shape::Kind::kNone && footprint.shape.kind != Shape::Kind::kNone) {
     pairs.push_back({workpiece, footprint});
@@ -232,7 +240,9 @@ TEST(OptimizerTest, StartsOutOfReachAndInCollisionAndStillFindsAPlacement) {
 
 TEST(OptimizerTest, ReportsInfeasibleWithTheViolatedConstraint) {
   Scene scene = io::LoadScene(SamplePath("weld_bracket"));
-  // Bounds that keep the part 2.8 m or more from the robot: nothing can be reached.
+  // Bounds that keep the part 2.8 m or more from the robot: nothing can be reached (and,
+  // without its support, nothing else is violated).
+  scene.support = -1;
   scene.workpiece_bounds.x = std::make_pair(2.8, 3.3);
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);

@@ -12,6 +12,10 @@
 
 namespace workcell::placement {
 
+/// A distance this much short of the clearance still keeps it (m): the placement search's
+/// feasibility tolerance, so that `check` of a placed cell agrees with `place`.
+inline constexpr double kClearanceTolerance = 1e-6;
+
 /// The least distance between the bodies of a cell that must not touch, and which pair it is.
 struct Clearance {
   /// Least distance (m) over the checked pairs: positive when all are apart; when a pair
