@@ -248,10 +248,38 @@ std::string CheckSummary(const placement::CheckResult& result) {
       out += "collision: " + pair.pair + " " + FormatFixed(1000.0 * pair.distance, 1) +
              " mm apart (clearance " + clearance + ")\n";
     }
-    for (const placement::PointContact& point : c.points) {
-      out += "collision: " + point.path + " point " + std::to_string(point.point) + " " +
-             FormatFixed(1000.0 * point.distance, 1) + " mm from " + point.obstacle +
-             " (clearance " + clearance + ")\n";
+    // Path points per path and obstacle, as runs of consecutive points ("points 1-8, 204-244"),
+    // with the nearest distance: a seam through a box is one line, not a line a point.
+    for (std::size_t i = 0; i < c.points.size();) {
+      const placement::PointContact& first = c.points[i];
+      std::string runs;
+      double nearest = first.distance;
+      int count = 0;
+      const auto same = [&](std::size_t k) {
+        return k < c.points.size() && c.points[k].path == first.path &&
+               c.points[k].obstacle == first.obstacle;
+      };
+      std::size_t j = i;
+      while (same(j)) {
+        const int from = c.points[j].point;
+        int to = from;
+        nearest = std::min(nearest, c.points[j].distance);
+        ++count;
+        ++j;
+        while (same(j) && c.points[j].point == to + 1) {
+          to = c.points[j].point;
+          nearest = std::min(nearest, c.points[j].distance);
+          ++count;
+          ++j;
+        }
+        runs += (runs.empty() ? "" : ", ") + std::to_string(from) +
+                (to != from ? "-" + std::to_string(to) : std::string());
+      }
+      out += "collision: " + first.path + (count == 1 ? " point " : " points ") + runs + ": " +
+             (nearest < 0.0 ? FormatFixed(-1000.0 * nearest, 1) + " mm inside "
+                            : FormatFixed(1000.0 * nearest, 1) + " mm from ") +
+             first.obstacle + " at the nearest (clearance " + clearance + ")\n";
+      i = j;
     }
     if (!c.support.empty() && !c.rests) {
       out += "support: the part does not rest on " + c.support + ": its lowest point " +

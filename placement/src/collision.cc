@@ -77,6 +77,9 @@ double PairDistance(const Body& a, const Body& b) {
     return -std::max(depth, 1e-3);
   }
   fcl::DistanceRequestd distance_request;
+  // FCL's own GJK: libccd's (the default) put two boxes 0.34 m apart at 0.357 m.
+  distance_request.gjk_solver_type = fcl::GST_INDEP;
+  distance_request.distance_tolerance = 1e-9;  // m: GJK stops when it gains less
   fcl::DistanceResultd distance_result;
   fcl::distance(a.object.get(), b.object.get(), distance_request, distance_result);
   return std::max(0.0, distance_result.min_distance);

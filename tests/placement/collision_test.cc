@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -90,6 +91,95 @@ TEST_F(CollisionTest, NothingToCollide) {
   only_obstacles.workpiece_mesh = Shape();
   only_obstacles.footprint = Shape();
   EXPECT_TRUE(CollisionWorld(only_obstacles).empty());
+}
+
+TEST_F(CollisionTest, AttachedBodiesMoveWithTheirFrameAndTouchWhatTheyAreAttachedTo) {
+  // A clamp attached to the part, overlapping it; a cabinet attached to the base, overlapping
+  // the footprint. Neither pair is checked.
+  Obstacle clamp;
+  clamp.name = "clamp";
+  clamp.shape.kind = Shape::Kind::kBox;
+  clamp.shape.box_size = Eigen::Vector3d(0.02, 0.02, 0.2);
+  clamp.attach = Frame::kWorkpiece;
+  clamp.X_AO = At(0.05, 0, 0);
+  Obstacle cabinet = clamp;
+  cabinet.name = "cabinet";
+  cabinet.attach = Frame::kRobot;
+  cabinet.X_AO = At(0.1, 0, 0);
+  scene_.obstacles.push_back(clamp);
+  scene_.obstacles.push_back(cabinet);
+  const CollisionWorld dut(scene_);
+  // The part at 0: the clamp (to x = 0.06) is 0.34 from the box (from 0.4), the part 0.35.
+  const Clearance at0 = dut.Query(At(0, 0, 0), At(0, 3, 0));
+  EXPECT_NEAR(at0.distance, 0.34, 1e-6);
+  EXPECT_EQ(at0.pair, "box/clamp");
+  // The part at x = 0.3: its clamp (to x = 0.36) is 0.04 from the box (from 0.4).
+  const Clearance c = dut.Query(At(0.3, 0, 0), At(0, 3, 0));
+  EXPECT_NEAR(c.distance, 0.04, 1e-6);
+  EXPECT_EQ(c.pair, "box/clamp");
+  // The base at (0.2, 0): its cabinet (to x = 0.31) is 0.09 from the box, its footprint
+  // cylinder (to 0.3) 0.1; the part is far.
+  const Clearance b = dut.Query(At(0, 3, 0), At(0.2, 0, 0));
+  EXPECT_NEAR(b.distance, 0.09, 1e-6);
+  EXPECT_EQ(b.pair, "box/cabinet");
+  // The clamp and the cabinet against each other (different frames): checked.
+  const Clearance cc = dut.Query(At(0.0, 0, 0), At(0.0, 0, 0));
+  EXPECT_LT(cc.distance, 0.0);
+  EXPECT_NE(dut.Violations(At(0.0, 0, 0), At(0.0, 0, 0), 0.0).size(), 0u);
+}
+
+TEST_F(CollisionTest, AllowedContactsAndFixedPairs) {
+  // vary: workpiece. The footprint and the box stay where they are: a fixed pair.
+  scene_.placement.vary = Vary::kWorkpiece;
+  {
+    const CollisionWorld dut(scene_);
+    // Footprint at x = 0.35 overlaps the box (from 0.4; radius 0.1): fixed, so Query (the
+    // search's constraint) leaves it to QueryFixed.
+    EXPECT_GT(dut.Query(At(0, 2, 0), At(0.35, 0, 0)).distance, 0.0);
+    const Clearance fixed = dut.QueryFixed(At(0, 2, 0), At(0.35, 0, 0));
+    EXPECT_LT(fixed.distance, 0.0);
+    EXPECT_EQ(fixed.pair, "footprint/box");
+  }
+  // Allowed, the part and the box are not checked at all.
+  scene_.allowed_contacts.emplace_back("box", "workpiece");
+  const CollisionWorld dut(scene_);
+  EXPECT_EQ(dut.Violations(At(0.45, 0, 0), At(-1, 0, 0), 0.0).size(), 0u);
+  // What is left: the part (from x = 0.4) and the footprint (to -0.9).
+  const Clearance left = dut.Query(At(0.45, 0, 0), At(-1, 0, 0));
+  EXPECT_NEAR(left.distance, 1.3, 1e-6);
+  EXPECT_EQ(left.pair, "workpiece/footprint");
+}
+
+TEST_F(CollisionTest, PathPointsAgainstObstacles) {
+  Polyline path;
+  path.name = "seam";
+  path.points_P = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0)};
+  scene_.paths.push_back(path);
+  Obstacle post;
+  post.name = "post";
+  post.shape.kind = Shape::Kind::kCylinder;
+  post.shape.radius = 0.05;
+  post.shape.height = 1.0;
+  post.X_AO = At(0, 0.5, 0);
+  scene_.obstacles.push_back(post);
+  const CollisionWorld dut(scene_);
+  const std::vector<Eigen::Vector3d> points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0)};
+  // The part at x = 0.35: point 2 at x = 0.45 lies 0.05 inside the box (from 0.4).
+  const Clearance inside = dut.QueryPoints(points, At(0.35, 0, 0), At(-1, 0, 0), true);
+  EXPECT_NEAR(inside.distance, -0.05, 1e-12);
+  EXPECT_EQ(inside.pair, "paths/box");
+  EXPECT_EQ(inside.point, 1);
+  // Beside the post: point 1 at (0, 0.42) is 0.03 from its surface (radius 0.05 about y = 0.5).
+  const Clearance near = dut.QueryPoints(points, At(0, 0.42, 0), At(-1, 0, 0), true);
+  EXPECT_NEAR(near.distance, 0.03, 1e-12);
+  EXPECT_EQ(near.pair, "paths/post");
+  const std::vector<Clearance> v = dut.PointViolations(points, At(0, 0.42, 0), At(-1, 0, 0), 0.04);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].point, 0);
+  // [paths, post] allowed: the post is not checked against the points.
+  scene_.allowed_contacts.emplace_back("paths", "post");
+  const CollisionWorld allowed(scene_);
+  EXPECT_EQ(allowed.PointViolations(points, At(0, 0.42, 0), At(-1, 0, 0), 0.04).size(), 0u);
 }
 
 // The real MH12's collision meshes (ROS-Industrial's URDF): a thin wall across the middle of the
