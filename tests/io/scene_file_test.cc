@@ -243,6 +243,98 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
   }
 }
 
+// workpiece.support, attach, allowed_contacts and placement.vary as a list (issue 12).
+TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
+  const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
+  const std::string head = "units: {length: mm, angle: deg}\n"
+                           "robot: {model: " + model + "}\n"
+                           "workpiece:\n"
+                           "  mesh: parts/part.obj\n"
+                           "  paths: [{file: parts/bead.csv}]\n"
+                           "  pose: {xyz: [1000, 0, 125]}\n";
+  const std::string obstacles =
+      "obstacles:\n"
+      "  - {name: table, box: [1200, 800, 50], pose: {xyz: [1000, 0, 100]}}\n"
+      "  - {name: clamp, box: [20, 20, 40], attach: workpiece, pose: {xyz: [50, 0, 20]}}\n"
+      "  - {name: cabinet, box: [400, 400, 800], attach: robot, pose: {xyz: [-500, 0, 0]}}\n"
+      "  - {name: post, cylinder: {radius: 50, height: 1000}, pose: {xyz: [0, 1000, 500]}}\n";
+  Write("scene.yaml", head + "  support: table\n  support_inset: 10\n" + obstacles +
+                          "allowed_contacts: [[clamp, table], [paths, post]]\n"
+                          "placement: {vary: [workpiece, base]}\n");
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_EQ(s.support, 0);
+  EXPECT_NEAR(s.support_inset, 0.01, kTol);
+  EXPECT_EQ(s.obstacles[1].attach, placement::Frame::kWorkpiece);
+  EXPECT_EQ(s.obstacles[2].attach, placement::Frame::kRobot);
+  EXPECT_EQ(s.obstacles[3].attach, placement::Frame::kWorld);
+  EXPECT_NEAR(s.obstacles[1].X_AO.translation().x(), 0.05, kTol);
+  ASSERT_EQ(s.allowed_contacts.size(), 2u);
+  EXPECT_TRUE(s.ContactAllowed("table", "clamp"));
+  EXPECT_TRUE(s.ContactAllowed("post", "paths"));
+  EXPECT_TRUE(s.ContactAllowed("workpiece", "table"));  // the part and its support
+  EXPECT_FALSE(s.ContactAllowed("workpiece", "post"));
+  EXPECT_EQ(s.placement.vary, placement::Vary::kBoth);
+  // Attached obstacles are posed by their frame.
+  const Eigen::Isometry3d X_WP = Eigen::Isometry3d(Eigen::Translation3d(1, 2, 3));
+  EXPECT_TRUE(s.obstacles[1].PoseInWorld(X_WP, Eigen::Isometry3d::Identity())
+                  .translation()
+                  .isApprox(Eigen::Vector3d(1.05, 2, 3.02), kTol));
+  for (const auto& [vary, expected] :
+       {std::pair<std::string, placement::Vary>{"[workpiece]", placement::Vary::kWorkpiece},
+        {"[base]", placement::Vary::kBase},
+        {"[base, workpiece]", placement::Vary::kBoth}}) {
+    Write("scene.yaml", head + obstacles + "placement: {vary: " + vary + "}\n");
+    EXPECT_EQ(LoadScene((dir_ / "scene.yaml").string()).placement.vary, expected) << vary;
+  }
+
+  struct Case {
+    std::string text;
+    std::vector<std::string> message;
+  };
+  const Case cases[] = {
+      {head + "  support: bench\n" + obstacles,
+       {"scene.yaml:7: workpiece.support: expected the name of an obstacle, found 'bench' "
+        "(obstacles: table, clamp, cabinet, post)"}},
+      {head + "  support: roller\n" + obstacles +
+           "  - {name: roller, cylinder: {radius: 50, height: 1000}, pose: {rpy: [90, 0, 0]}}\n",
+       {"scene.yaml:7: workpiece.support: 'roller' is a cylinder whose axis is not vertical (on its "
+        "side): it has no top face (a top face is a horizontal face at the top of the body"}},
+      {head + "  support: clamp\n" + obstacles,
+       {"workpiece.support: 'clamp' is attached to the workpiece: a support stands in the world"}},
+      {head + "  support_inset: 5\n" + obstacles,
+       {"workpiece.support_inset: applies to workpiece.support, which is not given"}},
+      {head + "  support: table\n  bounds: {z: [0, 500]}\n" + obstacles,
+       {"workpiece.bounds.z: the part rests on its support 'table', which sets its z"}},
+      {head + obstacles + "  - {name: fixture, box: [1, 1, 1], attach: part}\n",
+       {"obstacles[4].attach: expected workpiece (posed in the part frame, moving with the part), "
+        "robot (posed in the base frame, moving with the base) or world, found 'part'"}},
+      {head + obstacles + "  - {name: table, box: [1, 1, 1]}\n",
+       {"obstacles[4].name: expected a name of its own, found 'table', which an earlier obstacle "
+        "has"}},
+      {head + obstacles + "  - {name: paths, box: [1, 1, 1]}\n",
+       {"obstacles[4].name: 'paths' names the path points in allowed contacts and reports"}},
+      {head + obstacles + "allowed_contacts: [[clamp, bench]]\n",
+       {"scene.yaml:12: allowed_contacts[0][1]: expected a body of the scene (workpiece, "
+        "footprint, paths or an obstacle: table, clamp, cabinet, post), found 'bench'"}},
+      {head + obstacles + "allowed_contacts: [[clamp, table, post]]\n",
+       {"allowed_contacts[0]: expected a pair [A, B] of body names, found a list of 3"}},
+      {head + obstacles + "allowed_contacts: [[table, table]]\n",
+       {"allowed_contacts[0]: expected two different bodies, found 'table' twice"}},
+      {head + obstacles + "placement: {vary: [workpiece, robot]}\n",
+       {"placement.vary[1]: expected workpiece or base, found 'robot'"}},
+      {head + obstacles + "placement: {vary: [base, base]}\n",
+       {"placement.vary[1]: expected each of workpiece and base at most once, found 'base' twice"}},
+      {head + obstacles + "placement: {vary: []}\n",
+       {"placement.vary: expected [workpiece], [base] or [workpiece, base], found []"}},
+  };
+  for (const Case& c : cases) {
+    const std::string message = Load(c.text);
+    for (const std::string& part : c.message) {
+      EXPECT_NE(message.find(part), std::string::npos) << "missing '" << part << "' in: " << message;
+    }
+  }
+}
+
 TEST_F(SceneTest, ErrorsCarryTheLine) {
   const std::string message = Load(SceneText("", "colour: red\n"));
   // "colour" is the scene's last line.
