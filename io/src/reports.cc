@@ -103,6 +103,14 @@ std::string BoundaryCsv(const hpa::HpaProfile& profile) {
   return out;
 }
 
+namespace {
+// "12.0 mm apart", or for a negative distance "overlapping by 86.0 mm" (FCL's penetration depth).
+std::string ApartOrOverlapping(double distance) {
+  return distance < 0.0 ? "overlapping by " + FormatFixed(-1000.0 * distance, 1) + " mm"
+                        : FormatFixed(1000.0 * distance, 1) + " mm apart";
+}
+}  // namespace
+
 std::string CheckJson(const placement::CheckResult& result, const RunSettings& settings) {
   OrderedJson json;
   json["scene"] = result.scene;
@@ -245,8 +253,8 @@ std::string CheckSummary(const placement::CheckResult& result) {
     const placement::CollisionCheck& c = *result.collisions;
     const std::string clearance = FormatFixed(1000.0 * c.clearance, 1) + " mm";
     for (const placement::Clearance& pair : c.pairs) {
-      out += "collision: " + pair.pair + " " + FormatFixed(1000.0 * pair.distance, 1) +
-             " mm apart (clearance " + clearance + ")\n";
+      out += "collision: " + pair.pair + " " + ApartOrOverlapping(pair.distance) + " (clearance " +
+             clearance + ")\n";
     }
     // Path points per path and obstacle, as runs of consecutive points ("points 1-8, 204-244"),
     // with the nearest distance: a seam through a box is one line, not a line a point.
@@ -411,7 +419,7 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
   }
   if (result.status == placement::PlacementStatus::kFixedCollision) {
     return "fixed collision: " + result.clearance_pair + " " +
-           fixed(1000.0 * result.min_clearance, 1, "mm") + " apart, closer than the clearance (" +
+           ApartOrOverlapping(result.min_clearance) + ", closer than the clearance (" +
            fixed(1000.0 * (result.min_clearance + result.violation), 1, "mm") +
            "), and nothing that varies can separate them: allow the contact (allowed_contacts) "
            "or move one of them; no search was run";

@@ -388,9 +388,10 @@ std::string PlacementResult::BriefReport() const {
   char line[512];
   if (status == PlacementStatus::kFixedCollision) {
     std::snprintf(line, sizeof line,
-                  "fixed collision: %s %.1f mm apart (clearance %.1f mm), and nothing that varies "
+                  "fixed collision: %s %s %.1f mm (clearance %.1f mm), and nothing that varies "
                   "can separate them: allow the contact or move one of them",
-                  clearance_pair.c_str(), 1000 * min_clearance, 1000 * (min_clearance + violation));
+                  clearance_pair.c_str(), min_clearance < 0 ? "overlapping by" : "apart by",
+                  1000 * std::abs(min_clearance), 1000 * (min_clearance + violation));
     return line;
   }
   if (feasible()) {

@@ -380,6 +380,47 @@ TEST(WorkcellTest, PlaceWithoutAFeasiblePlacementExitsOne) {
   EXPECT_TRUE(Has(json, "\"violated\": \"margin\""));
 }
 
+// A part held in a fixture that is not allowed to touch it, with only the base varying:
+// nothing can separate them, so place says so before any search (issue 12), and check names
+// the pair; with the contact allowed, place searches.
+TEST(WorkcellTest, FixedCollisionExitsOneBeforeAnySearch) {
+  const fs::path dir = ScratchDir("place_fixed_collision");
+  std::ofstream(dir / "seam.csv") << "0,0,0.05\n0.1,0,0.05\n";
+  std::ofstream(dir / "part.obj") << "v -0.1 -0.1 0\nv 0.2 -0.1 0\nv 0.2 0.1 0\nv -0.1 0.1 0\n"
+                                     "v -0.1 -0.1 0.05\nv 0.2 -0.1 0.05\nv 0.2 0.1 0.05\n"
+                                     "v -0.1 0.1 0.05\nf 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\n"
+                                     "f 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\n"
+                                     "f 4 1 5\nf 4 5 8\n";
+  const std::string scene =
+      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml,\n"
+      "        bounds: {x: [-0.3, 0.3], y: [-0.3, 0.3]}}\n"
+      "hpa: {samples: 300000}\n"
+      "workpiece: {mesh: part.obj, paths: [{file: seam.csv}], pose: {xyz: [0.9, 0, 0.3]}}\n"
+      "obstacles:\n"
+      "  - {name: vise, box: [0.05, 0.3, 0.1], pose: {xyz: [0.8, 0, 0.33]}}\n"
+      "placement: {vary: base, margin: 0.0, clearance: 0.005}\n";
+  std::ofstream(dir / "scene.yaml") << scene;
+  const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " --quiet --out " +
+                                  (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_TRUE(Has(r.out, "fixed collision: workpiece/vise")) << r.out;
+  EXPECT_TRUE(Has(r.out, "nothing that varies can separate them: allow the contact "
+                         "(allowed_contacts) or move one of them; no search was run"))
+      << r.out;
+  const std::string json = Slurp(dir / "out" / "placement.json");
+  EXPECT_TRUE(Has(json, "\"status\": \"fixed_collision\"")) << json;
+  EXPECT_TRUE(Has(json, "\"evaluations\": 0")) << json;
+  const RunResult check = RunWorkcell("check " + (dir / "scene.yaml").string() +
+                                      " --quiet --no-execution --out " + (dir / "check").string());
+  EXPECT_EQ(check.exit_code, 1) << check.err << check.out;
+  EXPECT_TRUE(Has(check.out, "collision: workpiece/vise")) << check.out;
+  std::ofstream(dir / "allowed.yaml") << scene << "allowed_contacts: [[workpiece, vise]]\n";
+  const RunResult allowed = RunWorkcell("place " + (dir / "allowed.yaml").string() +
+                                        " --quiet --no-execution --out " + (dir / "out2").string());
+  EXPECT_FALSE(Has(allowed.out, "fixed collision")) << allowed.out;
+  EXPECT_FALSE(Has(Slurp(dir / "out2" / "placement.json"), "\"evaluations\": 0"));
+}
+
 TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
   struct Case {
     std::string args;

@@ -140,6 +140,52 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
   return least;
 }
 
+// The part on its support at X_WP, recomputed from the mesh's vertices: the lowest vertex's
+// height above the support box's top face (m), and the least distance of the vertices within
+// 1 mm of the lowest inside the top face's edge (m). The samples' supports are upright boxes.
+struct Resting {
+  double gap = 0.0;
+  double inside = 0.0;
+};
+Resting RestingOn(const Scene& scene, const Eigen::Isometry3d& X_WP) {
+  const Obstacle& support = scene.obstacles.at(scene.support);
+  EXPECT_EQ(support.shape.kind, Shape::Kind::kBox);
+  EXPECT_TRUE(support.X_AO.linear().col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : scene.workpiece_mesh.mesh.vertices) lowest = std::min(lowest, (X_WP * v).z());
+  Resting r;
+  r.gap = lowest - (support.X_AO.translation().z() + 0.5 * support.shape.box_size.z());
+  r.inside = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : scene.workpiece_mesh.mesh.vertices) {
+    const Eigen::Vector3d p_W = X_WP * v;
+    if (p_W.z() > lowest + 1e-3) continue;
+    const Eigen::Vector3d p_S = support.X_AO.inverse() * p_W;
+    r.inside = std::min({r.inside, 0.5 * support.shape.box_size.x() - std::abs(p_S.x()),
+                         0.5 * support.shape.box_size.y() - std::abs(p_S.y())});
+  }
+  return r;
+}
+
+// The least signed distance of the densified path points to the obstacles they are checked
+// against (all but the allowed ones), recomputed; which obstacle in *name.
+double PathPointClearance(const Scene& scene, const Eigen::Isometry3d& X_WP,
+                          const Eigen::Isometry3d& X_WB, double spacing, std::string* name) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Polyline& path : scene.paths) {
+    for (const Eigen::Vector3d& p : Densify(path, spacing)) {
+      for (const Obstacle& o : scene.obstacles) {
+        if (scene.ContactAllowed("paths", o.name)) continue;
+        const double d = DistanceToPrimitive(o.shape, o.PoseInWorld(X_WP, X_WB), X_WP * p);
+        if (d < least) {
+          least = d;
+          *name = o.name;
+        }
+      }
+    }
+  }
+  return least;
+}
+
 class SampleCellTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
@@ -165,6 +211,18 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   const double clearance = IndependentMinClearance(scene, result);
   EXPECT_GT(clearance, 0.0) << GetParam();
   EXPECT_GE(clearance, scene.placement.clearance - 1e-3) << GetParam();
+
+  // Each sample part rests on its support: the lowest points on its top face within 0.1 mm,
+  // the footprint on the face (inset), recomputed from the mesh.
+  ASSERT_GE(scene.support, 0) << GetParam();
+  const Resting resting = RestingOn(scene, result.X_WP);
+  EXPECT_NEAR(resting.gap, 0.0, 1e-4) << GetParam();
+  EXPECT_GE(resting.inside, scene.support_inset - 1e-6) << GetParam();
+  // No path point within the clearance of an obstacle (the tool must get there).
+  std::string nearest;
+  EXPECT_GE(PathPointClearance(scene, result.X_WP, result.X_WB, 0.5 * profiles.cell, &nearest),
+            scene.placement.clearance - 1e-6)
+      << GetParam() << ": " << nearest;
 
   // The alternatives: the first is the result, each meets margin and clearance by the exact
   // distance, and no two lie within the separation of each other.
@@ -365,6 +423,49 @@ TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {
   PlacementOptions bad;
   bad.global_samples = 0;
   EXPECT_THROW(OptimizePlacement(scene, region, profiles, bad), InputError);
+}
+
+
+// A part on a long table next to a wall, drawn at the table's far end out of the arm's reach:
+// it must slide along the table to bring its seams into the region. Placed feasibly, resting on
+// the table, inside its edge, clear of the wall.
+TEST(OptimizerTest, PartOnATableNextToAWallSlidesAlongItIntoTheRegion) {
+  Scene scene = io::LoadScene(SamplePath("weld_bracket"));
+  Obstacle& table = scene.obstacles.at(scene.support);
+  table.shape.box_size = Eigen::Vector3d(0.7, 3.0, 0.05);
+  table.X_AO.translation() = Eigen::Vector3d(1.15, 1.0, 0.3);  // x 0.8 to 1.5, y -0.5 to 2.5
+  Obstacle wall;
+  wall.name = "wall";
+  wall.shape.kind = Shape::Kind::kBox;
+  wall.shape.box_size = Eigen::Vector3d(0.1, 3.0, 1.5);
+  wall.X_AO.translation() = Eigen::Vector3d(1.6, 1.0, 0.75);  // from x = 1.55
+  scene.obstacles.resize(1);  // the table only (the sample's fence stands where the wall is)
+  scene.obstacles.push_back(wall);
+  scene.X_WP.translation() = Eigen::Vector3d(1.15, 2.2, 0.325);
+  scene.workpiece_bounds.x = std::make_pair(0.8, 1.5);
+  scene.workpiece_bounds.y = std::make_pair(-0.5, 2.5);
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  const CheckResult drawn = CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths,
+                                       0.5 * profiles.cell);
+  EXPECT_FALSE(drawn.inside);
+  EXPECT_EQ(drawn.outside, drawn.points);  // 2.5 m out: nothing reaches
+  PlacementOptions options;
+  options.seed = scene.placement.seed;
+  const PlacementResult result = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(result.feasible()) << result.BriefReport();
+  EXPECT_LT(result.X_WP.translation().y(), 1.5);  // it slid along the table towards the arm
+  const Resting resting = RestingOn(scene, result.X_WP);
+  EXPECT_NEAR(resting.gap, 0.0, 1e-4);
+  EXPECT_GE(resting.inside, scene.support_inset - 1e-6);
+  EXPECT_GE(IndependentMinClearance(scene, result), scene.placement.clearance - 1e-3);
+  std::string nearest;
+  EXPECT_GE(PathPointClearance(scene, result.X_WP, result.X_WB, 0.5 * profiles.cell, &nearest),
+            scene.placement.clearance - 1e-6)
+      << nearest;
+  const CheckResult placed = CheckPaths(region, SceneHpaPose(scene), result.X_WP, scene.paths,
+                                        0.5 * profiles.cell);
+  EXPECT_TRUE(placed.inside);
 }
 
 }  // namespace
