@@ -239,10 +239,18 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
 
   // Every file the scene names, relative to where the placed scene is written.
   const fs::path out(out_dir);
-  const auto set_path = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
+  const auto set_file = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
     if (!node.IsDefined() || !node.IsScalar()) return;
     const std::string placed = PlacedPath(node.Scalar(), resolved, out);
     if (placed != node.Scalar()) set_scalar(node, target, placed);
+  };
+  // mesh: {file: FILE, units: ...}: the file is what moves.
+  const auto set_path = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
+    if (node.IsMap() && node["file"].IsDefined()) {
+      set_file(node["file"], target["file"], resolved);
+    } else {
+      set_file(node, target, resolved);
+    }
   };
   set_path(original["robot"]["model"], root["robot"]["model"], scene.model_path);
   if (scene.footprint.kind == placement::Shape::Kind::kMesh) {

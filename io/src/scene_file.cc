@@ -187,14 +187,21 @@ class SceneReader {
     if (const YAML::Node mesh = node["mesh"]; mesh.IsDefined()) {
       ++kinds;
       shape.kind = placement::Shape::Kind::kMesh;
-      shape.mesh_file = Resolve(in_.path(), in_.Text(mesh, key + ".mesh"));
+      // mesh: FILE, or {file: FILE, units: mm} / {file: FILE, scale: 0.001} for a file whose
+      // numbers are not in the scene's length unit (CAD exports in millimetres).
+      // (YAML::Node assignment writes through to the node: no reassigned Node variables here.)
+      if (mesh.IsMap()) in_.RequireMap(mesh, key + ".mesh", {"file", "units", "scale"});
+      const YAML::Node file = mesh.IsMap() ? in_.Required(mesh, "file", key + ".mesh.file") : mesh;
+      const std::string file_key = mesh.IsMap() ? key + ".mesh.file" : key + ".mesh";
+      const double scale = mesh.IsMap() ? FileScale(mesh, key + ".mesh") : units_.length;
+      shape.mesh_file = Resolve(in_.path(), in_.Text(file, file_key));
       if (!fs::is_regular_file(shape.mesh_file)) {
-        in_.Fail(mesh, key + ".mesh", "cannot open mesh file " + shape.mesh_file);
+        in_.Fail(file, file_key, "cannot open mesh file " + shape.mesh_file);
       }
       try {
-        shape.mesh = LoadMesh(shape.mesh_file, units_.length);
+        shape.mesh = LoadMesh(shape.mesh_file, scale);
       } catch (const InputError& e) {
-        in_.Fail(mesh, key + ".mesh", e.what());
+        in_.Fail(file, file_key, e.what());
       }
     }
     if (kinds != 1) {
@@ -202,6 +209,25 @@ class SceneReader {
                               std::to_string(kinds));
     }
     return shape;
+  }
+
+  // A file entry's `units` (m, cm, mm, in) or `scale` (metres per number in the file), else the
+  // scene's length unit.
+  double FileScale(const YAML::Node& entry, const std::string& key) const {
+    const YAML::Node units = entry["units"], scale = entry["scale"];
+    if (units.IsDefined() && scale.IsDefined()) {
+      in_.Fail(scale, key + ".scale", "expected units or scale, not both");
+    }
+    if (units.IsDefined()) return in_.LengthUnit(units, key + ".units");
+    if (scale.IsDefined()) {
+      const double v = in_.Number(scale, key + ".scale");
+      if (!(v > 0.0 && v <= 1e3)) {
+        in_.Fail(scale, key + ".scale", "expected metres per file unit, > 0 and <= 1000, found " +
+                                            YamlReader::Found(scale));
+      }
+      return v;
+    }
+    return units_.length;
   }
 
   void ReadRobot(const YAML::Node& node, placement::Scene* scene) const {
@@ -343,7 +369,8 @@ class SceneReader {
     }
     const YAML::Node axis = node["tool_axis"];
     in_.Fail(axis.IsDefined() ? axis : node, key + ".tool_axis",
-             "normal needs the workpiece's surface: expected workpiece.mesh, found none");
+             "normal needs the workpiece's surface: expected workpiece.mesh (or box, cylinder), "
+             "found none");
   }
 
   // robot.tool: {xyz, rpy} X_FT of the TCP in the flange F (overrides the model's tool),
@@ -456,9 +483,12 @@ class SceneReader {
   }
 
   void ReadWorkpiece(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "workpiece", {"mesh", "paths", "pose", "bounds", "support",
-                                       "support_inset"});
-    if (node["mesh"].IsDefined()) scene->workpiece_mesh = ReadShape(node, "workpiece");
+    in_.RequireMap(node, "workpiece", {"mesh", "box", "cylinder", "paths", "pose", "bounds",
+                                       "support", "support_inset"});
+    // The part's shape: a mesh, or a box or cylinder centred on the part frame (as obstacles).
+    if (node["mesh"].IsDefined() || node["box"].IsDefined() || node["cylinder"].IsDefined()) {
+      scene->workpiece_mesh = ReadShape(node, "workpiece");
+    }
     if (process_node_.IsDefined()) RequireMeshForNormal(scene->process, process_node_, "process", *scene);
     const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
     if (!paths.IsSequence() || paths.size() == 0) {
@@ -467,7 +497,7 @@ class SceneReader {
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file", "name", WORKCELL_PROCESS_KEYS});
+      in_.RequireMap(paths[k], key, {"file", "name", "units", "scale", WORKCELL_PROCESS_KEYS});
       placement::ProcessSettings process = scene->process;
       ReadProcess(paths[k], key, &process);
       RequireMeshForNormal(process, paths[k], key, *scene);
@@ -482,9 +512,10 @@ class SceneReader {
         in_.Fail(file, key + ".file", "cannot open path file " + resolved);
       }
       scene->path_files.push_back(resolved);
+      const double scale = FileScale(paths[k], key);
       std::vector<placement::Polyline> loaded;
       try {
-        loaded = LoadPaths(resolved, units_.length);
+        loaded = LoadPaths(resolved, scale);
       } catch (const InputError& e) {
         in_.Fail(file, key + ".file", e.what());
       }

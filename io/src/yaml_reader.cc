@@ -114,23 +114,21 @@ Eigen::Vector3d YamlReader::Vector3(const YAML::Node& node, const std::string& k
   return {v[0], v[1], v[2]};
 }
 
+double YamlReader::LengthUnit(const YAML::Node& node, const std::string& key) const {
+  const std::string unit = Text(node, key);
+  if (unit == "m") return 1.0;
+  if (unit == "cm") return 1e-2;
+  if (unit == "mm") return 1e-3;
+  if (unit == "in") return 0.0254;
+  Fail(node, key, "expected one of m, cm, mm, in, found '" + unit + "'");
+}
+
 Units YamlReader::ReadUnits(const YAML::Node& map) const {
   Units units;
   const YAML::Node node = map["units"];
   if (!node.IsDefined()) return units;
   RequireMap(node, "units", {"length", "angle"});
-  if (node["length"].IsDefined()) {
-    const std::string unit = Text(node["length"], "units.length");
-    if (unit == "m") {
-      units.length = 1.0;
-    } else if (unit == "cm") {
-      units.length = 1e-2;
-    } else if (unit == "mm") {
-      units.length = 1e-3;
-    } else {
-      Fail(node["length"], "units.length", "expected one of m, cm, mm, found '" + unit + "'");
-    }
-  }
+  if (node["length"].IsDefined()) units.length = LengthUnit(node["length"], "units.length");
   if (node["angle"].IsDefined()) {
     const std::string unit = Text(node["angle"], "units.angle");
     if (unit == "deg") {

@@ -48,6 +48,8 @@ class YamlReader {
   Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& key, double scale) const;
   /// The `units` block of `map` (defaults when absent).
   Units ReadUnits(const YAML::Node& map) const;
+  /// A length unit word at `node` (m, cm, mm, in) as metres per unit. @throws InputError.
+  double LengthUnit(const YAML::Node& node, const std::string& key) const;
 
  private:
   std::string path_;

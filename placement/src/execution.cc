@@ -1,4 +1,5 @@
 #include "workcell/placement/execution.h"
+#include "workcell/placement/tessellation.h"
 
 #include <algorithm>
 #include <atomic>
@@ -420,7 +421,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   if (axes.empty()) {
     if (process.tool_axis.kind == ToolAxis::Kind::kNone) return result;  // not checked
     if (process.tool_axis.kind == ToolAxis::Kind::kNormal) {
-      axes = SurfaceNormalAxes(scene.workpiece_mesh.mesh, points);
+      // A box or cylinder part as triangles (ShapeMesh), a mesh as loaded.
+      axes = SurfaceNormalAxes(ShapeMesh(scene.workpiece_mesh), points);
     } else {
       axes.assign(points.size(), process.tool_axis.direction_P);
     }

@@ -335,6 +335,53 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
   }
 }
 
+// Per-file units and scale (CAD exports in millimetres in a scene in metres), and a box part.
+TEST_F(SceneTest, PerFileUnitsAndScaleAndABoxWorkpiece) {
+  const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
+  const std::string head = "units: {length: m, angle: deg}\nrobot: {model: " + model + "}\n";
+  // parts/bead.csv and parts/part.obj are in millimetres (100 = 0.1 m).
+  Write("scene.yaml", head +
+                          "workpiece:\n"
+                          "  mesh: {file: parts/part.obj, units: mm}\n"
+                          "  paths: [{file: parts/bead.csv, units: mm}, "
+                          "{file: parts/bead.csv, scale: 0.0254}]\n"
+                          "obstacles: [{name: jig, mesh: {file: parts/part.obj, scale: 0.01}}]\n");
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  ASSERT_EQ(s.paths.size(), 2u);
+  EXPECT_NEAR(s.paths[0].points_P[1].x(), 0.1, kTol);
+  EXPECT_NEAR(s.paths[1].points_P[1].x(), 2.54, kTol);
+  EXPECT_NEAR(s.workpiece_mesh.mesh.vertices[1].x(), 0.1, kTol);
+  EXPECT_NEAR(s.obstacles[0].shape.mesh.vertices[1].x(), 1.0, kTol);
+  Write("scene.yaml", head + "workpiece: {box: [0.4, 0.2, 0.1], paths: [{file: parts/bead.csv, "
+                             "units: mm, tool_axis: normal}]}\n");
+  const placement::Scene box = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_EQ(box.workpiece_mesh.kind, placement::Shape::Kind::kBox);
+  EXPECT_NEAR(box.workpiece_mesh.box_size.y(), 0.2, kTol);
+
+  struct Case {
+    std::string text;
+    std::string message;
+  };
+  const Case cases[] = {
+      {head + "workpiece: {paths: [{file: parts/bead.csv, units: ft}]}\n",
+       "workpiece.paths[0].units: expected one of m, cm, mm, in, found 'ft'"},
+      {head + "workpiece: {paths: [{file: parts/bead.csv, units: mm, scale: 0.001}]}\n",
+       "workpiece.paths[0].scale: expected units or scale, not both"},
+      {head + "workpiece: {paths: [{file: parts/bead.csv, scale: 0}]}\n",
+       "workpiece.paths[0].scale: expected metres per file unit, > 0 and <= 1000, found '0'"},
+      {head + "workpiece: {mesh: {units: mm}, paths: [{file: parts/bead.csv}]}\n",
+       "workpiece.mesh.file: missing required key"},
+      {head + "workpiece: {mesh: {file: parts/none.obj}, paths: [{file: parts/bead.csv}]}\n",
+       "workpiece.mesh.file: cannot open mesh file"},
+      {head + "workpiece: {box: [1, 1, 1], mesh: parts/part.obj, paths: [{file: parts/bead.csv}]}\n",
+       "workpiece: expected exactly one of box, cylinder, mesh, found 2"},
+  };
+  for (const Case& c : cases) {
+    const std::string message = Load(c.text);
+    EXPECT_NE(message.find(c.message), std::string::npos) << "missing '" << c.message << "' in: " << message;
+  }
+}
+
 TEST_F(SceneTest, ErrorsCarryTheLine) {
   const std::string message = Load(SceneText("", "colour: red\n"));
   // "colour" is the scene's last line.
