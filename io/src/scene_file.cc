@@ -272,7 +272,8 @@ class SceneReader {
     }
     if (const YAML::Node tool = node["tool"]; tool.IsDefined()) ReadTool(tool, scene);
     if (node["bounds"].IsDefined()) {
-      scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "yaw"});
+      scene->robot_bounds = ReadBounds(node["bounds"], "robot.bounds", {"x", "y", "z", "yaw"});
+      if (scene->robot_bounds.z) RequirePedestal(node, *scene);
     }
     // Without a footprint a URDF robot brings its base link's collision mesh.
     if (scene->footprint.kind == placement::Shape::Kind::kNone && !scene->robot.base_meshes.empty()) {
@@ -587,16 +588,39 @@ class SceneReader {
       in_.Fail(support, "workpiece.support", "expected the name of an obstacle, found '" + name +
                                                  "' (obstacles: " + ObstacleNames(*scene) + ")");
     }
-    if (const YAML::Node bounds = workpiece["bounds"]; bounds.IsDefined() && bounds["z"].IsDefined()) {
-      in_.Fail(bounds["z"], "workpiece.bounds.z",
-               "the part rests on its support '" + name + "', which sets its z: expected no z "
-               "bound (an adjustable fixture height is not supported yet: give the support the "
-               "height it has)");
-    }
     placement::SupportGeometry geometry;
     std::string why;
     if (!placement::SupportGeometry::Make(*scene, &geometry, &why)) {
       in_.Fail(support, "workpiece.support", why);
+    }
+  }
+
+  // robot.bounds.z: the footprint is a pedestal grown from the floor to the base, so it must be
+  // a box or cylinder with a vertical axis, under a base that stands upright.
+  void RequirePedestal(const YAML::Node& robot, const placement::Scene& scene) const {
+    const YAML::Node z = robot["bounds"]["z"];
+    const Eigen::Matrix3d& R_WB = scene.X_WB.linear();
+    if (R_WB.col(2).head<2>().norm() > 1e-6) {
+      in_.Fail(z, "robot.bounds.z", "a pedestal of adjustable height needs an upright base "
+                                   "(robot.base rpy with roll and pitch 0)");
+    }
+    const placement::Shape& f = scene.footprint;
+    const Eigen::Matrix3d& R = scene.X_BFoot.linear();
+    bool vertical = f.kind == placement::Shape::Kind::kCylinder && R.col(2).head<2>().norm() < 1e-6;
+    for (int k = 0; k < 3 && f.kind == placement::Shape::Kind::kBox; ++k) {
+      vertical = vertical || R.col(k).head<2>().norm() < 1e-6;
+    }
+    if (!vertical) {
+      in_.Fail(z, "robot.bounds.z", "a pedestal of adjustable height is the footprint grown from "
+                                   "the floor to the base: expected robot.footprint a box or a "
+                                   "cylinder with a vertical axis, found " +
+                                   std::string(f.kind == placement::Shape::Kind::kNone ? "none"
+                                               : f.kind == placement::Shape::Kind::kMesh ? "a mesh"
+                                                                                          : "a tilted one"));
+    }
+    if (scene.robot_bounds.z->first <= 0.0) {
+      in_.Fail(z, "robot.bounds.z", "expected heights above the floor (z = 0), found a minimum of " +
+                                       FormatNumber(scene.robot_bounds.z->first) + " m");
     }
   }
 

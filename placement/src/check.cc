@@ -86,7 +86,14 @@ CollisionCheck CheckCollisions(const Scene& scene, double spacing) {
     std::string why;
     WORKCELL_CHECK(SupportGeometry::Make(scene, &support, &why));
     check.support = support.name;
-    check.support_gap = scene.X_WP.translation().z() - support.SupportedZ();
+    // An adjustable support rises to the part wherever its z bounds allow.
+    const double z = scene.X_WP.translation().z();
+    check.support_gap = !support.adjustable ? z - support.SupportedZ()
+                        : z < scene.workpiece_bounds.z->first
+                            ? z - scene.workpiece_bounds.z->first
+                        : z > scene.workpiece_bounds.z->second
+                            ? z - scene.workpiece_bounds.z->second
+                            : 0.0;
     check.footprint_inside = support.FootprintInside(scene.X_WP);
     check.support_inset = support.inset;
     check.rests = std::abs(check.support_gap) <= kRestTolerance &&

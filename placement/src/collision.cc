@@ -1,5 +1,6 @@
 // The only file that knows FCL.
 #include "workcell/placement/collision.h"
+#include "workcell/placement/support.h"
 #include "workcell/placement/tessellation.h"
 
 #include <algorithm>
@@ -125,8 +126,29 @@ struct CollisionWorld::Impl {
   std::vector<bool> point_checked, point_moving;
   std::unique_ptr<fcl::CollisionObjectd> probe;  // a tiny sphere, for points against meshes
   bool has_points = false;                        // the scene has paths
+  // Bodies whose shape follows the poses: a support of adjustable height (its riser) and a
+  // footprint on a pedestal of adjustable height (support.h), rebuilt per query.
+  const Scene* scene = nullptr;
+  std::optional<SupportGeometry> riser;
+  bool pedestal = false;
+
+  void Rebuild(int k, const std::string& name, const Shape& shape, const Eigen::Isometry3d& X) {
+    Entry& e = bodies[k];
+    e.body = MakeBody(name, shape, X);
+    e.half = 0.5 * shape.box_size;
+    e.radius = shape.radius;
+    e.height = shape.height;
+  }
 
   void Pose(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) {
+    if (riser) {
+      const Obstacle placed = riser->Placed(scene->obstacles[scene->support], X_WP);
+      Rebuild(kFirstObstacle + scene->support, placed.name, placed.shape, placed.X_AO);
+    }
+    if (pedestal) {
+      const auto [shape, X_BFoot] = PedestalAt(*scene, X_WB);
+      Rebuild(1, std::string(kFootprintBody), shape, X_BFoot);
+    }
     for (Entry& e : bodies) {
       if (!e.body.object) continue;
       const Eigen::Isometry3d X = e.frame == Frame::kWorkpiece ? X_WP * e.body.X_FrameBody
@@ -208,6 +230,12 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   }
   impl_->probe = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(1e-9));
   impl_->has_points = !scene.paths.empty();
+  impl_->scene = &scene;
+  if (scene.support >= 0 && scene.workpiece_bounds.z) {
+    SupportGeometry g;
+    if (SupportGeometry::Make(scene, &g, nullptr) && g.adjustable) impl_->riser = std::move(g);
+  }
+  impl_->pedestal = HasPedestal(scene) && scene.footprint.kind != Shape::Kind::kNone;
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -431,7 +459,7 @@ struct ArmCollisionWorld::Impl {
 ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d& X_WB,
                                      const Eigen::Isometry3d& X_WP, double contact)
     : impl_(std::make_unique<Impl>()) {
-  for (const Obstacle& obstacle : scene.obstacles) {
+  for (const Obstacle& obstacle : PlacedObstacles(scene, X_WP)) {
     impl_->obstacles.push_back(
         MakeBody(obstacle.name, obstacle.shape, obstacle.PoseInWorld(X_WP, X_WB)));
   }

@@ -31,7 +31,7 @@ constexpr double kYawWeight = 0.5;
 // A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).
 constexpr double kPenalty = 1e3;
 
-enum class Var { kPx, kPy, kPz, kPyaw, kBx, kBy, kByaw };
+enum class Var { kPx, kPy, kPz, kPyaw, kBx, kBy, kBz, kByaw };
 
 struct Variable {
   Var which;
@@ -108,15 +108,19 @@ class Problem {
       const Bounds& b = scene.workpiece_bounds;
       Add(Var::kPx, "workpiece.x", b.x, scene.X_WP.translation().x(), false);
       Add(Var::kPy, "workpiece.y", b.y, scene.X_WP.translation().y(), false);
-      // On a support the part's z follows from its top face (an adjustable height is not a
-      // variable here: the loader rejects workpiece.bounds.z with a support).
-      if (!support_) Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
+      // On a support the part's z follows from its top face, unless the support's height is
+      // adjustable (workpiece.bounds.z): then z varies and the support rises with it.
+      if (!support_ || support_->adjustable) {
+        Add(Var::kPz, "workpiece.z", b.z, scene.X_WP.translation().z(), false);
+      }
       Add(Var::kPyaw, "workpiece.yaw", b.yaw, Yaw(scene.X_WP), true);
     }
     if (vary == Vary::kBase || vary == Vary::kBoth) {
       const Bounds& b = scene.robot_bounds;
       Add(Var::kBx, "robot.x", b.x, scene.X_WB.translation().x(), false);
       Add(Var::kBy, "robot.y", b.y, scene.X_WB.translation().y(), false);
+      // A pedestal's height: the footprint grows from the floor to the base (support.h).
+      Add(Var::kBz, "robot.z", b.z, scene.X_WB.translation().z(), false);
       Add(Var::kByaw, "robot.yaw", b.yaw, Yaw(scene.X_WB), true);
     }
     if (variables_.empty()) {
@@ -154,7 +158,7 @@ class Problem {
   void Poses(const std::vector<double>& u, Eigen::Isometry3d* X_WP, Eigen::Isometry3d* X_WB) const {
     *X_WP = scene_.X_WP;
     *X_WB = scene_.X_WB;
-    if (support_) X_WP->translation().z() = support_->SupportedZ();
+    if (support_ && !support_->adjustable) X_WP->translation().z() = support_->SupportedZ();
     for (int k = 0; k < dim(); ++k) {
       const double value = Value(k, u);
       switch (variables_[k].which) {
@@ -164,6 +168,7 @@ class Problem {
         case Var::kPyaw: *X_WP = WithYaw(*X_WP, value); break;
         case Var::kBx: X_WB->translation().x() = value; break;
         case Var::kBy: X_WB->translation().y() = value; break;
+        case Var::kBz: X_WB->translation().z() = value; break;
         case Var::kByaw: *X_WB = WithYaw(*X_WB, value); break;
       }
     }

@@ -57,7 +57,9 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
                   top_face);
     }
     const int ax = (vertical + 1) % 3, ay = (vertical + 2) % 3;
+    g.vertical_axis = vertical;
     g.top_z = X_WS.translation().z() + 0.5 * support.shape.box_size[vertical];
+    g.bottom_z = X_WS.translation().z() - 0.5 * support.shape.box_size[vertical];
     g.centre = X_WS.translation().head<2>();
     g.axis_x = X_WS.linear().col(ax).head<2>().normalized();
     g.half_x = 0.5 * support.shape.box_size[ax];
@@ -69,6 +71,7 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
     }
     g.disc = true;
     g.top_z = X_WS.translation().z() + 0.5 * support.shape.height;
+    g.bottom_z = X_WS.translation().z() - 0.5 * support.shape.height;
     g.centre = X_WS.translation().head<2>();
     g.radius = support.shape.radius;
   } else {
@@ -94,8 +97,69 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
     if (r.z() <= g.part_bottom + kFootprintBand) low.push_back(r.head<2>());
   }
   g.footprint = ConvexHull(std::move(low));
+  g.adjustable = scene.workpiece_bounds.z.has_value();
+  if (g.adjustable && !(scene.workpiece_bounds.z->first + g.part_bottom > g.bottom_z)) {
+    return fail("workpiece.bounds.z from " + std::to_string(scene.workpiece_bounds.z->first) +
+                " m puts the part's lowest point at or below the bottom of '" + support.name +
+                "' (" + std::to_string(g.bottom_z) + " m), where its riser stands");
+  }
   *out = std::move(g);
   return true;
+}
+
+Obstacle SupportGeometry::Placed(const Obstacle& support, const Eigen::Isometry3d& X_WP) const {
+  if (!adjustable) return support;
+  constexpr double kMinHeight = 1e-3;
+  const double top = std::max(X_WP.translation().z() + part_bottom, bottom_z + kMinHeight);
+  Obstacle riser = support;
+  if (riser.shape.kind == Shape::Kind::kBox) {
+    riser.shape.box_size[vertical_axis] = top - bottom_z;
+  } else {
+    riser.shape.height = top - bottom_z;
+  }
+  riser.X_AO.translation().z() = 0.5 * (top + bottom_z);
+  return riser;
+}
+
+bool HasPedestal(const Scene& scene) { return scene.robot_bounds.z.has_value(); }
+
+std::pair<Shape, Eigen::Isometry3d> PedestalAt(const Scene& scene, const Eigen::Isometry3d& X_WB) {
+  if (!HasPedestal(scene)) return {scene.footprint, scene.X_BFoot};
+  // The footprint's vertical axis in B (the loader checked that it has one), its top in B.
+  const Eigen::Matrix3d& R = scene.X_BFoot.linear();
+  int axis = 2;
+  if (scene.footprint.kind == Shape::Kind::kBox) {
+    for (int k = 0; k < 3; ++k) {
+      if (R.col(k).head<2>().norm() < kVertical) axis = k;
+    }
+  }
+  const double half = scene.footprint.kind == Shape::Kind::kBox
+                          ? 0.5 * scene.footprint.box_size[axis]
+                          : 0.5 * scene.footprint.height;
+  const double top_B = scene.X_BFoot.translation().z() + half;
+  const double top_W = X_WB.translation().z() + top_B;
+  constexpr double kMinHeight = 1e-3;
+  const double height = std::max(top_W, kMinHeight);  // from the floor, z = 0
+  Shape pedestal = scene.footprint;
+  if (pedestal.kind == Shape::Kind::kBox) {
+    pedestal.box_size[axis] = height;
+  } else {
+    pedestal.height = height;
+  }
+  Eigen::Isometry3d X_BFoot = scene.X_BFoot;
+  X_BFoot.translation().z() = top_B - 0.5 * height;
+  return {pedestal, X_BFoot};
+}
+
+std::vector<Obstacle> PlacedObstacles(const Scene& scene, const Eigen::Isometry3d& X_WP) {
+  std::vector<Obstacle> obstacles = scene.obstacles;
+  if (scene.support >= 0 && scene.workpiece_bounds.z) {
+    SupportGeometry g;
+    if (SupportGeometry::Make(scene, &g, nullptr)) {
+      obstacles[scene.support] = g.Placed(scene.obstacles[scene.support], X_WP);
+    }
+  }
+  return obstacles;
 }
 
 std::vector<Eigen::Vector2d> SupportGeometry::FootprintAt(const Eigen::Isometry3d& X_WP) const {

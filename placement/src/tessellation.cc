@@ -1,4 +1,5 @@
 #include "workcell/placement/tessellation.h"
+#include "workcell/placement/support.h"
 
 #include "workcell/common/check.h"
 
@@ -85,10 +86,11 @@ std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& 
     for (Eigen::Vector3d& v : mesh.vertices) v = X_W * v;
     bodies.push_back({name, std::move(mesh), colour});
   };
-  for (const Obstacle& o : scene.obstacles) {
+  for (const Obstacle& o : PlacedObstacles(scene, result.X_WP)) {
     add(o.name, o.shape, o.PoseInWorld(result.X_WP, result.X_WB), "#8c8c8c");
   }
-  add("robot footprint", scene.footprint, result.X_WB * scene.X_BFoot, "#ff7f0e");
+  const auto [footprint, X_BFoot] = PedestalAt(scene, result.X_WB);
+  add("robot footprint", footprint, result.X_WB * X_BFoot, "#ff7f0e");
   add("workpiece", scene.workpiece_mesh, result.X_WP, "#9467bd");
   return bodies;
 }

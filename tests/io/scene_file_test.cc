@@ -304,7 +304,16 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
       {head + "  support_inset: 5\n" + obstacles,
        {"workpiece.support_inset: applies to workpiece.support, which is not given"}},
       {head + "  support: table\n  bounds: {z: [0, 500]}\n" + obstacles,
-       {"workpiece.bounds.z: the part rests on its support 'table', which sets its z"}},
+       {"workpiece.support: workpiece.bounds.z from 0", "at or below the bottom of 'table'"}},
+      {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
+           ", bounds: {z: [300, 900]}}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n",
+       {"robot.bounds.z: a pedestal of adjustable height is the footprint grown from the floor "
+        "to the base: expected robot.footprint a box or a cylinder with a vertical axis, found "
+        "none"}},
+      {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
+           ", footprint: {box: [500, 500, 450]}, bounds: {z: [-100, 900]}}\n"
+           "workpiece: {paths: [{file: parts/bead.csv}]}\n",
+       {"robot.bounds.z: expected heights above the floor (z = 0), found a minimum of -0.1 m"}},
       {head + obstacles + "  - {name: fixture, box: [1, 1, 1], attach: part}\n",
        {"obstacles[4].attach: expected workpiece (posed in the part frame, moving with the part), "
         "robot (posed in the base frame, moving with the base) or world, found 'part'"}},

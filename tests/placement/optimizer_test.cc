@@ -468,5 +468,40 @@ TEST(OptimizerTest, PartOnATableNextToAWallSlidesAlongItIntoTheRegion) {
   EXPECT_TRUE(placed.inside);
 }
 
+
+// An adjustable fixture (workpiece.bounds.z with a support): the part's height is searched and
+// the support rises to it; a pedestal (robot.bounds.z): the base's height is searched and the
+// footprint grows from the floor. Both place feasibly, the part resting on its riser.
+TEST(OptimizerTest, AdjustableFixtureAndPedestalHeightsAreSearched) {
+  Scene scene = io::LoadScene(SamplePath("weld_bracket"));
+  scene.workpiece_bounds.z = std::make_pair(0.35, 0.9);
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  PlacementOptions options;
+  const PlacementResult fixture = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(fixture.feasible()) << fixture.BriefReport();
+  EXPECT_NE(std::find(fixture.varied.begin(), fixture.varied.end(), "workpiece.z"),
+            fixture.varied.end());
+  SupportGeometry g;
+  ASSERT_TRUE(SupportGeometry::Make(scene, &g, nullptr));
+  const Obstacle riser = g.Placed(scene.obstacles[scene.support], fixture.X_WP);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : scene.workpiece_mesh.mesh.vertices) {
+    lowest = std::min(lowest, (fixture.X_WP * v).z());
+  }
+  EXPECT_NEAR(riser.X_AO.translation().z() + 0.5 * riser.shape.box_size.z(), lowest, 1e-9);
+  EXPECT_NEAR(riser.X_AO.translation().z() - 0.5 * riser.shape.box_size.z(), 0.275, 1e-9);
+
+  Scene pedestal = io::LoadScene(SamplePath("deburr_casting"));
+  pedestal.robot_bounds.z = std::make_pair(0.3, 0.9);
+  const HpaProfileSet p = SceneProfiles(pedestal);
+  const PlacementResult base = OptimizePlacement(pedestal, SceneRegion(pedestal, p), p, options);
+  ASSERT_TRUE(base.feasible()) << base.BriefReport();
+  EXPECT_NE(std::find(base.varied.begin(), base.varied.end(), "robot.z"), base.varied.end());
+  const auto [shape, X_BFoot] = PedestalAt(pedestal, base.X_WB);
+  EXPECT_NEAR((base.X_WB * X_BFoot).translation().z() - 0.5 * shape.height, 0.0, 1e-9);  // floor
+  EXPECT_GE(base.min_clearance, pedestal.placement.clearance - 1e-6);
+}
+
 }  // namespace
 }  // namespace workcell::placement

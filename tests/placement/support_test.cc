@@ -124,5 +124,41 @@ TEST(SupportTest, WhatCannotSupport) {
   EXPECT_NE(why.find("leaves nothing of 'table''s top face"), std::string::npos) << why;
 }
 
+TEST(SupportTest, AdjustableFixtureRisesToThePartFromItsBottom) {
+  Scene scene = TableScene();
+  scene.workpiece_bounds.z = std::make_pair(0.5, 1.0);  // the part frame's z
+  SupportGeometry g;
+  ASSERT_TRUE(SupportGeometry::Make(scene, &g, nullptr));
+  EXPECT_TRUE(g.adjustable);
+  EXPECT_NEAR(g.bottom_z, 0.275, kTol);
+  // The part at z = 0.8: its bottom at 0.75, the riser from 0.275 to 0.75.
+  const Obstacle riser = g.Placed(scene.obstacles[0], Pose(1.0, 0.1, 0.8));
+  EXPECT_NEAR(riser.shape.box_size.z(), 0.475, kTol);
+  EXPECT_NEAR(riser.X_AO.translation().z(), 0.5 * (0.275 + 0.75), kTol);
+  EXPECT_NEAR(riser.shape.box_size.x(), 1.2, kTol);  // its footprint as drawn
+  const std::vector<Obstacle> placed = PlacedObstacles(scene, Pose(1.0, 0.1, 0.8));
+  EXPECT_NEAR(placed[0].shape.box_size.z(), 0.475, kTol);
+  // A bound that puts the part below the support's bottom cannot be met by any riser.
+  scene.workpiece_bounds.z = std::make_pair(0.2, 1.0);
+  std::string why;
+  EXPECT_FALSE(SupportGeometry::Make(scene, &g, &why));
+  EXPECT_NE(why.find("at or below the bottom of 'table'"), std::string::npos) << why;
+}
+
+TEST(SupportTest, PedestalGrowsTheFootprintFromTheFloorToTheBase) {
+  Scene scene = TableScene();
+  scene.footprint.kind = Shape::Kind::kCylinder;
+  scene.footprint.radius = 0.3;
+  scene.footprint.height = 0.45;
+  scene.X_BFoot = Pose(0, 0, -0.225);  // its top at the base
+  EXPECT_FALSE(HasPedestal(scene));
+  scene.robot_bounds.z = std::make_pair(0.3, 1.2);
+  ASSERT_TRUE(HasPedestal(scene));
+  const auto [shape, X_BFoot] = PedestalAt(scene, Pose(0.2, 0, 0.9));
+  EXPECT_NEAR(shape.height, 0.9, kTol);  // floor to base
+  EXPECT_NEAR(X_BFoot.translation().z(), -0.45, kTol);
+  EXPECT_NEAR(shape.radius, 0.3, kTol);
+}
+
 }  // namespace
 }  // namespace workcell::placement

@@ -41,6 +41,9 @@ struct Clearance {
 /// `[paths, NAME]`): a point's distance to a box or cylinder is exact and signed (negative
 /// inside); to a mesh it is the distance to its triangles (0 on them; a point inside a closed
 /// mesh is not seen).
+/// A support of adjustable height is its riser, and a footprint on an adjustable pedestal the
+/// pedestal, at each query's poses (support.h). The world keeps a pointer to `scene`, which
+/// must outlive it.
 /// A query is const but not thread-safe (FCL objects carry their transforms): one per thread.
 class CollisionWorld {
  public:

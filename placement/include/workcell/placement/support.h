@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -26,6 +27,11 @@ struct SupportGeometry {
   double half_x = 0.0, half_y = 0.0;                  ///< rectangle: half edge lengths (m)
   double radius = 0.0;                                ///< disc
   double inset = 0.0;  ///< Scene::support_inset (m)
+  /// A fixture of adjustable height (workpiece.bounds.z with the support): the part's z varies
+  /// and the support's top follows its lowest point, as a riser from the support's bottom.
+  bool adjustable = false;
+  double bottom_z = 0.0;  ///< the support's lowest height in W (m): where a riser stands
+  int vertical_axis = 2;  ///< the support shape's axis along W's z (a box's; 2 for a cylinder)
   /// Height of the part's lowest point above its frame's origin, z of R_WP v minimised over the
   /// part's vertices v (the same at every yaw), m.
   double part_bottom = 0.0;
@@ -48,6 +54,24 @@ struct SupportGeometry {
 
   /// The footprint's vertices in W's xy at X_WP (for figures and tests).
   std::vector<Eigen::Vector2d> FootprintAt(const Eigen::Isometry3d& X_WP) const;
+
+  /// The support as it stands with the part at X_WP: itself, or for an adjustable one the riser
+  /// from bottom_z to the part's lowest point (its shape's vertical extent and pose changed;
+  /// at least 1 mm high).
+  Obstacle Placed(const Obstacle& support, const Eigen::Isometry3d& X_WP) const;
 };
+
+/// A robot on a pedestal of adjustable height (robot.bounds.z): the footprint, a box or
+/// cylinder with a vertical axis in B, extended down to the floor (z = 0 in W) from its top,
+/// whatever the base's height. Returns the footprint's shape and pose in B for the base at
+/// X_WB (unchanged when the scene has no robot.bounds.z).
+std::pair<Shape, Eigen::Isometry3d> PedestalAt(const Scene& scene, const Eigen::Isometry3d& X_WB);
+
+/// Whether robot.bounds.z makes the footprint a pedestal.
+bool HasPedestal(const Scene& scene);
+
+/// Every obstacle of the scene as it stands with the part at X_WP (a support of adjustable
+/// height as its riser), in scene order.
+std::vector<Obstacle> PlacedObstacles(const Scene& scene, const Eigen::Isometry3d& X_WP);
 
 }  // namespace workcell::placement
