@@ -174,18 +174,25 @@ class Problem {
     }
   }
 
-  // The fixed pairs (bodies, and path points against obstacles) at the scene's own pose.
-  Clearance FixedClearance() const {
-    Eigen::Isometry3d X_WP, X_WB;
-    Poses(InitialUnit(), &X_WP, &X_WB);
-    Clearance c = collision_.QueryFixed(X_WP, X_WB);
-    if (const Clearance p = collision_.QueryPoints(points_P_, X_WP, X_WB, /*moving=*/false);
+  // The least clearance over the moving or the fixed pairs: bodies against bodies, and path
+  // points against obstacles (the tool must reach them).
+  Clearance LeastClearance(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB,
+                           bool moving) const {
+    Clearance c = moving ? collision_.Query(X_WP, X_WB) : collision_.QueryFixed(X_WP, X_WB);
+    if (const Clearance p = collision_.QueryPoints(points_P_, X_WP, X_WB, moving);
         p.distance < c.distance) {
       c = p;
       c.pair += " (path point " + std::to_string(p.point + 1) + " of " +
                 std::to_string(points_P_.size()) + ")";
     }
     return c;
+  }
+
+  // The fixed pairs at the scene's own pose.
+  Clearance FixedClearance() const {
+    Eigen::Isometry3d X_WP, X_WB;
+    Poses(InitialUnit(), &X_WP, &X_WB);
+    return LeastClearance(X_WP, X_WB, /*moving=*/false);
   }
 
   // The scene's own pose in unit coordinates, clamped into the bounds.
@@ -218,14 +225,7 @@ class Problem {
     const double required = scene_.placement.margin + allowance_ + (exact ? 0.0 : table_error_);
     e.g_margin = Finite(required - e.min_margin);
     if (has_collision()) {
-      // Bodies against bodies, and path points against obstacles (the tool must reach them).
-      Clearance c = collision_.Query(X_WP, X_WB);
-      if (const Clearance p = collision_.QueryPoints(points_P_, X_WP, X_WB, /*moving=*/true);
-          p.distance < c.distance) {
-        c = p;
-        c.pair += " (path point " + std::to_string(p.point + 1) + " of " +
-                  std::to_string(points_P_.size()) + ")";
-      }
+      const Clearance c = LeastClearance(X_WP, X_WB, /*moving=*/true);
       e.clearance = c.distance;
       e.pair = c.pair;
       e.g_clearance = Finite(scene_.placement.clearance - c.distance);
