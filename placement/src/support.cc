@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "workcell/common/number_format.h"
 #include "workcell/placement/tessellation.h"
 #include "workcell/robot/pose.h"
 
@@ -80,8 +81,8 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   }
   const double inner = g.disc ? g.radius : std::min(g.half_x, g.half_y);
   if (!(g.inset < inner)) {
-    return fail("support_inset " + std::to_string(g.inset) + " m leaves nothing of '" +
-                support.name + "''s top face, " + std::to_string(2 * inner) + " m across");
+    return fail("support_inset " + FormatNumber(g.inset) + " m leaves nothing of '" +
+                support.name + "''s top face, " + FormatNumber(2 * inner) + " m across");
   }
   const Shape& part = scene.workpiece_mesh;
   if (part.kind == Shape::Kind::kNone) {
@@ -98,10 +99,12 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   }
   g.footprint = ConvexHull(std::move(low));
   g.adjustable = scene.workpiece_bounds.z.has_value();
+  // A riser stands on the floor (z = 0 in W), or lower where the support itself reaches lower.
+  g.bottom_z = std::min(0.0, g.bottom_z);
   if (g.adjustable && !(scene.workpiece_bounds.z->first + g.part_bottom > g.bottom_z)) {
-    return fail("workpiece.bounds.z from " + std::to_string(scene.workpiece_bounds.z->first) +
-                " m puts the part's lowest point at or below the bottom of '" + support.name +
-                "' (" + std::to_string(g.bottom_z) + " m), where its riser stands");
+    return fail("workpiece.bounds.z from " + FormatNumber(scene.workpiece_bounds.z->first) +
+                " m puts the part's lowest point at or below the floor under '" + support.name +
+                "' (" + FormatNumber(g.bottom_z) + " m), where its riser stands");
   }
   *out = std::move(g);
   return true;

@@ -303,8 +303,8 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
        {"workpiece.support: 'clamp' is attached to the workpiece: a support stands in the world"}},
       {head + "  support_inset: 5\n" + obstacles,
        {"workpiece.support_inset: applies to workpiece.support, which is not given"}},
-      {head + "  support: table\n  bounds: {z: [0, 500]}\n" + obstacles,
-       {"workpiece.support: workpiece.bounds.z from 0", "at or below the bottom of 'table'"}},
+      {head + "  support: table\n  bounds: {z: [-100, 500]}\n" + obstacles,
+       {"workpiece.support: workpiece.bounds.z from -0.1", "at or below the floor under 'table'"}},
       {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
            ", bounds: {z: [300, 900]}}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n",
        {"robot.bounds.z: a pedestal of adjustable height is the footprint grown from the floor "

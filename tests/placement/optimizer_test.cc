@@ -490,7 +490,7 @@ TEST(OptimizerTest, AdjustableFixtureAndPedestalHeightsAreSearched) {
     lowest = std::min(lowest, (fixture.X_WP * v).z());
   }
   EXPECT_NEAR(riser.X_AO.translation().z() + 0.5 * riser.shape.box_size.z(), lowest, 1e-9);
-  EXPECT_NEAR(riser.X_AO.translation().z() - 0.5 * riser.shape.box_size.z(), 0.275, 1e-9);
+  EXPECT_NEAR(riser.X_AO.translation().z() - 0.5 * riser.shape.box_size.z(), 0.0, 1e-9);  // floor
 
   Scene pedestal = io::LoadScene(SamplePath("deburr_casting"));
   pedestal.robot_bounds.z = std::make_pair(0.3, 0.9);

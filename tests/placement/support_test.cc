@@ -130,19 +130,19 @@ TEST(SupportTest, AdjustableFixtureRisesToThePartFromItsBottom) {
   SupportGeometry g;
   ASSERT_TRUE(SupportGeometry::Make(scene, &g, nullptr));
   EXPECT_TRUE(g.adjustable);
-  EXPECT_NEAR(g.bottom_z, 0.275, kTol);
-  // The part at z = 0.8: its bottom at 0.75, the riser from 0.275 to 0.75.
+  EXPECT_NEAR(g.bottom_z, 0.0, kTol);  // the floor
+  // The part at z = 0.8: its bottom at 0.75, the riser from the floor to 0.75.
   const Obstacle riser = g.Placed(scene.obstacles[0], Pose(1.0, 0.1, 0.8));
-  EXPECT_NEAR(riser.shape.box_size.z(), 0.475, kTol);
-  EXPECT_NEAR(riser.X_AO.translation().z(), 0.5 * (0.275 + 0.75), kTol);
-  EXPECT_NEAR(riser.shape.box_size.x(), 1.2, kTol);  // its footprint as drawn
+  EXPECT_NEAR(riser.shape.box_size.z(), 0.75, kTol);
+  EXPECT_NEAR(riser.X_AO.translation().z(), 0.375, kTol);
+  EXPECT_NEAR(riser.shape.box_size.x(), 1.2, kTol);  // the table's outline
   const std::vector<Obstacle> placed = PlacedObstacles(scene, Pose(1.0, 0.1, 0.8));
-  EXPECT_NEAR(placed[0].shape.box_size.z(), 0.475, kTol);
-  // A bound that puts the part below the support's bottom cannot be met by any riser.
-  scene.workpiece_bounds.z = std::make_pair(0.2, 1.0);
+  EXPECT_NEAR(placed[0].shape.box_size.z(), 0.75, kTol);
+  // A bound that puts the part below the floor cannot be met by any riser.
+  scene.workpiece_bounds.z = std::make_pair(0.02, 1.0);
   std::string why;
   EXPECT_FALSE(SupportGeometry::Make(scene, &g, &why));
-  EXPECT_NE(why.find("at or below the bottom of 'table'"), std::string::npos) << why;
+  EXPECT_NE(why.find("at or below the floor under 'table'"), std::string::npos) << why;
 }
 
 TEST(SupportTest, PedestalGrowsTheFootprintFromTheFloorToTheBase) {

@@ -28,9 +28,10 @@ struct SupportGeometry {
   double radius = 0.0;                                ///< disc
   double inset = 0.0;  ///< Scene::support_inset (m)
   /// A fixture of adjustable height (workpiece.bounds.z with the support): the part's z varies
-  /// and the support's top follows its lowest point, as a riser from the support's bottom.
+  /// and the support's top follows its lowest point, as a riser from the floor.
   bool adjustable = false;
-  double bottom_z = 0.0;  ///< the support's lowest height in W (m): where a riser stands
+  /// Where a riser stands (m, in W): the floor, z = 0, or the support's lowest point if lower.
+  double bottom_z = 0.0;
   int vertical_axis = 2;  ///< the support shape's axis along W's z (a box's; 2 for a cylinder)
   /// Height of the part's lowest point above its frame's origin, z of R_WP v minimised over the
   /// part's vertices v (the same at every yaw), m.
@@ -56,8 +57,8 @@ struct SupportGeometry {
   std::vector<Eigen::Vector2d> FootprintAt(const Eigen::Isometry3d& X_WP) const;
 
   /// The support as it stands with the part at X_WP: itself, or for an adjustable one the riser
-  /// from bottom_z to the part's lowest point (its shape's vertical extent and pose changed;
-  /// at least 1 mm high).
+  /// from the floor (bottom_z) to the part's lowest point, with the support's outline (its
+  /// shape's vertical extent and pose changed; at least 1 mm high).
   Obstacle Placed(const Obstacle& support, const Eigen::Isometry3d& X_WP) const;
 };
 
