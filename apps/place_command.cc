@@ -120,8 +120,11 @@ Command AddPlaceCommand(CLI::App* workcell) {
       "Places the workpiece and/or the robot base (the scene's placement.vary) within their\n"
       "bounds so that every path point lies at least placement.margin inside the HPA region\n"
       "and no two bodies (workpiece, obstacles, robot footprint) come closer than\n"
-      "placement.clearance, optimising placement.objective. Halton points over the bounds,\n"
-      "then NLopt's COBYLA from the best of them; FCL distances for the clearance.\n"
+      "placement.clearance, nor a path point to an obstacle, with a part on its\n"
+      "workpiece.support resting on it, optimising placement.objective. Halton points over\n"
+      "the bounds, then NLopt's COBYLA from the best of them; FCL distances for the clearance.\n"
+      "Pairs that nothing varied moves are checked first: one too close ends the run at once\n"
+      "(status fixed_collision).\n"
       "--threshold, --samples, --cell, --hpa-seed, --margin, --clearance and --seed stand for\n"
       "the scene's keys (lengths in m; --samples, --cell and --hpa-seed need a computed HPA,\n"
       "not hpa.file); placement.json's \"settings\" says which values were used and where\n"
@@ -134,8 +137,8 @@ Command AddPlaceCommand(CLI::App* workcell) {
       "collisions), best first, and the first that executes is the result; trajectory.csv\n"
       "holds its joints. --no-execution skips that.\n"
       "Exit 0: a feasible placement was found (and it executes); 1: none (placement.json says\n"
-      "which constraint fails by how much at the best point, or which path does not execute,\n"
-      "where and why); 2: bad input.");
+      "which constraint fails by how much at the best point, which path does not execute,\n"
+      "where and why, or which fixed pair collides); 2: bad input.");
   AddInput(app, "SCENE", &a->scene, "scene file (scenes/*/scene.yaml)");
   AddCellOptions(app, &a->overrides, /*placement=*/true);
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
