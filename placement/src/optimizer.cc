@@ -89,7 +89,7 @@ class Problem {
           const PlacementOptions& options)
       : scene_(scene),
         region_(region),
-        table_(region, options.table_step > 0 ? options.table_step : 0.5 * profiles.cell),
+        table_step_(options.table_step > 0 ? options.table_step : 0.5 * profiles.cell),
         collision_(scene),
         X_BH_(hpa::HpaFrame(scene.robot)) {
     table_error_ = 0.5 * (options.table_step > 0 ? options.table_step : 0.5 * profiles.cell);
@@ -216,7 +216,7 @@ class Problem {
     for (const Eigen::Vector3d& p_P : points_P_) {
       const Eigen::Vector3d p_H = X_HP * p_P;
       e.min_margin = std::min(e.min_margin, exact ? region_.SignedDistance(p_H)
-                                                  : table_.SignedDistance(p_H));
+                                                  : Table().SignedDistance(p_H));
       if (grid_ != nullptr) e.min_index = std::min(e.min_index, IndexAt(p_H));
     }
     if (grid_ == nullptr) e.min_index = 0.0;
@@ -279,7 +279,14 @@ class Problem {
   const Scene& scene_;
   std::optional<SupportGeometry> support_;
   const HpaRegion& region_;
-  FastRegionDistance table_;
+  // The region's distance table, built at the first evaluation that needs it (0.24 s for the
+  // weld cell): a scene whose fixed pairs collide ends before it.
+  const FastRegionDistance& Table() {
+    if (!table_) table_.emplace(region_, table_step_);
+    return *table_;
+  }
+  double table_step_ = 0.0;
+  std::optional<FastRegionDistance> table_;
   CollisionWorld collision_;
   Eigen::Isometry3d X_BH_;
   std::vector<Eigen::Vector3d> points_P_;
