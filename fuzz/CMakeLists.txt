@@ -17,5 +17,7 @@ foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json)
   workcell_warnings(fuzz_${name})
 endforeach()
 # assimp's OBJ importer allocates a 16 MiB buffer per file: served from one reused block, so that
-# the OBJ harness is not bound by AddressSanitizer's fresh mapping of it (reused_large_block.cc).
+# the OBJ harness, and the scene harness whose sample scenes load OBJ meshes, are not bound by
+# AddressSanitizer's fresh mapping of it (reused_large_block.cc).
 target_sources(fuzz_obj PRIVATE reused_large_block.cc)
+target_sources(fuzz_scene PRIVATE reused_large_block.cc)

@@ -1,6 +1,6 @@
-// Linked into fuzz_obj only: operator new and delete that serve one allocation size, assimp's OBJ
-// stream buffer, from a block kept between inputs; every other allocation goes to malloc and
-// free, which AddressSanitizer checks as before.
+// Linked into fuzz_obj and fuzz_scene (whose scenes load OBJ meshes): operator new and delete
+// that serve one allocation size, assimp's OBJ stream buffer, from a block kept between inputs;
+// every other allocation goes to malloc and free, which AddressSanitizer checks as before.
 //
 // Why: assimp 5.2's ObjFileImporter constructs an IOStreamBuffer<char> whose constructor
 // resizes its cache to 4096 * 4096 bytes (16 MiB, whatever the file's size) and fills it with
