@@ -71,9 +71,21 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   out.mMaterials[n_meshes - 1] = Material("HPA region", 0.17f, 0.63f, 0.17f, 0.35f);
   out.mMeshes[n_meshes - 1] = ToAiMesh(placement::RegionMesh(region, placement::SceneHpaPose(placed)), n_meshes - 1);
   out.mMeshes[n_meshes - 1]->mName = aiString("HPA region");
-  out.mRootNode->mNumMeshes = n_meshes;
-  out.mRootNode->mMeshes = new unsigned[n_meshes];
-  for (unsigned k = 0; k < n_meshes; ++k) out.mRootNode->mMeshes[k] = k;
+  // glTF is Y-up, the cell Z-up: the root turns W into glTF's frame (x, z, -y), so that every
+  // viewer shows the floor as the floor. One child node per body, named as the body.
+  out.mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0,   //
+                                               0, 0, 1, 0,   //
+                                               0, -1, 0, 0,  //
+                                               0, 0, 0, 1);
+  out.mRootNode->mNumChildren = n_meshes;
+  out.mRootNode->mChildren = new aiNode*[n_meshes];
+  for (unsigned k = 0; k < n_meshes; ++k) {
+    auto* node = new aiNode(out.mMeshes[k]->mName.C_Str());
+    node->mParent = out.mRootNode;
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{k};
+    out.mRootNode->mChildren[k] = node;
+  }
   Assimp::Exporter exporter;
   if (exporter.Export(&out, "glb2", path) != aiReturn_SUCCESS) {
     throw InputError(path + ": cannot write the 3D cell: " + exporter.GetErrorString());
