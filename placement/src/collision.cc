@@ -158,6 +158,17 @@ struct CollisionWorld::Impl {
     }
   }
 
+  // The least distance over the moving or the fixed pairs, as posed by Pose().
+  Clearance Least(bool moving) const {
+    Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+    for (const Pair& p : pairs) {
+      if (p.moving != moving) continue;
+      const Clearance c = OfPair(p);
+      if (c.distance < least.distance) least = c;
+    }
+    return least;
+  }
+
   Clearance OfPair(const Pair& p) const {
     return {PairDistance(bodies[p.a].body, bodies[p.b].body),
             bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
@@ -186,14 +197,9 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   };
   auto add = [&](const std::string& name, const Shape& shape, Frame frame,
                  const Eigen::Isometry3d& X) {
-    Impl::Entry e;
-    e.body = MakeBody(name, shape, X);
-    e.frame = frame;
-    e.kind = shape.kind;
-    e.half = 0.5 * shape.box_size;
-    e.radius = shape.radius;
-    e.height = shape.height;
-    impl_->bodies.push_back(std::move(e));
+    impl_->bodies.emplace_back().frame = frame;
+    impl_->bodies.back().kind = shape.kind;
+    impl_->Rebuild(static_cast<int>(impl_->bodies.size()) - 1, name, shape, X);
   };
   add(std::string(kWorkpieceBody), scene.workpiece_mesh, Frame::kWorkpiece,
       Eigen::Isometry3d::Identity());
@@ -250,35 +256,15 @@ bool CollisionWorld::empty() const {
   return true;
 }
 
-bool CollisionWorld::anything_checked() const {
-  if (!impl_->pairs.empty()) return true;
-  for (int k = 0; k < impl_->obstacles && impl_->has_points; ++k) {
-    if (impl_->point_checked[k]) return true;
-  }
-  return false;
-}
-
 Clearance CollisionWorld::Query(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const {
-  Clearance least{std::numeric_limits<double>::infinity(), "", -1};
   impl_->Pose(X_WP, X_WB);
-  for (const Impl::Pair& p : impl_->pairs) {
-    if (!p.moving) continue;
-    const Clearance c = impl_->OfPair(p);
-    if (c.distance < least.distance) least = c;
-  }
-  return least;
+  return impl_->Least(/*moving=*/true);
 }
 
 Clearance CollisionWorld::QueryFixed(const Eigen::Isometry3d& X_WP,
                                      const Eigen::Isometry3d& X_WB) const {
-  Clearance least{std::numeric_limits<double>::infinity(), "", -1};
   impl_->Pose(X_WP, X_WB);
-  for (const Impl::Pair& p : impl_->pairs) {
-    if (p.moving) continue;
-    const Clearance c = impl_->OfPair(p);
-    if (c.distance < least.distance) least = c;
-  }
-  return least;
+  return impl_->Least(/*moving=*/false);
 }
 
 std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,

@@ -76,8 +76,6 @@ class CollisionWorld {
 
   /// Whether any moving pair exists (of bodies, or of path points and obstacles).
   bool empty() const;
-  /// Whether any body pair or point-obstacle pair is checked at all.
-  bool anything_checked() const;
 
  private:
   struct Impl;
