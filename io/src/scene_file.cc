@@ -605,12 +605,7 @@ class SceneReader {
                                    "(robot.base rpy with roll and pitch 0)");
     }
     const placement::Shape& f = scene.footprint;
-    const Eigen::Matrix3d& R = scene.X_BFoot.linear();
-    bool vertical = f.kind == placement::Shape::Kind::kCylinder && R.col(2).head<2>().norm() < 1e-6;
-    for (int k = 0; k < 3 && f.kind == placement::Shape::Kind::kBox; ++k) {
-      vertical = vertical || R.col(k).head<2>().norm() < 1e-6;
-    }
-    if (!vertical) {
+    if (placement::VerticalAxis(f, scene.X_BFoot.linear()) < 0) {
       in_.Fail(z, "robot.bounds.z", "a pedestal of adjustable height is the footprint grown from "
                                    "the floor to the base: expected robot.footprint a box or a "
                                    "cylinder with a vertical axis, found " +

@@ -27,6 +27,16 @@ Eigen::Matrix3d WithoutYaw(const Eigen::Matrix3d& R) {
 
 }  // namespace
 
+int VerticalAxis(const Shape& shape, const Eigen::Matrix3d& R) {
+  const auto vertical = [&](int k) { return R.col(k).head<2>().norm() < kVertical; };
+  if (shape.kind == Shape::Kind::kCylinder) return vertical(2) ? 2 : -1;
+  if (shape.kind != Shape::Kind::kBox) return -1;
+  for (int k = 0; k < 3; ++k) {
+    if (vertical(k)) return k;
+  }
+  return -1;
+}
+
 bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string* error) {
   const auto fail = [&](const std::string& why) {
     if (error != nullptr) *error = why;
@@ -49,10 +59,7 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
       " (a top face is a horizontal face at the top of the body that the part can stand on: the "
       "top of a box one of whose edges is vertical, or the end of a cylinder standing on it)";
   if (support.shape.kind == Shape::Kind::kBox) {
-    int vertical = -1;
-    for (int k = 0; k < 3; ++k) {
-      if (X_WS.linear().col(k).head<2>().norm() < kVertical) vertical = k;
-    }
+    const int vertical = VerticalAxis(support.shape, X_WS.linear());
     if (vertical < 0) {
       return fail("'" + support.name + "' is a box with no vertical edge: it has no top face" +
                   top_face);
@@ -66,7 +73,7 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
     g.half_x = 0.5 * support.shape.box_size[ax];
     g.half_y = 0.5 * support.shape.box_size[ay];
   } else if (support.shape.kind == Shape::Kind::kCylinder) {
-    if (X_WS.linear().col(2).head<2>().norm() >= kVertical) {
+    if (VerticalAxis(support.shape, X_WS.linear()) < 0) {
       return fail("'" + support.name + "' is a cylinder whose axis is not vertical (on its side): "
                   "it has no top face" + top_face);
     }
@@ -129,13 +136,7 @@ bool HasPedestal(const Scene& scene) { return scene.robot_bounds.z.has_value(); 
 std::pair<Shape, Eigen::Isometry3d> PedestalAt(const Scene& scene, const Eigen::Isometry3d& X_WB) {
   if (!HasPedestal(scene)) return {scene.footprint, scene.X_BFoot};
   // The footprint's vertical axis in B (the loader checked that it has one), its top in B.
-  const Eigen::Matrix3d& R = scene.X_BFoot.linear();
-  int axis = 2;
-  if (scene.footprint.kind == Shape::Kind::kBox) {
-    for (int k = 0; k < 3; ++k) {
-      if (R.col(k).head<2>().norm() < kVertical) axis = k;
-    }
-  }
+  const int axis = VerticalAxis(scene.footprint, scene.X_BFoot.linear());
   const double half = scene.footprint.kind == Shape::Kind::kBox
                           ? 0.5 * scene.footprint.box_size[axis]
                           : 0.5 * scene.footprint.height;

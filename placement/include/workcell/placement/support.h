@@ -62,6 +62,11 @@ struct SupportGeometry {
   Obstacle Placed(const Obstacle& support, const Eigen::Isometry3d& X_WP) const;
 };
 
+/// The axis of a box or cylinder posed with rotation R that lies along the vertical (within
+/// 1e-6 rad): a box's first such axis 0, 1 or 2, a cylinder's 2 (its own axis); -1 when there is
+/// none, or for other shapes. What has one has a top face and can grow into a riser or pedestal.
+int VerticalAxis(const Shape& shape, const Eigen::Matrix3d& R);
+
 /// A robot on a pedestal of adjustable height (robot.bounds.z): the footprint, a box or
 /// cylinder with a vertical axis in B, extended down to the floor (z = 0 in W) from its top,
 /// whatever the base's height. Returns the footprint's shape and pose in B for the base at
