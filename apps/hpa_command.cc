@@ -1,7 +1,9 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <optional>
 
 #include "command_line.h"
@@ -24,7 +26,8 @@ constexpr std::int64_t kMaxThreads = hpa::kMaxThreads;
 
 // The keys of hpa::HpaOptions that are flags of this command: a library message naming one
 // (HpaOptions::IsValid, the grid) names the flag instead.
-const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell", "lists", "threads"};
+const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell",     "lists",
+                                            "threads", "tool_axis", "tilt"};
 
 struct HpaArgs {
   std::string model;
@@ -34,7 +37,36 @@ struct HpaArgs {
   bool json = false;
   bool quiet = false;
   bool verbose = false;
+  // The process orientation: --tool-axis X,Y,Z (any length), --tilt DEG, --cone-sampling.
+  std::vector<double> tool_axis;
+  std::optional<double> tilt_deg;
+  bool cone_sampling_given = false;
 };
+
+// The process cone from the flags (the axis normalised, the tilt in radians), or none.
+// @throws InputError for --tilt or --cone-sampling without --tool-axis, or an axis that is not
+//         3 numbers or is zero.
+std::optional<hpa::ToolCone> ConeFromFlags(const HpaArgs& a) {
+  if (a.tool_axis.empty()) {
+    if (a.tilt_deg) throw InputError("--tilt: the cone's half-angle needs --tool-axis X,Y,Z");
+    if (a.cone_sampling_given) throw InputError("--cone-sampling: needs --tool-axis X,Y,Z");
+    return std::nullopt;
+  }
+  if (a.tool_axis.size() != 3) {
+    throw InputError("--tool-axis: expected 3 numbers X,Y,Z (a direction in the HPA frame H), "
+                     "found " + std::to_string(a.tool_axis.size()));
+  }
+  const Eigen::Vector3d axis(a.tool_axis[0], a.tool_axis[1], a.tool_axis[2]);
+  if (!(axis.norm() > 0.0) || !std::isfinite(axis.norm())) {
+    throw InputError("--tool-axis: expected a direction, found " + FormatNumber(axis.x()) + "," +
+                     FormatNumber(axis.y()) + "," + FormatNumber(axis.z()) + " (length " +
+                     FormatNumber(axis.norm()) + ")");
+  }
+  hpa::ToolCone cone;
+  cone.axis_H = axis.normalized();
+  cone.tilt = a.tilt_deg.value_or(0.0) * std::numbers::pi / 180.0;
+  return cone;
+}
 
 std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
   const hpa::HpaOptions& o = a.options;
@@ -49,11 +81,18 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
          " m, lists " + std::to_string(o.lists) + ", seed " + std::to_string(o.seed) + ", index " +
          std::string(robot::ToString(o.index)) + ", fit " + std::string(hpa::ToString(o.fit)) +
          ", kernel " + std::string(ToString(o.kernel)) + ", threads " +
-         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) + ", out " +
+         (o.threads == 0 ? "0 (one per core)" : std::to_string(o.threads)) +
+         (o.tool_cone ? ", tool axis " + FormatNumber(o.tool_cone->axis_H.z()) + " along z of H " +
+                            "within " + FormatNumber(o.tool_cone->tilt * 180.0 / std::numbers::pi) +
+                            " deg (" + std::string(ToString(o.cone_sampling)) + ")"
+                      : std::string()) +
+         ", out " +
          (OutToStdout(a.out) ? std::string("stdout") : OutputFolder(a.out, a.model, "hpa"));
 }
 
-int RunHpa(const HpaArgs& a) {
+int RunHpa(const HpaArgs& input) {
+  HpaArgs a = input;
+  a.options.tool_cone = ConeFromFlags(a);
   const hpa::HpaOptions& options = a.options;
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
@@ -116,6 +155,27 @@ int RunHpa(const HpaArgs& a) {
       std::fprintf(stderr, "workcell hpa: warning: %s\n", warning.c_str());
     }
   }
+  if (result.process) {
+    const hpa::ProcessHpa& process = *result.process;
+    std::fprintf(text,
+                 "process HPA (tool axis within %s deg of %s, %s sampling): %lld of %lld samples "
+                 "kept, index_max %s\n",
+                 FormatNumber(process.cone.tilt * 180.0 / std::numbers::pi).c_str(),
+                 process.cone.axis_H.z() < 0 ? "down" : "up",
+                 std::string(ToString(process.sampling)).c_str(),
+                 static_cast<long long>(process.accepted), static_cast<long long>(process.drawn),
+                 FormatShortest(process.index_max).c_str());
+    std::fprintf(text, "%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]",
+                 "loops", "share of the HPA");
+    for (std::size_t k = 0; k < process.profiles.size(); ++k) {
+      const hpa::HpaProfile& p = process.profiles[k];
+      const double all = result.profiles[k].area_m2;
+      char share[32] = "-";
+      if (all > 0.0) std::snprintf(share, sizeof share, "%.1f %%", 100.0 * p.area_m2 / all);
+      std::fprintf(text, "%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
+                   FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(), share);
+    }
+  }
   if (outputs) {
     const std::string out = outputs->dir().string();
     std::fprintf(text,
@@ -141,6 +201,12 @@ Command AddHpaCommand(CLI::App* workcell) {
       "frame's +z (a URDF's joint 1 turning about -z, say), hpa.json gives the frame used as\n"
       "X_BH. --out - writes hpa.json to stdout and no folder; --json writes it to stdout as\n"
       "well as the folder; the table then goes to stderr.\n"
+      "--tool-axis adds the process HPA: the same pipeline on the samples whose tool z axis\n"
+      "lies within --tilt of the axis (down, 0,0,-1, or up, along joint 1), at the same h, so\n"
+      "each process profile lies inside its unconditioned one; hpa.json's \"process\" holds it\n"
+      "and hpa.svg draws it over the HPA. Conditioned sampling (the default) draws the tool\n"
+      "axis in the cone and solves joints 4 and 5 for it: every configuration of the cone is\n"
+      "reached, so each cell's largest index is rejection's, from far fewer samples.\n"
       "Exit 0: done (an empty profile too); 2: bad input.");
   AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
   AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",
@@ -177,11 +243,24 @@ Command AddHpaCommand(CLI::App* workcell) {
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
           "output folder (default: named after the input, e.g. motoman_mh12_hpa): hpa.json, "
           "hpa.svg, boundary_h<h>.csv; - for hpa.json on stdout and no folder");
+  AddNumberList(app, "--tool-axis", &a->tool_axis, "X,Y,Z",
+                "process HPA: the tool's z axis (torch, nozzle, spindle) must lie within --tilt of "
+                "this direction in the HPA frame H; along joint 1's axis: 0,0,-1 (down) or 0,0,1");
+  AddNumber(app, "--tilt", &a->tilt_deg, "DEG",
+            "half-angle of the tool axis's cone in degrees, in [0, 90) (default 0: exactly)");
+  CLI::Option* sampling = AddChoice(
+      app, "--cone-sampling", &a->options.cone_sampling, &hpa::ConeSamplingFromString,
+      "conditioned or rejection", "NAME",
+      "process HPA samples: conditioned (default: the tool axis drawn in the cone, joints 4 and "
+      "5 solved for it) | rejection (the paper's samples whose axis falls in the cone)");
   AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   AddModelOptions(app, &a->model_options);
-  return {app, [a] { return RunHpa(*a); }};
+  return {app, [a, sampling] {
+            a->cone_sampling_given = sampling->count() > 0;
+            return RunHpa(*a);
+          }};
 }
 
 }  // namespace workcell::cli

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "wrist_solve.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/kinematics.h"
@@ -25,7 +26,7 @@ void RowMajor(const Eigen::Matrix3d& M, std::array<double, 9>* out) {
 }  // namespace
 
 FastKernel::FastKernel(const robot::RobotModel& model, robot::PerformanceIndex index,
-                       bool allow_spherical_wrist) {
+                       bool allow_spherical_wrist, const std::optional<ToolCone>& cone) {
   robot::RequireSixJoints(model);
   auto owned = std::make_unique<FastKernelConstants>();
   FastKernelConstants& constants = *owned;
@@ -72,6 +73,28 @@ FastKernel::FastKernel(const robot::RobotModel& model, robot::PerformanceIndex i
     constants.p_HJ1[e] = p_HJ1[e];
     constants.z_H[e] = z_H[e];
     constants.t_NT[e] = (model.X_NF * model.X_FT).translation()[e];
+  }
+  const WristAxes wrist = WristAxesOf(model);
+  for (int e = 0; e < 3; ++e) constants.z_NT[e] = wrist.z_N[e];
+  if (cone.has_value()) {
+    FastKernelConstants::Cone& cn = constants.cone;
+    cn.k = wrist.a4.dot(wrist.b5);
+    if (1.0 - cn.k * cn.k < kParallelWrist) {
+      throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
+                       "for a tool axis (use rejection sampling for the process HPA)");
+    }
+    const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = cone->axis_H.cross(e1);
+    for (int e = 0; e < 3; ++e) {
+      cn.a[e] = cone->axis_H[e];
+      cn.e1[e] = e1[e];
+      cn.e2[e] = e2[e];
+      cn.a4[e] = wrist.a4[e];
+      cn.b5[e] = wrist.b5[e];
+    }
+    cn.one_minus_cos_tilt = 1.0 - std::cos(cone->tilt);
+    RowMajor(wrist.P4.transpose(), &cn.P4T);
+    RowMajor(wrist.P5, &cn.P5);
+    has_cone_ = true;
   }
 
   // Spherical wrist: axes 4 and 5 meet axis 6 in one point p_6 + s z_6 at every configuration
@@ -120,7 +143,16 @@ FastKernel::~FastKernel() = default;
 
 void FastKernel::Evaluate(std::uint64_t seed, std::uint64_t first, int count,
                           SampleBlock* out) const {
-  EvaluateFastLanes(*constants_, spherical_wrist_, seed, first, count, out);
+  EvaluateFastLanes(*constants_, spherical_wrist_, false, seed, first, count, out);
+}
+
+void FastKernel::EvaluateInCone(std::uint64_t seed, std::uint64_t first, int count,
+                                SampleBlock* out) const {
+  if (!has_cone_) {
+    for (int l = 0; l < count; ++l) out->w[l] = -1.0;
+    return;
+  }
+  EvaluateFastLanes(*constants_, spherical_wrist_, true, seed, first, count, out);
 }
 
 }  // namespace workcell::hpa

@@ -27,6 +27,18 @@ struct FastKernelConstants {
   std::array<double, 3> p_HJ1{};
   std::array<double, 3> z_H{};  // joint 1's axis in H
   std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
+  std::array<double, 3> z_NT{};  // the tool's z axis in joint 6's rotated frame
+  /// Conditioned sampling (ConeSampling::kConditioned, SampleJointsInCone): the cone in H and
+  /// the wrist's constant rotations (wrist_solve.h's WristAxes).
+  struct Cone {
+    std::array<double, 3> a{}, e1{}, e2{};  // the cone's axis and two unit normals to it, in H
+    double one_minus_cos_tilt = 0.0;
+    std::array<double, 9> P4T{};  // P_4^T
+    std::array<double, 9> P5{};
+    std::array<double, 3> a4{}, b5{};
+    double k = 0.0;  // a4 . b5
+  };
+  Cone cone;
   /// The Jacobian's reference point is p_6 + wrist_offset z_6 on axis 6 (m): the wrist centre
   /// when axes 4 and 5 meet axis 6 there (a spherical wrist), else joint 6's origin (0).
   double wrist_offset = 0.0;
@@ -34,7 +46,10 @@ struct FastKernelConstants {
 
 /// The vectorised lanes: samples first .. first + count - 1 of `seed` into `out`.
 /// `spherical_wrist` selects the one-minor determinant (axes 4, 5 through joint 6's origin).
+/// `conditioned`: joints 4 and 5 solved for a tool axis drawn in constants.cone, as
+/// SampleJointsInCone does; a lane it drops gets index -1.
 void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
-                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out);
+                       bool conditioned, std::uint64_t seed, std::uint64_t first, int count,
+                       SampleBlock* out);
 
 }  // namespace workcell::hpa

@@ -3,6 +3,7 @@
 // narrower CPUs) whatever the auto-vectoriser would have done. Compiled with -O3 (and
 // -march=native unless WORKCELL_NATIVE is off). No -ffast-math: IEEE results, within rounding
 // of the reference kernel.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -106,7 +107,82 @@ constexpr Minor kMinors[10] = {
     {{1, 2, 3}, {0, 4, 5}, -1}, {{1, 2, 4}, {0, 3, 5}, +1}, {{1, 3, 4}, {0, 2, 5}, -1},
     {{2, 3, 4}, {0, 1, 5}, +1}};
 
-template <bool kSphericalWrist>
+inline Vd Sqrt(Vd x) {
+  for (int i = 0; i < kWidth; ++i) x[i] = std::sqrt(x[i]);
+  return x;
+}
+
+// Joint j's rotation X_PJ Rot(a, theta) from cos and sin of theta (Rodrigues, as in the loop).
+inline void JointRotation(const FastKernelConstants::Joint& jc, Vd c, Vd s, Vd M[9]) {
+  for (int e = 0; e < 9; ++e) M[e] = jc.C[e] + c * jc.R_minus_C[e] + s * jc.RA[e];
+}
+
+// Whether theta - offset has a copy by whole turns within [q_min, q_max] (IntoLimits).
+inline Vl WithinLimits(const FastKernelConstants::Joint& jc, Vd c, Vd s) {
+  constexpr double kTwoPi = 6.283185307179586;
+  Vl ok = Vl{} + 0;
+  if (jc.q_span >= kTwoPi) return ok == 0;
+  for (int i = 0; i < kWidth; ++i) {
+    const double q = std::atan2(s[i], c[i]) - jc.offset;
+    ok[i] = q + std::ceil((jc.q_min - q) / kTwoPi) * kTwoPi <= jc.q_min + jc.q_span ? -1 : 0;
+  }
+  return ok;
+}
+
+// wrist_solve.h's SolveWrist on kWidth lanes, for the tool axis d (in H) and R = R_H3: cos and
+// sin of theta_4 and theta_5, and which lanes have a solution within the limits.
+inline Vl SolveWristLanes(const FastKernelConstants& kc, const Vd R[9], const Vd d[3],
+                          const Vd w6[3], Vl upper, Vd* c4, Vd* s4, Vd* c5, Vd* s5) {
+  const FastKernelConstants::Cone& cn = kc.cone;
+  Vd rtd[3], v[3], w[3];
+  for (int c = 0; c < 3; ++c) rtd[c] = R[c] * d[0] + R[3 + c] * d[1] + R[6 + c] * d[2];
+  for (int r = 0; r < 3; ++r) {
+    v[r] = cn.P4T[3 * r] * rtd[0] + cn.P4T[3 * r + 1] * rtd[1] + cn.P4T[3 * r + 2] * rtd[2];
+    w[r] = cn.P5[3 * r] * w6[0] + cn.P5[3 * r + 1] * w6[1] + cn.P5[3 * r + 2] * w6[2];
+  }
+  const double k = cn.k, one_minus_k2 = 1.0 - k * k;
+  const Vd av = cn.a4[0] * v[0] + cn.a4[1] * v[1] + cn.a4[2] * v[2];
+  const Vd bw = cn.b5[0] * w[0] + cn.b5[1] * w[1] + cn.b5[2] * w[2];
+  const Vd alpha = (av - k * bw) / one_minus_k2;
+  const Vd beta = (bw - k * av) / one_minus_k2;
+  const Vd gamma2 = (1.0 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / one_minus_k2;
+  Vl ok = gamma2 >= 0.0;
+  const Vd zero = Vd{} + 0.0, one = zero + 1.0;
+  const Vd root = Sqrt(gamma2 < 0.0 ? zero : gamma2);
+  const Vd gamma = upper ? root : -root;
+  const double n[3] = {cn.a4[1] * cn.b5[2] - cn.a4[2] * cn.b5[1],
+                       cn.a4[2] * cn.b5[0] - cn.a4[0] * cn.b5[2],
+                       cn.a4[0] * cn.b5[1] - cn.a4[1] * cn.b5[0]};
+  Vd cc[3], w_p[3], c_p5[3], c_p4[3], v_p[3];
+  for (int e = 0; e < 3; ++e) {
+    cc[e] = alpha * cn.a4[e] + beta * cn.b5[e] + gamma * n[e];
+    w_p[e] = w[e] - bw * cn.b5[e];
+    c_p5[e] = cc[e] - bw * cn.b5[e];
+    c_p4[e] = cc[e] - av * cn.a4[e];
+    v_p[e] = v[e] - av * cn.a4[e];
+  }
+  const auto dot = [](const Vd x[3], const Vd y[3]) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const auto axis_cross = [](const std::array<double, 3>& a, const Vd x[3], const Vd y[3]) {
+    return a[0] * (x[1] * y[2] - x[2] * y[1]) + a[1] * (x[2] * y[0] - x[0] * y[2]) +
+           a[2] * (x[0] * y[1] - x[1] * y[0]);
+  };
+  ok &= dot(w_p, w_p) >= 1e-18;  // kAxisAlongJoint5
+  ok &= dot(c_p4, c_p4) >= 1e-18;
+  const Vd x5 = dot(w_p, c_p5), y5 = axis_cross(cn.b5, w_p, c_p5);
+  const Vd x4 = dot(c_p4, v_p), y4 = axis_cross(cn.a4, c_p4, v_p);
+  Vd r5 = Sqrt(x5 * x5 + y5 * y5), r4 = Sqrt(x4 * x4 + y4 * y4);
+  r5 = ok ? r5 : one;
+  r4 = ok ? r4 : one;
+  *c5 = ok ? x5 / r5 : one;
+  *s5 = ok ? y5 / r5 : zero;
+  *c4 = ok ? x4 / r4 : one;
+  *s4 = ok ? y4 / r4 : zero;
+  ok &= WithinLimits(kc.joints[3], *c4, *s4);
+  ok &= WithinLimits(kc.joints[4], *c5, *s5);
+  return ok;
+}
+
+template <bool kSphericalWrist, bool kConditioned>
 void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64_t first,
                   SampleBlock* out, int offset) {
   Vu index;
@@ -128,6 +204,7 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
   u[4] = Uniform(b2, b3);
   Philox(k_lo, k_hi, zero + 2, zero, key0, key1, &b0, &b1, &b2, &b3);
   u[5] = Uniform(b0, b1);
+  const Vu coin = b2 & std::uint64_t{1};  // SampleUniforms' spare word
 
   // Eq. 5: X_BJ = X_BP * X_PJ * Rot(a, theta), Rodrigues with the per-joint constants.
   Vd R[9], t[3], z[6][3], p[6][3];
@@ -137,12 +214,55 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
     z[0][e] = Vd{} + kc.z_H[e];
     p[0][e] = t[e];
   }
+  // Conditioned sampling: joint 6's angle as drawn, the tool axis d on the cap (u_4, u_5).
+  Vd c_q[6], s_q[6];
+  Vl valid = Vl{} + 0 == 0;
+  Vd d[3], w6[3];
+  if constexpr (kConditioned) {
+    const FastKernelConstants::Joint& j6 = kc.joints[5];
+    SinCos((j6.q_min + u[5] * j6.q_span) + j6.offset, &s_q[5], &c_q[5]);
+    Vd M6[9];
+    JointRotation(j6, c_q[5], s_q[5], M6);
+    for (int r = 0; r < 3; ++r) {
+      w6[r] = M6[3 * r] * kc.z_NT[0] + M6[3 * r + 1] * kc.z_NT[1] + M6[3 * r + 2] * kc.z_NT[2];
+    }
+    const FastKernelConstants::Cone& cn = kc.cone;
+    const Vd cos_alpha = 1.0 - u[3] * cn.one_minus_cos_tilt;
+    const Vd sin2 = 1.0 - cos_alpha * cos_alpha;
+    const Vd sin_alpha = Sqrt(sin2 < 0.0 ? Vd{} + 0.0 : sin2);
+    Vd s_psi, c_psi;
+    SinCos(u[4] * 6.283185307179586, &s_psi, &c_psi);
+    for (int e = 0; e < 3; ++e) {
+      d[e] = cos_alpha * cn.a[e] + sin_alpha * (c_psi * cn.e1[e] + s_psi * cn.e2[e]);
+    }
+  }
   for (int j = 1; j < 6; ++j) {
     const FastKernelConstants::Joint& jc = kc.joints[j];
     Vd s, c;
-    SinCos((jc.q_min + u[j] * jc.q_span) + jc.offset, &s, &c);
+    if (kConditioned && j == 3) {
+      // The coin's wrist solution, and the other one where that has a joint beyond its limits.
+      const Vl upper = reinterpret_cast<Vl>(coin) != 0;
+      valid = SolveWristLanes(kc, R, d, w6, upper, &c_q[3], &s_q[3], &c_q[4], &s_q[4]);
+      bool all = true;
+      for (int i = 0; i < kWidth; ++i) all = all && valid[i] != 0;
+      if (!all) {
+        Vd c4, s4, c5, s5;
+        const Vl other = SolveWristLanes(kc, R, d, w6, ~upper, &c4, &s4, &c5, &s5) & ~valid;
+        c_q[3] = other ? c4 : c_q[3];
+        s_q[3] = other ? s4 : s_q[3];
+        c_q[4] = other ? c5 : c_q[4];
+        s_q[4] = other ? s5 : s_q[4];
+        valid |= other;
+      }
+    }
+    if (kConditioned && j >= 3) {
+      c = c_q[j];
+      s = s_q[j];
+    } else {
+      SinCos((jc.q_min + u[j] * jc.q_span) + jc.offset, &s, &c);
+    }
     Vd M[9];
-    for (int e = 0; e < 9; ++e) M[e] = jc.C[e] + c * jc.R_minus_C[e] + s * jc.RA[e];
+    JointRotation(jc, c, s, M);
     Vd R_new[9];
     for (int r = 0; r < 3; ++r) {
       z[j][r] = R[3 * r] * jc.Ra[0] + R[3 * r + 1] * jc.Ra[1] + R[3 * r + 2] * jc.Ra[2];
@@ -177,7 +297,8 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
              Triple(z[m.sc[0]], z[m.sc[1]], z[m.sc[2]]);
     }
   }
-  const Vd w = det < 0.0 ? -det : det;
+  Vd w = det < 0.0 ? -det : det;
+  if constexpr (kConditioned) w = valid ? w : Vd{} - 1.0;
 
   // The tool reference point (Eq. 5).
   const Vd x = t[0] + R[0] * kc.t_NT[0] + R[1] * kc.t_NT[1] + R[2] * kc.t_NT[2];
@@ -187,18 +308,29 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
   std::memcpy(out->y.data() + offset, &y, sizeof y);
   std::memcpy(out->z.data() + offset, &zz, sizeof zz);
   std::memcpy(out->w.data() + offset, &w, sizeof w);
+  Vd axis[3];
+  for (int r = 0; r < 3; ++r) {
+    axis[r] = R[3 * r] * kc.z_NT[0] + R[3 * r + 1] * kc.z_NT[1] + R[3 * r + 2] * kc.z_NT[2];
+  }
+  std::memcpy(out->ax.data() + offset, &axis[0], sizeof axis[0]);
+  std::memcpy(out->ay.data() + offset, &axis[1], sizeof axis[1]);
+  std::memcpy(out->az.data() + offset, &axis[2], sizeof axis[2]);
 }
 
 }  // namespace
 
 void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
-                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out) {
+                       bool conditioned, std::uint64_t seed, std::uint64_t first, int count,
+                       SampleBlock* out) {
   // Whole packs; lanes past `count` compute the next samples' values, which the caller ignores.
   for (int offset = 0; offset < count; offset += kWidth) {
+    const std::uint64_t k = first + static_cast<std::uint64_t>(offset);
     if (spherical_wrist) {
-      EvaluatePack<true>(constants, seed, first + offset, out, offset);
+      conditioned ? EvaluatePack<true, true>(constants, seed, k, out, offset)
+                  : EvaluatePack<true, false>(constants, seed, k, out, offset);
     } else {
-      EvaluatePack<false>(constants, seed, first + offset, out, offset);
+      conditioned ? EvaluatePack<false, true>(constants, seed, k, out, offset)
+                  : EvaluatePack<false, false>(constants, seed, k, out, offset);
     }
   }
 }

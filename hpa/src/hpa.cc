@@ -7,6 +7,7 @@
 #include <functional>
 #include <mutex>
 #include <cmath>
+#include <numbers>
 #include <thread>
 
 #include "workcell/common/input_error.h"
@@ -16,6 +17,7 @@
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/hpa/sampler.h"
+#include "wrist_solve.h"
 
 namespace workcell::hpa {
 namespace {
@@ -34,6 +36,37 @@ std::optional<SamplingKernel> SamplingKernelFromString(std::string_view s) {
   if (s == "fast") return SamplingKernel::kFast;
   if (s == "reference") return SamplingKernel::kReference;
   return std::nullopt;
+}
+
+std::string_view ToString(ConeSampling sampling) {
+  return sampling == ConeSampling::kConditioned ? "conditioned" : "rejection";
+}
+
+std::optional<ConeSampling> ConeSamplingFromString(std::string_view s) {
+  if (s == "conditioned") return ConeSampling::kConditioned;
+  if (s == "rejection") return ConeSampling::kRejection;
+  return std::nullopt;
+}
+
+bool ToolCone::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  const auto deg = [](double rad) { return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg"; };
+  if (!axis_H.allFinite() || std::abs(axis_H.norm() - 1.0) > 1e-9) {
+    return fail("tool_axis: expected a unit vector, found length " + FormatNumber(axis_H.norm()));
+  }
+  if (axis_H.head<2>().norm() > 1e-9) {
+    return fail("tool_axis: the process HPA revolves about joint 1 only for a tool axis along "
+                "it (0,0,1 or 0,0,-1 in the HPA frame H); found one " +
+                deg(std::acos(std::min(1.0, std::abs(axis_H.z())))) +
+                " from it, whose cone turns with joint 1");
+  }
+  if (!std::isfinite(tilt) || tilt < 0.0 || tilt >= 0.5 * std::numbers::pi) {
+    return fail("tilt: expected a cone half-angle in [0, 90) deg, found " + deg(tilt));
+  }
+  return true;
 }
 
 std::string_view ToString(ThresholdMode mode) {
@@ -77,6 +110,7 @@ bool HpaOptions::IsValid(std::string* error) const {
     return fail("lists: expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
                 std::to_string(lists));
   }
+  if (tool_cone.has_value() && !tool_cone->IsValid(error)) return false;
   if (threads < 0 || threads > kMaxThreads) {
     return fail("threads: expected 0 (all cores) to " + std::to_string(kMaxThreads) +
                 ", found " + std::to_string(threads));
@@ -159,7 +193,17 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   if (!FastKernel::Supports(options.index)) result.options.kernel = SamplingKernel::kReference;
   const bool fast = result.options.kernel == SamplingKernel::kFast;
   std::optional<FastKernel> fast_kernel;
-  if (fast) fast_kernel.emplace(model, options.index);  // its points are in H already
+  // Its points are in H already.
+  if (fast) fast_kernel.emplace(model, options.index, true, options.tool_cone);
+  const bool process = options.tool_cone.has_value();
+  const bool conditioned = process && options.cone_sampling == ConeSampling::kConditioned;
+  if (conditioned && !fast) {
+    const WristAxes wrist = WristAxesOf(model);
+    if (1.0 - std::pow(wrist.a4.dot(wrist.b5), 2) < kParallelWrist) {
+      throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
+                       "for a tool axis (use rejection sampling for the process HPA)");
+    }
+  }
   // The HPA is about joint 1's axis: every reference point goes into the grid in H. The origin
   // of H is the point of that axis nearest B's origin, so ReachBound still bounds |p_H|.
   result.X_BH = HpaFrame(model);
@@ -182,7 +226,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   PerformanceGrid::CheckSize(options.cell, grid_reach);
   const double grid_bytes =
       PerformanceGrid::CellCount(options.cell, grid_reach) * PerformanceGrid::kBytesPerCell;
-  if (grid_bytes * (threads + 1) > kMaxGridBytes) {
+  if (grid_bytes * (threads + 1) * (process ? 2 : 1) > kMaxGridBytes) {
     throw InputError("threads: " + std::to_string(threads) + " workers with a grid of " +
                      FormatNumber(std::round(grid_bytes / 1e6)) + " MB each (cell " +
                      FormatNumber(options.cell) + " m) need more than " +
@@ -194,13 +238,15 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   const bool relative = options.threshold_mode == ThresholdMode::kRelative;
   // A relative threshold is known only once index_max is: the filtered points of Eq. 6 are then
   // counted in a second pass over the same samples (the generator reproduces them exactly).
-  const int passes = relative ? 2 : 1;
+  // Conditioned sampling draws a pass of its own.
+  const int passes = (relative ? 2 : 1) + (conditioned ? 1 : 0);
   std::atomic<std::int64_t> done{0};
 
   // One pass over every sample on `threads` workers: `sink(t, block, n)` gets each chunk of
   // kFastBlock evaluated samples (reference points in H, index values) on worker t.
+  // `in_cone`: the conditioned samples (SampleJointsInCone) instead of the paper's.
   using Sink = std::function<void(int, const SampleBlock&, int)>;
-  auto run_pass = [&](const Sink& sink) {
+  auto run_pass = [&](const Sink& sink, bool in_cone) {
     std::atomic<std::int64_t> next_block{0};
     std::mutex finished_mutex;
     std::condition_variable finished_cv;
@@ -214,18 +260,33 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
         const std::int64_t end = std::min(options.samples, begin + kBlockSize);
         for (std::int64_t k = begin; k < end; k += kFastBlock) {
           const int n = static_cast<int>(std::min<std::int64_t>(kFastBlock, end - k));
-          if (fast) {
-            fast_kernel->Evaluate(options.seed, static_cast<std::uint64_t>(k), n, &block);
+          const std::uint64_t first = static_cast<std::uint64_t>(k);
+          if (fast && in_cone) {
+            fast_kernel->EvaluateInCone(options.seed, first, n, &block);
+          } else if (fast) {
+            fast_kernel->Evaluate(options.seed, first, n, &block);
           } else {
             for (int l = 0; l < n; ++l) {
-              SampleJoints(model, options.seed, static_cast<std::uint64_t>(k + l), &q);
+              if (in_cone) {
+                if (!SampleJointsInCone(model, *options.tool_cone, result.X_BH.linear(),
+                                        options.seed, first + l, &q)) {
+                  block.w[l] = -1.0;
+                  continue;
+                }
+              } else {
+                SampleJoints(model, options.seed, first + l, &q);
+              }
               const SamplePoint s = EvaluateSample(model, options.index, q, &data);
               const Eigen::Vector3d p_H =
                   in_base_frame ? s.p_BT : Eigen::Vector3d(X_HB * s.p_BT);
+              const Eigen::Vector3d z_H = X_HB.linear() * s.z_BT;
               block.x[l] = p_H.x();
               block.y[l] = p_H.y();
               block.z[l] = p_H.z();
               block.w[l] = s.index;
+              block.ax[l] = z_H.x();
+              block.ay[l] = z_H.y();
+              block.az[l] = z_H.z();
             }
           }
           sink(t, block, n);
@@ -251,53 +312,134 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
     for (std::thread& thread : pool) thread.join();
   };
 
-  // Pass 1: the performance grid and index_max (and, for absolute thresholds, the counts).
+  // Per worker: the unconditioned grid, maximum and counts above each h, and the same for the
+  // process HPA's kept samples.
+  struct Tally {
+    PerformanceGrid grid;
+    double max = 0.0;
+    std::int64_t accepted = 0;
+    std::vector<std::int64_t> counts;
+  };
   const std::size_t n_thresholds = options.thresholds.size();
-  std::vector<PerformanceGrid> grids(threads, empty_grid);
-  std::vector<double> maxima(threads, 0.0);
-  std::vector<std::vector<std::int64_t>> counts(threads,
-                                                std::vector<std::int64_t>(n_thresholds, 0));
-  auto count = [&](int t, const SampleBlock& block, int n, const std::vector<double>& h) {
+  const Tally empty_tally{empty_grid, 0.0, 0, std::vector<std::int64_t>(n_thresholds, 0)};
+  std::vector<Tally> plain(threads, empty_tally);
+  std::vector<Tally> cone(process ? threads : 0, empty_tally);
+  auto count = [&](Tally* tally, const SampleBlock& block, int n, const std::vector<double>& h) {
     for (std::size_t k = 0; k < h.size(); ++k) {
       std::int64_t above = 0;
       for (int l = 0; l < n; ++l) above += block.w[l] > h[k] ? 1 : 0;  // Eq. 6
-      counts[t][k] += above;
+      tally->counts[k] += above;
     }
   };
+  // The samples of `block` whose tool axis lies in the cone (a conditioned sample dropped by the
+  // wrist solution has w < 0), moved to the front of `kept`; returns their number.
+  auto keep_in_cone = [&](const SampleBlock& block, int n, SampleBlock* kept) {
+    int m = 0;
+    for (int l = 0; l < n; ++l) {
+      if (block.w[l] < 0.0 ||
+          !InCone(*options.tool_cone, Eigen::Vector3d(block.ax[l], block.ay[l], block.az[l]))) {
+        continue;
+      }
+      kept->x[m] = block.x[l];
+      kept->y[m] = block.y[l];
+      kept->z[m] = block.z[l];
+      kept->w[m] = block.w[l];
+      ++m;
+    }
+    return m;
+  };
+  auto add = [&](Tally* tally, const SampleBlock& block, int n) {
+    tally->grid.AddPoints(block.x.data(), block.y.data(), block.z.data(), block.w.data(), n);
+    for (int l = 0; l < n; ++l) tally->max = std::max(tally->max, block.w[l]);
+    tally->accepted += n;
+  };
+  // Each worker's scratch for the kept samples.
+  std::vector<SampleBlock> kept_blocks(process ? threads : 0);
+
+  // Pass 1: the performance grid and index_max (and, for absolute thresholds, the counts); under
+  // rejection, the process HPA's grid from the same samples.
+  const bool rejection = process && !conditioned;
   run_pass([&](int t, const SampleBlock& block, int n) {
-    grids[t].AddPoints(block.x.data(), block.y.data(), block.z.data(), block.w.data(), n);
-    for (int l = 0; l < n; ++l) maxima[t] = std::max(maxima[t], block.w[l]);
-    if (!relative) count(t, block, n, options.thresholds);
-  });
-  result.grid = std::move(grids[0]);
-  result.index_max = maxima[0];
-  for (int t = 1; t < threads; ++t) {
-    result.grid.Merge(grids[t]);
-    result.index_max = std::max(result.index_max, maxima[t]);
-  }
+    add(&plain[t], block, n);
+    if (!relative) count(&plain[t], block, n, options.thresholds);
+    if (rejection) {
+      const int m = keep_in_cone(block, n, &kept_blocks[t]);
+      add(&cone[t], kept_blocks[t], m);
+      if (!relative) count(&cone[t], kept_blocks[t], m, options.thresholds);
+    }
+  }, false);
+  // The workers' grids merged (the first one's moved), maxima and kept counts; the counts above
+  // h stay in each worker's tally (pass 2 may still add to them).
+  auto merge = [&](std::vector<Tally>* tallies) {
+    Tally total{std::move((*tallies)[0].grid), (*tallies)[0].max, (*tallies)[0].accepted, {}};
+    for (int t = 1; t < threads; ++t) {
+      const Tally& other = (*tallies)[t];
+      total.grid.Merge(other.grid);
+      total.max = std::max(total.max, other.max);
+      total.accepted += other.accepted;
+    }
+    return total;
+  };
+  Tally plain_total = merge(&plain);
+  result.grid = std::move(plain_total.grid);
+  result.index_max = plain_total.max;
   std::vector<double> h(n_thresholds);
   for (std::size_t k = 0; k < n_thresholds; ++k) {
     h[k] = relative ? options.thresholds[k] * result.index_max : options.thresholds[k];
   }
+  // The conditioned samples' pass, once h is known: their grid and counts.
+  if (conditioned) {
+    run_pass([&](int t, const SampleBlock& block, int n) {
+      const int m = keep_in_cone(block, n, &kept_blocks[t]);
+      add(&cone[t], kept_blocks[t], m);
+      count(&cone[t], kept_blocks[t], m, h);
+    }, true);
+  }
   // Pass 2 (relative thresholds): count the samples above each h.
-  if (relative) run_pass([&](int t, const SampleBlock& block, int n) { count(t, block, n, h); });
+  if (relative) {
+    run_pass([&](int t, const SampleBlock& block, int n) {
+      count(&plain[t], block, n, h);
+      if (rejection) {
+        const int m = keep_in_cone(block, n, &kept_blocks[t]);
+        count(&cone[t], kept_blocks[t], m, h);
+      }
+    }, false);
+  }
   if (progress) progress(passes * options.samples, passes * options.samples);
 
-  for (std::size_t k = 0; k < n_thresholds; ++k) {
-    HpaProfile profile;
-    profile.threshold = options.thresholds[k];
-    profile.h = h[k];
-    for (int t = 0; t < threads; ++t) profile.points += counts[t][k];
-    const Occupancy occupancy = Threshold(result.grid, profile.h);
-    profile.cells = occupancy.num_flagged();
-    profile.coverage = BoundaryCoverage(occupancy);
-    profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
-    profile.front =
-        ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kFront), options.lists, options.fit);
-    profile.back =
-        ExtractLoops(Threshold(result.grid, profile.h, ProfileSide::kBack), options.lists, options.fit);
-    for (const HpaLoop& loop : profile.loops) profile.area_m2 += loop.area_m2;
-    result.profiles.push_back(std::move(profile));
+  // Section 2.4-2.5 on `grid` at every threshold, `counts` summed over the workers' tallies.
+  auto profiles_of = [&](const PerformanceGrid& grid, const std::vector<Tally>& tallies) {
+    std::vector<HpaProfile> profiles;
+    for (std::size_t k = 0; k < n_thresholds; ++k) {
+      HpaProfile profile;
+      profile.threshold = options.thresholds[k];
+      profile.h = h[k];
+      for (const Tally& tally : tallies) profile.points += tally.counts[k];
+      const Occupancy occupancy = Threshold(grid, profile.h);
+      profile.cells = occupancy.num_flagged();
+      profile.coverage = BoundaryCoverage(occupancy);
+      profile.loops = ExtractLoops(occupancy, options.lists, options.fit);
+      profile.front =
+          ExtractLoops(Threshold(grid, profile.h, ProfileSide::kFront), options.lists, options.fit);
+      profile.back =
+          ExtractLoops(Threshold(grid, profile.h, ProfileSide::kBack), options.lists, options.fit);
+      for (const HpaLoop& loop : profile.loops) profile.area_m2 += loop.area_m2;
+      profiles.push_back(std::move(profile));
+    }
+    return profiles;
+  };
+  result.profiles = profiles_of(result.grid, plain);
+  if (process) {
+    Tally cone_total = merge(&cone);
+    ProcessHpa p;
+    p.cone = *options.tool_cone;
+    p.sampling = options.cone_sampling;
+    p.drawn = options.samples;
+    p.accepted = cone_total.accepted;
+    p.index_max = cone_total.max;
+    p.grid = std::move(cone_total.grid);
+    p.profiles = profiles_of(p.grid, cone);
+    result.process = std::move(p);
   }
   return result;
 }

@@ -132,11 +132,23 @@ std::string HpaSvg(const hpa::HpaResult& result) {
     attributes.emplace_back("points", SvgPoints(xy));
     svg.Element("polygon", attributes).Newline();
   };
+  // With a process HPA: each threshold's process profile solid over the unconditioned one dashed
+  // (the rough boundaries left out), so the reader sees what the orientation costs.
+  const hpa::ProcessHpa* process = result.process ? &*result.process : nullptr;
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const char* colour = kLineColours[k % kLineColours.size()];
     for (const hpa::HpaLoop& loop : result.profiles[k].loops) {
+      if (process != nullptr) {
+        polyline(loop.smoothed, colour, 1.6, "7 4");
+        continue;
+      }
       polyline(loop.rough, colour, 1.0, "4 3");
       polyline(loop.smoothed, colour, 2.2, "");
+    }
+    if (process == nullptr) continue;
+    for (const hpa::HpaLoop& loop : process->profiles[k].loops) {
+      polyline(loop.smoothed, "white", 5.0, "");
+      polyline(loop.smoothed, colour, 2.6, "");
     }
   }
 
@@ -176,21 +188,41 @@ std::string HpaSvg(const hpa::HpaResult& result) {
     svg.Element("line",
                 {{"x1", lx}, {"y1", ly}, {"x2", lx + 28}, {"y2", ly}, {"stroke", colour}, style});
   };
+  const auto area = [](const hpa::HpaProfile& p) {
+    return p.empty() ? std::string("empty") : FormatFixed(p.area_m2, 3) + " m\u00b2";
+  };
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const hpa::HpaProfile& p = result.profiles[k];
     legend_line(kLineColours[k % kLineColours.size()], {"stroke-width", 2.2});
-    svg.Text({{"x", lx + 36}, {"y", ly + 4}},
-             "h = " + FormatShortest(p.threshold) +
-                 (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "") +
-                 (p.empty() ? " (empty)" : ", " + FormatFixed(p.area_m2, 3) + " m\u00b2"))
-        .Newline();
+    std::string label = "h = " + FormatShortest(p.threshold) +
+                        (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "");
+    if (process == nullptr) {
+      label += p.empty() ? " (empty)" : ", " + area(p);
+    } else {
+      const hpa::HpaProfile& q = process->profiles[k];
+      label += ": " + area(q) + " of " + area(p);
+      if (!p.empty()) label += " (" + FormatFixed(100.0 * q.area_m2 / p.area_m2, 0) + " %)";
+    }
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, label).Newline();
     ly += 20;
   }
-  legend_line("black", {"stroke-width", 2.2});
-  svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "smoothed (Sec. 2.5)").Newline();
-  ly += 20;
-  legend_line("black", {"stroke-dasharray", "4 3"});
-  svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "rough (Sec. 2.4)").Newline();
+  if (process == nullptr) {
+    legend_line("black", {"stroke-width", 2.2});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "smoothed (Sec. 2.5)").Newline();
+    ly += 20;
+    legend_line("black", {"stroke-dasharray", "4 3"});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "rough (Sec. 2.4)").Newline();
+  } else {
+    const double tilt = process->cone.tilt * 180.0 / std::numbers::pi;
+    legend_line("black", {"stroke-width", 2.6});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}},
+             std::string("tool axis ") + (process->cone.axis_H.z() < 0 ? "down" : "up") +
+                 (tilt > 0 ? ", within " + FormatShortest(tilt) + "\u00b0" : ", exactly"))
+        .Newline();
+    ly += 20;
+    legend_line("black", {"stroke-dasharray", "7 4"});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "any tool orientation").Newline();
+  }
   ly += 30;
   svg.Text({{"x", lx}, {"y", ly}}, "cell's largest index / w_max").Newline();
   ly += 10;

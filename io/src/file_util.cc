@@ -37,6 +37,20 @@ void CheckReadableFile(const std::string& path, const std::string& what) {
   }
 }
 
+bool IsRegularFile(const std::string& path, std::string* why) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::regular) return true;
+  if (status.type() == fs::file_type::not_found) {
+    *why = "no such file";
+  } else if (ec) {
+    *why = ec.message();
+  } else {
+    *why = "not a regular file";
+  }
+  return false;
+}
+
 std::string AssimpFormats(const Assimp::Importer& importer) {
   std::string all;
   importer.GetExtensionList(all);

@@ -17,6 +17,11 @@ std::string LowerExtension(const std::string& path);
 /// loops forever on a directory, and assimp's messages do not say which case it is.
 void CheckReadableFile(const std::string& path, const std::string& what);
 
+/// Whether `path` names a regular file (following links), without throwing whatever the name
+/// (std::filesystem's throwing calls raise on a name too long for the system); when not, `why`
+/// says so: "no such file", "not a regular file" or the system's reason ("File name too long").
+bool IsRegularFile(const std::string& path, std::string* why);
+
 /// "(.obj, .stl, ... and N more)": the common formats assimp reads here, for error messages.
 std::string AssimpFormats(const Assimp::Importer& importer);
 

@@ -374,9 +374,9 @@ hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
       (std::filesystem::path(path).parent_path() / file).string();
   const std::int64_t bytes = node["bytes"].Integer(0, std::numeric_limits<std::int64_t>::max());
   const std::string& checksum = node["fnv1a64"].String();
-  if (!std::filesystem::is_regular_file(map_path)) {
-    node.Fail("the performance map " + map_path +
-              " is missing (copy it beside the hpa.json, or compute the HPA again)");
+  if (std::string why; !internal::IsRegularFile(map_path, &why)) {
+    node.Fail("the performance map " + map_path + " is missing (" + why +
+              "): copy it beside the hpa.json, or compute the HPA again");
   }
   std::ifstream in(map_path, std::ios::binary);
   std::ostringstream text;
@@ -507,7 +507,57 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
   for (std::size_t k = 0; k < n; ++k) {
     if (!profiles.Element(k).Find("coverage")) profiles.Element(k)["coverage"];  // missing key
   }
+  if (const std::optional<Node> node = root.Find("process")) {
+    hpa::ProcessHpa process;
+    process.cone.axis_H = (*node)["tool_axis"].Vector3("[x, y, z], a unit vector in H");
+    process.cone.tilt = (*node)["tilt_deg"].Number(0.0) / kDegPerRad;
+    std::string why;
+    if (!process.cone.IsValid(&why)) (*node).Fail(why);
+    process.sampling = (*node)["sampling"].Name(hpa::ConeSamplingFromString,
+                                                "conditioned or rejection");
+    process.drawn = (*node)["drawn"].Integer(1, std::numeric_limits<std::int64_t>::max());
+    process.accepted = (*node)["accepted"].Integer(0, process.drawn);
+    process.index_max = (*node)["index_max"].Number(0.0);
+    const Node list = (*node)["profiles"];
+    if (list.ListSize("a list of profiles") != n) {
+      list.Fail("expected one process profile per threshold (" + std::to_string(n) + "), found " +
+                std::to_string(list.ListSize("a list of profiles")));
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      process.profiles.push_back(ReadProfile(list.Element(k)));
+      if (process.profiles.back().threshold != result.profiles[k].threshold) {
+        list.Element(k)["threshold"].Fail("expected the threshold of profile " +
+                                          std::to_string(k + 1) + ", " +
+                                          FormatShortest(result.profiles[k].threshold));
+      }
+    }
+    result.options.tool_cone = process.cone;
+    result.options.cone_sampling = process.sampling;
+    result.process = std::move(process);
+  }
   return result;
+}
+
+}  // namespace
+
+namespace {
+
+OrderedJson ProfilesJson(const std::vector<hpa::HpaProfile>& list) {
+  OrderedJson profiles = OrderedJson::array();
+  for (const hpa::HpaProfile& profile : list) {
+    OrderedJson p;
+    p["threshold"] = profile.threshold;
+    p["h"] = profile.h;
+    p["points"] = profile.points;
+    p["cells"] = profile.cells;
+    p["area_m2"] = profile.area_m2;
+    p["coverage"] = profile.coverage;
+    WriteLoops(&p, profile.loops, false);
+    WriteLoops(&p["front"], profile.front, true);
+    WriteLoops(&p["back"], profile.back, true);
+    profiles.push_back(std::move(p));
+  }
+  return profiles;
 }
 
 }  // namespace
@@ -548,21 +598,19 @@ std::string HpaJson(const hpa::HpaResult& result) {
     json["performance_map"]["bytes"] = static_cast<std::int64_t>(map.size());
     json["performance_map"]["fnv1a64"] = Fnv1a64Hex(map);
   }
-  OrderedJson profiles = OrderedJson::array();
-  for (const hpa::HpaProfile& profile : result.profiles) {
-    OrderedJson p;
-    p["threshold"] = profile.threshold;
-    p["h"] = profile.h;
-    p["points"] = profile.points;
-    p["cells"] = profile.cells;
-    p["area_m2"] = profile.area_m2;
-    p["coverage"] = profile.coverage;
-    WriteLoops(&p, profile.loops, false);
-    WriteLoops(&p["front"], profile.front, true);
-    WriteLoops(&p["back"], profile.back, true);
-    profiles.push_back(std::move(p));
+  json["profiles"] = ProfilesJson(result.profiles);
+  if (result.process.has_value()) {
+    // The process HPA: the condition, what was drawn and kept, and its profiles at the same h.
+    const hpa::ProcessHpa& process = *result.process;
+    OrderedJson& p = json["process"];
+    p["tool_axis"] = Vector3Json(process.cone.axis_H);
+    p["tilt_deg"] = process.cone.tilt * kDegPerRad;
+    p["sampling"] = ToString(process.sampling);
+    p["drawn"] = process.drawn;
+    p["accepted"] = process.accepted;
+    p["index_max"] = process.index_max;
+    p["profiles"] = ProfilesJson(process.profiles);
   }
-  json["profiles"] = std::move(profiles);
   return WriteJson(json, HpaNumbers());
 }
 

@@ -111,17 +111,22 @@ void WriteTextFile(const fs::path& path, const std::string& text) {
 }
 
 OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_normal()) {
-  if (dir_.empty() || dir_ == "." || dir_ == "..") dir_ = fs::absolute(dir_).lexically_normal();
+  std::error_code ec;
+  if (dir_.empty() || dir_ == "." || dir_ == "..") dir_ = fs::absolute(dir_, ec).lexically_normal();
   if (dir_.filename().empty()) dir_ = dir_.parent_path();  // "out/" -> "out"
   const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
   const std::string name = dir_.filename().string();
-  std::error_code ec;
   fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) {
+  if (ec || !fs::is_directory(parent, ec)) {
     throw InputError(dir_.string() + ": cannot create output directory (" +
                      (ec ? ec.message() : std::string("not a folder: ") + parent.string()) + ")");
   }
-  if (fs::exists(dir_) && !fs::is_directory(dir_)) {
+  // The non-throwing calls throughout: a name the system refuses (too long) is an error message.
+  const fs::file_status status = fs::status(dir_, ec);
+  if (ec && status.type() != fs::file_type::not_found) {
+    throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
+  }
+  if (fs::exists(status) && !fs::is_directory(status)) {
     throw InputError(dir_.string() + ": cannot create output directory (a file of that name "
                      "exists)");
   }
@@ -137,7 +142,7 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
     throw InputError(dir_.string() + ": another workcell run is writing to this folder (lock " +
                      lock.string() + " held): wait for it or choose another output folder");
   }
-  if (fs::is_directory(dir_) && !OnlyOurFiles(dir_)) {
+  if (fs::is_directory(dir_, ec) && !OnlyOurFiles(dir_)) {
     ::close(lock_fd_);
     lock_fd_ = -1;
     throw InputError(dir_.string() + ": holds files workcell did not write there; outputs "
@@ -189,7 +194,7 @@ void OutputSet::Commit() {
     if (*hook != '\0') ::raise(SIGKILL);  // tests: a kill with the new set staged, not in place
   }
   std::error_code ec;
-  if (fs::exists(dir_)) {
+  if (fs::exists(dir_, ec)) {
     // One atomic swap: the folder holds the old set or the new one, never a mix.
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
       throw InputError(dir_.string() + ": cannot put the outputs in place (" +

@@ -53,8 +53,12 @@ YAML::Node Unaliased(const YAML::Node& node) {
 std::string PlacedPath(const std::string& written, const std::string& resolved,
                        const fs::path& out_dir) {
   if (fs::path(written).is_absolute()) return written;
-  const fs::path target = fs::weakly_canonical(fs::absolute(resolved));
-  const fs::path base = fs::weakly_canonical(fs::absolute(out_dir));
+  // The non-throwing overloads: a name the system refuses keeps its absolute, lexical form.
+  std::error_code ec;
+  fs::path target = fs::weakly_canonical(fs::absolute(resolved, ec), ec);
+  if (ec) target = fs::absolute(resolved, ec).lexically_normal();
+  fs::path base = fs::weakly_canonical(fs::absolute(out_dir, ec), ec);
+  if (ec) base = fs::absolute(out_dir, ec).lexically_normal();
   const fs::path rel = target.lexically_relative(base);
   if (rel.empty()) return target.generic_string();
   // Up as far as the root: no folder in common but "/".

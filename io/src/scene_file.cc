@@ -14,6 +14,7 @@
 #include "workcell/common/number_format.h"
 #include "workcell/placement/support.h"
 #include "input_limits.h"
+#include "file_util.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -195,8 +196,8 @@ class SceneReader {
       const std::string file_key = mesh.IsMap() ? key + ".mesh.file" : key + ".mesh";
       const double scale = mesh.IsMap() ? FileScale(mesh, key + ".mesh") : units_.length;
       shape.mesh_file = Resolve(in_.path(), in_.Text(file, file_key));
-      if (!fs::is_regular_file(shape.mesh_file)) {
-        in_.Fail(file, file_key, "cannot open mesh file " + shape.mesh_file);
+      if (std::string why; !internal::IsRegularFile(shape.mesh_file, &why)) {
+        in_.Fail(file, file_key, "cannot open mesh file " + shape.mesh_file + " (" + why + ")");
       }
       try {
         shape.mesh = LoadMesh(shape.mesh_file, scale);
@@ -509,8 +510,8 @@ class SceneReader {
       const std::string shown =
           paths[k]["name"].IsDefined() ? in_.Text(paths[k]["name"], key + ".name") : written;
       const std::string resolved = Resolve(in_.path(), written);
-      if (!fs::is_regular_file(resolved)) {
-        in_.Fail(file, key + ".file", "cannot open path file " + resolved);
+      if (std::string why; !internal::IsRegularFile(resolved, &why)) {
+        in_.Fail(file, key + ".file", "cannot open path file " + resolved + " (" + why + ")");
       }
       scene->path_files.push_back(resolved);
       const double scale = FileScale(paths[k], key);

@@ -6,15 +6,14 @@
 #include <set>
 #include <string>
 
+#include "file_util.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {
 
 YamlReader::YamlReader(std::string path, const std::string& what) : path_(std::move(path)) {
-  if (!std::filesystem::is_regular_file(path_)) {
-    throw InputError(path_ + ": cannot open " + what + " (" +
-                     (std::filesystem::exists(path_) ? "not a regular file" : "no such file") +
-                     ")");
+  if (std::string why; !internal::IsRegularFile(path_, &why)) {
+    throw InputError(path_ + ": cannot open " + what + " (" + why + ")");
   }
   try {
     root_ = YAML::LoadFile(path_);

@@ -363,6 +363,40 @@ TEST_F(HpaJsonTest, MissingFileAndDirectoryAreNamed) {
   }
 }
 
+TEST_F(HpaJsonTest, TheProcessHpaSurvivesTheRoundTripAndABadConeIsNamed) {
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/puma560.yaml"));
+  hpa::HpaOptions options = computed_->options;
+  options.samples = 40000;
+  options.tool_cone = hpa::ToolCone{Eigen::Vector3d(0, 0, -1), 0.2};
+  const hpa::HpaResult result = hpa::ComputeHpa(model, options);
+  const std::string text = HpaJson(result);
+  // Its own folder, with its map beside it.
+  fs::create_directories(dir_ / "process");
+  std::ofstream(dir_ / "process" / kPerformanceMapFile, std::ios::binary)
+      << PerformanceMapBytes(result.grid);
+  const hpa::HpaResult read = ReadHpaJson(Write("process/hpa.json", text));
+  EXPECT_EQ(HpaJson(read), text);
+  ASSERT_TRUE(read.process.has_value());
+  EXPECT_EQ(read.process->accepted, result.process->accepted);
+  EXPECT_EQ(read.process->drawn, 40000);
+  EXPECT_EQ(read.process->sampling, hpa::ConeSampling::kConditioned);
+  EXPECT_NEAR(read.process->cone.tilt, 0.2, 1e-15);
+  ASSERT_EQ(read.process->profiles.size(), result.profiles.size());
+  EXPECT_NEAR(read.process->profiles[0].area_m2, result.process->profiles[0].area_m2, 1e-9);
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  };
+  ExpectError("process/sideways.json", edited("\"tool_axis\": [0, 0, -1]", "\"tool_axis\": [1, 0, 0]"),
+              "tool_axis: the process HPA revolves about joint 1 only for a tool axis along it");
+  ExpectError("process/sampling.json", edited("\"sampling\": \"conditioned\"", "\"sampling\": \"guess\""),
+              "conditioned or rejection");
+  ExpectError("process/accepted.json",
+              edited("\"drawn\": 40000", "\"drawn\": 1"), "accepted");
+}
+
 TEST_F(HpaJsonTest, InvalidJsonIsNamed) {
   ExpectError("truncated.json", text_.substr(0, text_.size() / 2), "not valid JSON: parse error");
   ExpectError("empty.json", "", "not valid JSON");

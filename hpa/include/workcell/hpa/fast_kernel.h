@@ -4,8 +4,10 @@
 #include <cstdint>
 
 #include <memory>
+#include <optional>
 
 #include "workcell/hpa/sample_block.h"
+#include "workcell/hpa/tool_cone.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/robot_model.h"
 
@@ -35,7 +37,10 @@ class FastKernel {
   /// @throws InputError unless the model has 6 joints and `index` is Yoshikawa.
   /// `allow_spherical_wrist` false forces the general 10-minor determinant even where the wrist
   /// is spherical, so that tests can hold the special form to the general one.
-  FastKernel(const robot::RobotModel& model, robot::PerformanceIndex index, bool allow_spherical_wrist = true);
+  /// `cone`: the process orientation EvaluateInCone samples (the default, none, leaves it
+  /// unavailable). @throws InputError, too, when a cone is given and joints 4 and 5 are parallel.
+  FastKernel(const robot::RobotModel& model, robot::PerformanceIndex index,
+             bool allow_spherical_wrist = true, const std::optional<ToolCone>& cone = {});
 
   FastKernel(FastKernel&&) noexcept;
   FastKernel& operator=(FastKernel&&) noexcept;
@@ -48,12 +53,18 @@ class FastKernel {
   /// reference points in H (m), Yoshikawa index (m^3 for a 6R arm).
   void Evaluate(std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out) const;
 
+  /// The same samples conditioned on the constructor's cone, as SampleJointsInCone draws them:
+  /// joints 4 and 5 solved for a tool axis on the cone's cap; a dropped sample has index -1.
+  /// Requires a cone (else every index is -1).
+  void EvaluateInCone(std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out) const;
+
   /// True when the spherical-wrist form (one minor pair) is used.
   bool spherical_wrist() const { return spherical_wrist_; }
 
  private:
   std::unique_ptr<const FastKernelConstants> constants_;
   bool spherical_wrist_ = false;
+  bool has_cone_ = false;
 };
 
 }  // namespace workcell::hpa

@@ -15,6 +15,7 @@
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/robot_model.h"
 #include "workcell/hpa/smoothing.h"
+#include "workcell/hpa/tool_cone.h"
 
 namespace workcell::hpa {
 
@@ -64,6 +65,11 @@ struct HpaOptions {
   int threads = 0;
   LineFit fit = LineFit::kTotalLeastSquares;
   SamplingKernel kernel = SamplingKernel::kFast;
+  /// A process orientation (`hpa --tool-axis --tilt`, a scene's `process:`): when given, the
+  /// result holds the process HPA beside the paper's (HpaResult::process). Default: none.
+  std::optional<ToolCone> tool_cone;
+  /// How the process HPA's samples are drawn (`cone_sampling`). Default: conditioned.
+  ConeSampling cone_sampling = ConeSampling::kConditioned;
 
   /// True when every field is usable and within the bounds above; otherwise false with a
   /// message naming the option (its key: `samples`, `cell`, ...), what was expected and found.
@@ -107,6 +113,25 @@ struct HpaProfile {
   bool empty() const { return loops.empty(); }
 };
 
+/// The HPA of a process orientation: the paper's pipeline on the samples whose tool axis lies in
+/// the cone, at the same absolute thresholds h as the unconditioned profiles (relative ones are
+/// fractions of the unconditioned index_max), so that each process profile lies inside its
+/// unconditioned one and the difference is what the orientation costs.
+struct ProcessHpa {
+  ToolCone cone;
+  ConeSampling sampling = ConeSampling::kConditioned;
+  /// Samples drawn for it: options.samples, its own (conditioned) or the paper's (rejection).
+  std::int64_t drawn = 0;
+  /// Of those, the ones kept: the tool axis in the cone and, conditioned, joints 4 and 5 solved
+  /// within their limits.
+  std::int64_t accepted = 0;
+  double index_max = 0.0;  ///< the largest index among the kept samples (0 when none)
+  PerformanceGrid grid;    ///< the kept samples' grid, on the unconditioned grid's lattice
+  /// In the order of options.thresholds, with the unconditioned profiles' h. `points` counts the
+  /// kept samples above h: under conditioned sampling, in its own measure.
+  std::vector<HpaProfile> profiles;
+};
+
 /// Everything one computation produced.
 struct HpaResult {
   std::string robot;
@@ -124,6 +149,8 @@ struct HpaResult {
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
   /// What the region was computed for: the chain, its tool (X_FT), limits and hash.
   ChainRecord chain;
+  /// The process HPA, when options.tool_cone is given.
+  std::optional<ProcessHpa> process;
 
   /// False when the result holds no performance grid (read from an hpa.json without its map).
   bool has_grid() const { return grid.n_r() > 0; }
