@@ -1,6 +1,7 @@
 #include "cell.h"
 
 #include <cmath>
+#include <numbers>
 #include <variant>
 
 #include "command_line.h"
@@ -112,6 +113,15 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
     add("hpa.cell", hpa.options.cell, o.cell.has_value(), "--cell", true);
     add("hpa.seed", static_cast<std::int64_t>(hpa.options.seed), o.hpa_seed.has_value(),
         o.hpa_seed_flag.c_str(), false);
+    if (const std::optional<hpa::ToolCone>& cone = hpa.options.tool_cone) {
+      // The region is the process HPA of this cone.
+      add("hpa.tool_axis", FormatNumber(cone->axis_H.x()) + "," + FormatNumber(cone->axis_H.y()) +
+                               "," + FormatNumber(cone->axis_H.z()),
+          false, "", false);
+      add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, false, "", false);
+      add("hpa.cone_sampling", std::string(hpa::ToString(hpa.options.cone_sampling)), false, "",
+          false);
+    }
   }
   if (with_placement) {
     add("placement.margin", p.margin, o.margin.has_value(), "--margin", true);

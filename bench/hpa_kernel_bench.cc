@@ -70,6 +70,40 @@ void BM_FastKernel(benchmark::State& state, const std::string& robot) {
   ReportNsPerSample(state, state.iterations() * kFastBlock);
 }
 
+// The conditioned samples of the process HPA (tool axis straight down): joints 4 and 5 solved for
+// the axis in the lanes; "kept" is the share of samples whose wrist solution is within limits.
+void BM_ConditionedKernel(benchmark::State& state, const std::string& robot) {
+  ToolCone cone;  // straight down, tilt 0
+  const FastKernel kernel(Model(robot), robot::PerformanceIndex::kYoshikawa, true, cone);
+  SampleBlock block;
+  std::uint64_t k = static_cast<std::uint64_t>(state.thread_index()) << 40;
+  std::int64_t kept = 0;
+  for (auto _ : state) {
+    kernel.EvaluateInCone(1, k, kFastBlock, &block);
+    for (int l = 0; l < kFastBlock; ++l) kept += block.w[l] >= 0.0 ? 1 : 0;
+    k += kFastBlock;
+  }
+  ReportNsPerSample(state, state.iterations() * kFastBlock);
+  state.counters["kept"] = static_cast<double>(kept) / (state.iterations() * kFastBlock);
+}
+
+// `workcell hpa --tool-axis 0,0,-1` minus process start and files: the unconditioned HPA (two
+// passes for the relative threshold) and the process HPA's conditioned pass of as many samples.
+// "accepted" is the process HPA's kept samples.
+void BM_ProcessHpa(benchmark::State& state) {
+  const robot::RobotModel& model = Model("mh12");
+  HpaOptions options;
+  options.samples = state.range(0);
+  options.thresholds = {0.5};
+  options.tool_cone = ToolCone{};
+  std::int64_t accepted = 0;
+  for (auto _ : state) {
+    const HpaResult result = ComputeHpa(model, options);
+    accepted = result.process->accepted;
+  }
+  state.counters["accepted"] = static_cast<double>(accepted);
+}
+
 #ifdef WORKCELL_HAVE_KDL
 // The chain as KDL segments: joint i rotates about its axis, then the fixed transform to the
 // next joint (X_PJ of joint i+1, or X_NF X_FT after the last).
@@ -195,6 +229,9 @@ BENCHMARK_CAPTURE(BM_ReferenceKernel, mh12, std::string("mh12"))->Threads(1)->Us
 BENCHMARK_CAPTURE(BM_ReferenceKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConditionedKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConditionedKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
+BENCHMARK(BM_ProcessHpa)->Arg(7'600'000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ReferenceKernel, ur5, std::string("ur5"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, ur5, std::string("ur5"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, ur5, std::string("ur5"))->Threads(kAllThreads)->UseRealTime();

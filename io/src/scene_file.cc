@@ -410,7 +410,7 @@ class SceneReader {
     placement::SceneHpa& h = scene->hpa;
     if (!node.IsDefined()) return;  // defaults: computed, threshold 0.5
     in_.RequireMap(node, "hpa", {"file", "threshold", "threshold_mode", "samples", "cell", "lists",
-                                 "seed", "index", "fit"});
+                                 "seed", "index", "fit", "tool_axis", "tilt", "cone_sampling"});
     if (node["threshold"].IsDefined()) h.threshold = in_.Number(node["threshold"], "hpa.threshold");
     if (node["file"].IsDefined()) {
       h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
@@ -419,7 +419,7 @@ class SceneReader {
         in_.Fail(node["file"], "hpa.file", "expected a hpa.json file, found a directory: " + h.file);
       }
       for (const char* computed : {"samples", "cell", "lists", "seed", "index", "fit",
-                                   "threshold_mode"}) {
+                                   "threshold_mode", "tool_axis", "tilt", "cone_sampling"}) {
         if (node[computed].IsDefined()) {
           in_.Fail(node[computed], std::string("hpa.") + computed,
                    "applies to a computed HPA, not to one read from hpa.file");
@@ -479,9 +479,46 @@ class SceneReader {
       }
       o.threshold_mode = *mode;
     }
+    ReadToolCone(node, &o);
     o.thresholds = {h.threshold};
     std::string error;
     if (!o.IsValid(&error)) in_.Fail(node, "hpa", error);
+  }
+
+  // hpa.tool_axis [x, y, z] (in the HPA frame H, along joint 1's axis), hpa.tilt (the scene's
+  // angle unit) and hpa.cone_sampling: the region becomes the process HPA (hpa --tool-axis).
+  void ReadToolCone(const YAML::Node& node, hpa::HpaOptions* o) const {
+    const YAML::Node axis = node["tool_axis"];
+    if (!axis.IsDefined()) {
+      for (const char* key : {"tilt", "cone_sampling"}) {
+        if (node[key].IsDefined()) {
+          in_.Fail(node[key], std::string("hpa.") + key, "needs hpa.tool_axis [x, y, z]");
+        }
+      }
+      return;
+    }
+    const Eigen::Vector3d v = in_.Vector3(axis, "hpa.tool_axis", 1.0);
+    if (!(v.norm() > 0.0) || !std::isfinite(v.norm())) {
+      in_.Fail(axis, "hpa.tool_axis", "expected a direction, found length " + FormatNumber(v.norm()));
+    }
+    hpa::ToolCone cone;
+    cone.axis_H = v.normalized();
+    if (node["tilt"].IsDefined()) cone.tilt = units_.angle * in_.Number(node["tilt"], "hpa.tilt");
+    if (std::string why; !cone.IsValid(&why)) {
+      // "tilt: expected ..." or "tool_axis: ...": the key as the scene spells it.
+      const bool tilt = why.rfind("tilt", 0) == 0;
+      const std::size_t colon = why.find(": ");
+      in_.Fail(tilt ? node["tilt"] : axis, "hpa." + why.substr(0, colon), why.substr(colon + 2));
+    }
+    o->tool_cone = cone;
+    if (const YAML::Node sampling = node["cone_sampling"]; sampling.IsDefined()) {
+      const auto mode = hpa::ConeSamplingFromString(in_.Text(sampling, "hpa.cone_sampling"));
+      if (!mode) {
+        in_.Fail(sampling, "hpa.cone_sampling",
+                 "expected conditioned or rejection, found " + YamlReader::Found(sampling));
+      }
+      o->cone_sampling = *mode;
+    }
   }
 
   void ReadWorkpiece(const YAML::Node& node, placement::Scene* scene) const {

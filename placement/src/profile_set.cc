@@ -13,6 +13,10 @@ Loops SmoothedLoops(const std::vector<hpa::HpaLoop>& loops) {
 
 HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshold) {
   const hpa::HpaProfile* profile = hpa::FindProfile(result, threshold);
+  // A process HPA is the region: its profile at the same threshold (the same h).
+  if (profile != nullptr && result.process.has_value()) {
+    profile = &result.process->profiles[profile - result.profiles.data()];
+  }
   if (profile == nullptr) {
     std::string available;
     for (const hpa::HpaProfile& p : result.profiles) {
@@ -30,7 +34,14 @@ HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshol
   set.folded = SmoothedLoops(profile->loops);
   set.front = SmoothedLoops(profile->front);
   set.back = SmoothedLoops(profile->back);
-  if (result.has_grid()) set.grid = result.grid;
+  // The process HPA's own grid when it was computed here; one read back from hpa.json has only
+  // the unconditioned map beside it (hpa_map.bin), whose cell maxima bound the process's.
+  if (result.process.has_value() && result.process->grid.n_r() > 0) {
+    set.grid = result.process->grid;
+  } else if (result.has_grid()) {
+    set.grid = result.grid;
+  }
+  set.tool_cone = result.options.tool_cone;
   return set;
 }
 

@@ -118,6 +118,47 @@ TEST_F(CellTest, MaxIndexWorksWithASavedHpaAndNeedsItsMap) {
       << missing.err;
 }
 
+// check.json's first "worst_margin" (the whole check's), in metres.
+double WorstMargin(const std::string& json) {
+  const std::string key = "\"worst_margin\": ";
+  const std::size_t at = json.find(key);
+  EXPECT_NE(at, std::string::npos) << json.substr(0, 400);
+  return at == std::string::npos ? 0.0 : std::stod(json.substr(at + key.size()));
+}
+
+TEST_F(CellTest, TheProcessHpaIsTheRegionComputedOrSaved) {
+  const auto scene = [&](const std::string& name, const std::string& hpa) {
+    const fs::path path = dir_ / (name + ".yaml");
+    std::ofstream(path) << "robot:\n  model: " << kMh12 << "\n  base: {xyz: [0, 0, 0.45]}\n"
+                        << "hpa: " << hpa << "\nworkpiece:\n  paths: [{file: " << WORKCELL_SOURCE_DIR
+                        << "/scenes/weld_bracket/bead.csv}]\n"
+                        << "  pose: {xyz: [1.0, 0.1, 0.35], rpy: [0, 0, 30]}\n";
+    return path;
+  };
+  const auto margin = [&](const fs::path& path, const std::string& out) {
+    const RunResult r = Run("check " + path.string() + " --quiet --no-execution --out " +
+                            (dir_ / out).string());
+    EXPECT_NE(r.exit_code, 2) << r.err;
+    return WorstMargin(Slurp(dir_ / out / "check.json"));
+  };
+  const std::string settings = "{samples: 500000, cell: 0.02, seed: 3, threshold: 0.5";
+  const double plain = margin(scene("plain", settings + "}"), "plain");
+  const fs::path process = scene("process", settings + ", tool_axis: [0, 0, -1], tilt: 10}");
+  const double down = margin(process, "process");
+  // The tool pointing down within 10 deg costs reach: the bead keeps a smaller margin.
+  EXPECT_LT(down, plain - 0.02);
+  EXPECT_TRUE(Has(Slurp(dir_ / "process" / "check.json"), "\"hpa.tool_axis\""));
+  // The same process HPA computed by `workcell hpa` and read from its file: the same margin.
+  const fs::path saved = dir_ / "process_hpa";
+  const RunResult hpa = Run("hpa " + kMh12 + " --samples 500000 --cell 0.02 --seed 3 --tool-axis "
+                            "0,0,-1 --tilt 10 --quiet --out " + saved.string());
+  ASSERT_EQ(hpa.exit_code, 0) << hpa.err;
+  const double from_file =
+      margin(scene("process_file", "{file: " + (saved / "hpa.json").string() + ", threshold: 0.5}"),
+             "process_file");
+  EXPECT_NEAR(from_file, down, 1e-5);
+}
+
 // The "name" values of a check.json's paths, in order.
 std::vector<std::string> PathNames(const std::string& json) {
   std::vector<std::string> names;

@@ -23,6 +23,9 @@ struct HpaProfileSet {
   /// The performance map (per cell the largest index value) when the HPA was computed here;
   /// absent when read from an hpa.json, which does not store it.
   std::optional<hpa::PerformanceGrid> grid;
+  /// The process orientation when the profiles are a process HPA (hpa::ProcessHpa: the samples
+  /// whose tool axis lies in this cone, at the same h); none for the paper's HPA.
+  std::optional<hpa::ToolCone> tool_cone;
 };
 
 /// The smoothed polygons of loops, largest first.
