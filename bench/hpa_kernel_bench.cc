@@ -84,7 +84,8 @@ void BM_ConditionedKernel(benchmark::State& state, const std::string& robot) {
     k += kFastBlock;
   }
   ReportNsPerSample(state, state.iterations() * kFastBlock);
-  state.counters["kept"] = static_cast<double>(kept) / (state.iterations() * kFastBlock);
+  state.counters["kept"] = benchmark::Counter(
+      static_cast<double>(kept) / (state.iterations() * kFastBlock), benchmark::Counter::kAvgThreads);
 }
 
 // `workcell hpa --tool-axis 0,0,-1` minus process start and files: the unconditioned HPA (two

@@ -19,9 +19,10 @@ target_include_directories(workcell_hpa PUBLIC
 target_link_libraries(workcell_hpa PUBLIC workcell::robot PRIVATE Threads::Threads)
 workcell_warnings(workcell_hpa)
 
-# The fast kernel's translation unit alone gets the vectorising flags (no -ffast-math anywhere).
+# The fast kernel's translation unit alone gets the vectorising flags (no -ffast-math anywhere;
+# -fno-math-errno lets sqrt be one vector instruction: IEEE results, errno unused).
 option(WORKCELL_NATIVE "Compile the fast sampling kernel for this machine's CPU (-march=native)" ON)
-set(workcell_kernel_flags -O3 -fopenmp-simd)
+set(workcell_kernel_flags -O3 -fopenmp-simd -fno-math-errno)
 if(WORKCELL_NATIVE)
   list(APPEND workcell_kernel_flags -march=native)
 endif()

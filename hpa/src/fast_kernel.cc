@@ -5,6 +5,7 @@
 #include "fast_kernel_constants.h"
 
 #include <cmath>
+#include <numbers>
 #include <memory>
 #include <random>
 #include <vector>
@@ -52,6 +53,12 @@ FastKernel::FastKernel(const robot::RobotModel& model, robot::PerformanceIndex i
       jc.t[e] = joint.X_PJ.translation()[e];
       jc.Ra[e] = (R * a)[e];
     }
+    const double span = joint.q_max - joint.q_min;
+    jc.limited = span < 2.0 * std::numbers::pi;
+    const double middle = joint.q_min + 0.5 * span + joint.offset;
+    jc.cos_middle = std::cos(middle);
+    jc.sin_middle = std::sin(middle);
+    jc.cos_half_span = std::cos(0.5 * span);
   }
   // Joint 1 at q1 = 0 (Eq. 4), in the HPA frame H: X_H1 = X_HB X_B1, so every point and axis
   // the lanes compute is in H (|det J| does not change with the frame). For DH models H = B and

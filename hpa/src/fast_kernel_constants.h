@@ -19,6 +19,10 @@ struct FastKernelConstants {
     std::array<double, 9> RA{};         // R [a]x
     std::array<double, 3> t{};          // X_PJ translation
     std::array<double, 3> Ra{};         // R a: the joint axis in P
+    // Conditioned sampling's limit test of joints 4 and 5: limited (a span below one turn),
+    // cos and sin of the span's middle (offset included) and cos of its half-width.
+    bool limited = false;
+    double cos_middle = 1.0, sin_middle = 0.0, cos_half_span = -1.0;
   };
   std::array<Joint, 6> joints;
   // Joint 1's constant rotated frame J1 (q1 = 0) in the HPA frame H (= B for DH models): the

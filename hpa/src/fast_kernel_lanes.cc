@@ -117,16 +117,12 @@ inline void JointRotation(const FastKernelConstants::Joint& jc, Vd c, Vd s, Vd M
   for (int e = 0; e < 9; ++e) M[e] = jc.C[e] + c * jc.R_minus_C[e] + s * jc.RA[e];
 }
 
-// Whether theta - offset has a copy by whole turns within [q_min, q_max] (IntoLimits).
+// Whether theta - offset has a copy by whole turns within [q_min, q_max] (IntoLimits), from cos
+// and sin of theta without an arctangent: for a span below a turn, the angle lies within the
+// span's half-width of its middle exactly when cos(theta - middle) >= cos(half-width).
 inline Vl WithinLimits(const FastKernelConstants::Joint& jc, Vd c, Vd s) {
-  constexpr double kTwoPi = 6.283185307179586;
-  Vl ok = Vl{} + 0;
-  if (jc.q_span >= kTwoPi) return ok == 0;
-  for (int i = 0; i < kWidth; ++i) {
-    const double q = std::atan2(s[i], c[i]) - jc.offset;
-    ok[i] = q + std::ceil((jc.q_min - q) / kTwoPi) * kTwoPi <= jc.q_min + jc.q_span ? -1 : 0;
-  }
-  return ok;
+  if (!jc.limited) return (Vl{} + 0) == 0;
+  return c * jc.cos_middle + s * jc.sin_middle >= jc.cos_half_span;
 }
 
 // wrist_solve.h's SolveWrist on kWidth lanes, for the tool axis d (in H) and R = R_H3: cos and

@@ -70,7 +70,7 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   const double plot_w = 620.0;
   const double scale = plot_w / (r_hi - r_lo);
   const double plot_h = (z_hi - z_lo) * scale;
-  const double left = 70, top = 50, legend_w = 270;
+  const double left = 70, top = 50, legend_w = result.process ? 360 : 270;
   const double width = left + plot_w + legend_w, height = top + plot_h + 60;
   auto X = [&](double r) { return left + (r - r_lo) * scale; };
   auto Y = [&](double z) { return top + (z_hi - z) * scale; };
@@ -93,6 +93,8 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   double h_low = result.index_max;
   for (const hpa::HpaProfile& p : result.profiles) h_low = std::min(h_low, p.h);
   const double w_max = result.index_max > 0.0 ? result.index_max : 1.0;
+  const bool process_cells = result.process && result.process->grid.n_r() > 0;
+  const hpa::PerformanceGrid& colour_grid = process_cells ? result.process->grid : grid;
   svg.BeginGroup({{"shape-rendering", "crispEdges"}}).Newline();
   for (int j = j_min; j <= j_max; ++j) {
     std::string run_colour;
@@ -100,7 +102,8 @@ std::string HpaSvg(const hpa::HpaResult& result) {
     for (int i = 0; i <= grid.n_r(); ++i) {
       std::string colour;
       if (i < grid.n_r() && grid.count(hpa::Half::kFront, i, j) + grid.count(hpa::Half::kBack, i, j) > 0) {
-        const double w = grid.folded_max_index(i, j);
+        // With a process HPA, its cells' largest index (what the orientation leaves).
+        const double w = colour_grid.folded_max_index(i, j);
         colour = w > h_low ? MapColour(std::round(32.0 * w / w_max) / 32.0) : "#e4e4e4";
       }
       if (colour != run_colour) {
@@ -224,7 +227,9 @@ std::string HpaSvg(const hpa::HpaResult& result) {
     svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "any tool orientation").Newline();
   }
   ly += 30;
-  svg.Text({{"x", lx}, {"y", ly}}, "cell's largest index / w_max").Newline();
+  svg.Text({{"x", lx}, {"y", ly}}, process_cells ? "cell's largest index, tool in the cone / w_max"
+                                                 : "cell's largest index / w_max")
+      .Newline();
   ly += 10;
   for (int k = 0; k <= 20; ++k) {
     svg.Element("rect", {{"x", lx + k * 9}, {"y", ly}, {"width", 9}, {"height", 14},
