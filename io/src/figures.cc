@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <string_view>
@@ -36,13 +37,32 @@ std::string MapColour(double t) {
   return buffer;
 }
 
-double NiceStep(double span) {
-  const double raw = span / 8.0;
+// A tick step of 1, 2, 2.5 or 5 times a power of ten giving about span / divisions ticks.
+double NiceStep(double span, double divisions = 8.0) {
+  const double raw = span / divisions;
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
     if (m * magnitude >= raw) return m * magnitude;
   }
   return 10.0 * magnitude;
+}
+
+// `value` with exactly `decimals` decimals (FormatFixed drops trailing zeros: a legend's areas
+// and an axis's labels read better aligned).
+std::string Decimals(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+// 5000000 as "5,000,000".
+std::string Thousands(std::int64_t n) {
+  std::string digits = std::to_string(n < 0 ? -n : n), out;
+  for (std::size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+    out += digits[k];
+  }
+  return (n < 0 ? "-" : "") + out;
 }
 
 }  // namespace
@@ -70,7 +90,7 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   const double plot_w = 620.0;
   const double scale = plot_w / (r_hi - r_lo);
   const double plot_h = (z_hi - z_lo) * scale;
-  const double left = 70, top = 50, legend_w = result.process ? 360 : 270;
+  const double left = 70, top = 66, legend_w = result.process ? 360 : 295;
   const double width = left + plot_w + legend_w, height = top + plot_h + 60;
   auto X = [&](double r) { return left + (r - r_lo) * scale; };
   auto Y = [&](double z) { return top + (z_hi - z) * scale; };
@@ -81,11 +101,18 @@ std::string HpaSvg(const hpa::HpaResult& result) {
                  {"font-family", "sans-serif"},
                  {"font-size", 12}});
   svg.Element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}}).Newline();
-  svg.Text({{"x", left}, {"y", 24}, {"font-size", 15}},
-           "High Performance Area: " + result.robot + " (" +
-               std::string(ToString(result.options.index)) + ", " +
-               std::to_string(result.options.samples) + " samples, cell " +
-               FormatShortest(cell * 1000.0) + " mm)")
+  // The title on two lines, the robot's name (shortened past what the width holds) and the
+  // settings, so that a long name does not run off the picture.
+  const std::size_t max_name = static_cast<std::size_t>((width - left) / 8.5) - 24;
+  std::string name = result.robot;
+  if (name.size() > max_name) name = name.substr(0, max_name - 3) + "...";
+  svg.Text({{"x", left}, {"y", 24}, {"font-size", 15}}, "High Performance Area: " + name)
+      .Newline();
+  svg.Text({{"x", left}, {"y", 44}, {"font-size", 12}},
+           std::string(ToString(result.options.index)) + " index, " +
+               Thousands(result.options.samples) + " samples, " +
+               FormatShortest(cell * 1000.0) + " mm cells, " + std::to_string(result.options.lists) +
+               " lists")
       .Newline();
 
   // Cells: grey where only samples below the lowest threshold fell, coloured by their largest
@@ -108,10 +135,12 @@ std::string HpaSvg(const hpa::HpaResult& result) {
       }
       if (colour != run_colour) {
         if (!run_colour.empty()) {
+          // A third of a pixel over into the next row and run: crisp edges round each rect on
+          // its own, which left a white hairline where two rounded the other way.
           svg.Element("rect", {{"x", X(run_start * cell)},
                                {"y", Y(grid.z0() + (j + 1) * cell)},
-                               {"width", (i - run_start) * cell * scale},
-                               {"height", cell * scale},
+                               {"width", (i - run_start) * cell * scale + 0.35},
+                               {"height", cell * scale + 0.35},
                                {"fill", run_colour}})
               .Newline();
         }
@@ -145,8 +174,9 @@ std::string HpaSvg(const hpa::HpaResult& result) {
         polyline(loop.smoothed, colour, 1.6, "7 4");
         continue;
       }
-      polyline(loop.rough, colour, 1.0, "4 3");
-      polyline(loop.smoothed, colour, 2.2, "");
+      // The rough boundary thin and dotted under the smoothed one, thick and solid.
+      polyline(loop.rough, colour, 0.9, "1.5 2.5");
+      polyline(loop.smoothed, colour, 2.6, "");
     }
     if (process == nullptr) continue;
     for (const hpa::HpaLoop& loop : process->profiles[k].loops) {
@@ -159,20 +189,22 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   svg.BeginGroup({{"stroke", "black"}, {"fill", "none"}}).Newline();
   svg.Element("rect", {{"x", left}, {"y", top}, {"width", plot_w}, {"height", plot_h}}).Newline();
   svg.End().Newline();
-  const double step = NiceStep(std::max(r_hi - r_lo, z_hi - z_lo));
+  // Ticks every 0.25 m for an arm of 1 to 3 m reach.
+  const double step = NiceStep(std::max(r_hi - r_lo, z_hi - z_lo), 12.0);
   for (double r = std::ceil(r_lo / step) * step; r <= r_hi + 1e-12; r += step) {
     svg.Element("line", {{"x1", X(r)},
                          {"y1", top + plot_h},
                          {"x2", X(r)},
                          {"y2", top + plot_h + 5},
                          {"stroke", "black"}});
-    svg.Text({{"x", X(r)}, {"y", top + plot_h + 18}, {"text-anchor", "middle"}}, FormatFixed(r, 2))
+    svg.Text({{"x", X(r)}, {"y", top + plot_h + 18}, {"text-anchor", "middle"}}, Decimals(r, 2))
         .Newline();
   }
   for (double z = std::ceil(z_lo / step) * step; z <= z_hi + 1e-12; z += step) {
     svg.Element("line",
                 {{"x1", left - 5}, {"y1", Y(z)}, {"x2", left}, {"y2", Y(z)}, {"stroke", "black"}});
-    svg.Text({{"x", left - 8}, {"y", Y(z) + 4}, {"text-anchor", "end"}}, FormatFixed(z, 2))
+    svg.Text({{"x", left - 8}, {"y", Y(z) + 4}, {"text-anchor", "end"}},
+             Decimals(std::abs(z) < 1e-12 ? 0.0 : z, 2))
         .Newline();
   }
   svg.Text({{"x", left + plot_w / 2}, {"y", top + plot_h + 40}, {"text-anchor", "middle"}},
@@ -181,7 +213,9 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   svg.Text({{"transform", "translate(" + SvgNumber(left - 48) + "," +
                               SvgNumber(top + plot_h / 2) + ") rotate(-90)"},
             {"text-anchor", "middle"}},
-           "z: height along the joint-1 axis [m]")
+           result.X_BH.matrix() == Eigen::Matrix4d::Identity()
+               ? "z: height along the joint-1 axis, 0 at the base frame B [m]"
+               : "z: height along the joint-1 axis, 0 at the HPA frame H (X_BH) [m]")
       .Newline();
 
   // Legend: thresholds, line styles, colour bar; each entry a sample and its label on one line.
@@ -192,7 +226,7 @@ std::string HpaSvg(const hpa::HpaResult& result) {
                 {{"x1", lx}, {"y1", ly}, {"x2", lx + 28}, {"y2", ly}, {"stroke", colour}, style});
   };
   const auto area = [](const hpa::HpaProfile& p) {
-    return p.empty() ? std::string("empty") : FormatFixed(p.area_m2, 3) + " m\u00b2";
+    return p.empty() ? std::string("empty") : Decimals(p.area_m2, 3) + " m\u00b2";
   };
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const hpa::HpaProfile& p = result.profiles[k];
@@ -211,10 +245,11 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   }
   if (process == nullptr) {
     legend_line("black", {"stroke-width", 2.2});
-    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "smoothed (Sec. 2.5)").Newline();
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "boundary, smoothed").Newline();
     ly += 20;
-    legend_line("black", {"stroke-dasharray", "4 3"});
-    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "rough (Sec. 2.4)").Newline();
+    svg.Element("line", {{"x1", lx}, {"y1", ly}, {"x2", lx + 28}, {"y2", ly}, {"stroke", "black"},
+                         {"stroke-width", 0.9}, {"stroke-dasharray", "1.5 2.5"}});
+    svg.Text({{"x", lx + 36}, {"y", ly + 4}}, "boundary through the cell centres").Newline();
   } else {
     const double tilt = process->cone.tilt * 180.0 / std::numbers::pi;
     legend_line("black", {"stroke-width", 2.6});

@@ -110,7 +110,7 @@ TEST(FiguresTest, HpaSvgIsWellFormedForAnyRobotName) {
   result.robot = kNasty;
   const std::string svg = HpaSvg(result);
   ExpectWellFormed(svg, "hpa.svg");
-  EXPECT_NE(svg.find("High Performance Area: " + kNastyShown + " ("), std::string::npos);
+  EXPECT_NE(svg.find("High Performance Area: " + kNastyShown + "</text>"), std::string::npos);
 }
 
 TEST(FiguresTest, CheckSvgIsWellFormedForAnySceneAndBodyName) {
