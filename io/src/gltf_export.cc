@@ -1,5 +1,7 @@
 #include "workcell/io/gltf_export.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include <assimp/Exporter.hpp>
@@ -45,21 +47,63 @@ aiMaterial* Material(const std::string& name, float r, float g, float b, float o
   return m;
 }
 
+// A path as a line primitive through its checked points, each vertex coloured by its margin:
+// red at 0 (or outside), yellow at half of `full`, green at `full` and beyond.
+aiMesh* PathLines(const placement::CheckedPath& path, double full, unsigned material) {
+  auto* out = new aiMesh;
+  out->mPrimitiveTypes = aiPrimitiveType_LINE;
+  out->mMaterialIndex = material;
+  out->mName = aiString("path " + path.name);
+  const unsigned n = static_cast<unsigned>(path.points.size());
+  out->mNumVertices = n;
+  out->mVertices = new aiVector3D[n];
+  out->mColors[0] = new aiColor4D[n];
+  for (unsigned k = 0; k < n; ++k) {
+    const placement::CheckedPoint& p = path.points[k];
+    out->mVertices[k] = aiVector3D(static_cast<float>(p.p_W.x()), static_cast<float>(p.p_W.y()),
+                                   static_cast<float>(p.p_W.z()));
+    const float t = full > 0.0 ? static_cast<float>(std::clamp(p.margin / full, 0.0, 1.0)) : 0.0f;
+    out->mColors[0][k] = t < 0.5f ? aiColor4D(1.0f, 2.0f * t, 0.0f, 1.0f)
+                                  : aiColor4D(2.0f - 2.0f * t, 1.0f, 0.0f, 1.0f);
+  }
+  out->mNumFaces = n > 1 ? n - 1 : 0;
+  out->mFaces = new aiFace[out->mNumFaces];
+  for (unsigned k = 0; k < out->mNumFaces; ++k) {
+    out->mFaces[k].mNumIndices = 2;
+    out->mFaces[k].mIndices = new unsigned[2]{k, k + 1};
+  }
+  return out;
+}
+
 }  // namespace
 
 void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region,
                       const std::string& path) {
   placement::Scene placed = scene;
   placed.X_WB = result.X_WB;
+  placed.X_WP = result.X_WP;
   const std::vector<placement::PlacedBody> bodies = placement::PlacedBodies(scene, result);
+  // The paths as placed, at place.svg's spacing, coloured by margin up to the largest.
+  const Eigen::Isometry3d X_WH = placement::SceneHpaPose(placed);
+  const placement::CheckResult check =
+      placement::CheckPaths(region, X_WH, result.X_WP, scene.paths, 0.005);
+  double full = 0.0;
+  for (const placement::CheckedPath& p : check.paths) {
+    for (const placement::CheckedPoint& q : p.points) full = std::max(full, q.margin);
+  }
+  std::vector<const placement::CheckedPath*> lines;
+  for (const placement::CheckedPath& p : check.paths) {
+    if (p.points.size() > 1) lines.push_back(&p);
+  }
   aiScene out;
   out.mRootNode = new aiNode("cell");
-  const unsigned n_meshes = static_cast<unsigned>(bodies.size()) + 1;
+  const unsigned n_bodies = static_cast<unsigned>(bodies.size());
+  const unsigned n_meshes = n_bodies + static_cast<unsigned>(lines.size()) + 1;
   out.mNumMaterials = n_meshes;
   out.mMaterials = new aiMaterial*[n_meshes];
   out.mNumMeshes = n_meshes;
   out.mMeshes = new aiMesh*[n_meshes];
-  for (unsigned k = 0; k < bodies.size(); ++k) {
+  for (unsigned k = 0; k < n_bodies; ++k) {
     const std::string& c = bodies[k].colour;
     const float r = std::stoi(c.substr(1, 2), nullptr, 16) / 255.0f;
     const float g = std::stoi(c.substr(3, 2), nullptr, 16) / 255.0f;
@@ -68,8 +112,17 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
     out.mMeshes[k] = ToAiMesh(bodies[k].mesh_W, k);
     out.mMeshes[k]->mName = aiString(bodies[k].name);
   }
+  // The colour scale in the material's name: glTF viewers show it, assimp 5.2 writes no extras.
+  char scale[128];
+  std::snprintf(scale, sizeof scale, " (margin: red 0 mm, yellow %.0f mm, green %.0f mm)",
+                500.0 * full, 1000.0 * full);
+  for (unsigned k = 0; k < lines.size(); ++k) {
+    const unsigned m = n_bodies + k;
+    out.mMaterials[m] = Material("path " + lines[k]->name + scale, 1.0f, 1.0f, 1.0f, 1.0f);
+    out.mMeshes[m] = PathLines(*lines[k], full, m);
+  }
   out.mMaterials[n_meshes - 1] = Material("HPA region", 0.17f, 0.63f, 0.17f, 0.35f);
-  out.mMeshes[n_meshes - 1] = ToAiMesh(placement::RegionMesh(region, placement::SceneHpaPose(placed)), n_meshes - 1);
+  out.mMeshes[n_meshes - 1] = ToAiMesh(placement::RegionMesh(region, X_WH), n_meshes - 1);
   out.mMeshes[n_meshes - 1]->mName = aiString("HPA region");
   // glTF is Y-up, the cell Z-up: the root turns W into glTF's frame (x, z, -y), so that every
   // viewer shows the floor as the floor. One child node per body, named as the body.

@@ -95,28 +95,119 @@ std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& 
   return bodies;
 }
 
+namespace {
+
+// Twice the signed area of a polygon (positive counter-clockwise).
+double TwiceArea(const std::vector<Eigen::Vector2d>& p) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Eigen::Vector2d& u = p[k];
+    const Eigen::Vector2d& v = p[(k + 1) % p.size()];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return a;
+}
+
+// Ear clipping of a simple polygon: triangles of its vertex indices, counter-clockwise in the
+// polygon's plane whatever its own orientation. O(n^3) at worst: a profile loop has a few
+// hundred vertices.
+std::vector<Eigen::Vector3i> Triangulate(const std::vector<Eigen::Vector2d>& p) {
+  std::vector<int> left(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) left[k] = static_cast<int>(k);
+  if (TwiceArea(p) < 0.0) std::reverse(left.begin(), left.end());
+  const auto cross = [&](int a, int b, int c) {
+    return (p[b] - p[a]).x() * (p[c] - p[a]).y() - (p[b] - p[a]).y() * (p[c] - p[a]).x();
+  };
+  std::vector<Eigen::Vector3i> out;
+  while (left.size() > 3) {
+    const int n = static_cast<int>(left.size());
+    int best = -1;
+    double best_area = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const int a = left[(k + n - 1) % n], b = left[k], c = left[(k + 1) % n];
+      const double area = cross(a, b, c);
+      if (area <= best_area) continue;  // reflex or flat, or not larger than an ear found
+      bool empty = true;
+      for (int m = 0; m < n && empty; ++m) {
+        const int q = left[m];
+        if (q == a || q == b || q == c || p[q] == p[a] || p[q] == p[b] || p[q] == p[c]) continue;
+        empty = !(cross(a, b, q) >= 0.0 && cross(b, c, q) >= 0.0 && cross(c, a, q) >= 0.0);
+      }
+      if (!empty) continue;
+      best = k;
+      best_area = area;
+    }
+    // No ear (a self-touching loop): the rest as a fan, as the sweep's own surface.
+    if (best < 0) break;
+    out.emplace_back(left[(best + n - 1) % n], left[best], left[(best + 1) % n]);
+    left.erase(left.begin() + best);
+  }
+  for (std::size_t k = 1; k + 1 < left.size(); ++k) out.emplace_back(left[0], left[k], left[k + 1]);
+  return out;
+}
+
+}  // namespace
+
 TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH) {
   TriangleMesh mesh;
+  // A point on joint 1's axis (r below this) is one vertex for every azimuth.
+  constexpr double kOnAxis = 1e-9;
   auto sweep = [&](const Loops& loops, const AzimuthSector& sector) {
-    const double a0 = sector.full() ? -kPi : sector.begin();
-    const double a1 = sector.full() ? kPi : sector.end();
+    const bool full = sector.full();
+    const double a0 = full ? -kPi : sector.begin();
+    const double a1 = full ? kPi : sector.end();
     const int steps = std::max(8, static_cast<int>(std::ceil((a1 - a0) / (5 * kDeg))));
+    // A full turn closes on its first ring; a sector has a last ring and a cap at each end.
+    const int rings = full ? steps : steps + 1;
     for (const auto& loop : loops) {
       const int n = static_cast<int>(loop.size());
-      if (n < 3) continue;
-      const int base = static_cast<int>(mesh.vertices.size());
-      for (int s = 0; s <= steps; ++s) {
-        const double a = a0 + (a1 - a0) * s / steps;
-        for (const auto& v : loop) {
-          mesh.vertices.push_back(X_WH * Eigen::Vector3d(v.x() * std::cos(a), v.x() * std::sin(a),
-                                                         v.y()));
+      if (n < 3 || std::abs(TwiceArea(loop)) <= 0.0) continue;
+      const std::size_t first_triangle = mesh.triangles.size();
+      // index[s][k]: loop vertex k on ring s.
+      std::vector<std::vector<int>> index(rings, std::vector<int>(n));
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector2d& v = loop[k];
+        for (int s = 0; s < rings; ++s) {
+          if (v.x() < kOnAxis && s > 0) {
+            index[s][k] = index[0][k];
+            continue;
+          }
+          const double a = a0 + (a1 - a0) * s / steps;
+          const double r = v.x() < kOnAxis ? 0.0 : v.x();
+          index[s][k] = static_cast<int>(mesh.vertices.size());
+          mesh.vertices.push_back(X_WH * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), v.y()));
         }
       }
+      const auto add = [&](int i, int j, int k) {
+        if (i != j && j != k && k != i) mesh.triangles.emplace_back(i, j, k);  // not on the axis
+      };
       for (int s = 0; s < steps; ++s) {
+        const int t = (s + 1) % rings;
         for (int k = 0; k < n; ++k) {
-          const int i0 = base + s * n + k, i1 = base + s * n + (k + 1) % n;
-          mesh.triangles.emplace_back(i0, i1, i1 + n);
-          mesh.triangles.emplace_back(i0, i1 + n, i0 + n);
+          const int k1 = (k + 1) % n;
+          add(index[s][k], index[s][k1], index[t][k1]);
+          add(index[s][k], index[t][k1], index[t][k]);
+        }
+      }
+      if (!full) {
+        // The caps: the loop's polygon at each end, facing out of the sector. Triangulate's
+        // triangles run counter-clockwise; the sweep's sense follows the loop's own.
+        const bool ccw = TwiceArea(loop) > 0.0;
+        for (Eigen::Vector3i tri : Triangulate(loop)) {
+          if (!ccw) std::swap(tri[1], tri[2]);
+          add(index[0][tri[0]], index[0][tri[2]], index[0][tri[1]]);
+          add(index[rings - 1][tri[0]], index[rings - 1][tri[1]], index[rings - 1][tri[2]]);
+        }
+      }
+      // Outward for either sense of the loop: the part's signed volume positive.
+      double volume = 0.0;
+      for (std::size_t t = first_triangle; t < mesh.triangles.size(); ++t) {
+        const Eigen::Vector3i& tri = mesh.triangles[t];
+        volume += mesh.vertices[tri[0]].dot(mesh.vertices[tri[1]].cross(mesh.vertices[tri[2]]));
+      }
+      if (volume < 0.0) {
+        for (std::size_t t = first_triangle; t < mesh.triangles.size(); ++t) {
+          std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
         }
       }
     }

@@ -1,6 +1,9 @@
 #include "workcell/io/gltf_export.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/scene_file.h"
+#include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
 
 namespace workcell::io {
@@ -54,9 +58,47 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
     names.push_back(root->mChildren[k]->mName.C_Str());
     EXPECT_EQ(root->mChildren[k]->mNumMeshes, 1u) << names.back();
   }
-  const std::vector<std::string> expected_names = {"table", "fence", "robot footprint", "workpiece",
-                                                   "HPA region"};
+  const std::vector<std::string> expected_names = {
+      "table", "fence", "robot footprint", "workpiece", "path part.obj:seam_front",
+      "path part.obj:seam_back", "path seams.dxf:stitch", "path seams.dxf:tack", "path bead.csv",
+      "HPA region"};
   EXPECT_EQ(names, expected_names);
+  // Each path a line primitive through its checked points, coloured per vertex by margin.
+  const placement::CheckResult check = placement::CheckPaths(
+      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
+  ASSERT_EQ(check.paths.size(), 5u);
+  for (unsigned k = 0; k < 5; ++k) {
+    const aiMesh* line = read->mMeshes[root->mChildren[4 + k]->mMeshes[0]];
+    EXPECT_EQ(line->mPrimitiveTypes, static_cast<unsigned>(aiPrimitiveType_LINE)) << names[4 + k];
+    ASSERT_NE(line->mColors[0], nullptr) << names[4 + k];
+    EXPECT_EQ(line->mNumVertices, check.paths[k].points.size()) << names[4 + k];
+    // The vertex of the smallest margin is the reddest (least green).
+    unsigned tightest = 0, least_green = 0;
+    for (unsigned v = 0; v < line->mNumVertices; ++v) {
+      if (check.paths[k].points[v].margin < check.paths[k].points[tightest].margin) tightest = v;
+      if (line->mColors[0][v].g < line->mColors[0][least_green].g) least_green = v;
+    }
+    EXPECT_FLOAT_EQ(line->mColors[0][tightest].g, line->mColors[0][least_green].g) << names[4 + k];
+  }
+  // The region closed (every edge of two triangles, once each way) with no zero-area triangle.
+  const aiMesh* shell = read->mMeshes[root->mChildren[9]->mMeshes[0]];
+  std::map<std::pair<unsigned, unsigned>, int> edges;
+  double smallest = 1e300;
+  for (unsigned f = 0; f < shell->mNumFaces; ++f) {
+    ASSERT_EQ(shell->mFaces[f].mNumIndices, 3u);
+    const unsigned* i = shell->mFaces[f].mIndices;
+    for (int c = 0; c < 3; ++c) ++edges[{i[c], i[(c + 1) % 3]}];
+    const aiVector3D a = shell->mVertices[i[0]];
+    smallest = std::min(smallest, 0.5 * static_cast<double>(((shell->mVertices[i[1]] - a) ^
+                                                               (shell->mVertices[i[2]] - a)).Length()));
+  }
+  int open = 0;
+  for (const auto& [edge, count] : edges) {
+    const auto back = edges.find({edge.second, edge.first});
+    if (count != 1 || back == edges.end() || back->second != 1) ++open;
+  }
+  EXPECT_EQ(open, 0);
+  EXPECT_GT(smallest, 1e-9);
   fs::remove(path);
   EXPECT_THROW(ExportPlacedCell(scene, result, region, "/nonexistent/folder/cell.glb"), InputError);
 }

@@ -90,9 +90,13 @@ TEST(TessellationTest, RegionMeshSweepsEachLoopOverItsSector) {
   const Loops square = {{{0.5, 0.0}, {1.0, 0.0}, {1.0, 0.5}, {0.5, 0.5}}};
   const HpaRegion region(square, {}, -kPi / 2, kPi / 2);
   const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());
-  // 180 degrees in 5-degree steps: 37 rings of 4 vertices, 36 x 4 quads.
+  // 180 degrees in 5-degree steps: 37 rings of 4 vertices, 36 x 4 quads, two caps of 2.
   EXPECT_EQ(mesh.vertices.size(), 37u * 4u);
-  EXPECT_EQ(mesh.triangles.size(), 36u * 4u * 2u);
+  EXPECT_EQ(mesh.triangles.size(), 36u * 4u * 2u + 4u);
+  EXPECT_TRUE(ClosedAndOriented(mesh));
+  // The swept square: area 0.25 x 0.5 x centroid radius 0.75 x pi (Pappus), less the polygon's
+  // chords.
+  EXPECT_NEAR(Volume(mesh), 0.25 * 0.75 * kPi, 0.002);
   // Every vertex is a profile vertex turned to an azimuth within joint 1's range.
   for (const Eigen::Vector3d& v : mesh.vertices) {
     const Eigen::Vector2d rz(std::hypot(v.x(), v.y()), v.z());
@@ -100,6 +104,31 @@ TEST(TessellationTest, RegionMeshSweepsEachLoopOverItsSector) {
     for (const Eigen::Vector2d& p : square[0]) nearest = std::min(nearest, (p - rz).norm());
     EXPECT_LT(nearest, 1e-12) << v.transpose();
     EXPECT_LE(std::abs(std::atan2(v.y(), v.x())), kPi / 2 + 1e-12) << v.transpose();
+  }
+}
+
+// The smallest triangle area of a mesh (m^2).
+double SmallestArea(const TriangleMesh& mesh) {
+  double smallest = 1e300;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    smallest = std::min(smallest,
+                        0.5 * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm());
+  }
+  return smallest;
+}
+
+TEST(TessellationTest, RegionMeshIsClosedForAFullTurnASectorAndALoopOnTheAxis) {
+  // A non-convex loop (an L) touching the axis at r = 0, clockwise, and a convex one.
+  const Loops l_shape = {{{0.0, 0.0}, {0.0, 0.6}, {0.2, 0.6}, {0.2, 0.2}, {0.7, 0.2}, {0.7, 0.0}}};
+  const Loops back = {{{0.4, -0.5}, {0.9, -0.5}, {0.9, -0.2}}};
+  const double kMinArea = 1e-9;  // m^2: no degenerate triangle
+  for (const auto& [q_min, q_max] : {std::pair{-kPi, kPi}, std::pair{-2.9, 2.9}, std::pair{-1.0, 0.5}}) {
+    const HpaRegion region(l_shape, back, q_min, q_max);
+    const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());
+    EXPECT_TRUE(ClosedAndOriented(mesh)) << q_min << " " << q_max;
+    EXPECT_GT(SmallestArea(mesh), kMinArea) << q_min << " " << q_max;
+    EXPECT_GT(Volume(mesh), 0.0);
   }
 }
 

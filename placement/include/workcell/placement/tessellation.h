@@ -36,7 +36,10 @@ struct PlacedBody {
 std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& result);
 
 /// The revolved region as triangles in W: each loop swept over its sector in steps of at most
-/// 5 degrees, the region's frame H placed at X_WH.
+/// 5 degrees, the region's frame H placed at X_WH. Each loop gives a closed surface facing
+/// outwards: a full turn closes on itself, a sector is capped at both ends by the loop's polygon
+/// (ear clipping), and a loop vertex on joint 1's axis is one vertex, its degenerate triangles
+/// dropped.
 TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH);
 
 }  // namespace workcell::placement
