@@ -82,7 +82,18 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   placement::Scene placed = scene;
   placed.X_WB = result.X_WB;
   placed.X_WP = result.X_WP;
-  const std::vector<placement::PlacedBody> bodies = placement::PlacedBodies(scene, result);
+  std::vector<placement::PlacedBody> bodies = placement::PlacedBodies(scene, result);
+  // The robot at the first point of the first path it executes (or tries to), when the
+  // execution ran.
+  if (result.execution) {
+    for (const placement::PathExecution& path : result.execution->paths) {
+      if (!path.checked || path.points.empty()) continue;
+      for (placement::PlacedBody& body : placement::ArmBodies(scene, result.X_WB, path.points[0].q)) {
+        bodies.push_back(std::move(body));
+      }
+      break;
+    }
+  }
   // The paths as placed, at place.svg's spacing, coloured by margin up to the largest.
   const Eigen::Isometry3d X_WH = placement::SceneHpaPose(placed);
   const placement::CheckResult check =

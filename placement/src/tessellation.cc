@@ -2,6 +2,7 @@
 #include "workcell/placement/support.h"
 
 #include "workcell/common/check.h"
+#include "workcell/robot/kinematics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,6 +148,54 @@ std::vector<Eigen::Vector3i> Triangulate(const std::vector<Eigen::Vector2d>& p) 
 }
 
 }  // namespace
+
+std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                                  const std::array<double, 6>& q) {
+  const robot::RobotModel& model = scene.robot;
+  robot::KinematicsData data;
+  robot::ForwardKinematics(model, Eigen::Map<const Eigen::Matrix<double, 6, 1>>(q.data()), &data);
+  const auto posed = [](TriangleMesh mesh, const Eigen::Isometry3d& X) {
+    for (Eigen::Vector3d& v : mesh.vertices) v = X * v;
+    return mesh;
+  };
+  std::vector<PlacedBody> bodies;
+  const int n = model.num_joints();
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "link " + std::to_string(i + 1);
+    if (i < static_cast<int>(scene.link_meshes.size())) {
+      if (scene.link_meshes[i].triangles.empty()) continue;
+      bodies.push_back({name, posed(scene.link_meshes[i], X_WB * data.X_BJ[i]), "#f28e2b"});
+      continue;
+    }
+    if (i >= static_cast<int>(model.links.size()) || model.links[i].radius <= 0.0) continue;
+    // The capsule of collision.cc's LinkSegment, drawn as its cylinder.
+    const Eigen::Vector3d a = data.X_BJ[i].translation();
+    const Eigen::Vector3d b = i + 1 < n ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
+                                        : Eigen::Vector3d((data.X_BJ[n - 1] * model.X_NF).translation());
+    // A capsule whose ends coincide is a sphere: drawn as the cylinder that holds it, along the
+    // joint's axis.
+    const double length = (b - a).norm();
+    Shape cylinder;
+    cylinder.kind = Shape::Kind::kCylinder;
+    cylinder.radius = model.links[i].radius;
+    cylinder.height = length < 1e-9 ? 2.0 * cylinder.radius : length;
+    Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+    X_BC.translation() = 0.5 * (a + b);
+    if (length < 1e-9) {
+      X_BC.linear() = data.X_BJ[i].linear();
+    } else {
+      X_BC.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
+    }
+    bodies.push_back({name, posed(ShapeMesh(cylinder, 24), X_WB * X_BC), "#f28e2b"});
+  }
+  if (scene.tool.shape.kind != Shape::Kind::kNone) {
+    const Eigen::Isometry3d X_WF = X_WB * data.X_BJ[n - 1] * model.X_NF;
+    bodies.push_back({"tool", posed(ShapeMesh(scene.tool.shape, 24), X_WF * scene.tool.X_FS),
+                      "#59a14f"});
+  }
+  return bodies;
+}
 
 TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH) {
   TriangleMesh mesh;

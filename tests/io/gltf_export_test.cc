@@ -17,6 +17,7 @@
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
+#include "workcell/robot/kinematics.h"
 #include "workcell/placement/tessellation.h"
 
 namespace workcell::io {
@@ -101,6 +102,55 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
   EXPECT_GT(smallest, 1e-9);
   fs::remove(path);
   EXPECT_THROW(ExportPlacedCell(scene, result, region, "/nonexistent/folder/cell.glb"), InputError);
+}
+
+TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
+  const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
+  placement::PlacementResult result;
+  result.X_WP = scene.X_WP;
+  result.X_WB = scene.X_WB;
+  placement::PathExecution path;
+  path.checked = true;
+  placement::ExecutedPoint point;
+  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+  path.points = {point};
+  result.execution.emplace();
+  result.execution->checked = true;
+  result.execution->paths = {path};
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  const fs::path file = fs::temp_directory_path() / ("gltf_robot_" + std::to_string(::getpid()) + ".glb");
+  ExportPlacedCell(scene, result, region, file.string());
+  Assimp::Importer importer;
+  const aiScene* read = importer.ReadFile(file.string(), 0);
+  ASSERT_NE(read, nullptr) << importer.GetErrorString();
+  const aiNode* root = read->mRootNode;
+  while (root->mNumChildren == 1 && root->mNumMeshes == 0 && root->mChildren[0]->mNumChildren > 0) {
+    root = root->mChildren[0];
+  }
+  std::map<std::string, const aiMesh*> meshes;
+  for (unsigned k = 0; k < root->mNumChildren; ++k) {
+    meshes[root->mChildren[k]->mName.C_Str()] = read->mMeshes[root->mChildren[k]->mMeshes[0]];
+  }
+  // The MH12's capsules (link 4 and 5 spheres at the wrist), and the torch.
+  for (const char* name : {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6", "tool"}) {
+    EXPECT_EQ(meshes.count(name), 1u) << name;
+  }
+  ASSERT_EQ(meshes.count("tool"), 1u);
+  // The torch's tip within 20 mm of the TCP at q (its nozzle ends 15 mm short of it).
+  robot::KinematicsData data;
+  robot::JointVector q(6);
+  for (int j = 0; j < 6; ++j) q[j] = point.q[j];
+  robot::ForwardKinematics(scene.robot, q, &data);
+  const Eigen::Vector3d tcp = scene.X_WB * data.X_BT.translation();
+  double nearest = 1e9;
+  const aiMesh* tool = meshes["tool"];
+  for (unsigned v = 0; v < tool->mNumVertices; ++v) {
+    const aiVector3D& p = tool->mVertices[v];
+    nearest = std::min(nearest, (Eigen::Vector3d(p.x, p.y, p.z) - tcp).norm());
+  }
+  EXPECT_LT(nearest, 0.02);
+  EXPECT_GT(nearest, 0.005);
+  fs::remove(file);
 }
 
 }  // namespace

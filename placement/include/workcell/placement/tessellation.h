@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ struct PlacedBody {
 /// Every body of the cell at the placement `result`: the obstacles, the robot footprint (at
 /// result.X_WB) and the workpiece (at result.X_WP), skipping shapes of kind kNone.
 std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& result);
+
+/// The robot posed at joints `q` (rad) with its base at X_WB, as triangles in W: "link 1" to
+/// "link 6" (a URDF robot's collision meshes, Scene::link_meshes; a DH model's link capsules as
+/// cylinders of their radius between consecutive joint origins, a sphere's as the cylinder
+/// holding it, none for a radius of 0) and
+/// "tool" (robot.tool.shape), skipping what the scene does not give.
+std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X_WB,
+                                  const std::array<double, 6>& q);
 
 /// The revolved region as triangles in W: each loop swept over its sector in steps of at most
 /// 5 degrees, the region's frame H placed at X_WH. Each loop gives a closed surface facing
