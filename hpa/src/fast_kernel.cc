@@ -85,11 +85,8 @@ FastKernel::FastKernel(const robot::RobotModel& model, robot::PerformanceIndex i
   for (int e = 0; e < 3; ++e) constants.z_NT[e] = wrist.z_N[e];
   if (cone.has_value()) {
     FastKernelConstants::Cone& cn = constants.cone;
+    RequireSolvableWrist(model, wrist);
     cn.k = wrist.a4.dot(wrist.b5);
-    if (1.0 - cn.k * cn.k < kParallelWrist) {
-      throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
-                       "for a tool axis (use rejection sampling for the process HPA)");
-    }
     const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = cone->axis_H.cross(e1);
     for (int e = 0; e < 3; ++e) {
       cn.a[e] = cone->axis_H[e];

@@ -192,18 +192,16 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   result.options.threads = threads;
   if (!FastKernel::Supports(options.index)) result.options.kernel = SamplingKernel::kReference;
   const bool fast = result.options.kernel == SamplingKernel::kFast;
-  std::optional<FastKernel> fast_kernel;
-  // Its points are in H already.
-  if (fast) fast_kernel.emplace(model, options.index, true, options.tool_cone);
   const bool process = options.tool_cone.has_value();
   const bool conditioned = process && options.cone_sampling == ConeSampling::kConditioned;
-  if (conditioned && !fast) {
-    const WristAxes wrist = WristAxesOf(model);
-    if (1.0 - std::pow(wrist.a4.dot(wrist.b5), 2) < kParallelWrist) {
-      throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
-                       "for a tool axis (use rejection sampling for the process HPA)");
-    }
+  std::optional<FastKernel> fast_kernel;
+  // Its points are in H already; the cone only for conditioned samples (rejection filters the
+  // paper's, and needs no wrist to solve).
+  if (fast) {
+    fast_kernel.emplace(model, options.index, true,
+                        conditioned ? options.tool_cone : std::optional<ToolCone>());
   }
+  if (conditioned && !fast) RequireSolvableWrist(model, WristAxesOf(model));
   // The HPA is about joint 1's axis: every reference point goes into the grid in H. The origin
   // of H is the point of that axis nearest B's origin, so ReachBound still bounds |p_H|.
   result.X_BH = HpaFrame(model);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "workcell/common/input_error.h"
 #include "workcell/robot/robot_model.h"
 
 namespace workcell::hpa {
@@ -31,6 +32,16 @@ inline WristAxes WristAxesOf(const robot::RobotModel& model) {
 
 /// 1 - (a4 . b5)^2 below this: joints 4 and 5 parallel, no wrist to solve.
 inline constexpr double kParallelWrist = 1e-12;
+/// @throws InputError naming the model when its joints 4 and 5 are parallel: conditioned
+/// sampling has no wrist to solve (rejection sampling still works).
+inline void RequireSolvableWrist(const robot::RobotModel& model, const WristAxes& wrist) {
+  const double k = wrist.a4.dot(wrist.b5);
+  if (1.0 - k * k < kParallelWrist) {
+    throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
+                     "for a tool axis (use rejection sampling for the process HPA)");
+  }
+}
+
 /// |w - (b5 . w) b5|^2 below this: the tool axis along joint 5's, which then cannot turn it.
 inline constexpr double kAxisAlongJoint5 = 1e-18;
 

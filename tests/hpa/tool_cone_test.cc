@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "test_models.h"
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
@@ -134,6 +135,30 @@ TEST(ToolConeTest, InvalidConesAreRejectedWithTheKeyNamed) {
         << error;
   }
   EXPECT_TRUE(Cone(1, 89.9).IsValid(&error));
+}
+
+TEST(ToolConeTest, AParallelWristIsRefusedForConditionedSamplingOnly) {
+  robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+  // Joint 5 turned about joint 4's own axis: no wrist to solve for a tool axis.
+  model.joints[4].X_PJ.linear().setIdentity();
+  model.joints[4].axis_J = model.joints[3].axis_J;
+  HpaOptions options;
+  options.samples = 20000;
+  options.cell = 0.05;
+  options.tool_cone = Cone(-1, 30);
+  for (SamplingKernel kernel : {SamplingKernel::kFast, SamplingKernel::kReference}) {
+    options.kernel = kernel;
+    options.cone_sampling = ConeSampling::kConditioned;
+    try {
+      static_cast<void>(ComputeHpa(model, options));
+      ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("joints 4 and 5 are parallel"), std::string::npos)
+          << e.what();
+    }
+    options.cone_sampling = ConeSampling::kRejection;
+    EXPECT_NO_THROW(static_cast<void>(ComputeHpa(model, options)));
+  }
 }
 
 // The cells of `occupancy` that are flagged, and how many of those `outer` flags too.
