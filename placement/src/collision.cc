@@ -1,5 +1,7 @@
 // The only file that knows FCL.
 #include "workcell/placement/collision.h"
+
+#include "link_segment.h"
 #include "workcell/placement/support.h"
 #include "workcell/placement/tessellation.h"
 
@@ -324,34 +326,6 @@ std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::
 // The arm.
 
 namespace {
-
-// A segment with a radius in B: a capsule (a sphere when the ends coincide).
-struct Segment {
-  Eigen::Vector3d a, b;
-  double radius = 0.0;
-};
-
-// Ends of link i's segment in B at the frames of `data`.
-Segment LinkSegment(const robot::RobotModel& model, const robot::KinematicsData& data, int i) {
-  Segment s;
-  s.radius = model.links[i].radius;
-  s.a = data.X_BJ[i].translation();
-  const int n = model.num_joints();
-  s.b = i + 1 < n ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
-                  : Eigen::Vector3d((data.X_BJ[n - 1] * model.X_NF).translation());
-  return s;
-}
-
-// The capsule's pose: centred, z along the segment.
-Eigen::Isometry3d CapsulePose(const Segment& s) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = 0.5 * (s.a + s.b);
-  const Eigen::Vector3d d = s.b - s.a;
-  if (d.norm() > 1e-12) {
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
-  }
-  return X;
-}
 
 bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   fcl::CollisionRequestd request;

@@ -1,4 +1,6 @@
 #include "workcell/placement/tessellation.h"
+
+#include "link_segment.h"
 #include "workcell/placement/support.h"
 
 #include "workcell/common/check.h"
@@ -168,25 +170,16 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
       continue;
     }
     if (i >= static_cast<int>(model.links.size()) || model.links[i].radius <= 0.0) continue;
-    // The capsule of collision.cc's LinkSegment, drawn as its cylinder.
-    const Eigen::Vector3d a = data.X_BJ[i].translation();
-    const Eigen::Vector3d b = i + 1 < n ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
-                                        : Eigen::Vector3d((data.X_BJ[n - 1] * model.X_NF).translation());
-    // A capsule whose ends coincide is a sphere: drawn as the cylinder that holds it, along the
-    // joint's axis.
-    const double length = (b - a).norm();
+    // The collision check's capsule drawn as its cylinder; one whose ends coincide is a sphere,
+    // drawn as the cylinder that holds it, along the joint's axis.
+    const Segment seg = LinkSegment(model, data, i);
+    const double length = (seg.b - seg.a).norm();
     Shape cylinder;
     cylinder.kind = Shape::Kind::kCylinder;
-    cylinder.radius = model.links[i].radius;
+    cylinder.radius = seg.radius;
     cylinder.height = length < 1e-9 ? 2.0 * cylinder.radius : length;
-    Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
-    X_BC.translation() = 0.5 * (a + b);
-    if (length < 1e-9) {
-      X_BC.linear() = data.X_BJ[i].linear();
-    } else {
-      X_BC.linear() =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
-    }
+    Eigen::Isometry3d X_BC = CapsulePose(seg);
+    if (length < 1e-9) X_BC.linear() = data.X_BJ[i].linear();
     bodies.push_back({name, posed(ShapeMesh(cylinder, 24), X_WB * X_BC), "#f28e2b"});
   }
   if (scene.tool.shape.kind != Shape::Kind::kNone) {
