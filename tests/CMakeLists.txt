@@ -10,7 +10,7 @@ endforeach()
 # The closed form's atan2, an internal header.
 target_include_directories(robot_atan2_test PRIVATE ${PROJECT_SOURCE_DIR}/robot/src)
 
-foreach(name IN ITEMS boundary chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler tool_cone
+foreach(name IN ITEMS boundary capability_map chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler tool_cone
                       smoothing)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
 endforeach()

@@ -111,6 +111,16 @@ bool HpaOptions::IsValid(std::string* error) const {
                 std::to_string(lists));
   }
   if (tool_cone.has_value() && !tool_cone->IsValid(error)) return false;
+  if (map_bins != 0 &&
+      (map_bins < DirectionBins::kMinPerSide || map_bins > DirectionBins::kMaxPerSide)) {
+    return fail("map_bins: expected 0 (no capability map) or " +
+                std::to_string(DirectionBins::kMinPerSide) + " to " +
+                std::to_string(DirectionBins::kMaxPerSide) + " direction bins a side, found " +
+                std::to_string(map_bins));
+  }
+  if (!std::isfinite(map_cell) || map_cell <= 0.0) {
+    return fail("map_cell: expected a cell size > 0 m, found " + FormatNumber(map_cell));
+  }
   if (threads < 0 || threads > kMaxThreads) {
     return fail("threads: expected 0 (all cores) to " + std::to_string(kMaxThreads) +
                 ", found " + std::to_string(threads));
@@ -231,6 +241,31 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      FormatNumber(kMaxGridBytes / 1e9) + " GB: use fewer threads or a larger cell");
   }
   const PerformanceGrid empty_grid(options.cell, grid_reach);
+  const bool with_map = options.map_bins > 0;
+  if (with_map) {
+    if (options.map_cell > 0.5 * reach) {
+      throw InputError("map_cell: expected a cell smaller than half the robot's reach of " +
+                       FormatNumber(reach) + " m (" + model.source + "), found " +
+                       FormatNumber(options.map_cell) + " m");
+    }
+    const double map_reach = reach * (1.0 + 1e-9) + options.map_cell;
+    PerformanceGrid::CheckSize(options.map_cell, map_reach);
+    const double map_bytes = CapabilityMap::Bytes(options.map_cell, map_reach, options.map_bins);
+    if (map_bytes * (threads + 1) > kMaxGridBytes) {
+      throw InputError("threads: " + std::to_string(threads) + " workers with a capability map of " +
+                       FormatNumber(std::round(map_bytes / 1e6)) + " MB each (map_cell " +
+                       FormatNumber(options.map_cell) + " m, " +
+                       std::to_string(options.map_bins * options.map_bins) +
+                       " bins) need more than " + FormatNumber(kMaxGridBytes / 1e9) +
+                       " GB: use fewer threads, a larger map cell or fewer bins");
+    }
+  }
+  // One capability map per worker, merged after pass 1 (maxima: the same bytes for any count).
+  std::vector<CapabilityMap> maps;
+  if (with_map) {
+    maps.emplace_back(options.map_cell, reach * (1.0 + 1e-9) + options.map_cell, options.map_bins);
+    for (int t = 1; t < threads; ++t) maps.push_back(maps[0]);
+  }
 
   const std::int64_t n_blocks = (options.samples + kBlockSize - 1) / kBlockSize;
   const bool relative = options.threshold_mode == ThresholdMode::kRelative;
@@ -359,6 +394,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   const bool rejection = process && !conditioned;
   run_pass([&](int t, const SampleBlock& block, int n) {
     add(&plain[t], block, n);
+    if (with_map) maps[t].AddBlock(block, n);
     if (!relative) count(&plain[t], block, n, options.thresholds);
     if (rejection) {
       const int m = keep_in_cone(block, n, &kept_blocks[t]);
@@ -379,6 +415,11 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
     return total;
   };
   Tally plain_total = merge(&plain);
+  if (with_map) {
+    for (int t = 1; t < threads; ++t) maps[0].Merge(maps[t]);
+    result.capability = std::move(maps[0]);
+    maps.clear();
+  }
   result.grid = std::move(plain_total.grid);
   result.index_max = plain_total.max;
   std::vector<double> h(n_thresholds);

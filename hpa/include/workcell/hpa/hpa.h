@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/chain_record.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/robot/performance_index.h"
@@ -70,6 +71,13 @@ struct HpaOptions {
   std::optional<ToolCone> tool_cone;
   /// How the process HPA's samples are drawn (`cone_sampling`). Default: conditioned.
   ConeSampling cone_sampling = ConeSampling::kConditioned;
+  /// Direction bins a side of the 4D capability map (CapabilityMap, DirectionBins: per_side^2
+  /// equal-area bins) built in the first pass from the paper's samples; 0, the default, builds
+  /// none (`hpa --map`: 16, 256 bins of 0.0491 sr).
+  int map_bins = 0;
+  /// The capability map's cell side (m): coarser than `cell`, since its samples are spread over
+  /// the bins too (100 M samples, 20 mm, 256 bins: about 30 per reached entry).
+  double map_cell = 0.02;
 
   /// True when every field is usable and within the bounds above; otherwise false with a
   /// message naming the option (its key: `samples`, `cell`, ...), what was expected and found.
@@ -151,6 +159,8 @@ struct HpaResult {
   ChainRecord chain;
   /// The process HPA, when options.tool_cone is given.
   std::optional<ProcessHpa> process;
+  /// The 4D capability map, when options.map_bins > 0.
+  std::optional<CapabilityMap> capability;
 
   /// False when the result holds no performance grid (read from an hpa.json without its map).
   bool has_grid() const { return grid.n_r() > 0; }
