@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -27,7 +28,8 @@ constexpr std::int64_t kMaxThreads = hpa::kMaxThreads;
 // The keys of hpa::HpaOptions that are flags of this command: a library message naming one
 // (HpaOptions::IsValid, the grid) names the flag instead.
 const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell",     "lists",
-                                            "threads", "tool_axis", "tilt"};
+                                            "threads", "tool_axis", "tilt",  "map_bins",
+                                            "map_cell"};
 
 struct HpaArgs {
   std::string model;
@@ -41,6 +43,9 @@ struct HpaArgs {
   std::vector<double> tool_axis;
   std::optional<double> tilt_deg;
   bool cone_sampling_given = false;
+  // The 4D capability map: --map (16 bins a side), --map-bins N, --map-cell M.
+  bool map = false;
+  std::optional<int> map_bins;
 };
 
 // The process cone from the flags (the axis normalised, the tilt in radians), or none.
@@ -93,6 +98,7 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
 int RunHpa(const HpaArgs& input) {
   HpaArgs a = input;
   a.options.tool_cone = ConeFromFlags(a);
+  if (a.map || a.map_bins) a.options.map_bins = a.map_bins.value_or(16);
   const hpa::HpaOptions& options = a.options;
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
@@ -176,11 +182,25 @@ int RunHpa(const HpaArgs& input) {
                    FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(), share);
     }
   }
+  if (result.capability) {
+    const hpa::CapabilityMap& map = *result.capability;
+    std::size_t reached = 0;
+    for (std::size_t c = 0; c < map.num_cells(); ++c) {
+      const hpa::IndexCode* v = map.values(c);
+      reached += std::any_of(v, v + map.bins().size(), [](hpa::IndexCode x) { return x != 0; });
+    }
+    std::fprintf(text,
+                 "capability map: %zu cells of %s m reached, %d direction bins of %.4f sr each\n",
+                 reached, FormatNumber(map.cell()).c_str(), map.bins().size(),
+                 map.bins().bin_area_sr());
+  }
   if (outputs) {
     const std::string out = outputs->dir().string();
     std::fprintf(text,
-                 "wrote %s/hpa.json, %s/hpa_map.bin, %s/hpa.svg and %zu boundary CSV file(s)\n",
-                 out.c_str(), out.c_str(), out.c_str(), result.profiles.size());
+                 "wrote %s/hpa.json, %s/hpa_map.bin%s, %s/hpa.svg and %zu boundary CSV file(s)\n",
+                 out.c_str(), out.c_str(),
+                 result.capability ? (", " + out + "/hpa_cmap.bin").c_str() : "", out.c_str(),
+                 result.profiles.size());
   }
   return 0;
 }
@@ -207,6 +227,10 @@ Command AddHpaCommand(CLI::App* workcell) {
       "and hpa.svg draws it over the HPA. Conditioned sampling (the default) draws the tool\n"
       "axis in the cone and solves joints 4 and 5 for it: every configuration of the cone is\n"
       "reached, so each cell's largest index is rejection's, from far fewer samples.\n"
+      "--map adds the 4D capability map (hpa_cmap.bin): per (r, z) cell and per direction of\n"
+      "the tool axis (equal-area bins, the axis in the cylindrical frame at its point, which\n"
+      "joint 1 does not change) the largest index sampled: check and place read it for a tool\n"
+      "axis in any direction.\n"
       "Exit 0: done (an empty profile too); 2: bad input.");
   AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
   AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",
@@ -253,6 +277,14 @@ Command AddHpaCommand(CLI::App* workcell) {
       "conditioned or rejection", "NAME",
       "process HPA samples: conditioned (default: the tool axis drawn in the cone, joints 4 and "
       "5 solved for it) | rejection (the paper's samples whose axis falls in the cone)");
+  AddFlag(app, "--map", &a->map,
+          "also build the 4D capability map, hpa_cmap.bin (16 x 16 direction bins, 20 mm cells)");
+  AddWholeNumber(app, "--map-bins", &a->map_bins, hpa::DirectionBins::kMinPerSide,
+                 hpa::DirectionBins::kMaxPerSide, "N",
+                 "the map's direction bins a side: N^2 equal-area bins (default 16; implies --map)");
+  AddPositiveNumber(app, "--map-cell", &a->options.map_cell, "M",
+                    "the map's cell side in metres (default " + FormatNumber(defaults.map_cell) +
+                        ")");
   AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");

@@ -2,6 +2,7 @@
 # smoothing, the HPA frame. Built on workcell::robot; reads and writes no files.
 add_library(workcell_hpa
   src/boundary.cc
+  src/binning_lanes.cc
   src/capability_map.cc
   src/chain_record.cc
   src/fast_kernel.cc
@@ -28,3 +29,10 @@ if(WORKCELL_NATIVE)
   list(APPEND workcell_kernel_flags -march=native)
 endif()
 set_source_files_properties(src/fast_kernel_lanes.cc PROPERTIES COMPILE_OPTIONS "${workcell_kernel_flags}")
+# The capability map's binning of a block, the same flags and two more: -ffp-contract=off (no
+# fused multiply-add, so a lane rounds exactly as DirectionBins::Bin does on the baseline CPU:
+# the same bins, the same map bytes, on every x86-64) and -fno-trapping-math (the selects may
+# compute a division or square root whose lane is discarded; results stay IEEE, no trap is
+# ever enabled), without which GCC keeps the loop scalar.
+set_source_files_properties(src/binning_lanes.cc PROPERTIES COMPILE_OPTIONS
+  "${workcell_kernel_flags};-ffp-contract=off;-fno-trapping-math")

@@ -25,6 +25,7 @@ add_library(workcell_io
   src/path_dxf.cc
   src/path_file.cc
   src/performance_map.cc
+  src/capability_map_file.cc
   src/placed_scene.cc
   src/ros_package.cc
   src/reports.cc

@@ -1,20 +1,28 @@
 #include "workcell/hpa/capability_map.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <limits>
 #include <string>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include <Eigen/Geometry>
 
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "binning_lanes.h"
 
 namespace workcell::hpa {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr float kEmpty = -std::numeric_limits<float>::infinity();
 
 // The angle between two unit vectors, accurate near 0 (atan2 of |a x b| and a . b).
 double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -23,11 +31,27 @@ double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 }  // namespace
 
-double AtanUnit(double x) {
-  const double x2 = x * x;
-  return x * (0.9998660 +
-              x2 * (-0.3302995 + x2 * (0.1801410 + x2 * (-0.0851330 + x2 * 0.0208351))));
+namespace internal {
+
+void* AllocateHugePages(std::size_t bytes) {
+  constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  if (bytes < kHugePage) {
+    void* p = std::malloc(bytes > 0 ? bytes : 1);
+    if (p == nullptr) throw std::bad_alloc();
+    return p;
+  }
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
+  if (p == nullptr) throw std::bad_alloc();
+#ifdef __linux__
+  madvise(p, rounded, MADV_HUGEPAGE);  // advice only: without huge pages it is slower, not wrong
+#endif
+  return p;
 }
+
+void FreeHugePages(void* p) noexcept { std::free(p); }
+
+}  // namespace internal
 
 DirectionBins::DirectionBins(int per_side) : n_(per_side) {
   if (per_side < kMinPerSide || per_side > kMaxPerSide) {
@@ -59,6 +83,28 @@ DirectionBins::DirectionBins(int per_side) : n_(per_side) {
   }
 }
 
+double AtanUnit(double x) { return internal::AtanUnitPoly(x); }
+
+IndexCode EncodeIndex(double w) {
+  if (!(w > 0.0)) return 1;  // 0 (a singular sample) and below: "sampled, below 2^-14"
+  float f = static_cast<float>(w);
+  std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  if (static_cast<double>(f) > w) --bits;
+  return static_cast<IndexCode>(internal::IndexCodeOfFloatBits(static_cast<int>(bits)));
+}
+
+double DecodeIndex(IndexCode code) {
+  if (code == 0) return -std::numeric_limits<double>::infinity();
+  const std::uint32_t e = code >> 11;
+  if (e == 0) return 0.0;
+  const std::uint32_t bits = ((e + 112) << 23) | ((code & 0x7ffu) << 12);
+  return static_cast<double>(std::bit_cast<float>(bits));
+}
+
+int DirectionBins::Bin(double x, double y, double z) const {
+  return static_cast<int>(internal::DirectionBinOf(x, y, z, n_));
+}
+
 double DirectionBins::bin_area_sr() const { return 4.0 * kPi / size(); }
 
 Eigen::Vector3d DirectionBins::Direction(double u, double v) {
@@ -77,39 +123,18 @@ Eigen::Vector3d DirectionBins::Direction(double u, double v) {
                          z);
 }
 
-int DirectionBins::Bin(double x, double y, double z) const {
-  const double ax = std::fabs(x);
-  const double ay = std::fabs(y);
-  const double t = std::sqrt(std::max(0.0, 1.0 - std::fabs(z)));
-  const double lo = std::min(ax, ay);
-  const double hi = std::max(ax, ay);
-  // The azimuth in the octant, as a fraction of the quadrant: phi / (pi / 2).
-  double s = hi > 0.0 ? AtanUnit(lo / hi) * (2.0 / kPi) : 0.0;
-  if (ay > ax) s = 1.0 - s;
-  double v = t * s;
-  double u = t - v;
-  if (z < 0.0) {
-    const double folded_u = 1.0 - v;
-    v = 1.0 - u;
-    u = folded_u;
-  }
-  u = std::copysign(u, x);
-  v = std::copysign(v, y);
-  const int i = std::clamp(static_cast<int>((u + 1.0) * 0.5 * n_), 0, n_ - 1);
-  const int j = std::clamp(static_cast<int>((v + 1.0) * 0.5 * n_), 0, n_ - 1);
-  return j * n_ + i;
-}
-
 Eigen::Vector3d CylindricalAxis(const Eigen::Vector3d& p_H, const Eigen::Vector3d& axis_H) {
-  const double r = std::hypot(p_H.x(), p_H.y());
-  const double ex = r > 0.0 ? p_H.x() / r : 1.0;
-  const double ey = r > 0.0 ? p_H.y() / r : 0.0;
+  const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
+  // As binning_lanes.cc computes it: the same bins for a query as for the samples.
+  const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+  const double ex = r > 0.0 ? p_H.x() * inv_r : 1.0;
+  const double ey = p_H.y() * inv_r;
   return Eigen::Vector3d(axis_H.x() * ex + axis_H.y() * ey, -axis_H.x() * ey + axis_H.y() * ex,
                          axis_H.z());
 }
 
 double CapabilityMap::Bytes(double cell, double reach, int bins_per_side) {
-  return PerformanceGrid::CellCount(cell, reach) * bins_per_side * bins_per_side * sizeof(float);
+  return PerformanceGrid::CellCount(cell, reach) * bins_per_side * bins_per_side * sizeof(IndexCode);
 }
 
 CapabilityMap::CapabilityMap(double cell, double reach, int bins_per_side)
@@ -129,7 +154,7 @@ CapabilityMap::CapabilityMap(double cell, double reach, int bins_per_side)
   n_r_ = half_rows_ + 1;
   n_z_ = 2 * half_rows_;
   z0_ = -half_rows_ * cell;
-  values_.assign(num_cells() * static_cast<std::size_t>(bins_.size()), kEmpty);
+  values_.assign(num_cells() * static_cast<std::size_t>(bins_.size()), IndexCode{0});
 }
 
 CapabilityMap CapabilityMap::WithHalfRows(double cell, int half_rows, int bins_per_side) {
@@ -160,23 +185,54 @@ void CapabilityMap::Add(double x, double y, double z, double ax, double ay, doub
     return;
   }
   // The axis in the cylindrical frame at the point (CylindricalAxis, inlined).
-  const double ex = r > 0.0 ? x / r : 1.0;
-  const double ey = r > 0.0 ? y / r : 0.0;
+  const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+  const double ex = r > 0.0 ? x * inv_r : 1.0;
+  const double ey = y * inv_r;
   const int bin = bins_.Bin(ax * ex + ay * ey, -ax * ey + ay * ex, az);
-  float f = static_cast<float>(w);
-  if (static_cast<double>(f) > w) f = std::nextafter(f, kEmpty);
-  float& entry = values_[static_cast<std::size_t>(c) * bins_.size() + bin];
-  if (f > entry) entry = f;
+  const IndexCode code = EncodeIndex(w);
+  IndexCode& entry = values_[static_cast<std::size_t>(c) * bins_.size() + bin];
+  if (code > entry) entry = code;
 }
 
 void CapabilityMap::AddBlock(const SampleBlock& block, int n) {
+  // The block's entries in vector registers (binning_lanes.cc) and a prefetch of each; the
+  // previous block's updates meanwhile, whose prefetches have had a block's time to arrive: the
+  // map is tens of MB and each sample lands anywhere in it, so written at once every sample
+  // would wait for memory.
+  const internal::CapabilityLattice lattice{inv_cell_, z0_, static_cast<double>(n_r_),
+                                            static_cast<double>(n_z_),
+                                            static_cast<double>(bins_.per_side())};
+  std::array<long long, kFastBlock> entry;
+  std::array<IndexCode, kFastBlock> code;
+  internal::CapabilityEntries(lattice, block.x.data(), block.y.data(), block.z.data(),
+                              block.ax.data(), block.ay.data(), block.az.data(), block.w.data(), n,
+                              entry.data(), code.data());
+  const IndexCode* values = values_.data();
   for (int l = 0; l < n; ++l) {
-    if (block.w[l] < 0.0) continue;
-    Add(block.x[l], block.y[l], block.z[l], block.ax[l], block.ay[l], block.az[l], block.w[l]);
+    if (entry[l] >= 0) __builtin_prefetch(values + entry[l], 1);
   }
+  Flush();
+  pending_entry_ = entry;
+  pending_code_ = code;
+  pending_ = n;
 }
 
-void CapabilityMap::Merge(const CapabilityMap& other) {
+void CapabilityMap::Flush() {
+  IndexCode* values = values_.data();
+  for (int l = 0; l < pending_; ++l) {
+    const long long e = pending_entry_[l];
+    if (e < 0) {
+      dropped_ += e == -2 ? 1 : 0;
+      continue;
+    }
+    if (pending_code_[l] > values[e]) values[e] = pending_code_[l];
+  }
+  pending_ = 0;
+}
+
+void CapabilityMap::Merge(CapabilityMap& other) {
+  Flush();
+  other.Flush();
   for (std::size_t k = 0; k < values_.size(); ++k) {
     values_[k] = std::max(values_[k], other.values_[k]);
   }
@@ -207,12 +263,12 @@ ConeBins::ConeBins(const DirectionBins& bins, double tilt) : bins_(bins), tilt_(
   begin_.push_back(static_cast<std::uint32_t>(bin_.size()));
 }
 
-float ConeBins::ConeMax(const float* values, const Eigen::Vector3d& axis_c) const {
+IndexCode ConeBins::ConeMax(const IndexCode* values, const Eigen::Vector3d& axis_c) const {
   const int b = bins_.Bin(axis_c.x(), axis_c.y(), axis_c.z());
   const float x = static_cast<float>(axis_c.x());
   const float y = static_cast<float>(axis_c.y());
   const float z = static_cast<float>(axis_c.z());
-  float best = kEmpty;
+  IndexCode best = 0;
   for (std::uint32_t k = begin_[b]; k < begin_[b + 1]; ++k) {
     if (x * cx_[k] + y * cy_[k] + z * cz_[k] >= cos_limit_[k]) best = std::max(best, values[bin_[k]]);
   }
@@ -230,9 +286,10 @@ double CapabilityAt(const CapabilityMap& map, const ConeBins& cone, Half half,
                      std::to_string(cone.bins().size()) + " direction bins, the map has " +
                      std::to_string(map.bins().size()));
   }
-  const long c = map.CellAt(half, std::hypot(p_H.x(), p_H.y()), p_H.z());
+  const long c = map.CellAt(half, std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y()), p_H.z());
   if (c < 0) return -std::numeric_limits<double>::infinity();
-  return cone.ConeMax(map.values(static_cast<std::size_t>(c)), CylindricalAxis(p_H, axis_H));
+  return DecodeIndex(
+      cone.ConeMax(map.values(static_cast<std::size_t>(c)), CylindricalAxis(p_H, axis_H)));
 }
 
 }  // namespace workcell::hpa

@@ -1,9 +1,12 @@
 #include "workcell/hpa/grid.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
+#include "binning_lanes.h"
 #include "workcell/common/input_error.h"
+#include "workcell/hpa/sample_block.h"
 #include "workcell/common/number_format.h"
 
 namespace workcell::hpa {
@@ -48,6 +51,26 @@ PerformanceGrid PerformanceGrid::WithHalfRows(double cell, int half_rows) {
   PerformanceGrid grid(cell, reach);
   if (grid.n_r_ != half_rows + 1) throw InputError("cell: cannot rebuild a grid of that lattice");
   return grid;
+}
+
+void PerformanceGrid::AddPoints(const double* x, const double* y, const double* z,
+                                const double* w, int n) {
+  std::array<long long, kFastBlock> cell;
+  for (int first = 0; first < n; first += kFastBlock) {
+    const int m = std::min(kFastBlock, n - first);
+    internal::GridCells(inv_cell_, z0_, n_r_, n_z_, x + first, y + first, z + first, m,
+                        cell.data());
+    for (int k = 0; k < m; ++k) {
+      const long long c = cell[k];
+      if (c < 0) {
+        ++dropped_;
+        continue;
+      }
+      const std::size_t at = static_cast<std::size_t>(c);
+      ++count_[at];
+      if (w[first + k] > max_index_[at]) max_index_[at] = w[first + k];
+    }
+  }
 }
 
 void PerformanceGrid::Merge(const PerformanceGrid& other) {

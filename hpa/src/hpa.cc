@@ -416,6 +416,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   };
   Tally plain_total = merge(&plain);
   if (with_map) {
+    maps[0].Flush();
     for (int t = 1; t < threads; ++t) maps[0].Merge(maps[t]);
     result.capability = std::move(maps[0]);
     maps.clear();

@@ -15,6 +15,7 @@
 #include "json.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/io/capability_map_file.h"
 #include "workcell/io/performance_map.h"
 #include "workcell/robot/pose.h"
 
@@ -392,6 +393,21 @@ hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
   return ParsePerformanceMap(data, map_path);
 }
 
+// The capability map named by `node` ("capability_map"), beside the hpa.json at `path`, refused
+// unless its own header matches what `result` (read from that hpa.json) was computed for.
+hpa::CapabilityMap ReadCapability(const Node& node, const std::string& path,
+                                  const hpa::HpaResult& result) {
+  const std::string& file = node["file"].String();
+  if (file.empty() || std::filesystem::path(file).has_parent_path()) {
+    node["file"].Fail("expected a file name beside the hpa.json, found a path");
+  }
+  CapabilityMapHeader expected = HeaderOf(result);
+  expected.cell = node["cell"].Positive();
+  expected.bins_per_side = node["bins_per_side"].Int(hpa::DirectionBins::kMinPerSide);
+  const std::string map_path = (std::filesystem::path(path).parent_path() / file).string();
+  return ReadCapabilityMap(map_path, expected).map;
+}
+
 hpa::HpaProfile ReadProfile(const Node& p) {
   hpa::HpaProfile profile;
   profile.threshold = p["threshold"].Positive();
@@ -507,6 +523,11 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
   for (std::size_t k = 0; k < n; ++k) {
     if (!profiles.Element(k).Find("coverage")) profiles.Element(k)["coverage"];  // missing key
   }
+  if (const std::optional<Node> node = root.Find("capability_map")) {
+    result.capability = ReadCapability(*node, path, result);
+    o.map_bins = result.capability->bins().per_side();
+    o.map_cell = result.capability->cell();
+  }
   if (const std::optional<Node> node = root.Find("process")) {
     hpa::ProcessHpa process;
     process.cone.axis_H = (*node)["tool_axis"].Vector3("[x, y, z], a unit vector in H");
@@ -597,6 +618,17 @@ std::string HpaJson(const hpa::HpaResult& result) {
     json["performance_map"]["file"] = std::string(kPerformanceMapFile);
     json["performance_map"]["bytes"] = static_cast<std::int64_t>(map.size());
     json["performance_map"]["fnv1a64"] = Fnv1a64Hex(map);
+  }
+  if (result.capability.has_value()) {
+    // The 4D capability map (io/capability_map_file.h): a binary file beside, with a header of
+    // its own that reading checks against this file's chain and sampling.
+    const hpa::CapabilityMap& map = *result.capability;
+    OrderedJson& c = json["capability_map"];
+    c["file"] = std::string(kCapabilityMapFile);
+    c["cell"] = map.cell();
+    c["bins_per_side"] = map.bins().per_side();
+    c["bins"] = map.bins().size();
+    c["bin_area_sr"] = map.bins().bin_area_sr();
   }
   json["profiles"] = ProfilesJson(result.profiles);
   if (result.process.has_value()) {

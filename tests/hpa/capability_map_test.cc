@@ -23,6 +23,7 @@ namespace {
 const double kAtanTol = 1.2e-5;   // rad, A&S 4.4.49 with its 7-digit coefficients
 const double kUnitTol = 1e-12;    // |Direction(u, v)| - 1
 const double kFrameTol = 1e-9;    // the cylindrical axis at q1 and at q1 + delta
+const double kCodeStep = 1.0 / 2048.0;  // IndexCode's relative step
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::Vector3d RandomDirection(std::mt19937_64* rng) {
@@ -43,6 +44,28 @@ TEST(CapabilityMapTest, AtanUnitIsWithinItsBound) {
   }
   EXPECT_LT(worst, kAtanTol);
   EXPECT_GT(worst, 1e-7);  // it is an approximation: the bound is not vacuous
+}
+
+TEST(CapabilityMapTest, IndexCodesAreOrderedTruncatedAndExactOnTheirValues) {
+  EXPECT_EQ(DecodeIndex(0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(EncodeIndex(0.0), 1);
+  EXPECT_EQ(DecodeIndex(EncodeIndex(1e-6)), 0.0);
+  EXPECT_EQ(EncodeIndex(1e9), 0xffff);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> exponent(-13.0, 16.0);
+  IndexCode previous = 0;
+  double previous_w = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    const double w = std::pow(2.0, exponent(rng));
+    const IndexCode code = EncodeIndex(w);
+    const double back = DecodeIndex(code);
+    ASSERT_LE(back, w);
+    ASSERT_GT(back, w * (1.0 - kCodeStep)) << w;
+    ASSERT_EQ(EncodeIndex(back), code);  // a code's own value encodes to it
+    if (w > previous_w) ASSERT_GE(code, previous) << w;  // ordered as the values
+    previous = code;
+    previous_w = w;
+  }
 }
 
 TEST(CapabilityMapTest, DirectionAndBinAreInverse) {
@@ -123,21 +146,17 @@ TEST(CapabilityMapTest, MapFoldedOverItsBinsIsThePerformanceGridAndThreadCountFr
   ASSERT_EQ(map.num_cells(), one.grid.num_cells());
   int reached = 0;
   for (std::size_t c = 0; c < map.num_cells(); ++c) {
-    float folded = -std::numeric_limits<float>::infinity();
+    IndexCode folded = 0;
     for (int b = 0; b < map.bins().size(); ++b) folded = std::max(folded, map.values(c)[b]);
     const double grid_max = one.grid.max_index_at(c);
     if (one.grid.count_at(c) == 0) {
-      EXPECT_EQ(folded, -std::numeric_limits<float>::infinity());
+      EXPECT_EQ(folded, 0);
       continue;
     }
     ++reached;
-    // The grid's maximum as float rounded toward -infinity, as the map stores values.
-    float expected = static_cast<float>(grid_max);
-    if (static_cast<double>(expected) > grid_max) {
-      expected = std::nextafter(expected, -std::numeric_limits<float>::infinity());
-    }
-    EXPECT_EQ(folded, expected) << "cell " << c;
-    EXPECT_LE(static_cast<double>(folded), grid_max);
+    EXPECT_EQ(folded, EncodeIndex(grid_max)) << "cell " << c;
+    EXPECT_LE(DecodeIndex(folded), grid_max);
+    EXPECT_GT(DecodeIndex(folded), grid_max * (1.0 - kCodeStep)) << "cell " << c;
   }
   EXPECT_GT(reached, 100);
   options.threads = 2;
@@ -153,23 +172,23 @@ TEST(CapabilityMapTest, MapFoldedOverItsBinsIsThePerformanceGridAndThreadCountFr
 TEST(CapabilityMapTest, ConeMaxIsTheBruteForceOverTouchedBins) {
   const DirectionBins bins(16);
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<float> value(0.0f, 1.0f);
-  std::vector<float> values(static_cast<std::size_t>(bins.size()));
-  for (float& v : values) v = value(rng);
+  std::uniform_int_distribution<int> value(0, 0xffff);
+  std::vector<IndexCode> values(static_cast<std::size_t>(bins.size()));
+  for (IndexCode& v : values) v = static_cast<IndexCode>(value(rng));
   for (double tilt_deg : {0.0, 5.0, 20.0, 45.0, 89.0}) {
     const ConeBins cone(bins, tilt_deg * kDeg);
     for (int k = 0; k < 2000; ++k) {
       const Eigen::Vector3d a = RandomDirection(&rng);
       // Touched: a direction of the bin within tilt of a is possible (centre within tilt + its
       // radius). ConeMax may take bins up to 1e-3 rad beyond (its float test's slack), no fewer.
-      float strict = -std::numeric_limits<float>::infinity();
-      float loose = strict;
+      IndexCode strict = 0;
+      IndexCode loose = 0;
       for (int b = 0; b < bins.size(); ++b) {
         const double angle = AngleBetween(a, bins.Center(b));
         if (angle <= tilt_deg * kDeg + bins.Radius(b)) strict = std::max(strict, values[b]);
         if (angle <= tilt_deg * kDeg + bins.Radius(b) + 1e-3) loose = std::max(loose, values[b]);
       }
-      const float got = cone.ConeMax(values.data(), a);
+      const IndexCode got = cone.ConeMax(values.data(), a);
       EXPECT_GE(got, strict) << "tilt " << tilt_deg;
       EXPECT_LE(got, loose) << "tilt " << tilt_deg;
     }

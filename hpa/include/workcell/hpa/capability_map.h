@@ -4,6 +4,7 @@
 // axis, the largest index value sampled. The tool axis is expressed in the cylindrical frame at
 // the sample's own reference point (radial, tangential, vertical: RM4D's reduction), where it
 // does not change when joint 1 turns, so one q1 = 0 sampling pass serves every azimuth.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -21,6 +22,9 @@ namespace workcell::hpa {
 /// 16 x 16 gives 256 bins of 0.0491 sr, as large as a 12.7 deg square. The azimuth inside an
 /// octant comes from a polynomial arctangent (AtanUnit, within 1.2e-5 rad of atan), so a bin's
 /// edges lie within 1.2e-5 rad of the exact map's; Bin and Center are the same map both ways.
+/// atan(x) for x in [0, 1] by Abramowitz and Stegun 4.4.49 (odd, degree 9): within 1.2e-5 rad.
+double AtanUnit(double x);
+
 class DirectionBins {
  public:
   static constexpr int kMinPerSide = 2;
@@ -52,19 +56,47 @@ class DirectionBins {
   std::vector<double> radii_;
 };
 
-/// atan(x) for x in [0, 1] by Abramowitz and Stegun 4.4.49 (odd, degree 9): within 1.2e-5 rad.
-double AtanUnit(double x);
 
 /// The axis (unit, in H) in the cylindrical frame at reference point p_H: components along the
 /// radial direction (p's projection on H's x-y plane, normalised; H's x axis on the z axis),
 /// the tangential one (z cross radial) and H's z.
 Eigen::Vector3d CylindricalAxis(const Eigen::Vector3d& p_H, const Eigen::Vector3d& axis_H);
 
+namespace internal {
+/// Memory for large tables that are read and written at random: aligned to 2 MiB and, on Linux,
+/// advised to be backed by transparent huge pages, so that a random access into tens of MB
+/// does not also miss the TLB (a page walk, nested under a hypervisor, costs more than the
+/// cache miss). @throws std::bad_alloc.
+void* AllocateHugePages(std::size_t bytes);
+void FreeHugePages(void* p) noexcept;
+
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(AllocateHugePages(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { FreeHugePages(p); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+}  // namespace internal
+
+/// An index value in 16 bits, ordered as the values (so the largest of several is their integer
+/// maximum): 0 for no sample; 1 to 2047 for a value below 2^-14 (decoded as 0); else an
+/// unsigned float of 5 exponent bits (bias 15) and 11 mantissa bits, 2^-14 to 131,040, a
+/// relative step of 2^-11 (0.05 %). Encoding truncates: the code never stands for more than
+/// the value (a value beyond the range gets the largest code).
+using IndexCode = std::uint16_t;
+IndexCode EncodeIndex(double w);
+/// The value a code stands for; -infinity for 0 (no sample).
+double DecodeIndex(IndexCode code);
+
 /// The map: on the lattice of PerformanceGrid(cell, reach) (its halves, rows and columns), per
-/// cell and direction bin the largest index value of the samples there, as float rounded
-/// toward -infinity (so the map never claims more than was sampled); -infinity where no sample
-/// fell. Memory: cells x bins x 4 bytes, whatever the sample count (MH12, 20 mm cells, 256
-/// bins: 23.6 MB).
+/// cell and direction bin the largest index value of the samples there as an IndexCode, 0
+/// where no sample fell. Memory: cells x bins x 2 bytes, whatever the sample count (MH12,
+/// 20 mm cells, 256 bins: 11.8 MB).
 class CapabilityMap {
  public:
   CapabilityMap() = default;
@@ -80,10 +112,15 @@ class CapabilityMap {
 
   /// Adds one sample: reference point and tool axis (unit) in H, index value w.
   void Add(double x, double y, double z, double ax, double ay, double az, double w);
-  /// Add() for the first n samples of `block` (a sample with w < 0, dropped, is skipped).
+  /// Add() for the first n samples of `block` (a sample with w < 0, dropped, is skipped). The
+  /// block's entries are prefetched and written at the next AddBlock or Flush (by then they are
+  /// in cache): call Flush() before reading the map.
   void AddBlock(const SampleBlock& block, int n);
-  /// Entry-wise maximum with a map of the same lattice: exact and order-independent.
-  void Merge(const CapabilityMap& other);
+  /// Writes the last AddBlock's samples.
+  void Flush();
+  /// Entry-wise maximum with a map of the same lattice: exact and order-independent. Flushes
+  /// both maps first.
+  void Merge(CapabilityMap& other);
 
   double cell() const { return cell_; }
   int half_rows() const { return half_rows_; }
@@ -94,9 +131,9 @@ class CapabilityMap {
   std::size_t num_cells() const { return static_cast<std::size_t>(2) * n_r_ * n_z_; }
   /// Flat cell index as PerformanceGrid's (half, row j, column i), or -1 outside the lattice.
   long CellAt(Half half, double r, double z) const;
-  /// The bins' values of flat cell c: bins().size() floats.
-  const float* values(std::size_t c) const { return &values_[c * bins_.size()]; }
-  float* mutable_values(std::size_t c) { return &values_[c * bins_.size()]; }
+  /// The bins' codes of flat cell c: bins().size() of them.
+  const IndexCode* values(std::size_t c) const { return &values_[c * bins_.size()]; }
+  IndexCode* mutable_values(std::size_t c) { return &values_[c * bins_.size()]; }
   std::uint64_t dropped() const { return dropped_; }
 
  private:
@@ -107,8 +144,12 @@ class CapabilityMap {
   int n_r_ = 0;
   int n_z_ = 0;
   DirectionBins bins_;
-  std::vector<float> values_;
+  std::vector<IndexCode, internal::HugePageAllocator<IndexCode>> values_;
   std::uint64_t dropped_ = 0;
+  // The last AddBlock's entries (flat value index, or < 0 for none) and codes to write.
+  std::array<long long, kFastBlock> pending_entry_{};
+  std::array<IndexCode, kFastBlock> pending_code_{};
+  int pending_ = 0;
 };
 
 /// A cone query's bins, precomputed for one tilt: for an axis in bin b, the bins whose
@@ -122,9 +163,9 @@ class ConeBins {
   double tilt() const { return tilt_; }
   /// The direction bins it was built for (a map queried with it must have the same).
   const DirectionBins& bins() const { return bins_; }
-  /// The largest value in `values` (one cell's bins) over the bins the cone of half-angle
-  /// tilt about `axis_c` (unit, in the cell's cylindrical frame) touches; -infinity for none.
-  float ConeMax(const float* values, const Eigen::Vector3d& axis_c) const;
+  /// The largest code in `values` (one cell's bins) over the bins the cone of half-angle tilt
+  /// about `axis_c` (unit, in the cell's cylindrical frame) touches; 0 for none.
+  IndexCode ConeMax(const IndexCode* values, const Eigen::Vector3d& axis_c) const;
   /// Neighbour candidates per bin, on average (for the README's figures).
   double mean_candidates() const;
 

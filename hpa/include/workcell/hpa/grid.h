@@ -62,10 +62,9 @@ class PerformanceGrid {
     if (w > max_index_[c]) max_index_[c] = w;
   }
 
-  /// Add() for n points given as structure of arrays.
-  void AddPoints(const double* x, const double* y, const double* z, const double* w, int n) {
-    for (int k = 0; k < n; ++k) Add(x[k], y[k], z[k], w[k]);
-  }
+  /// Add() for n points given as structure of arrays, their cells found in vector registers a
+  /// block at a time (the same cells as Add's).
+  void AddPoints(const double* x, const double* y, const double* z, const double* w, int n);
 
   /// Adds another grid of the same lattice (counts summed, maxima taken): exact and
   /// order-independent, so merging per-thread grids gives the same bytes for any thread count.

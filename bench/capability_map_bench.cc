@@ -1,0 +1,103 @@
+// The 4D capability map: adding samples (ns per sample, one core), building it in ComputeHpa's
+// pass (the whole sampling job, both cores) and cone queries (per second, one core).
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "workcell/hpa/capability_map.h"
+#include "workcell/hpa/fast_kernel.h"
+#include "workcell/hpa/hpa.h"
+#include "workcell/io/model_file.h"
+
+namespace workcell::hpa {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+const robot::RobotModel& Mh12() {
+  static const robot::RobotModel model =
+      io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
+  return model;
+}
+
+// 1,048,576 of the paper's MH12 samples from the fast kernel, as blocks.
+const std::vector<SampleBlock>& Blocks() {
+  static const std::vector<SampleBlock> blocks = [] {
+    const FastKernel kernel(Mh12(), robot::PerformanceIndex::kYoshikawa);
+    std::vector<SampleBlock> out(16384);
+    for (std::size_t b = 0; b < out.size(); ++b) kernel.Evaluate(1, b * kFastBlock, kFastBlock, &out[b]);
+    return out;
+  }();
+  return blocks;
+}
+
+// CapabilityMap::AddBlock alone, one core: the map's share of the sampling pass.
+void BM_MapAdd(benchmark::State& state) {
+  const std::vector<SampleBlock>& blocks = Blocks();
+  const double cell = state.range(1) / 1000.0;
+  CapabilityMap map(cell, ReachBound(Mh12()) + cell, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const SampleBlock& block : blocks) map.AddBlock(block, kFastBlock);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(blocks.size()) * kFastBlock);
+  state.counters["ns/sample"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * blocks.size() * kFastBlock,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// `workcell hpa --map` minus process start and files, one pass (an absolute threshold): the
+// paper's samples, the grid and the map, on every core.
+void BM_HpaWithMap(benchmark::State& state) {
+  HpaOptions options;
+  options.samples = state.range(0);
+  options.threshold_mode = ThresholdMode::kAbsolute;
+  options.thresholds = {0.2};
+  options.map_bins = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    const HpaResult result = ComputeHpa(Mh12(), options);
+    benchmark::DoNotOptimize(result.index_max);
+  }
+}
+
+// CapabilityAt: points drawn in the MH12's reach, random axes, a 10 deg cone.
+void BM_ConeQuery(benchmark::State& state) {
+  static const CapabilityMap map = [] {
+    HpaOptions options;
+    options.samples = 20'000'000;
+    options.threshold_mode = ThresholdMode::kAbsolute;
+    options.thresholds = {0.2};
+    options.map_bins = 16;
+    return *ComputeHpa(Mh12(), options).capability;
+  }();
+  const ConeBins cone(map.bins(), static_cast<double>(state.range(0)) * kDeg);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.4, 1.4);
+  std::normal_distribution<double> n;
+  std::vector<Eigen::Vector3d> points(4096), axes(4096);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    points[k] = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    axes[k] = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+  }
+  std::size_t k = 0;
+  double sum = 0.0;
+  for (auto _ : state) {
+    sum += CapabilityAt(map, cone, Half::kFront, points[k], axes[k]);
+    k = (k + 1) & 4095;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["candidates"] = cone.mean_candidates();
+}
+
+BENCHMARK(BM_MapAdd)->Args({16, 20})->Args({16, 200})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 0})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_HpaWithMap)->Args({100'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_ConeQuery)->Arg(0)->Arg(10)->Arg(20)->Arg(45);
+
+}  // namespace
+}  // namespace workcell::hpa
+
+BENCHMARK_MAIN();
