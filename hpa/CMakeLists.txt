@@ -2,6 +2,7 @@
 # smoothing, the HPA frame. Built on workcell::robot; reads and writes no files.
 add_library(workcell_hpa
   src/boundary.cc
+  src/capability_agreement.cc
   src/binning_lanes.cc
   src/capability_map.cc
   src/chain_record.cc

@@ -10,7 +10,7 @@ endforeach()
 # The closed form's atan2, an internal header.
 target_include_directories(robot_atan2_test PRIVATE ${PROJECT_SOURCE_DIR}/robot/src)
 
-foreach(name IN ITEMS boundary capability_map chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler tool_cone
+foreach(name IN ITEMS boundary capability_agreement capability_map chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler tool_cone
                       smoothing)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
 endforeach()
@@ -23,7 +23,7 @@ foreach(name IN ITEMS check collision execution optimizer polyline profile_set r
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+foreach(name IN ITEMS capability_map_file figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file
                       yaml_reader)

@@ -76,7 +76,7 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
       {"hpa",
        {"--threshold", "--threshold-mode", "--samples", "--cell", "--lists", "--seed", "--index",
         "--fit", "--kernel", "--threads", "--out", "--tool-axis", "--tilt", "--cone-sampling",
-        "--json", "--quiet", "--verbose", "--base",
+        "--map", "--map-bins", "--map-cell", "--json", "--quiet", "--verbose", "--base",
         "--tip", "--package-path", "--help", "--version"}},
       {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
               "--version"}},
@@ -147,6 +147,46 @@ TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
 
 // check and place warn, as hpa does, when the scene's HPA has too few samples for its cells (the
 // share of the cells inside the boundary that hold a sample, hpa::kMinCoverage); a warning only.
+TEST(WorkcellTest, HpaMapIsWrittenReadBackAndRefusedForAnotherRobotOrTruncated) {
+  const std::filesystem::path dir = ScratchDir("cmap");
+  const std::string mh12 = (dir / "mh12").string();
+  const std::string kuka = (dir / "kuka").string();
+  RunResult r = RunWorkcell("hpa models/motoman_mh12.yaml --map-bins 8 --samples 200000 -q -o " + mh12);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Has(r.out, "capability map: ")) << r.out;
+  EXPECT_TRUE(Has(r.out, "64 direction bins of 0.1963 sr each")) << r.out;
+  EXPECT_TRUE(Has(Slurp(dir / "mh12" / "hpa.json"), "\"capability_map\""));
+  ASSERT_EQ(RunWorkcell("hpa models/kuka_kr16_2.yaml --map-bins 8 --samples 200000 -q -o " + kuka)
+                .exit_code,
+            0);
+  // A scene reading the MH12's hpa.json reads its map.
+  std::ofstream(dir / "hpa_scene.yaml")
+      << "units: {length: m, angle: deg}\n"
+         "robot:\n  model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml\n"
+         "  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}\n"
+         "hpa: {file: " << (dir / "mh12" / "hpa.json").string() << ", threshold: 0.5}\n"
+         "workpiece:\n  paths:\n    - {file: " << WORKCELL_SOURCE_DIR
+      << "/scenes/weld_bracket/bead.csv}\n  pose: {xyz: [1.0, 0, 0.3], rpy: [0, 0, 0]}\n";
+  r = RunWorkcell("check " + (dir / "hpa_scene.yaml").string() + " -q -o " + (dir / "c").string());
+  EXPECT_NE(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.exit_code, 3) << r.err;
+  // Another robot's map beside the hpa.json: exit 2, naming the map and the chain.
+  const std::filesystem::path map = dir / "mh12" / "hpa_cmap.bin";
+  std::filesystem::copy_file(dir / "kuka" / "hpa_cmap.bin", map,
+                             std::filesystem::copy_options::overwrite_existing);
+  r = RunWorkcell("check " + (dir / "hpa_scene.yaml").string() + " -q -o " + (dir / "c").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Has(r.err, "hpa_cmap.bin")) << r.err;
+  EXPECT_TRUE(Has(r.err, "another robot, tool or sampling")) << r.err;
+  EXPECT_TRUE(Has(r.err, "chain (joint axes and TCP at q = 0)")) << r.err;
+  // Truncated: exit 2, saying so.
+  std::filesystem::resize_file(map, 100);
+  r = RunWorkcell("check " + (dir / "hpa_scene.yaml").string() + " -q -o " + (dir / "c").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Has(r.err, "hpa_cmap.bin")) << r.err;
+  EXPECT_TRUE(Has(r.err, "truncated")) << r.err;
+}
+
 TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
   const fs::path out = ScratchDir("coverage");
   for (const std::string command : {"check", "place"}) {

@@ -1,0 +1,153 @@
+// The capability map file: bytes read back into the same map, its header compared with what a
+// scene expects, and every kind of broken file named.
+#include "workcell/io/capability_map_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_models.h"
+#include "workcell/common/input_error.h"
+#include "workcell/hpa/hpa.h"
+#include "workcell/io/hpa_json.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/io/model_file.h"
+#include "workcell/io/output_files.h"
+
+namespace workcell::io {
+namespace {
+
+// A small map of the MH12 (0.2 M samples, 8 x 8 bins), computed once.
+const hpa::HpaResult& Mh12Result() {
+  static const hpa::HpaResult result = [] {
+    const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+    hpa::HpaOptions options;
+    options.samples = 200'000;
+    options.cell = 0.04;
+    options.map_bins = 8;
+    options.map_cell = 0.05;
+    return hpa::ComputeHpa(model, options);
+  }();
+  return result;
+}
+
+void ExpectError(const std::string& bytes, const std::string& what) {
+  try {
+    static_cast<void>(ParseCapabilityMap(bytes, "dir/hpa_cmap.bin"));
+    ADD_FAILURE() << "expected InputError containing: " << what;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dir/hpa_cmap.bin: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(CapabilityMapFileTest, BytesReadBackIntoTheSameMapAndHeader) {
+  const hpa::HpaResult& result = Mh12Result();
+  const CapabilityMapHeader header = HeaderOf(result);
+  const std::string bytes = CapabilityMapBytes(header, *result.capability);
+  EXPECT_EQ(bytes.substr(0, 8), "WCCMAP01");
+  const CapabilityMapFile back = ParseCapabilityMap(bytes, "m");
+  EXPECT_TRUE(HeaderDifferences(back.header, header).empty());
+  EXPECT_EQ(back.header.robot, result.robot);
+  EXPECT_EQ(back.header.samples, 200'000);
+  EXPECT_EQ(back.header.bins_per_side, 8);
+  const hpa::CapabilityMap& a = *result.capability;
+  const hpa::CapabilityMap& b = back.map;
+  ASSERT_EQ(a.num_cells(), b.num_cells());
+  EXPECT_EQ(a.cell(), b.cell());
+  EXPECT_EQ(a.z0(), b.z0());
+  for (std::size_t c = 0; c < a.num_cells(); ++c) {
+    for (int k = 0; k < a.bins().size(); ++k) ASSERT_EQ(a.values(c)[k], b.values(c)[k]);
+  }
+  EXPECT_EQ(CapabilityMapBytes(back.header, back.map), bytes);
+}
+
+TEST(CapabilityMapFileTest, AHeaderOfAnotherRobotToolOrSamplingIsNamed) {
+  const CapabilityMapHeader header = HeaderOf(Mh12Result());
+  CapabilityMapHeader other = header;
+  other.chain_hash = "fnv1a64:0000000000000000";
+  other.robot = "KUKA";
+  other.X_FT.translation().z() += 0.1;
+  other.limits[4].y() -= 0.2;
+  other.samples += 1;
+  other.bins_per_side = 16;
+  const std::vector<std::string> d = HeaderDifferences(header, other);
+  ASSERT_EQ(d.size(), 5u);
+  EXPECT_NE(d[0].find("chain"), std::string::npos) << d[0];
+  EXPECT_NE(d[1].find("TCP (X_FT) translation"), std::string::npos) << d[1];
+  EXPECT_NE(d[2].find("joint 5 limits"), std::string::npos) << d[2];
+  EXPECT_NE(d[3].find("direction bins"), std::string::npos) << d[3];
+  EXPECT_NE(d[4].find("samples"), std::string::npos) << d[4];
+  // The name alone is not compared: a DH table and a URDF of one robot share maps.
+  CapabilityMapHeader renamed = header;
+  renamed.robot = "another name";
+  EXPECT_TRUE(HeaderDifferences(header, renamed).empty());
+}
+
+TEST(CapabilityMapFileTest, BrokenFilesAreNamed) {
+  const hpa::HpaResult& result = Mh12Result();
+  const std::string bytes = CapabilityMapBytes(HeaderOf(result), *result.capability);
+  ExpectError("", "not a workcell capability map");
+  ExpectError("WCCMAP02" + bytes.substr(8), "not a workcell capability map");
+  ExpectError(bytes.substr(0, 20), "truncated");
+  ExpectError(bytes.substr(0, bytes.size() - 1), "truncated or padded");
+  ExpectError(bytes + "x", "truncated or padded");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x01;  // one value's bit: the checksum catches it
+  ExpectError(flipped, "checksum");
+  std::string long_name = bytes;
+  long_name.replace(8, 4, std::string("\xff\xff\xff\x7f", 4));  // robot name length
+  ExpectError(long_name, "robot: expected at most 4096 bytes");
+}
+
+TEST(CapabilityMapFileTest, HpaJsonNamesItsMapAndReadsItBackRefusingAnother) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("workcell_cmap_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  {
+    OutputSet set(dir.string());
+    WriteHpaOutputs(Mh12Result(), &set);
+    set.Commit();
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "hpa_cmap.bin"));
+  const hpa::HpaResult back = ReadHpaJson((dir / "hpa.json").string());
+  ASSERT_TRUE(back.capability.has_value());
+  EXPECT_EQ(back.options.map_bins, 8);
+  EXPECT_EQ(back.capability->values(0)[0], Mh12Result().capability->values(0)[0]);
+
+  // Another robot's map in its place: refused, naming the file and the chain.
+  const robot::RobotModel kuka = LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml"));
+  hpa::HpaOptions options;
+  options.samples = 200'000;
+  options.cell = 0.04;
+  options.map_bins = 8;
+  options.map_cell = 0.05;
+  const hpa::HpaResult other = hpa::ComputeHpa(kuka, options);
+  {
+    std::ofstream out(dir / "hpa_cmap.bin", std::ios::binary | std::ios::trunc);
+    out << CapabilityMapBytes(HeaderOf(other), *other.capability);
+  }
+  try {
+    static_cast<void>(ReadHpaJson((dir / "hpa.json").string()));
+    ADD_FAILURE() << "expected the KUKA's map to be refused";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("hpa_cmap.bin"), std::string::npos) << what;
+    EXPECT_NE(what.find("another robot, tool or sampling"), std::string::npos) << what;
+    EXPECT_NE(what.find("chain"), std::string::npos) << what;
+  }
+  // A truncated map: refused as truncated.
+  std::filesystem::resize_file(dir / "hpa_cmap.bin", 1000);
+  try {
+    static_cast<void>(ReadHpaJson((dir / "hpa.json").string()));
+    ADD_FAILURE() << "expected the truncated map to be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace workcell::io
