@@ -10,18 +10,22 @@
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
+#include "workcell/placement/execution.h"
 
 namespace workcell::cli {
 namespace {
 
 // The scene file's bound on lengths (io/scene_file.cc): within a kilometre.
 constexpr double kMaxExtent = 1000.0;
+// The capability map place computes beside a scene's HPA (SceneProfiles).
+constexpr int kPlacementMapBins = 16;
+constexpr double kPlacementMapCell = 0.04;
 
 // The scene's HPA profile set: read from its hpa.file, or computed with its settings. Computing
 // takes about 0.1 s for 2,000,000 samples, so nothing is cached.
 placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
                                        const hpa::ProgressCallback& progress,
-                                       std::string* coverage_warning) {
+                                       std::string* coverage_warning, bool with_placement) {
   if (!scene.hpa.file.empty()) {
     // Matched by kinematics and tool, not by name: a DH table and a URDF of one robot (named
     // differently) share an HPA; a renamed copy of another robot does not.
@@ -43,7 +47,16 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
     }
     return io::ReadHpaProfile(saved, scene.hpa.file, scene.hpa.threshold);
   }
-  const hpa::HpaResult result = hpa::ComputeHpa(scene.robot, scene.hpa.options, progress);
+  hpa::HpaOptions options = scene.hpa.options;
+  if (with_placement && placement::HasOrientation(scene)) {
+    // The search's orientation constraint: a capability map from the same samples. Coarse
+    // (40 mm cells, 256 bins), so that a scene's 2,000,000 samples fill it: measured against
+    // inverse kinematics (README) it agrees on 85 to 93 % of random points and axes, and
+    // misses what inverse kinematics reaches on at most 0.15 % of them. 0.08 s more sampling.
+    options.map_bins = kPlacementMapBins;
+    options.map_cell = kPlacementMapCell;
+  }
+  const hpa::HpaResult result = hpa::ComputeHpa(scene.robot, options, progress);
   // As `workcell hpa` warns: the scene's sample count may be too low for its cell size.
   if (const hpa::HpaProfile* profile = hpa::FindProfile(result, scene.hpa.threshold)) {
     *coverage_warning = hpa::CoverageWarning(result, *profile);
@@ -162,7 +175,7 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
                            sampling == nullptr
                                ? hpa::ProgressCallback()
                                : SamplingProgress(sampling, scene.hpa.options.samples),
-                           &coverage_warning);
+                           &coverage_warning, with_placement);
     } catch (const InputError& e) {
       // hpa::ComputeHpa names its option ("cell: expected a cell smaller than half the robot's
       // reach ..."): the flag when the value came from the command line, else the scene key.

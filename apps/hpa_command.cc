@@ -46,6 +46,7 @@ struct HpaArgs {
   // The 4D capability map: --map (16 bins a side), --map-bins N, --map-cell M.
   bool map = false;
   std::optional<int> map_bins;
+  bool map_cell_given = false;
 };
 
 // The process cone from the flags (the axis normalised, the tilt in radians), or none.
@@ -98,7 +99,7 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
 int RunHpa(const HpaArgs& input) {
   HpaArgs a = input;
   a.options.tool_cone = ConeFromFlags(a);
-  if (a.map || a.map_bins) a.options.map_bins = a.map_bins.value_or(16);
+  if (a.map || a.map_bins || a.map_cell_given) a.options.map_bins = a.map_bins.value_or(16);
   const hpa::HpaOptions& options = a.options;
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
@@ -282,15 +283,17 @@ Command AddHpaCommand(CLI::App* workcell) {
   AddWholeNumber(app, "--map-bins", &a->map_bins, hpa::DirectionBins::kMinPerSide,
                  hpa::DirectionBins::kMaxPerSide, "N",
                  "the map's direction bins a side: N^2 equal-area bins (default 16; implies --map)");
-  AddPositiveNumber(app, "--map-cell", &a->options.map_cell, "M",
-                    "the map's cell side in metres (default " + FormatNumber(defaults.map_cell) +
-                        ")");
+  CLI::Option* map_cell = AddPositiveNumber(
+      app, "--map-cell", &a->options.map_cell, "M",
+      "the map's cell side in metres (default " + FormatNumber(defaults.map_cell) +
+          "; implies --map)");
   AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   AddModelOptions(app, &a->model_options);
-  return {app, [a, sampling] {
+  return {app, [a, sampling, map_cell] {
             a->cone_sampling_given = sampling->count() > 0;
+            a->map_cell_given = map_cell->count() > 0;
             return RunHpa(*a);
           }};
 }

@@ -6,7 +6,7 @@ add_library(workcell_fuzz_support STATIC fuzz_support.cc)
 target_link_libraries(workcell_fuzz_support PUBLIC workcell::io)
 workcell_warnings(workcell_fuzz_support)
 
-foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json)
+foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json capability_map)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)
   target_link_libraries(fuzz_${name} PRIVATE workcell_fuzz_support)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

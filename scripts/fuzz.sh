@@ -5,7 +5,7 @@
 #
 # SECONDS_PER_READER (default 60) bounds each harness's time (-max_total_time; 0: no bound),
 # RUNS (default: none) its number of inputs (-runs); given both, whichever comes first ends it.
-# FUZZ_READERS="csv model_yaml ..." picks some of the readers (default: all seven).
+# FUZZ_READERS="csv model_yaml ..." picks some of the readers (default: all eight).
 # FUZZ_TIMEOUT (default 10) is libFuzzer's -timeout: the wall-clock seconds one input may take
 # before it counts as a hang. Raise it for a long campaign on a machine busy with other work,
 # where a starved process can stall that long between two inputs.
@@ -15,7 +15,8 @@
 # with -fsanitize=fuzzer-no-link,address,undefined, the harnesses of fuzz/ with
 # -fsanitize=fuzzer,address,undefined), prepares each reader's corpus in build-fuzz/corpus/NAME/
 # from the repository's sample files (models, scenes, their DXF, CSV and OBJ paths, the URDFs in
-# ../shared/data/robots when present, an hpa.json computed by this build's workcell), reads the
+# ../shared/data/robots when present, an hpa.json and a capability map computed by this build's
+# workcell), reads the
 # small committed seeds of fuzz/corpus/NAME/ beside it and the dictionary fuzz/dict/*.dict, and
 # runs each harness with -timeout=10 (FUZZ_TIMEOUT) -rss_limit_mb=2048. The corpus folders keep what libFuzzer
 # adds, for the next run. Prints per reader the inputs run, the seconds, inputs per second and
@@ -38,7 +39,7 @@ fi
 timeout=${FUZZ_TIMEOUT:-10}
 [[ $timeout =~ ^[1-9][0-9]*$ ]] || {
   echo "fuzz.sh: FUZZ_TIMEOUT: expected a whole number of seconds >= 1, found '$timeout'" >&2; exit 2; }
-all_readers=(model_yaml urdf scene dxf csv obj hpa_json)
+all_readers=(model_yaml urdf scene dxf csv obj hpa_json capability_map)
 read -r -a readers <<< "${FUZZ_READERS:-${all_readers[*]}}"
 for r in "${readers[@]}"; do
   [[ " ${all_readers[*]} " == *" $r "* ]] || {
@@ -71,7 +72,7 @@ step build cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" workcell
 # The corpora: the repository's sample files, each under its reader's extension.
 prepare_corpora() {
   local c=$build/corpus f robots=../shared/data/robots
-  mkdir -p "$c"/{model_yaml,urdf,scene,dxf,csv,obj,hpa_json}
+  mkdir -p "$c"/{model_yaml,urdf,scene,dxf,csv,obj,hpa_json,capability_map}
   cp models/*.yaml "$c/model_yaml/"
   for f in scenes/*/scene.yaml; do cp "$f" "$c/scene/$(basename "$(dirname "$f")").yaml"; done
   for f in scenes/*/*.dxf; do cp "$f" "$c/dxf/$(basename "$(dirname "$f")")_$(basename "$f")"; done
@@ -89,6 +90,9 @@ prepare_corpora() {
   "$build/apps/workcell" hpa models/puma560.yaml --samples 20000 --cell 0.05 --out "$out" --quiet \
     > /dev/null
   cp "$out/hpa.json" "$c/hpa_json/puma560.json"
+  "$build/apps/workcell" hpa models/puma560.yaml --samples 20000 --cell 0.05 --map-bins 2 \
+    --map-cell 0.25 --out "$out-map" --quiet > /dev/null
+  cp "$out-map/hpa_cmap.bin" "$c/capability_map/puma560.bin"
 }
 step corpora prepare_corpora
 

@@ -249,11 +249,15 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                        FormatNumber(options.map_cell) + " m");
     }
     const double map_reach = reach * (1.0 + 1e-9) + options.map_cell;
-    PerformanceGrid::CheckSize(options.map_cell, map_reach);
+    try {
+      PerformanceGrid::CheckSize(options.map_cell, map_reach);
+    } catch (const InputError& e) {
+      throw InputError("map_" + std::string(e.what()));  // "cell: ..." of the map's cell
+    }
     const double map_bytes = CapabilityMap::Bytes(options.map_cell, map_reach, options.map_bins);
     if (map_bytes * (threads + 1) > kMaxGridBytes) {
       throw InputError("threads: " + std::to_string(threads) + " workers with a capability map of " +
-                       FormatNumber(std::round(map_bytes / 1e6)) + " MB each (map_cell " +
+                       FormatNumber(std::round(map_bytes / 1e6)) + " MB each (map cell " +
                        FormatNumber(options.map_cell) + " m, " +
                        std::to_string(options.map_bins * options.map_bins) +
                        " bins) need more than " + FormatNumber(kMaxGridBytes / 1e9) +

@@ -348,13 +348,34 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   } else if (!result.execution_skipped.empty()) {
     json["execution"] = "not checked: " + result.execution_skipped;
   }
+  if (result.orientation_points > 0) {
+    // The search's orientation preference: the capability map at the paths' required axes.
+    OrderedJson orientation;
+    orientation["constraint"] = "capability map";
+    orientation["points"] = result.orientation_points;
+    orientation["map_passes"] = result.min_capability >= 0.0;
+    orientation["min_capability"] = result.min_capability;
+    json["orientation"] = std::move(orientation);
+  }
   json["evaluations"] = result.evaluations;
+  OrderedJson phases = OrderedJson::array();
+  for (const placement::PlacementResult::Phase& phase : result.phases) {
+    phases.push_back({{"name", phase.name}, {"evaluations", phase.evaluations}});
+  }
+  json["phases"] = std::move(phases);
+  // Wall times last, apart from the rest: equal runs differ only in them.
   json["seconds"] = result.seconds;
+  OrderedJson phase_seconds;
+  for (const placement::PlacementResult::Phase& phase : result.phases) {
+    phase_seconds[phase.name] = phase.seconds;
+  }
+  json["phase_seconds"] = std::move(phase_seconds);
   // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
   static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
                                    {"min_margin", 6},    {"min_clearance", 6},
                                    {"min_index", 6},     {"violation", 6}, {"seconds", 3},
-                                   {"footprint_inside", 6},
+                                   {"footprint_inside", 6},         {"min_capability", 6},
+                                   {"global", 3}, {"local", 3}, {"exact", 3}, {"execution", 3},
                                    {"worst_index", kIndexDecimals},   {"p_W", kLengthDecimals},
                                    {"max_joint_step", kJointDecimals}, {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
@@ -394,8 +415,19 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
   const std::string verified = std::to_string(result.candidates_verified) + " of " +
                                std::to_string(result.alternatives.size()) +
                                (result.alternatives.size() == 1 ? " candidate" : " candidates");
+  std::string orientation;
+  if (result.orientation_points > 0) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "\norientation (capability map, %d points): %s (least margin %+.3f of index_max)",
+                  result.orientation_points,
+                  result.min_capability >= 0.0 ? "the map passes every point"
+                                               : "the map says some point falls short",
+                  result.min_capability);
+    orientation = line;
+  }
   if (result.feasible()) {
-    std::string out = "feasible: " + placed;
+    std::string out = "feasible: " + placed + orientation;
     if (result.execution && result.execution->checked) {
       out += "\nexecutes every path (" + verified + " executed to find it)";
     } else if (!result.execution_skipped.empty()) {

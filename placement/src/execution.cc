@@ -72,10 +72,7 @@ void SampleOrientations(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& ta
                         const ProcessSettings& process, const ExecutionOptions& options,
                         std::vector<Eigen::Matrix3d>* out) {
   out->clear();
-  // The travel angle tilts the axis towards the travel direction (push > 0).
-  const Eigen::Vector3d t0 = NormalPart(tangent_P, axis_P);
-  const Eigen::Vector3d a =
-      (std::cos(process.travel_angle) * axis_P + std::sin(process.travel_angle) * t0).normalized();
+  const Eigen::Vector3d a = TravelTiltedAxis(axis_P, tangent_P, process.travel_angle);
   const Eigen::Vector3d u = NormalPart(tangent_P, a);
   const Eigen::Vector3d v = a.cross(u);
   const int rings = process.tilt > 0.0 ? static_cast<int>(std::ceil(process.tilt / options.ring_step - 1e-9)) : 0;
@@ -417,16 +414,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   result.max_joint_step = process.max_joint_step;
   result.min_index = process.min_index.value_or(options.default_min_index);
   const std::vector<Eigen::Vector3d> points = Densify(polyline, spacing);
-  std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, spacing);
-  if (axes.empty()) {
-    if (process.tool_axis.kind == ToolAxis::Kind::kNone) return result;  // not checked
-    if (process.tool_axis.kind == ToolAxis::Kind::kNormal) {
-      // A box or cylinder part as triangles (ShapeMesh), a mesh as loaded.
-      axes = SurfaceNormalAxes(ShapeMesh(scene.workpiece_mesh), points);
-    } else {
-      axes.assign(points.size(), process.tool_axis.direction_P);
-    }
-  }
+  const std::vector<Eigen::Vector3d> axes = RequiredAxes(scene, polyline, process, points, spacing);
+  if (axes.empty()) return result;  // not checked
   result.checked = true;
   const int n = static_cast<int>(points.size());
   result.points.resize(n);
@@ -490,12 +479,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     return removed;
   };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-    // The path direction at the point: central difference, one-sided at the ends.
-    const Eigen::Vector3d& before = points[std::max(i - 1, 0)];
-    const Eigen::Vector3d& after = points[std::min(i + 1, n - 1)];
-    Eigen::Vector3d tangent = after - before;
-    if (tangent.norm() < kTinyLength) tangent = Eigen::Vector3d::UnitX();
-    SampleOrientations(axes[i], tangent, process, options, &rotations);
+    SampleOrientations(axes[i], PathTangent(points, i), process, options, &rotations);
     result.orientations = static_cast<int>(rotations.size());
     bool outside_limits = false;
     std::vector<Node>& layer = layers[i];
@@ -691,6 +675,33 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
 }
 
 }  // namespace
+
+Eigen::Vector3d PathTangent(const std::vector<Eigen::Vector3d>& points, int i) {
+  const int n = static_cast<int>(points.size());
+  const Eigen::Vector3d tangent = points[std::min(i + 1, n - 1)] - points[std::max(i - 1, 0)];
+  return tangent.norm() < kTinyLength ? Eigen::Vector3d::UnitX() : tangent;
+}
+
+Eigen::Vector3d TravelTiltedAxis(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& tangent_P,
+                                 double travel_angle) {
+  const Eigen::Vector3d t0 = NormalPart(tangent_P, axis_P);
+  return (std::cos(travel_angle) * axis_P + std::sin(travel_angle) * t0).normalized();
+}
+
+std::vector<Eigen::Vector3d> RequiredAxes(const Scene& scene, const Polyline& polyline,
+                                          const ProcessSettings& process,
+                                          const std::vector<Eigen::Vector3d>& points_P,
+                                          double spacing) {
+  std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, spacing);
+  if (!axes.empty()) return axes;
+  switch (process.tool_axis.kind) {
+    case ToolAxis::Kind::kNone: return {};
+    // A box or cylinder part as triangles (ShapeMesh), a mesh as loaded.
+    case ToolAxis::Kind::kNormal: return SurfaceNormalAxes(ShapeMesh(scene.workpiece_mesh), points_P);
+    case ToolAxis::Kind::kDirection: break;
+  }
+  return std::vector<Eigen::Vector3d>(points_P.size(), process.tool_axis.direction_P);
+}
 
 bool HasOrientation(const Scene& scene) {
   for (std::size_t k = 0; k < scene.paths.size(); ++k) {

@@ -12,6 +12,7 @@
 
 #include <nlopt.hpp>
 
+#include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/pose.h"
 #include "workcell/common/check.h"
@@ -72,6 +73,12 @@ struct Evaluation {
   double g_clearance = -kInf;  // <= 0 when the clearance constraint holds
   double footprint = kInf;     // how far the part's footprint lies inside its support's edge
   double g_support = -kInf;    // <= 0 when the footprint is on the support, inset
+  // The capability map at the paths' required axes: the least (value - min_index) over the
+  // points, as a fraction of index_max; +infinity without a map. A preference, not a
+  // requirement: the map is a necessary-ish filter, the execution check decides.
+  double min_capability = kInf;
+  double g_orientation = -kInf;  // <= 0 when the map passes every point
+  bool oriented() const { return g_orientation <= kFeasibilityTol; }
   double violation() const {
     return std::max(0.0, g_margin) + std::max(0.0, g_clearance) + std::max(0.0, g_support);
   }
@@ -97,6 +104,34 @@ class Problem {
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
     for (const Polyline& path : scene.paths) {
       for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
+    }
+    if (profiles.capability && HasOrientation(scene)) {
+      // Every densified point whose path asks for an axis, with its cone and min_index.
+      capability_ = &*profiles.capability;
+      index_max_map_ = profiles.index_max > 0 ? profiles.index_max : 1.0;
+      const double default_min_index = profiles.index_max > 0 ? profiles.h / profiles.index_max : 0;
+      for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+        const ProcessSettings& process = scene.path_process[k];
+        const std::vector<Eigen::Vector3d> points = Densify(scene.paths[k], spacing);
+        const std::vector<Eigen::Vector3d> axes =
+            RequiredAxes(scene, scene.paths[k], process, points, spacing);
+        if (axes.empty()) continue;
+        int cone = -1;
+        for (std::size_t c = 0; c < cones_.size(); ++c) {
+          if (cones_[c].tilt() == process.tilt) cone = static_cast<int>(c);
+        }
+        if (cone < 0) {
+          cones_.emplace_back(capability_->bins(), process.tilt);
+          cone = static_cast<int>(cones_.size()) - 1;
+        }
+        const double min_index = process.min_index.value_or(default_min_index);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          targets_.push_back({points[i],
+                              TravelTiltedAxis(axes[i], PathTangent(points, static_cast<int>(i)),
+                                               process.travel_angle),
+                              cone, min_index});
+        }
+      }
     }
     if (scene.support >= 0) {
       std::string why;
@@ -146,6 +181,8 @@ class Problem {
   int evaluations() const { return evaluations_; }
   bool has_collision() const { return !collision_.empty(); }
   bool has_support() const { return support_.has_value(); }
+  bool has_orientation() const { return !targets_.empty(); }
+  int orientation_points() const { return static_cast<int>(targets_.size()); }
   double table_error() const { return table_error_; }
 
   // Variable k's value (m or rad) at unit coordinate u_k, clamped into its bounds.
@@ -236,6 +273,13 @@ class Problem {
       e.footprint = support_->FootprintInside(X_WP);
       e.g_support = Finite(support_->inset - e.footprint);
     }
+    if (!targets_.empty()) {
+      for (const OrientationTarget& t : targets_) {
+        const double v = CapabilityAt(X_HP * t.p_P, X_HP.linear() * t.a_P, cones_[t.cone]);
+        e.min_capability = std::min(e.min_capability, v - t.min_index);
+      }
+      e.g_orientation = Finite(-e.min_capability);
+    }
     const Objective objective = scene_.placement.objective;
     if (objective == Objective::kMaxMargin) {
       e.objective = Finite(-e.min_margin);
@@ -275,6 +319,47 @@ class Problem {
     const double top = at(i, j + 1) + tr * (at(i + 1, j + 1) - at(i, j + 1));
     return (bottom + tz * (top - bottom)) / index_max_;
   }
+
+  // The capability map's value (fraction of index_max) at p_H for axis a_H within the cone:
+  // the largest over the halves joint 1 turns to p's azimuth, each bilinear between the cone
+  // maxima of the four cells around p (cells without a sample count as 0), so that the local
+  // phase sees it change continuously with the position.
+  double CapabilityAt(const Eigen::Vector3d& p_H, const Eigen::Vector3d& a_H,
+                      const hpa::ConeBins& cone) const {
+    const hpa::CapabilityMap& map = *capability_;
+    const Eigen::Vector3d axis_c = hpa::CylindricalAxis(p_H, a_H);
+    const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
+    const double fr = r / map.cell() - 0.5, fz = (p_H.z() - map.z0()) / map.cell() - 0.5;
+    const double fi = std::floor(fr), fj = std::floor(fz);
+    const double tr = fr - fi, tz = fz - fj;
+    double best = 0.0;
+    for (const hpa::Half half : {hpa::Half::kFront, hpa::Half::kBack}) {
+      const AzimuthSector& sector =
+          half == hpa::Half::kFront ? region_.front_sector() : region_.back_sector();
+      if (!sector.Contains(p_H.x(), p_H.y())) continue;
+      auto at = [&](double di, double dj) {
+        const long c = map.CellAt(half, (fi + di + 0.5) * map.cell(),
+                                  map.z0() + (fj + dj + 0.5) * map.cell());
+        if (c < 0) return 0.0;
+        return std::max(0.0, hpa::DecodeIndex(cone.ConeMax(map.values(static_cast<std::size_t>(c)), axis_c)));
+      };
+      const double bottom = at(0, 0) + tr * (at(1, 0) - at(0, 0));
+      const double top = at(0, 1) + tr * (at(1, 1) - at(0, 1));
+      best = std::max(best, bottom + tz * (top - bottom));
+    }
+    return best / index_max_map_;
+  }
+
+  struct OrientationTarget {
+    Eigen::Vector3d p_P;  // densified path point in P (m)
+    Eigen::Vector3d a_P;  // the required tool axis there, travel angle applied (unit, in P)
+    int cone = 0;         // into cones_
+    double min_index = 0.0;  // fraction of index_max
+  };
+  const hpa::CapabilityMap* capability_ = nullptr;
+  double index_max_map_ = 1.0;
+  std::vector<hpa::ConeBins> cones_;
+  std::vector<OrientationTarget> targets_;
 
   const Scene& scene_;
   std::optional<SupportGeometry> support_;
@@ -341,6 +426,11 @@ double SupportConstraint(const std::vector<double>& u, std::vector<double>& /*gr
   auto* c = static_cast<LocalContext*>(data);
   return Guarded(c, [&] { return c->At(u).g_support; });
 }
+double OrientationConstraint(const std::vector<double>& u, std::vector<double>& /*grad*/,
+                             void* data) {
+  auto* c = static_cast<LocalContext*>(data);
+  return Guarded(c, [&] { return c->At(u).g_orientation; });
+}
 
 struct Candidate {
   std::vector<double> u;
@@ -357,13 +447,20 @@ void ReportCandidate(const PlacementCandidate& c, PlacementResult* result) {
   result->clearance_pair = c.clearance_pair;
   result->min_index = c.min_index;
   result->footprint_inside = c.footprint_inside;
+  result->min_capability = c.min_capability;
 }
 
-// Feasible before infeasible; then by objective, or by violation.
+// Feasible before infeasible; among feasible ones those the capability map passes first (its
+// least margin when neither does), then by objective; infeasible ones by violation.
 bool Better(const Evaluation& a, const Evaluation& b) {
   if (a.feasible() != b.feasible()) return a.feasible();
-  if (a.feasible()) return a.objective < b.objective;
-  return a.violation() < b.violation();
+  if (a.feasible()) {
+    if (a.oriented() != b.oriented()) return a.oriented();
+    if (!a.oriented() && a.g_orientation != b.g_orientation) return a.g_orientation < b.g_orientation;
+    return a.objective < b.objective;
+  }
+  if (a.violation() != b.violation()) return a.violation() < b.violation();
+  return a.g_orientation < b.g_orientation;
 }
 
 }  // namespace
@@ -448,6 +545,16 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     return result;
   }
   const int budget = options.global_samples + (options.starts + 1) * options.local_evaluations;
+  std::vector<PlacementResult::Phase> phases;
+  auto phase_start = std::chrono::steady_clock::now();
+  int phase_evaluations = 0;
+  auto end_phase = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    phases.push_back({name, problem.evaluations() - phase_evaluations,
+                      std::chrono::duration<double>(now - phase_start).count()});
+    phase_start = now;
+    phase_evaluations = problem.evaluations();
+  };
 
   // Global phase: a Halton sequence, shifted by a seeded random vector (Cranley-Patterson).
   static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17};
@@ -465,6 +572,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   }
   std::stable_sort(global.begin(), global.end(),
                    [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
+  end_phase("global");
 
   // Local phase: COBYLA from the scene's own pose and from the best global points.
   std::vector<std::vector<double>> starts = {problem.InitialUnit()};
@@ -484,6 +592,9 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     }
     if (problem.has_support()) {
       opt.add_inequality_constraint(SupportConstraint, &context, kFeasibilityTol);
+    }
+    if (problem.has_orientation()) {
+      opt.add_inequality_constraint(OrientationConstraint, &context, kFeasibilityTol);
     }
     opt.set_maxeval(options.local_evaluations);
     opt.set_xtol_abs(1e-5);
@@ -505,6 +616,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   }
   std::stable_sort(refined.begin(), refined.end(),
                    [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
+  end_phase("local");
 
   // The answer is checked with the exact region distance; the tables only guided the search.
   // Feasible candidates are exact-checked best first, and the distinct ones that pass are kept
@@ -547,10 +659,14 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     a.clearance_pair = c.e.pair;
     a.min_index = c.e.min_index;
     a.footprint_inside = c.e.footprint;
+    a.min_capability = c.e.min_capability;
     for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
     return a;
   };
   for (const Candidate& k : kept) result.alternatives.push_back(reported(k));
+  end_phase("exact");
+  result.phases = std::move(phases);
+  result.orientation_points = problem.orientation_points();
   const Evaluation& e = chosen->e;
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
   ReportCandidate(reported(*chosen), &result);
@@ -588,6 +704,7 @@ void VerifyPlacementByExecution(const Scene& scene, double spacing,
     result->execution_skipped = "no placement meets the region and clearance";
     return;
   }
+  const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(result->alternatives.size());
   std::optional<ExecutionResult> best;  // the best alternative's, reported when none executes
   int chosen = -1;
@@ -611,6 +728,9 @@ void VerifyPlacementByExecution(const Scene& scene, double spacing,
   ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
   result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
   result->execution = std::move(best);
+  result->phases.push_back(
+      {"execution", result->candidates_verified,
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
 }
 
 }  // namespace workcell::placement

@@ -42,6 +42,7 @@ HpaProfileSet ProfileSetFromResult(const hpa::HpaResult& result, double threshol
     set.grid = result.grid;
   }
   set.tool_cone = result.options.tool_cone;
+  set.capability = result.capability;
   return set;
 }
 

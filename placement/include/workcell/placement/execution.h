@@ -137,6 +137,24 @@ struct ExecutionResult {
 std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh_P,
                                                const std::vector<Eigen::Vector3d>& points_P);
 
+/// The unit tool axes (in P, before the travel angle) a path asks for at its densified points
+/// `points_P` (Densify(polyline, spacing)): the polyline's own per-point axes, the mesh's
+/// surface normals (SurfaceNormalAxes) or process.tool_axis's direction; empty when the path
+/// gives no orientation.
+std::vector<Eigen::Vector3d> RequiredAxes(const Scene& scene, const Polyline& polyline,
+                                          const ProcessSettings& process,
+                                          const std::vector<Eigen::Vector3d>& points_P,
+                                          double spacing);
+
+/// The path direction at densified point i (not normalised): the central difference, one-sided
+/// at the ends; x when the neighbours coincide.
+Eigen::Vector3d PathTangent(const std::vector<Eigen::Vector3d>& points, int i);
+
+/// The unit axis `travel_angle` (rad) tilts `axis_P` towards the travel direction `tangent_P`
+/// (push > 0, drag < 0), in the plane of the two: the axis the TCP's cone is about.
+Eigen::Vector3d TravelTiltedAxis(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& tangent_P,
+                                 double travel_angle);
+
 /// Whether any path of `scene` gives the tool an orientation to execute with: a tool_axis in
 /// its ProcessSettings (scene.path_process) or per-point axes (Polyline::axes_P).
 bool HasOrientation(const Scene& scene);

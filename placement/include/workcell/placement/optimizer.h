@@ -74,6 +74,10 @@ struct PlacementCandidate {
   /// With a support: how far the part's footprint lies inside the support's top face edge (m),
   /// else infinity.
   double footprint_inside = std::numeric_limits<double>::infinity();
+  /// The capability map at the paths' required axes: the least (map value - min_index) over
+  /// the points, fraction of index_max (negative: the map says some point's axis falls short);
+  /// infinity without a map.
+  double min_capability = std::numeric_limits<double>::infinity();
   std::vector<double> values;  ///< the varied values (m, rad), in PlacementResult::varied order
 };
 
@@ -97,6 +101,20 @@ struct PlacementResult {
   double violation = 0.0;
   int evaluations = 0;
   double seconds = 0.0;
+  /// The capability map's orientation preference (HpaProfileSet::capability and paths with an
+  /// orientation): the points it was asked at (0: not used), and at the result the least
+  /// (map value - min_index), fraction of index_max. Candidates the map passes rank first.
+  int orientation_points = 0;
+  double min_capability = std::numeric_limits<double>::infinity();
+  /// One search phase: "global" (the Halton points), "local" (COBYLA), "exact" (the exact
+  /// region distance on the candidates), "execution" (VerifyPlacementByExecution: evaluations
+  /// are the candidates executed); seconds are wall time.
+  struct Phase {
+    std::string name;
+    int evaluations = 0;
+    double seconds = 0.0;
+  };
+  std::vector<Phase> phases;
   std::vector<std::string> varied;  ///< names of the variables searched, e.g. "workpiece.x"
   /// Candidates meeting region and clearance (exact), best first, distinct
   /// (PlacementOptions::alternative_separation): the first is the result when status is

@@ -26,6 +26,9 @@ struct HpaProfileSet {
   /// The process orientation when the profiles are a process HPA (hpa::ProcessHpa: the samples
   /// whose tool axis lies in this cone, at the same h); none for the paper's HPA.
   std::optional<hpa::ToolCone> tool_cone;
+  /// The 4D capability map (hpa::CapabilityMap) when the HPA holds one: place uses it to keep
+  /// the paths' tool axes where the robot reaches them with index >= the process's min_index.
+  std::optional<hpa::CapabilityMap> capability;
 };
 
 /// The smoothed polygons of loops, largest first.
