@@ -84,7 +84,7 @@ AgreementReport CompareMapWithIk(const robot::RobotModel& model, const HpaResult
     throw InputError("map agreement: the HPA result holds no capability map (map_bins 0)");
   }
   const CapabilityMap& map = *result.capability;
-  const ConeBins cone(map.bins(), options.tilt);
+  const ConeBins cone(map.bins(), options.tilt, options.rule);
   AgreementReport report;
   report.h = options.threshold * result.index_max;
   const Eigen::Isometry3d X_HB = result.X_BH.inverse();

@@ -239,7 +239,8 @@ void CapabilityMap::Merge(CapabilityMap& other) {
   dropped_ += other.dropped_;
 }
 
-ConeBins::ConeBins(const DirectionBins& bins, double tilt) : bins_(bins), tilt_(tilt) {
+ConeBins::ConeBins(const DirectionBins& bins, double tilt, ConeRule rule)
+    : bins_(bins), tilt_(tilt), rule_(rule) {
   if (!(tilt >= 0.0 && tilt < 0.5 * kPi)) {
     throw InputError("capability map: tilt: expected an angle in [0, 90) deg, found " +
                      FormatNumber(tilt * 180.0 / kPi) + " deg");
@@ -249,15 +250,16 @@ ConeBins::ConeBins(const DirectionBins& bins, double tilt) : bins_(bins), tilt_(
   for (int b = 0; b < n; ++b) {
     begin_.push_back(static_cast<std::uint32_t>(bin_.size()));
     for (int c = 0; c < n; ++c) {
-      const double reach = tilt + bins.Radius(b) + bins.Radius(c);
-      if (AngleBetween(bins.Center(b), bins.Center(c)) > reach) continue;
+      // The test's angle about the exact axis: tilt + the bin's radius (touching), or tilt
+      // (its centre in the cone); an axis in bin b is within Radius(b) of b's centre.
+      const double test = rule == ConeRule::kTouch ? tilt + bins.Radius(c) : tilt;
+      if (AngleBetween(bins.Center(b), bins.Center(c)) > test + bins.Radius(b)) continue;
       bin_.push_back(static_cast<std::uint32_t>(c));
       cx_.push_back(static_cast<float>(bins.Center(c).x()));
       cy_.push_back(static_cast<float>(bins.Center(c).y()));
       cz_.push_back(static_cast<float>(bins.Center(c).z()));
-      // Rounded down (float) and loosened by 1e-6: the test never misses a bin it touches.
-      cos_limit_.push_back(static_cast<float>(std::cos(std::min(kPi, tilt + bins.Radius(c)))) -
-                           1e-6f);
+      // Rounded down (float) and loosened by 1e-6: the test never misses a bin it should take.
+      cos_limit_.push_back(static_cast<float>(std::cos(std::min(kPi, test))) - 1e-6f);
     }
   }
   begin_.push_back(static_cast<std::uint32_t>(bin_.size()));
@@ -268,7 +270,8 @@ IndexCode ConeBins::ConeMax(const IndexCode* values, const Eigen::Vector3d& axis
   const float x = static_cast<float>(axis_c.x());
   const float y = static_cast<float>(axis_c.y());
   const float z = static_cast<float>(axis_c.z());
-  IndexCode best = 0;
+  // The axis's own bin always counts (under kTouch it passes the test anyway).
+  IndexCode best = values[b];
   for (std::uint32_t k = begin_[b]; k < begin_[b + 1]; ++k) {
     if (x * cx_[k] + y * cy_[k] + z * cz_[k] >= cos_limit_[k]) best = std::max(best, values[bin_[k]]);
   }

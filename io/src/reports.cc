@@ -358,18 +358,22 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
     json["orientation"] = std::move(orientation);
   }
   json["evaluations"] = result.evaluations;
-  OrderedJson phases = OrderedJson::array();
-  for (const placement::PlacementResult::Phase& phase : result.phases) {
-    phases.push_back({{"name", phase.name}, {"evaluations", phase.evaluations}});
+  if (!result.phases.empty()) {
+    OrderedJson phases = OrderedJson::array();
+    for (const placement::PlacementResult::Phase& phase : result.phases) {
+      phases.push_back({{"name", phase.name}, {"evaluations", phase.evaluations}});
+    }
+    json["phases"] = std::move(phases);
   }
-  json["phases"] = std::move(phases);
   // Wall times last, apart from the rest: equal runs differ only in them.
   json["seconds"] = result.seconds;
-  OrderedJson phase_seconds;
-  for (const placement::PlacementResult::Phase& phase : result.phases) {
-    phase_seconds[phase.name] = phase.seconds;
+  if (!result.phases.empty()) {
+    OrderedJson phase_seconds;
+    for (const placement::PlacementResult::Phase& phase : result.phases) {
+      phase_seconds[phase.name] = phase.seconds;
+    }
+    json["phase_seconds"] = std::move(phase_seconds);
   }
-  json["phase_seconds"] = std::move(phase_seconds);
   // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
   static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
                                    {"min_margin", 6},    {"min_clearance", 6},

@@ -121,7 +121,9 @@ class Problem {
           if (cones_[c].tilt() == process.tilt) cone = static_cast<int>(c);
         }
         if (cone < 0) {
-          cones_.emplace_back(capability_->bins(), process.tilt);
+          // Bins whose centres lie in the cone: the touching bins' upper bound would steer
+          // the search to cells where only directions a bin's width off the cone reach h.
+          cones_.emplace_back(capability_->bins(), process.tilt, hpa::ConeRule::kCentre);
           cone = static_cast<int>(cones_.size()) - 1;
         }
         const double min_index = process.min_index.value_or(default_min_index);

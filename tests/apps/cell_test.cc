@@ -191,5 +191,48 @@ TEST_F(CellTest, ThePlacedSceneChecksWithTheOriginalsPathNames) {
   EXPECT_EQ(original.back(), "bead.csv");
 }
 
+// The held-out cell (tests/apps/held_out/): the position-only optimum does not execute, another
+// placement does, and place's search with the capability map returns one that executes as its
+// first candidate.
+TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
+  const std::string held_out = std::string(WORKCELL_SOURCE_DIR) + "/tests/apps/held_out";
+  // The scene computes its HPA: place adds the capability map and searches with it.
+  RunResult r = Run("place " + held_out + "/scene.yaml --candidates 1 --quiet --out " +
+                    (dir_ / "held_out_map").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(Has(r.out, "the map passes every point")) << r.out;
+  EXPECT_TRUE(Has(r.out, "executes every path (1 of 1 candidate executed to find it)")) << r.out;
+  const std::string json = Slurp(dir_ / "held_out_map" / "placement.json");
+  EXPECT_TRUE(Has(json, "\"executable\": true")) << json;
+  EXPECT_TRUE(Has(json, "\"map_passes\": true")) << json;
+  EXPECT_TRUE(Has(json, "\"name\": \"execution\",\n      \"evaluations\": 1")) << json;
+
+  // The same HPA saved without a map: the position-only search.
+  const fs::path plain = dir_ / "held_out_plain";
+  r = Run("hpa models/motoman_mh12.yaml --samples 2000000 --quiet --out " + plain.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path scene = dir_ / "held_out_plain.yaml";
+  {
+    std::string text = Slurp(held_out + "/scene.yaml");
+    text.replace(text.find("hpa: {threshold: 0.5, samples: 2000000}"),
+                 std::string("hpa: {threshold: 0.5, samples: 2000000}").size(),
+                 "hpa: {file: " + (plain / "hpa.json").string() + ", threshold: 0.5}");
+    text.replace(text.find("../../../models"), std::string("../../../models").size(),
+                 std::string(WORKCELL_SOURCE_DIR) + "/models");
+    text.replace(text.find("{file: line.csv}"), std::string("{file: line.csv}").size(),
+                 "{file: " + held_out + "/line.csv}");
+    std::ofstream(scene) << text;
+  }
+  // Its optimum does not execute ...
+  r = Run("place " + scene.string() + " --candidates 1 --quiet --out " + (dir_ / "p1").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(Has(r.out, "not executable")) << r.out;
+  // ... another of its candidates does.
+  r = Run("place " + scene.string() + " --quiet --out " + (dir_ / "p32").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_FALSE(Has(r.out, "(1 of 32 candidates")) << r.out;
+  EXPECT_FALSE(Has(r.out, "orientation (capability map")) << r.out;
+}
+
 }  // namespace
 }  // namespace workcell

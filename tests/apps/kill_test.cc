@@ -33,8 +33,9 @@ using Env = std::vector<std::pair<std::string, std::string>>;
 
 using test::Slurp;
 
-// Every file of `dir` with its bytes. placement.json's "seconds" (the optimizer's wall time) is
-// the one value two runs of the same input may differ in: it is blanked.
+// Every file of `dir` with its bytes. placement.json's wall times ("seconds", the optimizer's,
+// and "phase_seconds", each phase's) are the only values two runs of the same input may differ
+// in: they are blanked.
 Set Snapshot(const fs::path& dir) {
   Set set;
   std::error_code ec;
@@ -42,6 +43,8 @@ Set Snapshot(const fs::path& dir) {
     std::string bytes = Slurp(entry.path());
     if (entry.path().filename() == "placement.json") {
       bytes = std::regex_replace(bytes, std::regex("\"seconds\": [0-9.e+-]+"), "\"seconds\": _");
+      bytes = std::regex_replace(bytes, std::regex("\"phase_seconds\": \\{[^}]*\\}"),
+                                 "\"phase_seconds\": _");
     }
     set[entry.path().filename().string()] = bytes;
   }

@@ -195,6 +195,33 @@ TEST(CapabilityMapTest, ConeMaxIsTheBruteForceOverTouchedBins) {
   }
 }
 
+TEST(CapabilityMapTest, CentreRuleTakesTheOwnBinAndTheCentresInTheCone) {
+  const DirectionBins bins(16);
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> value(1, 0xffff);
+  std::vector<IndexCode> values(static_cast<std::size_t>(bins.size()));
+  for (IndexCode& v : values) v = static_cast<IndexCode>(value(rng));
+  for (double tilt_deg : {0.0, 10.0, 30.0}) {
+    const ConeBins cone(bins, tilt_deg * kDeg, ConeRule::kCentre);
+    const ConeBins touch(bins, tilt_deg * kDeg, ConeRule::kTouch);
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::Vector3d a = RandomDirection(&rng);
+      const int own = bins.Bin(a.x(), a.y(), a.z());
+      IndexCode strict = values[own];
+      IndexCode loose = values[own];
+      for (int b = 0; b < bins.size(); ++b) {
+        const double angle = AngleBetween(a, bins.Center(b));
+        if (angle <= tilt_deg * kDeg) strict = std::max(strict, values[b]);
+        if (angle <= tilt_deg * kDeg + 1e-3) loose = std::max(loose, values[b]);
+      }
+      const IndexCode got = cone.ConeMax(values.data(), a);
+      EXPECT_GE(got, strict) << "tilt " << tilt_deg;
+      EXPECT_LE(got, loose) << "tilt " << tilt_deg;
+      EXPECT_LE(got, touch.ConeMax(values.data(), a));  // never more than the touching bins
+    }
+  }
+}
+
 TEST(CapabilityMapTest, BadSizesAreRefusedWithTheKey) {
   EXPECT_THROW(DirectionBins(1), InputError);
   EXPECT_THROW(DirectionBins(65), InputError);

@@ -224,6 +224,40 @@ TEST(ReportsTest, PlacementJsonOfAFeasiblePlacement) {
 )");
 }
 
+TEST(ReportsTest, PlacementJsonCarriesTheOrientationAndThePhasesTimesLast) {
+  placement::PlacementResult result = SmallPlacement();
+  result.orientation_points = 41;
+  result.min_capability = 0.0621234567;
+  result.phases = {{"global", 512, 0.3214}, {"local", 465, 0.0801}, {"execution", 2, 0.4049}};
+  const std::string json = PlacementJson(result, "scene.yaml");
+  EXPECT_TRUE(Contains(json, R"("orientation": {
+    "constraint": "capability map",
+    "points": 41,
+    "map_passes": true,
+    "min_capability": 0.062123
+  },
+  "evaluations": 1840,
+  "phases": [
+    {
+      "name": "global",
+      "evaluations": 512
+    },)")) << json;
+  EXPECT_TRUE(Contains(json, R"("seconds": 0.912,
+  "phase_seconds": {
+    "global": 0.321,
+    "local": 0.08,
+    "execution": 0.405
+  }
+})")) << json;
+  EXPECT_TRUE(Contains(PlacementSummary(result),
+                       "orientation (capability map, 41 points): the map passes every point "
+                       "(least margin +0.062 of index_max)"))
+      << PlacementSummary(result);
+  result.min_capability = -0.01;
+  EXPECT_TRUE(Contains(PlacementJson(result, "x"), "\"map_passes\": false"));
+  EXPECT_TRUE(Contains(PlacementSummary(result), "the map says some point falls short"));
+}
+
 TEST(ReportsTest, PlacementJsonOfAnInfeasibleOneNamesTheViolatedConstraint) {
   placement::PlacementResult result = SmallPlacement();
   result.status = placement::PlacementStatus::kInfeasible;

@@ -23,6 +23,9 @@ struct AgreementOptions {
   double tilt = 0.17453292519943295;  // 10 deg
   /// h as a fraction of the result's index_max.
   double threshold = 0.5;
+  /// The map's cone query (ConeRule): kTouch as `CapabilityAt`'s users bound, kCentre as
+  /// place's search asks it.
+  ConeRule rule = ConeRule::kTouch;
   /// Inverse kinematics tries the axis itself and `rings` rings of `ring_directions` axes at
   /// tilt k / rings (k = 1 .. rings), each at `spins` turns about the axis (the tool's free
   /// rotation): (1 + rings * ring_directions) * spins poses a point (tilt 0: spins).

@@ -152,15 +152,27 @@ class CapabilityMap {
   int pending_ = 0;
 };
 
-/// A cone query's bins, precomputed for one tilt: for an axis in bin b, the bins whose
-/// directions may lie within `tilt` of it (centre angle <= tilt + both radii), each with the
-/// cosine of tilt + its radius, the test that the cone about the exact axis touches it.
+/// Which bins a cone query takes.
+enum class ConeRule {
+  /// Every bin the cone touches: some direction of the bin within tilt of the axis (its centre
+  /// within tilt + its radius). Never misses a direction of the cone; takes a bin's best even
+  /// when it lies outside the cone (an upper bound, up to a bin's width beyond the tilt).
+  kTouch,
+  /// The axis's own bin and the bins whose centres lie within tilt of the axis: about as often
+  /// above the cone's true best as below it, for a search that should not chase the bins' edges.
+  kCentre,
+};
+
+/// A cone query's bins, precomputed for one tilt and rule: for an axis in bin b, the bins that
+/// may pass the rule's test for some axis of b (centre angle <= tilt + both radii), each with
+/// the cosine of the test's angle about the exact axis.
 class ConeBins {
  public:
   /// `tilt` in [0, pi/2) rad. @throws InputError otherwise.
-  ConeBins(const DirectionBins& bins, double tilt);
+  ConeBins(const DirectionBins& bins, double tilt, ConeRule rule = ConeRule::kTouch);
 
   double tilt() const { return tilt_; }
+  ConeRule rule() const { return rule_; }
   /// The direction bins it was built for (a map queried with it must have the same).
   const DirectionBins& bins() const { return bins_; }
   /// The largest code in `values` (one cell's bins) over the bins the cone of half-angle tilt
@@ -172,6 +184,7 @@ class ConeBins {
  private:
   DirectionBins bins_;
   double tilt_ = 0.0;
+  ConeRule rule_ = ConeRule::kTouch;
   std::vector<std::uint32_t> begin_;  // size bins + 1
   std::vector<std::uint32_t> bin_;
   std::vector<float> cx_, cy_, cz_, cos_limit_;
