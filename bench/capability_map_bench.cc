@@ -9,6 +9,7 @@
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::hpa {
 namespace {
@@ -61,7 +62,10 @@ void BM_HpaWithMap(benchmark::State& state) {
   }
 }
 
-// CapabilityAt: points drawn in the MH12's reach, random axes, a 10 deg cone.
+// CapabilityAt: points the MH12 reaches (forward kinematics of joint values drawn within the
+// limits, so every query lands in a cell of the map), random axes, a cone of range(0) deg,
+// range(1) 0 for ConeRule::kTouch, 1 for kCentre; the map of 20,000,000 samples at the
+// defaults (20 mm, 256 bins).
 void BM_ConeQuery(benchmark::State& state) {
   static const CapabilityMap map = [] {
     HpaOptions options;
@@ -71,13 +75,20 @@ void BM_ConeQuery(benchmark::State& state) {
     options.map_bins = 16;
     return *ComputeHpa(Mh12(), options).capability;
   }();
-  const ConeBins cone(map.bins(), static_cast<double>(state.range(0)) * kDeg);
+  const ConeRule rule = state.range(1) == 0 ? ConeRule::kTouch : ConeRule::kCentre;
+  const ConeBins cone(map.bins(), static_cast<double>(state.range(0)) * kDeg, rule);
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1.4, 1.4);
   std::normal_distribution<double> n;
   std::vector<Eigen::Vector3d> points(4096), axes(4096);
+  robot::KinematicsData data;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    points[k] = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    robot::JointVector q(6);
+    for (int i = 0; i < 6; ++i) {
+      const robot::RevoluteJoint& j = Mh12().joints[i];
+      q[i] = j.q_min + (j.q_max - j.q_min) * std::uniform_real_distribution<double>(0, 1)(rng);
+    }
+    robot::ForwardKinematics(Mh12(), q, &data);
+    points[k] = data.X_BT.translation();  // H = B for the MH12's DH table
     axes[k] = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
   }
   std::size_t k = 0;
@@ -95,7 +106,7 @@ BENCHMARK(BM_MapAdd)->Args({16, 20})->Args({16, 200})->Unit(benchmark::kMillisec
 BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 0})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_HpaWithMap)->Args({100'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_ConeQuery)->Arg(0)->Arg(10)->Arg(20)->Arg(45);
+BENCHMARK(BM_ConeQuery)->ArgsProduct({{0, 10, 20, 45}, {0, 1}});
 
 }  // namespace
 }  // namespace workcell::hpa

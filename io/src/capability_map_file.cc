@@ -289,6 +289,17 @@ CapabilityMapFile ParseCapabilityMap(const std::string& bytes, const std::string
     in.Fail("checksum: the bytes' FNV-1a 64 is " + Fnv1a64Hex(body) +
             ", not the one the file ends with (a damaged copy)");
   }
+  // The dense lattice the header asks for, bounded by what the file holds: a map lists its
+  // reached cells, a fraction of the lattice (the MH12's: 42 %), so a header of a few bytes
+  // cannot make the reader allocate gigabytes.
+  const double lattice_bytes = 2.0 * (half_rows + 1.0) * (2.0 * half_rows) * n_bins * 2.0;
+  const double allowed = std::max(8e6, 64.0 * static_cast<double>(bytes.size()));
+  if (lattice_bytes > allowed) {
+    in.Fail("the header's lattice (" + std::to_string(half_rows) + " rows, " +
+            std::to_string(n_bins) + " bins: " + FormatNumber(std::round(lattice_bytes / 1e6)) +
+            " MB) is out of proportion to the file's " + std::to_string(n) +
+            " listed cells: expected at most 64 times the file's size");
+  }
   try {
     file.map = hpa::CapabilityMap::WithHalfRows(h.cell, h.half_rows, h.bins_per_side);
   } catch (const InputError& e) {

@@ -15,6 +15,7 @@
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/output_files.h"
+#include "workcell/io/performance_map.h"
 
 namespace workcell::io {
 namespace {
@@ -100,6 +101,17 @@ TEST(CapabilityMapFileTest, BrokenFilesAreNamed) {
   std::string long_name = bytes;
   long_name.replace(8, 4, std::string("\xff\xff\xff\x7f", 4));  // robot name length
   ExpectError(long_name, "robot: expected at most 4096 bytes");
+  // A header asking for a lattice far larger than the file (100,000 rows), its checksum
+  // rewritten: refused before anything is allocated.
+  const CapabilityMapHeader& h = HeaderOf(result);
+  const std::size_t rows_at = 8 + 4 + h.robot.size() + 4 + h.chain_hash.size() + 12 * 8 + 4 +
+                              16 * h.limits.size() + 4 + h.index.size() + 8;
+  std::string huge = bytes;
+  for (int k = 0; k < 4; ++k) huge[rows_at + k] = static_cast<char>((100000u >> (8 * k)) & 0xff);
+  const std::uint64_t sum = std::stoull(
+      Fnv1a64Hex(std::string_view(huge).substr(0, huge.size() - 8)), nullptr, 16);
+  for (int k = 0; k < 8; ++k) huge[huge.size() - 8 + k] = static_cast<char>((sum >> (8 * k)) & 0xff);
+  ExpectError(huge, "out of proportion to the file's");
 }
 
 TEST(CapabilityMapFileTest, HpaJsonNamesItsMapAndReadsItBackRefusingAnother) {
