@@ -75,7 +75,10 @@ void BM_ConeQuery(benchmark::State& state) {
     options.map_bins = 16;
     return *ComputeHpa(Mh12(), options).capability;
   }();
-  const ConeRule rule = state.range(1) == 0 ? ConeRule::kTouch : ConeRule::kCentre;
+  const ConeRule rule = state.range(1) % 2 == 0 ? ConeRule::kTouch : ConeRule::kCentre;
+  // range(1) >= 2: the points along a path instead (each 5 mm from the last, as a path's
+  // densified points), so that consecutive queries share cells, as place's do.
+  const bool along_path = state.range(1) >= 2;
   const ConeBins cone(map.bins(), static_cast<double>(state.range(0)) * kDeg, rule);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n;
@@ -90,6 +93,10 @@ void BM_ConeQuery(benchmark::State& state) {
     robot::ForwardKinematics(Mh12(), q, &data);
     points[k] = data.X_BT.translation();  // H = B for the MH12's DH table
     axes[k] = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+    if (along_path && k % 64 != 0) {  // 64-point paths from a reached start, one axis each
+      points[k] = points[k - 1] + Eigen::Vector3d(0.005, 0.0, 0.0);
+      axes[k] = axes[k - 1];
+    }
   }
   std::size_t k = 0;
   double sum = 0.0;
@@ -106,7 +113,7 @@ BENCHMARK(BM_MapAdd)->Args({16, 20})->Args({16, 200})->Unit(benchmark::kMillisec
 BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 0})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_HpaWithMap)->Args({100'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_ConeQuery)->ArgsProduct({{0, 10, 20, 45}, {0, 1}});
+BENCHMARK(BM_ConeQuery)->ArgsProduct({{0, 10, 20, 45}, {0, 1, 2, 3}});
 
 }  // namespace
 }  // namespace workcell::hpa
