@@ -20,17 +20,20 @@
 namespace workcell::io {
 namespace {
 
-// A small map of the MH12 (0.2 M samples, 8 x 8 bins), computed once.
+// The HPA and a small map (0.2 M samples, 8 x 8 bins) of a shipped model.
+hpa::HpaResult SmallMapResult(const std::string& model_file) {
+  const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/" + model_file));
+  hpa::HpaOptions options;
+  options.samples = 200'000;
+  options.cell = 0.04;
+  options.map_bins = 8;
+  options.map_cell = 0.05;
+  return hpa::ComputeHpa(model, options);
+}
+
+// The MH12's, computed once.
 const hpa::HpaResult& Mh12Result() {
-  static const hpa::HpaResult result = [] {
-    const robot::RobotModel model = LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
-    hpa::HpaOptions options;
-    options.samples = 200'000;
-    options.cell = 0.04;
-    options.map_bins = 8;
-    options.map_cell = 0.05;
-    return hpa::ComputeHpa(model, options);
-  }();
+  static const hpa::HpaResult result = SmallMapResult("motoman_mh12.yaml");
   return result;
 }
 
@@ -130,13 +133,7 @@ TEST(CapabilityMapFileTest, HpaJsonNamesItsMapAndReadsItBackRefusingAnother) {
   EXPECT_EQ(back.capability->values(0)[0], Mh12Result().capability->values(0)[0]);
 
   // Another robot's map in its place: refused, naming the file and the chain.
-  const robot::RobotModel kuka = LoadRobotModel(test::SourcePath("models/kuka_kr16_2.yaml"));
-  hpa::HpaOptions options;
-  options.samples = 200'000;
-  options.cell = 0.04;
-  options.map_bins = 8;
-  options.map_cell = 0.05;
-  const hpa::HpaResult other = hpa::ComputeHpa(kuka, options);
+  const hpa::HpaResult other = SmallMapResult("kuka_kr16_2.yaml");
   {
     std::ofstream out(dir / "hpa_cmap.bin", std::ios::binary | std::ios::trunc);
     out << CapabilityMapBytes(HeaderOf(other), *other.capability);
