@@ -232,6 +232,25 @@ TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_FALSE(Has(r.out, "(1 of 32 candidates")) << r.out;
   EXPECT_FALSE(Has(r.out, "orientation (capability map")) << r.out;
+
+  // The same HPA saved with its map (hpa --map-cell 0.04, place's own): place reads the map
+  // beside the hpa.json instead of building one, and its first candidate executes again.
+  const fs::path mapped = dir_ / "held_out_mapped";
+  r = Run("hpa models/motoman_mh12.yaml --samples 2000000 --map-cell 0.04 --quiet --out " +
+          mapped.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path mapped_scene = dir_ / "held_out_mapped.yaml";
+  {
+    std::string text = Slurp(scene);
+    const std::string from = (plain / "hpa.json").string();
+    text.replace(text.find(from), from.size(), (mapped / "hpa.json").string());
+    std::ofstream(mapped_scene) << text;
+  }
+  r = Run("place " + mapped_scene.string() + " --candidates 1 --quiet --out " +
+          (dir_ / "p_mapped").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(Has(r.out, "orientation (capability map, 41 points)")) << r.out;
+  EXPECT_TRUE(Has(r.out, "(1 of 1 candidate executed to find it)")) << r.out;
 }
 
 }  // namespace
