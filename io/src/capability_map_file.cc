@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "file_util.h"
+#include "little_endian.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/io/performance_map.h"
@@ -21,13 +22,10 @@ constexpr std::uint32_t kMaxText = 4096;
 constexpr std::uint32_t kMaxJoints = 8;
 constexpr double kHeaderTol = 1e-9;
 
-void PutU32(std::string* out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
-}
-void PutU64(std::string* out, std::uint64_t v) {
-  for (int k = 0; k < 8; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
-}
-void PutDouble(std::string* out, double x) { PutU64(out, std::bit_cast<std::uint64_t>(x)); }
+using internal::PutDouble;
+using internal::PutU32;
+using internal::PutU64;
+
 void PutText(std::string* out, const std::string& text) {
   PutU32(out, static_cast<std::uint32_t>(text.size()));
   out->append(text);
@@ -49,10 +47,7 @@ class Reader {
   }
   std::uint64_t U(int n, const char* field) {
     Need(static_cast<std::size_t>(n), field);
-    std::uint64_t v = 0;
-    for (int k = 0; k < n; ++k) {
-      v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[at_ + k])) << (8 * k);
-    }
+    const std::uint64_t v = internal::GetLittleEndian(bytes_, at_, n);
     at_ += static_cast<std::size_t>(n);
     return v;
   }
@@ -80,16 +75,6 @@ class Reader {
   const std::string& path_;
   std::size_t at_ = 0;
 };
-
-// FNV-1a 64 (Fnv1a64Hex's hash as a number).
-std::uint64_t Fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::string Vector(const Eigen::Vector3d& v) {
   return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
@@ -199,12 +184,9 @@ std::string CapabilityMapBytes(const CapabilityMapHeader& header, const hpa::Cap
   for (std::size_t c : reached) {
     PutU32(&out, static_cast<std::uint32_t>(c));
     const hpa::IndexCode* v = map.values(c);
-    for (int b = 0; b < n_bins; ++b) {
-      out.push_back(static_cast<char>(v[b] & 0xff));
-      out.push_back(static_cast<char>(v[b] >> 8));
-    }
+    for (int b = 0; b < n_bins; ++b) internal::PutLittleEndian(&out, v[b], 2);
   }
-  // The checksum as a number (Fnv1a64Hex's digits read back).
+  // The checksum of everything before it.
   PutU64(&out, Fnv1a64(out));
   return out;
 }
@@ -276,14 +258,7 @@ CapabilityMapFile ParseCapabilityMap(const std::string& bytes, const std::string
             std::to_string(n) + " x " + std::to_string(entry) + " + 8 bytes, found " +
             std::to_string(bytes.size()));
   }
-  const std::uint64_t stored = [&] {
-    std::uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) {
-      v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[bytes.size() - 8 + k]))
-           << (8 * k);
-    }
-    return v;
-  }();
+  const std::uint64_t stored = internal::GetLittleEndian(bytes, bytes.size() - 8, 8);
   const std::string_view body = std::string_view(bytes).substr(0, bytes.size() - 8);
   if (stored != Fnv1a64(body)) {
     in.Fail("checksum: the bytes' FNV-1a 64 is " + Fnv1a64Hex(body) +

@@ -365,14 +365,19 @@ hpa::ChainRecord ReadChain(const Node& chain) {
   return record;
 }
 
-// The performance map file named by `node` ("performance_map"), beside the hpa.json at `path`.
-hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
+// The path of the file `node["file"]` names beside the hpa.json at `path` (a file name, no
+// folder: the maps travel with their hpa.json).
+std::string FileBeside(const Node& node, const std::string& path) {
   const std::string& file = node["file"].String();
   if (file.empty() || std::filesystem::path(file).has_parent_path()) {
     node["file"].Fail("expected a file name beside the hpa.json, found a path");
   }
-  const std::string map_path =
-      (std::filesystem::path(path).parent_path() / file).string();
+  return (std::filesystem::path(path).parent_path() / file).string();
+}
+
+// The performance map file named by `node` ("performance_map"), beside the hpa.json at `path`.
+hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
+  const std::string map_path = FileBeside(node, path);
   const std::int64_t bytes = node["bytes"].Integer(0, std::numeric_limits<std::int64_t>::max());
   const std::string& checksum = node["fnv1a64"].String();
   if (std::string why; !internal::IsRegularFile(map_path, &why)) {
@@ -397,14 +402,10 @@ hpa::PerformanceGrid ReadMap(const Node& node, const std::string& path) {
 // unless its own header matches what `result` (read from that hpa.json) was computed for.
 hpa::CapabilityMap ReadCapability(const Node& node, const std::string& path,
                                   const hpa::HpaResult& result) {
-  const std::string& file = node["file"].String();
-  if (file.empty() || std::filesystem::path(file).has_parent_path()) {
-    node["file"].Fail("expected a file name beside the hpa.json, found a path");
-  }
+  const std::string map_path = FileBeside(node, path);
   CapabilityMapHeader expected = HeaderOf(result);
   expected.cell = node["cell"].Positive();
   expected.bins_per_side = node["bins_per_side"].Int(hpa::DirectionBins::kMinPerSide);
-  const std::string map_path = (std::filesystem::path(path).parent_path() / file).string();
   return ReadCapabilityMap(map_path, expected).map;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "little_endian.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {
@@ -14,20 +15,12 @@ constexpr std::string_view kMagic = "WCPMAP01";
 constexpr std::size_t kHeaderBytes = 8 + 8 + 4 + 8;
 constexpr std::size_t kEntryBytes = 16;
 
-void PutU32(std::string* out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
-}
-void PutU64(std::string* out, std::uint64_t v) {
-  for (int k = 0; k < 8; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
-}
-void PutDouble(std::string* out, double x) { PutU64(out, std::bit_cast<std::uint64_t>(x)); }
+using internal::PutDouble;
+using internal::PutU32;
+using internal::PutU64;
 
 std::uint64_t GetU(const std::string& in, std::size_t at, int bytes) {
-  std::uint64_t v = 0;
-  for (int k = 0; k < bytes; ++k) {
-    v |= static_cast<std::uint64_t>(static_cast<unsigned char>(in[at + k])) << (8 * k);
-  }
-  return v;
+  return internal::GetLittleEndian(in, at, bytes);
 }
 double GetDouble(const std::string& in, std::size_t at) {
   return std::bit_cast<double>(GetU(in, at, 8));
@@ -97,14 +90,18 @@ hpa::PerformanceGrid ParsePerformanceMap(const std::string& bytes, const std::st
   return grid;
 }
 
-std::string Fnv1a64Hex(std::string_view bytes) {
+std::uint64_t Fnv1a64(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 0x100000001b3ULL;
   }
+  return h;
+}
+
+std::string Fnv1a64Hex(std::string_view bytes) {
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(bytes)));
   return hex;
 }
 

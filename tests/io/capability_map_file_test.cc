@@ -111,8 +111,7 @@ TEST(CapabilityMapFileTest, BrokenFilesAreNamed) {
                               16 * h.limits.size() + 4 + h.index.size() + 8;
   std::string huge = bytes;
   for (int k = 0; k < 4; ++k) huge[rows_at + k] = static_cast<char>((100000u >> (8 * k)) & 0xff);
-  const std::uint64_t sum = std::stoull(
-      Fnv1a64Hex(std::string_view(huge).substr(0, huge.size() - 8)), nullptr, 16);
+  const std::uint64_t sum = Fnv1a64(std::string_view(huge).substr(0, huge.size() - 8));
   for (int k = 0; k < 8; ++k) huge[huge.size() - 8 + k] = static_cast<char>((sum >> (8 * k)) & 0xff);
   ExpectError(huge, "out of proportion to the file's");
 }

@@ -29,7 +29,10 @@ std::string PerformanceMapBytes(const hpa::PerformanceGrid& grid);
 ///         out of the lattice or not increasing, a count of 0 or a non-finite value.
 hpa::PerformanceGrid ParsePerformanceMap(const std::string& bytes, const std::string& path);
 
-/// FNV-1a, 64 bit, as 16 lower-case hex digits: hpa.json's checksum of the map file.
+/// FNV-1a, 64 bit: hpa_cmap.bin's trailing checksum.
+std::uint64_t Fnv1a64(std::string_view bytes);
+
+/// Fnv1a64 as 16 lower-case hex digits: hpa.json's checksum of the map file.
 std::string Fnv1a64Hex(std::string_view bytes);
 
 }  // namespace workcell::io
