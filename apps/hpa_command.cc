@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -99,7 +98,9 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
 int RunHpa(const HpaArgs& input) {
   HpaArgs a = input;
   a.options.tool_cone = ConeFromFlags(a);
-  if (a.map || a.map_bins || a.map_cell_given) a.options.map_bins = a.map_bins.value_or(16);
+  if (a.map || a.map_bins || a.map_cell_given) {
+    a.options.map_bins = a.map_bins.value_or(hpa::DirectionBins::kDefaultPerSide);
+  }
   const hpa::HpaOptions& options = a.options;
   std::string error;
   if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
@@ -186,10 +187,7 @@ int RunHpa(const HpaArgs& input) {
   if (result.capability) {
     const hpa::CapabilityMap& map = *result.capability;
     std::size_t reached = 0;
-    for (std::size_t c = 0; c < map.num_cells(); ++c) {
-      const hpa::IndexCode* v = map.values(c);
-      reached += std::any_of(v, v + map.bins().size(), [](hpa::IndexCode x) { return x != 0; });
-    }
+    for (std::size_t c = 0; c < map.num_cells(); ++c) reached += map.reached(c) ? 1 : 0;
     std::fprintf(text,
                  "capability map: %zu cells of %s m reached, %d direction bins of %.4f sr each\n",
                  reached, FormatNumber(map.cell()).c_str(), map.bins().size(),
@@ -230,8 +228,8 @@ Command AddHpaCommand(CLI::App* workcell) {
       "reached, so each cell's largest index is rejection's, from far fewer samples.\n"
       "--map adds the 4D capability map (hpa_cmap.bin): per (r, z) cell and per direction of\n"
       "the tool axis (equal-area bins, the axis in the cylindrical frame at its point, which\n"
-      "joint 1 does not change) the largest index sampled: check and place read it for a tool\n"
-      "axis in any direction.\n"
+      "joint 1 does not change) the largest index sampled: place reads it for a tool axis in\n"
+      "any direction.\n"
       "Exit 0: done (an empty profile too); 2: bad input.");
   AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
   AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",

@@ -1,5 +1,5 @@
-// The grid's and the capability map's binning of a block of samples, compiled with the fast kernel's vector
-// flags (hpa/CMakeLists.txt): plain arrays in and out, no Eigen.
+// The grid's and the capability map's binning of a block of samples, compiled with the fast
+// kernel's vector flags (hpa/CMakeLists.txt): plain arrays in and out, no Eigen.
 #include "binning_lanes.h"
 
 namespace workcell::hpa::internal {
@@ -11,11 +11,8 @@ void CapabilityEntries(const CapabilityLattice& lattice, const double* x, const 
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     const double r = __builtin_sqrt(x[l] * x[l] + y[l] * y[l]);
-    const double fi = __builtin_floor(r * lattice.inv_cell);
-    const double fj = __builtin_floor((z[l] - lattice.z0) * lattice.inv_cell);
-    const bool inside = (fi >= 0.0) & (fi < lattice.n_r) & (fj >= 0.0) & (fj < lattice.n_z);
-    const double half = x[l] >= 0.0 ? 0.0 : 1.0;
-    const double cell = (half * lattice.n_z + fj) * lattice.n_r + fi;
+    const double cell =
+        FlatCellOf(x[l], r, z[l], lattice.inv_cell, lattice.z0, lattice.n_r, lattice.n_z);
     // The axis in the cylindrical frame at the point (radial, tangential, vertical).
     const bool on_axis = !(r > 0.0);
     // Divisions are not speculated under a condition (they may trap): divide always, select after.
@@ -24,7 +21,7 @@ void CapabilityEntries(const CapabilityLattice& lattice, const double* x, const 
     const double ey = on_axis ? 0.0 : y[l] * inv_r;
     const double bin = DirectionBinOf(ax[l] * ex + ay[l] * ey, -ax[l] * ey + ay[l] * ex, az[l],
                                       lattice.bins_per_side);
-    const double e = w[l] < 0.0 ? -1.0 : (inside ? cell * n_bins + bin : -2.0);
+    const double e = w[l] < 0.0 ? -1.0 : (cell >= 0.0 ? cell * n_bins + bin : -2.0);
     entry[l] = static_cast<long long>(e);
     // Rounded toward -infinity twice (to float, then to the code): the map never holds more
     // than was sampled. For w >= 0 the next float down is the bit pattern less one (f > w
@@ -40,11 +37,7 @@ void GridCells(double inv_cell, double z0, double n_r, double n_z, const double*
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     const double r = __builtin_sqrt(x[l] * x[l] + y[l] * y[l]);
-    const double fi = __builtin_floor(r * inv_cell);
-    const double fj = __builtin_floor((z[l] - z0) * inv_cell);
-    const bool inside = (fi >= 0.0) & (fi < n_r) & (fj >= 0.0) & (fj < n_z);
-    const double half = x[l] >= 0.0 ? 0.0 : 1.0;
-    cell[l] = static_cast<long long>(inside ? (half * n_z + fj) * n_r + fi : -1.0);
+    cell[l] = static_cast<long long>(FlatCellOf(x[l], r, z[l], inv_cell, z0, n_r, n_z));
   }
 }
 

@@ -54,6 +54,18 @@ static inline int IndexCodeOfFloatBits(int bits) {
   return e < 113 ? 1 : (e > 143 ? 0xffff : normal);
 }
 
+/// The flat cell (half, row j, column i, as PerformanceGrid::Add numbers them) of point
+/// (x, r, z), r = sqrt(x^2 + y^2), on a lattice of cells of 1 / inv_cell from z0 with n_r
+/// columns and n_z rows; -1 outside it. Branch-free.
+static inline double FlatCellOf(double x, double r, double z, double inv_cell, double z0,
+                                double n_r, double n_z) {
+  const double fi = __builtin_floor(r * inv_cell);
+  const double fj = __builtin_floor((z - z0) * inv_cell);
+  const bool inside = (fi >= 0.0) & (fi < n_r) & (fj >= 0.0) & (fj < n_z);
+  const double half = x >= 0.0 ? 0.0 : 1.0;
+  return inside ? (half * n_z + fj) * n_r + fi : -1.0;
+}
+
 /// The lattice of a CapabilityMap, plain numbers, for the block binning.
 struct CapabilityLattice {
   double inv_cell = 0.0;

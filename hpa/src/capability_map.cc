@@ -177,21 +177,9 @@ long CapabilityMap::CellAt(Half half, double r, double z) const {
   return (static_cast<long>(half) * n_z_ + static_cast<long>(fj)) * n_r_ + static_cast<long>(fi);
 }
 
-void CapabilityMap::Add(double x, double y, double z, double ax, double ay, double az, double w) {
-  const double r = std::sqrt(x * x + y * y);
-  const long c = CellAt(x >= 0.0 ? Half::kFront : Half::kBack, r, z);
-  if (c < 0) {
-    ++dropped_;
-    return;
-  }
-  // The axis in the cylindrical frame at the point (CylindricalAxis, inlined).
-  const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-  const double ex = r > 0.0 ? x * inv_r : 1.0;
-  const double ey = y * inv_r;
-  const int bin = bins_.Bin(ax * ex + ay * ey, -ax * ey + ay * ex, az);
-  const IndexCode code = EncodeIndex(w);
-  IndexCode& entry = values_[static_cast<std::size_t>(c) * bins_.size() + bin];
-  if (code > entry) entry = code;
+bool CapabilityMap::reached(std::size_t c) const {
+  const IndexCode* v = values(c);
+  return std::any_of(v, v + bins_.size(), [](IndexCode code) { return code != 0; });
 }
 
 void CapabilityMap::AddBlock(const SampleBlock& block, int n) {

@@ -242,13 +242,13 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   }
   const PerformanceGrid empty_grid(options.cell, grid_reach);
   const bool with_map = options.map_bins > 0;
+  const double map_reach = reach * (1.0 + 1e-9) + options.map_cell;
   if (with_map) {
     if (options.map_cell > 0.5 * reach) {
       throw InputError("map_cell: expected a cell smaller than half the robot's reach of " +
                        FormatNumber(reach) + " m (" + model.source + "), found " +
                        FormatNumber(options.map_cell) + " m");
     }
-    const double map_reach = reach * (1.0 + 1e-9) + options.map_cell;
     try {
       PerformanceGrid::CheckSize(options.map_cell, map_reach);
     } catch (const InputError& e) {
@@ -267,7 +267,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   // One capability map per worker, merged after pass 1 (maxima: the same bytes for any count).
   std::vector<CapabilityMap> maps;
   if (with_map) {
-    maps.emplace_back(options.map_cell, reach * (1.0 + 1e-9) + options.map_cell, options.map_bins);
+    maps.emplace_back(options.map_cell, map_reach, options.map_bins);
     for (int t = 1; t < threads; ++t) maps.push_back(maps[0]);
   }
 

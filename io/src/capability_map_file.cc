@@ -171,13 +171,7 @@ std::string CapabilityMapBytes(const CapabilityMapHeader& header, const hpa::Cap
   const int n_bins = map.bins().size();
   std::vector<std::size_t> reached;
   for (std::size_t c = 0; c < map.num_cells(); ++c) {
-    const hpa::IndexCode* v = map.values(c);
-    for (int b = 0; b < n_bins; ++b) {
-      if (v[b] != 0) {
-        reached.push_back(c);
-        break;
-      }
-    }
+    if (map.reached(c)) reached.push_back(c);
   }
   PutU64(&out, reached.size());
   out.reserve(out.size() + reached.size() * (4 + 2 * static_cast<std::size_t>(n_bins)) + 8);

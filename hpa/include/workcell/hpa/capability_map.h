@@ -29,6 +29,8 @@ class DirectionBins {
  public:
   static constexpr int kMinPerSide = 2;
   static constexpr int kMaxPerSide = 64;
+  /// `hpa --map`'s: 256 bins of 0.0491 sr.
+  static constexpr int kDefaultPerSide = 16;
 
   DirectionBins() = default;
   /// @throws InputError unless kMinPerSide <= per_side <= kMaxPerSide.
@@ -110,11 +112,10 @@ class CapabilityMap {
   static double Bytes(double cell, double reach, int bins_per_side);
   static constexpr double kMaxBytes = 2e9;
 
-  /// Adds one sample: reference point and tool axis (unit) in H, index value w.
-  void Add(double x, double y, double z, double ax, double ay, double az, double w);
-  /// Add() for the first n samples of `block` (a sample with w < 0, dropped, is skipped). The
-  /// block's entries are prefetched and written at the next AddBlock or Flush (by then they are
-  /// in cache): call Flush() before reading the map.
+  /// Adds the first n samples of `block` (reference points and tool axes in H, index values; a
+  /// sample with w < 0, dropped, is skipped). The block's entries are prefetched and written at
+  /// the next AddBlock or Flush (by then they are in cache): call Flush() before reading the
+  /// map.
   void AddBlock(const SampleBlock& block, int n);
   /// Writes the last AddBlock's samples.
   void Flush();
@@ -131,6 +132,8 @@ class CapabilityMap {
   std::size_t num_cells() const { return static_cast<std::size_t>(2) * n_r_ * n_z_; }
   /// Flat cell index as PerformanceGrid's (half, row j, column i), or -1 outside the lattice.
   long CellAt(Half half, double r, double z) const;
+  /// Whether flat cell c holds a sample in some bin.
+  bool reached(std::size_t c) const;
   /// The bins' codes of flat cell c: bins().size() of them.
   const IndexCode* values(std::size_t c) const { return &values_[c * bins_.size()]; }
   IndexCode* mutable_values(std::size_t c) { return &values_[c * bins_.size()]; }
