@@ -49,10 +49,11 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
   }
   hpa::HpaOptions options = scene.hpa.options;
   if (with_placement && placement::HasOrientation(scene)) {
-    // The search's orientation constraint: a capability map from the same samples. Coarse
+    // The search's orientation preference: a capability map from the same samples. Coarse
     // (40 mm cells, 256 bins), so that a scene's 2,000,000 samples fill it: measured against
-    // inverse kinematics (README) it agrees on 85 to 93 % of random points and axes, and
-    // misses what inverse kinematics reaches on at most 0.15 % of them. 0.08 s more sampling.
+    // inverse kinematics as the search asks it (centres in the cone; README) it agrees on 90.8
+    // to 95.7 % of random points and axes and misses what inverse kinematics reaches on 1.3 to
+    // 3.6 % of them, which is why the search ranks by it rather than requiring it.
     options.map_bins = kPlacementMapBins;
     options.map_cell = kPlacementMapCell;
   }

@@ -90,6 +90,18 @@ struct Evaluation {
 
 double Finite(double v) { return std::isfinite(v) ? v : kPenalty; }
 
+// Bilinear interpolation between cell centres: (fr, fz) the point in cells from the centre of
+// cell (0, 0), at(i, j) the value of cell (i, j), asked once for each of the four corners.
+template <typename At>
+double BilinearAtCentres(double fr, double fz, const At& at) {
+  const int i = static_cast<int>(std::floor(fr)), j = static_cast<int>(std::floor(fz));
+  const double tr = fr - i, tz = fz - j;
+  const double v00 = at(i, j), v10 = at(i + 1, j), v01 = at(i, j + 1), v11 = at(i + 1, j + 1);
+  const double bottom = v00 + tr * (v10 - v00);
+  const double top = v01 + tr * (v11 - v01);
+  return bottom + tz * (top - bottom);
+}
+
 class Problem {
  public:
   Problem(const Scene& scene, const HpaRegion& region, const HpaProfileSet& profiles,
@@ -102,17 +114,15 @@ class Problem {
     table_error_ = 0.5 * (options.table_step > 0 ? options.table_step : 0.5 * profiles.cell);
     allowance_ = options.boundary_allowance >= 0 ? options.boundary_allowance : 0.5 * profiles.cell;
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
-    for (const Polyline& path : scene.paths) {
-      for (const Eigen::Vector3d& p : Densify(path, spacing)) points_P_.push_back(p);
-    }
-    if (profiles.capability && HasOrientation(scene)) {
-      // Every densified point whose path asks for an axis, with its cone and min_index.
-      capability_ = &*profiles.capability;
-      index_max_map_ = profiles.index_max > 0 ? profiles.index_max : 1.0;
-      const double default_min_index = profiles.index_max > 0 ? profiles.h / profiles.index_max : 0;
-      for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    index_max_ = profiles.index_max > 0 ? profiles.index_max : 1.0;
+    if (profiles.capability && HasOrientation(scene)) capability_ = &*profiles.capability;
+    const double default_min_index = profiles.index_max > 0 ? profiles.h / profiles.index_max : 0;
+    for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+      const std::vector<Eigen::Vector3d> points = Densify(scene.paths[k], spacing);
+      points_P_.insert(points_P_.end(), points.begin(), points.end());
+      if (capability_ != nullptr) {
+        // Every densified point whose path asks for an axis, with its cone and min_index.
         const ProcessSettings& process = scene.path_process[k];
-        const std::vector<Eigen::Vector3d> points = Densify(scene.paths[k], spacing);
         const std::vector<Eigen::Vector3d> axes =
             RequiredAxes(scene, scene.paths[k], process, points, spacing);
         if (axes.empty()) continue;
@@ -174,7 +184,6 @@ class Problem {
                          "compute it again with workcell hpa, or let the scene compute the HPA");
       }
       grid_ = &*profiles.grid;
-      index_max_ = profiles.index_max > 0 ? profiles.index_max : 1.0;
     }
   }
 
@@ -311,15 +320,11 @@ class Problem {
   double IndexAt(const Eigen::Vector3d& p_H) const {
     const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
     const double fr = r / grid_->cell() - 0.5, fz = (p_H.z() - grid_->z0()) / grid_->cell() - 0.5;
-    const int i = static_cast<int>(std::floor(fr)), j = static_cast<int>(std::floor(fz));
-    auto at = [&](int ii, int jj) {
-      if (ii < 0 || jj < 0 || ii >= grid_->n_r() || jj >= grid_->n_z()) return 0.0;
-      return std::max(0.0, grid_->folded_max_index(ii, jj));
-    };
-    const double tr = fr - i, tz = fz - j;
-    const double bottom = at(i, j) + tr * (at(i + 1, j) - at(i, j));
-    const double top = at(i, j + 1) + tr * (at(i + 1, j + 1) - at(i, j + 1));
-    return (bottom + tz * (top - bottom)) / index_max_;
+    return BilinearAtCentres(fr, fz, [&](int i, int j) {
+             if (i < 0 || j < 0 || i >= grid_->n_r() || j >= grid_->n_z()) return 0.0;
+             return std::max(0.0, grid_->folded_max_index(i, j));
+           }) /
+           index_max_;
   }
 
   // The capability map's value (fraction of index_max) at p_H for axis a_H within the cone:
@@ -332,24 +337,20 @@ class Problem {
     const Eigen::Vector3d axis_c = hpa::CylindricalAxis(p_H, a_H);
     const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
     const double fr = r / map.cell() - 0.5, fz = (p_H.z() - map.z0()) / map.cell() - 0.5;
-    const double fi = std::floor(fr), fj = std::floor(fz);
-    const double tr = fr - fi, tz = fz - fj;
     double best = 0.0;
     for (const hpa::Half half : {hpa::Half::kFront, hpa::Half::kBack}) {
       const AzimuthSector& sector =
           half == hpa::Half::kFront ? region_.front_sector() : region_.back_sector();
       if (!sector.Contains(p_H.x(), p_H.y())) continue;
-      auto at = [&](double di, double dj) {
-        const long c = map.CellAt(half, (fi + di + 0.5) * map.cell(),
-                                  map.z0() + (fj + dj + 0.5) * map.cell());
+      best = std::max(best, BilinearAtCentres(fr, fz, [&](int i, int j) {
+        const long c =
+            map.CellAt(half, (i + 0.5) * map.cell(), map.z0() + (j + 0.5) * map.cell());
         if (c < 0) return 0.0;
-        return std::max(0.0, hpa::DecodeIndex(cone.ConeMax(map.values(static_cast<std::size_t>(c)), axis_c)));
-      };
-      const double bottom = at(0, 0) + tr * (at(1, 0) - at(0, 0));
-      const double top = at(0, 1) + tr * (at(1, 1) - at(0, 1));
-      best = std::max(best, bottom + tz * (top - bottom));
+        const hpa::IndexCode code = cone.ConeMax(map.values(static_cast<std::size_t>(c)), axis_c);
+        return std::max(0.0, hpa::DecodeIndex(code));
+      }));
     }
-    return best / index_max_map_;
+    return best / index_max_;
   }
 
   struct OrientationTarget {
@@ -359,7 +360,6 @@ class Problem {
     double min_index = 0.0;  // fraction of index_max
   };
   const hpa::CapabilityMap* capability_ = nullptr;
-  double index_max_map_ = 1.0;
   std::vector<hpa::ConeBins> cones_;
   std::vector<OrientationTarget> targets_;
 
