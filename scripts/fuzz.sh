@@ -6,6 +6,9 @@
 # SECONDS_PER_READER (default 60) bounds each harness's time (-max_total_time; 0: no bound),
 # RUNS (default: none) its number of inputs (-runs); given both, whichever comes first ends it.
 # FUZZ_READERS="csv model_yaml ..." picks some of the readers (default: all eight).
+# FUZZ_JOBS (default 1) runs that many harness processes of each reader side by side, each with
+# its own random seed and RUNS/FUZZ_JOBS of the inputs, sharing the corpus folder; the figures
+# printed are their sums. A million-input campaign on a reader that loads meshes needs both cores.
 # FUZZ_TIMEOUT (default 10) is libFuzzer's -timeout: the wall-clock seconds one input may take
 # before it counts as a hang. Raise it for a long campaign on a machine busy with other work,
 # where a starved process can stall that long between two inputs.
@@ -39,6 +42,9 @@ fi
 timeout=${FUZZ_TIMEOUT:-10}
 [[ $timeout =~ ^[1-9][0-9]*$ ]] || {
   echo "fuzz.sh: FUZZ_TIMEOUT: expected a whole number of seconds >= 1, found '$timeout'" >&2; exit 2; }
+jobs=${FUZZ_JOBS:-1}
+[[ $jobs =~ ^[1-9][0-9]*$ ]] && [ "$jobs" -le 64 ] || {
+  echo "fuzz.sh: FUZZ_JOBS: expected a whole number from 1 to 64, found '$jobs'" >&2; exit 2; }
 all_readers=(model_yaml urdf scene dxf csv obj hpa_json capability_map)
 read -r -a readers <<< "${FUZZ_READERS:-${all_readers[*]}}"
 for r in "${readers[@]}"; do
@@ -112,17 +118,31 @@ for r in "${readers[@]}"; do
   mkdir -p "$build/logs" "$findings"
   args=(-timeout="$timeout" -rss_limit_mb=2048 -max_total_time="$seconds" -print_final_stats=1
         -dict="fuzz/dict/$(dict_of "$r").dict" -artifact_prefix="$findings/")
-  [ -n "$runs" ] && args+=(-runs="$runs")
+  # Each process runs its share of RUNS; the first ones take the remainder.
+  per=() logs=()
+  for ((k = 0; k < jobs; k++)); do
+    [ -n "$runs" ] && per+=($((runs / jobs + (k < runs % jobs ? 1 : 0))))
+    if [ "$jobs" -eq 1 ]; then logs+=("$log"); else logs+=("${log%.log}.$((k + 1)).log"); fi
+  done
   touch "$findings/.start"  # what libFuzzer writes after this is this run's
-  echo "fuzz.sh: fuzzing $r: ${args[*]} $build/corpus/$r fuzz/corpus/$r"
+  echo "fuzz.sh: fuzzing $r: ${args[*]}${runs:+ -runs=$runs} ($jobs process(es)) $build/corpus/$r fuzz/corpus/$r"
   t0=$(date +%s.%N)
+  pids=()
+  for ((k = 0; k < jobs; k++)); do
+    "$build/fuzz/fuzz_$r" "${args[@]}" ${runs:+-runs="${per[k]}"} "$build/corpus/$r" \
+      "fuzz/corpus/$r" > "${logs[k]}" 2>&1 &
+    pids+=($!)
+  done
   rc=0
-  "$build/fuzz/fuzz_$r" "${args[@]}" "$build/corpus/$r" "fuzz/corpus/$r" > "$log" 2>&1 || rc=$?
+  for pid in "${pids[@]}"; do wait "$pid" || { s=$?; [ "$rc" -ne 0 ] || rc=$s; }; done
   t1=$(date +%s.%N)
   secs=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
-  executed=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  [ -n "$executed" ] || executed=$(sed -n 's/^#\([0-9][0-9]*\)[[:space:]].*/\1/p' "$log" | tail -1)
-  [ -n "$executed" ] || executed=0
+  executed=0
+  for l in "${logs[@]}"; do
+    n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$l" | tail -1)
+    [ -n "$n" ] || n=$(sed -n 's/^#\([0-9][0-9]*\)[[:space:]].*/\1/p' "$l" | tail -1)
+    executed=$((executed + ${n:-0}))
+  done
   rate=$(awk -v n="$executed" -v s="$secs" 'BEGIN { printf "%.0f", (s > 0 ? n / s : 0) }')
   crashes=0 leaks=0 timeouts=0 ooms=0 paths=()
   while IFS= read -r -d '' f; do
@@ -138,7 +158,7 @@ for r in "${readers[@]}"; do
   line=$(printf '%-10s %10s runs %8s s %8s/s  crashes %d  leaks %d  timeouts %d  oom %d' \
          "$r" "$executed" "$secs" "$rate" "$crashes" "$leaks" "$timeouts" "$ooms")
   if [ ${#paths[@]} -eq 0 ] && [ "$rc" -ne 0 ]; then
-    line+="  (exit $rc without an artifact: see $log)"
+    line+="  (exit $rc without an artifact: see ${logs[*]})"
     found_any=1
   fi
   for f in "${paths[@]}"; do line+=$'\n'"             finding: $f"; done
