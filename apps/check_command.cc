@@ -72,7 +72,7 @@ int RunCheck(const CheckArgs& a) {
   const std::string json = io::CheckJson(result, cell.settings);
   if (outputs) {
     outputs->Write("check.json", json);
-    outputs->Write("check.svg", io::CheckSvg(result, cell.region, scene.robot));
+    outputs->Write("check.svg", io::CheckSvg(scene, result, cell.region));
     if (executed) outputs->Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
     outputs->Commit();
     log.Step("write outputs");

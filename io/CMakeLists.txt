@@ -10,6 +10,8 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 add_library(workcell_io
   src/assimp_read.cc
+  src/cell_figure.cc
+  src/figure_scales.cc
   src/figures.cc
   src/figures_execution.cc
   src/file_util.cc

@@ -23,14 +23,14 @@ foreach(name IN ITEMS check collision execution optimizer polyline profile_set r
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 
-foreach(name IN ITEMS capability_map_file figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+foreach(name IN ITEMS capability_map_file cell_figure figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file
                       yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
 # Tests of io's private headers, and nlohmann_json to parse what the serializer writes.
-foreach(name IN ITEMS json svg_writer yaml_reader)
+foreach(name IN ITEMS cell_figure json svg_writer yaml_reader)
   target_include_directories(io_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)

@@ -8,52 +8,12 @@
 #include <numbers>
 #include <string_view>
 
-#include "figures_execution.h"
+#include "figure_scales.h"
 #include "svg_writer.h"
 #include "workcell/common/number_format.h"
-#include "workcell/placement/check.h"
-#include "workcell/placement/tessellation.h"
 
 namespace workcell::io {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// A perceptually ordered colour map (viridis, 5 stops, linear in between).
-std::string MapColour(double t) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {{{68, 1, 84},
-                                                                   {59, 82, 139},
-                                                                   {33, 145, 140},
-                                                                   {94, 201, 98},
-                                                                   {253, 231, 37}}};
-  t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
-  const int k = std::min(static_cast<int>(t), static_cast<int>(kStops.size()) - 2);
-  const double f = t - k;
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x",
-                static_cast<int>(std::lround(kStops[k][0] + f * (kStops[k + 1][0] - kStops[k][0]))),
-                static_cast<int>(std::lround(kStops[k][1] + f * (kStops[k + 1][1] - kStops[k][1]))),
-                static_cast<int>(std::lround(kStops[k][2] + f * (kStops[k + 1][2] - kStops[k][2]))));
-  return buffer;
-}
-
-// A tick step of 1, 2, 2.5 or 5 times a power of ten giving about span / divisions ticks.
-double NiceStep(double span, double divisions = 8.0) {
-  const double raw = span / divisions;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * magnitude >= raw) return m * magnitude;
-  }
-  return 10.0 * magnitude;
-}
-
-// `value` with exactly `decimals` decimals (FormatFixed drops trailing zeros: a legend's areas
-// and an axis's labels read better aligned).
-std::string Decimals(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
 
 // 5000000 as "5,000,000".
 std::string Thousands(std::int64_t n) {
@@ -131,7 +91,7 @@ std::string HpaSvg(const hpa::HpaResult& result) {
       if (i < grid.n_r() && grid.count(hpa::Half::kFront, i, j) + grid.count(hpa::Half::kBack, i, j) > 0) {
         // With a process HPA, its cells' largest index (what the orientation leaves).
         const double w = colour_grid.folded_max_index(i, j);
-        colour = w > h_low ? MapColour(std::round(32.0 * w / w_max) / 32.0) : "#e4e4e4";
+        colour = w > h_low ? ViridisColour(std::round(32.0 * w / w_max) / 32.0) : "#e4e4e4";
       }
       if (colour != run_colour) {
         if (!run_colour.empty()) {
@@ -268,7 +228,7 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   ly += 10;
   for (int k = 0; k <= 20; ++k) {
     svg.Element("rect", {{"x", lx + k * 9}, {"y", ly}, {"width", 9}, {"height", 14},
-                         {"fill", MapColour(k / 20.0)}});
+                         {"fill", ViridisColour(k / 20.0)}});
   }
   svg.Newline();
   svg.Text({{"x", lx}, {"y", ly + 28}}, "0");
@@ -279,208 +239,6 @@ std::string HpaSvg(const hpa::HpaResult& result) {
   ly += 24;
   svg.Text({{"x", lx}, {"y", ly + 8}}, "w_max = " + FormatFixed(result.index_max, 4)).Newline();
   return svg.Finish();
-}
-
-namespace {
-
-// check.svg and place.svg's views; with `robot`, the execution panels of result.execution
-// below them (when it was checked).
-std::string CheckFigure(const placement::CheckResult& result, const placement::HpaRegion& region,
-                        const std::vector<Outline>& outlines, const std::string& title,
-                        const robot::RobotModel* robot) {
-  // Extents of both views from the profiles and the points.
-  double r_hi = region.max_r(), z_lo = 0.0, z_hi = 0.0;
-  for (const placement::Loops* loops : {&region.front(), &region.back()}) {
-    for (const auto& loop : *loops) {
-      for (const auto& v : loop) {
-        z_lo = std::min(z_lo, v.y());
-        z_hi = std::max(z_hi, v.y());
-      }
-    }
-  }
-  for (const placement::CheckedPath& path : result.paths) {
-    for (const placement::CheckedPoint& p : path.points) {
-      r_hi = std::max(r_hi, p.r);
-      z_lo = std::min(z_lo, p.z);
-      z_hi = std::max(z_hi, p.z);
-    }
-  }
-  for (const Outline& outline : outlines) {
-    for (const auto& v : outline.xy_H) r_hi = std::max(r_hi, v.norm());
-  }
-  r_hi += 0.1;
-  z_lo -= 0.1;
-  z_hi += 0.1;
-  const double panel = 420.0, top = 50.0, gap = 70.0, left = 60.0;
-  const double side_scale = panel / std::max(r_hi, z_hi - z_lo);
-  const double top_scale = panel / (2 * r_hi);
-  const double views_height = top + panel + 90;
-  const bool panels = robot != nullptr && result.execution && result.execution->checked;
-  const double width = left + 2 * panel + gap + 40,
-               height = views_height + (panels ? ExecutionPanelsHeight(*result.execution) : 0.0);
-  // Side view: (r, z) -> svg; top view: (x, y) of B -> svg, centred.
-  auto SX = [&](double r) { return left + r * side_scale; };
-  auto SY = [&](double z) { return top + (z_hi - z) * side_scale; };
-  const double cx = left + panel + gap + panel / 2, cy = top + panel / 2;
-  auto TX = [&](double x) { return cx + x * top_scale; };
-  auto TY = [&](double y) { return cy - y * top_scale; };
-  // The marker of a point outside: a cross of half-width 3 about (x, y).
-  auto cross = [](double x, double y) {
-    return SvgPathData().MoveTo(x - 3, y - 3).LineTo(x + 3, y + 3).MoveTo(x - 3, y + 3).LineTo(
-        x + 3, y - 3);
-  };
-
-  SvgWriter svg({{"width", width}, {"height", height}, {"font-family", "sans-serif"},
-                 {"font-size", 12}});
-  svg.Element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}}).Newline();
-  svg.Text({{"x", left}, {"y", 24}, {"font-size", 15}},
-           (title.empty() ? "Path check: " + result.scene : title) + " (" +
-               std::to_string(result.points) + " points, " + std::to_string(result.outside) +
-               " outside, worst margin " + FormatFixed(1000 * result.worst_margin, 1) + " mm)")
-      .Newline();
-
-  auto loops_path = [&](const placement::Loops& loops, const char* fill, const char* stroke) {
-    for (const auto& loop : loops) {
-      std::vector<Eigen::Vector2d> xy;
-      for (const auto& v : loop) xy.emplace_back(SX(v.x()), SY(v.y()));
-      svg.Element("polygon", {{"fill", fill}, {"stroke", stroke}, {"points", SvgPoints(xy)}})
-          .Newline();
-    }
-  };
-  loops_path(region.front(), "#2ca02c33", "#2ca02c");
-  loops_path(region.back(), "#1f77b433", "#1f77b4");
-
-  // Top view: the reachable sectors as wedges out to the profiles' largest r.
-  auto wedge = [&](const placement::AzimuthSector& sector, double radius, const char* fill) {
-    if (sector.full()) {
-      svg.Element("circle", {{"cx", cx}, {"cy", cy}, {"r", radius * top_scale}, {"fill", fill}})
-          .Newline();
-      return;
-    }
-    const double a = sector.begin(), b = sector.end();
-    const SvgPathData d = SvgPathData()
-                              .MoveTo(cx, cy)
-                              .LineTo(TX(radius * std::cos(a)), TY(radius * std::sin(a)))
-                              .ArcTo(radius * top_scale, radius * top_scale, b - a > kPi, false,
-                                     TX(radius * std::cos(b)), TY(radius * std::sin(b)))
-                              .Close();
-    svg.Element("path", {{"fill", fill}, {"d", d}}).Newline();
-  };
-  wedge(region.front_sector(), placement::MaxR(region.front()), "#2ca02c33");
-  wedge(region.back_sector(), placement::MaxR(region.back()), "#1f77b433");
-  svg.Element("circle", {{"cx", cx}, {"cy", cy}, {"r", 4}, {"fill", "black"}}).Newline();
-  for (const Outline& outline : outlines) {
-    std::vector<Eigen::Vector2d> xy;
-    for (const auto& v : outline.xy_H) xy.emplace_back(TX(v.x()), TY(v.y()));
-    svg.Begin("polygon", {{"fill", outline.colour},
-                          {"fill-opacity", 0.45},
-                          {"stroke", "#333"},
-                          {"points", SvgPoints(xy)}});
-    svg.Title(outline.name).End().Newline();
-  }
-
-  // Points in both views: inside green dots, outside red crosses.
-  for (const placement::CheckedPath& path : result.paths) {
-    for (const placement::CheckedPoint& p : path.points) {
-      for (int view = 0; view < 2; ++view) {
-        const double x = view == 0 ? SX(p.r) : TX(p.p_H.x());
-        const double y = view == 0 ? SY(p.z) : TY(p.p_H.y());
-        if (p.inside) {
-          svg.Element("circle", {{"cx", x}, {"cy", y}, {"r", 2.2}, {"fill", "#1a7f1a"}}).Newline();
-        } else {
-          svg.Element("path", {{"stroke", "#d62728"}, {"stroke-width", 1.6}, {"d", cross(x, y)}})
-              .Newline();
-        }
-      }
-    }
-  }
-
-  // Frames, axes and labels.
-  for (const double x : {left, cx - panel / 2}) {
-    svg.Element("rect", {{"x", x},
-                         {"y", top},
-                         {"width", panel},
-                         {"height", panel},
-                         {"fill", "none"},
-                         {"stroke", "black"}})
-        .Newline();
-  }
-  for (double r = 0.0; r <= r_hi; r += 0.5) {
-    svg.Text({{"x", SX(r)}, {"y", top + panel + 16}, {"text-anchor", "middle"}}, FormatFixed(r, 1))
-        .Newline();
-  }
-  for (double z = std::ceil(z_lo * 2) / 2; z <= z_hi; z += 0.5) {
-    if (SY(z) > top + panel) continue;
-    svg.Text({{"x", left - 6}, {"y", SY(z) + 4}, {"text-anchor", "end"}}, FormatFixed(z, 1))
-        .Newline();
-  }
-  svg.Text({{"x", left + panel / 2}, {"y", top + panel + 34}, {"text-anchor", "middle"}},
-           "side view: r [m] (distance from joint 1), z [m] up")
-      .Newline();
-  svg.Text({{"x", cx}, {"y", top + panel + 34}, {"text-anchor", "middle"}},
-           "top view of the HPA frame: x right, y up (\u00b1" + FormatFixed(r_hi, 2) + " m)")
-      .Newline();
-  // Legend: each entry a sample and its label on one line.
-  const double ly = top + panel + 58;
-  svg.Element("rect", {{"x", left}, {"y", ly - 10}, {"width", 14}, {"height", 12},
-                       {"fill", "#2ca02c55"}, {"stroke", "#2ca02c"}});
-  svg.Text({{"x", left + 20}, {"y", ly}}, "front half-profile and the azimuths joint 1 turns it to")
-      .Newline();
-  svg.Element("rect", {{"x", left}, {"y", ly + 8}, {"width", 14}, {"height", 12},
-                       {"fill", "#1f77b455"}, {"stroke", "#1f77b4"}});
-  svg.Text({{"x", left + 20}, {"y", ly + 18}},
-           "back half-profile (reached over the base) and its azimuths")
-      .Newline();
-  svg.Element("circle", {{"cx", cx - 150}, {"cy", ly - 4}, {"r", 3}, {"fill", "#1a7f1a"}});
-  svg.Text({{"x", cx - 140}, {"y", ly}}, "inside").Newline();
-  svg.Element("path",
-              {{"stroke", "#d62728"}, {"stroke-width", 1.6}, {"d", cross(cx - 150, ly + 14)}});
-  svg.Text({{"x", cx - 140}, {"y", ly + 18}},
-           "outside (also: in the profile but in joint 1's dead sector)")
-      .Newline();
-  if (panels) {
-    WriteExecutionPanels(*result.execution, *robot,
-                         {.top = views_height, .left = left, .plot_width = panel, .gap = gap}, &svg);
-  }
-  return svg.Finish();
-}
-
-}  // namespace
-
-std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
-                     const std::vector<Outline>& outlines, const std::string& title) {
-  return CheckFigure(result, region, outlines, title, nullptr);
-}
-
-std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
-                     const robot::RobotModel& robot) {
-  return CheckFigure(result, region, {}, "", &robot);
-}
-
-std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region) {
-  placement::Scene placed = scene;
-  placed.X_WP = result.X_WP;
-  placed.X_WB = result.X_WB;
-  const Eigen::Isometry3d X_WH = placement::SceneHpaPose(placed);
-  placement::CheckResult check = placement::CheckPaths(region, X_WH, result.X_WP, scene.paths, 0.005);
-  check.scene = scene.path;
-  std::vector<Outline> outlines;
-  const Eigen::Isometry3d X_HW = X_WH.inverse();
-  for (const placement::PlacedBody& body : placement::PlacedBodies(scene, result)) {
-    std::vector<Eigen::Vector2d> xy;
-    for (const Eigen::Vector3d& v : body.mesh_W.vertices) xy.push_back((X_HW * v).head<2>());
-    outlines.push_back({body.name, placement::ConvexHull(xy), body.colour});
-  }
-  // The execution of the placed paths (VerifyPlacementByExecution's), drawn as check.svg draws
-  // its own.
-  check.execution = result.execution;
-  return CheckFigure(check, region, outlines,
-                     std::string(result.feasible() ? "Placed"
-                                 : result.status == placement::PlacementStatus::kNotExecutable
-                                     ? "Best placement, not executable"
-                                     : "Best infeasible placement") +
-                         ": " + scene.path,
-                     &scene.robot);
 }
 
 }  // namespace workcell::io

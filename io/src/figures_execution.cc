@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_scales.h"
 #include "workcell/common/check.h"
 #include "workcell/common/number_format.h"
 
@@ -37,16 +38,7 @@ double Deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 // A tick step of 1, 2 or 5 times a power of ten giving at most about 8 ticks over `span`
 // (> 0); at least `smallest`.
 double TickStep(double span, double smallest) {
-  const double raw = span / 8.0;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10.0 * magnitude;
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
-  }
-  return std::max(step, smallest);
+  return std::max(NiceStep(span, 8.0, /*quarter=*/false), smallest);
 }
 
 // The points with a solution (candidates > 0) as runs of consecutive point numbers, each run

@@ -1,6 +1,7 @@
 #include "workcell/io/gltf_export.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
+#include "figure_scales.h"
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
@@ -62,9 +64,9 @@ aiMesh* PathLines(const placement::CheckedPath& path, double full, unsigned mate
     const placement::CheckedPoint& p = path.points[k];
     out->mVertices[k] = aiVector3D(static_cast<float>(p.p_W.x()), static_cast<float>(p.p_W.y()),
                                    static_cast<float>(p.p_W.z()));
-    const float t = full > 0.0 ? static_cast<float>(std::clamp(p.margin / full, 0.0, 1.0)) : 0.0f;
-    out->mColors[0][k] = t < 0.5f ? aiColor4D(1.0f, 2.0f * t, 0.0f, 1.0f)
-                                  : aiColor4D(2.0f - 2.0f * t, 1.0f, 0.0f, 1.0f);
+    const std::array<double, 3> c = TrafficLightRgb(full > 0.0 ? p.margin / full : 0.0);
+    out->mColors[0][k] = aiColor4D(static_cast<float>(c[0]), static_cast<float>(c[1]),
+                                   static_cast<float>(c[2]), 1.0f);
   }
   out->mNumFaces = n > 1 ? n - 1 : 0;
   out->mFaces = new aiFace[out->mNumFaces];

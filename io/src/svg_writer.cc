@@ -253,6 +253,25 @@ SvgWriter& SvgWriter::Newline() {
   return *this;
 }
 
+SvgWriter& SvgWriter::RootAttributes(const SvgAttributes& attributes) {
+  WORKCELL_CHECK(!open_.empty());
+  // The root's open tag ends at the first '>': values are escaped, so none holds one.
+  const std::size_t end = out_.find('>');
+  const std::string_view root(out_.data(), end);
+  std::string more;
+  for (const SvgAttribute& a : attributes) {
+    WORKCELL_CHECK(IsPlainName(a.name));
+    WORKCELL_CHECK(root.find(" " + std::string(a.name) + "=\"") == std::string_view::npos);
+    more += ' ';
+    more += a.name;
+    more += "=\"";
+    AppendEscaped(more, a.value, true);
+    more += '"';
+  }
+  out_.insert(end, more);
+  return *this;
+}
+
 std::string SvgWriter::Finish() {
   WORKCELL_CHECK(open_.size() == 1);
   out_ += "</svg>\n";

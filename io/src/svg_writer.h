@@ -91,6 +91,10 @@ class SvgWriter {
   /// Closes the element opened last.
   SvgWriter& End();
   SvgWriter& Newline();
+  /// Adds attributes to the root <svg> element (after those it was opened with): for a size
+  /// known only once the figure is drawn. The same names as OpenTag's checks; a name already on
+  /// the root is a programming error (WORKCELL_CHECK).
+  SvgWriter& RootAttributes(const SvgAttributes& attributes);
 
   /// Closes the document (</svg> and a newline) and returns it; the writer is then empty.
   std::string Finish();

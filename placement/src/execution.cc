@@ -721,6 +721,7 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   WORKCELL_CHECK(options.IsValid(&error));
   WORKCELL_CHECK(scene.path_process.size() == scene.paths.size());
   ExecutionResult result;
+  result.spacing = spacing;
   const Eigen::Isometry3d X_BP = X_WB.inverse() * X_WP;
   const int paths = static_cast<int>(scene.paths.size());
   result.paths.resize(paths);

@@ -13,6 +13,7 @@
 #include "workcell/io/figures.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
+#include "svg_tags.h"
 #include "xml_well_formed.h"
 
 // The execution panels of check.svg (io/src/figures_execution.cc), through CheckSvg.
@@ -21,132 +22,14 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
-// The writer rounds every coordinate to 0.01 (kSvgDecimals): two rounded numbers and a linear
-// map through two more are within a few hundredths of each other.
-constexpr double kCoordinateTol = 0.03;
-
-// One tag of the document: its name, its attributes (values as written, entities kept), whether
-// it closes an element, and the text that follows it up to the next tag.
-struct Tag {
-  std::string name;
-  std::map<std::string, std::string> attributes;
-  bool closing = false;
-  bool empty = false;  // <name .../>
-  std::string text;
-
-  std::string Attribute(const std::string& key) const {
-    const auto it = attributes.find(key);
-    return it == attributes.end() ? "" : it->second;
-  }
-  double Number(const std::string& key) const { return std::stod(attributes.at(key)); }
-};
-
-// A scanner for the writer's well-formed output (checked separately): no comments, no CDATA, no
-// '>' inside attribute values (the writer escapes it). By hand, not std::regex, whose recursion
-// overflows the stack on an attribute of thousands of characters.
-std::vector<Tag> Tags(const std::string& doc) {
-  std::vector<Tag> tags;
-  std::size_t i = doc.find('<');
-  while (i != std::string::npos) {
-    const std::size_t end = doc.find('>', i);
-    std::string body = doc.substr(i + 1, end - i - 1);
-    Tag tag;
-    if (!body.empty() && body[0] == '/') {
-      tag.closing = true;
-      body.erase(0, 1);
-    }
-    if (!body.empty() && body.back() == '/') {
-      tag.empty = true;
-      body.pop_back();
-    }
-    std::size_t k = body.find_first_of(" \n");
-    tag.name = body.substr(0, k);
-    // Attributes: ` name="value"`, values never holding a double quote.
-    while (k != std::string::npos && k < body.size()) {
-      const std::size_t eq = body.find("=\"", k);
-      if (eq == std::string::npos) break;
-      const std::size_t close = body.find('"', eq + 2);
-      const std::size_t name_start = body.find_first_not_of(" \n", k);
-      tag.attributes[body.substr(name_start, eq - name_start)] =
-          body.substr(eq + 2, close - eq - 2);
-      k = close + 1;
-    }
-    i = doc.find('<', end);
-    tag.text = doc.substr(end + 1, (i == std::string::npos ? doc.size() : i) - end - 1);
-    tags.push_back(std::move(tag));
-  }
-  return tags;
-}
-
-// The tags of every element of class `cls`, each with its content (for a <g>: up to its </g>).
-std::vector<std::vector<Tag>> Elements(const std::vector<Tag>& tags, const std::string& cls) {
-  std::vector<std::vector<Tag>> out;
-  for (std::size_t k = 0; k < tags.size(); ++k) {
-    if (tags[k].closing || tags[k].Attribute("class") != cls) continue;
-    std::vector<Tag> element = {tags[k]};
-    int depth = tags[k].empty ? 0 : 1;
-    for (std::size_t m = k + 1; depth > 0 && m < tags.size(); ++m) {
-      element.push_back(tags[m]);
-      if (tags[m].closing) {
-        --depth;
-      } else if (!tags[m].empty) {
-        ++depth;
-      }
-    }
-    out.push_back(element);
-  }
-  return out;
-}
-
-int Count(const std::vector<Tag>& tags, const std::string& cls) {
-  return static_cast<int>(Elements(tags, cls).size());
-}
-
-// An axis's scale as the figure states it: its ticks (value read from the label, SVG coordinate
-// from the tick line) fitted by the line through the first and the last; the other ticks must
-// lie on it.
-struct Scale {
-  double v0 = 0, c0 = 0, v1 = 1, c1 = 1;
-  double operator()(double value) const { return c0 + (value - v0) / (v1 - v0) * (c1 - c0); }
-};
-
-Scale StatedScale(const std::vector<Tag>& panel, const std::string& tick_class) {
-  std::vector<std::pair<double, double>> ticks;  // (value, coordinate)
-  for (const std::vector<Tag>& tick : Elements(panel, tick_class)) {
-    const Tag* line = nullptr;
-    const Tag* text = nullptr;
-    for (const Tag& t : tick) {
-      if (t.name == "line") line = &t;
-      if (t.name == "text" && !t.closing) text = &t;
-    }
-    EXPECT_TRUE(line != nullptr && text != nullptr) << tick_class;
-    if (line == nullptr || text == nullptr) continue;
-    std::string label = text->text;
-    if (!label.empty() && label.back() == '%') label.pop_back();
-    ticks.emplace_back(std::stod(label), line->Number(tick_class == "tick-y" ? "y1" : "x1"));
-  }
-  EXPECT_GE(ticks.size(), 2u) << tick_class;
-  if (ticks.size() < 2) return {};
-  const Scale scale{ticks.front().first, ticks.front().second, ticks.back().first,
-                    ticks.back().second};
-  for (const auto& [value, coordinate] : ticks) {
-    EXPECT_NEAR(scale(value), coordinate, kCoordinateTol) << tick_class << " " << value;
-  }
-  return scale;
-}
-
-// The points of a polyline's points attribute ("x,y x,y ").
-std::vector<std::pair<double, double>> Points(const Tag& polyline) {
-  std::vector<std::pair<double, double>> out;
-  std::istringstream in(polyline.Attribute("points"));
-  double x = 0, y = 0;
-  char comma = 0;
-  while (in >> x >> comma >> y) {
-    EXPECT_EQ(comma, ',');
-    out.emplace_back(x, y);
-  }
-  return out;
-}
+using test::Count;
+using test::Elements;
+using test::kCoordinateTol;
+using test::Points;
+using test::Scale;
+using test::StatedScale;
+using test::Tag;
+using test::Tags;
 
 robot::RobotModel TestRobot() {
   robot::RobotModel model;
@@ -230,6 +113,12 @@ placement::ExecutionResult TestExecution() {
   return execution;
 }
 
+// check.svg of `result` with the execution panels drawn for `robot`.
+std::string Figure(const placement::CheckResult& result, const placement::HpaRegion& region,
+                   const robot::RobotModel& robot) {
+  return CheckSvg(result, region, {}, &robot);
+}
+
 std::string TempFile(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "workcell_figures_execution_test";
   fs::create_directories(dir);
@@ -241,21 +130,21 @@ TEST(ExecutionPanelsTest, WithoutACheckedExecutionTheFigureIsUnchanged) {
   placement::CheckResult result = TestCheck(region);
   const robot::RobotModel robot = TestRobot();
   const std::string plain = CheckSvg(result, region);
-  EXPECT_EQ(CheckSvg(result, region, robot), plain);  // no execution
+  EXPECT_EQ(Figure(result, region, robot), plain);  // no execution
   result.execution = placement::ExecutionResult{};    // ran, nothing had an orientation
   result.execution->paths.push_back({});
   result.execution->paths.back().name = "unchecked";
-  EXPECT_EQ(CheckSvg(result, region, robot), plain);
+  EXPECT_EQ(Figure(result, region, robot), plain);
   EXPECT_EQ(plain.find("execution-"), std::string::npos);
   // Without panels the robot is never looked at: any joint count will do.
-  EXPECT_EQ(CheckSvg(result, region, robot::RobotModel{}), plain);
+  EXPECT_EQ(Figure(result, region, robot::RobotModel{}), plain);
 }
 
 TEST(ExecutionPanelsTest, OnePanelOfEachKindPerCheckedPath) {
   const placement::HpaRegion region = TestRegion();
   placement::CheckResult result = TestCheck(region);
   result.execution = TestExecution();
-  const std::string svg = CheckSvg(result, region, TestRobot());
+  const std::string svg = Figure(result, region, TestRobot());
   EXPECT_EQ(test::XmlWellFormedError(svg), "");
   if (test::HavePythonXml()) {
     EXPECT_TRUE(test::PythonParsesXml(svg, TempFile("check.svg"))) << "python3's minidom";
@@ -288,7 +177,7 @@ TEST(ExecutionPanelsTest, MinIndexLineAndMarkersSitAtTheStatedScale) {
   const placement::HpaRegion region = TestRegion();
   placement::CheckResult result = TestCheck(region);
   result.execution = TestExecution();
-  const std::vector<Tag> tags = Tags(CheckSvg(result, region, TestRobot()));
+  const std::vector<Tag> tags = Tags(Figure(result, region, TestRobot()));
   const auto panels = Elements(tags, "execution-index");
   ASSERT_EQ(panels.size(), 2u);
   const placement::PathExecution* checked[2] = {&result.execution->paths[0],
@@ -325,7 +214,7 @@ TEST(ExecutionPanelsTest, TheFailingPointIsMarkedAndLabelledWithItsReason) {
   const placement::HpaRegion region = TestRegion();
   placement::CheckResult result = TestCheck(region);
   result.execution = TestExecution();
-  const std::vector<Tag> tags = Tags(CheckSvg(result, region, TestRobot()));
+  const std::vector<Tag> tags = Tags(Figure(result, region, TestRobot()));
   for (const char* cls : {"execution-index", "execution-joints"}) {
     const auto panels = Elements(tags, cls);
     ASSERT_EQ(panels.size(), 2u);
@@ -351,7 +240,7 @@ TEST(ExecutionPanelsTest, JointsAreNormalisedToTheirLimits) {
   placement::PathExecution& a = result.execution->paths[0];
   a.points[7].q[2] = robot.joints[2].q_max;  // joint 3 runs into its upper limit at point 7
   a.points[9].q[4] = robot.joints[4].q_min;  // joint 5 into its lower one at point 9
-  const std::vector<Tag> tags = Tags(CheckSvg(result, region, robot));
+  const std::vector<Tag> tags = Tags(Figure(result, region, robot));
   const auto panels = Elements(tags, "execution-joints");
   ASSERT_EQ(panels.size(), 2u);
   const std::vector<Tag>& panel = panels[0];
@@ -399,7 +288,7 @@ TEST(ExecutionPanelsTest, PointsWithoutASolutionAreGaps) {
   result.execution = TestExecution();
   placement::PathExecution& a = result.execution->paths[0];
   for (int i = 10; i < 15; ++i) a.points[i] = placement::ExecutedPoint{};  // no solution
-  const std::vector<Tag> tags = Tags(CheckSvg(result, region, TestRobot()));
+  const std::vector<Tag> tags = Tags(Figure(result, region, TestRobot()));
   const auto panels = Elements(tags, "execution-index");
   ASSERT_EQ(panels.size(), 2u);
   const auto runs = Elements(panels[0], "index");
@@ -425,13 +314,15 @@ TEST(ExecutionPanelsTest, LongPathsAreDecimatedKeepingTheirExtremes) {
   path.points[12345].index = 0.05;
   path.points[777].q[5] = robot.joints[5].q_max;
   result.execution = execution;
-  const std::string svg = CheckSvg(result, region, robot);
+  const std::string svg = Figure(result, region, robot);
   EXPECT_EQ(test::XmlWellFormedError(svg), "");
   const std::vector<Tag> tags = Tags(svg);
   // At most about 400 points a polyline (2 per bucket of 100 points).
   constexpr std::size_t kMaxPolylinePoints = 400;
   int polylines = 0;
-  for (const Tag& t : tags) {
+  const std::vector<std::vector<Tag>> blocks = Elements(tags, "execution-path");
+  ASSERT_EQ(blocks.size(), 1u);
+  for (const Tag& t : blocks[0]) {
     if (t.name != "polyline" || t.closing) continue;
     ++polylines;
     EXPECT_LE(Points(t).size(), kMaxPolylinePoints) << t.Attribute("class");
@@ -462,7 +353,7 @@ TEST(ExecutionPanelsTest, PathNamesAreEscaped) {
   placement::CheckResult result = TestCheck(region);
   result.execution = TestExecution();
   result.execution->paths[0].name = "R&D <seam> \"7\" caf\xE9";
-  const std::string svg = CheckSvg(result, region, TestRobot());
+  const std::string svg = Figure(result, region, TestRobot());
   EXPECT_EQ(test::XmlWellFormedError(svg), "");
   EXPECT_NE(svg.find(">Path R&amp;D &lt;seam&gt; \"7\" caf\xEF\xBF\xBD: executes"),
             std::string::npos);
@@ -474,7 +365,7 @@ TEST(ExecutionPanelsTest, ARobotWithoutSixJointsIsAProgrammingError) {
   result.execution = TestExecution();
   robot::RobotModel five = TestRobot();
   five.joints.pop_back();
-  EXPECT_THROW(CheckSvg(result, region, five), std::logic_error);
+  EXPECT_THROW(Figure(result, region, five), std::logic_error);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "workcell/io/model_file.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
+#include "workcell/placement/tessellation.h"
 #include "xml_well_formed.h"
 
 namespace workcell::io {
@@ -126,17 +127,23 @@ TEST(FiguresTest, CheckSvgIsWellFormedForAnySceneAndBodyName) {
 
   const std::string plain = CheckSvg(result, region);
   ExpectWellFormed(plain, "check.svg");
-  EXPECT_NE(plain.find("Path check: /cells/" + kNastyShown + "/scene.yaml ("), std::string::npos);
+  EXPECT_NE(plain.find("Path check: /cells/" + kNastyShown + "/scene.yaml</text>"),
+            std::string::npos);
 
-  // An outline's name is its tooltip; its colour, an attribute, must not break out either.
-  const std::vector<Outline> outlines = {
-      {kNasty, Rectangle(0.2, 0.5, -0.2, 0.2), "#8c8c8c\" onload=\"alert('x')"}};
-  const std::string titled = CheckSvg(result, region, outlines, "Title: " + kNasty);
+  // A body's name is its tooltip and its label; its colour, an attribute, must not break out.
+  CellDrawing cell;
+  placement::Shape box;
+  box.kind = placement::Shape::Kind::kBox;
+  box.box_size = {0.3, 0.4, 0.2};
+  cell.bodies = {{kNasty, placement::ShapeMesh(box), "#8c8c8c\" onload=\"alert('x')"}};
+  cell.heading = {"Title: " + kNasty};
+  const std::string titled = CheckSvg(result, region, cell);
   ExpectWellFormed(titled, "check_outlines.svg");
   EXPECT_NE(titled.find("<title>" + kNastyShown + "</title>"), std::string::npos);
+  EXPECT_NE(titled.find(">" + kNastyShown + "</text>"), std::string::npos);
   EXPECT_NE(titled.find("fill=\"#8c8c8c&quot; onload=&quot;alert(&apos;x&apos;)\""),
             std::string::npos);
-  EXPECT_NE(titled.find(">Title: " + kNastyShown + " ("), std::string::npos);
+  EXPECT_NE(titled.find(">Title: " + kNastyShown + "</text>"), std::string::npos);
 }
 
 TEST(FiguresTest, PlaceSvgIsWellFormedForAnyScenePathAndObstacleName) {
@@ -149,7 +156,7 @@ TEST(FiguresTest, PlaceSvgIsWellFormedForAnyScenePathAndObstacleName) {
   result.X_WB = scene.X_WB;
   const std::string svg = PlaceSvg(scene, result, TestRegion());
   ExpectWellFormed(svg, "place.svg");
-  EXPECT_NE(svg.find("Best infeasible placement: /cells/" + kNastyShown + "/scene.yaml ("),
+  EXPECT_NE(svg.find("Best infeasible placement: /cells/" + kNastyShown + "/scene.yaml</text>"),
             std::string::npos);
   EXPECT_NE(svg.find("<title>" + kNastyShown + "</title>"), std::string::npos);
 }

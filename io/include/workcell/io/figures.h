@@ -4,12 +4,14 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/optimizer.h"
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
+#include "workcell/placement/tessellation.h"
 #include "workcell/robot/robot_model.h"
 
 namespace workcell::io {
@@ -18,34 +20,57 @@ namespace workcell::io {
 /// threshold, axes in metres with labels, and a legend.
 std::string HpaSvg(const hpa::HpaResult& result);
 
-/// A body's outline seen from above, in H's x-y plane (m), for the top view.
-struct Outline {
-  std::string name;
-  std::vector<Eigen::Vector2d> xy_H;  ///< a closed polygon
-  std::string colour;                 ///< SVG colour
+/// What check.svg and place.svg draw of the cell besides the checked paths: its bodies, where
+/// the HPA frame, the base and the part are, and the heading. World frame W, metres; W's z = 0
+/// is the floor.
+struct CellDrawing {
+  /// Every body (obstacles, footprint, workpiece: placement::PlacedBodies), in W. Each is drawn
+  /// and named in the floor plan and as its silhouette in the side view.
+  std::vector<placement::PlacedBody> bodies;
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();  ///< the HPA frame H
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the robot base B
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< the part frame P
+  /// The workpiece's mesh in P, drawn under the paths in the part view (empty: paths alone).
+  placement::TriangleMesh workpiece_P;
+  /// Whether z_W = 0 is drawn as the floor in the side view (and heights read from it).
+  bool floor = false;
+  /// The heading, a line each; empty: "Path check: <scene>" and the points' summary.
+  std::vector<std::string> heading;
 };
 
-/// check.svg: the (r, z) profiles with every point projected, inside and outside told apart,
-/// and a top view of H with the reachable sectors (and `outlines`, when given). `title`
-/// replaces the default heading when not empty.
-std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
-                     const std::vector<Outline>& outlines = {}, const std::string& title = "");
+/// The CellDrawing of `scene` with the part at X_WP and the base at X_WB: its bodies there, the
+/// floor, and its workpiece mesh; the heading is left to the caller.
+CellDrawing SceneDrawing(const placement::Scene& scene, const Eigen::Isometry3d& X_WP,
+                         const Eigen::Isometry3d& X_WB);
 
-/// check.svg as `workcell check` writes it: CheckSvg(result, region) and, when result.execution
-/// was checked, below the views a block per checked path, titled with its name, of two plots
-/// against the point number along the (densified) path: the index of each point's solution
-/// (fraction of index_max) with a dashed line at min_index, a red marker on every point below it
-/// and the failing point labelled with its reason; and the six joints, each normalised to
-/// `robot`'s limits for it (0% = q_min, 100% = q_max, both drawn; the legend gives them in deg).
-/// Polylines of long paths are decimated (the smallest and largest value of each bucket kept, at
-/// most about 400 points). Without a checked execution the bytes are CheckSvg(result, region)'s.
+/// check.svg: the cell seen from the side in joint 1's (r, z) plane (the HPA region's profiles,
+/// the floor and the base's height, each body's silhouette revolved into that plane, the path
+/// points) and from above as a floor plan in W (every body outlined and named, the HPA region's
+/// cross-section at the paths' median height within joint 1's sectors, the robot's joint-1 axis
+/// and its x direction, ticks in metres and a scale bar), path points coloured by their margin
+/// (red 0, yellow half, green the figure's largest; outside: red crosses) with a colour bar and
+/// a plain-words legend; then a part view: the workpiece from above in P with each path numbered
+/// at one end and listed under it with its worst margin (and worst index), coloured by margin, and, when result.execution was checked, beside it by
+/// the index of each point's joint solution (fraction of index_max, min_index marked). Then,
+/// when result.execution was checked and `robot` is given, below the views a block per checked
+/// path, titled with its name, of two plots against the point number along the (densified)
+/// path: the index of each point's solution with a dashed line at min_index, a red marker on
+/// every point below it and the failing point labelled with its reason; and the six joints,
+/// each normalised to `robot`'s limits for it (0% = q_min, 100% = q_max, both drawn; the legend
+/// gives them in deg). Polylines of long paths are decimated (the smallest and largest value of
+/// each bucket kept, at most about 400 points).
 /// @throws std::logic_error when there are panels to draw and `robot` has not 6 joints.
 std::string CheckSvg(const placement::CheckResult& result, const placement::HpaRegion& region,
-                     const robot::RobotModel& robot);
+                     const CellDrawing& cell = {}, const robot::RobotModel* robot = nullptr);
 
-/// place.svg: a top view of the placed cell (obstacles, footprint, workpiece, the reachable
-/// sectors of the HPA, path points) and the (r, z) side view with the profiles and the points;
-/// when result.execution was checked, its index and joint plots per path as in check.svg.
+/// check.svg as `workcell check` writes it: CheckSvg of the scene at its own poses, the
+/// heading naming the scene, the points' summary and both poses.
+std::string CheckSvg(const placement::Scene& scene, const placement::CheckResult& result,
+                     const placement::HpaRegion& region);
+
+/// place.svg: CheckSvg of the placed cell (the paths checked at the placement, at the spacing of
+/// its execution when VerifyPlacementByExecution ran, else at 5 mm), the heading giving the status, the objective
+/// and its value, the least clearance, and the placed poses of what was varied.
 std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result,
                      const placement::HpaRegion& region);
 

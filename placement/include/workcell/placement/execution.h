@@ -127,6 +127,9 @@ struct ExecutionResult {
   bool checked = false;
   /// Every checked path executes (true when none was checked).
   bool executable = true;
+  /// The densification spacing the paths were executed at (m): CheckPaths at the same spacing
+  /// gives the same points, in the same order.
+  double spacing = 0.0;
   std::vector<PathExecution> paths;
 };
 
