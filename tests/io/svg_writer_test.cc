@@ -76,6 +76,20 @@ TEST(SvgWriterTest, WritesTheDocumentStructure) {
             "</svg>\n");
 }
 
+TEST(SvgWriterTest, RootAttributesJoinTheRootAfterTheFigureIsDrawn) {
+  SvgWriter svg({{"width", 100}});
+  svg.Text({{"x", 1}}, "a > b").Newline();
+  svg.RootAttributes({{"height", 42.126}, {"data-note", "R&D \"x\""}});
+  EXPECT_EQ(svg.Finish(),
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"42.13\" "
+            "data-note=\"R&amp;D &quot;x&quot;\">\n"
+            "<text x=\"1\">a &gt; b</text>\n"
+            "</svg>\n");
+  SvgWriter twice({{"width", 1}});
+  EXPECT_THROW(twice.RootAttributes({{"width", 2}}), std::logic_error);  // already there
+  EXPECT_THROW(twice.RootAttributes({{"bad name", 2}}), std::logic_error);
+}
+
 TEST(SvgWriterTest, EscapesEveryValueAndText) {
   const std::string nasty = "\"/><script>&x;</script><a b='";
   SvgWriter svg({{"data-name", nasty}});
