@@ -6,15 +6,20 @@
 #   scripts/install-deps.sh --tests   that, plus what the test suite and the benchmarks need
 #   scripts/install-deps.sh --fuzz    that of the tool, plus clang and its libFuzzer and
 #                                     sanitizer runtimes (scripts/fuzz.sh)
-# --tests and --fuzz may be given together.
+#   scripts/install-deps.sh --browser that of the tool, plus Debian's Chromium and curl: the
+#                                     browser test of cell.glb (tests/apps/browser_glb_test.cc,
+#                                     skipped without them) and scripts/fetch-three.sh
+# --tests, --fuzz and --browser may be given together.
 set -euo pipefail
-usage() { echo "usage: scripts/install-deps.sh [--tests] [--fuzz]" >&2; }
+usage() { echo "usage: scripts/install-deps.sh [--tests] [--fuzz] [--browser]" >&2; }
 tests=0
 fuzz=0
+browser=0
 for arg in "$@"; do
   case $arg in
     --tests) tests=1 ;;
     --fuzz) fuzz=1 ;;
+    --browser) browser=1 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "install-deps: unknown argument '$arg'" >&2; usage; exit 2 ;;
   esac
@@ -34,6 +39,11 @@ fi
 if [ "$fuzz" -eq 1 ]; then
   # llvm-14: llvm-symbolizer, which turns sanitizer reports into file:line stacks.
   packages+=(clang libclang-rt-14-dev llvm-14)
+fi
+# The browser test: headless Chromium renders cell.glb with three.js, which curl fetches from
+# the npm registry (over https: ca-certificates).
+if [ "$browser" -eq 1 ]; then
+  packages+=(chromium curl ca-certificates)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -96,7 +96,7 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
       break;
     }
   }
-  // The paths as placed, at place.svg's spacing, coloured by margin up to the largest.
+  // The paths as placed, at 5 mm, coloured by margin up to the largest.
   const Eigen::Isometry3d X_WH = placement::SceneHpaPose(placed);
   const placement::CheckResult check =
       placement::CheckPaths(region, X_WH, result.X_WP, scene.paths, 0.005);

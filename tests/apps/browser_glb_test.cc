@@ -1,0 +1,311 @@
+// cell.glb in a real browser: `workcell place` on the welding cell, then headless Chromium loads
+// tests/apps/browser/view.html, where three.js's GLTFLoader (fetched from the npm registry by
+// scripts/fetch-three.sh, not committed) draws the file as any glTF viewer would, each body
+// flat-coloured by its node's name. The screenshot must show the table seen from the side as a
+// thin level bar (the image's up is the cell's up), the robot above it and the HPA region.
+// A second glb, the same cell with its root's Z-up to Y-up turn removed, must fail the first of
+// these: the check can tell a cell lying on its side. Skipped, with the reason, where Chromium is
+// absent (scripts/install-deps.sh --browser installs it) or three.js cannot be fetched.
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/cexport.h>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
+#include "apps/run_workcell.h"
+
+namespace workcell::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The page's viewport: bodies in the left half, the region in the right.
+constexpr int kWidth = 1200, kHeight = 600;
+
+std::string ChromiumPath() {
+  if (const char* env = std::getenv("WORKCELL_CHROMIUM"); env != nullptr && *env != '\0') return env;
+  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (fs::exists(path)) return path;
+  }
+  return "";
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::array<std::uint8_t, 3>> rgb;  // row-major, top row first
+  const std::array<std::uint8_t, 3>& at(int x, int y) const { return rgb[y * width + x]; }
+};
+
+std::uint32_t BigEndian32(const std::string& b, std::size_t at) {
+  return (std::uint32_t{static_cast<std::uint8_t>(b[at])} << 24) |
+         (std::uint32_t{static_cast<std::uint8_t>(b[at + 1])} << 16) |
+         (std::uint32_t{static_cast<std::uint8_t>(b[at + 2])} << 8) |
+         std::uint32_t{static_cast<std::uint8_t>(b[at + 3])};
+}
+
+// A PNG of 8-bit RGB or RGBA, not interlaced (what Chromium writes): its pixels, or "" and a
+// message in *error.
+bool DecodePng(const std::string& bytes, Image* image, std::string* error) {
+  if (bytes.size() < 8 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) {
+    *error = "not a PNG";
+    return false;
+  }
+  int channels = 0;
+  std::string idat;
+  for (std::size_t at = 8; at + 12 <= bytes.size();) {
+    const std::uint32_t length = BigEndian32(bytes, at);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (at + 12 + length > bytes.size()) break;
+    const std::string data = bytes.substr(at + 8, length);
+    if (type == "IHDR" && length >= 13) {
+      image->width = static_cast<int>(BigEndian32(data, 0));
+      image->height = static_cast<int>(BigEndian32(data, 4));
+      const int depth = static_cast<std::uint8_t>(data[8]), colour = static_cast<std::uint8_t>(data[9]);
+      if (depth != 8 || (colour != 2 && colour != 6) || data[12] != 0) {
+        *error = "PNG of depth " + std::to_string(depth) + ", colour type " +
+                 std::to_string(colour) + ": only 8-bit RGB or RGBA, not interlaced, is read";
+        return false;
+      }
+      channels = colour == 6 ? 4 : 3;
+    } else if (type == "IDAT") {
+      idat += data;
+    }
+    at += 12 + length;
+  }
+  if (channels == 0 || image->width <= 0 || image->height <= 0) {
+    *error = "PNG without a header";
+    return false;
+  }
+  const std::size_t stride = static_cast<std::size_t>(image->width) * channels;
+  std::vector<std::uint8_t> raw(image->height * (stride + 1));
+  uLongf raw_size = raw.size();
+  if (uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()), idat.size()) !=
+          Z_OK ||
+      raw_size != raw.size()) {
+    *error = "PNG data does not inflate to its size";
+    return false;
+  }
+  // Undo the row filters (PNG spec 9.2), each byte against its left, upper and upper-left.
+  std::vector<std::uint8_t> pixels(image->height * stride), previous(stride, 0);
+  for (int y = 0; y < image->height; ++y) {
+    const std::uint8_t filter = raw[y * (stride + 1)];
+    const std::uint8_t* in = &raw[y * (stride + 1) + 1];
+    std::uint8_t* out = &pixels[y * stride];
+    for (std::size_t i = 0; i < stride; ++i) {
+      const int a = i >= static_cast<std::size_t>(channels) ? out[i - channels] : 0;
+      const int b = previous[i];
+      const int c = i >= static_cast<std::size_t>(channels) ? previous[i - channels] : 0;
+      int predictor = 0;
+      switch (filter) {
+        case 0: predictor = 0; break;
+        case 1: predictor = a; break;
+        case 2: predictor = b; break;
+        case 3: predictor = (a + b) / 2; break;
+        case 4: {
+          const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+          predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+          break;
+        }
+        default:
+          *error = "PNG row filter " + std::to_string(filter);
+          return false;
+      }
+      out[i] = static_cast<std::uint8_t>(in[i] + predictor);
+    }
+    std::copy(out, out + stride, previous.begin());
+  }
+  image->rgb.resize(static_cast<std::size_t>(image->width) * image->height);
+  for (std::size_t k = 0; k < image->rgb.size(); ++k) {
+    for (int c = 0; c < 3; ++c) image->rgb[k][c] = pixels[k * channels + c];
+  }
+  return true;
+}
+
+// The pixels of one flat colour within columns [x_begin, x_end): how many, their bounding box,
+// and each column's top-most one (-1 where it has none).
+struct Blob {
+  int count = 0;
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  std::vector<int> top;
+};
+
+template <typename Is>
+Blob Find(const Image& image, int x_begin, int x_end, Is is) {
+  Blob blob;
+  blob.top.assign(image.width, -1);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = x_begin; x < x_end; ++x) {
+      if (!is(image.at(x, y))) continue;
+      ++blob.count;
+      blob.x0 = std::min(blob.x0, x);
+      blob.x1 = std::max(blob.x1, x);
+      blob.y0 = std::min(blob.y0, y);
+      blob.y1 = std::max(blob.y1, y);
+      if (blob.top[x] < 0) blob.top[x] = y;
+    }
+  }
+  return blob;
+}
+
+// What the screenshot shows, each with the figures that decided it.
+struct Verdict {
+  bool table_level = false;  // a thin bar, its top one row across
+  bool robot_above_table = false;
+  bool region_visible = false;
+  std::string detail;
+};
+
+Verdict Judge(const Image& image) {
+  const auto red = [](const auto& p) { return p[0] > 200 && p[1] < 60 && p[2] < 60; };
+  const auto blue = [](const auto& p) { return p[2] > 200 && p[0] < 60 && p[1] < 60; };
+  const auto green = [](const auto& p) { return p[1] > 200 && p[0] < 60 && p[2] < 60; };
+  const int half = image.width / 2;
+  const Blob table = Find(image, 0, half, red);
+  const Blob robot = Find(image, 0, half, blue);
+  const Blob region = Find(image, half, image.width, green);
+  Verdict v;
+  std::ostringstream detail;
+  detail << "table " << table.count << " px, box x " << table.x0 << ".." << table.x1 << " y "
+         << table.y0 << ".." << table.y1 << "; robot " << robot.count << " px, top row "
+         << robot.y0 << "; region " << region.count << " px of " << half * image.height;
+  if (table.count >= 200) {
+    const int w = table.x1 - table.x0 + 1, h = table.y1 - table.y0 + 1;
+    std::vector<int> tops;
+    for (int x = table.x0; x <= table.x1; ++x) {
+      if (table.top[x] >= 0) tops.push_back(table.top[x]);
+    }
+    std::vector<int> sorted = tops;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const int median = sorted[sorted.size() / 2];
+    const auto level = std::count_if(tops.begin(), tops.end(),
+                                     [&](int y) { return std::abs(y - median) <= 2; });
+    // The table is 1.2 m by 5 cm seen from the side; from above (a cell on its side) 1.2 by 0.8.
+    v.table_level = w >= 8 * h && level >= 0.9 * tops.size();
+    detail << "; table " << w << " x " << h << " px, " << level << " of " << tops.size()
+           << " columns' top within 2 px of row " << median;
+  }
+  v.robot_above_table = robot.count >= 200 && table.count >= 200 && robot.y0 < table.y0 - 5;
+  v.region_visible = region.count >= 0.02 * half * image.height;
+  v.detail = detail.str();
+  return v;
+}
+
+class BrowserGlbTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    chromium_ = ChromiumPath();
+    if (chromium_.empty()) {
+      GTEST_SKIP() << "Chromium not found (/usr/bin/chromium, or WORKCELL_CHROMIUM): "
+                      "scripts/install-deps.sh --browser installs Debian's chromium";
+    }
+    dir_ = ScratchDir("browser_glb");
+    // three.js in a cache beside the scratch folders, fetched once.
+    const fs::path cache = fs::temp_directory_path() / "workcell_three";
+    const std::string fetch = std::string("'") + WORKCELL_SOURCE_DIR + "/scripts/fetch-three.sh' '" +
+                              cache.string() + "' > '" + (dir_ / "fetch.log").string() + "' 2>&1";
+    if (std::system(fetch.c_str()) != 0) {
+      GTEST_SKIP() << "three.js could not be fetched from the npm registry: "
+                   << Slurp(dir_ / "fetch.log");
+    }
+    fs::create_directory_symlink(cache / "node_modules", dir_ / "node_modules");
+    fs::copy_file(fs::path(WORKCELL_SOURCE_DIR) / "tests/apps/browser/view.html",
+                  dir_ / "view.html");
+  }
+
+  // Screenshots view.html with `glb` as its cell.glb; false and a message on failure.
+  bool Render(const fs::path& glb, Image* image, std::string* error) const {
+    fs::copy_file(glb, dir_ / "cell.glb", fs::copy_options::overwrite_existing);
+    const fs::path shot = dir_ / "shot.png";
+    fs::remove(shot);
+    const std::string flags =
+        " --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
+        " --allow-file-access-from-files --hide-scrollbars --no-first-run"
+        " --user-data-dir='" + (dir_ / "profile").string() + "' --window-size=" +
+        std::to_string(kWidth) + "," + std::to_string(kHeight) + " --virtual-time-budget=20000 ";
+    const std::string page = "'file://" + (dir_ / "view.html").string() + "'";
+    const std::string command = "timeout 120 '" + chromium_ + "'" + flags + "--screenshot='" +
+                                shot.string() + "' " + page + " > '" +
+                                (dir_ / "chromium.log").string() + "' 2>&1";
+    if (std::system(command.c_str()) != 0 || !fs::exists(shot)) {
+      *error = "chromium wrote no screenshot: " + Slurp(dir_ / "chromium.log");
+      return false;
+    }
+    if (!DecodePng(Slurp(shot), image, error)) return false;
+    if (image->width != kWidth || image->height != kHeight) {
+      *error = "screenshot of " + std::to_string(image->width) + " x " +
+               std::to_string(image->height) + " px";
+      return false;
+    }
+    return true;
+  }
+
+  // The page's title after it ran: "rendered", or the loader's error.
+  std::string PageTitle() const {
+    const std::string command = "timeout 120 '" + chromium_ +
+                                "' --headless=new --no-sandbox --use-angle=swiftshader "
+                                "--enable-unsafe-swiftshader --allow-file-access-from-files "
+                                "--user-data-dir='" + (dir_ / "profile").string() +
+                                "' --virtual-time-budget=20000 --dump-dom 'file://" +
+                                (dir_ / "view.html").string() + "' 2>/dev/null";
+    std::string dom;
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+      char buffer[4096];
+      for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
+      pclose(pipe);
+    }
+    const std::size_t a = dom.find("<title>"), b = dom.find("</title>");
+    return a == std::string::npos || b == std::string::npos ? "(no title)"
+                                                            : dom.substr(a + 7, b - a - 7);
+  }
+
+  std::string chromium_;
+  fs::path dir_;
+};
+
+TEST_F(BrowserGlbTest, ThreeJsShowsTheCellUprightWithTheRobotAndTheRegion) {
+  const RunResult placed = RunWorkcell("place scenes/weld_bracket/scene.yaml --quiet --out '" +
+                                       (dir_ / "place").string() + "'");
+  ASSERT_EQ(placed.exit_code, 0) << placed.err;
+  const fs::path glb = dir_ / "place" / "cell.glb";
+  Image image;
+  std::string error;
+  ASSERT_TRUE(Render(glb, &image, &error)) << error;
+  const Verdict v = Judge(image);
+  std::printf("upright cell.glb: %s\n", v.detail.c_str());
+  EXPECT_TRUE(v.table_level) << v.detail << "; page: " << PageTitle();
+  EXPECT_TRUE(v.robot_above_table) << v.detail;
+  EXPECT_TRUE(v.region_visible) << v.detail;
+
+  // The control: the same file with its root's turn to Y-up undone lies on its side.
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(glb.string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  aiScene* lying = nullptr;
+  aiCopyScene(scene, &lying);
+  lying->mRootNode->mTransformation = aiMatrix4x4();
+  const fs::path side = dir_ / "lying.glb";
+  Assimp::Exporter exporter;
+  ASSERT_EQ(exporter.Export(lying, "glb2", side.string()), aiReturn_SUCCESS)
+      << exporter.GetErrorString();
+  aiFreeScene(lying);
+  Image lying_image;
+  ASSERT_TRUE(Render(side, &lying_image, &error)) << error;
+  const Verdict control = Judge(lying_image);
+  std::printf("cell.glb without its Y-up turn: %s\n", control.detail.c_str());
+  EXPECT_FALSE(control.table_level) << "a Z-up glb passed as upright: " << control.detail;
+}
+
+}  // namespace
+}  // namespace workcell::test
