@@ -89,7 +89,7 @@ TriangleMesh CylinderMesh(double radius, double height) {
   return m;
 }
 
-TriangleMesh ShapeMesh(const Shape& shape) {
+TriangleMesh ReferenceShapeMesh(const Shape& shape) {
   if (shape.kind == Shape::Kind::kBox) return BoxMesh(shape.box_size);
   if (shape.kind == Shape::Kind::kCylinder) return CylinderMesh(shape.radius, shape.height);
   return shape.mesh;
@@ -133,7 +133,7 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
   double least = std::numeric_limits<double>::infinity();
   for (const auto& [a, b] : pairs) {
     EXPECT_NE(b.shape.kind, Shape::Kind::kMesh) << "the sample cells' obstacles are primitives";
-    for (const Eigen::Vector3d& p : SurfacePoints(ShapeMesh(a.shape), a.X_W)) {
+    for (const Eigen::Vector3d& p : SurfacePoints(ReferenceShapeMesh(a.shape), a.X_W)) {
       least = std::min(least, DistanceToPrimitive(b.shape, b.X_W, p));
     }
   }
@@ -271,7 +271,7 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   io::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
   const TriangleMesh cell = io::LoadMesh((out / "cell.glb").string(), 1.0);
   std::size_t body_triangles = 0;
-  for (const Obstacle& o : scene.obstacles) body_triangles += ShapeMesh(o.shape).triangles.size();
+  for (const Obstacle& o : scene.obstacles) body_triangles += ReferenceShapeMesh(o.shape).triangles.size();
   EXPECT_GT(cell.triangles.size(), body_triangles + 1000);  // the region adds thousands
   Eigen::Vector3d lo = cell.vertices[0], hi = cell.vertices[0];
   for (const Eigen::Vector3d& v : cell.vertices) {
