@@ -259,9 +259,14 @@ IndexCode ConeBins::ConeMax(const IndexCode* values, const Eigen::Vector3d& axis
   const float y = static_cast<float>(axis_c.y());
   const float z = static_cast<float>(axis_c.z());
   // The axis's own bin always counts (under kTouch it passes the test anyway).
+  // Branch-free: about half the candidates near the cone's edge pass, which a branch would
+  // mispredict; every candidate's value is loaded (one cell's 512 bytes sit in L1) and kept or
+  // zeroed by the test.
   IndexCode best = values[b];
   for (std::uint32_t k = begin_[b]; k < begin_[b + 1]; ++k) {
-    if (x * cx_[k] + y * cy_[k] + z * cz_[k] >= cos_limit_[k]) best = std::max(best, values[bin_[k]]);
+    const IndexCode v = values[bin_[k]];
+    const bool in = x * cx_[k] + y * cy_[k] + z * cz_[k] >= cos_limit_[k];
+    best = std::max<IndexCode>(best, static_cast<IndexCode>(v & -static_cast<IndexCode>(in)));
   }
   return best;
 }
