@@ -79,6 +79,18 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
   if (saved && o.samples) not_applicable("--samples");
   if (saved && o.cell) not_applicable("--cell");
   if (saved && o.hpa_seed) not_applicable(o.hpa_seed_flag.c_str());
+  if (saved && o.process_hpa) not_applicable("--process-hpa");
+  if (o.process_hpa) {
+    if (hpa.options.tool_cone) {
+      throw InputError("--process-hpa: " + scene->path +
+                       " gives hpa.tool_axis already: drop it, or --process-hpa");
+    }
+    try {
+      hpa.options.tool_cone = placement::ProcessCone(*scene);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--process-hpa: ") + e.what());
+    }
+  }
   auto length = [](const char* flag, double v) {
     if (!(std::abs(v) <= kMaxExtent)) {
       throw InputError(std::string(flag) + ": expected a length within " +
@@ -131,8 +143,9 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
       // The region is the process HPA of this cone.
       add("hpa.tool_axis", FormatNumber(cone->axis_H.x()) + "," + FormatNumber(cone->axis_H.y()) +
                                "," + FormatNumber(cone->axis_H.z()),
-          false, "", false);
-      add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, false, "", false);
+          o.process_hpa, "--process-hpa", false);
+      add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, o.process_hpa, "--process-hpa",
+          false);
       add("hpa.cone_sampling", std::string(hpa::ToString(hpa.options.cone_sampling)), false, "",
           false);
     }

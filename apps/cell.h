@@ -30,6 +30,9 @@ struct CellOverrides {
   std::optional<double> margin;            ///< --margin: placement.margin, m
   std::optional<double> clearance;         ///< --clearance: placement.clearance, m
   std::optional<std::int64_t> place_seed;  ///< place --seed: placement.seed
+  /// --process-hpa: the region is the process HPA of the cone the scene's `process:` gives
+  /// (placement::ProcessCone), as hpa.tool_axis and hpa.tilt would set it (a computed HPA only).
+  bool process_hpa = false;
 };
 
 /// What `check` and `place` start from: the scene, its HPA profile set and the revolved region.

@@ -15,6 +15,10 @@ void AddCellOptions(CLI::App* command, CellOverrides* o, bool placement) {
             "grid cell side of a computed HPA, m (default: hpa.cell)");
   AddWholeNumber(command, o->hpa_seed_flag, &o->hpa_seed, 0, kMaxSceneSeed, "S",
                  "seed of a computed HPA's sampling (default: hpa.seed)");
+  AddFlag(command, "--process-hpa", &o->process_hpa,
+          "the region: the process HPA of the cone the scene's process: gives (its "
+          "tool_axis, a fixed direction along joint 1's axis, within tilt + |travel_angle|), as "
+          "hpa.tool_axis and hpa.tilt would (a computed HPA only)");
   if (!placement) return;
   AddNumber(command, "--margin", &o->margin, "M",
             "least margin of every path point inside the region, m (default: placement.margin)");

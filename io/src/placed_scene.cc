@@ -1,8 +1,10 @@
 #include "workcell/io/placed_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <variant>
 
@@ -305,23 +307,39 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
   for (const RunSetting& setting : settings) {
     if (!setting.from_command_line) continue;
     const std::size_t dot = setting.key.find('.');
-    const std::string section = setting.key.substr(0, dot), key = setting.key.substr(dot + 1);
+    const std::string section = setting.key.substr(0, dot);
+    std::string key = setting.key.substr(dot + 1);
     std::string value;
     if (const double* v = std::get_if<double>(&setting.value)) {
       value = FormatShortest(setting.is_length ? *v / units.length : *v);
+      // --process-hpa's cone: the report's hpa.tilt_deg is the scene's hpa.tilt, in its unit.
+      if (setting.key == "hpa.tilt_deg") {
+        key = "tilt";
+        // To a nanodegree: the cone's tilt is a sum of angles converted to radians, and 10 + 5
+        // deg came back as 14.999999999999998.
+        value = FormatFixed(*v * (std::numbers::pi / 180.0) / units.angle, 9);
+      }
     } else if (const std::int64_t* n = std::get_if<std::int64_t>(&setting.value)) {
       value = std::to_string(*n);
     } else {
       value = std::get<std::string>(setting.value);
     }
     const YAML::Node node = original[section][key];
-    if (node.IsDefined() && node.IsScalar()) {
+    if (setting.key == "hpa.tool_axis") {
+      // "x,y,z" as the scene writes a direction: [x, y, z].
+      YAML::Node axis(YAML::NodeType::Sequence);
+      std::stringstream parts(value);
+      for (std::string part; std::getline(parts, part, ',');) axis.push_back(part);
+      axis.SetStyle(YAML::EmitterStyle::Flow);
+      root[section][key] = axis;
+      spliced = false;
+    } else if (node.IsDefined() && node.IsScalar()) {
       set_scalar(node, root[section][key], value);
     } else {
       root[section][key] = value;  // a key the scene does not write: the tree is emitted whole
       spliced = false;
     }
-    given += (given.empty() ? "" : ", ") + setting.key + " (" + setting.flag + ")";
+    given += (given.empty() ? "" : ", ") + section + "." + key + " (" + setting.flag + ")";
   }
 
   const std::string header = "# Placed by `workcell place` from " + scene.path + "\n" +

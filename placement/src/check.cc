@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <utility>
 
 #include "workcell/common/check.h"
+#include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/placement/support.h"
@@ -23,6 +26,49 @@ HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles) {
 }
 
 Eigen::Isometry3d SceneHpaPose(const Scene& scene) { return scene.X_WB * hpa::HpaFrame(scene.robot); }
+
+hpa::ToolCone ProcessCone(const Scene& scene) {
+  constexpr double kAlong = 1e-9;  // ToolCone's own tolerance on the axis's x and y in H
+  const auto fail = [&](const std::string& what) {
+    throw InputError(scene.path + ": no process HPA cone: " + what);
+  };
+  const Eigen::Isometry3d X_WH = SceneHpaPose(scene);
+  if (std::abs(X_WH.rotation()(2, 2)) < 1.0 - kAlong) {
+    fail("joint 1's axis is not vertical in the world (robot.base's roll or pitch), so a yaw "
+         "of the part or the base would turn a path's tool axis away from it");
+  }
+  if (scene.paths.empty()) fail("the scene has no path");
+  const Eigen::Matrix3d R_HP = X_WH.rotation().transpose() * scene.X_WP.rotation();
+  hpa::ToolCone cone;
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    const Polyline& path = scene.paths[k];
+    const ProcessSettings& process = scene.path_process[k];
+    const std::string name = "path " + path.name;
+    if (!path.axes_P.empty()) fail(name + " gives per-point tool axes");
+    if (process.tool_axis.kind == ToolAxis::Kind::kNormal) {
+      fail(name + ": tool_axis is `normal` (it follows the surface): expected a direction [x, y, z]");
+    }
+    if (process.tool_axis.kind != ToolAxis::Kind::kDirection) fail(name + " gives no tool_axis");
+    const Eigen::Vector3d a_H = R_HP * process.tool_axis.direction_P;
+    if (std::abs(a_H.x()) > kAlong || std::abs(a_H.y()) > kAlong) {
+      fail(name + ": tool_axis [" + FormatNumber(a_H.x()) + ", " + FormatNumber(a_H.y()) + ", " +
+           FormatNumber(a_H.z()) + "] in H at the scene's poses: expected it along joint 1's "
+           "axis, [0, 0, -1] or [0, 0, 1]");
+    }
+    const Eigen::Vector3d axis(0.0, 0.0, a_H.z() < 0 ? -1.0 : 1.0);
+    if (k > 0 && axis != cone.axis_H) {
+      fail(name + "'s tool_axis points " + (a_H.z() < 0 ? "down" : "up") + " in H, path " +
+           scene.paths[0].name + "'s the other way");
+    }
+    cone.axis_H = axis;
+    cone.tilt = std::max(cone.tilt, process.tilt + std::abs(process.travel_angle));
+  }
+  if (!(cone.tilt < 0.5 * std::numbers::pi)) {
+    fail("tilt + |travel_angle| reaches " + FormatNumber(cone.tilt * 180.0 / std::numbers::pi) +
+         " deg: expected less than 90 deg");
+  }
+  return cone;
+}
 
 CheckResult CheckPaths(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
                        const Eigen::Isometry3d& X_WP, const std::vector<Polyline>& paths,

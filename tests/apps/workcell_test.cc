@@ -755,6 +755,54 @@ TEST(WorkcellSettingsTest, CheckFlagsStandForTheSceneKeysAndAreRecorded) {
   EXPECT_NE(Findings(Slurp(keys / "out" / "check.json")), Findings(keys_json)) << high.err;
 }
 
+TEST(WorkcellSettingsTest, ProcessHpaFlagIsTheConeOfProcessAsTheHpaKeysWouldSetIt) {
+  // The seam 1 m out, the tool pointing down within 10 deg, 5 deg of travel angle.
+  const std::string process = "process: {tool_axis: [0, 0, -1], tilt: 10, travel_angle: 5}\n";
+  const fs::path flag = SmallCell("process_flag", "m", "{samples: 300000, cell: 0.04}");
+  std::ofstream(flag / "scene.yaml", std::ios::app) << process;
+  const fs::path keys = SmallCell(
+      "process_keys", "m", "{samples: 300000, cell: 0.04, tool_axis: [0, 0, -1], tilt: 15}");
+  std::ofstream(keys / "scene.yaml", std::ios::app) << process;
+  const RunResult plain = RunWorkcell("check " + (flag / "scene.yaml").string() +
+                                      " --no-execution -q --out " + (flag / "plain").string());
+  const RunResult by_flag = RunWorkcell("check " + (flag / "scene.yaml").string() +
+                                        " --process-hpa --no-execution -q --out " +
+                                        (flag / "out").string());
+  const RunResult by_keys = RunWorkcell("check " + (keys / "scene.yaml").string() +
+                                        " --no-execution -q --out " + (keys / "out").string());
+  ASSERT_NE(plain.exit_code, 2) << plain.err;
+  ASSERT_NE(by_flag.exit_code, 2) << by_flag.err;
+  ASSERT_NE(by_keys.exit_code, 2) << by_keys.err;
+  const std::string plain_json = Slurp(flag / "plain" / "check.json");
+  const std::string flag_json = Slurp(flag / "out" / "check.json");
+  const std::string keys_json = Slurp(keys / "out" / "check.json");
+  // The same process HPA (tilt 10 + 5 deg), so the same findings; inside the plain one.
+  EXPECT_EQ(Findings(flag_json), Findings(keys_json));
+  EXPECT_LT(NumberAfter(flag_json, "\"worst_margin\": "),
+            NumberAfter(plain_json, "\"worst_margin\": "));
+  EXPECT_TRUE(Has(flag_json, "\"hpa.tool_axis\": {\n      \"value\": \"0,0,-1\",\n      \"from\": "
+                             "\"command line\",\n      \"flag\": \"--process-hpa\""))
+      << flag_json;
+  EXPECT_TRUE(Has(flag_json, "\"hpa.tilt_deg\": {\n      \"value\": 15,\n      \"from\": "
+                             "\"command line\",\n      \"flag\": \"--process-hpa\""))
+      << flag_json;
+  EXPECT_FALSE(Has(plain_json, "hpa.tool_axis")) << plain_json;
+
+  // place writes the cone into the placed scene's hpa: keys, which reproduce the region.
+  const RunResult placed = RunWorkcell("place " + (flag / "scene.yaml").string() +
+                                       " --process-hpa --no-execution -q --out " +
+                                       (flag / "placed").string());
+  ASSERT_NE(placed.exit_code, 2) << placed.err;
+  const std::string yaml = Slurp(flag / "placed" / "scene.placed.yaml");
+  EXPECT_TRUE(Has(yaml, "tool_axis: [0, 0, -1], tilt: 15}")) << yaml;
+  EXPECT_TRUE(Has(yaml, "hpa.tool_axis (--process-hpa), hpa.tilt (--process-hpa)")) << yaml;
+  const RunResult again = RunWorkcell("check " + (flag / "placed" / "scene.placed.yaml").string() +
+                                      " --no-execution -q --out " + (flag / "again").string());
+  ASSERT_NE(again.exit_code, 2) << again.err;
+  EXPECT_TRUE(Has(Slurp(flag / "again" / "check.json"),
+                  "\"hpa.tilt_deg\": {\n      \"value\": 15,\n      \"from\": \"scene\""));
+}
+
 TEST(WorkcellSettingsTest, PlaceFlagsInMetresAndThePlacedSceneKeepsThemInItsUnits) {
   // A scene in millimetres; --margin is in metres whatever the scene's units.
   const fs::path dir = SmallCell("settings_place", "mm", "{samples: 300000}",

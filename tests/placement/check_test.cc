@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/pose.h"
 #include "workcell/io/model_file.h"
@@ -176,6 +177,76 @@ TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
   EXPECT_TRUE(inside.inside);
   EXPECT_NEAR(inside.paths[0].points[0].z, c.y(), 1e-9);
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+const double kConeTol = 1e-12;
+
+Scene DeburrScene() {
+  return io::LoadScene(
+      (fs::path(WORKCELL_SOURCE_DIR) / "scenes/deburr_casting/scene.yaml").string());
+}
+
+TEST(ProcessConeTest, AFixedDownwardAxisGivesTheConeOfItsTiltAndTravelAngle) {
+  Scene scene = DeburrScene();  // process: {tool_axis: [0, 0, -1], tilt: 20}
+  hpa::ToolCone cone = ProcessCone(scene);
+  EXPECT_LT((cone.axis_H - Eigen::Vector3d(0, 0, -1)).norm(), kConeTol);
+  EXPECT_NEAR(cone.tilt, 20 * kDeg, kConeTol);
+  // A yawed part and base leave it as it is; a travel angle (either sign) widens it, and the
+  // widest path decides.
+  scene.X_WP.linear() = robot::RotationFromRpy({0, 0, 1.1});
+  scene.X_WB.linear() = robot::RotationFromRpy({0, 0, -0.4});
+  scene.path_process.back().travel_angle = -10 * kDeg;
+  cone = ProcessCone(scene);
+  EXPECT_LT((cone.axis_H - Eigen::Vector3d(0, 0, -1)).norm(), kConeTol);
+  EXPECT_NEAR(cone.tilt, 30 * kDeg, kConeTol);
+  std::string why;
+  EXPECT_TRUE(cone.IsValid(&why)) << why;
+  // The part upside down: the same P axis points up in H, for every path.
+  scene.X_WP.linear() = robot::RotationFromRpy({kPi, 0, 0});
+  EXPECT_LT((ProcessCone(scene).axis_H - Eigen::Vector3d(0, 0, 1)).norm(), kConeTol);
+}
+
+TEST(ProcessConeTest, NoConeIsAnInputErrorNamingThePathAndTheReason) {
+  const auto message = [](const Scene& scene) {
+    try {
+      ProcessCone(scene);
+    } catch (const workcell::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const Scene deburr = DeburrScene();
+  const std::string first = "path " + deburr.paths[0].name;
+  Scene s = deburr;
+  s.path_process[0].tool_axis.kind = ToolAxis::Kind::kNormal;
+  EXPECT_NE(message(s).find(first + ": tool_axis is `normal`"), std::string::npos) << message(s);
+  s = deburr;
+  s.path_process[0].tool_axis.kind = ToolAxis::Kind::kNone;
+  EXPECT_NE(message(s).find(first + " gives no tool_axis"), std::string::npos) << message(s);
+  s = deburr;
+  s.paths[0].axes_P.assign(s.paths[0].points_P.size(), Eigen::Vector3d(0, 0, -1));
+  EXPECT_NE(message(s).find(first + " gives per-point tool axes"), std::string::npos);
+  s = deburr;
+  s.path_process[0].tool_axis.direction_P = Eigen::Vector3d(1, 0, -1).normalized();
+  EXPECT_NE(message(s).find("expected it along joint 1's axis"), std::string::npos) << message(s);
+  s = deburr;
+  s.path_process.back().tool_axis.direction_P = Eigen::Vector3d(0, 0, 1);
+  EXPECT_NE(message(s).find("points up in H"), std::string::npos) << message(s);
+  s = deburr;
+  s.X_WB.linear() = robot::RotationFromRpy({0.3, 0, 0});  // a base on a tilted plate
+  EXPECT_NE(message(s).find("joint 1's axis is not vertical"), std::string::npos) << message(s);
+  s = deburr;
+  s.path_process[0].tilt = 85 * kDeg;
+  s.path_process[0].travel_angle = 10 * kDeg;
+  EXPECT_NE(message(s).find("reaches 95 deg: expected less than 90 deg"), std::string::npos)
+      << message(s);
+  EXPECT_EQ(message(deburr), "no error");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "workcell/hpa/tool_cone.h"
 #include "workcell/placement/collision.h"
 #include "workcell/placement/execution.h"
 #include "workcell/placement/polyline.h"
@@ -20,6 +21,16 @@ HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles);
 
 /// X_WH = X_WB X_BH: where the scene puts the HPA frame H (hpa::HpaFrame) of its robot.
 Eigen::Isometry3d SceneHpaPose(const Scene& scene);
+
+/// The process HPA cone (in H) that holds every path's required tool axis, from the scene's
+/// `process:` block and the paths' overrides (`check --process-hpa`): each path's tool_axis a
+/// fixed direction in P (no per-point axes, not `normal`) that lies along joint 1's axis once
+/// mapped into H at the scene's poses, with H's z axis along W's, so that no pose the
+/// placement search can reach (x, y, z and yaw of the part or the base) moves it; all paths
+/// pointing the same way. The tilt is the largest over the paths of tilt + |travel_angle| (the
+/// travel angle leans the axis by that much within the cone), < 90 deg.
+/// @throws InputError naming the path (or the scene) and the reason when there is no such cone.
+hpa::ToolCone ProcessCone(const Scene& scene);
 
 /// One checked path point.
 struct CheckedPoint {
