@@ -81,10 +81,10 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
       {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
               "--version"}},
       {"check",
-       {"--threshold", "--samples", "--cell", "--seed", "--out", "--json", "--no-execution", "--quiet",
-        "--verbose", "--help", "--version"}},
+       {"--threshold", "--samples", "--cell", "--seed", "--process-hpa", "--out", "--json",
+        "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
       {"place",
-       {"--threshold", "--samples", "--cell", "--hpa-seed", "--margin", "--clearance", "--out",
+       {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin", "--clearance", "--out",
         "--json", "--seed", "--candidates", "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
   };
   for (const auto& [command, options] : expected) {
