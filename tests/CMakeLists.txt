@@ -38,7 +38,7 @@ target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(io_gltf_export_test PRIVATE assimp::assimp)
 find_package(nlohmann_json 3 REQUIRED)
-foreach(name IN ITEMS hpa_json json reports)
+foreach(name IN ITEMS gltf_export hpa_json json reports)
   target_link_libraries(io_${name}_test PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
 

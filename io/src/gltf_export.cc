@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <nlohmann/json.hpp>
 
 #include "figure_scales.h"
 #include "workcell/common/input_error.h"
+#include "workcell/io/output_files.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
 
@@ -74,6 +78,68 @@ aiMesh* PathLines(const placement::CheckedPath& path, double full, unsigned mate
     out->mFaces[k].mNumIndices = 2;
     out->mFaces[k].mIndices = new unsigned[2]{k, k + 1};
   }
+  return out;
+}
+
+// What a path's node says of its colours (glTF extras): the quantity, its unit, the values at
+// red, yellow and green, and the path's own worst margin.
+struct ColourScale {
+  std::string node;
+  double worst_margin = 0.0;  // m
+  double full = 0.0;          // m: green
+};
+
+std::uint32_t Le32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<std::uint8_t>(b[at + k]);
+  return v;
+}
+
+void PutLe32(std::uint32_t v, std::string* out) {
+  for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+}
+
+// The GLB (glTF 2.0 binary container: a 12-byte header, a JSON chunk padded with spaces to 4
+// bytes, a BIN chunk) with `extras` added to the named path nodes and to the scene.
+std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale>& scales,
+                           const std::string& path) {
+  const auto malformed = [&] {
+    return InputError(path + ": cannot write the 3D cell: assimp's GLB is not as glTF 2.0 lays "
+                             "it out");
+  };
+  if (glb.size() < 20 || glb.compare(0, 4, "glTF") != 0 || Le32(glb, 4) != 2 ||
+      glb.compare(16, 4, "JSON") != 0) {
+    throw malformed();
+  }
+  const std::uint32_t json_length = Le32(glb, 12);
+  if (20 + static_cast<std::size_t>(json_length) > glb.size()) throw malformed();
+  nlohmann::json gltf =
+      nlohmann::json::parse(glb.substr(20, json_length), nullptr, /*allow_exceptions=*/false);
+  if (gltf.is_discarded() || !gltf.is_object()) throw malformed();
+  gltf["scenes"][0]["extras"] = {{"units", "m"},
+                                 {"frame", "the cell's world frame W, its z turned to glTF's y"}};
+  for (nlohmann::json& node : gltf["nodes"]) {
+    const std::string name = node.value("name", "");
+    for (const ColourScale& c : scales) {
+      if (name != c.node) continue;
+      node["extras"] = {
+          {"colour_by", "margin: how far inside the HPA region (m)"},
+          {"scale", {{{"value", 0.0}, {"rgb", {1, 0, 0}}},
+                     {{"value", 0.5 * c.full}, {"rgb", {1, 1, 0}}},
+                     {{"value", c.full}, {"rgb", {0, 1, 0}}}}},
+          {"worst_margin", c.worst_margin}};
+    }
+  }
+  std::string json = gltf.dump();
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  const std::string rest = glb.substr(20 + json_length);  // the BIN chunk, header and all
+  std::string out = "glTF";
+  PutLe32(2, &out);
+  PutLe32(static_cast<std::uint32_t>(12 + 8 + json.size() + rest.size()), &out);
+  PutLe32(static_cast<std::uint32_t>(json.size()), &out);
+  out += "JSON";
+  out += json;
+  out += rest;
   return out;
 }
 
@@ -153,9 +219,17 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
     out.mRootNode->mChildren[k] = node;
   }
   Assimp::Exporter exporter;
-  if (exporter.Export(&out, "glb2", path) != aiReturn_SUCCESS) {
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&out, "glb2");
+  if (blob == nullptr) {
     throw InputError(path + ": cannot write the 3D cell: " + exporter.GetErrorString());
   }
+  // The colour scale of each path in its node's extras, which assimp 5.2 does not write.
+  std::vector<ColourScale> scales;
+  for (const placement::CheckedPath* line : lines) {
+    scales.push_back({"path " + line->name, line->worst_margin, full});
+  }
+  WriteTextFile(path, WithPathExtras(
+      std::string(static_cast<const char*>(blob->data), blob->size), scales, path));
 }
 
 }  // namespace workcell::io

@@ -1,6 +1,9 @@
 #include "workcell/io/gltf_export.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <map>
 #include <utility>
@@ -11,6 +14,7 @@
 
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <nlohmann/json.hpp>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -102,6 +106,75 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
   EXPECT_GT(smallest, 1e-9);
   fs::remove(path);
   EXPECT_THROW(ExportPlacedCell(scene, result, region, "/nonexistent/folder/cell.glb"), InputError);
+}
+
+// The GLB's JSON chunk, parsed, after the container's lengths are checked.
+nlohmann::json GlbJson(const std::string& glb) {
+  const auto le32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<std::uint8_t>(glb[at + k]);
+    return v;
+  };
+  EXPECT_GE(glb.size(), 28u);
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  EXPECT_EQ(le32(4), 2u);
+  EXPECT_EQ(le32(8), glb.size());  // the whole file
+  const std::uint32_t json = le32(12);
+  EXPECT_EQ(json % 4, 0u);
+  EXPECT_EQ(glb.substr(16, 4), "JSON");
+  EXPECT_EQ(glb.substr(20 + json + 4, 4), std::string("BIN\0", 4));
+  EXPECT_EQ(20 + json + 8 + le32(20 + json), glb.size());
+  return nlohmann::json::parse(glb.substr(20, json));
+}
+
+TEST(GltfExportTest, EachPathNodeGivesItsColourScaleInItsExtras) {
+  const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
+  placement::PlacementResult result;
+  result.X_WP = scene.X_WP;
+  result.X_WB = scene.X_WB;
+  const placement::Loops ring = {{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}};
+  const placement::HpaRegion region(ring, {}, -2.9, 2.9);
+  const fs::path path =
+      fs::temp_directory_path() / ("gltf_extras_test_" + std::to_string(::getpid()) + ".glb");
+  ExportPlacedCell(scene, result, region, path.string());
+  std::ifstream in(path, std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(path);
+  const nlohmann::json gltf = GlbJson(glb);
+  EXPECT_EQ(gltf["scenes"][0]["extras"]["units"], "m");
+  const placement::CheckResult check = placement::CheckPaths(
+      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
+  double full = 0.0;
+  for (const placement::CheckedPath& p : check.paths) {
+    for (const placement::CheckedPoint& q : p.points) full = std::max(full, q.margin);
+  }
+  ASSERT_GT(full, 0.0);
+  const double kTol = 1e-12;
+  int with_extras = 0;
+  for (const nlohmann::json& node : gltf["nodes"]) {
+    const std::string name = node.value("name", "");
+    const auto it = std::find_if(check.paths.begin(), check.paths.end(),
+                                 [&](const auto& p) { return "path " + p.name == name; });
+    if (it == check.paths.end()) {
+      EXPECT_FALSE(node.contains("extras")) << name;
+      continue;
+    }
+    ++with_extras;
+    const nlohmann::json& e = node["extras"];
+    EXPECT_NEAR(e["worst_margin"].get<double>(), it->worst_margin, kTol) << name;
+    ASSERT_EQ(e["scale"].size(), 3u) << name;
+    EXPECT_NEAR(e["scale"][0]["value"].get<double>(), 0.0, kTol);
+    EXPECT_NEAR(e["scale"][1]["value"].get<double>(), 0.5 * full, kTol);
+    EXPECT_NEAR(e["scale"][2]["value"].get<double>(), full, kTol);
+    EXPECT_EQ(e["scale"][0]["rgb"], nlohmann::json({1, 0, 0}));
+    EXPECT_EQ(e["scale"][1]["rgb"], nlohmann::json({1, 1, 0}));
+    EXPECT_EQ(e["scale"][2]["rgb"], nlohmann::json({0, 1, 0}));
+  }
+  EXPECT_EQ(with_extras, 5);
+  // Still a glTF that assimp reads, as before the extras.
+  Assimp::Importer importer;
+  EXPECT_NE(importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb"), nullptr)
+      << importer.GetErrorString();
 }
 
 TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
