@@ -56,10 +56,10 @@ workcell_add_test(apps_bad_input_catalogue_test apps/bad_input_catalogue_test.cc
 # kill -9 of `workcell hpa` and `workcell place` mid-run: the old set or the new one, never a mix.
 workcell_add_test(apps_kill_test apps/kill_test.cc)
 # cell.glb in headless Chromium with three.js (skipped without Chromium); PNG through zlib, the
-# control glb written with assimp.
+# control glb's JSON chunk edited with nlohmann_json.
 workcell_add_test(apps_browser_glb_test apps/browser_glb_test.cc)
 find_package(ZLIB REQUIRED)
-target_link_libraries(apps_browser_glb_test PRIVATE ZLIB::ZLIB assimp::assimp)
+target_link_libraries(apps_browser_glb_test PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
 set_tests_properties(apps_browser_glb_test PROPERTIES TIMEOUT 600)
 # The sample cells of scenes/: place, execute, check the placed scene.
 workcell_add_test(apps_sample_cells_test apps/sample_cells_test.cc LIBS workcell::io)

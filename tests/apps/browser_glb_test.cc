@@ -3,8 +3,8 @@
 // scripts/fetch-three.sh, not committed) draws the file as any glTF viewer would, each body
 // flat-coloured by its node's name. The screenshot must show the table seen from the side as a
 // thin level bar (the image's up is the cell's up), the robot above it and the HPA region.
-// A second glb, the same cell with its root's Z-up to Y-up turn removed, must fail the first of
-// these: the check can tell a cell lying on its side. Skipped, with the reason, where Chromium is
+// A second glb, the same file with its root node's Z-up to Y-up matrix removed, must fail the
+// first of these: the check can tell a cell lying on its side. Skipped, with the reason, where Chromium is
 // absent (scripts/install-deps.sh --browser installs it) or three.js cannot be fetched.
 #include <zlib.h>
 
@@ -14,15 +14,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/cexport.h>
-#include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/run_workcell.h"
 
@@ -202,6 +200,45 @@ Verdict Judge(const Image& image) {
   return v;
 }
 
+// Writes `glb` to `out` with the root node's transform (its "matrix", the turn of the cell's
+// Z-up to glTF's Y-up) removed, the GLB container rebuilt around the edited JSON chunk.
+bool WithoutRootTurn(const std::string& glb, const fs::path& out, std::string* error) {
+  const auto le32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<std::uint8_t>(glb[at + k]);
+    return v;
+  };
+  if (glb.size() < 20 || glb.compare(0, 4, "glTF") != 0 || glb.compare(16, 4, "JSON") != 0) {
+    *error = "not a GLB";
+    return false;
+  }
+  const std::uint32_t length = le32(12);
+  nlohmann::json gltf = nlohmann::json::parse(glb.substr(20, length), nullptr, false);
+  if (gltf.is_discarded()) {
+    *error = "the GLB's JSON chunk does not parse";
+    return false;
+  }
+  const int root = gltf["scenes"][0]["nodes"][0].get<int>();
+  if (!gltf["nodes"][root].contains("matrix")) {
+    *error = "the root node has no matrix to remove";
+    return false;
+  }
+  gltf["nodes"][root].erase("matrix");
+  std::string json = gltf.dump();
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  const std::string rest = glb.substr(20 + length);
+  std::string bytes = "glTF";
+  const auto put = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+  };
+  put(2);
+  put(static_cast<std::uint32_t>(20 + json.size() + rest.size()));
+  put(static_cast<std::uint32_t>(json.size()));
+  bytes += "JSON" + json + rest;
+  std::ofstream(out, std::ios::binary) << bytes;
+  return true;
+}
+
 class BrowserGlbTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -289,17 +326,9 @@ TEST_F(BrowserGlbTest, ThreeJsShowsTheCellUprightWithTheRobotAndTheRegion) {
   EXPECT_TRUE(v.region_visible) << v.detail;
 
   // The control: the same file with its root's turn to Y-up undone lies on its side.
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(glb.string(), 0);
-  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
-  aiScene* lying = nullptr;
-  aiCopyScene(scene, &lying);
-  lying->mRootNode->mTransformation = aiMatrix4x4();
   const fs::path side = dir_ / "lying.glb";
-  Assimp::Exporter exporter;
-  ASSERT_EQ(exporter.Export(lying, "glb2", side.string()), aiReturn_SUCCESS)
-      << exporter.GetErrorString();
-  aiFreeScene(lying);
+  std::string lying_error;
+  ASSERT_TRUE(WithoutRootTurn(Slurp(glb), side, &lying_error)) << lying_error;
   Image lying_image;
   ASSERT_TRUE(Render(side, &lying_image, &error)) << error;
   const Verdict control = Judge(lying_image);
