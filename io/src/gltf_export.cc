@@ -14,7 +14,9 @@
 
 #include "figure_scales.h"
 #include "workcell/common/input_error.h"
+#include "workcell/io/mesh_file.h"
 #include "workcell/io/output_files.h"
+#include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
 
@@ -81,6 +83,30 @@ aiMesh* PathLines(const placement::CheckedPath& path, double full, unsigned mate
   return out;
 }
 
+// A URDF robot's visual meshes put in `scene`'s link_meshes when the URDF gives one for every
+// moving body and each loads; what the robot is drawn with: "visual meshes", "collision meshes"
+// (with why, when the visual ones could not serve), or "capsules" (a DH model).
+std::string RobotLooks(placement::Scene* scene) {
+  if (scene->link_meshes.empty()) return "capsules";
+  std::vector<std::string> missing;
+  try {
+    robot::RobotModel visual = scene->robot;
+    visual.link_meshes = LoadUrdfVisualMeshes(
+        scene->model_path, {scene->base_link, scene->tip_link, scene->package_paths}, &missing);
+    if (missing.empty()) {
+      const bool each = std::none_of(visual.link_meshes.begin(), visual.link_meshes.end(),
+                                     [](const auto& m) { return m.empty(); });
+      if (!each) return "collision meshes (a moving body has no visual mesh)";
+      scene->link_meshes = LoadLinkMeshes(visual);
+      return "visual meshes";
+    }
+  } catch (const InputError& e) {
+    return std::string("collision meshes (visual meshes: ") + e.what() + ")";
+  }
+  return "collision meshes (visual meshes: " + missing.front() +
+         (missing.size() > 1 ? " and " + std::to_string(missing.size() - 1) + " more" : "") + ")";
+}
+
 // What a path's node says of its colours (glTF extras): the quantity, its unit, the values at
 // red, yellow and green, and the path's own worst margin.
 struct ColourScale {
@@ -102,7 +128,7 @@ void PutLe32(std::uint32_t v, std::string* out) {
 // The GLB (glTF 2.0 binary container: a 12-byte header, a JSON chunk padded with spaces to 4
 // bytes, a BIN chunk) with `extras` added to the named path nodes and to the scene.
 std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale>& scales,
-                           const std::string& path) {
+                           const std::string& robot_meshes, const std::string& path) {
   const auto malformed = [&] {
     return InputError(path + ": cannot write the 3D cell: assimp's GLB is not as glTF 2.0 lays "
                              "it out");
@@ -117,7 +143,8 @@ std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale
       nlohmann::json::parse(glb.substr(20, json_length), nullptr, /*allow_exceptions=*/false);
   if (gltf.is_discarded() || !gltf.is_object()) throw malformed();
   gltf["scenes"][0]["extras"] = {{"units", "m"},
-                                 {"frame", "the cell's world frame W, its z turned to glTF's y"}};
+                                 {"frame", "the cell's world frame W, its z turned to glTF's y"},
+                                 {"robot_meshes", robot_meshes}};
   for (nlohmann::json& node : gltf["nodes"]) {
     const std::string name = node.value("name", "");
     for (const ColourScale& c : scales) {
@@ -152,11 +179,14 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   placed.X_WP = result.X_WP;
   std::vector<placement::PlacedBody> bodies = placement::PlacedBodies(scene, result);
   // The robot at the first point of the first path it executes (or tries to), when the
-  // execution ran.
+  // execution ran: a URDF's visual meshes when it has every one, else what the checks use.
+  std::string robot_meshes = "none";
   if (result.execution) {
+    placement::Scene looks = scene;
+    robot_meshes = RobotLooks(&looks);
     for (const placement::PathExecution& path : result.execution->paths) {
       if (!path.checked || path.points.empty()) continue;
-      for (placement::PlacedBody& body : placement::ArmBodies(scene, result.X_WB, path.points[0].q)) {
+      for (placement::PlacedBody& body : placement::ArmBodies(looks, result.X_WB, path.points[0].q)) {
         bodies.push_back(std::move(body));
       }
       break;
@@ -228,8 +258,8 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   for (const placement::CheckedPath* line : lines) {
     scales.push_back({"path " + line->name, line->worst_margin, full});
   }
-  WriteTextFile(path, WithPathExtras(
-      std::string(static_cast<const char*>(blob->data), blob->size), scales, path));
+  WriteTextFile(path, WithPathExtras(std::string(static_cast<const char*>(blob->data), blob->size),
+                                     scales, robot_meshes, path));
 }
 
 }  // namespace workcell::io

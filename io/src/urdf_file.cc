@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -390,30 +392,47 @@ std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> RigidCluster
   return cluster;
 }
 
-std::vector<robot::LinkMesh> ClusterMeshes(const std::string& path, const urdf::ModelInterface& urdf,
-                                    const urdf::LinkConstSharedPtr& anchor,
-                                    PackageResolver* packages) {
+// The meshes of a rigid cluster's <collision> elements (Collision) or <visual> ones (Visual),
+// poses in the anchor's frame. An unresolvable URI throws, or, with `missing`, is left out and
+// named there.
+template <typename Element>
+std::vector<robot::LinkMesh> ClusterMeshes(
+    const std::string& path, const urdf::ModelInterface& urdf,
+    const urdf::LinkConstSharedPtr& anchor, PackageResolver* packages,
+    std::vector<std::shared_ptr<Element>> urdf::Link::*elements, const char* kind,
+    std::vector<std::string>* missing) {
   std::vector<robot::LinkMesh> meshes;
   for (const auto& [link, X_AL] : RigidCluster(urdf, anchor)) {
-    for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
-      if (!collision || !collision->geometry || collision->geometry->type != urdf::Geometry::MESH) {
+    for (const std::shared_ptr<Element>& element : (*link).*elements) {
+      if (!element || !element->geometry || element->geometry->type != urdf::Geometry::MESH) {
         continue;
       }
-      const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
+      const auto& mesh = static_cast<const urdf::Mesh&>(*element->geometry);
       std::string why;
       const std::optional<std::string> file = packages->Resolve(mesh.filename, &why);
       if (!file) {
-        throw InputError(path + ": link " + Quote(link->name) + ": collision mesh " +
-                         Quote(mesh.filename) + ": " + why);
+        const std::string what = path + ": link " + Quote(link->name) + ": " + kind + " mesh " +
+                                 Quote(mesh.filename) + ": " + why;
+        if (missing == nullptr) throw InputError(what);
+        missing->push_back(what);
+        continue;
       }
       robot::LinkMesh out;
       out.file = *file;
-      out.X_LM = X_AL * ToIsometry(collision->origin);
+      out.X_LM = X_AL * ToIsometry(element->origin);
       out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       meshes.push_back(std::move(out));
     }
   }
   return meshes;
+}
+
+std::vector<robot::LinkMesh> CollisionMeshes(const std::string& path,
+                                             const urdf::ModelInterface& urdf,
+                                             const urdf::LinkConstSharedPtr& anchor,
+                                             PackageResolver* packages) {
+  return ClusterMeshes(path, urdf, anchor, packages, &urdf::Link::collision_array, "collision",
+                       nullptr);
 }
 
 }  // namespace
@@ -493,11 +512,32 @@ robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions&
   }
 
   PackageResolver packages(path, options.package_paths);
-  model.base_meshes = ClusterMeshes(path, *urdf, base, &packages);
+  model.base_meshes = CollisionMeshes(path, *urdf, base, &packages);
   for (const urdf::LinkConstSharedPtr& link : moving) {
-    model.link_meshes.push_back(ClusterMeshes(path, *urdf, link, &packages));
+    model.link_meshes.push_back(CollisionMeshes(path, *urdf, link, &packages));
   }
   return model;
+}
+
+std::vector<std::vector<robot::LinkMesh>> LoadUrdfVisualMeshes(const std::string& path,
+                                                               const ModelLoadOptions& options,
+                                                               std::vector<std::string>* missing) {
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(path, ReadText(path));
+  const urdf::LinkConstSharedPtr base =
+      options.base_link.empty() ? urdf->getRoot()
+                                : FindLink(path, *urdf, options.base_link, "base");
+  const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
+                                           ? DefaultTip(path, base)
+                                           : FindLink(path, *urdf, options.tip_link, "tip");
+  PackageResolver packages(path, options.package_paths);
+  std::vector<std::vector<robot::LinkMesh>> links;
+  // The moving bodies as LoadUrdfModel has them: the child link of each joint that is not fixed.
+  for (const urdf::JointConstSharedPtr& joint : ChainJoints(path, base, tip)) {
+    if (joint->type == urdf::Joint::FIXED) continue;
+    links.push_back(ClusterMeshes(path, *urdf, urdf->getLink(joint->child_link_name), &packages,
+                                  &urdf::Link::visual_array, "visual", missing));
+  }
+  return links;
 }
 
 }  // namespace workcell::io

@@ -1,6 +1,7 @@
 #include "workcell/io/gltf_export.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <assimp/Importer.hpp>
@@ -20,6 +22,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/scene_file.h"
+#include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/placement/tessellation.h"
@@ -224,6 +227,106 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   EXPECT_LT(nearest, 0.02);
   EXPECT_GT(nearest, 0.005);
   fs::remove(file);
+}
+
+// The robot of a URDF: its visual meshes where the URDF has them (the KUKA's COLLADA files, the
+// MH12's STL), its collision meshes where it has none (the ABB), and the file says which.
+TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {
+  const fs::path robots = fs::path(WORKCELL_SHARED_DIR) / "data" / "robots";
+  if (!fs::exists(robots)) GTEST_SKIP() << "no " << robots << " (../shared is absent)";
+  const fs::path dir =
+      fs::temp_directory_path() / ("gltf_urdf_robot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "probe.csv") << "0,0,0\n0.002,0,0\n";
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  struct Case {
+    const char* urdf;
+    bool visual;
+  };
+  for (const Case& c : {Case{"kuka_kr16_2/urdf/kr16_2.urdf", true},
+                        Case{"motoman_mh12/urdf/mh12.urdf", true},
+                        Case{"abb_irb2400/urdf/irb2400.urdf", false}}) {
+    std::ofstream(dir / "scene.yaml")
+        << "robot: {model: " << (robots / c.urdf).string() << "}\n"
+        << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
+    const placement::Scene scene = LoadScene((dir / "scene.yaml").string());
+    placement::PlacementResult result;
+    result.X_WP = scene.X_WP;
+    result.X_WB = scene.X_WB;
+    placement::PathExecution path;
+    path.checked = true;
+    placement::ExecutedPoint point;
+    point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+    path.points = {point};
+    result.execution.emplace();
+    result.execution->checked = true;
+    result.execution->paths = {path};
+    const fs::path file = dir / "cell.glb";
+    ExportPlacedCell(scene, result, region, file.string());
+    std::ifstream in(file, std::ios::binary);
+    const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string looks = GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"];
+    // The triangles of each link as drawn, against each kind of mesh the URDF gives.
+    std::vector<std::string> missing;
+    robot::RobotModel visual = scene.robot;
+    visual.link_meshes = LoadUrdfVisualMeshes(scene.model_path, {}, &missing);
+    Assimp::Importer importer;
+    const aiScene* read = importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb");
+    ASSERT_NE(read, nullptr) << importer.GetErrorString();
+    const aiNode* root = read->mRootNode;
+    while (root->mNumChildren == 1 && root->mNumMeshes == 0 && root->mChildren[0]->mNumChildren > 0) {
+      root = root->mChildren[0];
+    }
+    std::map<std::string, unsigned> drawn;
+    for (unsigned k = 0; k < root->mNumChildren; ++k) {
+      drawn[root->mChildren[k]->mName.C_Str()] = read->mMeshes[root->mChildren[k]->mMeshes[0]]->mNumFaces;
+    }
+    if (c.visual) {
+      EXPECT_EQ(looks, "visual meshes") << c.urdf;
+      EXPECT_TRUE(missing.empty()) << c.urdf << ": " << missing.front();
+      const std::vector<placement::TriangleMesh> meshes = LoadLinkMeshes(visual);
+      int differ = 0;
+      for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const std::string name = "link " + std::to_string(i + 1);
+        EXPECT_EQ(drawn[name], meshes[i].triangles.size()) << c.urdf << " " << name;
+        differ += meshes[i].triangles.size() != scene.link_meshes[i].triangles.size();
+      }
+      EXPECT_GT(differ, 0) << c.urdf << ": the visual meshes are the collision ones";
+      // Where the collision meshes are: each link's visual box about its collision box (a unit
+      // or an up axis misread would put it metres or a turn away).
+      for (std::size_t i = 0; i < meshes.size(); ++i) {
+        Eigen::AlignedBox3d v, k;
+        for (const Eigen::Vector3d& p : meshes[i].vertices) v.extend(p);
+        for (const Eigen::Vector3d& p : scene.link_meshes[i].vertices) k.extend(p);
+        std::printf("%s link %zu: visual box centre %.3f m from the collision box's, size %.3f / %.3f m\n",
+                    c.urdf, i + 1, (v.center() - k.center()).norm(), v.sizes().norm(), k.sizes().norm());
+        EXPECT_LT((v.center() - k.center()).norm(), 0.05) << c.urdf << " link " << i + 1;
+        EXPECT_NEAR(v.sizes().norm(), k.sizes().norm(), 0.1 * k.sizes().norm()) << c.urdf << " link " << i + 1;
+      }
+    } else {
+      EXPECT_EQ(looks.rfind("collision meshes (visual meshes: ", 0), 0u) << looks;
+      EXPECT_FALSE(missing.empty()) << c.urdf;
+      for (std::size_t i = 0; i < scene.link_meshes.size(); ++i) {
+        const std::string name = "link " + std::to_string(i + 1);
+        EXPECT_EQ(drawn[name], scene.link_meshes[i].triangles.size()) << c.urdf << " " << name;
+      }
+    }
+  }
+  // A DH model is drawn with its capsules.
+  const placement::Scene weld = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
+  placement::PlacementResult result;
+  result.X_WP = weld.X_WP;
+  result.X_WB = weld.X_WB;
+  result.execution.emplace();
+  result.execution->checked = true;
+  result.execution->paths.resize(1);
+  result.execution->paths[0].checked = true;
+  result.execution->paths[0].points.resize(1);
+  ExportPlacedCell(weld, result, region, (dir / "weld.glb").string());
+  std::ifstream in(dir / "weld.glb", std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"], "capsules");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -33,4 +33,14 @@ namespace workcell::io {
 ///         and the URI).
 robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions& options = {});
 
+/// The visual meshes (<visual><geometry><mesh>) of the chain's moving bodies, grouped as
+/// LoadUrdfModel groups the collision meshes into link_meshes: entry i those of the links
+/// rigidly attached after joint i, poses in joint i's rotated frame. For the 3D export only:
+/// a visual mesh whose URI does not resolve or whose file is absent is left out and named in
+/// *missing (a robot described by collision meshes alone is no error).
+/// @throws InputError as LoadUrdfModel does for the file and its chain.
+std::vector<std::vector<robot::LinkMesh>> LoadUrdfVisualMeshes(const std::string& path,
+                                                               const ModelLoadOptions& options,
+                                                               std::vector<std::string>* missing);
+
 }  // namespace workcell::io
