@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "figure_scales.h"
+#include "little_endian.h"
 #include "workcell/common/input_error.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/output_files.h"
@@ -116,13 +117,7 @@ struct ColourScale {
 };
 
 std::uint32_t Le32(const std::string& b, std::size_t at) {
-  std::uint32_t v = 0;
-  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<std::uint8_t>(b[at + k]);
-  return v;
-}
-
-void PutLe32(std::uint32_t v, std::string* out) {
-  for (int k = 0; k < 4; ++k) out->push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+  return static_cast<std::uint32_t>(internal::GetLittleEndian(b, at, 4));
 }
 
 // The GLB (glTF 2.0 binary container: a 12-byte header, a JSON chunk padded with spaces to 4
@@ -161,9 +156,9 @@ std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale
   json.resize((json.size() + 3) / 4 * 4, ' ');
   const std::string rest = glb.substr(20 + json_length);  // the BIN chunk, header and all
   std::string out = "glTF";
-  PutLe32(2, &out);
-  PutLe32(static_cast<std::uint32_t>(12 + 8 + json.size() + rest.size()), &out);
-  PutLe32(static_cast<std::uint32_t>(json.size()), &out);
+  internal::PutU32(&out, 2);
+  internal::PutU32(&out, static_cast<std::uint32_t>(12 + 8 + json.size() + rest.size()));
+  internal::PutU32(&out, static_cast<std::uint32_t>(json.size()));
   out += "JSON";
   out += json;
   out += rest;

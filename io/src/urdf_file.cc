@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -435,6 +436,18 @@ std::vector<robot::LinkMesh> CollisionMeshes(const std::string& path,
                        nullptr);
 }
 
+// The chain's base link (options.base_link, default the root) and tip link (options.tip_link,
+// default DefaultTip's leaf).
+std::pair<urdf::LinkConstSharedPtr, urdf::LinkConstSharedPtr> ChainEnds(
+    const std::string& path, const urdf::ModelInterface& urdf, const ModelLoadOptions& options) {
+  const urdf::LinkConstSharedPtr base =
+      options.base_link.empty() ? urdf.getRoot() : FindLink(path, urdf, options.base_link, "base");
+  const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
+                                           ? DefaultTip(path, base)
+                                           : FindLink(path, urdf, options.tip_link, "tip");
+  return {base, tip};
+}
+
 }  // namespace
 
 robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions& options) {
@@ -442,12 +455,7 @@ robot::RobotModel LoadUrdfModel(const std::string& path, const ModelLoadOptions&
   const XmlFacts facts = ScanXml(path, text);
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(path, text);
 
-  const urdf::LinkConstSharedPtr base =
-      options.base_link.empty() ? urdf->getRoot()
-                                : FindLink(path, *urdf, options.base_link, "base");
-  const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
-                                           ? DefaultTip(path, base)
-                                           : FindLink(path, *urdf, options.tip_link, "tip");
+  const auto [base, tip] = ChainEnds(path, *urdf, options);
   const std::vector<urdf::JointConstSharedPtr> chain = ChainJoints(path, base, tip);
 
   robot::RobotModel model;
@@ -523,12 +531,7 @@ std::vector<std::vector<robot::LinkMesh>> LoadUrdfVisualMeshes(const std::string
                                                                const ModelLoadOptions& options,
                                                                std::vector<std::string>* missing) {
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(path, ReadText(path));
-  const urdf::LinkConstSharedPtr base =
-      options.base_link.empty() ? urdf->getRoot()
-                                : FindLink(path, *urdf, options.base_link, "base");
-  const urdf::LinkConstSharedPtr tip = options.tip_link.empty()
-                                           ? DefaultTip(path, base)
-                                           : FindLink(path, *urdf, options.tip_link, "tip");
+  const auto [base, tip] = ChainEnds(path, *urdf, options);
   PackageResolver packages(path, options.package_paths);
   std::vector<std::vector<robot::LinkMesh>> links;
   // The moving bodies as LoadUrdfModel has them: the child link of each joint that is not fixed.
