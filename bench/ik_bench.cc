@@ -1,5 +1,6 @@
-// Inverse-kinematics solves per second on one core: the closed form (ortho-parallel arms with a
-// spherical wrist) and the numerical solver (any 6R, here the UR5 and the MH12).
+// Inverse-kinematics solves per second on one core: the closed forms (ortho-parallel arms with a
+// spherical wrist; three parallel axes, the UR5, and the same with axes 5 and 6 apart, which
+// takes the quartic) and the numerical solver (any 6R: a UR5 with a skewed axis 3, the MH12).
 //
 //   build/bench/ik_bench --benchmark_counters_tabular=true
 //
@@ -18,13 +19,23 @@
 namespace workcell::robot {
 namespace {
 
-const RobotModel& Model(const std::string& file) {
+// A model file, or "ur5.yaml:offset_wrist" (axis 6 moved 30 mm off axis 5: the quartic) and
+// "ur5.yaml:skewed" (axis 3 tipped 1 deg: no closed form).
+const RobotModel& Model(const std::string& name) {
   static std::vector<std::pair<std::string, RobotModel>> cache;
-  for (const auto& [name, model] : cache) {
-    if (name == file) return model;
+  for (const auto& [cached, model] : cache) {
+    if (cached == name) return model;
   }
-  cache.emplace_back(file,
-                     io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/" + file));
+  const std::string file = name.substr(0, name.find(':'));
+  RobotModel model = io::LoadRobotModel(std::string(WORKCELL_SOURCE_DIR) + "/models/" + file);
+  if (name.ends_with(":offset_wrist")) {
+    model.joints[5].X_PJ.translation() +=
+        model.joints[5].X_PJ.linear() * Eigen::Vector3d(0.03, 0.0, 0.0);
+  } else if (name.ends_with(":skewed")) {
+    model.joints[2].X_PJ =
+        model.joints[2].X_PJ * Eigen::AngleAxisd(0.01745329251994330, Eigen::Vector3d::UnitX());
+  }
+  cache.emplace_back(name, std::move(model));
   return cache.back().second;
 }
 
@@ -76,7 +87,13 @@ BENCHMARK_CAPTURE(Solve, closed_form_mh12_no_turns, "motoman_mh12.yaml", IkMetho
                   PerformanceIndex::kYoshikawa, false);
 BENCHMARK_CAPTURE(Solve, closed_form_mh12_inverse_condition, "motoman_mh12.yaml",
                   IkMethod::kClosedForm, PerformanceIndex::kInverseCondition, true);
-BENCHMARK_CAPTURE(Solve, numerical_ur5, "ur5.yaml", IkMethod::kNumerical,
+BENCHMARK_CAPTURE(Solve, closed_form_ur5, "ur5.yaml", IkMethod::kClosedForm,
+                  PerformanceIndex::kYoshikawa, true);
+BENCHMARK_CAPTURE(Solve, closed_form_ur5_no_turns, "ur5.yaml", IkMethod::kClosedForm,
+                  PerformanceIndex::kYoshikawa, false);
+BENCHMARK_CAPTURE(Solve, closed_form_ur5_offset_wrist_no_turns, "ur5.yaml:offset_wrist",
+                  IkMethod::kClosedForm, PerformanceIndex::kYoshikawa, false);
+BENCHMARK_CAPTURE(Solve, numerical_ur5_skewed, "ur5.yaml:skewed", IkMethod::kNumerical,
                   PerformanceIndex::kYoshikawa, true);
 BENCHMARK_CAPTURE(Solve, numerical_mh12, "motoman_mh12.yaml", IkMethod::kNumerical,
                   PerformanceIndex::kYoshikawa, true);

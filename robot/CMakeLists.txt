@@ -1,6 +1,7 @@
 # The robot: its kinematic model (one representation that DH tables and URDFs compile into),
 # forward kinematics, the Jacobian, the performance indices and inverse kinematics. Eigen only; reads no files.
 add_library(workcell_robot
+  src/ik_three_parallel.cc
   src/inverse_kinematics.cc
   src/kinematics.cc
   src/performance_index.cc

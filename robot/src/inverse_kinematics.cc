@@ -8,77 +8,13 @@
 #include <Eigen/Cholesky>
 
 #include "atan2.h"
+#include "ik_internal.h"
 #include "workcell/common/check.h"
 
 namespace workcell::robot {
+namespace internal {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// Geometry at q = 0 counts as perpendicular, parallel or meeting within these (rad, m): compiled
-// DH tables are exact to ~1e-15; a URDF rounded to 4 digits does not qualify and goes numerical.
-constexpr double kGeometryAngleTolerance = 1e-9;
-constexpr double kGeometryLengthTolerance = 1e-9;
-// Round-off allowed beyond a subproblem's reach before it counts as unreachable: kappa = cos of
-// the elbow angle (dimensionless), the wrist's gamma^2 (dimensionless), the shoulder radius (m).
-// At the boundary (elbow stretched, a wrist or shoulder singularity) the value is clamped.
-constexpr double kElbowTolerance = 1e-9;
-constexpr double kWristTolerance = 1e-9;
-constexpr double kShoulderTolerance = 1e-9;
-// Below this the projection of a vector onto a rotation's plane is zero: the angle is free.
-constexpr double kSingularTolerance = 1e-12;
-// A joint value this far beyond a limit still counts as at the limit (and is clamped onto it).
-constexpr double kLimitTolerance = 1e-12;
-// The LM damping is kept within these.
-constexpr double kMinDamping = 1e-12;
-constexpr double kMaxDamping = 1e10;
-// Gauss-Newton steps after convergence, while they lower the error.
-constexpr int kPolishSteps = 3;
-
-double Wrap(double angle) {                                                  // to (-pi, pi]
-  if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the usual case
-  // One turn off (a wrist flipped by pi): x -+ 2 pi is exact there (Sterbenz), as remainder is.
-  if (angle > std::numbers::pi && angle <= 3.0 * std::numbers::pi) return angle - kTwoPi;
-  if (angle > -3.0 * std::numbers::pi && angle <= -std::numbers::pi) return angle + kTwoPi;
-  angle = std::remainder(angle, kTwoPi);
-  return angle <= -std::numbers::pi ? angle + kTwoPi : angle;
-}
-
-// An angle with its cosine and sine: the closed form carries (c, s) from the geometry and
-// calls atan2 once per joint, never sin or cos (internal::Atan2: a quarter of a solve's time
-// went to glibc's).
-struct Angle {
-  double c = 1.0, s = 0.0;
-  double value() const { return internal::Atan2(s, c); }
-  static Angle Of(double angle) { return {std::cos(angle), std::sin(angle)}; }
-  // The direction of (c, s), whatever its length; (1, 0) for the zero vector.
-  static Angle Direction(double c, double s) {
-    const double n2 = c * c + s * s;  // not hypot: 4x slower, and no overflow here
-    if (!(n2 > 0.0)) return Angle{};
-    const double inverse = 1.0 / std::sqrt(n2);  // one division, not two
-    return {c * inverse, s * inverse};
-  }
-  Angle Inverse() const { return {c, -s}; }
-  // The angle of the sum: (c1 + i s1)(c2 + i s2).
-  Angle operator*(const Angle& o) const { return {c * o.c - s * o.s, s * o.c + c * o.s}; }
-};
-
-// Rodrigues: v rotated about the unit axis w, c v + s w x v + (1 - c) (w . v) w.
-inline Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, const Angle& a,
-                                    const Eigen::Vector3d& v) {
-  return a.c * v + a.s * w.cross(v) + (1.0 - a.c) * w.dot(v) * w;
-}
-
-// Paden-Kahan subproblem 1: the rotation about the unit axis w taking p to q (as directions).
-// When p or q lies on the axis any angle does: false, and *a is left as it was (the fallback).
-bool Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
-                 Angle* a) {
-  const Eigen::Vector3d pp = p - w * w.dot(p);
-  const Eigen::Vector3d qp = q - w * w.dot(q);
-  constexpr double kTol2 = kSingularTolerance * kSingularTolerance;
-  if (pp.squaredNorm() < kTol2 || qp.squaredNorm() < kTol2) return false;
-  *a = Angle::Direction(pp.dot(qp), w.dot(pp.cross(qp)));
-  return true;
-}
 
 struct SplitMix64 {  // the same sequence on every platform, unlike std::uniform_real_distribution
   std::uint64_t state;
@@ -143,7 +79,8 @@ bool BranchLess(const IkData::Solution& a, const IkData::Solution& b) {
   return false;
 }
 
-// Adds a solution modulo 2 pi (joints wrapped to (-pi, pi]) unless it is already there.
+}  // namespace
+
 void AddBranch(const JointVector& q, double index, int branch, double tolerance, IkData* data,
                int* overflow) {
   JointVector wrapped(q.size());
@@ -161,8 +98,6 @@ void AddBranch(const JointVector& q, double index, int branch, double tolerance,
   s.branch = branch;
 }
 
-// Sorts the branches and writes every copy q + 2 pi k within the limits into data->solutions.
-// Returns the number of copies that did not fit.
 int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
   // Insertion sort of indices: at most 16 branches, and no Solution copied to order them.
   std::array<int, kMaxIkBranches> order{};
@@ -240,7 +175,6 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
   return static_cast<int>(truncated);
 }
 
-// Whether some copy q + 2 pi k of joint j's value lies within its limits.
 bool Fits(const IkData& data, int j, double q) {
   constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
   if (q >= data.q_min[j] - kLimitTolerance && q <= data.q_max[j] + kLimitTolerance) return true;
@@ -255,6 +189,11 @@ double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex i
   GeometricJacobian(model, data->kinematics, &J);
   return EvaluateIndex(index, J);
 }
+
+}  // namespace internal
+
+namespace {
+using namespace internal;
 
 // The branch flags of the closed form, recovered from joint values (for numerical solutions).
 int ClassifyBranch(const IkData& data, const JointVector& q, const Eigen::Vector3d& p_BC) {
@@ -604,7 +543,12 @@ IkSummary SolveNumerical(const RobotModel& model, const Eigen::Isometry3d& X_BT,
       cost = e.squaredNorm();
     }
     // d->kinematics holds the frames at q: the wrist centre for the branch flags.
-    const int branch = d->closed_form ? ClassifyBranch(*d, q, d->kinematics.X_BJ[5] * d->p_NC) : -1;
+    int branch = -1;
+    if (d->chain_class == IkChainClass::kSphericalWrist) {
+      branch = ClassifyBranch(*d, q, d->kinematics.X_BJ[5] * d->p_NC);
+    } else if (d->chain_class == IkChainClass::kThreeParallel) {
+      branch = ClassifyThreeParallelBranch(*d, q, d->kinematics.X_BT);
+    }
     AddBranch(q, 0.0, branch, options.duplicate_tolerance, d, &overflow);
   }
   summary.num_branches = d->num_branches;
@@ -627,6 +571,18 @@ std::string_view ToString(IkMethod method) {
       return "closed_form";
     case IkMethod::kNumerical:
       return "numerical";
+  }
+  return "unknown";
+}
+
+std::string_view ToString(IkChainClass chain_class) {
+  switch (chain_class) {
+    case IkChainClass::kSphericalWrist:
+      return "spherical_wrist";
+    case IkChainClass::kThreeParallel:
+      return "three_parallel";
+    case IkChainClass::kGeneral:
+      return "general";
   }
   return "unknown";
 }
@@ -693,8 +649,16 @@ IkData::IkData(const RobotModel& model) {
   reach = X_NT.translation().norm();
   for (int i = 1; i < 6; ++i) reach += model.joints[i].X_PJ.translation().norm();
   detection = Detect(model, this);
-  closed_form = detection.empty();
-  if (!closed_form) parameters = {};
+  if (detection.empty()) {
+    chain_class = IkChainClass::kSphericalWrist;
+  } else {
+    parameters = {};
+    const std::string three_parallel = DetectThreeParallel(this);
+    chain_class = three_parallel.empty() ? IkChainClass::kThreeParallel : IkChainClass::kGeneral;
+    detection = "spherical wrist: " + detection;
+    if (!three_parallel.empty()) detection += "; three parallel axes: " + three_parallel;
+  }
+  closed_form = chain_class != IkChainClass::kGeneral;
 }
 
 IkSummary SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_BT, const IkOptions& options,
@@ -707,9 +671,10 @@ IkSummary SolveIk(const RobotModel& model, const Eigen::Isometry3d& X_BT, const 
   const bool closed = options.method == IkMethod::kClosedForm ||
                       (options.method == IkMethod::kAuto && data->closed_form);
   WORKCELL_CHECK(!closed || data->closed_form);
-  IkSummary summary = closed ? SolveClosedForm(model, X_BT, options, data)
-                             : SolveNumerical(model, X_BT, options, data, seeds);
-  return summary;
+  if (!closed) return SolveNumerical(model, X_BT, options, data, seeds);
+  return data->chain_class == IkChainClass::kSphericalWrist
+             ? SolveClosedForm(model, X_BT, options, data)
+             : SolveThreeParallel(model, X_BT, options, data);
 }
 
 }  // namespace workcell::robot

@@ -50,6 +50,22 @@ RobotModel Load(const std::string& file) {
 
 using test::RandomJoints;
 
+// The UR5 with axis 3 tipped 1 deg about its frame's x: no axes are parallel any more, so the
+// chain is of no closed-form class (a URDF with skewed axes).
+RobotModel SkewedUr5() {
+  RobotModel model = Load("ur5.yaml");
+  model.joints[2].X_PJ = model.joints[2].X_PJ * Eigen::AngleAxisd(kDeg, Eigen::Vector3d::UnitX());
+  return model;
+}
+
+// The UR5 with axis 6 moved 30 mm off axis 5 (a5 = 0.03 m): axes 2, 3, 4 still parallel, but
+// axes 5 and 6 no longer meet, so joints 1 and 5 come from the quartic.
+RobotModel OffsetWristUr5() {
+  RobotModel model = Load("ur5.yaml");
+  model.joints[5].X_PJ.translation() += model.joints[5].X_PJ.linear() * Eigen::Vector3d(0.03, 0, 0);
+  return model;
+}
+
 Eigen::Isometry3d PoseAt(const RobotModel& model, const JointVector& q) {
   KinematicsData data;
   ForwardKinematics(model, q, &data);
@@ -99,11 +115,26 @@ TEST(InverseKinematicsTest, DetectsOrthoParallelChainsWithASphericalWrist) {
     EXPECT_TRUE(dut.closed_form) << file << ": " << dut.detection;
     EXPECT_TRUE(dut.detection.empty()) << file;
   }
+  for (const char* file :
+       {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml", "puma560.yaml"}) {
+    EXPECT_EQ(IkData(Load(file)).chain_class, IkChainClass::kSphericalWrist) << file;
+  }
   const IkData ur5(Load("ur5.yaml"));
-  EXPECT_FALSE(ur5.closed_form);
+  EXPECT_TRUE(ur5.closed_form);
+  EXPECT_EQ(ur5.chain_class, IkChainClass::kThreeParallel);
+  EXPECT_EQ(ur5.three_parallel.q_rank, 1);  // axes 5 and 6 meet
   // UR5: axis 5 (z4) meets axis 4 (z3) at frame 4's origin, but axis 6 (z5) starts d5 = 94.65 mm
   // along axis 5 from there.
-  EXPECT_EQ(ur5.detection, "axis 6 does not pass through the point where axes 4 and 5 meet");
+  EXPECT_EQ(ur5.detection,
+            "spherical wrist: axis 6 does not pass through the point where axes 4 and 5 meet");
+  EXPECT_EQ(IkData(OffsetWristUr5()).three_parallel.q_rank, 2);
+  const IkData skewed(SkewedUr5());
+  EXPECT_FALSE(skewed.closed_form);
+  EXPECT_EQ(skewed.chain_class, IkChainClass::kGeneral);
+  EXPECT_EQ(skewed.detection,
+            "spherical wrist: axes 2 and 3 are not parallel; three parallel axes: axes 2, 3 and 4 "
+            "are not parallel");
+  EXPECT_EQ(ToString(IkChainClass::kThreeParallel), "three_parallel");
 }
 
 TEST(InverseKinematicsTest, RosIndustrialUrdfsQualifyAndRoundTrip) {
@@ -152,8 +183,8 @@ TEST(InverseKinematicsTest, FkRoundTripOnEveryShippedModel) {
   for (const std::string& path : test::ShippedModels()) {
     const RobotModel model = io::LoadRobotModel(path);
     IkData dut(model);
-    // The numerical solver (UR5) is seeded near the original, as a path's neighbour would be.
-    const int trials = dut.closed_form ? 300 : 30;
+    ASSERT_TRUE(dut.closed_form) << path << ": " << dut.detection;
+    const int trials = 300;
     for (int t = 0; t < trials; ++t) {
       const JointVector q = RandomJoints(model, &rng);
       const Eigen::Isometry3d X_BT = PoseAt(model, q);
@@ -214,7 +245,8 @@ TEST(InverseKinematicsTest, IndexIsTheModelsIndexAtEverySolution) {
 
 TEST(InverseKinematicsTest, ClosedFormBranchesMatchTheNumericalSolvers) {
   std::mt19937_64 rng(17);
-  for (const char* file : {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml"}) {
+  for (const char* file : {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml",
+                           "ur5.yaml"}) {
     const RobotModel model = Load(file);
     IkData closed(model), numerical(model);
     IkOptions numerical_options;
@@ -248,6 +280,105 @@ TEST(InverseKinematicsTest, ClosedFormBranchesMatchTheNumericalSolvers) {
     }
     EXPECT_EQ(poses, 12);
     EXPECT_GT(branches, 12) << file << ": most poses have several in-limit branches";
+  }
+}
+
+// Every solution a random-seeded numerical solver finds is among the closed form's, modulo 2 pi
+// (the numerical one may miss some: it is compared one way). The quartic's roots carry no
+// geometric branch name, so only the joints are compared.
+TEST(InverseKinematicsTest, NumericalSolutionsAreAmongTheThreeParallelClosedForms) {
+  std::mt19937_64 rng(41);
+  for (const RobotModel& model : {Load("ur5.yaml"), OffsetWristUr5()}) {
+    IkData closed(model), numerical(model);
+    ASSERT_EQ(closed.chain_class, IkChainClass::kThreeParallel);
+    IkOptions closed_options, numerical_options;
+    closed_options.enumerate_turns = false;
+    numerical_options.enumerate_turns = false;
+    numerical_options.method = IkMethod::kNumerical;
+    numerical_options.num_random_seeds = 64;
+    int found = 0, most = 0;
+    for (int t = 0; t < 8; ++t) {
+      const JointVector q = RandomJoints(model, &rng);
+      const Eigen::Isometry3d X_BT = PoseAt(model, q);
+      ASSERT_EQ(SolveIk(model, X_BT, closed_options, &closed).status, IkStatus::kSolved);
+      ASSERT_EQ(SolveIk(model, X_BT, numerical_options, &numerical).status, IkStatus::kSolved);
+      ExpectValidSolutions(model, X_BT, closed);
+      EXPECT_LE(closed.num_solutions, 8);
+      most = std::max(most, closed.num_solutions);
+      for (int k = 0; k < numerical.num_solutions; ++k) {
+        JointVector wrapped = numerical.solutions[k].q;
+        for (int j = 0; j < 6; ++j) wrapped[j] = std::remainder(wrapped[j], 2 * std::numbers::pi);
+        bool match = false;
+        for (int m = 0; m < closed.num_solutions && !match; ++m) {
+          JointVector difference = closed.solutions[m].q - wrapped;
+          for (int j = 0; j < 6; ++j) {
+            difference[j] = std::remainder(difference[j], 2 * std::numbers::pi);
+          }
+          match = difference.cwiseAbs().maxCoeff() < kCrossTol;
+        }
+        EXPECT_TRUE(match) << model.name << " pose " << t << " numerical solution "
+                           << numerical.solutions[k].q.transpose() / kDeg;
+        found += match ? 1 : 0;
+      }
+    }
+    EXPECT_GT(found, 8) << model.name;
+    EXPECT_EQ(most, 8) << model.name << ": some pose has all 8 solutions";
+  }
+}
+
+TEST(InverseKinematicsTest, ThreeParallelQuarticRoundTrips) {
+  const RobotModel model = OffsetWristUr5();
+  IkData dut(model);
+  std::mt19937_64 rng(43);
+  for (int t = 0; t < 300; ++t) {
+    const JointVector q = RandomJoints(model, &rng);
+    const Eigen::Isometry3d X_BT = PoseAt(model, q);
+    const IkSummary summary = SolveIk(model, X_BT, IkOptions{}, &dut);
+    ASSERT_EQ(summary.status, IkStatus::kSolved) << summary.BriefReport();
+    EXPECT_EQ(summary.method, IkMethod::kClosedForm);
+    EXPECT_TRUE(Contains(dut, q, kJointTol)) << "trial " << t << " q = " << q.transpose() / kDeg;
+    ExpectValidSolutions(model, X_BT, dut);
+  }
+}
+
+// FK(IK(x)) on 100,000 random reachable poses of every shipped model: every branch reproduces
+// the pose, and the joints the pose came from are among them (modulo 2 pi). Among so many poses
+// some lie within 1e-4 rad of a wrist singularity, where joints 4 and 6 are determined only to
+// ~1e-12 / sin(q5): the joints are compared to this, the pose to kPoseTol.
+constexpr double kNearSingularTol = 1e-6;
+TEST(InverseKinematicsTest, HundredThousandRoundTripsOnEveryShippedModel) {
+  constexpr int kPoses = 100'000;
+  std::mt19937_64 rng(47);
+  for (const std::string& path : test::ShippedModels()) {
+    const RobotModel model = io::LoadRobotModel(path);
+    IkData dut(model);
+    IkOptions options;
+    options.enumerate_turns = false;
+    double worst_position = 0.0, worst_angle = 0.0;
+    int missing = 0;
+    KinematicsData kd;
+    for (int t = 0; t < kPoses; ++t) {
+      const JointVector q = RandomJoints(model, &rng);
+      ForwardKinematics(model, q, &kd);
+      const Eigen::Isometry3d X_BT = kd.X_BT;
+      SolveIk(model, X_BT, options, &dut);
+      bool original = false;
+      for (int k = 0; k < dut.num_solutions; ++k) {
+        const JointVector& s = dut.solutions[k].q;
+        ForwardKinematics(model, s, &kd);
+        worst_position = std::max(worst_position, PositionError(kd.X_BT, X_BT));
+        worst_angle = std::max(worst_angle, AngleError(kd.X_BT, X_BT));
+        bool same = true;
+        for (int j = 0; j < 6 && same; ++j) {
+          same = std::abs(std::remainder(s[j] - q[j], 2 * std::numbers::pi)) < kNearSingularTol;
+        }
+        original = original || same;
+      }
+      missing += original ? 0 : 1;
+    }
+    EXPECT_LT(worst_position, kPoseTol) << path;
+    EXPECT_LT(worst_angle, kPoseTol) << path;
+    EXPECT_EQ(missing, 0) << path << ": poses whose joints were not among the solutions";
   }
 }
 
@@ -439,8 +570,8 @@ TEST(InverseKinematicsTest, ReachableOnlyOutsideTheLimits) {
   EXPECT_EQ(dut.num_solutions, 0);
 }
 
-TEST(InverseKinematicsTest, Ur5NumericalRoundTripsFromRandomSeeds) {
-  const RobotModel model = Load("ur5.yaml");
+TEST(InverseKinematicsTest, GeneralChainRoundTripsNumericallyFromRandomSeeds) {
+  const RobotModel model = SkewedUr5();
   IkData dut(model);
   std::mt19937_64 rng(29);
   int found_original = 0;
@@ -451,7 +582,7 @@ TEST(InverseKinematicsTest, Ur5NumericalRoundTripsFromRandomSeeds) {
     const IkSummary summary = SolveIk(model, X_BT, IkOptions{}, &dut);
     ASSERT_EQ(summary.status, IkStatus::kSolved) << summary.BriefReport();
     EXPECT_EQ(summary.method, IkMethod::kNumerical);
-    EXPECT_LE(summary.num_branches, 8);  // a UR5 has at most 8 solutions modulo 2 pi
+    EXPECT_LE(summary.num_branches, 16);  // a 6R arm has at most 16 solutions modulo 2 pi
     ExpectValidSolutions(model, X_BT, dut);
     found_original += Contains(dut, q, kJointTol) ? 1 : 0;
     for (int k = 0; k < dut.num_solutions; ++k) EXPECT_EQ(dut.solutions[k].branch, -1);
@@ -461,7 +592,7 @@ TEST(InverseKinematicsTest, Ur5NumericalRoundTripsFromRandomSeeds) {
 }
 
 TEST(InverseKinematicsTest, DeterministicOutput) {
-  const RobotModel model = Load("ur5.yaml");
+  const RobotModel model = SkewedUr5();
   IkData a(model), b(model);
   const Eigen::Isometry3d X_BT =
       PoseAt(model, (JointVector(6) << 0.1, -1.0, 1.2, 0.3, 0.4, 0.5).finished());
@@ -489,6 +620,13 @@ TEST(InverseKinematicsTest, ClosedFormAllocatesNothing) {
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(solutions, 100);
+  const RobotModel ur5 = Load("ur5.yaml");
+  auto ur5_data = std::make_unique<IkData>(ur5);
+  std::vector<Eigen::Isometry3d> ur5_poses;
+  for (int t = 0; t < 100; ++t) ur5_poses.push_back(PoseAt(ur5, RandomJoints(ur5, &rng)));
+  const long before_ur5 = g_allocations.load();
+  for (const Eigen::Isometry3d& X_BT : ur5_poses) SolveIk(ur5, X_BT, options, ur5_data.get());
+  EXPECT_EQ(g_allocations.load() - before_ur5, 0);
   options.index = PerformanceIndex::kInverseCondition;
   options.method = IkMethod::kNumerical;
   options.num_random_seeds = 4;
@@ -503,7 +641,7 @@ TEST(InverseKinematicsTest, Preconditions) {
   Eigen::Isometry3d bad = Eigen::Isometry3d::Identity();
   bad.translation().x() = std::nan("");
   EXPECT_THROW(SolveIk(mh12, bad, IkOptions{}, &dut), std::logic_error);
-  const RobotModel ur5 = Load("ur5.yaml");
+  const RobotModel ur5 = SkewedUr5();
   IkData ur5_data(ur5);
   IkOptions closed;
   closed.method = IkMethod::kClosedForm;
@@ -523,7 +661,7 @@ TEST(InverseKinematicsTest, Preconditions) {
 }
 
 TEST(InverseKinematicsTest, BriefReportNamesMethodAndStatus) {
-  const RobotModel model = Load("ur5.yaml");
+  const RobotModel model = SkewedUr5();
   IkData dut(model);
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation().z() = 5.0;

@@ -23,6 +23,23 @@ inline constexpr int kMaxIkSolutions = 512;
 /// Capacity for distinct solutions modulo 2 pi (before the 2 pi copies): 16 >= any 6R arm.
 inline constexpr int kMaxIkBranches = 16;
 
+/// The kinematic class of a 6R chain, decided once from its geometry at q = 0 (IkData). Each
+/// closed-form class returns every solution within the limits, all branches and their 2 pi copies.
+enum class IkChainClass {
+  /// Axes 1 and 2 perpendicular, 2 and 3 parallel, 4, 5 and 6 meeting in one point (Motoman,
+  /// KUKA, ABB, FANUC, Puma): the wrist centre decouples position and orientation.
+  kSphericalWrist,
+  /// Axes 2, 3 and 4 parallel (the UR family, offset wrist): the components along the parallel
+  /// direction give two equations in joints 1 and 5 (closed form when axes 5 and 6 meet, a
+  /// quartic otherwise), then joint 6, the sum of joints 2-4, and a planar two-link arm.
+  kThreeParallel,
+  /// Neither: the numerical solver (seeded from the caller's solutions, then random seeds).
+  kGeneral,
+};
+
+/// "spherical_wrist", "three_parallel", "general".
+std::string_view ToString(IkChainClass chain_class);
+
 /// How SolveIk solves.
 enum class IkMethod {
   kAuto,        ///< closed form when the chain qualifies (IkData::closed_form), else numerical.
@@ -108,11 +125,15 @@ struct IkData {
     int branch = -1;
   };
 
-  /// True when the chain is ortho-parallel with a spherical wrist (closed form applies).
+  /// The chain's class, which decides the solver (IkMethod::kAuto).
+  IkChainClass chain_class = IkChainClass::kGeneral;
+  /// True when chain_class has a closed form (every class but kGeneral).
   bool closed_form = false;
-  /// Why it does not qualify (empty when it does), e.g. "axes 4, 5, 6 do not meet".
+  /// Why the chain is not of the spherical-wrist class (empty when it is), and, when it is of
+  /// neither closed-form class, why not the three-parallel one either, e.g. "spherical wrist:
+  /// axes 4 and 5 do not meet; three parallel axes: axes 2, 3 and 4 are not parallel".
   std::string detection;
-  /// The chain's parameters when closed_form.
+  /// The chain's parameters when chain_class is kSphericalWrist.
   OrthoParallelParameters parameters;
 
   /// Results of the last SolveIk: solutions[0 .. num_solutions).
@@ -140,6 +161,22 @@ struct IkData {
   Eigen::Vector3d p_TC = Eigen::Vector3d::Zero();
   bool wrist_complete = false;    ///< axis 5 normal to axes 4 and 6: every orientation reachable
   bool wrist_flip_by_pi = false;  ///< axis 5 normal to axis 4, axis 6 = +-axis 4 at q = 0
+  // Three-parallel class (IkChainClass::kThreeParallel), in B at q = 0 unless stated.
+  struct ThreeParallel {
+    Eigen::Vector3d h = Eigen::Vector3d::UnitZ();   ///< axis 2 (axes 3, 4 = s3 h, s4 h)
+    double s3 = 1.0, s4 = 1.0;
+    Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();  ///< the plane normal to h: e1, e2 = h x e1
+    Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();
+    /// Q y of the equations P x - Q y = k in (cos, sin) of joint 1 (x) and joint 5 (y): rows
+    /// A (positions along h, m) and B (directions along h).
+    Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs0 = Eigen::Vector2d::Zero();  ///< the constant terms of Q's side
+    int q_rank = 0;               ///< 1: axes 5 and 6 meet (closed form), 2: a quartic
+    Eigen::Vector2d u, v;         ///< rank 1: Q = u v^T, |v| = 1
+    Eigen::Matrix2d Q_inverse;    ///< rank 2
+    std::array<double, 2> l2{}, l3{};  ///< planar links in (e1, e2): o3 - o2, o4 - o3
+    Eigen::Isometry3d X_T0B = Eigen::Isometry3d::Identity();  ///< (X_BT at q = 0)^-1
+  } three_parallel;
   // Scratch of one solve.
   std::array<Solution, kMaxIkBranches> branches;
   int num_branches = 0;
