@@ -18,7 +18,7 @@ endforeach()
 target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
-foreach(name IN ITEMS check collision execution optimizer polyline profile_set region scene support
+foreach(name IN ITEMS check collision execution execution_search optimizer polyline profile_set region scene support
                       tessellation)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()

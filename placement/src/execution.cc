@@ -67,15 +67,55 @@ Eigen::Vector3d NormalPart(const Eigen::Vector3d& t, const Eigen::Vector3d& a) {
   return n > kTinyLength ? Eigen::Vector3d(v / n) : AnyNormal(a);
 }
 
-// Orientation samples about one point, in P: rotations R_PT whose z is the TCP axis.
-void SampleOrientations(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& tangent_P,
-                        const ProcessSettings& process, const ExecutionOptions& options,
-                        std::vector<Eigen::Matrix3d>* out) {
-  out->clear();
-  const Eigen::Vector3d a = TravelTiltedAxis(axis_P, tangent_P, process.travel_angle);
-  const Eigen::Vector3d u = NormalPart(tangent_P, a);
-  const Eigen::Vector3d v = a.cross(u);
-  const int rings = process.tilt > 0.0 ? static_cast<int>(std::ceil(process.tilt / options.ring_step - 1e-9)) : 0;
+// An orientation at a path point, as parameters: the tilt as a vector t = alpha (cos phi,
+// sin phi) in the plane (u, v) normal to the travel-tilted axis a (|t| <= tilt; Cartesian, so
+// that no parameter is singular on the axis itself), and the spin psi (the TCP x axis's angle
+// from the path direction projected normal to the TCP z axis).
+struct OrientationParameters {
+  double tx = 0.0, ty = 0.0, psi = 0.0;
+};
+
+// The frame the parameters are measured in at one point, in P.
+struct OrientationFrame {
+  Eigen::Vector3d a, u, v, tangent;
+};
+
+OrientationFrame FrameAt(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& tangent_P,
+                         double travel_angle) {
+  OrientationFrame f;
+  f.a = TravelTiltedAxis(axis_P, tangent_P, travel_angle);
+  f.u = NormalPart(tangent_P, f.a);
+  f.v = f.a.cross(f.u);
+  f.tangent = tangent_P;
+  return f;
+}
+
+// R_PT of the parameters: z = cos(alpha) a + sin(alpha) (cos(phi) u + sin(phi) v), x the path
+// direction normal to z turned by psi about z.
+Eigen::Matrix3d RotationOf(const OrientationFrame& f, const OrientationParameters& o) {
+  const double alpha = std::hypot(o.tx, o.ty);
+  Eigen::Vector3d z = f.a;
+  if (alpha > 0.0) z = std::cos(alpha) * f.a + std::sin(alpha) / alpha * (o.tx * f.u + o.ty * f.v);
+  const Eigen::Vector3d x0 = NormalPart(f.tangent, z);
+  const Eigen::Vector3d y0 = z.cross(x0);
+  Eigen::Matrix3d R;
+  R.col(0) = std::cos(o.psi) * x0 + std::sin(o.psi) * y0;
+  R.col(2) = z;
+  R.col(1) = z.cross(R.col(0));
+  return R;
+}
+
+// The rings of the coarse pass: ceil(tilt / ring_step), at most options.max_rings, so that the
+// number of orientations does not grow with the cone.
+int CoarseRings(const ProcessSettings& process, const ExecutionOptions& options) {
+  if (!(process.tilt > 0.0)) return 0;
+  return std::min(options.max_rings,
+                  static_cast<int>(std::ceil(process.tilt / options.ring_step - 1e-9)));
+}
+
+// The coarse pass's orientations (the same at every point of a path).
+std::vector<OrientationParameters> CoarseOrientations(const ProcessSettings& process,
+                                                      const ExecutionOptions& options) {
   std::vector<double> spins;
   if (process.spin) {
     const auto [lo, hi] = *process.spin;
@@ -85,26 +125,22 @@ void SampleOrientations(const Eigen::Vector3d& axis_P, const Eigen::Vector3d& ta
     const int n = static_cast<int>(std::ceil(kTwoPi / options.spin_step - 1e-9));
     for (int k = 0; k < n; ++k) spins.push_back(kTwoPi * k / n);
   }
+  const int rings = CoarseRings(process, options);
+  const double spacing = rings > 0 ? process.tilt / rings : 0.0;
+  std::vector<OrientationParameters> out;
   for (int k = 0; k <= rings; ++k) {
-    const double alpha = rings == 0 ? 0.0 : process.tilt * k / rings;
+    const double alpha = spacing * k;
     const int azimuths =
-        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / options.ring_step - 1e-9)));
+        k == 0 ? 1
+               : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / spacing - 1e-9)));
     for (int m = 0; m < azimuths; ++m) {
       const double phi = kTwoPi * m / azimuths;
-      const Eigen::Vector3d z =
-          std::cos(alpha) * a + std::sin(alpha) * (std::cos(phi) * u + std::sin(phi) * v);
-      // Spin 0: the TCP x axis along the path direction projected normal to z.
-      const Eigen::Vector3d x0 = NormalPart(tangent_P, z);
-      const Eigen::Vector3d y0 = z.cross(x0);
       for (const double psi : spins) {
-        Eigen::Matrix3d R;
-        R.col(0) = std::cos(psi) * x0 + std::sin(psi) * y0;
-        R.col(2) = z;
-        R.col(1) = z.cross(R.col(0));
-        out->push_back(R);
+        out.push_back({alpha * std::cos(phi), alpha * std::sin(phi), psi});
       }
     }
   }
+  return out;
 }
 
 // One kept solution: a node of the layered graph.
@@ -112,13 +148,46 @@ struct Node {
   std::array<double, 6> q;
   double index;        // fraction of index_max
   bool clear = false;  // checked against the arm's collisions, and free
+  int branch = -1;     // the inverse kinematics' branch (-1: a chain of no closed form)
+  OrientationParameters orientation;
 };
 
+// The joints whose range exceeds 2 pi (a UR's +-360 deg, an MH12's joint 6) hold a solution in
+// more than one copy q + 2 pi k. Their nodes keep one copy (the inverse kinematics' nearest 0,
+// IkOptions::enumerate_turns off) and are compared modulo 2 pi; the chain's copies are chosen
+// after it (LiftChain). A UR5's 8 branches would otherwise be 512 nodes an orientation.
+struct JointSpace {
+  std::array<bool, 6> wide{};
+  std::array<double, 6> q_min{}, q_max{};
+  bool any_wide = false;
+};
+
+JointSpace JointSpaceOf(const robot::RobotModel& model) {
+  JointSpace space;
+  for (int j = 0; j < 6; ++j) {
+    space.q_min[j] = model.joints[j].q_min;
+    space.q_max[j] = model.joints[j].q_max;
+    space.wide[j] = space.q_max[j] - space.q_min[j] > kTwoPi;
+    space.any_wide = space.any_wide || space.wide[j];
+  }
+  return space;
+}
+
+// a - b, modulo 2 pi into [-pi, pi] for a wide joint (both copies are within a few turns of 0).
+double Difference(const JointSpace& space, int j, double a, double b) {
+  double d = a - b;
+  if (!space.wide[j]) return d;
+  if (std::abs(d) > 8.0 * kTwoPi) return std::remainder(d, kTwoPi);  // a URDF's huge range
+  while (d > kPi) d -= kTwoPi;
+  while (d < -kPi) d += kTwoPi;
+  return d;
+}
+
 // Whether every joint moves at most `step` from a to b; adds the motion to *motion.
-bool Within(const Node& a, const Node& b, double step, double* motion) {
+bool Within(const JointSpace& space, const Node& a, const Node& b, double step, double* motion) {
   double sum = 0.0;
   for (int j = 0; j < 6; ++j) {
-    const double d = std::abs(a.q[j] - b.q[j]);
+    const double d = std::abs(Difference(space, j, a.q[j], b.q[j]));
     if (d > step) return false;
     sum += d;
   }
@@ -130,45 +199,71 @@ bool Within(const Node& a, const Node& b, double step, double* motion) {
 // largest spread), so that only a window of +- step is compared.
 struct SortedLayer {
   int key = 0;
+  bool wrapped = false;        // the key is a wide joint: values wrapped to [-pi, pi]
   std::vector<int> order;      // node indices sorted by q[key]
   std::vector<double> values;  // q[key] in that order
 };
 
-SortedLayer Sort(const std::vector<Node>& layer) {
+double KeyValue(const SortedLayer& s, const Node& node) {
+  return s.wrapped ? std::remainder(node.q[s.key], kTwoPi) : node.q[s.key];
+}
+
+SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer) {
   SortedLayer s;
   double best_spread = -1.0;
   for (int j = 0; j < 6; ++j) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Node& n : layer) {
-      lo = std::min(lo, n.q[j]);
-      hi = std::max(hi, n.q[j]);
+      const double value = space.wide[j] ? std::remainder(n.q[j], kTwoPi) : n.q[j];
+      lo = std::min(lo, value);
+      hi = std::max(hi, value);
     }
     if (hi - lo > best_spread) {
       best_spread = hi - lo;
       s.key = j;
     }
   }
+  s.wrapped = space.wide[s.key];
+  std::vector<double> keys(layer.size());
+  for (std::size_t k = 0; k < layer.size(); ++k) keys[k] = KeyValue(s, layer[k]);
   s.order.resize(layer.size());
   std::iota(s.order.begin(), s.order.end(), 0);
-  std::stable_sort(s.order.begin(), s.order.end(),
-                   [&](int a, int b) { return layer[a].q[s.key] < layer[b].q[s.key]; });
-  for (int k : s.order) s.values.push_back(layer[k].q[s.key]);
+  std::stable_sort(s.order.begin(), s.order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  for (int k : s.order) s.values.push_back(keys[k]);
   return s;
 }
 
 // Calls f(m, motion) for every node m of `prev` within step of `node`, in the order of the
-// sorted key (callers break ties by m, so the order does not matter).
+// sorted key (callers break ties by m, so the order does not matter). A wrapped key's window
+// continues across +-pi.
 template <typename F>
-void ForEachPredecessor(const std::vector<Node>& prev, const SortedLayer& sorted, const Node& node,
-                        double step, F&& f) {
-  const double key = node.q[sorted.key];
+void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
+                        const SortedLayer& sorted, const Node& node, double step, F&& f) {
+  const double key = KeyValue(sorted, node);
   const auto begin = sorted.values.begin();
-  const std::size_t lo = std::lower_bound(begin, sorted.values.end(), key - step) - begin;
-  const std::size_t hi = std::upper_bound(begin, sorted.values.end(), key + step) - begin;
-  for (std::size_t w = lo; w < hi; ++w) {
-    const int m = sorted.order[w];
-    double motion = 0.0;
-    if (Within(prev[m], node, step, &motion)) f(m, motion);
+  const auto scan = [&](double from, double to) {
+    const std::size_t lo = std::lower_bound(begin, sorted.values.end(), from) - begin;
+    const std::size_t hi = std::upper_bound(begin, sorted.values.end(), to) - begin;
+    for (std::size_t w = lo; w < hi; ++w) {
+      const int m = sorted.order[w];
+      double motion = 0.0;
+      if (Within(space, prev[m], node, step, &motion)) f(m, motion);
+    }
+  };
+  if (!sorted.wrapped || step >= kPi) {
+    scan(sorted.wrapped ? -kPi : key - step, sorted.wrapped ? kPi : key + step);
+    return;
+  }
+  // [key - step, key + step] on the circle: one interval, or two where it crosses +-pi
+  // (disjoint, so no node is visited twice).
+  if (key - step < -kPi) {
+    scan(-kPi, key + step);
+    scan(key - step + kTwoPi, kPi);
+  } else if (key + step > kPi) {
+    scan(key - step, kPi);
+    scan(-kPi, key + step - kTwoPi);
+  } else {
+    scan(key - step, key + step);
   }
 }
 
@@ -234,6 +329,7 @@ bool ExecutionOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(ring_step > 0.0 && ring_step <= kPi)) return fail("ring_step: expected (0, pi] rad");
+  if (max_rings < 1) return fail("max_rings: expected >= 1");
   if (!(spin_step > 0.0 && spin_step <= kTwoPi)) return fail("spin_step: expected (0, 2 pi] rad");
   if (!(index_max > 0.0 && std::isfinite(index_max))) return fail("index_max: expected > 0");
   if (!(default_min_index >= 0.0 && default_min_index <= 1.0)) {
@@ -307,7 +403,8 @@ struct Chain {
   double jump_value = 0.0;
 };
 
-Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
+Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>& layers,
+                  double step) {
   Chain chain;
   const int n = static_cast<int>(layers.size());
   // Pass 1 (bottleneck): best[i][k] = the largest smallest index of a chain ending at node k,
@@ -316,12 +413,12 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
   best[0].resize(layers[0].size());
   for (std::size_t k = 0; k < layers[0].size(); ++k) best[0][k] = layers[0][k].index;
   for (int i = 1; i < n; ++i) {
-    const SortedLayer sorted = Sort(layers[i - 1]);
+    const SortedLayer sorted = Sort(space, layers[i - 1]);
     best[i].assign(layers[i].size(), -1.0);
     bool any = false;
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
       double b = -1.0;
-      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step,
+      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step,
                          [&](int m, double) { b = std::max(b, best[i - 1][m]); });
       if (b >= 0.0) {
         best[i][k] = std::min(b, layers[i][k].index);
@@ -338,7 +435,7 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
           double worst = 0.0;
           int joint = 0;
           for (int j = 0; j < 6; ++j) {
-            const double d = std::abs(layers[i - 1][m].q[j] - node.q[j]);
+            const double d = std::abs(Difference(space, j, layers[i - 1][m].q[j], node.q[j]));
             if (d > worst) {
               worst = d;
               joint = j;
@@ -365,12 +462,12 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
     if (layers[0][k].index >= bottleneck) cost[0][k] = 0.0;
   }
   for (int i = 1; i < n; ++i) {
-    const SortedLayer sorted = Sort(layers[i - 1]);
+    const SortedLayer sorted = Sort(space, layers[i - 1]);
     cost[i].assign(layers[i].size(), kInf);
     parent[i].assign(layers[i].size(), -1);
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
       if (layers[i][k].index < bottleneck) continue;
-      ForEachPredecessor(layers[i - 1], sorted, layers[i][k], step,
+      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step,
                          [&](int m, double motion) {
                            const double c = cost[i - 1][m] + motion;
                            // Ties to the earlier node: the same chain whatever the window order.
@@ -393,22 +490,260 @@ Chain ChooseChain(const std::vector<std::vector<Node>>& layers, double step) {
   return chain;
 }
 
-void Accept(const std::vector<std::vector<Node>>& layers, const Chain& chain,
-            PathExecution* result) {
+// The chain's joints with the copies chosen: each wide joint unwrapped along the chain from the
+// first node's copy, then shifted by the 2 pi k nearest 0 that keeps every value within the
+// limits. False when no k does: then the modular graph's chain has no copy chain, and the
+// caller solves again with every copy as its own node.
+bool LiftChain(const JointSpace& space, const std::vector<std::vector<Node>>& layers,
+               const Chain& chain, std::vector<std::array<double, 6>>* q) {
+  const std::size_t n = layers.size();
+  q->resize(n);
+  for (std::size_t i = 0; i < n; ++i) (*q)[i] = layers[i][chain.nodes[i]].q;
+  for (int j = 0; j < 6; ++j) {
+    if (!space.wide[j]) continue;
+    double lo = (*q)[0][j], hi = lo;
+    for (std::size_t i = 1; i < n; ++i) {
+      (*q)[i][j] = (*q)[i - 1][j] + Difference(space, j, (*q)[i][j], (*q)[i - 1][j]);
+      lo = std::min(lo, (*q)[i][j]);
+      hi = std::max(hi, (*q)[i][j]);
+    }
+    constexpr double kLimitTolerance = 1e-12;  // as the inverse kinematics' own
+    const double k_min = std::ceil((space.q_min[j] - kLimitTolerance - lo) / kTwoPi);
+    const double k_max = std::floor((space.q_max[j] + kLimitTolerance - hi) / kTwoPi);
+    if (k_min > k_max) return false;
+    const double k = std::clamp(0.0, k_min, k_max);
+    for (std::size_t i = 0; i < n; ++i) {
+      (*q)[i][j] = std::clamp((*q)[i][j] + kTwoPi * k, space.q_min[j], space.q_max[j]);
+    }
+  }
+  return true;
+}
+
+// Writes the chain into the result; false when its copies do not fit (LiftChain).
+bool Accept(const JointSpace& space, const std::vector<std::vector<Node>>& layers,
+            const Chain& chain, PathExecution* result) {
+  std::vector<std::array<double, 6>> q;
+  if (!LiftChain(space, layers, chain, &q)) return false;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const Node& node = layers[i][chain.nodes[i]];
-    result->points[i].q = node.q;
+    result->points[i].q = q[i];
     result->points[i].index = node.index;
     result->points[i].executable = true;
   }
   result->executable = true;
   result->worst_index = chain.bottleneck;
+  return true;
+}
+
+// The refinement after the coarse pass: a compass search over the orientation parameters
+// (tx, ty, psi), within the cone and the spin's range, maximising the index of one node's own
+// continuation (the solution of its branch, or of any branch when the chain has no closed form,
+// nearest in the joints and within max_joint_step of it). Each step evaluates the 2 or 3
+// coordinates' two directions and moves to the best that improves, else halves the steps.
+class OrientationSearch {
+ public:
+  OrientationSearch(const Scene& scene, const ProcessSettings& process,
+                    const ExecutionOptions& options, const JointSpace& space,
+                    const robot::IkOptions& ik_options, robot::IkData* ik)
+      : scene_(scene), process_(process), options_(options), space_(space),
+        ik_options_(ik_options), ik_(ik) {
+    const int rings = CoarseRings(process, options);
+    tilt_step_ = rings > 0 ? 0.5 * process.tilt / rings : 0.0;
+    const bool spins = !process.spin || process.spin->second > process.spin->first;
+    spin_step_ = spins ? 0.5 * options.spin_step : 0.0;
+  }
+
+  /// The arm's collisions, asked of each improving step (so that a refined node is not one the
+  /// graph loses to a collision); none when null or empty.
+  void SetCollisions(const ArmCollisionWorld* arm) { arm_ = arm != nullptr && !arm->empty() ? arm : nullptr; }
+
+  /// Whether there is anything to refine (a cone or a spin range).
+  bool active() const { return options_.refine && (tilt_step_ > 0.0 || spin_step_ > 0.0); }
+
+  void SetPoint(const Eigen::Isometry3d& X_BP, const OrientationFrame& frame,
+                const Eigen::Vector3d& p_P) {
+    X_BP_ = X_BP;
+    frame_ = frame;
+    p_P_ = p_P;
+  }
+
+  /// The continuation of `like` at orientation o, in *out; false when there is none, or when
+  /// an anchor is set and the continuation moves a joint more than max_joint_step from it.
+  bool Evaluate(const OrientationParameters& o, const Node& like, Node* out) {
+    Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
+    X_PT.linear() = RotationOf(frame_, o);
+    X_PT.translation() = p_P_;
+    robot::SolveIk(scene_.robot, X_BP_ * X_PT, ik_options_, ik_);
+    double nearest = process_.max_joint_step;
+    int chosen = -1;
+    for (int s = 0; s < ik_->num_solutions; ++s) {
+      const robot::IkData::Solution& solution = ik_->solutions[s];
+      if (like.branch >= 0 && solution.branch != like.branch) continue;
+      double distance = 0.0;
+      for (int j = 0; j < 6; ++j) {
+        distance = std::max(distance, std::abs(Difference(space_, j, solution.q[j], like.q[j])));
+      }
+      if (distance <= nearest) {
+        nearest = distance;
+        chosen = s;
+      }
+    }
+    if (chosen < 0) return false;
+    const robot::IkData::Solution& solution = ik_->solutions[chosen];
+    if (anchor_ != nullptr) {
+      for (int j = 0; j < 6; ++j) {
+        if (std::abs(Difference(space_, j, solution.q[j], anchor_->q[j])) >
+            process_.max_joint_step) {
+          return false;
+        }
+      }
+    }
+    for (int j = 0; j < 6; ++j) out->q[j] = solution.q[j];
+    out->index = solution.index / options_.index_max;
+    out->branch = solution.branch;
+    out->orientation = o;
+    out->clear = false;
+    return true;
+  }
+
+  /// The seed's orientation refined (the seed itself when nothing improves it); with an anchor
+  /// (the node refined at the point before) every step stays within max_joint_step of it, so
+  /// that the refined track stays a chain.
+  Node Refine(const Node& seed, const Node* anchor = nullptr) {
+    anchor_ = anchor;
+    Node best = RefineFrom(seed);
+    anchor_ = nullptr;
+    return best;
+  }
+
+ private:
+  Node RefineFrom(const Node& seed) {
+    constexpr double kMinTiltStep = 0.25 * kDeg, kMinSpinStep = 0.5 * kDeg;
+    constexpr int kMaxEvaluations = 100;
+    constexpr double kImprovement = 1e-9;  // in fractions of index_max
+    Node best = seed;
+    double dt = tilt_step_, dpsi = spin_step_;
+    int evaluations = 0;
+    while ((dt >= kMinTiltStep || dpsi >= kMinSpinStep) && evaluations < kMaxEvaluations) {
+      Node step_best = best;
+      // Moves: +-tx, +-ty, then radial and tangential +-dt (so that an optimum on the cone's edge
+      // is followed along it), then +-dpsi.
+      for (int move = 0; move < 10; ++move) {
+        OrientationParameters o = best.orientation;
+        const double sign = move % 2 == 0 ? 1.0 : -1.0;
+        if (move < 8) {
+          if (dt < kMinTiltStep) continue;
+          const double alpha0 = std::hypot(o.tx, o.ty);
+          if (move < 4) {
+            (move < 2 ? o.tx : o.ty) += sign * dt;
+          } else {
+            if (alpha0 < dt) continue;  // near the axis the Cartesian moves cover it
+            const double ux = o.tx / alpha0, uy = o.ty / alpha0;
+            if (move < 6) {
+              o.tx += sign * dt * ux;
+              o.ty += sign * dt * uy;
+            } else {  // along the circle of radius alpha0: rotate by dt / alpha0
+              const double c = std::cos(dt / alpha0), s = sign * std::sin(dt / alpha0);
+              o = {c * o.tx - s * o.ty, s * o.tx + c * o.ty, o.psi};
+            }
+          }
+          const double alpha = std::hypot(o.tx, o.ty);
+          if (alpha > process_.tilt) {  // back onto the cone's edge
+            o.tx *= process_.tilt / alpha;
+            o.ty *= process_.tilt / alpha;
+          }
+        } else {
+          if (dpsi < kMinSpinStep) continue;
+          o.psi += sign * dpsi;
+          if (process_.spin) o.psi = std::clamp(o.psi, process_.spin->first, process_.spin->second);
+        }
+        Node candidate;
+        ++evaluations;
+        if (Evaluate(o, best, &candidate) && candidate.index > step_best.index + kImprovement &&
+            Clear(&candidate)) {
+          step_best = candidate;
+        }
+      }
+      if (step_best.index > best.index + kImprovement) {
+        best = step_best;
+      } else {
+        dt *= 0.5;
+        dpsi *= 0.5;
+      }
+    }
+    return best;
+  }
+
+  bool Clear(Node* node) {
+    if (arm_ == nullptr) return true;
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) q[j] = node->q[j];
+    robot::ForwardKinematics(scene_.robot, q, &kinematics_);
+    node->clear = !arm_->Query(scene_.robot, kinematics_).hit();
+    return node->clear;
+  }
+
+  const Scene& scene_;
+  const ArmCollisionWorld* arm_ = nullptr;
+  robot::KinematicsData kinematics_;
+  const ProcessSettings& process_;
+  const ExecutionOptions& options_;
+  const JointSpace& space_;
+  const robot::IkOptions& ik_options_;
+  robot::IkData* ik_;
+  const Node* anchor_ = nullptr;
+  double tilt_step_ = 0.0, spin_step_ = 0.0;
+  Eigen::Isometry3d X_BP_ = Eigen::Isometry3d::Identity();
+  OrientationFrame frame_;
+  Eigen::Vector3d p_P_ = Eigen::Vector3d::Zero();
+};
+
+// Adds the refined continuation of each branch's best node, and of each node refined at the
+// point before (warm starts, so that a refined track runs along the path), to `layer`; the
+// refined nodes, for the next point, in *refined.
+void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
+                 std::vector<Node>* layer, std::vector<Node>* refined) {
+  // Per branch its kSeedsPerBranch best coarse nodes, best first (ties to the earlier node); more
+  // than one changed no sample cell's result.
+  constexpr int kSeedsPerBranch = 1;
+  std::vector<Node> seeds;
+  std::vector<const Node*> anchors;
+  std::vector<int> order(layer->size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return (*layer)[a].index > (*layer)[b].index; });
+  for (const int k : order) {
+    const Node& node = (*layer)[k];
+    const auto same = std::count_if(seeds.begin(), seeds.end(),
+                                    [&](const Node& s) { return s.branch == node.branch; });
+    if (same < kSeedsPerBranch) seeds.push_back(node);
+  }
+  anchors.assign(seeds.size(), nullptr);
+  for (const Node& node : previous) {
+    Node warm;
+    if (search->Evaluate(node.orientation, node, &warm)) {
+      seeds.push_back(warm);
+      anchors.push_back(&node);
+    }
+  }
+  refined->clear();
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const Node node = search->Refine(seeds[k], anchors[k]);
+    const bool seen = std::any_of(refined->begin(), refined->end(), [&](const Node& r) {
+      for (int j = 0; j < 6; ++j) {
+        if (std::abs(r.q[j] - node.q[j]) > 1e-9) return false;
+      }
+      return true;
+    });
+    if (!seen) refined->push_back(node);
+  }
+  layer->insert(layer->end(), refined->begin(), refined->end());
 }
 
 PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
                          const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_WP,
                          double spacing, const ExecutionOptions& options, robot::IkData* ik,
-                         const ArmCollisionWorld* arm) {
+                         const ArmCollisionWorld* arm, bool modular) {
   PathExecution result;
   result.name = polyline.name;
   result.max_joint_step = process.max_joint_step;
@@ -420,9 +755,17 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   const int n = static_cast<int>(points.size());
   result.points.resize(n);
 
+  JointSpace space = JointSpaceOf(scene.robot);
+  if (!modular) space.wide = {};
+  modular = modular && space.any_wide;
   robot::IkOptions ik_options;
   ik_options.index = options.index;
-  std::vector<Eigen::Matrix3d> rotations;
+  ik_options.enumerate_turns = !modular;
+  const std::vector<OrientationParameters> coarse = CoarseOrientations(process, options);
+  result.orientations = static_cast<int>(coarse.size());
+  OrientationSearch search(scene, process, options, space, ik_options, ik);
+  search.SetCollisions(arm);
+  std::vector<Node> refined, refined_before;
   std::vector<std::vector<Node>> layers(n);
   // Per point: whether some sample had a solution outside the limits only, and none at all.
   ExecutionFailure& failure = result.failure;
@@ -479,13 +822,12 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     return removed;
   };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-    SampleOrientations(axes[i], PathTangent(points, i), process, options, &rotations);
-    result.orientations = static_cast<int>(rotations.size());
+    const OrientationFrame frame = FrameAt(axes[i], PathTangent(points, i), process.travel_angle);
     bool outside_limits = false;
     std::vector<Node>& layer = layers[i];
-    for (const Eigen::Matrix3d& R_PT : rotations) {
+    for (const OrientationParameters& o : coarse) {
       Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
-      X_PT.linear() = R_PT;
+      X_PT.linear() = RotationOf(frame, o);
       X_PT.translation() = points[i];
       const robot::IkSummary summary = robot::SolveIk(scene.robot, X_BP * X_PT, ik_options, ik);
       if (summary.status == robot::IkStatus::kOutsideLimits) outside_limits = true;
@@ -493,8 +835,15 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
         Node node{};
         for (int j = 0; j < 6; ++j) node.q[j] = ik->solutions[s].q[j];
         node.index = ik->solutions[s].index / options.index_max;
+        node.branch = ik->solutions[s].branch;
+        node.orientation = o;
         layer.push_back(node);
       }
+    }
+    if (search.active() && !layer.empty()) {
+      search.SetPoint(X_BP, frame, points[i]);
+      RefineLayer(&search, refined_before, &layer, &refined);
+      refined_before.swap(refined);
     }
     result.points[i].candidates = static_cast<int>(layer.size());
     double best = -1.0;
@@ -509,9 +858,9 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       fail(outside_limits ? ExecutionFailureReason::kJointLimit : ExecutionFailureReason::kNoIk, i);
       if (outside_limits) {
         std::vector<Eigen::Isometry3d> poses;
-        for (const Eigen::Matrix3d& R_PT : rotations) {
+        for (const OrientationParameters& o : coarse) {
           Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
-          X_PT.linear() = R_PT;
+          X_PT.linear() = RotationOf(frame, o);
           X_PT.translation() = points[i];
           poses.push_back(X_BP * X_PT);
         }
@@ -561,10 +910,10 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   constexpr int kLazyRounds = 64;
   bool all_checked = false;
   for (int round = 0; failure.reason == ExecutionFailureReason::kNone; ++round) {
-    Chain chain = ChooseChain(layers, step);
+    Chain chain = ChooseChain(space, layers, step);
     if (!chain.nodes.empty() && (arm == nullptr || arm->empty())) {
-      Accept(layers, chain, &result);
-      return result;
+      if (Accept(space, layers, chain, &result)) return result;
+      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false);
     }
     if (chain.nodes.empty() && arm != nullptr && !arm->empty() && !all_checked &&
         std::any_of(contacts.begin(), contacts.end(), [](const ArmContact& c) { return c.hit(); })) {
@@ -610,8 +959,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       if (failure.reason != ExecutionFailureReason::kNone) break;
     }
     if (!removed) {
-      Accept(layers, chain, &result);
-      return result;
+      if (Accept(space, layers, chain, &result)) return result;
+      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false);
     }
     for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
       std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
@@ -738,7 +1087,7 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
       for (int k = t; k < paths; k += threads) {
         if (options.stop_when_one_fails && one_failed.load()) break;
         result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
-                                     spacing, options, &ik, &arm);
+                                     spacing, options, &ik, &arm, /*modular=*/true);
         if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
       }
     } catch (...) {

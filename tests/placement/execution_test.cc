@@ -114,8 +114,8 @@ TEST_F(ExecutionTest, StraightDownAlongALineExecutesAndEveryPointPassesForwardKi
   EXPECT_TRUE(result.executable);
   ASSERT_EQ(result.paths.size(), 1u);
   ExpectExecutes(result.paths[0], scene_.path_process[0]);
-  // Free spin in 15 deg steps: 24 orientations about the one axis.
-  EXPECT_EQ(result.paths[0].orientations, 24);
+  // Free spin in 30 deg steps: 12 orientations about the one axis in the coarse pass.
+  EXPECT_EQ(result.paths[0].orientations, 12);
 }
 
 TEST_F(ExecutionTest, TiltConeKeepsTheAxisInsideAndRaisesTheBestIndex) {
@@ -126,8 +126,23 @@ TEST_F(ExecutionTest, TiltConeKeepsTheAxisInsideAndRaisesTheBestIndex) {
   ExpectExecutes(result.paths[0], scene_.path_process[0]);
   // The cone contains the axis: the best smallest index can only rise.
   EXPECT_GE(result.paths[0].worst_index, fixed - kIndexTol);
-  // Rings at 0, 5, 10, 15, 20 deg with 1, 7, 13, 19, 25 axes, times 24 spins.
-  EXPECT_EQ(result.paths[0].orientations, (1 + 7 + 13 + 19 + 25) * 24);
+  // The coarse pass: 2 rings, at 10 and 20 deg, with ceil(2 pi sin(alpha) / 10 deg) = 7 and 13
+  // axes, times 12 spins.
+  EXPECT_EQ(result.paths[0].orientations, (1 + 7 + 13) * 12);
+}
+
+TEST_F(ExecutionTest, WideConesKeepTheCoarsePassBoundedAndStillRaiseTheIndex) {
+  scene_.path_process[0].tilt = 20 * kDeg;
+  const double narrow = Run().paths[0].worst_index;
+  for (const double tilt : {45.0, 75.0, 89.999999}) {
+    scene_.path_process[0].tilt = tilt * kDeg;
+    const ExecutionResult result = Run();
+    ExpectExecutes(result.paths[0], scene_.path_process[0]);
+    EXPECT_GE(result.paths[0].worst_index, narrow - kIndexTol) << tilt;
+    // 2 rings at tilt / 2 and tilt, ceil(2 pi sin(alpha) / (tilt / 2)) axes each: at most 1 + 6
+    // + 8 however wide, times 12 spins.
+    EXPECT_LE(result.paths[0].orientations, (1 + 7 + 13) * 12) << tilt;
+  }
 }
 
 TEST_F(ExecutionTest, MinIndexReachableOnlyWithTheConeFailsWithoutIt) {

@@ -15,22 +15,30 @@
 
 namespace workcell::placement {
 
-/// How ExecutePaths samples the allowed orientations and rates the solutions (Ceres-style
+/// How ExecutePaths searches the allowed orientations and rates the solutions (Ceres-style
 /// options: documented defaults, IsValid).
 ///
-/// Orientation samples at a path point: the cone about the tool axis a (ProcessSettings::tilt)
-/// is sampled on rings at polar angles alpha_k = tilt k / n, n = ceil(tilt / ring_step)
-/// (alpha_0 = 0: the axis itself; with tilt 0 only it), ring k with
-/// max(1, ceil(2 pi sin(alpha_k) / ring_step)) azimuths, so neighbouring axes are about
-/// ring_step apart. About each axis the spin psi (the TCP x axis's angle from the path direction)
-/// takes every spin_step over 360 deg when free, or [min, max] in ceil((max - min) / spin_step)
-/// equal steps, both ends included. Every sample is solved by robot::SolveIk.
+/// At each path point a coarse pass solves a fixed set of orientations: the cone about the tool
+/// axis a (ProcessSettings::tilt) on n = min(ceil(tilt / ring_step), max_rings) rings at polar
+/// angles alpha_k = tilt k / n (alpha_0 = 0: the axis itself; with tilt 0 only it), ring k with
+/// max(1, ceil(2 pi sin(alpha_k) / (tilt / n))) azimuths; about each axis the spin psi (the TCP
+/// x axis's angle from the path direction) every spin_step over 360 deg when free, or [min, max]
+/// in ceil((max - min) / spin_step) equal steps, both ends included. The count does not grow
+/// with the cone. Then (refine) each branch's best solution, and each solution refined at the
+/// point before, is refined by a compass search over the tilt and the spin that maximises its
+/// branch's index, from half the coarse spacing down to 0.25 deg (tilt) and 0.5 deg (spin).
+/// The layered graph takes the coarse and the refined solutions.
 struct ExecutionOptions {
-  /// Spacing of the cone's rings and of the axes along a ring (rad). Default 5 deg.
+  /// Spacing of the coarse pass's rings and of the axes along a ring (rad), for cones up to
+  /// max_rings * ring_step; wider cones spread max_rings rings. Default 5 deg.
   double ring_step = 5.0 * std::numbers::pi / 180.0;
-  /// Spacing of the spin samples (rad). Default 15 deg (below the default max_joint_step, so
-  /// that a free spin never forces a joint-6 jump).
-  double spin_step = 15.0 * std::numbers::pi / 180.0;
+  /// The coarse pass's rings at most (>= 1). Default 2 (cones up to 10 deg as every 5 deg).
+  int max_rings = 2;
+  /// Spacing of the coarse pass's spin samples (rad). Default 30 deg; the refinement moves the
+  /// spin in between, and the graph's chains keep one spin sample along a path.
+  double spin_step = 30.0 * std::numbers::pi / 180.0;
+  /// Refine each branch's orientation after the coarse pass. Default true.
+  bool refine = true;
   /// The index every solution is rated by (the HPA's), and its largest value over the joint
   /// space (index units, > 0): solutions carry index / index_max.
   robot::PerformanceIndex index = robot::PerformanceIndex::kYoshikawa;
