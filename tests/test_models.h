@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
 #include "workcell/robot/robot_model.h"
 
 namespace workcell::test {
@@ -34,6 +35,22 @@ inline robot::JointVector RandomJoints(const robot::RobotModel& model, std::mt19
     q[i] = u(*rng);
   }
   return q;
+}
+
+/// The largest Yoshikawa index over 20,000 random joint vectors within the limits (seed 7): an
+/// index_max independent of the code under test (a lower bound of the true one, which is all a
+/// ratio needs).
+inline double SampledIndexMax(const robot::RobotModel& model) {
+  std::mt19937_64 random(7);
+  robot::KinematicsData data;
+  robot::Jacobian J;
+  double best = 0.0;
+  for (int s = 0; s < 20000; ++s) {
+    robot::ForwardKinematics(model, RandomJoints(model, &random), &data);
+    robot::GeometricJacobian(model, data, &J);
+    best = std::max(best, robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J));
+  }
+  return best;
 }
 
 }  // namespace workcell::test

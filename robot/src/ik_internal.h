@@ -97,6 +97,12 @@ bool Fits(const IkData& data, int j, double q);
 double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,
                IkData* data);
 
+// The end of a closed-form solve: the status from the branches found (none: unreachable, or
+// outside the limits when some failed only there), the other indices by IndexAt, the 2 pi
+// copies (IkSummary::num_truncated adds `overflow`, the branches that did not fit).
+IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options,
+                           bool outside_limits, int overflow, IkData* data);
+
 // The three-parallel class (ik_three_parallel.cc): detection at q = 0 (an empty string when the
 // chain qualifies, else why not), the closed-form solve, and the branch flags of a solution.
 std::string DetectThreeParallel(IkData* data);

@@ -340,8 +340,6 @@ std::string DetectThreeParallel(IkData* d) {
 
 IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X_BT,
                              const IkOptions& options, IkData* d) {
-  IkSummary summary;
-  summary.method = IkMethod::kClosedForm;
   d->num_branches = 0;
   d->num_solutions = 0;
   int overflow = 0;
@@ -413,20 +411,7 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
       AddBranch(q, index, pair.flags | (up << 1), options.duplicate_tolerance, d, &overflow);
     }
   }
-  summary.num_branches = d->num_branches;
-  if (d->num_branches == 0) {
-    summary.status = outside_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
-    return summary;
-  }
-  if (!yoshikawa) {
-    for (int k = 0; k < d->num_branches; ++k) {
-      d->branches[k].index = IndexAt(model, d->branches[k].q, options.index, d);
-    }
-  }
-  summary.num_truncated = ExpandWithinLimits(options.enumerate_turns, d) + overflow;
-  summary.num_solutions = d->num_solutions;
-  summary.status = d->num_solutions > 0 ? IkStatus::kSolved : IkStatus::kOutsideLimits;
-  return summary;
+  return FinishClosedForm(model, options, outside_limits, overflow, d);
 }
 
 int ClassifyThreeParallelBranch(const IkData& d, const JointVector& q,

@@ -190,6 +190,26 @@ double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex i
   return EvaluateIndex(index, J);
 }
 
+IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options,
+                           bool outside_limits, int overflow, IkData* d) {
+  IkSummary summary;
+  summary.method = IkMethod::kClosedForm;
+  summary.num_branches = d->num_branches;
+  if (d->num_branches == 0) {
+    summary.status = outside_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
+    return summary;
+  }
+  if (options.index != PerformanceIndex::kYoshikawa) {
+    for (int k = 0; k < d->num_branches; ++k) {
+      d->branches[k].index = IndexAt(model, d->branches[k].q, options.index, d);
+    }
+  }
+  summary.num_truncated = ExpandWithinLimits(options.enumerate_turns, d) + overflow;
+  summary.num_solutions = d->num_solutions;
+  summary.status = d->num_solutions > 0 ? IkStatus::kSolved : IkStatus::kOutsideLimits;
+  return summary;
+}
+
 }  // namespace internal
 
 namespace {
@@ -425,20 +445,7 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
       }
     }
   }
-  summary.num_branches = d->num_branches;
-  if (d->num_branches == 0) {
-    summary.status = outside_limits ? IkStatus::kOutsideLimits : IkStatus::kUnreachable;
-    return summary;
-  }
-  if (!yoshikawa) {
-    for (int k = 0; k < d->num_branches; ++k) {
-      d->branches[k].index = IndexAt(model, d->branches[k].q, options.index, d);
-    }
-  }
-  summary.num_truncated = ExpandWithinLimits(options.enumerate_turns, d) + overflow;
-  summary.num_solutions = d->num_solutions;
-  summary.status = d->num_solutions > 0 ? IkStatus::kSolved : IkStatus::kOutsideLimits;
-  return summary;
+  return FinishClosedForm(model, options, outside_limits, overflow, d);
 }
 
 // 6D pose error (p_target - p, log(R_target R^T)) in B.

@@ -26,26 +26,6 @@ constexpr double kIndexTol = 1e-9;
 // The check's densification spacing (m).
 constexpr double kSpacing = 0.01;
 
-// The largest Yoshikawa index over random joints within the limits: an index_max independent of
-// the code under test (both searches are rated against the same one).
-double SampledIndexMax(const robot::RobotModel& model) {
-  std::mt19937_64 random(7);
-  robot::KinematicsData data;
-  robot::Jacobian J;
-  double best = 0.0;
-  for (int s = 0; s < 20000; ++s) {
-    robot::JointVector q(6);
-    for (int j = 0; j < 6; ++j) {
-      std::uniform_real_distribution<double> u(model.joints[j].q_min, model.joints[j].q_max);
-      q[j] = u(random);
-    }
-    robot::ForwardKinematics(model, q, &data);
-    robot::GeometricJacobian(model, data, &J);
-    best = std::max(best, robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J));
-  }
-  return best;
-}
-
 ExecutionOptions FineLattice(ExecutionOptions options) {
   options.ring_step = 5.0 * kDeg;
   options.max_rings = 1000;
@@ -68,7 +48,7 @@ void ExpectNoWorse(const Case& c) {
   };
   const Eigen::Isometry3d X_WP = pose(c.xyz_P, c.rpy_P_deg), X_WB = pose(c.xyz_B, c.rpy_B_deg);
   ExecutionOptions options;
-  options.index_max = SampledIndexMax(scene.robot);
+  options.index_max = test::SampledIndexMax(scene.robot);
   options.default_min_index = 0.3;
   options.contact = scene.tool.contact;
   const ExecutionResult search = ExecutePaths(scene, X_WB, X_WP, kSpacing, options);

@@ -23,26 +23,6 @@ const double kAngleTol = 1e-9;
 // Index fractions recomputed from FK agree with the stored ones to round-off.
 const double kIndexTol = 1e-9;
 
-// The largest Yoshikawa index over random joint vectors within the limits: an index_max
-// independent of the code under test (a lower bound of the true one, which is all a ratio needs).
-double SampledIndexMax(const robot::RobotModel& model) {
-  std::mt19937_64 random(7);
-  robot::KinematicsData data;
-  robot::Jacobian J;
-  double best = 0.0;
-  for (int s = 0; s < 20000; ++s) {
-    robot::JointVector q(6);
-    for (int j = 0; j < 6; ++j) {
-      std::uniform_real_distribution<double> u(model.joints[j].q_min, model.joints[j].q_max);
-      q[j] = u(random);
-    }
-    robot::ForwardKinematics(model, q, &data);
-    robot::GeometricJacobian(model, data, &J);
-    best = std::max(best, robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J));
-  }
-  return best;
-}
-
 class ExecutionTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -51,7 +31,7 @@ class ExecutionTest : public ::testing::Test {
     // then moves with the orientation.
     scene_.robot.X_FT = Eigen::Isometry3d::Identity();
     scene_.robot.X_FT.translation() = Eigen::Vector3d(0, 0, 0.15);
-    options_.index_max = SampledIndexMax(scene_.robot);
+    options_.index_max = test::SampledIndexMax(scene_.robot);
     options_.default_min_index = 0.05;
     Polyline line;
     line.name = "line";
