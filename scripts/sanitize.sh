@@ -50,6 +50,10 @@ step() {
 # halt_on_error: the first report ends the program (ctest then fails it); detect_leaks=1 says
 # what GCC's default already is, so that it holds wherever the script runs.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1}
+# The tests that loop over many poses or cells for numbers (not for memory) run a fraction of
+# their loops under the sanitizers (test::Sanitized() in tests/test_models.h): the same code, at
+# a twentieth of the count.
+export WORKCELL_SANITIZED=1
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$repo/fuzz/lsan.supp:print_suppressions=0}
 

@@ -2,6 +2,7 @@
 
 // Shared by tests: paths of the shipped model files, random joint values within a model's limits.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -16,6 +17,13 @@ namespace workcell::test {
 inline std::string SourcePath(const std::string& relative) {
   return std::string(WORKCELL_SOURCE_DIR) + "/" + relative;
 }
+
+/// True under scripts/sanitize.sh (WORKCELL_SANITIZED set): tests that loop for numbers rather
+/// than for memory then run fewer rounds (Rounds).
+inline bool Sanitized() { return std::getenv("WORKCELL_SANITIZED") != nullptr; }
+
+/// n, or n / 20 (at least 1) under the sanitizers.
+inline int Rounds(int n) { return Sanitized() ? std::max(1, n / 20) : n; }
 
 /// Every model file shipped in models/, sorted.
 inline std::vector<std::string> ShippedModels() {

@@ -327,7 +327,19 @@ std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::
 
 namespace {
 
+// A box in W around the object: its geometry's bounding sphere moved by the pose (as FCL's own
+// CollisionObject::computeAABB for a rotated object), so that it holds whatever the rotation.
+fcl::AABBd WorldBox(const fcl::CollisionObjectd& object) {
+  const fcl::CollisionGeometryd& geometry = *object.collisionGeometry();
+  const fcl::Vector3d centre = object.getTransform() * geometry.aabb_center;
+  const fcl::Vector3d radius = fcl::Vector3d::Constant(geometry.aabb_radius);
+  return fcl::AABBd(centre - radius, centre + radius);
+}
+
 bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  // The cheap bound first: FCL's shape-against-mesh query fits a box around the shape's
+  // vertices (a covariance and an eigen-decomposition) on every call.
+  if (!WorldBox(a).overlap(WorldBox(b))) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::collide(&a, &b, request, result);

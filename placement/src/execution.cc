@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <exception>
 #include <thread>
 
@@ -573,7 +574,9 @@ class OrientationSearch {
     Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
     X_PT.linear() = RotationOf(frame_, o);
     X_PT.translation() = p_P_;
-    robot::SolveIk(scene_.robot, X_BP_ * X_PT, ik_options_, ik_);
+    robot::IkOptions options = ik_options_;
+    options.only_branch = like.branch;  // -1 (no closed form): every solution
+    robot::SolveIk(scene_.robot, X_BP_ * X_PT, options, ik_);
     double nearest = process_.max_joint_step;
     int chosen = -1;
     for (int s = 0; s < ik_->num_solutions; ++s) {
@@ -743,7 +746,8 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
 PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
                          const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_WP,
                          double spacing, const ExecutionOptions& options, robot::IkData* ik,
-                         const ArmCollisionWorld* arm, bool modular) {
+                         const ArmCollisionWorld* arm, bool modular,
+                         std::span<const Eigen::Vector3d> tangents = {}) {
   PathExecution result;
   result.name = polyline.name;
   result.max_joint_step = process.max_joint_step;
@@ -822,7 +826,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     return removed;
   };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-    const OrientationFrame frame = FrameAt(axes[i], PathTangent(points, i), process.travel_angle);
+    const Eigen::Vector3d tangent = tangents.empty() ? PathTangent(points, i) : tangents[i];
+    const OrientationFrame frame = FrameAt(axes[i], tangent, process.travel_angle);
     bool outside_limits = false;
     std::vector<Node>& layer = layers[i];
     for (const OrientationParameters& o : coarse) {
@@ -909,11 +914,20 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   // Exact: the result is the optimum over the collision-free graph.
   constexpr int kLazyRounds = 64;
   bool all_checked = false;
+  if (options.points_only && failure.reason == ExecutionFailureReason::kNone) {
+    result.executable = true;
+    result.worst_index = std::numeric_limits<double>::infinity();
+    for (const ExecutedPoint& point : result.points) {
+      result.worst_index = std::min(result.worst_index, point.index);
+    }
+    return result;
+  }
   for (int round = 0; failure.reason == ExecutionFailureReason::kNone; ++round) {
     Chain chain = ChooseChain(space, layers, step);
     if (!chain.nodes.empty() && (arm == nullptr || arm->empty())) {
       if (Accept(space, layers, chain, &result)) return result;
-      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false);
+      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false,
+                        tangents);
     }
     if (chain.nodes.empty() && arm != nullptr && !arm->empty() && !all_checked &&
         std::any_of(contacts.begin(), contacts.end(), [](const ArmContact& c) { return c.hit(); })) {
@@ -960,7 +974,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
     if (!removed) {
       if (Accept(space, layers, chain, &result)) return result;
-      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false);
+      return ExecuteOne(scene, polyline, process, X_BP, X_WP, spacing, options, ik, arm, false,
+                        tangents);
     }
     for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
       std::erase_if(layers[i], [](const Node& node) { return node.index < 0.0; });
@@ -1063,6 +1078,36 @@ bool HasOrientation(const Scene& scene) {
   return false;
 }
 
+namespace {
+
+// A spacing no segment reaches: Densify returns a polyline's own vertices.
+constexpr double kNoDensifying = 1e300;
+
+// The probe of a path: its densified points at every kProbeStride-th and its last, with their
+// tool axes, as a polyline of its own (empty when the path has no orientation), and in
+// *tangents the full path's direction at each (so that the orientations are the full run's).
+Polyline ProbePoints(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
+                     double spacing, std::vector<Eigen::Vector3d>* tangents) {
+  constexpr int kProbeStride = 8;
+  const std::vector<Eigen::Vector3d> points = Densify(polyline, spacing);
+  const std::vector<Eigen::Vector3d> axes = RequiredAxes(scene, polyline, process, points, spacing);
+  Polyline sparse;
+  sparse.name = polyline.name;
+  tangents->clear();
+  if (axes.empty()) return sparse;
+  const int n = static_cast<int>(points.size());
+  const auto take = [&](int i) {
+    sparse.points_P.push_back(points[i]);
+    sparse.axes_P.push_back(axes[i]);
+    tangents->push_back(PathTangent(points, i));
+  };
+  for (int i = 0; i < n; i += kProbeStride) take(i);
+  if ((n - 1) % kProbeStride != 0) take(n - 1);
+  return sparse;
+}
+
+}  // namespace
+
 ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
                              const Eigen::Isometry3d& X_WP, double spacing,
                              const ExecutionOptions& options) {
@@ -1080,15 +1125,49 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
   std::vector<std::exception_ptr> errors(threads);
   std::atomic<bool> one_failed{false};
+  // A yes or no: first every path's every 8th point (and its last) on its own, no refinement, no
+  // chain. A path that fails there is a suspect, executed in full first (its own run decides:
+  // the probe only orders the work); the other paths follow unless one has failed.
+  const bool probe = options.stop_when_one_fails && !options.points_only;
+  std::atomic<bool> suspect{false};
+  std::vector<char> suspected(paths, 0);
+  auto probe_work = [&](int t, robot::IkData* ik, const ArmCollisionWorld* arm) {
+    ExecutionOptions points = options;
+    points.points_only = true;
+    points.refine = false;
+    for (int k = t; k < paths && !suspect.load(); k += threads) {
+      std::vector<Eigen::Vector3d> tangents;
+      const Polyline sparse =
+          ProbePoints(scene, scene.paths[k], scene.path_process[k], spacing, &tangents);
+      if (sparse.points_P.size() < 2) continue;
+      const PathExecution r = ExecuteOne(scene, sparse, scene.path_process[k], X_BP, X_WP,
+                                         kNoDensifying, points, ik, arm, true, tangents);
+      if (r.checked && !r.executable) {
+        suspected[k] = 1;
+        suspect.store(true);
+      }
+    }
+  };
   auto work = [&](int t) {
     try {
       robot::IkData ik(scene.robot);
       const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
-      for (int k = t; k < paths; k += threads) {
-        if (options.stop_when_one_fails && one_failed.load()) break;
+      std::vector<char> done(paths, 0);
+      const auto run = [&](int k) {
         result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
                                      spacing, options, &ik, &arm, /*modular=*/true);
+        done[k] = 1;
         if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
+      };
+      if (probe) {
+        probe_work(t, &ik, &arm);
+        for (int k = t; k < paths; k += threads) {
+          if (suspected[k] && !one_failed.load()) run(k);
+        }
+      }
+      for (int k = t; k < paths; k += threads) {
+        if (options.stop_when_one_fails && one_failed.load()) break;
+        if (!done[k]) run(k);
       }
     } catch (...) {
       errors[t] = std::current_exception();

@@ -360,6 +360,8 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
   JointVector q(6);
   for (int p = 0; p < num_pairs; ++p) {
     const Pair& pair = pairs[p];
+    const int only = options.only_branch;
+    if (only >= 0 && (only & 5) != pair.flags) continue;
     q[0] = pair.x.value();
     q[4] = pair.y.value();
     if (!Fits(*d, 0, q[0]) || !Fits(*d, 4, q[4])) {
@@ -390,6 +392,7 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
     const double minor = yoshikawa ? WristMinor(*d, G, e, pair, a6, theta) : 0.0;
     for (int up = 0; up < 2; ++up) {
       if (up == 1 && sin_elbow == 0.0) break;  // stretched or folded: one solution
+      if (only >= 0 && ((only >> 1) & 1) != up) continue;
       const double se = up == 0 ? sin_elbow : -sin_elbow;
       const Angle phi{cos_elbow * cos_beta + se * sin_beta, se * cos_beta - cos_elbow * sin_beta};
       const double e_re = t.l2[0] + phi.c * t.l3[0] - phi.s * t.l3[1];

@@ -340,8 +340,10 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   const Angle q4_free = Angle::Of(ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]));
   bool outside_limits = false;
   JointVector q(6);
+  const int only = options.only_branch;
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
     if (shoulder == 1 && rho == 0.0) break;  // both shoulders coincide
+    if (only >= 0 && (only & 1) != shoulder) continue;
     const double u = shoulder == 0 ? rho : -rho;
     // e^{i q1} (u + i b) = x + i y; on axis 1 (x = y = 0, b = 0) joint 1 is free: 0.
     const Angle a1 = Angle::Direction(u * s.x() + b * s.y(), u * s.y() - b * s.x());
@@ -369,6 +371,7 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
     const Eigen::Vector3d c2 = w[1].cross(C1 - d->o[1]);
     for (int up = 0; up < 2; ++up) {
       if (up == 1 && sin_elbow == 0.0) break;  // elbow stretched or folded: one solution
+      if (only >= 0 && ((only >> 1) & 1) != up) continue;
       const double se = up == 0 ? sin_elbow : -sin_elbow;
       // e^{i phi} = e^{i (phi + beta)} e^{-i beta}
       const Angle phi{cos_elbow * cos_beta + se * sin_beta, se * cos_beta - cos_elbow * sin_beta};
@@ -434,6 +437,8 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
           q[4] = a5.value();
           q[5] = internal::Atan2(w6_x_v6.dot(v), d->v6.dot(v));  // scale-free: not normalised
         }
+        // flip 1 may start from flip 0's joints, so both are solved; the other is not kept.
+        if (only >= 0 && ((only >> 2) & 1) != flip) continue;
         if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 4, q[4]) ||
             !Fits(*d, 5, q[5])) {
           outside_limits = true;
@@ -617,6 +622,9 @@ bool IkOptions::IsValid(std::string* error) const {
     return fail("duplicate_tolerance: expected a value in (0, 1) rad");
   }
   if (num_random_seeds < 0) return fail("num_random_seeds: expected >= 0");
+  if (only_branch < -1 || only_branch >= kMaxIkBranches) {
+    return fail("only_branch: expected -1 or a branch in [0, 16)");
+  }
   if (max_iterations < 1) return fail("max_iterations: expected >= 1");
   if (!(position_tolerance > 0.0)) return fail("position_tolerance: expected > 0 m");
   if (!(orientation_tolerance > 0.0)) return fail("orientation_tolerance: expected > 0 rad");

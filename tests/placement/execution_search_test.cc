@@ -41,7 +41,13 @@ struct Case {
 };
 
 void ExpectNoWorse(const Case& c) {
-  const Scene scene = io::LoadScene(test::SourcePath(c.scene));
+  Scene scene = io::LoadScene(test::SourcePath(c.scene));
+  // Under the sanitizers the first two paths (the comparison is of numbers, the memory is the
+  // same code's).
+  if (test::Sanitized() && scene.paths.size() > 2) {
+    scene.paths.resize(2);
+    scene.path_process.resize(2);
+  }
   const auto pose = [](const std::array<double, 3>& xyz, const std::array<double, 3>& rpy) {
     return robot::PoseFromXyzRpy(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]),
                                  Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kDeg);

@@ -347,7 +347,7 @@ TEST(InverseKinematicsTest, ThreeParallelQuarticRoundTrips) {
 // ~1e-12 / sin(q5): the joints are compared to this, the pose to kPoseTol.
 constexpr double kNearSingularTol = 1e-6;
 TEST(InverseKinematicsTest, HundredThousandRoundTripsOnEveryShippedModel) {
-  constexpr int kPoses = 100'000;
+  const int kPoses = test::Rounds(100'000);
   std::mt19937_64 rng(47);
   for (const std::string& path : test::ShippedModels()) {
     const RobotModel model = io::LoadRobotModel(path);
@@ -379,6 +379,35 @@ TEST(InverseKinematicsTest, HundredThousandRoundTripsOnEveryShippedModel) {
     EXPECT_LT(worst_position, kPoseTol) << path;
     EXPECT_LT(worst_angle, kPoseTol) << path;
     EXPECT_EQ(missing, 0) << path << ": poses whose joints were not among the solutions";
+  }
+}
+
+TEST(InverseKinematicsTest, OnlyBranchGivesThatBranchsSolutionsAlone) {
+  std::mt19937_64 rng(53);
+  for (const RobotModel& model : {Load("motoman_mh12.yaml"), Load("kuka_kr16_2.yaml"),
+                                  Load("ur5.yaml"), OffsetWristUr5()}) {
+    IkData all(model), one(model);
+    int compared = 0;
+    for (int t = 0; t < 50; ++t) {
+      const Eigen::Isometry3d X_BT = PoseAt(model, RandomJoints(model, &rng));
+      SolveIk(model, X_BT, IkOptions{}, &all);
+      for (int branch = 0; branch < 8; ++branch) {
+        IkOptions options;
+        options.only_branch = branch;
+        SolveIk(model, X_BT, options, &one);
+        int expected = 0;
+        for (int k = 0; k < all.num_solutions; ++k) {
+          if (all.solutions[k].branch != branch) continue;
+          ASSERT_LT(expected, one.num_solutions) << model.name << " branch " << branch;
+          EXPECT_EQ(one.solutions[expected].q, all.solutions[k].q) << model.name;
+          EXPECT_EQ(one.solutions[expected].index, all.solutions[k].index) << model.name;
+          ++expected;
+          ++compared;
+        }
+        EXPECT_EQ(one.num_solutions, expected) << model.name << " branch " << branch;
+      }
+    }
+    EXPECT_GT(compared, 50) << model.name;
   }
 }
 

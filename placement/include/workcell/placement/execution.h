@@ -57,6 +57,12 @@ struct ExecutionOptions {
   /// than its first failing one (the arm's collisions are not checked at every solution to
   /// find it). Whether the result is executable does not depend on it.
   bool stop_when_one_fails = false;
+  /// Solve each point on its own: the orientations, the limits, min_index and (with
+  /// stop_when_one_fails) the arm's collisions, but no chain (no joint steps between points). A
+  /// path that fails so cannot execute; one that passes may still need a joint jump.
+  /// ExecutePaths asks it first of every path at every 8th point when stop_when_one_fails, so
+  /// that a candidate failing anywhere fails before any path is chained. Default false.
+  bool points_only = false;
 
   /// True when every value is usable; else false and a message in *error naming the field.
   bool IsValid(std::string* error) const;

@@ -72,6 +72,10 @@ struct IkOptions {
   PerformanceIndex index = PerformanceIndex::kYoshikawa;
   /// Also return every q + 2 pi k copy that fits the limits (joints with ranges > 2 pi).
   bool enumerate_turns = true;
+  /// Closed forms: only the solutions of this branch (IkData::Solution::branch), -1 for all.
+  /// A refinement that follows one branch asks for it alone, at a fraction of the cost. The
+  /// numerical solver ignores it.
+  int only_branch = -1;
   /// Two solutions are the same when every joint differs by less than this modulo 2 pi (rad).
   double duplicate_tolerance = 1e-8;
 
