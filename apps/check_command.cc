@@ -29,7 +29,7 @@ struct CheckArgs {
 };
 
 // Execution of the scene's paths at the check's spacing, rated against the HPA's index_max.
-void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) {
+void CheckExecution(const Cell& cell, bool off, bool progress, placement::CheckResult* result) {
   const placement::Scene& scene = cell.scene;
   if (off) {
     result->execution_skipped = "--no-execution";
@@ -39,8 +39,17 @@ void CheckExecution(const Cell& cell, bool off, placement::CheckResult* result) 
     result->execution_skipped = std::string(placement::kNoOrientationGiven);
     return;
   }
-  result->execution = placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing,
-                                            ExecutionOptionsFor(cell));
+  placement::ExecutionOptions options = ExecutionOptionsFor(cell);
+  ProgressBar bar("execution check", "points", progress);
+  std::int64_t last = 0, all = 0;  // written under ExecutePaths' lock, read after it returns
+  options.progress = [&](std::int64_t done, std::int64_t total) {
+    last = done;
+    all = total;
+    bar(done, total);
+  };
+  result->execution =
+      placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing, options);
+  if (all > 0) bar.Finish(last, all);
 }
 
 int RunCheck(const CheckArgs& a) {
@@ -65,7 +74,7 @@ int RunCheck(const CheckArgs& a) {
   log.Step("check paths");
   result.collisions = placement::CheckCollisions(scene, result.spacing);
   log.Step("check collisions");
-  CheckExecution(cell, a.no_execution, &result);
+  CheckExecution(cell, a.no_execution, !a.quiet, &result);
   const bool executed = result.execution && result.execution->checked;
   if (executed) log.Step("check execution");
 

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <span>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include "workcell/common/check.h"
@@ -143,6 +144,19 @@ std::vector<OrientationParameters> CoarseOrientations(const ProcessSettings& pro
   }
   return out;
 }
+
+// Points solved over every path of one ExecutePaths, for ExecutionOptions::progress.
+struct PointCounter {
+  const std::function<void(std::int64_t, std::int64_t)>* report = nullptr;
+  std::int64_t total = 0;
+  std::int64_t done = 0;
+  std::mutex mutex;
+  void Add() {
+    if (report == nullptr || !*report) return;
+    std::lock_guard<std::mutex> lock(mutex);  // counted and reported at once: in order
+    (*report)(++done, total);
+  }
+};
 
 // One kept solution: a node of the layered graph.
 struct Node {
@@ -554,8 +568,8 @@ class OrientationSearch {
     spin_step_ = spins ? 0.5 * options.spin_step : 0.0;
   }
 
-  /// The arm's collisions, asked of each improving step (so that a refined node is not one the
-  /// graph loses to a collision); none when null or empty.
+  /// The arm's collisions (so that a refined node is not one the graph loses to a collision);
+  /// none when null or empty.
   void SetCollisions(const ArmCollisionWorld* arm) { arm_ = arm != nullptr && !arm->empty() ? arm : nullptr; }
 
   /// Whether there is anything to refine (a cone or a spin range).
@@ -614,7 +628,15 @@ class OrientationSearch {
   /// that the refined track stays a chain.
   Node Refine(const Node& seed, const Node* anchor = nullptr) {
     anchor_ = anchor;
+    // Collisions are asked of the result only, and of every improving step only when the
+    // result collides (a query costs as much as several steps).
+    gate_ = false;
     Node best = RefineFrom(seed);
+    if (!Clear(&best)) {
+      gate_ = true;
+      best = RefineFrom(seed);
+      gate_ = false;
+    }
     anchor_ = nullptr;
     return best;
   }
@@ -663,7 +685,7 @@ class OrientationSearch {
         Node candidate;
         ++evaluations;
         if (Evaluate(o, best, &candidate) && candidate.index > step_best.index + kImprovement &&
-            Clear(&candidate)) {
+            (!gate_ || Clear(&candidate))) {
           step_best = candidate;
         }
       }
@@ -695,6 +717,7 @@ class OrientationSearch {
   const robot::IkOptions& ik_options_;
   robot::IkData* ik_;
   const Node* anchor_ = nullptr;
+  bool gate_ = false;
   double tilt_step_ = 0.0, spin_step_ = 0.0;
   Eigen::Isometry3d X_BP_ = Eigen::Isometry3d::Identity();
   OrientationFrame frame_;
@@ -747,7 +770,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
                          const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_WP,
                          double spacing, const ExecutionOptions& options, robot::IkData* ik,
                          const ArmCollisionWorld* arm, bool modular,
-                         std::span<const Eigen::Vector3d> tangents = {}) {
+                         std::span<const Eigen::Vector3d> tangents = {},
+                         PointCounter* counter = nullptr) {
   PathExecution result;
   result.name = polyline.name;
   result.max_joint_step = process.max_joint_step;
@@ -851,6 +875,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       refined_before.swap(refined);
     }
     result.points[i].candidates = static_cast<int>(layer.size());
+    if (counter != nullptr) counter->Add();
     double best = -1.0;
     for (const Node& node : layer) {
       if (node.index > best) {
@@ -1125,6 +1150,13 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
   std::vector<std::exception_ptr> errors(threads);
   std::atomic<bool> one_failed{false};
+  PointCounter counter;
+  if (options.progress) {
+    counter.report = &options.progress;
+    for (const Polyline& path : scene.paths) {
+      counter.total += static_cast<std::int64_t>(Densify(path, spacing).size());
+    }
+  }
   // A yes or no: first every path's every 8th point (and its last) on its own, no refinement, no
   // chain. A path that fails there is a suspect, executed in full first (its own run decides:
   // the probe only orders the work); the other paths follow unless one has failed.
@@ -1155,7 +1187,7 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
       std::vector<char> done(paths, 0);
       const auto run = [&](int k) {
         result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
-                                     spacing, options, &ik, &arm, /*modular=*/true);
+                                     spacing, options, &ik, &arm, /*modular=*/true, {}, &counter);
         done[k] = 1;
         if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
       };

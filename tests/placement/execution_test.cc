@@ -111,6 +111,27 @@ TEST_F(ExecutionTest, TiltConeKeepsTheAxisInsideAndRaisesTheBestIndex) {
   EXPECT_EQ(result.paths[0].orientations, (1 + 7 + 13) * 12);
 }
 
+TEST_F(ExecutionTest, ProgressCountsEveryPointOfEveryPathOnce) {
+  scene_.paths.push_back(scene_.paths[0]);
+  scene_.path_process.push_back(scene_.path_process[0]);
+  std::vector<std::int64_t> done;
+  std::int64_t total = 0;
+  options_.threads = 2;
+  options_.progress = [&](std::int64_t d, std::int64_t t) {
+    done.push_back(d);
+    total = t;
+  };
+  const ExecutionResult result = Run();
+  ASSERT_TRUE(result.executable);
+  const std::int64_t points =
+      static_cast<std::int64_t>(result.paths[0].points.size() + result.paths[1].points.size());
+  EXPECT_EQ(total, points);
+  ASSERT_EQ(static_cast<std::int64_t>(done.size()), points);
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    EXPECT_EQ(done[k], static_cast<std::int64_t>(k) + 1);  // in order, under one lock
+  }
+}
+
 TEST_F(ExecutionTest, WideConesKeepTheCoarsePassBoundedAndStillRaiseTheIndex) {
   scene_.path_process[0].tilt = 20 * kDeg;
   const double narrow = Run().paths[0].worst_index;

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -63,6 +65,10 @@ struct ExecutionOptions {
   /// ExecutePaths asks it first of every path at every 8th point when stop_when_one_fails, so
   /// that a candidate failing anywhere fails before any path is chained. Default false.
   bool points_only = false;
+  /// Called as points are solved: (points done, points in all paths), from any of the threads
+  /// but never two at once; empty for none. Paths that stop at a failing point leave the count
+  /// short of the total.
+  std::function<void(std::int64_t done, std::int64_t total)> progress;
 
   /// True when every value is usable; else false and a message in *error naming the field.
   bool IsValid(std::string* error) const;
