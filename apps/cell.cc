@@ -1,6 +1,7 @@
 #include "cell.h"
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <variant>
 
@@ -11,6 +12,7 @@
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
+#include "workcell/robot/inverse_kinematics.h"
 
 namespace workcell::cli {
 namespace {
@@ -150,6 +152,10 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
           false);
     }
   }
+  // The inverse kinematics' class of the chain, which decides its solver (closed forms, or the
+  // numerical one).
+  const auto ik = std::make_unique<robot::IkData>(scene->robot);
+  add("robot.ik", std::string(robot::ToString(ik->chain_class)), false, "", false);
   if (with_placement) {
     add("placement.margin", p.margin, o.margin.has_value(), "--margin", true);
     add("placement.clearance", p.clearance, o.clearance.has_value(), "--clearance", true);

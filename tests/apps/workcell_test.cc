@@ -748,6 +748,9 @@ TEST(WorkcellSettingsTest, CheckFlagsStandForTheSceneKeysAndAreRecorded) {
                              "\"scene\""))
       << keys_json;
   EXPECT_FALSE(Has(keys_json, "command line")) << keys_json;
+  // The chain's inverse-kinematics class is recorded with the settings.
+  EXPECT_TRUE(Has(keys_json, "\"robot.ik\": {\n      \"value\": \"spherical_wrist\""))
+      << keys_json;
 
   // A threshold above the seam's index: the flag changes the result, not only the record.
   const RunResult high = RunWorkcell("check " + (keys / "scene.yaml").string() +
