@@ -198,6 +198,16 @@ double Difference(const JointSpace& space, int j, double a, double b) {
   return d;
 }
 
+// The largest move of one joint from b to a (joints as stored in a node or a solution).
+template <typename A, typename B>
+double LargestMove(const JointSpace& space, const A& a, const B& b) {
+  double largest = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    largest = std::max(largest, std::abs(Difference(space, j, a[j], b[j])));
+  }
+  return largest;
+}
+
 // Whether every joint moves at most `step` from a to b; adds the motion to *motion.
 bool Within(const JointSpace& space, const Node& a, const Node& b, double step, double* motion) {
   double sum = 0.0;
@@ -596,10 +606,7 @@ class OrientationSearch {
     for (int s = 0; s < ik_->num_solutions; ++s) {
       const robot::IkData::Solution& solution = ik_->solutions[s];
       if (like.branch >= 0 && solution.branch != like.branch) continue;
-      double distance = 0.0;
-      for (int j = 0; j < 6; ++j) {
-        distance = std::max(distance, std::abs(Difference(space_, j, solution.q[j], like.q[j])));
-      }
+      const double distance = LargestMove(space_, solution.q, like.q);
       if (distance <= nearest) {
         nearest = distance;
         chosen = s;
@@ -607,13 +614,9 @@ class OrientationSearch {
     }
     if (chosen < 0) return false;
     const robot::IkData::Solution& solution = ik_->solutions[chosen];
-    if (anchor_ != nullptr) {
-      for (int j = 0; j < 6; ++j) {
-        if (std::abs(Difference(space_, j, solution.q[j], anchor_->q[j])) >
-            process_.max_joint_step) {
-          return false;
-        }
-      }
+    if (anchor_ != nullptr &&
+        LargestMove(space_, solution.q, anchor_->q) > process_.max_joint_step) {
+      return false;
     }
     for (int j = 0; j < 6; ++j) out->q[j] = solution.q[j];
     out->index = solution.index / options_.index_max;
