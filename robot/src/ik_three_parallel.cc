@@ -312,6 +312,13 @@ std::string DetectThreeParallel(IkData* d) {
   t.l3 = Planar(t, o[3] - o[2]);
   if (std::hypot(t.l2[0], t.l2[1]) < kGeometryLengthTolerance) return "axes 2 and 3 coincide";
   if (std::hypot(t.l3[0], t.l3[1]) < kGeometryLengthTolerance) return "axes 3 and 4 coincide";
+  t.l2_2 = t.l2[0] * t.l2[0] + t.l2[1] * t.l2[1];
+  t.l3_2 = t.l3[0] * t.l3[0] + t.l3[1] * t.l3[1];
+  t.g_re = t.l2[0] * t.l3[0] + t.l2[1] * t.l3[1];
+  t.g_im = t.l2[0] * t.l3[1] - t.l2[1] * t.l3[0];
+  t.g_abs = std::sqrt(t.g_re * t.g_re + t.g_im * t.g_im);
+  t.cos_beta = t.g_re / t.g_abs;
+  t.sin_beta = t.g_im / t.g_abs;
   const Sinusoid A = AlongAfterRotation(t.h, w[4], o[5] - o[4]);
   const Sinusoid B = AlongAfterRotation(t.h, w[4], w[5]);
   t.Q << A.c, A.s, B.c, B.s;
@@ -349,12 +356,6 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
   std::array<Pair, 4> pairs;
   const int num_pairs = SolvePairs(*d, e, &pairs);
   const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
-  const double l2_2 = t.l2[0] * t.l2[0] + t.l2[1] * t.l2[1];
-  const double l3_2 = t.l3[0] * t.l3[0] + t.l3[1] * t.l3[1];
-  const double g_re = t.l2[0] * t.l3[0] + t.l2[1] * t.l3[1];
-  const double g_im = t.l2[0] * t.l3[1] - t.l2[1] * t.l3[0];
-  const double g_abs = std::sqrt(g_re * g_re + g_im * g_im);
-  const double cos_beta = g_re / g_abs, sin_beta = g_im / g_abs;
   const Angle q6_free = Angle::Of(std::clamp(0.0, d->q_min[5], d->q_max[5]));
   bool outside_limits = false;
   JointVector q(6);
@@ -385,7 +386,7 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
         G * InverseMotion(*d, 5, a6, InverseMotion(*d, 4, pair.y, d->o[3])));
     const std::array<double, 2> D = Planar(t, p3 - d->o[1]);
     // |D|^2 = |l2 + e^{i phi} l3|^2: cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
-    const double kappa = (D[0] * D[0] + D[1] * D[1] - l2_2 - l3_2) / (2.0 * g_abs);
+    const double kappa = (D[0] * D[0] + D[1] * D[1] - t.l2_2 - t.l3_2) / (2.0 * t.g_abs);
     if (std::abs(kappa) > 1.0 + kElbowTolerance) continue;
     const double cos_elbow = std::clamp(kappa, -1.0, 1.0);
     const double sin_elbow = std::sqrt(std::max(0.0, 1.0 - cos_elbow * cos_elbow));
@@ -394,7 +395,8 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
       if (up == 1 && sin_elbow == 0.0) break;  // stretched or folded: one solution
       if (only >= 0 && ((only >> 1) & 1) != up) continue;
       const double se = up == 0 ? sin_elbow : -sin_elbow;
-      const Angle phi{cos_elbow * cos_beta + se * sin_beta, se * cos_beta - cos_elbow * sin_beta};
+      const Angle phi{cos_elbow * t.cos_beta + se * t.sin_beta,
+                      se * t.cos_beta - cos_elbow * t.sin_beta};
       const double e_re = t.l2[0] + phi.c * t.l3[0] - phi.s * t.l3[1];
       const double e_im = t.l2[1] + phi.s * t.l3[0] + phi.c * t.l3[1];
       // e^{i q_1} = D / e; free (0) when joint 4's axis is on joint 2's.
@@ -427,10 +429,8 @@ int ClassifyThreeParallelBranch(const IkData& d, const JointVector& q,
   // Shoulder: the sign of sin(q_0 - arg(alpha, beta)); wrist: y's side of the line v . y = mu.
   const int shoulder = alpha * std::sin(q[0]) - beta * std::cos(q[0]) < 0.0 ? 1 : 0;
   const int wrist = -t.v[1] * std::cos(q[4]) + t.v[0] * std::sin(q[4]) < 0.0 ? 1 : 0;
-  const double g_re = t.l2[0] * t.l3[0] + t.l2[1] * t.l3[1];
-  const double g_im = t.l2[0] * t.l3[1] - t.l2[1] * t.l3[0];
   const double phi = t.s3 * q[2];
-  const int elbow = std::sin(phi) * g_re + std::cos(phi) * g_im < 0.0 ? 1 : 0;
+  const int elbow = std::sin(phi) * t.g_re + std::cos(phi) * t.g_im < 0.0 ? 1 : 0;
   return shoulder | (elbow << 1) | (wrist << 2);
 }
 

@@ -179,6 +179,9 @@ struct IkData {
     Eigen::Vector2d u, v;         ///< rank 1: Q = u v^T, |v| = 1
     Eigen::Matrix2d Q_inverse;    ///< rank 2
     std::array<double, 2> l2{}, l3{};  ///< planar links in (e1, e2): o3 - o2, o4 - o3
+    /// |l2|^2, |l3|^2, g = conj(l2) l3 as (re, im), |g|, and beta = arg(g) as (cos, sin).
+    double l2_2 = 0.0, l3_2 = 0.0, g_re = 0.0, g_im = 0.0, g_abs = 0.0;
+    double cos_beta = 1.0, sin_beta = 0.0;
     Eigen::Isometry3d X_T0B = Eigen::Isometry3d::Identity();  ///< (X_BT at q = 0)^-1
   } three_parallel;
   // Scratch of one solve.
