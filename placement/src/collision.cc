@@ -88,6 +88,45 @@ double PairDistance(const Body& a, const Body& b) {
   return std::max(0.0, distance_result.min_distance);
 }
 
+// A box in W that holds the body as posed: its local box turned by the pose (centre X c, half
+// extents |R| h), tighter than FCL's own bounding sphere for a rotated object.
+fcl::AABBd PosedBox(const fcl::CollisionObjectd& object) {
+  const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
+  const fcl::Transform3d& X = object.getTransform();
+  const fcl::Vector3d centre = X * local.center();
+  const fcl::Vector3d half = X.linear().cwiseAbs() * (0.5 * (local.max_ - local.min_));
+  return fcl::AABBd(centre - half, centre + half);
+}
+
+// A lower bound of the signed distance of anything in box a to anything in box b: the boxes'
+// gap, or minus infinity where they overlap (a penetration is not bounded by the boxes).
+double GapBound(const fcl::AABBd& a, const fcl::AABBd& b) {
+  const fcl::Vector3d gap =
+      (a.min_ - b.max_).cwiseMax(b.min_ - a.max_).cwiseMax(fcl::Vector3d::Zero());
+  const double d = gap.norm();
+  return d > 0.0 ? d : -std::numeric_limits<double>::infinity();
+}
+
+// Evaluates candidates whose exact values are bounded below by `bounds` when only the least
+// value is wanted: the one of least bound first, then, in the order of their bounds, those
+// whose bound does not exceed the least value found. `evaluate(c)` evaluates candidate c and
+// returns the least value so far.
+template <class Evaluate>
+void LeastFirst(const std::vector<double>& bounds, Evaluate evaluate) {
+  if (bounds.empty()) return;
+  const int first = static_cast<int>(std::min_element(bounds.begin(), bounds.end()) - bounds.begin());
+  double least = evaluate(first);
+  std::vector<int> rest;
+  for (int c = 0; c < static_cast<int>(bounds.size()); ++c) {
+    if (c != first && bounds[c] <= least) rest.push_back(c);
+  }
+  std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) { return bounds[a] < bounds[b]; });
+  for (const int c : rest) {
+    if (bounds[c] > least) break;
+    least = evaluate(c);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -160,20 +199,48 @@ struct CollisionWorld::Impl {
     }
   }
 
-  // The least distance over the moving or the fixed pairs, as posed by Pose().
+  // The least distance over the moving or the fixed pairs, as posed by Pose(). The pairs are
+  // evaluated in the order of their boxes' gaps, and none whose gap exceeds the least distance
+  // found is evaluated: the same least distance (and, of equal ones, the first pair in pair
+  // order) as evaluating every pair, with a few exact queries among many obstacles.
   Clearance Least(bool moving) const {
-    Clearance least{std::numeric_limits<double>::infinity(), "", -1};
-    for (const Pair& p : pairs) {
-      if (p.moving != moving) continue;
-      const Clearance c = OfPair(p);
-      if (c.distance < least.distance) least = c;
+    std::vector<int> candidates;
+    std::vector<double> bounds;
+    for (int i = 0; i < static_cast<int>(pairs.size()); ++i) {
+      if (pairs[i].moving != moving) continue;
+      candidates.push_back(i);
+      bounds.push_back(GapBound(PosedBox(*bodies[pairs[i].a].body.object),
+                                PosedBox(*bodies[pairs[i].b].body.object)));
     }
+    Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+    int least_pair = -1;
+    LeastFirst(bounds, [&](int c) {
+      const int i = candidates[c];
+      const double d = PairDistance(bodies[pairs[i].a].body, bodies[pairs[i].b].body);
+      if (d < least.distance || (d == least.distance && i < least_pair)) {
+        least = OfPair(pairs[i], d);
+        least_pair = i;
+      }
+      return least.distance;
+    });
     return least;
   }
 
   Clearance OfPair(const Pair& p) const {
-    return {PairDistance(bodies[p.a].body, bodies[p.b].body),
-            bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
+    return OfPair(p, PairDistance(bodies[p.a].body, bodies[p.b].body));
+  }
+  Clearance OfPair(const Pair& p, double distance) const {
+    return {distance, bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
+  }
+
+  // A box in W around the points p_P as placed by X_WP.
+  static fcl::AABBd PointsBox(const std::vector<Eigen::Vector3d>& points_P,
+                              const Eigen::Isometry3d& X_WP) {
+    fcl::AABBd box;
+    if (points_P.empty()) return box;
+    box = fcl::AABBd(X_WP * points_P[0]);
+    for (const Eigen::Vector3d& p : points_P) box += fcl::Vector3d(X_WP * p);
+    return box;
   }
 
   // Signed distance of a point in W to obstacle k as posed by Pose().
@@ -275,6 +342,11 @@ std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,
   std::vector<Clearance> out;
   impl_->Pose(X_WP, X_WB);
   for (const Impl::Pair& p : impl_->pairs) {
+    // A pair whose boxes stand `clearance` apart cannot be closer.
+    if (GapBound(PosedBox(*impl_->bodies[p.a].body.object),
+                 PosedBox(*impl_->bodies[p.b].body.object)) >= clearance) {
+      continue;
+    }
     const Clearance c = impl_->OfPair(p);
     if (c.distance < clearance) out.push_back(c);
   }
@@ -287,17 +359,32 @@ Clearance CollisionWorld::QueryPoints(const std::vector<Eigen::Vector3d>& points
                                       const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB,
                                       bool moving) const {
   Clearance least{std::numeric_limits<double>::infinity(), "", -1};
+  if (points_P.empty()) return least;
   impl_->Pose(X_WP, X_WB);
+  // Obstacles in the order of their boxes' gaps to the points' box, as in Impl::Least: the
+  // same least distance and, of equal ones, the first obstacle and point.
+  const fcl::AABBd points_box = Impl::PointsBox(points_P, X_WP);
+  std::vector<int> candidates;
+  std::vector<double> bounds;
   for (int k = 0; k < impl_->obstacles; ++k) {
     if (!impl_->point_checked[k] || impl_->point_moving[k] != moving) continue;
+    candidates.push_back(k);
+    bounds.push_back(
+        GapBound(points_box, PosedBox(*impl_->bodies[Impl::kFirstObstacle + k].body.object)));
+  }
+  int least_k = -1;
+  LeastFirst(bounds, [&](int c) {
+    const int k = candidates[c];
     for (std::size_t i = 0; i < points_P.size(); ++i) {
       const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
-      if (d < least.distance) {
+      if (d < least.distance || (d == least.distance && k < least_k)) {
         least = {d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
                  static_cast<int>(i)};
+        least_k = k;
       }
     }
-  }
+    return least.distance;
+  });
   return least;
 }
 
@@ -306,11 +393,19 @@ std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::
                                                        const Eigen::Isometry3d& X_WB,
                                                        double clearance) const {
   std::vector<Clearance> out;
+  if (points_P.empty()) return out;
   impl_->Pose(X_WP, X_WB);
+  // Only an obstacle whose box comes within `clearance` of the points' box can be nearer.
+  const fcl::AABBd points_box = Impl::PointsBox(points_P, X_WP);
+  std::vector<int> near;
+  for (int k = 0; k < impl_->obstacles; ++k) {
+    if (!impl_->point_checked[k]) continue;
+    const fcl::CollisionObjectd& o = *impl_->bodies[Impl::kFirstObstacle + k].body.object;
+    if (GapBound(points_box, PosedBox(o)) < clearance) near.push_back(k);
+  }
   for (std::size_t i = 0; i < points_P.size(); ++i) {
     Clearance nearest{std::numeric_limits<double>::infinity(), "", static_cast<int>(i)};
-    for (int k = 0; k < impl_->obstacles; ++k) {
-      if (!impl_->point_checked[k]) continue;
+    for (const int k : near) {
       const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
       if (d < nearest.distance) {
         nearest.distance = d;
@@ -417,6 +512,39 @@ Body TrimmedBody(const std::string& name, const Shape& shape, const Eigen::Isome
 
 struct ArmCollisionWorld::Impl {
   std::vector<Body> obstacles;  // in W
+  // The obstacles in FCL's dynamic AABB tree (each object's user data its index), so that a
+  // body is tested against those whose boxes it meets, not against every obstacle.
+  fcl::DynamicAABBTreeCollisionManagerd tree;
+  mutable std::vector<int> near;  // scratch of Candidates()
+
+  // The obstacles, in scene order, whose boxes meet `body`'s as posed (a superset of those it
+  // touches: the boxes hold the shapes whatever their rotation).
+  const std::vector<int>& Candidates(fcl::CollisionObjectd& body) const {
+    near.clear();
+    body.computeAABB();
+    // FCL leaves a new object's user data uninitialised: the query is told apart by address.
+    struct Collect {
+      const fcl::CollisionObjectd* query;
+      std::vector<int>* out;
+    } collect{&body, &near};
+    auto callback = [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+      const auto* c = static_cast<const Collect*>(data);
+      const fcl::CollisionObjectd* obstacle = a == c->query ? b : a;
+      c->out->push_back(*static_cast<const int*>(obstacle->getUserData()));
+      return false;  // every candidate
+    };
+    tree.collide(&body, &collect, callback);
+    std::sort(near.begin(), near.end());
+    return near;
+  }
+  // The first obstacle in scene order that `body` touches, or null.
+  const Body* FirstHit(fcl::CollisionObjectd& body) const {
+    for (const int k : Candidates(body)) {
+      if (Hits(body, *obstacles[k].object)) return &obstacles[k];
+    }
+    return nullptr;
+  }
+  std::vector<int> indices;  // the user data of the tree's objects
   Body workpiece;               // in W (posed once)
   Body tool;                    // in F (X_FS), posed per query
   Body tool_near_part;          // the tool without its last `contact` (in F), against the workpiece
@@ -435,6 +563,17 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
     impl_->obstacles.push_back(
         MakeBody(obstacle.name, obstacle.shape, obstacle.PoseInWorld(X_WP, X_WB)));
   }
+  impl_->indices.resize(impl_->obstacles.size());
+  std::vector<fcl::CollisionObjectd*> objects;
+  for (std::size_t k = 0; k < impl_->obstacles.size(); ++k) {
+    impl_->indices[k] = static_cast<int>(k);
+    if (fcl::CollisionObjectd* o = impl_->obstacles[k].object.get()) {
+      o->setUserData(&impl_->indices[k]);
+      objects.push_back(o);
+    }
+  }
+  impl_->tree.registerObjects(objects);
+  impl_->tree.setup();
   impl_->workpiece = MakeBody(std::string(kWorkpieceBody), scene.workpiece_mesh, X_WP);
   impl_->tool = MakeBody("tool", scene.tool.shape, scene.tool.X_FS);
   impl_->tool_near_part =
@@ -475,9 +614,7 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
   // against the workpiece.
   if (Body& tool = impl_->tool; tool.object) {
     tool.object->setTransform(fcl::Transform3d(X_WF * tool.X_FrameBody));
-    for (const Body& obstacle : impl_->obstacles) {
-      if (obstacle.object && Hits(*tool.object, *obstacle.object)) return {"tool", obstacle.name};
-    }
+    if (const Body* obstacle = impl_->FirstHit(*tool.object)) return {"tool", obstacle->name};
     if (Body& near = impl_->tool_near_part; near.object && impl_->workpiece.object) {
       near.object->setTransform(fcl::Transform3d(X_WF * near.X_FrameBody));
       if (Hits(*near.object, *impl_->workpiece.object)) return {"tool", "workpiece"};
@@ -490,9 +627,7 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
     if (!link.object) continue;
     const fcl::Transform3d X_WJ(impl_->X_WB * data.X_BJ[i]);
     link.object->setTransform(X_WJ);
-    for (const Body& obstacle : impl_->obstacles) {
-      if (obstacle.object && Hits(*link.object, *obstacle.object)) return {link.name, obstacle.name};
-    }
+    if (const Body* obstacle = impl_->FirstHit(*link.object)) return {link.name, obstacle->name};
     if (!impl_->workpiece.object) continue;
     Body* near = &link;
     if (i + 1 == model.num_joints()) {
@@ -518,11 +653,9 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
       }
       return fcl::CollisionObjectd(g, fcl::Transform3d(impl_->X_WB * CapsulePose(seg)));
     };
-    const fcl::CollisionObjectd link = make(s);
+    fcl::CollisionObjectd link = make(s);
     const std::string name = "link " + std::to_string(i + 1);
-    for (const Body& obstacle : impl_->obstacles) {
-      if (obstacle.object && Hits(link, *obstacle.object)) return {name, obstacle.name};
-    }
+    if (const Body* obstacle = impl_->FirstHit(link)) return {name, obstacle->name};
     if (!impl_->workpiece.object) continue;
     // The part of the segment farther than contact + radius from the TCP.
     const double keep = impl_->contact + s.radius;

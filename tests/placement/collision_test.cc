@@ -8,6 +8,7 @@
 #include <fstream>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -327,6 +328,96 @@ TEST_F(ToolContactTest, ToolBodyAcrossThePartIsCaughtForPrimitiveAndMeshTools) {
   EXPECT_EQ(contact.other, "workpiece");
   // And its tip alone in the part (pointing down, in by half of contact) is allowed.
   EXPECT_FALSE(QueryAtDepth(meshed, 0.5 * kContact).hit());
+}
+
+// Among 400 obstacles, two through the tool's body and the rest well clear of it: the contact
+// named is the first of the two in scene order, whichever order they are given in (the arm is
+// tested only against the obstacles whose boxes meet its bodies', FCL's dynamic AABB tree).
+TEST_F(ToolContactTest, AmongManyObstaclesTheFirstTouchedInSceneOrderIsNamed) {
+  data_.X_BJ[5] = At(0, 0, 1.0);  // the tool from z = 1.0 to 1.3, clear of the cube
+  for (const bool reversed : {false, true}) {
+    Scene scene = scene_;
+    for (int k = 0; k < 400; ++k) {
+      Obstacle o;
+      o.name = "o" + std::to_string(k);
+      o.shape.kind = Shape::Kind::kBox;
+      o.shape.box_size = Eigen::Vector3d(0.02, 0.02, 0.02);
+      o.X_AO = At(0.5 + 0.05 * (k % 20), 0.05 * (k / 20), 1.1);
+      scene.obstacles.push_back(o);
+    }
+    const int first = reversed ? 300 : 100, second = reversed ? 100 : 300;
+    scene.obstacles[first].X_AO = At(0, 0, 1.1);   // across the tool's body
+    scene.obstacles[second].X_AO = At(0, 0, 1.2);
+    const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                                kContact);
+    const ArmContact contact = dut.Query(scene.robot, data_);
+    EXPECT_EQ(contact.body, "tool");
+    EXPECT_EQ(contact.other, "o100");
+    scene.obstacles[100].X_AO = At(0.5, 2.0, 1.1);
+    scene.obstacles[300].X_AO = At(0.5, 2.1, 1.1);
+    const ArmCollisionWorld clear(scene, Eigen::Isometry3d::Identity(),
+                                  Eigen::Isometry3d::Identity(), kContact);
+    EXPECT_FALSE(clear.Query(scene.robot, data_).hit());
+  }
+}
+
+}  // namespace
+}  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+// 300 boxes and cylinders, turned at random, around the cube workpiece and the footprint: the
+// least distance the queries return (which skip the pairs whose bounding boxes stand farther
+// apart than the least found) is the least of every pair's and every point's own distance,
+// as Violations and PointViolations give them with an infinite clearance, at 40 random poses.
+TEST_F(CollisionTest, ManyObstaclesLeastDistanceIsTheLeastOfEveryPair) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  scene_.obstacles.clear();
+  for (int k = 0; k < 300; ++k) {
+    Obstacle o;
+    o.name = "o" + std::to_string(k);
+    o.shape.kind = k % 3 == 0 ? Shape::Kind::kCylinder : Shape::Kind::kBox;
+    o.shape.box_size = Eigen::Vector3d(0.05 + 0.05 * std::abs(u(rng)), 0.04, 0.08);
+    o.shape.radius = 0.03;
+    o.shape.height = 0.1;
+    o.X_AO = At(2.0 * u(rng), 2.0 * u(rng), u(rng));
+    o.X_AO.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
+    scene_.obstacles.push_back(o);
+  }
+  Polyline path;
+  path.name = "seam";
+  for (int i = 0; i < 20; ++i) path.points_P.emplace_back(0.01 * i, 0.02 * u(rng), 0.05);
+  scene_.paths.push_back(path);
+  const CollisionWorld dut(scene_);
+  const double kInfinite = std::numeric_limits<double>::infinity();
+  int overlapping = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::Isometry3d X_WP = At(1.5 * u(rng), 1.5 * u(rng), 0.5 * u(rng));
+    const Eigen::Isometry3d X_WB = At(1.5 * u(rng), 1.5 * u(rng), 0.5 * u(rng));
+    const std::vector<Clearance> all = dut.Violations(X_WP, X_WB, kInfinite);
+    ASSERT_EQ(all.size(), 2u * 300u + 1u);  // both bodies against every obstacle, and each other
+    const Clearance least = dut.Query(X_WP, X_WB);
+    EXPECT_EQ(least.distance, all[0].distance) << trial;
+    EXPECT_EQ(least.pair, all[0].pair) << trial;
+    overlapping += least.distance < 0.0;
+
+    const std::vector<Clearance> points =
+        dut.PointViolations(path.points_P, X_WP, X_WB, kInfinite);
+    ASSERT_EQ(points.size(), path.points_P.size());
+    Clearance nearest{kInfinite, "", -1};
+    for (const Clearance& c : points) {
+      if (c.distance < nearest.distance) nearest = c;
+    }
+    const Clearance p = dut.QueryPoints(path.points_P, X_WP, X_WB, /*moving=*/true);
+    EXPECT_EQ(p.distance, nearest.distance) << trial;
+    EXPECT_EQ(p.pair, nearest.pair) << trial;
+    EXPECT_EQ(p.point, nearest.point) << trial;
+  }
+  // Some poses overlap an obstacle, some stand clear: both branches are exercised.
+  EXPECT_GT(overlapping, 0);
+  EXPECT_LT(overlapping, 40);
 }
 
 }  // namespace
