@@ -14,7 +14,8 @@ add_library(workcell_placement
   src/region.cc
   src/scene.cc
   src/support.cc
-  src/tessellation.cc)
+  src/tessellation.cc
+  src/triangle_bvh.cc)
 add_library(workcell::placement ALIAS workcell_placement)
 set_target_properties(workcell_placement PROPERTIES EXPORT_NAME placement)  # installed as workcell::placement
 target_include_directories(workcell_placement PUBLIC

@@ -2,6 +2,7 @@
 #include "workcell/placement/collision.h"
 
 #include "link_segment.h"
+#include "triangle_bvh.h"
 #include "workcell/placement/support.h"
 #include "workcell/placement/tessellation.h"
 
@@ -54,6 +55,8 @@ struct Body {
   bool mesh = false;
   Eigen::Isometry3d X_FrameBody = Eigen::Isometry3d::Identity();  // pose in W, P or B
   std::unique_ptr<fcl::CollisionObjectd> object;
+  // A mesh's box tree for the arm's capsules (ArmCollisionWorld), in the mesh's frame.
+  std::shared_ptr<const TriangleBvh> bvh;
 };
 
 Body MakeBody(const std::string& name, const Shape& shape, const Eigen::Isometry3d& X) {
@@ -537,12 +540,19 @@ struct ArmCollisionWorld::Impl {
     std::sort(near.begin(), near.end());
     return near;
   }
-  // The first obstacle in scene order that `body` touches, or null.
-  const Body* FirstHit(fcl::CollisionObjectd& body) const {
+  // The first obstacle in scene order that `body` touches, or null. A capsule (`capsule_W`: the
+  // same body as its segment in W) is tested against a mesh obstacle by the mesh's box tree.
+  const Body* FirstHit(fcl::CollisionObjectd& body, const Segment* capsule_W = nullptr) const {
     for (const int k : Candidates(body)) {
-      if (Hits(body, *obstacles[k].object)) return &obstacles[k];
+      const Body& o = obstacles[k];
+      if (capsule_W && o.bvh ? CapsuleTouches(*capsule_W, o) : Hits(body, *o.object)) return &o;
     }
     return nullptr;
+  }
+  // Whether the capsule (in W) meets the triangles of `mesh` (a body in W with a box tree).
+  static bool CapsuleTouches(const Segment& s_W, const Body& mesh) {
+    const Eigen::Isometry3d X_MW = mesh.X_FrameBody.inverse();
+    return mesh.bvh->Touches(X_MW * s_W.a, X_MW * s_W.b, s_W.radius);
   }
   std::vector<int> indices;  // the user data of the tree's objects
   Body workpiece;               // in W (posed once)
@@ -559,9 +569,17 @@ struct ArmCollisionWorld::Impl {
 ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d& X_WB,
                                      const Eigen::Isometry3d& X_WP, double contact)
     : impl_(std::make_unique<Impl>()) {
+  // Box trees of the meshes the link capsules (DH models) are tested against.
+  const bool capsules = !scene.robot.links.empty();
+  auto tree_of = [capsules](Body& body, const Shape& shape) {
+    if (capsules && body.object && shape.kind == Shape::Kind::kMesh) {
+      body.bvh = std::make_shared<const TriangleBvh>(shape.mesh);
+    }
+  };
   for (const Obstacle& obstacle : PlacedObstacles(scene, X_WP)) {
     impl_->obstacles.push_back(
         MakeBody(obstacle.name, obstacle.shape, obstacle.PoseInWorld(X_WP, X_WB)));
+    tree_of(impl_->obstacles.back(), obstacle.shape);
   }
   impl_->indices.resize(impl_->obstacles.size());
   std::vector<fcl::CollisionObjectd*> objects;
@@ -575,6 +593,7 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
   impl_->tree.registerObjects(objects);
   impl_->tree.setup();
   impl_->workpiece = MakeBody(std::string(kWorkpieceBody), scene.workpiece_mesh, X_WP);
+  tree_of(impl_->workpiece, scene.workpiece_mesh);
   impl_->tool = MakeBody("tool", scene.tool.shape, scene.tool.X_FS);
   impl_->tool_near_part =
       TrimmedBody("tool", scene.tool.shape, scene.tool.X_FS, scene.robot.X_FT, contact);
@@ -655,7 +674,11 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
     };
     fcl::CollisionObjectd link = make(s);
     const std::string name = "link " + std::to_string(i + 1);
-    if (const Body* obstacle = impl_->FirstHit(link)) return {name, obstacle->name};
+    const auto in_world = [&](const Segment& seg) {
+      return Segment{impl_->X_WB * seg.a, impl_->X_WB * seg.b, seg.radius};
+    };
+    const Segment s_W = in_world(s);
+    if (const Body* obstacle = impl_->FirstHit(link, &s_W)) return {name, obstacle->name};
     if (!impl_->workpiece.object) continue;
     // The part of the segment farther than contact + radius from the TCP.
     const double keep = impl_->contact + s.radius;
@@ -675,6 +698,10 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
       const double bq = m.dot(d), cq = m.squaredNorm() - keep * keep;
       const double t = -bq + std::sqrt(std::max(0.0, bq * bq - cq));
       trimmed.a = s.a + std::min(t, length) * d;
+    }
+    if (impl_->workpiece.bvh) {
+      if (Impl::CapsuleTouches(in_world(trimmed), impl_->workpiece)) return {name, "workpiece"};
+      continue;
     }
     const fcl::CollisionObjectd part = make(trimmed);
     if (Hits(part, *impl_->workpiece.object)) return {name, "workpiece"};

@@ -1,4 +1,5 @@
 #include "workcell/placement/collision.h"
+#include "workcell/placement/tessellation.h"
 
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/model_file.h"
@@ -6,7 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -418,6 +421,107 @@ TEST_F(CollisionTest, ManyObstaclesLeastDistanceIsTheLeastOfEveryPair) {
   // Some poses overlap an obstacle, some stand clear: both branches are exercised.
   EXPECT_GT(overlapping, 0);
   EXPECT_LT(overlapping, 40);
+}
+
+}  // namespace
+}  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+// The MH12's link capsules against a CAD-like obstacle (a tessellated drum and a sheet of
+// small triangles) at 60 random joint values, the mesh tested through its box tree: wherever
+// a capsule comes within its radius of the mesh's surface, sampled every 2 mm, the link is
+// reported; wherever every capsule stays farther than radius + 2 mm, nothing is. (A sample
+// lies within 1.5 mm of every point of its triangle, so the sampled distance overstates the
+// true one by less than that.)
+TEST(ArmCollisionWorldTest, LinkCapsulesAgainstAMeshMatchTheSampledSurface) {
+  Scene scene;
+  scene.robot = io::LoadRobotModel(WORKCELL_SOURCE_DIR "/models/motoman_mh12.yaml");
+  ASSERT_EQ(scene.robot.links.size(), 6u);
+  Shape drum;
+  drum.kind = Shape::Kind::kCylinder;
+  drum.radius = 0.15;
+  drum.height = 0.25;
+  Obstacle o;
+  o.name = "drum";
+  o.shape.kind = Shape::Kind::kMesh;
+  o.shape.mesh = ShapeMesh(drum, 24);
+  // A 0.6 m sheet of 2 x 30 x 30 triangles, 0.9 m up, beside the drum.
+  TriangleMesh& m = o.shape.mesh;
+  const int base = static_cast<int>(m.vertices.size());
+  for (int i = 0; i <= 30; ++i) {
+    for (int j = 0; j <= 30; ++j) m.vertices.emplace_back(0.02 * i - 0.9, 0.02 * j - 0.3, 0.4);
+  }
+  for (int i = 0; i < 30; ++i) {
+    for (int j = 0; j < 30; ++j) {
+      const int a = base + 31 * i + j;
+      m.triangles.emplace_back(a, a + 31, a + 32);
+      m.triangles.emplace_back(a, a + 32, a + 1);
+    }
+  }
+  o.X_AO.translation() = Eigen::Vector3d(0.9, 0.2, 0.5);
+  scene.obstacles.push_back(o);
+
+  constexpr double kSpacing = 0.002;  // m, between surface samples
+  std::vector<Eigen::Vector3d> samples_W;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+    const int n = static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / kSpacing));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const double u = double(i) / n, v = double(j) / n;
+        samples_W.push_back(o.X_AO * (a + u * (b - a) + v * (c - a)));
+      }
+    }
+  }
+  const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  robot::KinematicsData data;
+  std::mt19937 rng(3);
+  int hits = 0, clear = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    robot::JointVector q(6);
+    for (int j = 0; j < 6; ++j) {
+      const robot::RevoluteJoint& joint = scene.robot.joints[j];
+      q[j] = std::uniform_real_distribution<double>(joint.q_min, joint.q_max)(rng);
+    }
+    robot::ForwardKinematics(scene.robot, q, &data);
+    // Per link: the sampled surface's least distance to its segment, less its radius.
+    std::string expected;
+    bool ambiguous = false;
+    for (int i = 0; i < 6 && expected.empty() && !ambiguous; ++i) {
+      Eigen::Vector3d s0 = data.X_BJ[i].translation();
+      Eigen::Vector3d s1 = i + 1 < 6 ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
+                                     : Eigen::Vector3d((data.X_BJ[5] * scene.robot.X_NF).translation());
+      double least2 = std::numeric_limits<double>::infinity();
+      const Eigen::Vector3d d = s1 - s0;
+      const double length2 = d.squaredNorm();
+      for (const Eigen::Vector3d& p : samples_W) {
+        const double t = length2 > 0 ? std::clamp((p - s0).dot(d) / length2, 0.0, 1.0) : 0.0;
+        least2 = std::min(least2, (p - (s0 + t * d)).squaredNorm());
+      }
+      const double least = std::sqrt(least2);
+      const double r = scene.robot.links[i].radius;
+      if (least < r) {
+        expected = "link " + std::to_string(i + 1);
+      } else if (least <= r + kSpacing) {
+        ambiguous = true;
+      }
+    }
+    if (ambiguous) continue;
+    const ArmContact contact = dut.Query(scene.robot, data);
+    if (expected.empty()) {
+      EXPECT_FALSE(contact.hit()) << trial << ": " << contact.body;
+      ++clear;
+    } else {
+      EXPECT_EQ(contact.body, expected) << trial;
+      EXPECT_EQ(contact.other, "drum") << trial;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 5);
+  EXPECT_GT(clear, 5);
+  std::printf("%d configurations hit the mesh, %d stay clear\n", hits, clear);
 }
 
 }  // namespace
