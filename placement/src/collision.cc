@@ -155,7 +155,56 @@ struct CollisionWorld::Impl {
     Shape::Kind kind = Shape::Kind::kNone;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents
     double radius = 0.0, height = 0.0;               // cylinder
+    // Signed distance of a point in the body's frame to a box or cylinder (negative inside).
+    double Signed(const Eigen::Vector3d& p) const {
+      return kind == Shape::Kind::kBox ? BoxDistance(p, half) : CylinderDistance(p, radius, height);
+    }
   };
+
+  // The distance between a mesh (with its box tree) and a box or cylinder that do not overlap:
+  // FCL's own leaf test (GJK, triangle against shape) on the triangles a branch and bound
+  // leaves, bounded below by the shape's exact distance to each node's sphere. (FCL's traversal
+  // bounds the shape by its bounding box, loose by a cylinder's corners: on a CAD part of tens of
+  // thousands of triangles it ran GJK on thousands of them per query.)
+  static double MeshShapeDistance(const Entry& mesh, const Entry& shape) {
+    const Eigen::Isometry3d X_WM(mesh.body.object->getTransform().matrix());
+    const Eigen::Isometry3d X_WS(shape.body.object->getTransform().matrix());
+    const Eigen::Isometry3d X_SM = X_WS.inverse() * X_WM, X_MS = X_SM.inverse();
+    fcl::detail::GJKSolver_indep<double> solver;
+    solver.gjk_tolerance = 1e-9;  // m, as PairDistance's request
+    const TriangleBvh& bvh = *mesh.body.bvh;
+    const fcl::Transform3d tf(X_MS);
+    auto bound = [&](const Eigen::Vector3d& centre_M, double r) {
+      return shape.Signed(X_SM * centre_M) - r;
+    };
+    auto exact = [&](int t) {
+      const Eigen::Vector3i& tri = bvh.triangle(t);
+      double d = 0.0;
+      const bool apart = shape.kind == Shape::Kind::kBox
+          ? solver.shapeTriangleDistance(static_cast<const fcl::Boxd&>(*shape.body.geometry), tf,
+                                         bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d)
+          : solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*shape.body.geometry), tf,
+                                         bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d);
+      return apart ? std::max(0.0, d) : 0.0;
+    };
+    return bvh.Least(bound, exact);
+  }
+
+  // PairDistance, with a mesh against a box or cylinder by MeshShapeDistance once FCL has said
+  // they do not overlap.
+  static double Distance(const Entry& a, const Entry& b) {
+    const auto primitive = [](const Entry& e) {
+      return e.kind == Shape::Kind::kBox || e.kind == Shape::Kind::kCylinder;
+    };
+    const Entry* mesh = a.body.bvh ? &a : b.body.bvh ? &b : nullptr;
+    const Entry* shape = mesh == &a ? &b : &a;
+    if (mesh == nullptr || !primitive(*shape)) return PairDistance(a.body, b.body);
+    fcl::CollisionRequestd request(1, true);
+    fcl::CollisionResultd result;
+    fcl::collide(a.body.object.get(), b.body.object.get(), request, result);
+    if (result.isCollision()) return PairDistance(a.body, b.body);
+    return MeshShapeDistance(*mesh, *shape);
+  }
   struct Pair {
     int a, b;
     bool moving;
@@ -179,6 +228,9 @@ struct CollisionWorld::Impl {
   void Rebuild(int k, const std::string& name, const Shape& shape, const Eigen::Isometry3d& X) {
     Entry& e = bodies[k];
     e.body = MakeBody(name, shape, X);
+    if (e.body.object && shape.kind == Shape::Kind::kMesh) {
+      e.body.bvh = std::make_shared<const TriangleBvh>(shape.mesh);
+    }
     e.half = 0.5 * shape.box_size;
     e.radius = shape.radius;
     e.height = shape.height;
@@ -219,7 +271,7 @@ struct CollisionWorld::Impl {
     int least_pair = -1;
     LeastFirst(bounds, [&](int c) {
       const int i = candidates[c];
-      const double d = PairDistance(bodies[pairs[i].a].body, bodies[pairs[i].b].body);
+      const double d = Distance(bodies[pairs[i].a], bodies[pairs[i].b]);
       if (d < least.distance || (d == least.distance && i < least_pair)) {
         least = OfPair(pairs[i], d);
         least_pair = i;
@@ -230,7 +282,7 @@ struct CollisionWorld::Impl {
   }
 
   Clearance OfPair(const Pair& p) const {
-    return OfPair(p, PairDistance(bodies[p.a].body, bodies[p.b].body));
+    return OfPair(p, Distance(bodies[p.a], bodies[p.b]));
   }
   Clearance OfPair(const Pair& p, double distance) const {
     return {distance, bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};

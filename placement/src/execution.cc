@@ -1,4 +1,6 @@
 #include "workcell/placement/execution.h"
+
+#include "triangle_bvh.h"
 #include "workcell/placement/tessellation.h"
 
 #include <algorithm>
@@ -379,23 +381,28 @@ std::string_view ToString(ExecutionFailureReason reason) {
 std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh,
                                                const std::vector<Eigen::Vector3d>& points_P) {
   WORKCELL_CHECK(!mesh.triangles.empty());
-  const std::size_t n = mesh.triangles.size();
-  std::vector<double> distance(n);
+  // The nearest triangles by a box tree (a CAD part has tens of thousands), then in index order
+  // as over the whole mesh: the same faces, the same sums.
+  const TriangleBvh bvh(mesh);
+  auto distance_to = [&](const Eigen::Vector3d& p, int t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    return (ClosestOnTriangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                              mesh.vertices[tri[2]]) - p).norm();
+  };
+  std::vector<int> near;
   std::vector<Eigen::Vector3d> normals;
   std::vector<Eigen::Vector3d> out;
   out.reserve(points_P.size());
   for (const Eigen::Vector3d& p : points_P) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < n; ++t) {
-      const Eigen::Vector3i& tri = mesh.triangles[t];
-      const Eigen::Vector3d c = ClosestOnTriangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
-                                                  mesh.vertices[tri[2]]);
-      distance[t] = (c - p).norm();
-      nearest = std::min(nearest, distance[t]);
-    }
+    auto bound = [&](const Eigen::Vector3d& centre, double r) { return (p - centre).norm() - r; };
+    const double nearest = bvh.Least(bound, [&](int t) { return distance_to(p, t); });
+    near.clear();
+    bvh.ForEachNear(bound, nearest + kSurfaceTolerance, [&](int t) {
+      if (distance_to(p, t) <= nearest + kSurfaceTolerance) near.push_back(t);
+    });
+    std::sort(near.begin(), near.end());
     normals.clear();
-    for (std::size_t t = 0; t < n; ++t) {
-      if (distance[t] > nearest + kSurfaceTolerance) continue;
+    for (const int t : near) {
       const Eigen::Vector3i& tri = mesh.triangles[t];
       const Eigen::Vector3d& a = mesh.vertices[tri[0]];
       const Eigen::Vector3d normal = (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a);

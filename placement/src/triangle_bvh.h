@@ -4,6 +4,9 @@
 // FCL tests a capsule against each triangle it reaches with libccd's MPR (several microseconds a
 // triangle), and a link passing close over a CAD part of tens of thousands of triangles reaches
 // hundreds of them.
+#include <algorithm>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,7 +34,22 @@ class TriangleBvh {
   /// capsule wholly inside a closed mesh meets nothing (as FCL's own test).
   bool Touches(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) const;
 
+  /// The least of `exact(t)` over the triangles t (indices into the mesh's triangles), where
+  /// `bound(centre, radius)` bounds `exact` from below over every triangle within the sphere
+  /// (in the mesh's frame, m): nodes are opened nearest bound first, and none whose bound is
+  /// not below the least found. Infinite for a mesh without triangles.
+  template <class Bound, class Exact>
+  double Least(Bound bound, Exact exact) const;
+
+  /// Calls `visit(t)` for every triangle t in a node whose `bound(centre, radius)` (as in
+  /// Least) does not exceed `limit`: a superset of the triangles whose bounded value does not,
+  /// in no particular order.
+  template <class Bound, class Visit>
+  void ForEachNear(Bound bound, double limit, Visit visit) const;
+
   int triangles() const { return static_cast<int>(triangles_.size()); }
+  const Eigen::Vector3d& vertex(int v) const { return vertices_[v]; }
+  const Eigen::Vector3i& triangle(int t) const { return triangles_[t]; }
 
  private:
   struct Node {
@@ -46,5 +64,58 @@ class TriangleBvh {
   std::vector<int> order_;
   std::vector<Node> nodes_;
 };
+
+template <class Bound, class Exact>
+double TriangleBvh::Least(Bound bound, Exact exact) const {
+  double least = std::numeric_limits<double>::infinity();
+  if (nodes_.empty()) return least;
+  auto node_bound = [&](const Node& node) {
+    return bound(Eigen::Vector3d(0.5 * (node.lo + node.hi)), 0.5 * (node.hi - node.lo).norm());
+  };
+  // Depth first, the nearer child first; a node's bound is computed when it is pushed.
+  std::pair<int, double> stack[64];
+  int size = 0;
+  stack[size++] = {0, node_bound(nodes_[0])};
+  while (size > 0) {
+    const auto [index, b] = stack[--size];
+    if (!(b < least)) continue;
+    const Node& node = nodes_[index];
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        least = std::min(least, exact(order_[k]));
+      }
+      continue;
+    }
+    const double bl = node_bound(nodes_[node.left]), br = node_bound(nodes_[node.right]);
+    if (bl < br) {
+      stack[size++] = {node.right, br};
+      stack[size++] = {node.left, bl};
+    } else {
+      stack[size++] = {node.left, bl};
+      stack[size++] = {node.right, br};
+    }
+  }
+  return least;
+}
+
+template <class Bound, class Visit>
+void TriangleBvh::ForEachNear(Bound bound, double limit, Visit visit) const {
+  if (nodes_.empty()) return;
+  int stack[64];
+  int size = 0;
+  stack[size++] = 0;
+  while (size > 0) {
+    const Node& node = nodes_[stack[--size]];
+    if (bound(Eigen::Vector3d(0.5 * (node.lo + node.hi)), 0.5 * (node.hi - node.lo).norm()) > limit) {
+      continue;
+    }
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) visit(order_[k]);
+      continue;
+    }
+    stack[size++] = node.left;
+    stack[size++] = node.right;
+  }
+}
 
 }  // namespace workcell::placement
