@@ -526,3 +526,84 @@ TEST(ArmCollisionWorldTest, LinkCapsulesAgainstAMeshMatchTheSampledSurface) {
 
 }  // namespace
 }  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+// A workpiece mesh of 1,800 small triangles (a 0.6 m sheet, crowned) against a box and a
+// cylinder at 30 random poses: the distance the search is given (a branch and bound over the
+// mesh's box tree) lies between the surface's least sampled distance, less the 1.5 mm a sample
+// may stand from its triangle's farthest point, and that sampled distance.
+TEST_F(CollisionTest, MeshAgainstBoxAndCylinderMatchesTheSampledSurface) {
+  TriangleMesh sheet;
+  for (int i = 0; i <= 30; ++i) {
+    for (int j = 0; j <= 30; ++j) {
+      const double x = 0.02 * i - 0.3, y = 0.02 * j - 0.3;
+      sheet.vertices.emplace_back(x, y, 0.05 * (1.0 - 10.0 * y * y));
+    }
+  }
+  for (int i = 0; i < 30; ++i) {
+    for (int j = 0; j < 30; ++j) {
+      const int a = 31 * i + j;
+      sheet.triangles.emplace_back(a, a + 31, a + 32);
+      sheet.triangles.emplace_back(a, a + 32, a + 1);
+    }
+  }
+  constexpr double kSpacing = 0.002;  // m
+  std::vector<Eigen::Vector3d> samples_P;
+  for (const Eigen::Vector3i& t : sheet.triangles) {
+    const Eigen::Vector3d a = sheet.vertices[t[0]], b = sheet.vertices[t[1]], c = sheet.vertices[t[2]];
+    const int n = static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / kSpacing));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        samples_P.push_back(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a));
+      }
+    }
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int tested = 0;
+  for (const Shape::Kind kind : {Shape::Kind::kBox, Shape::Kind::kCylinder}) {
+    Scene scene;
+    scene.workpiece_mesh.kind = Shape::Kind::kMesh;
+    scene.workpiece_mesh.mesh = sheet;
+    scene.placement.vary = Vary::kWorkpiece;
+    Obstacle o;
+    o.name = "o";
+    o.shape.kind = kind;
+    o.shape.box_size = Eigen::Vector3d(0.3, 0.1, 0.2);
+    o.shape.radius = 0.12;
+    o.shape.height = 0.3;
+    o.X_AO.linear() = Eigen::Quaterniond(0.9, 0.3, -0.2, 0.1).normalized().matrix();
+    scene.obstacles.push_back(o);
+    const CollisionWorld dut(scene);
+    for (int trial = 0; trial < 15; ++trial) {
+      Eigen::Isometry3d X_WP = At(0.6 * u(rng), 0.6 * u(rng), 0.4 + 0.3 * u(rng));
+      X_WP.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
+      double sampled = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& p_P : samples_P) {
+        const Eigen::Vector3d p = o.X_AO.inverse() * (X_WP * p_P);
+        double d;
+        if (kind == Shape::Kind::kBox) {
+          const Eigen::Vector3d q = p.cwiseAbs() - 0.5 * o.shape.box_size;
+          d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+        } else {
+          const Eigen::Vector2d q(p.head<2>().norm() - o.shape.radius,
+                                  std::abs(p.z()) - 0.5 * o.shape.height);
+          d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+        }
+        sampled = std::min(sampled, d);
+      }
+      if (sampled < 0.01) continue;  // overlapping or grazing: FCL's collision path decides
+      const Clearance c = dut.Query(X_WP, Eigen::Isometry3d::Identity());
+      EXPECT_EQ(c.pair, "workpiece/o");
+      EXPECT_LE(c.distance, sampled + 1e-9) << trial;
+      EXPECT_GE(c.distance, sampled - 0.0015) << trial;
+      ++tested;
+    }
+  }
+  EXPECT_GE(tested, 10);
+}
+
+}  // namespace
+}  // namespace workcell::placement
