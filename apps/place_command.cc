@@ -59,6 +59,11 @@ int RunPlace(const PlaceArgs& a) {
                ", out " + (outputs ? outputs->dir().string() : "stdout"));
   log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
+  // A path too long to execute is refused before the search, not after it.
+  if (!a.no_execution) {
+    placement::RequireExecutableSize(
+        scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell);
+  }
   ProgressBar searching("placement search", "evaluations", !a.quiet);
   int budget = 0;
   placement::PlacementResult result = placement::OptimizePlacement(

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "workcell/common/check.h"
+#include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/collision.h"
 #include "workcell/robot/inverse_kinematics.h"
@@ -1113,6 +1114,26 @@ bool HasOrientation(const Scene& scene) {
   return false;
 }
 
+void RequireExecutableSize(const Scene& scene, double spacing) {
+  for (std::size_t k = 0; k < scene.paths.size(); ++k) {
+    const Polyline& path = scene.paths[k];
+    const bool oriented = !path.axes_P.empty() ||
+                          (k < scene.path_process.size() &&
+                           scene.path_process[k].tool_axis.kind != ToolAxis::Kind::kNone);
+    if (!oriented) continue;
+    // The vertices alone may already be too many: no densifying needed to say so.
+    std::int64_t n = static_cast<std::int64_t>(path.points_P.size());
+    if (n <= kMaxExecutedPathPoints) n = static_cast<std::int64_t>(Densify(path, spacing).size());
+    if (n <= kMaxExecutedPathPoints) continue;
+    throw InputError(path.name + ": " + std::to_string(n) + " points to execute (" +
+                     std::to_string(path.points_P.size()) +
+                     " in the file, at most " + FormatFixed(1e3 * spacing, 3) +
+                     " mm apart): expected at most " + std::to_string(kMaxExecutedPathPoints) +
+                     " points a path (the execution's memory grows with them); split the path "
+                     "or give its points farther apart");
+  }
+}
+
 namespace {
 
 // A spacing no segment reaches: Densify returns a polyline's own vertices.
@@ -1149,6 +1170,7 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   std::string error;
   WORKCELL_CHECK(options.IsValid(&error));
   WORKCELL_CHECK(scene.path_process.size() == scene.paths.size());
+  RequireExecutableSize(scene, spacing);
   ExecutionResult result;
   result.spacing = spacing;
   const Eigen::Isometry3d X_BP = X_WB.inverse() * X_WP;

@@ -1,5 +1,7 @@
 #include "workcell/placement/execution.h"
 
+#include "workcell/common/input_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -370,6 +372,51 @@ TEST(ExecutionOptionsTest, IsValidNamesTheField) {
   options.spin_step = 0.0;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("spin_step"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+// A path beyond kMaxExecutedPathPoints is refused before any work: its vertices alone, or the
+// points densifying adds between them; at the limit, or without an orientation (the region
+// check only), it is not.
+TEST(ExecutableSizeTest, PathsBeyondTheLimitAreInputErrorsNamingThePathAndTheLimit) {
+  const auto line = [](std::int64_t n, double length) {
+    Polyline path;
+    path.name = "line.csv";
+    for (std::int64_t i = 0; i < n; ++i) {
+      path.points_P.emplace_back(length * static_cast<double>(i) / static_cast<double>(n - 1), 0, 0);
+    }
+    return path;
+  };
+  ProcessSettings oriented;
+  oriented.tool_axis.kind = ToolAxis::Kind::kDirection;
+  auto scene_of = [](const Polyline& path, const ProcessSettings& process) {
+    Scene scene;
+    scene.paths = {path};
+    scene.path_process = {process};
+    return scene;
+  };
+  constexpr double kSpacing = 0.01;  // m
+  const std::int64_t limit = kMaxExecutedPathPoints;
+  EXPECT_NO_THROW(RequireExecutableSize(scene_of(line(limit, 0.1), oriented), kSpacing));
+  try {
+    RequireExecutableSize(scene_of(line(limit + 1, 0.1), oriented), kSpacing);
+    ADD_FAILURE() << "no error for " << limit + 1 << " points";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("line.csv: " + std::to_string(limit + 1) + " points to execute"),
+              std::string::npos) << what;
+    EXPECT_NE(what.find("at most " + std::to_string(limit) + " points a path"), std::string::npos)
+        << what;
+  }
+  // Two vertices 1 km apart at 10 mm: 100,001 points once densified.
+  EXPECT_THROW(RequireExecutableSize(scene_of(line(2, 1000.0), oriented), kSpacing), InputError);
+  // No orientation: not executed, not refused.
+  EXPECT_NO_THROW(RequireExecutableSize(scene_of(line(limit + 1, 0.1), ProcessSettings{}), kSpacing));
 }
 
 }  // namespace

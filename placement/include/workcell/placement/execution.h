@@ -182,6 +182,16 @@ Eigen::Vector3d TravelTiltedAxis(const Eigen::Vector3d& axis_P, const Eigen::Vec
 /// its ProcessSettings (scene.path_process) or per-point axes (Polyline::axes_P).
 bool HasOrientation(const Scene& scene);
 
+/// The most points a path is executed at, after densifying: the layered graph keeps every
+/// in-limit solution of every orientation sampled, about 35 KB a point for a 15 deg cone with a
+/// free spin (a 20,000-point path: 690 MB), so that this many take about 1.8 GB.
+inline constexpr std::int64_t kMaxExecutedPathPoints = 50000;
+
+/// Refuses a path with an orientation (one ExecutePaths executes) of more than
+/// kMaxExecutedPathPoints points when densified at `spacing` (m), before any work on it.
+/// @throws InputError naming the path, its point counts and the limit.
+void RequireExecutableSize(const Scene& scene, double spacing);
+
 /// Why execution is not checked when HasOrientation is false, as check.json and placement.json
 /// say it (after "not checked: ").
 inline constexpr std::string_view kNoOrientationGiven =
@@ -198,7 +208,8 @@ inline constexpr std::string_view kNoOrientationGiven =
 /// workpiece along the chosen chain, and at a point where the chain's solution collides, every
 /// solution of that point; colliding solutions leave the graph and the chain is chosen again.
 /// Exact, not greedy; deterministic. "Not executable" is a result (PathExecution::failure).
-/// @throws std::logic_error for invalid options or a scene without path_process per path.
+/// @throws std::logic_error for invalid options or a scene without path_process per path;
+///         InputError for a path beyond kMaxExecutedPathPoints (RequireExecutableSize).
 ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
                              const Eigen::Isometry3d& X_WP, double spacing,
                              const ExecutionOptions& options);
