@@ -149,6 +149,15 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
                      (ext.empty() ? std::string("no extension") : "extension '" + ext + "'"));
   }
   CheckReadableFile(path, "mesh file");
+  std::error_code error;
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+      !error && bytes > kMaxMeshFileBytes) {
+    throw InputError(path + ": the mesh file is " + std::to_string(bytes) +
+                     " bytes: expected at most " + std::to_string(kMaxMeshFileBytes) + " (" +
+                     std::to_string(kMaxMeshFileBytes >> 20) +
+                     " MiB, about 1.3 million triangles of binary STL); simplify the mesh "
+                     "(decimate it in the CAD tool) and export it again");
+  }
   // COLLADA: assimp applies <unit> itself; the up axis is applied below (ColladaUpAxis).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =

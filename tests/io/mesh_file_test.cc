@@ -340,3 +340,25 @@ TEST_F(MeshTest, BadLengthScale) {
 
 }  // namespace
 }  // namespace workcell::io
+
+namespace workcell::io {
+namespace {
+
+// A mesh file one byte over kMaxMeshFileBytes (a sparse file: a valid binary STL header, then
+// zeros) is refused by its size, before assimp reads it; one of the limit's size is read.
+TEST_F(MeshTest, FileBeyondTheSizeLimitIsRefusedBeforeItIsRead) {
+  const std::string path = Write("huge.stl", BinaryStl("binary tetrahedron"));
+  fs::resize_file(path, kMaxMeshFileBytes + 1);
+  try {
+    LoadMesh(path, 1.0);
+    ADD_FAILURE() << "no error for a file of " << kMaxMeshFileBytes + 1 << " bytes";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ": the mesh file is " + std::to_string(kMaxMeshFileBytes + 1) +
+                        " bytes: expected at most " + std::to_string(kMaxMeshFileBytes)),
+              std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace workcell::io
