@@ -69,7 +69,10 @@ step install-deps scripts/install-deps.sh --fuzz
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
   export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 fi
+# The flags scripts/sanitize.sh configures the same folder with, so that nothing is rebuilt.
 step configure env CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DWORKCELL_FUZZ=ON
 targets=()
 for r in "${readers[@]}"; do targets+=("fuzz_$r"); done

@@ -67,7 +67,11 @@ step install-deps scripts/install-deps.sh --tests --fuzz
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
   export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 fi
+# Line tables only (-gline-tables-only, not -g): the reports' stacks keep file:line, and the
+# build, which CI waits for, skips the full debug information of every Eigen and FCL template.
 step configure env CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DWORKCELL_FUZZ=ON -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 step build cmake --build "$build" -j"$(nproc)"
 step ctest ctest --test-dir "$build" --output-on-failure -j"$(nproc)" \

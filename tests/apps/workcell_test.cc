@@ -187,18 +187,19 @@ TEST(WorkcellTest, HpaMapIsWrittenReadBackAndRefusedForAnotherRobotOrTruncated) 
   EXPECT_TRUE(Has(r.err, "truncated")) << r.err;
 }
 
+// (The coverage warning comes from the HPA, before any execution: the runs skip it.)
 TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
   const fs::path out = ScratchDir("coverage");
   for (const std::string command : {"check", "place"}) {
     const RunResult sparse =
-        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --samples 20000 --cell 0.01 -q --out " +
+        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --samples 20000 --cell 0.01 -q --no-execution --out " +
                     (out / (command + "_sparse")).string());
     EXPECT_TRUE(sparse.exit_code == 0 || sparse.exit_code == 1) << sparse.err;
     EXPECT_TRUE(Has(sparse.err, "workcell " + command + ": warning: threshold 0.5")) << sparse.err;
     EXPECT_TRUE(Has(sparse.err, "of the cells inside the boundary hold a")) << sparse.err;
     // 20 mm cells at 2,000,000 samples: every cell inside the boundary holds samples.
     const RunResult dense =
-        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --cell 0.02 -q --out " +
+        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --cell 0.02 -q --no-execution --out " +
                     (out / (command + "_dense")).string());
     EXPECT_EQ(dense.exit_code, 0) << dense.err;
     EXPECT_FALSE(Has(dense.err, "warning")) << dense.err;

@@ -9,6 +9,8 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+
+#include "test_models.h"
 #include <numbers>
 
 #include "workcell/hpa/hpa_frame.h"
@@ -133,8 +135,28 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
   double least = std::numeric_limits<double>::infinity();
   for (const auto& [a, b] : pairs) {
     EXPECT_NE(b.shape.kind, Shape::Kind::kMesh) << "the sample cells' obstacles are primitives";
-    for (const Eigen::Vector3d& p : SurfacePoints(ReferenceShapeMesh(a.shape), a.X_W)) {
-      least = std::min(least, DistanceToPrimitive(b.shape, b.X_W, p));
+    // Triangle by triangle, nearest centroid first; a triangle whose every point lies farther
+    // than the least found (the signed distance changes by at most the distance moved: its
+    // centroid's less its farthest corner's) cannot lower it and is not sampled.
+    const TriangleMesh mesh = ReferenceShapeMesh(a.shape);
+    std::vector<std::pair<double, int>> order;
+    std::vector<double> reach(mesh.triangles.size());
+    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      const Eigen::Vector3d c = a.X_W * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0);
+      for (int k = 0; k < 3; ++k) reach[t] = std::max(reach[t], (a.X_W * mesh.vertices[f[k]] - c).norm());
+      order.emplace_back(DistanceToPrimitive(b.shape, b.X_W, c), t);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [centre, t] : order) {
+      if (centre - reach[t] >= least) continue;
+      TriangleMesh one;
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      one.vertices = {mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]};
+      one.triangles = {Eigen::Vector3i(0, 1, 2)};
+      for (const Eigen::Vector3d& p : SurfacePoints(one, a.X_W)) {
+        least = std::min(least, DistanceToPrimitive(b.shape, b.X_W, p));
+      }
     }
   }
   return least;
@@ -369,6 +391,8 @@ TEST(OptimizerTest, VerificationKeepsTheBestCandidateThatExecutes) {
   EXPECT_EQ(verified.value, searched.alternatives[k - 1].value);
   EXPECT_LE(verified.value, searched.value);  // max_index: the later candidates are worse
   for (int j = 0; j + 1 < k; ++j) {
+    // Under the sanitizers (each execution 80 times slower) the first and the last of them.
+    if (test::Sanitized() && j != 0 && j + 2 != k) continue;
     const PlacementCandidate& c = searched.alternatives[j];
     EXPECT_FALSE(ExecutePaths(scene, c.X_WB, c.X_WP, spacing, execution).executable) << j;
   }
