@@ -82,3 +82,12 @@ add_test(NAME install_consumer
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 1200)
+
+# The longest programs first (ctest starts higher COST first; a fresh build folder has no timing
+# history): with 2 cores, one of them started last would run on alone at the end. The costs are
+# the sanitized suite's seconds, roughly.
+set_tests_properties(placement_optimizer_test PROPERTIES COST 230)
+set_tests_properties(apps_sample_cells_test PROPERTIES COST 185)
+set_tests_properties(apps_workcell_test PROPERTIES COST 150)
+set_tests_properties(robot_inverse_kinematics_test PROPERTIES COST 110)
+set_tests_properties(apps_cell_test PROPERTIES COST 80)

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_models.h"
+
 namespace workcell::placement {
 namespace {
 
@@ -560,8 +562,12 @@ TEST_F(CollisionTest, MeshAgainstBoxAndCylinderMatchesTheSampledSurface) {
       }
     }
   }
+  // GJK stops within its tolerance of the distance; a sample at a vertex may be exact.
+  constexpr double kGjkTolerance = 1e-6;  // m
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // Fewer poses under the sanitizers (the sampled reference is what costs).
+  const int trials = test::Sanitized() ? 4 : 15;
   int tested = 0;
   for (const Shape::Kind kind : {Shape::Kind::kBox, Shape::Kind::kCylinder}) {
     Scene scene;
@@ -577,7 +583,7 @@ TEST_F(CollisionTest, MeshAgainstBoxAndCylinderMatchesTheSampledSurface) {
     o.X_AO.linear() = Eigen::Quaterniond(0.9, 0.3, -0.2, 0.1).normalized().matrix();
     scene.obstacles.push_back(o);
     const CollisionWorld dut(scene);
-    for (int trial = 0; trial < 15; ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
       Eigen::Isometry3d X_WP = At(0.6 * u(rng), 0.6 * u(rng), 0.4 + 0.3 * u(rng));
       X_WP.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
       double sampled = std::numeric_limits<double>::infinity();
@@ -597,12 +603,12 @@ TEST_F(CollisionTest, MeshAgainstBoxAndCylinderMatchesTheSampledSurface) {
       if (sampled < 0.01) continue;  // overlapping or grazing: FCL's collision path decides
       const Clearance c = dut.Query(X_WP, Eigen::Isometry3d::Identity());
       EXPECT_EQ(c.pair, "workpiece/o");
-      EXPECT_LE(c.distance, sampled + 1e-9) << trial;
+      EXPECT_LE(c.distance, sampled + kGjkTolerance) << trial;
       EXPECT_GE(c.distance, sampled - 0.0015) << trial;
       ++tested;
     }
   }
-  EXPECT_GE(tested, 10);
+  EXPECT_GE(tested, trials * 2 / 3);
 }
 
 }  // namespace
