@@ -8,34 +8,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-// n / d for d >= 0, and 0 where d is 0 (a degenerate triangle's edge of no length: the
-// segment-edge distances below cover what the vertex then stands for).
-double Ratio(double n, double d) { return d > 0.0 ? n / d : 0.0; }
-
-// The point of triangle (a, b, c) nearest p, by its Voronoi regions (Ericson 5.1.5).
-Vector3d ClosestOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
-                           const Vector3d& c) {
-  const Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + Ratio(d1, d1 - d3) * ab;
-  const Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + Ratio(d2, d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-    return b + Ratio(d4 - d3, (d4 - d3) + (d5 - d6)) * (c - b);
-  }
-  const double sum = va + vb + vc;
-  return a + Ratio(vb, sum) * ab + Ratio(vc, sum) * ac;
-}
-
 // The squared distance between segments p1-q1 and p2-q2 (Ericson 5.1.9), either of which may
 // have no length.
 double SegmentSegmentDistanceSquared(const Vector3d& p1, const Vector3d& q1, const Vector3d& p2,
@@ -97,6 +69,32 @@ bool SegmentMeetsBox(const Vector3d& a, const Vector3d& d, const Vector3d& lo, c
 }
 
 }  // namespace
+
+Vector3d ClosestOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
+                           const Vector3d& c) {
+  // n / d for d >= 0, and 0 where d is 0: a degenerate triangle's point is then one of its
+  // corners or edges, not NaN.
+  const auto ratio = [](double n, double d) { return d > 0.0 ? n / d : 0.0; };
+  const Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * ratio(d1, d1 - d3);
+  const Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * ratio(d2, d2 - d6);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    return b + (c - b) * ratio(d4 - d3, (d4 - d3) + (d5 - d6));
+  }
+  const double denom = ratio(1.0, va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
 
 double SegmentTriangleDistanceSquared(const Vector3d& p0, const Vector3d& p1, const Vector3d& t0,
                                       const Vector3d& t1, const Vector3d& t2) {

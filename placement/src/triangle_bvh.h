@@ -16,6 +16,11 @@
 
 namespace workcell::placement {
 
+/// The point of triangle (a, b, c) nearest p, by the triangle's Voronoi regions (Ericson,
+/// Real-Time Collision Detection, 5.1.5); a degenerate triangle's nearest corner or edge point.
+Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
 /// The squared distance between segment p0-p1 and triangle (t0, t1, t2): zero where they cross,
 /// else the least of the ends' distances to the triangle and the segment's to its three edges
 /// (Ericson, Real-Time Collision Detection, 5.1.5 and 5.1.9).
