@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "workcell/common/input_error.h"
+#include "direction.h"
 
 namespace workcell::io::internal {
 namespace {
@@ -96,13 +97,11 @@ std::vector<placement::Polyline> LoadCsvPaths(const std::string& path, double le
     }
     const Eigen::Vector3d p(v[0], v[1], v[2]);
     if (columns == 6) {
-      const Eigen::Vector3d axis(v[3], v[4], v[5]);
-      // A zero axis, or one whose square overflows, has no direction.
-      const double norm = axis.norm();
-      if (!(norm > 1e-12) || !std::isfinite(norm)) {
+      const std::optional<Eigen::Vector3d> axis = UnitDirection(Eigen::Vector3d(v[3], v[4], v[5]));
+      if (!axis) {
         throw InputError(place + "expected a non-zero tool axis ax,ay,az, found " + Quote(row));
       }
-      polyline.axes_P.push_back(axis / norm);
+      polyline.axes_P.push_back(*axis);
     }
     polyline.points_P.push_back(p * length_scale);
   }

@@ -259,7 +259,9 @@ std::string PlacedSceneYaml(const placement::Scene& scene, const placement::Plac
     }
   };
   set_path(original["robot"]["model"], root["robot"]["model"], scene.model_path);
-  if (scene.footprint.kind == placement::Shape::Kind::kMesh) {
+  // A footprint mesh the scene names (not a URDF's base link, which the model brings).
+  if (scene.footprint.kind == placement::Shape::Kind::kMesh &&
+      original["robot"]["footprint"].IsDefined()) {
     set_path(original["robot"]["footprint"]["mesh"], root["robot"]["footprint"]["mesh"],
              scene.footprint.mesh_file);
   }

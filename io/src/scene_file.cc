@@ -13,8 +13,10 @@
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/support.h"
+#include "direction.h"
 #include "input_limits.h"
 #include "file_util.h"
+#include "direction.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -304,14 +306,13 @@ class SceneReader {
         }
         p->tool_axis.kind = placement::ToolAxis::Kind::kNormal;
       } else {
-        const Eigen::Vector3d v = in_.Vector3(axis, k, 1.0);
-        const double norm = v.norm();
-        if (!(norm > 1e-12) || !std::isfinite(norm)) {
+        const std::optional<Eigen::Vector3d> unit = UnitDirection(in_.Vector3(axis, k, 1.0));
+        if (!unit) {
           in_.Fail(axis, k, "expected a non-zero direction [x, y, z], found [" + axis[0].Scalar() +
                                 ", " + axis[1].Scalar() + ", " + axis[2].Scalar() + "]");
         }
         p->tool_axis.kind = placement::ToolAxis::Kind::kDirection;
-        p->tool_axis.direction_P = v / norm;
+        p->tool_axis.direction_P = *unit;
       }
     }
     if (const YAML::Node travel = node["travel_angle"]; travel.IsDefined()) {
@@ -498,11 +499,12 @@ class SceneReader {
       return;
     }
     const Eigen::Vector3d v = in_.Vector3(axis, "hpa.tool_axis", 1.0);
-    if (!(v.norm() > 0.0) || !std::isfinite(v.norm())) {
+    const std::optional<Eigen::Vector3d> unit = UnitDirection(v);
+    if (!unit) {
       in_.Fail(axis, "hpa.tool_axis", "expected a direction, found length " + FormatNumber(v.norm()));
     }
     hpa::ToolCone cone;
-    cone.axis_H = v.normalized();
+    cone.axis_H = *unit;
     if (node["tilt"].IsDefined()) cone.tilt = units_.angle * in_.Number(node["tilt"], "hpa.tilt");
     if (std::string why; !cone.IsValid(&why)) {
       // "tilt: expected ..." or "tool_axis: ...": the key as the scene spells it.
@@ -587,6 +589,10 @@ class SceneReader {
     in_.RequireMap(node, key, {"name", "box", "cylinder", "mesh", "pose", "attach"});
     placement::Obstacle obstacle;
     obstacle.name = node["name"].IsDefined() ? in_.Text(node["name"], key + ".name") : key;
+    // Reports, allowed_contacts and the figures name obstacles: an empty name names none.
+    if (obstacle.name.empty()) {
+      in_.Fail(node["name"], key + ".name", "expected a non-empty name, found ''");
+    }
     obstacle.shape = ReadShape(node, key);
     if (const YAML::Node attach = node["attach"]; attach.IsDefined()) {
       const std::string to = in_.Text(attach, key + ".attach");

@@ -976,3 +976,39 @@ TEST(WorkcellUnitsTest, PlaceSummaryCarriesUnitsAndTheSearchBarEndsAtTheEvaluati
 
 }  // namespace
 }  // namespace workcell
+
+namespace workcell {
+namespace {
+
+// A URDF robot whose base link has a collision mesh, in a scene without robot.footprint: that
+// mesh is the footprint, for place as for check, and the placed scene (which names the URDF,
+// not the mesh) checks again.
+TEST(WorkcellTest, UrdfBaseMeshIsTheFootprintForPlaceAndThePlacedSceneChecks) {
+  const std::string robots = WORKCELL_SHARED_DIR "/data/robots";
+  if (!fs::exists(robots)) GTEST_SKIP() << robots << " is absent: the URDFs are read from there";
+  const fs::path out = ScratchDir("urdf_footprint");
+  std::string scene = Slurp(fs::path(WORKCELL_SOURCE_DIR) / "scenes/weld_bracket/scene.yaml");
+  const std::string model = "model: ../../models/motoman_mh12.yaml";
+  ASSERT_TRUE(Has(scene, model));
+  scene.replace(scene.find(model), model.size(),
+                "model: " + robots + "/motoman_mh12/urdf/mh12.urdf");
+  const std::size_t footprint = scene.find("  footprint: {cylinder");
+  ASSERT_NE(footprint, std::string::npos);
+  scene.erase(footprint, scene.find('\n', footprint) + 1 - footprint);
+  for (const char* file : {"part.obj", "seams.dxf", "bead.csv", "torch.stl"}) {
+    fs::copy_file(fs::path(WORKCELL_SOURCE_DIR) / "scenes/weld_bracket" / file, out / file);
+  }
+  std::ofstream(out / "scene.yaml") << scene;
+  const RunResult place = RunWorkcell("place " + (out / "scene.yaml").string() +
+                                      " --no-execution --quiet --out " + (out / "place").string());
+  ASSERT_EQ(place.exit_code, 0) << place.err << place.out;
+  const std::string placed = Slurp(out / "place" / "scene.placed.yaml");
+  EXPECT_FALSE(Has(placed, "footprint: {")) << placed;
+  const RunResult check = RunWorkcell("check " + (out / "place" / "scene.placed.yaml").string() +
+                                      " --no-execution --quiet --out " + (out / "check").string());
+  EXPECT_EQ(check.exit_code, 0) << check.err << check.out;
+  EXPECT_TRUE(Has(check.out, "footprint")) << check.out;
+}
+
+}  // namespace
+}  // namespace workcell

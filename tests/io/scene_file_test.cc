@@ -545,3 +545,35 @@ TEST_F(SceneTest, UnreadableLinkMeshNamesTheFileAndTheJoint) {
 
 }  // namespace
 }  // namespace workcell::io
+
+namespace workcell::io {
+namespace {
+
+// Every finite, non-zero vector is a direction, however large or small its components (its
+// norm would overflow or underflow): a scene's tool_axis and a CSV row's axis alike. A zero
+// vector is still refused, and an obstacle named '' is refused with its key.
+TEST_F(SceneTest, ExtremeButNonZeroAxesAreDirectionsAndEmptyNamesAreRefused) {
+  Write("parts/bead.csv", "0,0,0,1e308,0,-1e308\n100,0,0,1e-200,0,0\n");
+  Write("scene.yaml", SceneText("", "process: {tool_axis: [0, -1e308, 0]}\n"));
+  placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_LT((s.process.tool_axis.direction_P - Eigen::Vector3d(0, -1, 0)).norm(), kTol);
+  ASSERT_EQ(s.paths[0].axes_P.size(), 2u);
+  EXPECT_LT((s.paths[0].axes_P[0] - Eigen::Vector3d(1, 0, -1).normalized()).norm(), kTol);
+  EXPECT_LT((s.paths[0].axes_P[1] - Eigen::Vector3d(1, 0, 0)).norm(), kTol);
+  Write("scene.yaml", SceneText("", "process: {tool_axis: [0, 1e-200, 0]}\n"));
+  s = LoadScene((dir_ / "scene.yaml").string());
+  EXPECT_LT((s.process.tool_axis.direction_P - Eigen::Vector3d(0, 1, 0)).norm(), kTol);
+
+  EXPECT_NE(Load(SceneText("", "process: {tool_axis: [0, 0, 0]}\n")).find("non-zero direction"),
+            std::string::npos);
+  std::string text = SceneText();
+  const std::string post = "{name: post,";
+  ASSERT_NE(text.find(post), std::string::npos);
+  text.replace(text.find(post), post.size(), "{name: '',");
+  const std::string error = Load(text);
+  EXPECT_NE(error.find("obstacles[1].name: expected a non-empty name, found ''"), std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace workcell::io
