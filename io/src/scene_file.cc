@@ -657,8 +657,9 @@ class SceneReader {
                                                : f.kind == placement::Shape::Kind::kMesh ? "a mesh"
                                                                                           : "a tilted one"));
     }
-    if (scene.robot_bounds.z->first <= 0.0) {
-      in_.Fail(z, "robot.bounds.z", "expected heights above the floor (z = 0), found a minimum of " +
+    // 0: the base on the floor, the pedestal only what the footprint holds above B.
+    if (scene.robot_bounds.z->first < 0.0) {
+      in_.Fail(z, "robot.bounds.z", "expected heights at or above the floor (z = 0), found a minimum of " +
                                        FormatNumber(scene.robot_bounds.z->first) + " m");
     }
   }

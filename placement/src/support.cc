@@ -108,9 +108,10 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   g.adjustable = scene.workpiece_bounds.z.has_value();
   // A riser stands on the floor (z = 0 in W), or lower where the support itself reaches lower.
   g.bottom_z = std::min(0.0, g.bottom_z);
-  if (g.adjustable && !(scene.workpiece_bounds.z->first + g.part_bottom > g.bottom_z)) {
+  // The part's lowest point on the floor itself is a riser of no height (kMinHeight in Placed).
+  if (g.adjustable && !(scene.workpiece_bounds.z->first + g.part_bottom >= g.bottom_z)) {
     return fail("workpiece.bounds.z from " + FormatNumber(scene.workpiece_bounds.z->first) +
-                " m puts the part's lowest point at or below the floor under '" + support.name +
+                " m puts the part's lowest point below the floor under '" + support.name +
                 "' (" + FormatNumber(g.bottom_z) + " m), where its riser stands");
   }
   *out = std::move(g);

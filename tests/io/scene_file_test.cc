@@ -304,7 +304,7 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
       {head + "  support_inset: 5\n" + obstacles,
        {"workpiece.support_inset: applies to workpiece.support, which is not given"}},
       {head + "  support: table\n  bounds: {z: [-100, 500]}\n" + obstacles,
-       {"workpiece.support: workpiece.bounds.z from -0.1", "at or below the floor under 'table'"}},
+       {"workpiece.support: workpiece.bounds.z from -0.1", "below the floor under 'table'"}},
       {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
            ", bounds: {z: [300, 900]}}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n",
        {"robot.bounds.z: a pedestal of adjustable height is the footprint grown from the floor "
@@ -313,7 +313,7 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
       {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
            ", footprint: {box: [500, 500, 450]}, bounds: {z: [-100, 900]}}\n"
            "workpiece: {paths: [{file: parts/bead.csv}]}\n",
-       {"robot.bounds.z: expected heights above the floor (z = 0), found a minimum of -0.1 m"}},
+       {"robot.bounds.z: expected heights at or above the floor (z = 0), found a minimum of -0.1 m"}},
       {head + obstacles + "  - {name: fixture, box: [1, 1, 1], attach: part}\n",
        {"obstacles[4].attach: expected workpiece (posed in the part frame, moving with the part), "
         "robot (posed in the base frame, moving with the base) or world, found 'part'"}},
@@ -552,6 +552,17 @@ namespace {
 // Every finite, non-zero vector is a direction, however large or small its components (its
 // norm would overflow or underflow): a scene's tool_axis and a CSV row's axis alike. A zero
 // vector is still refused, and an obstacle named '' is refused with its key.
+TEST_F(SceneTest, PedestalBoundsMayStartAtTheFloor) {
+  const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
+  Write("scene.yaml", "units: {length: mm, angle: deg}\nrobot: {model: " + model +
+                          ", footprint: {box: [500, 500, 450]}, bounds: {z: [0, 600]}}\n"
+                          "workpiece: {paths: [{file: parts/bead.csv}]}\n");
+  const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
+  ASSERT_TRUE(s.robot_bounds.z.has_value());
+  EXPECT_EQ(s.robot_bounds.z->first, 0.0);
+  EXPECT_NEAR(s.robot_bounds.z->second, 0.6, kTol);
+}
+
 TEST_F(SceneTest, ExtremeButNonZeroAxesAreDirectionsAndEmptyNamesAreRefused) {
   Write("parts/bead.csv", "0,0,0,1e308,0,-1e308\n100,0,0,1e-200,0,0\n");
   Write("scene.yaml", SceneText("", "process: {tool_axis: [0, -1e308, 0]}\n"));

@@ -142,7 +142,10 @@ TEST(SupportTest, AdjustableFixtureRisesToThePartFromItsBottom) {
   scene.workpiece_bounds.z = std::make_pair(0.02, 1.0);
   std::string why;
   EXPECT_FALSE(SupportGeometry::Make(scene, &g, &why));
-  EXPECT_NE(why.find("at or below the floor under 'table'"), std::string::npos) << why;
+  EXPECT_NE(why.find("below the floor under 'table'"), std::string::npos) << why;
+  // The part's bottom on the floor itself (its frame 0.05 m above it): a riser of no height.
+  scene.workpiece_bounds.z = std::make_pair(0.05, 1.0);
+  EXPECT_TRUE(SupportGeometry::Make(scene, &g, &why)) << why;
 }
 
 TEST(SupportTest, PedestalGrowsTheFootprintFromTheFloorToTheBase) {
