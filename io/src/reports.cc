@@ -325,6 +325,16 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
     json["violated"] = result.violated;
     json["violation"] = result.violation;
   }
+  if (result.status == placement::PlacementStatus::kFixedCollision) {
+    OrderedJson failing = OrderedJson::array();
+    for (const placement::Clearance& c : result.fixed_collisions) {
+      OrderedJson pair;
+      pair["pair"] = c.pair;
+      pair["distance"] = c.distance;
+      failing.push_back(std::move(pair));
+    }
+    json["fixed_collisions"] = std::move(failing);
+  }
   if (result.execution && result.execution->checked) {
     // Execution at the returned placement: the first alternative that executes, else the best
     // one, whose failing paths say where and why.
@@ -454,11 +464,16 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
     return out;
   }
   if (result.status == placement::PlacementStatus::kFixedCollision) {
+    std::string also;
+    for (std::size_t k = 1; k < result.fixed_collisions.size(); ++k) {
+      const placement::Clearance& c = result.fixed_collisions[k];
+      also += (k == 1 ? "; also " : ", ") + c.pair + " " + ApartOrOverlapping(c.distance);
+    }
     return "fixed collision: " + result.clearance_pair + " " +
            ApartOrOverlapping(result.min_clearance) + ", closer than the clearance (" +
            fixed(1000.0 * (result.min_clearance + result.violation), 1, "mm") +
            "), and nothing that varies can separate them: allow the contact (allowed_contacts) "
-           "or move one of them; no search was run";
+           "or move one of them; no search was run" + also;
   }
   return "infeasible: no placement found; at the best point " + result.violated +
          " is violated by " + fixed(1000.0 * result.violation, 1, "mm") + " (" + margins +

@@ -208,6 +208,9 @@ struct CollisionWorld::Impl {
   struct Pair {
     int a, b;
     bool moving;
+    // Two obstacles in one frame, the cell's own furniture: they may touch (a column on its
+    // base plate), so only an overlap counts (FurnitureOverlap), never the clearance.
+    bool furniture = false;
   };
   // The workpiece, the footprint, then the obstacles in scene order (so that pairs read
   // "workpiece/table", "footprint/fence", "workpiece/footprint").
@@ -262,7 +265,7 @@ struct CollisionWorld::Impl {
     std::vector<int> candidates;
     std::vector<double> bounds;
     for (int i = 0; i < static_cast<int>(pairs.size()); ++i) {
-      if (pairs[i].moving != moving) continue;
+      if (pairs[i].moving != moving || pairs[i].furniture) continue;
       candidates.push_back(i);
       bounds.push_back(GapBound(PosedBox(*bodies[pairs[i].a].body.object),
                                 PosedBox(*bodies[pairs[i].b].body.object)));
@@ -279,6 +282,24 @@ struct CollisionWorld::Impl {
       return least.distance;
     });
     return least;
+  }
+
+  // How far two pieces of furniture overlap, as posed by Pose(): FCL's penetration depth where
+  // it exceeds kFurnitureTolerance (two primitives that merely touch report a depth of about 0),
+  // at least 1 mm where a mesh is involved (FCL gives meshes no depth: their surfaces cross);
+  // 0 when they do not overlap.
+  double FurnitureOverlap(const Pair& p) const {
+    constexpr double kFurnitureTolerance = 1e-3;  // m
+    const Entry& a = bodies[p.a];
+    const Entry& b = bodies[p.b];
+    if (GapBound(PosedBox(*a.body.object), PosedBox(*b.body.object)) > 0.0) return 0.0;
+    fcl::CollisionRequestd request(1, true);
+    fcl::CollisionResultd result;
+    fcl::collide(a.body.object.get(), b.body.object.get(), request, result);
+    if (!result.isCollision()) return 0.0;
+    const double depth = result.numContacts() > 0 ? result.getContact(0).penetration_depth : 0.0;
+    if (a.kind == Shape::Kind::kMesh || b.kind == Shape::Kind::kMesh) return std::max(depth, 1e-3);
+    return depth > kFurnitureTolerance ? depth : 0.0;
   }
 
   Clearance OfPair(const Pair& p) const {
@@ -339,7 +360,13 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       const Impl::Entry& A = impl_->bodies[a];
       const Impl::Entry& B = impl_->bodies[b];
       if (!A.body.object || !B.body.object) continue;
-      if (a >= first && A.frame == B.frame) continue;  // two obstacles in one frame
+      // Two obstacles in one frame: the cell's own furniture, checked for overlap only.
+      if (a >= first && A.frame == B.frame) {
+        if (!scene.ContactAllowed(A.body.name, B.body.name)) {
+          impl_->pairs.push_back({a, b, /*moving=*/false, /*furniture=*/true});
+        }
+        continue;
+      }
       // A body and what it is attached to.
       if ((a == workpiece && B.frame == Frame::kWorkpiece) ||
           (a == footprint && B.frame == Frame::kRobot)) {
@@ -372,7 +399,7 @@ CollisionWorld::~CollisionWorld() = default;
 
 bool CollisionWorld::empty() const {
   for (const Impl::Pair& p : impl_->pairs) {
-    if (p.moving) return false;
+    if (p.moving && !p.furniture) return false;
   }
   for (int k = 0; k < impl_->obstacles && impl_->has_points; ++k) {
     if (impl_->point_checked[k] && impl_->point_moving[k]) return false;
@@ -397,6 +424,12 @@ std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,
   std::vector<Clearance> out;
   impl_->Pose(X_WP, X_WB);
   for (const Impl::Pair& p : impl_->pairs) {
+    if (p.furniture) {
+      if (const double depth = impl_->FurnitureOverlap(p); depth > 0.0) {
+        out.push_back(impl_->OfPair(p, -depth));
+      }
+      continue;
+    }
     // A pair whose boxes stand `clearance` apart cannot be closer.
     if (GapBound(PosedBox(*impl_->bodies[p.a].body.object),
                  PosedBox(*impl_->bodies[p.b].body.object)) >= clearance) {
@@ -404,6 +437,45 @@ std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,
     }
     const Clearance c = impl_->OfPair(p);
     if (c.distance < clearance) out.push_back(c);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
+  return out;
+}
+
+std::vector<Clearance> CollisionWorld::FixedViolations(const std::vector<Eigen::Vector3d>& points_P,
+                                                       const Eigen::Isometry3d& X_WP,
+                                                       const Eigen::Isometry3d& X_WB,
+                                                       double clearance) const {
+  std::vector<Clearance> out;
+  impl_->Pose(X_WP, X_WB);
+  for (const Impl::Pair& p : impl_->pairs) {
+    if (p.moving) continue;
+    if (p.furniture) {
+      if (const double depth = impl_->FurnitureOverlap(p); depth > 0.0) {
+        out.push_back(impl_->OfPair(p, -depth));
+      }
+      continue;
+    }
+    if (GapBound(PosedBox(*impl_->bodies[p.a].body.object),
+                 PosedBox(*impl_->bodies[p.b].body.object)) >= clearance) {
+      continue;
+    }
+    if (const Clearance c = impl_->OfPair(p); c.distance < clearance) out.push_back(c);
+  }
+  // Path points against the obstacles no variable moves relative to the part: per obstacle,
+  // its nearest point.
+  for (int k = 0; k < impl_->obstacles; ++k) {
+    if (!impl_->point_checked[k] || impl_->point_moving[k]) continue;
+    Clearance nearest{std::numeric_limits<double>::infinity(), "", -1};
+    for (std::size_t i = 0; i < points_P.size(); ++i) {
+      const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
+      if (d < nearest.distance) {
+        nearest = {d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
+                   static_cast<int>(i)};
+      }
+    }
+    if (nearest.distance < clearance) out.push_back(nearest);
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });

@@ -236,11 +236,19 @@ class Problem {
     return c;
   }
 
-  // The fixed pairs at the scene's own pose.
-  Clearance FixedClearance() const {
+  // The fixed pairs that fail at the scene's own pose, nearest first (the clearance less the
+  // search's tolerance, as for the moving pairs).
+  std::vector<Clearance> FixedViolations() const {
     Eigen::Isometry3d X_WP, X_WB;
     Poses(InitialUnit(), &X_WP, &X_WB);
-    return LeastClearance(X_WP, X_WB, /*moving=*/false);
+    std::vector<Clearance> fixed = collision_.FixedViolations(
+        points_P_, X_WP, X_WB, scene_.placement.clearance - kFeasibilityTol);
+    for (Clearance& c : fixed) {
+      if (c.point < 0) continue;
+      c.pair += " (path point " + std::to_string(c.point + 1) + " of " +
+                std::to_string(points_P_.size()) + ")";
+    }
+    return fixed;
   }
 
   // The scene's own pose in unit coordinates, clamped into the bounds.
@@ -531,8 +539,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   Problem problem(scene, region, profiles, options);
   const int n = problem.dim();
   // Pairs no variable moves are what they are at any placement: checked once, at the scene's.
-  if (const Clearance fixed = problem.FixedClearance();
-      fixed.distance < scene.placement.clearance - kFeasibilityTol) {
+  if (std::vector<Clearance> failing = problem.FixedViolations(); !failing.empty()) {
+    const Clearance fixed = failing.front();
     PlacementResult result;
     result.status = PlacementStatus::kFixedCollision;
     result.objective = scene.placement.objective;
@@ -540,6 +548,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     problem.Poses(problem.InitialUnit(), &result.X_WP, &result.X_WB);
     result.min_clearance = fixed.distance;
     result.clearance_pair = fixed.pair;
+    result.fixed_collisions = std::move(failing);
     result.violated = "clearance (" + fixed.pair + ")";
     result.violation = scene.placement.clearance - fixed.distance;
     result.seconds =

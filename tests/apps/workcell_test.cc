@@ -1012,3 +1012,48 @@ TEST(WorkcellTest, UrdfBaseMeshIsTheFootprintForPlaceAndThePlacedSceneChecks) {
 
 }  // namespace
 }  // namespace workcell
+
+namespace workcell {
+namespace {
+
+// The cell's own furniture (two obstacles in the world frame): a fixture standing 50 mm inside
+// a pillar is a fixed collision that check reports and place refuses before any search, with
+// every failing fixed pair listed (here the part on the vise too); a plate the pillar stands on
+// (faces touching) is not one; allowed_contacts takes the pair out.
+TEST(WorkcellTest, OverlappingFurnitureIsAFixedCollisionAndEveryFailingPairIsListed) {
+  const fs::path dir = ScratchDir("furniture");
+  std::ofstream(dir / "seam.csv") << "0,0,0.05\n0.1,0,0.05\n";
+  const std::string scene =
+      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml,\n"
+      "        bounds: {x: [-0.3, 0.3], y: [-0.3, 0.3]}}\n"
+      "hpa: {samples: 300000}\n"
+      "workpiece: {box: [0.3, 0.2, 0.05], paths: [{file: seam.csv}], pose: {xyz: [0.9, 0, 0.3]}}\n"
+      "obstacles:\n"
+      "  - {name: vise, box: [0.05, 0.3, 0.1], pose: {xyz: [0.76, 0, 0.3]}}\n"
+      "  - {name: pillar, box: [0.2, 0.2, 2.0], pose: {xyz: [-1.0, 1.0, 1.0]}}\n"
+      "  - {name: plate, box: [0.4, 0.4, 0.02], pose: {xyz: [-1.0, 1.0, -0.01]}}\n"
+      "  - {name: fixture, box: [0.3, 0.1, 0.1], pose: {xyz: [-1.2, 1.0, 0.5]}}\n"
+      "placement: {vary: base, margin: 0.0, clearance: 0.005}\n";
+  std::ofstream(dir / "scene.yaml") << scene;
+  const RunResult place = RunWorkcell("place " + (dir / "scene.yaml").string() +
+                                      " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(place.exit_code, 1) << place.err << place.out;
+  EXPECT_TRUE(Has(place.out, "fixed collision: pillar/fixture overlapping by 50 mm")) << place.out;
+  EXPECT_TRUE(Has(place.out, "; also workpiece/vise overlapping by")) << place.out;
+  EXPECT_FALSE(Has(place.out, "plate")) << place.out;
+  const std::string json = Slurp(dir / "out" / "placement.json");
+  EXPECT_TRUE(Has(json, "\"fixed_collisions\"")) << json;
+  EXPECT_TRUE(Has(json, "\"pair\": \"pillar/fixture\"")) << json;
+  const RunResult check = RunWorkcell("check " + (dir / "scene.yaml").string() +
+                                      " --quiet --no-execution --out " + (dir / "check").string());
+  EXPECT_EQ(check.exit_code, 1) << check.err << check.out;
+  EXPECT_TRUE(Has(check.out, "pillar/fixture overlapping by 50")) << check.out;
+
+  std::ofstream(dir / "allowed.yaml") << scene << "allowed_contacts: [[fixture, pillar], [workpiece, vise]]\n";
+  const RunResult allowed = RunWorkcell("place " + (dir / "allowed.yaml").string() +
+                                        " --quiet --no-execution --out " + (dir / "out2").string());
+  EXPECT_FALSE(Has(allowed.out, "fixed collision")) << allowed.out;
+}
+
+}  // namespace
+}  // namespace workcell

@@ -401,8 +401,13 @@ TEST_F(CollisionTest, ManyObstaclesLeastDistanceIsTheLeastOfEveryPair) {
   for (int trial = 0; trial < 40; ++trial) {
     const Eigen::Isometry3d X_WP = At(1.5 * u(rng), 1.5 * u(rng), 0.5 * u(rng));
     const Eigen::Isometry3d X_WB = At(1.5 * u(rng), 1.5 * u(rng), 0.5 * u(rng));
-    const std::vector<Clearance> all = dut.Violations(X_WP, X_WB, kInfinite);
-    ASSERT_EQ(all.size(), 2u * 300u + 1u);  // both bodies against every obstacle, and each other
+    // Both bodies against every obstacle, and each other (the obstacles that overlap each
+    // other, furniture, are reported too and left out here).
+    std::vector<Clearance> all;
+    for (const Clearance& c : dut.Violations(X_WP, X_WB, kInfinite)) {
+      if (c.pair.rfind("workpiece/", 0) == 0 || c.pair.rfind("footprint/", 0) == 0) all.push_back(c);
+    }
+    ASSERT_EQ(all.size(), 2u * 300u + 1u);
     const Clearance least = dut.Query(X_WP, X_WB);
     EXPECT_EQ(least.distance, all[0].distance) << trial;
     EXPECT_EQ(least.pair, all[0].pair) << trial;

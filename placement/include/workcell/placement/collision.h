@@ -31,10 +31,11 @@ struct Clearance {
 /// frame it is attached to), the workpiece (in P) and the robot footprint (in B); the poses of
 /// the workpiece and the base vary per query.
 ///
-/// Pairs checked: every two bodies except two obstacles in the same frame (the cell's own
-/// furniture, which may touch: a column on its base plate), a body and what it is attached to,
-/// and the contacts the scene allows (Scene::ContactAllowed: allowed_contacts, the part and its
-/// support). A pair is *moving* when placement.vary moves one of its frames and not the other
+/// Pairs checked: every two bodies except a body and what it is attached to, and the contacts
+/// the scene allows (Scene::ContactAllowed: allowed_contacts, the part and its support). Two
+/// obstacles in the same frame (the cell's own furniture, which may touch: a column on its base
+/// plate) are checked for overlap only: FCL's penetration depth over 1 mm for two primitives,
+/// any crossing where a mesh is involved; never against the clearance, never in Query. A pair is *moving* when placement.vary moves one of its frames and not the other
 /// frame with it (P with `workpiece`, B with `base`, W never), else *fixed*: the search can
 /// change only the moving pairs; the fixed ones are checked once, before it.
 /// Path points (in P) are checked against every obstacle but the allowed ones (a pair
@@ -59,7 +60,14 @@ class CollisionWorld {
   Clearance Query(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const;
   /// The same over the fixed pairs.
   Clearance QueryFixed(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const;
-  /// Every checked pair (moving or fixed) closer than `clearance` (m), nearest first.
+  /// Every fixed pair that fails at X_WP, X_WB, nearest first: bodies closer than `clearance`
+  /// (m), overlapping furniture (distance minus the depth), and per obstacle the nearest path
+  /// point p_P (in P) closer than `clearance`, of the point-obstacle pairs that do not move.
+  std::vector<Clearance> FixedViolations(const std::vector<Eigen::Vector3d>& points_P,
+                                         const Eigen::Isometry3d& X_WP,
+                                         const Eigen::Isometry3d& X_WB, double clearance) const;
+  /// Every checked pair (moving or fixed) closer than `clearance` (m), and overlapping
+  /// furniture, nearest first.
   std::vector<Clearance> Violations(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB,
                                     double clearance) const;
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "workcell/placement/collision.h"
 #include "workcell/placement/execution.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
@@ -99,6 +100,9 @@ struct PlacementResult {
   /// how much (m, positive).
   std::string violated;
   double violation = 0.0;
+  /// kFixedCollision: every fixed pair that fails, nearest first (CollisionWorld::
+  /// FixedViolations; a path point's pair names the point); the first is clearance_pair.
+  std::vector<Clearance> fixed_collisions;
   int evaluations = 0;
   double seconds = 0.0;
   /// The capability map's orientation preference (HpaProfileSet::capability and paths with an
