@@ -37,13 +37,13 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
       const std::vector<std::string> differences = hpa::ChainDifferences(robot, saved.chain);
       // Equal within twice the rounding but hashed apart: a value on a rounding boundary.
       if (!differences.empty()) {
-        std::string what;
-        for (const std::string& d : differences) what += "\n  " + d;
+        std::string what;  // one line, the differences joined
+        for (const std::string& d : differences) what += (what.empty() ? " " : "; ") + d;
         throw InputError(scene.path + ": hpa.file: " + scene.hpa.file + " was computed for " +
                          "another chain or tool ('" + saved.robot + "', chain " +
                          saved.chain.hash + "; the scene's robot '" + scene.robot.name +
                          "' is " + robot.hash + "); here = the scene's robot, there = the " +
-                         "file:" + what + "\ncompute the HPA for this robot (workcell hpa " +
+                         "file:" + what + "; compute the HPA for this robot (workcell hpa " +
                          scene.model_path + ")");
       }
     }

@@ -315,11 +315,12 @@ CapabilityMapFile ReadCapabilityMap(const std::string& path, const CapabilityMap
   CapabilityMapFile file = ParseCapabilityMap(text.str(), path);
   const std::vector<std::string> differences = HeaderDifferences(file.header, expected);
   if (!differences.empty()) {
+    // One line, the differences joined: a message a log or a terminal keeps together.
     std::string what;
-    for (const std::string& d : differences) what += "\n  " + d;
+    for (const std::string& d : differences) what += (what.empty() ? " " : "; ") + d;
     throw InputError(path + ": the capability map was computed for another robot, tool or "
                             "sampling ('" + file.header.robot + "'):" + what +
-                     "\ncompute it again for this one (workcell hpa MODEL --map)");
+                     "; compute it again for this one (workcell hpa MODEL --map)");
   }
   return file;
 }

@@ -1,5 +1,6 @@
 // End-to-end tests of LoadCell's saved HPA (apps/cell.cc): a `hpa: {file: ...}` is matched to
 // the scene's robot by its chain and tool, and keeps the performance map `max_index` needs.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,8 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
   EXPECT_TRUE(Has(robot.err, "joint 2 axis position (m, in B at q = 0): [0.26, 0, 0.675] here, "
                              "[0.155, 0, 0] there"))
       << robot.err;
+  // One line, however many things differ.
+  EXPECT_EQ(std::count(robot.err.begin(), robot.err.end(), '\n'), 1) << robot.err;
   // The same robot with a tool: the reference point differs.
   const fs::path tool_model = dir_ / "mh12_with_a_tool_model.yaml";
   std::string text = Slurp(std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml");
