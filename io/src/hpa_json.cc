@@ -406,7 +406,28 @@ hpa::CapabilityMap ReadCapability(const Node& node, const std::string& path,
   CapabilityMapHeader expected = HeaderOf(result);
   expected.cell = node["cell"].Positive();
   expected.bins_per_side = node["bins_per_side"].Int(hpa::DirectionBins::kMinPerSide);
-  return ReadCapabilityMap(map_path, expected).map;
+  hpa::CapabilityMap map = ReadCapabilityMap(map_path, expected).map;
+  // What this file states of the map besides: its bin count, and a lattice of the reach the
+  // performance map's implies (each has ceil(reach / cell) half rows: reach lies in
+  // ((h - 1) cell, h cell] for both).
+  if (const std::optional<Node> bins = node.Find("bins"); bins && bins->Int(1) != map.bins().size()) {
+    bins->Fail("expected " + std::to_string(map.bins().size()) + " (" +
+               std::to_string(map.bins().per_side()) + " bins a side, squared), found " +
+               std::to_string(bins->Int(1)));
+  }
+  if (result.grid.n_r() > 0) {
+    const int hg = result.grid.n_r() - 1, hm = map.half_rows();
+    const double cg = result.grid.cell(), cm = map.cell();
+    const double lo = std::max((hg - 1) * cg, (hm - 1) * cm), hi = std::min(hg * cg, hm * cm);
+    if (!(lo < hi + 1e-9)) {
+      node.Fail("the capability map " + map_path + " has " + std::to_string(hm) +
+                " half rows of " + FormatShortest(cm) + " m, which no reach within " +
+                FormatShortest((hg - 1) * cg) + " and " + FormatShortest(hg * cg) +
+                " m (the performance map's " + std::to_string(hg) + " half rows of " +
+                FormatShortest(cg) + " m) gives: compute the HPA again");
+    }
+  }
+  return map;
 }
 
 hpa::HpaProfile ReadProfile(const Node& p) {

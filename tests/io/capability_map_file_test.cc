@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -153,6 +154,63 @@ TEST(CapabilityMapFileTest, HpaJsonNamesItsMapAndReadsItBackRefusingAnother) {
     ADD_FAILURE() << "expected the truncated map to be refused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace workcell::io
+
+namespace workcell::io {
+namespace {
+
+// A map whose own header and checksum are consistent but whose lattice is not the one the
+// robot's reach gives (its half rows changed, as an edited file would have them), and an
+// hpa.json whose bin count is not its bins a side squared: both refused, naming what differs.
+TEST(CapabilityMapFileTest, HalfRowsAndBinCountsAreCheckedAgainstTheHpaJson) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("workcell_cmap_rows_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  {
+    OutputSet set(dir.string());
+    WriteHpaOutputs(Mh12Result(), &set);
+    set.Commit();
+  }
+  const hpa::CapabilityMap& map = *Mh12Result().capability;
+  CapabilityMapHeader header = HeaderOf(Mh12Result());
+  header.half_rows = map.half_rows() + 2;
+  const hpa::CapabilityMap wider =
+      hpa::CapabilityMap::WithHalfRows(map.cell(), header.half_rows, map.bins().per_side());
+  {
+    std::ofstream out(dir / "hpa_cmap.bin", std::ios::binary | std::ios::trunc);
+    out << CapabilityMapBytes(header, wider);
+  }
+  try {
+    static_cast<void>(ReadHpaJson((dir / "hpa.json").string()));
+    ADD_FAILURE() << "expected a map of " << header.half_rows << " half rows to be refused";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("has " + std::to_string(header.half_rows) + " half rows"), std::string::npos)
+        << what;
+  }
+  // The right map back, and the bin count in hpa.json changed.
+  {
+    std::ofstream out(dir / "hpa_cmap.bin", std::ios::binary | std::ios::trunc);
+    out << CapabilityMapBytes(HeaderOf(Mh12Result()), map);
+  }
+  EXPECT_NO_THROW(static_cast<void>(ReadHpaJson((dir / "hpa.json").string())));
+  std::ifstream in(dir / "hpa.json");
+  std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bins = "\"bins\": " + std::to_string(map.bins().size());
+  ASSERT_NE(json.find(bins), std::string::npos) << json.substr(0, 2000);
+  json.replace(json.find(bins), bins.size(), "\"bins\": 65");
+  std::ofstream(dir / "hpa.json", std::ios::trunc) << json;
+  try {
+    static_cast<void>(ReadHpaJson((dir / "hpa.json").string()));
+    ADD_FAILURE() << "expected a bin count of 65 to be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 64 (8 bins a side, squared), found 65"),
+              std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
 }
