@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -64,28 +65,36 @@ int RunPlace(const PlaceArgs& a) {
     placement::RequireExecutableSize(
         scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell);
   }
+  if (!a.no_execution) {
+    options.execution = ExecutionOptionsFor(cell);
+  }
   ProgressBar searching("placement search", "evaluations", !a.quiet);
-  int budget = 0;
+  ProgressBar executing("execution", "candidates", !a.quiet);
+  int searched = 0, budget = 0;
+  bool search_finished = false;
+  auto finish_search = [&] {
+    if (!search_finished) searching.Finish(searched, budget);
+    search_finished = true;
+  };
   placement::PlacementResult result = placement::OptimizePlacement(
-      scene, region, cell.profiles, options, [&](int done, int total) {
-        budget = total;
+      scene, region, cell.profiles, options,
+      [&](int done, int total) {
         // The search's last report is its budget, whatever it used: Finish shows the count.
         if (done < total) searching(done, total);
+        searched = std::max(searched, std::min(done, total));
+        budget = total;
+      },
+      [&](int done, int total) {
+        finish_search();
+        executing(done, total);
       });
-  searching.Finish(result.evaluations, budget);
-  log.Step("placement search");
+  searched = std::min(result.evaluations, budget);
+  finish_search();
+  log.Step("placement search and execution");
   if (a.no_execution) {
     result.execution_skipped = "--no-execution";
-  } else {
-    ProgressBar executing("execution check", "candidates", !a.quiet);
-    placement::VerifyPlacementByExecution(
-        scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell,
-        ExecutionOptionsFor(cell), &result,
-        [&](int done, int total) { executing(done, total); });
-    if (result.candidates_verified > 0) {
-      executing.Finish(result.candidates_verified, static_cast<int>(result.alternatives.size()));
-    }
-    log.Step("execution check");
+  } else if (result.candidates_verified > 0) {
+    executing.Finish(result.candidates_verified, result.candidates_verified);
   }
 
   const std::string json = io::PlacementJson(result, a.scene, cell.settings);

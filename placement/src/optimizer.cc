@@ -31,6 +31,24 @@ constexpr double kFeasibilityTol = kClearanceTolerance;
 constexpr double kYawWeight = 0.5;
 // A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).
 constexpr double kPenalty = 1e3;
+// Polishing: a candidate the local phase left outside its constraints by at most kPolishRange
+// (m) is moved until it meets each with kPolishMargin (m) to spare, in kPolishSteps bisections
+// (the segment to its anchor halved each step: 2^-24 of it, below a micrometre on any bound).
+constexpr double kPolishRange = 0.005;
+constexpr double kPolishMargin = 1e-5;
+constexpr int kPolishSteps = 24;
+// The performance map's value at a point (the best index of any orientation there, per cell,
+// interpolated) bounds what any execution reaches there, to about this much (fraction of
+// index_max): the map is sampled, and interpolated between cell centres.
+constexpr double kIndexBoundSlack = 0.05;
+// The executed-index refinement's compass steps (unit coordinates: fractions of each bound's
+// range), first and last, and the least gain in worst index (fraction of index_max) it takes.
+constexpr double kRefineStep = 0.04;
+constexpr double kRefineMinStep = 0.005;
+constexpr double kRefineGain = 1e-4;
+// Two objective values closer than this (m, or m and rad combined) are a tie, which the
+// executed worst index breaks.
+constexpr double kObjectiveTie = 1e-3;
 
 enum class Var { kPx, kPy, kPz, kPyaw, kBx, kBy, kBz, kByaw };
 
@@ -77,6 +95,9 @@ struct Evaluation {
   // points, as a fraction of index_max; +infinity without a map. A preference, not a
   // requirement: the map is a necessary-ish filter, the execution check decides.
   double min_capability = kInf;
+  // The least map value itself over those points (fraction of index_max): about the most an
+  // execution there reaches (kIndexBoundSlack); +infinity without a map.
+  double capability_index = kInf;
   double g_orientation = -kInf;  // <= 0 when the map passes every point
   bool oriented() const { return g_orientation <= kFeasibilityTol; }
   double violation() const {
@@ -296,6 +317,7 @@ class Problem {
       for (const OrientationTarget& t : targets_) {
         const double v = CapabilityAt(X_HP * t.p_P, X_HP.linear() * t.a_P, cones_[t.cone]);
         e.min_capability = std::min(e.min_capability, v - t.min_index);
+        e.capability_index = std::min(e.capability_index, v);
       }
       e.g_orientation = Finite(-e.min_capability);
     }
@@ -393,16 +415,67 @@ class Problem {
   int evaluations_ = 0;
 };
 
+struct Candidate {
+  std::vector<double> u;
+  Evaluation e;
+  int subspace = 0;      // into Subspaces(): the search phase that found it
+  bool initial = false;  // the scene's own pose
+};
+
+bool Better(const Evaluation& a, const Evaluation& b);
+bool BetterCandidate(const Candidate& a, const Candidate& b) { return Better(a.e, b.e); }
+
+// The variables one search phase moves (indices into Problem::variables()); the others stay at
+// the scene's own values.
+struct Subspace {
+  std::vector<int> free;
+};
+
+bool MovesWorkpiece(Var v) {
+  return v == Var::kPx || v == Var::kPy || v == Var::kPz || v == Var::kPyaw;
+}
+
+// vary: workpiece or base: one phase over every variable. vary: both: that one, then the
+// workpiece's variables alone and the base's alone, each searched as if it were the only one
+// to vary, so that more freedom never loses what less finds.
+std::vector<Subspace> Subspaces(const Problem& problem, Vary vary) {
+  Subspace all, part, base;
+  for (int k = 0; k < problem.dim(); ++k) {
+    all.free.push_back(k);
+    (MovesWorkpiece(problem.variables()[k].which) ? part : base).free.push_back(k);
+  }
+  std::vector<Subspace> out = {all};
+  if (vary == Vary::kBoth) {
+    if (!part.free.empty() && !base.free.empty()) {
+      out.push_back(part);
+      out.push_back(base);
+    }
+  }
+  return out;
+}
+
 // NLopt callbacks share one evaluation per point (objective and constraints ask for the same x).
+// x holds the subspace's variables; the rest of u stays at `base_u`. The best evaluation seen
+// (Better) is kept: COBYLA may end just outside a constraint it passed well inside of.
 struct LocalContext {
   Problem* problem;
-  std::vector<double> last_u;
+  const Subspace* subspace;
+  std::vector<double> base_u;
+  std::vector<double> last_x;
   Evaluation last;
+  std::optional<Candidate> best;
   std::string error;
-  const Evaluation& At(const std::vector<double>& u) {
-    if (u != last_u) {
+  std::vector<double> Full(const std::vector<double>& x) const {
+    std::vector<double> u = base_u;
+    for (std::size_t d = 0; d < x.size(); ++d) u[subspace->free[d]] = x[d];
+    return u;
+  }
+  const Evaluation& At(const std::vector<double>& x) {
+    if (x != last_x) {
+      std::vector<double> u = Full(x);
       last = problem->Evaluate(u);
-      last_u = u;
+      last_x = x;
+      if (!best || Better(last, best->e)) best = Candidate{std::move(u), last};
     }
     return last;
   }
@@ -442,16 +515,21 @@ double OrientationConstraint(const std::vector<double>& u, std::vector<double>& 
   return Guarded(c, [&] { return c->At(u).g_orientation; });
 }
 
-struct Candidate {
-  std::vector<double> u;
-  Evaluation e;
-};
+// The least worst index over the executed paths (fraction of index_max).
+double WorstExecutedIndex(const ExecutionResult& executed) {
+  double worst = kInf;
+  for (const PathExecution& path : executed.paths) {
+    if (path.checked) worst = std::min(worst, path.worst_index);
+  }
+  return worst;
+}
 
 // Makes `c` the placement `result` reports (its poses and values; status and violation apart).
 void ReportCandidate(const PlacementCandidate& c, PlacementResult* result) {
   result->X_WP = c.X_WP;
   result->X_WB = c.X_WB;
   result->value = c.value;
+  result->search_value = c.value;
   result->min_margin = c.min_margin;
   result->min_clearance = c.min_clearance;
   result->clearance_pair = c.clearance_pair;
@@ -473,6 +551,95 @@ bool Better(const Evaluation& a, const Evaluation& b) {
   return a.g_orientation < b.g_orientation;
 }
 
+// LN_COBYLA over the subspace's variables from u0: its end point, and the best point it passed
+// through when that is another.
+std::vector<Candidate> Refine(Problem* problem, const Subspace& subspace,
+                              const std::vector<double>& u0, int evaluations) {
+  const unsigned m = static_cast<unsigned>(subspace.free.size());
+  LocalContext context{problem, &subspace, u0, {}, {}, {}, {}};
+  nlopt::opt opt(nlopt::LN_COBYLA, m);
+  opt.set_lower_bounds(std::vector<double>(m, 0.0));
+  opt.set_upper_bounds(std::vector<double>(m, 1.0));
+  opt.set_min_objective(ObjectiveCallback, &context);
+  opt.add_inequality_constraint(MarginConstraint, &context, kFeasibilityTol);
+  if (problem->has_collision()) {
+    opt.add_inequality_constraint(ClearanceConstraint, &context, kFeasibilityTol);
+  }
+  if (problem->has_support()) {
+    opt.add_inequality_constraint(SupportConstraint, &context, kFeasibilityTol);
+  }
+  if (problem->has_orientation()) {
+    opt.add_inequality_constraint(OrientationConstraint, &context, kFeasibilityTol);
+  }
+  opt.set_maxeval(evaluations);
+  opt.set_xtol_abs(1e-5);
+  opt.set_initial_step(std::vector<double>(m, 0.05));
+  std::vector<double> x(m);
+  for (unsigned d = 0; d < m; ++d) x[d] = u0[subspace.free[d]];
+  double f = 0.0;
+  try {
+    opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    throw InputError(context.error);
+  } catch (const nlopt::roundoff_limited&) {
+    // x holds the best point found.
+  } catch (const std::runtime_error& e) {
+    if (!context.error.empty()) throw InputError(context.error);
+    throw;
+  }
+  const std::vector<double> u = context.Full(x);
+  std::vector<Candidate> out = {{u, problem->Evaluate(u)}};
+  // Only a real gain: a point that meets the constraints the end point misses, or one better
+  // by more than a tie (COBYLA's last steps trade micrometres).
+  if (context.best && context.best->u != u) {
+    const Evaluation& b = context.best->e;
+    const Evaluation& end = out.front().e;
+    if ((b.feasible() && !end.feasible()) ||
+        (b.feasible() && Better(b, end) && b.objective < end.objective - kObjectiveTie)) {
+      out.push_back(std::move(*context.best));
+    }
+  }
+  return out;
+}
+
+// Every constraint met with `margin` (m) to spare, by the exact region distance.
+bool InsideBy(const Evaluation& e, double margin) {
+  return e.g_margin <= -margin && e.g_clearance <= -margin && e.g_support <= -margin;
+}
+
+// Moves `c`, which misses its constraints by a little, toward a candidate of its subspace that
+// meets them (the nearest in unit coordinates of up to three that pass InsideBy exactly), by
+// bisection on the segment between the two, to the point nearest `c` found that meets every
+// constraint with kPolishMargin to spare. std::nullopt when no anchor passes.
+std::optional<Candidate> Polish(Problem* problem, const Candidate& c,
+                                const std::vector<Candidate>& pool) {
+  std::vector<const Candidate*> anchors;
+  for (const Candidate& a : pool) {
+    if (a.subspace == c.subspace && a.e.feasible()) anchors.push_back(&a);
+  }
+  auto gap = [&](const Candidate* a) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < c.u.size(); ++i) d = std::max(d, std::abs(a->u[i] - c.u[i]));
+    return d;
+  };
+  std::stable_sort(anchors.begin(), anchors.end(),
+                   [&](const Candidate* a, const Candidate* b) { return gap(a) < gap(b); });
+  if (anchors.size() > 3) anchors.resize(3);
+  for (const Candidate* anchor : anchors) {
+    if (!InsideBy(problem->Evaluate(anchor->u, /*exact=*/true), kPolishMargin)) continue;
+    std::vector<double> outside = c.u, inside = anchor->u, mid(c.u.size());
+    for (int step = 0; step < kPolishSteps; ++step) {
+      for (std::size_t i = 0; i < mid.size(); ++i) mid[i] = 0.5 * (outside[i] + inside[i]);
+      (InsideBy(problem->Evaluate(mid, /*exact=*/true), kPolishMargin) ? inside : outside) = mid;
+    }
+    Candidate polished = c;
+    polished.u = inside;
+    polished.e = problem->Evaluate(inside);
+    return polished;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool PlacementOptions::IsValid(std::string* error) const {
@@ -487,6 +654,11 @@ bool PlacementOptions::IsValid(std::string* error) const {
   if (!(table_step >= 0.0) || !std::isfinite(table_step)) return fail("table_step: expected >= 0 m");
   if (!std::isfinite(boundary_allowance)) return fail("boundary_allowance: expected a finite length");
   if (alternatives < 1) return fail("alternatives: expected >= 1");
+  if (execution_refinements < 0) return fail("execution_refinements: expected >= 0");
+  if (execution && !execution->IsValid(error)) {
+    if (error) *error = "execution: " + *error;
+    return false;
+  }
   if (!(alternative_separation >= 0.0 && alternative_separation <= 1.0)) {
     return fail("alternative_separation: expected a fraction in [0, 1]");
   }
@@ -530,9 +702,135 @@ std::string PlacementResult::BriefReport() const {
   return line;
 }
 
+namespace {
+
+// VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
+int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions& execution,
+                      PlacementResult* result, const PlacementProgress& progress) {
+  WORKCELL_CHECK(result != nullptr);
+  std::string error;
+  WORKCELL_CHECK(execution.IsValid(&error));
+  if (!HasOrientation(scene)) {
+    result->execution_skipped = std::string(kNoOrientationGiven);
+    return -1;
+  }
+  if (result->status == PlacementStatus::kInfeasible ||
+      result->status == PlacementStatus::kFixedCollision || result->alternatives.empty()) {
+    result->execution_skipped = "no placement meets the region and clearance";
+    return -1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int total = static_cast<int>(result->alternatives.size());
+  // max_index: the executed worst index decides, so every candidate whose map estimate could
+  // beat the best executed one is executed (branch and bound, the estimate the bound). The
+  // other objectives are the search's own: the first candidate that executes is the answer,
+  // unless a later one of the same objective value (kObjectiveTie) executes with a higher
+  // worst index.
+  const bool by_index = result->objective == Objective::kMaxIndex;
+  std::optional<ExecutionResult> best;  // the chosen one's, else the first candidate's
+  int chosen = -1;
+  double chosen_index = -kInf;
+  result->candidates_verified = 0;
+  for (int k = 0; k < total; ++k) {
+    const PlacementCandidate& a = result->alternatives[k];
+    if (progress) progress(k, total);
+    if (by_index && chosen >= 0 && a.index_bound + kIndexBoundSlack <= chosen_index) continue;
+    if (!by_index && chosen >= 0 &&
+        std::abs(a.value - result->alternatives[chosen].value) > kObjectiveTie) {
+      continue;
+    }
+    // The first candidate is executed in full (its failures are the report when none
+    // executes); the others only need a yes or no until one executes.
+    ExecutionOptions options = execution;
+    options.stop_when_one_fails = k > 0;
+    ExecutionResult executed = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    ++result->candidates_verified;
+    if (k == 0) best = executed;
+    if (!executed.executable) continue;
+    const double index = WorstExecutedIndex(executed);
+    if (chosen < 0 || index > chosen_index) {
+      chosen = k;
+      chosen_index = index;
+      best = std::move(executed);
+    }
+  }
+  if (progress) progress(total, total);
+  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
+  result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
+  if (chosen >= 0) {
+    result->executed_index = chosen_index;
+    if (by_index) result->value = chosen_index;
+  }
+  result->execution = std::move(best);
+  result->phases.push_back(
+      {"execution", result->candidates_verified,
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  return chosen;
+}
+
+// Compass search on the executed worst index, from `start` (the kept candidate the execution
+// chose): each poll moves one variable by +-step (unit coordinates) and counts when the point
+// meets region, clearance and support by the exact distance, its index bound could beat the
+// best by more than the map's slack, and it executes with a higher worst index; the first such
+// poll is taken and the polls begin again. When none improves the step halves, from
+// kRefineStep to kRefineMinStep, until `evaluations` executions are spent. An improvement
+// becomes the result and the first alternative.
+template <typename Reported>
+void RefineByExecution(Problem* problem, const Scene& scene, double spacing,
+                       const ExecutionOptions& execution, const Candidate& start,
+                       int evaluations, PlacementResult* result, const Reported& reported) {
+  Candidate best = start;
+  double best_index = result->executed_index;
+  std::optional<ExecutionResult> best_run;
+  ExecutionOptions options = execution;
+  options.stop_when_one_fails = true;  // a complete result when it executes
+  int spent = 0;
+  for (double step = kRefineStep; spent < evaluations && step >= kRefineMinStep;) {
+    bool improved = false;
+    for (int d = 0; d < problem->dim() && !improved && spent < evaluations; ++d) {
+      for (const double sign : {1.0, -1.0}) {
+        std::vector<double> u = best.u;
+        u[d] = std::clamp(u[d] + sign * step, 0.0, 1.0);
+        if (u[d] == best.u[d] || spent >= evaluations) continue;
+        Candidate trial{u, problem->Evaluate(u, /*exact=*/true), best.subspace};
+        if (!trial.e.feasible()) continue;
+        if (std::min(trial.e.min_index, trial.e.capability_index) + kIndexBoundSlack <=
+            best_index) {
+          continue;
+        }
+        const PlacementCandidate a = reported(trial);
+        ExecutionResult run = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+        ++spent;
+        ++result->candidates_verified;
+        if (!run.executable) continue;
+        const double index = WorstExecutedIndex(run);
+        if (index > best_index + kRefineGain) {
+          best = std::move(trial);
+          best_index = index;
+          best_run = std::move(run);
+          improved = true;
+          break;
+        }
+      }
+    }
+    if (!improved) step *= 0.5;
+  }
+  if (!best_run) return;
+  const PlacementCandidate a = reported(best);
+  ReportCandidate(a, result);
+  result->value = best_index;
+  result->executed_index = best_index;
+  result->execution = std::move(*best_run);
+  result->alternatives.insert(result->alternatives.begin(), a);
+}
+
+}  // namespace
+
+
 PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
                                   const HpaProfileSet& profiles, const PlacementOptions& options,
-                                  const PlacementProgress& progress) {
+                                  const PlacementProgress& progress,
+                                  const PlacementProgress& execution_progress) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("placement options: " + error);
   const auto start = std::chrono::steady_clock::now();
@@ -555,7 +853,9 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
-  const int budget = options.global_samples + (options.starts + 1) * options.local_evaluations;
+  const std::vector<Subspace> subspaces = Subspaces(problem, scene.placement.vary);
+  const int budget = static_cast<int>(subspaces.size()) *
+                     (options.global_samples + (options.starts + 1) * options.local_evaluations);
   std::vector<PlacementResult::Phase> phases;
   auto phase_start = std::chrono::steady_clock::now();
   int phase_evaluations = 0;
@@ -566,97 +866,108 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     phase_start = now;
     phase_evaluations = problem.evaluations();
   };
+  const std::vector<double> initial = problem.InitialUnit();
 
-  // Global phase: a Halton sequence, shifted by a seeded random vector (Cranley-Patterson).
-  static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17};
-  std::mt19937_64 rng(options.seed);
-  std::vector<double> shift(n);
-  for (double& s : shift) s = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  std::vector<Candidate> global;
-  for (int k = 0; k < options.global_samples; ++k) {
-    std::vector<double> u(n);
-    for (int d = 0; d < n; ++d) {
-      u[d] = std::fmod(RadicalInverse(static_cast<std::uint64_t>(k) + 1, kPrimes[d]) + shift[d], 1.0);
+  // Global phase, per subspace: a Halton sequence over its variables, shifted by a seeded
+  // random vector (Cranley-Patterson); the others stay at the scene's values.
+  std::vector<std::vector<Candidate>> global(subspaces.size());
+  for (std::size_t s = 0; s < subspaces.size(); ++s) {
+    const std::vector<int>& free = subspaces[s].free;
+    static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19};
+    std::mt19937_64 rng(options.seed);
+    std::vector<double> shift(free.size());
+    for (double& v : shift) v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    for (int k = 0; k < options.global_samples; ++k) {
+      std::vector<double> u = initial;
+      for (std::size_t d = 0; d < free.size(); ++d) {
+        u[free[d]] = std::fmod(
+            RadicalInverse(static_cast<std::uint64_t>(k) + 1, kPrimes[d]) + shift[d], 1.0);
+      }
+      global[s].push_back({u, problem.Evaluate(u), static_cast<int>(s)});
+      if (progress && k % 64 == 0) progress(problem.evaluations(), budget);
     }
-    global.push_back({u, problem.Evaluate(u)});
-    if (progress && k % 64 == 0) progress(problem.evaluations(), budget);
+    std::stable_sort(global[s].begin(), global[s].end(), BetterCandidate);
   }
-  std::stable_sort(global.begin(), global.end(),
-                   [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
   end_phase("global");
 
-  // Local phase: COBYLA from the scene's own pose and from the best global points.
-  std::vector<std::vector<double>> starts = {problem.InitialUnit()};
-  for (int k = 0; k < options.starts && k < static_cast<int>(global.size()); ++k) {
-    starts.push_back(global[k].u);
+  // Local phase, per subspace: COBYLA from the scene's own pose and from the best global
+  // points; each run gives its end point and the best point it passed through.
+  std::vector<Candidate> refined = {{initial, problem.Evaluate(initial), 0, /*initial=*/true}};
+  std::vector<Candidate> pool;  // every candidate, for the polishing's anchors
+  for (std::size_t s = 0; s < subspaces.size(); ++s) {
+    pool.insert(pool.end(), global[s].begin(), global[s].end());
+    std::vector<std::vector<double>> starts = {initial};
+    for (int k = 0; k < options.starts && k < static_cast<int>(global[s].size()); ++k) {
+      starts.push_back(global[s][k].u);
+    }
+    for (const std::vector<double>& u0 : starts) {
+      for (Candidate& c : Refine(&problem, subspaces[s], u0, options.local_evaluations)) {
+        c.subspace = static_cast<int>(s);
+        refined.push_back(std::move(c));
+      }
+      if (progress) progress(problem.evaluations(), budget);
+    }
   }
-  std::vector<Candidate> refined = global;
-  for (const std::vector<double>& u0 : starts) {
-    LocalContext context{&problem, {}, {}, {}};
-    nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(ObjectiveCallback, &context);
-    opt.add_inequality_constraint(MarginConstraint, &context, kFeasibilityTol);
-    if (problem.has_collision()) {
-      opt.add_inequality_constraint(ClearanceConstraint, &context, kFeasibilityTol);
-    }
-    if (problem.has_support()) {
-      opt.add_inequality_constraint(SupportConstraint, &context, kFeasibilityTol);
-    }
-    if (problem.has_orientation()) {
-      opt.add_inequality_constraint(OrientationConstraint, &context, kFeasibilityTol);
-    }
-    opt.set_maxeval(options.local_evaluations);
-    opt.set_xtol_abs(1e-5);
-    opt.set_initial_step(std::vector<double>(n, 0.05));
-    std::vector<double> u = u0;
-    double f = 0.0;
-    try {
-      opt.optimize(u, f);
-    } catch (const nlopt::forced_stop&) {
-      throw InputError(context.error);
-    } catch (const nlopt::roundoff_limited&) {
-      // u holds the best point found.
-    } catch (const std::runtime_error& e) {
-      if (!context.error.empty()) throw InputError(context.error);
-      throw;
-    }
-    refined.push_back({u, problem.Evaluate(u)});
-    if (progress) progress(problem.evaluations(), budget);
+  pool.insert(pool.end(), refined.begin(), refined.end());
+  // What the local phase left just outside a constraint is moved inside it.
+  for (Candidate& c : refined) {
+    if (c.e.feasible() || c.e.violation() > kPolishRange) continue;
+    if (std::optional<Candidate> p = Polish(&problem, c, pool)) c = std::move(*p);
   }
-  std::stable_sort(refined.begin(), refined.end(),
-                   [](const Candidate& a, const Candidate& b) { return Better(a.e, b.e); });
+  for (const std::vector<Candidate>& g : global) refined.insert(refined.end(), g.begin(), g.end());
+  std::stable_sort(refined.begin(), refined.end(), BetterCandidate);
   end_phase("local");
 
   // The answer is checked with the exact region distance; the tables only guided the search.
   // Feasible candidates are exact-checked best first, and the distinct ones that pass are kept
-  // as alternatives (a later check, such as execution, may reject the best).
+  // as alternatives (a later check, such as execution, may reject the best): up to
+  // options.alternatives of each subspace, distinct within it, so that what a subspace alone
+  // would keep is kept; the scene's own pose is kept whenever it passes.
   PlacementResult result;
   result.objective = scene.placement.objective;
   for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
   std::optional<Candidate> chosen;
   std::vector<Candidate> kept;
-  auto distinct = [&](const std::vector<double>& u) {
+  std::vector<int> kept_in(subspaces.size(), 0);
+  auto distinct = [&](const Candidate& c) {
     for (const Candidate& k : kept) {
+      if (k.subspace != c.subspace) continue;
       double d = 0.0;
-      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(u[i] - k.u[i]));
+      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(c.u[i] - k.u[i]));
       if (d <= options.alternative_separation) return false;
     }
     return true;
   };
+  bool initial_kept = false;
   for (const Candidate& c : refined) {
-    if (static_cast<int>(kept.size()) >= options.alternatives) break;
+    if (kept_in[c.subspace] >= options.alternatives && !c.initial) continue;
     if (!kept.empty() && !c.e.feasible()) break;  // the rest are no better
-    if (!kept.empty() && !distinct(c.u)) continue;
-    Candidate exact{c.u, problem.Evaluate(c.u, /*exact=*/true)};
+    if (!kept.empty() && !c.initial && !distinct(c)) continue;
+    Candidate exact = c;
+    exact.e = problem.Evaluate(c.u, /*exact=*/true);
     if (exact.e.feasible()) {
       if (kept.empty()) chosen = exact;
+      initial_kept = initial_kept || c.initial;
+      ++kept_in[c.subspace];
       kept.push_back(exact);
       continue;
     }
     if (kept.empty() && (!chosen || exact.e.violation() < chosen->e.violation())) chosen = exact;
     if (!c.e.feasible()) break;
+  }
+  if (!initial_kept && !kept.empty()) {
+    // Ranked below the rest, or not distinct from a better one: kept all the same, in its
+    // place by rank, so that a later check (execution) always sees the scene as given.
+    Candidate exact = refined.front();
+    for (const Candidate& c : refined) {
+      if (c.initial) exact = c;
+    }
+    exact.e = problem.Evaluate(exact.u, /*exact=*/true);
+    if (exact.e.feasible()) {
+      const auto at = std::upper_bound(kept.begin(), kept.end(), exact, BetterCandidate);
+      kept.insert(at, exact);
+      chosen = kept.front();
+    }
   }
   // A candidate as the result reports it: poses, the objective's value, margin, clearance.
   auto reported = [&](const Candidate& c) {
@@ -671,6 +982,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     a.min_index = c.e.min_index;
     a.footprint_inside = c.e.footprint;
     a.min_capability = c.e.min_capability;
+    a.index_bound = std::min(c.e.min_index, c.e.capability_index);
+    a.initial = c.initial;
     for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
     return a;
   };
@@ -694,54 +1007,31 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     result.violation = std::max({margin_violation, clearance_violation, support_violation});
   }
   result.evaluations = problem.evaluations();
+  if (progress) progress(budget, budget);
+  if (options.execution) {
+    const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
+    const int k = ExecuteCandidates(scene, spacing, *options.execution, &result, execution_progress);
+    if (k >= 0 && result.objective == Objective::kMaxIndex && options.execution_refinements > 0) {
+      const auto refine_start = std::chrono::steady_clock::now();
+      const int before = result.candidates_verified;
+      RefineByExecution(&problem, scene, spacing, *options.execution, kept[k],
+                        options.execution_refinements, &result, reported);
+      result.phases.push_back(
+          {"refinement", result.candidates_verified - before,
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start)
+               .count()});
+    }
+    result.evaluations = problem.evaluations();
+  }
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (progress) progress(budget, budget);
   return result;
 }
 
 void VerifyPlacementByExecution(const Scene& scene, double spacing,
                                 const ExecutionOptions& execution, PlacementResult* result,
                                 const PlacementProgress& progress) {
-  WORKCELL_CHECK(result != nullptr);
-  std::string error;
-  WORKCELL_CHECK(execution.IsValid(&error));
-  if (!HasOrientation(scene)) {
-    result->execution_skipped = std::string(kNoOrientationGiven);
-    return;
-  }
-  if (result->status == PlacementStatus::kInfeasible ||
-      result->status == PlacementStatus::kFixedCollision || result->alternatives.empty()) {
-    result->execution_skipped = "no placement meets the region and clearance";
-    return;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const int total = static_cast<int>(result->alternatives.size());
-  std::optional<ExecutionResult> best;  // the best alternative's, reported when none executes
-  int chosen = -1;
-  result->candidates_verified = 0;
-  for (int k = 0; k < total; ++k) {
-    const PlacementCandidate& a = result->alternatives[k];
-    // The best candidate is executed in full (its failures are the report when none
-    // executes); the others only need a yes or no.
-    ExecutionOptions options = execution;
-    options.stop_when_one_fails = k > 0;
-    ExecutionResult executed = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
-    ++result->candidates_verified;
-    if (progress) progress(k + 1, total);
-    if (k == 0) best = executed;
-    if (executed.executable) {
-      chosen = k;
-      best = std::move(executed);
-      break;
-    }
-  }
-  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
-  result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
-  result->execution = std::move(best);
-  result->phases.push_back(
-      {"execution", result->candidates_verified,
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  ExecuteCandidates(scene, spacing, execution, result, progress);
 }
 
 }  // namespace workcell::placement

@@ -196,7 +196,7 @@ TEST_F(CellTest, ThePlacedSceneChecksWithTheOriginalsPathNames) {
 
 // The held-out cell (tests/apps/held_out/): the position-only optimum does not execute, another
 // placement does, and place's search with the capability map returns one that executes as its
-// first candidate.
+// first candidate. The scene's own pose is always one more candidate (it executes here).
 TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
   const std::string held_out = std::string(WORKCELL_SOURCE_DIR) + "/tests/apps/held_out";
   // The scene computes its HPA: place adds the capability map and searches with it.
@@ -204,7 +204,7 @@ TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
                     (dir_ / "held_out_map").string());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(Has(r.out, "the map passes every point")) << r.out;
-  EXPECT_TRUE(Has(r.out, "executes every path (1 of 1 candidate executed to find it)")) << r.out;
+  EXPECT_TRUE(Has(r.out, "executes every path (1 of 2 candidates executed to find it)")) << r.out;
   const std::string json = Slurp(dir_ / "held_out_map" / "placement.json");
   EXPECT_TRUE(Has(json, "\"executable\": true")) << json;
   EXPECT_TRUE(Has(json, "\"map_passes\": true")) << json;
@@ -226,10 +226,11 @@ TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
                  "{file: " + held_out + "/line.csv}");
     std::ofstream(scene) << text;
   }
-  // Its optimum does not execute ...
+  // Its optimum does not execute: the scene's own pose, executed after it, does ...
   r = Run("place " + scene.string() + " --candidates 1 --quiet --out " + (dir_ / "p1").string());
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(Has(r.out, "not executable")) << r.out;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(Has(r.out, "(2 of 2 candidates executed to find it)")) << r.out;
+  EXPECT_TRUE(Has(Slurp(dir_ / "p1" / "placement.json"), "\"xyz\": [1, 0, 0.6]"));
   // ... another of its candidates does.
   r = Run("place " + scene.string() + " --quiet --out " + (dir_ / "p32").string());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -253,7 +254,7 @@ TEST_F(CellTest, PlaceWithTheCapabilityMapFindsAnExecutablePlacementFirst) {
           (dir_ / "p_mapped").string());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(Has(r.out, "orientation (capability map, 41 points)")) << r.out;
-  EXPECT_TRUE(Has(r.out, "(1 of 1 candidate executed to find it)")) << r.out;
+  EXPECT_TRUE(Has(r.out, "(1 of 2 candidates executed to find it)")) << r.out;
 }
 
 }  // namespace

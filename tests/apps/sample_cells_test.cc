@@ -126,13 +126,13 @@ TEST(SampleCellsTest, TheGluePanelAsDrawnIsInsideButNotExecutable) {
   const test::RunResult one = RunWorkcell("place scenes/glue_panel/scene.yaml --candidates 1 "
                                           "--quiet --out " + (out / "one").string());
   EXPECT_EQ(one.exit_code, 1) << one.err << one.out;
-  EXPECT_TRUE(Has(one.out, "not executable: region and clearance hold at 1 candidate, none of which")) << one.out;
+  EXPECT_TRUE(Has(one.out, "not executable: region and clearance hold at 2 candidates, none of which")) << one.out;
   const nlohmann::json json = nlohmann::json::parse(Slurp(out / "one" / "placement.json"));
   EXPECT_EQ(json["feasible"], false);
   EXPECT_EQ(json["status"], "not_executable");
   const nlohmann::json& path = json["execution"]["paths"][0];
   EXPECT_EQ(path["name"], "bead.dxf:bead");
-  // On the table, the best candidate's failure is the index (session 5; before the panel had
+  // On the table, the best candidate's failure is the index (before the panel had
   // a support, it was the inverse kinematics).
   EXPECT_EQ(path["failure"]["reason"], "index_below_min");
   EXPECT_TRUE(path["failure"]["point"].is_number_integer());

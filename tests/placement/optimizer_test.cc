@@ -259,6 +259,7 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
     EXPECT_GE(c.min_clearance, scene.placement.clearance - kFeasibilityTol) << GetParam() << " alternative " << a;
     ASSERT_EQ(c.values.size(), result.varied.size());
     for (std::size_t b = 0; b < a; ++b) {
+      if (c.initial || result.alternatives[b].initial) continue;  // kept however near
       double apart = 0.0;  // the largest difference, as a fraction of the bound range
       for (std::size_t v = 0; v < c.values.size(); ++v) {
         const std::string& name = result.varied[v];
@@ -364,10 +365,12 @@ TEST(OptimizerTest, FixedPairCloserThanTheClearanceIsReportedBeforeAnySearch) {
 }
 
 // The glue panel's nozzle normal to the panel: the candidates best by the performance map lie
-// where the arm cannot point the nozzle down. Verification executes them best first and keeps
-// the first that executes; every one before it, executed again in full, does not.
-TEST(OptimizerTest, VerificationKeepsTheBestCandidateThatExecutes) {
+// where the arm cannot point the nozzle down. With max_index, verification executes every
+// candidate whose map bound could beat the best executed worst index and keeps the best: no
+// other candidate that executes, executed again in full, does better.
+TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
   const Scene scene = io::LoadScene(SamplePath("glue_panel"));
+  ASSERT_EQ(scene.placement.objective, Objective::kMaxIndex);
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   PlacementOptions options;
@@ -380,22 +383,33 @@ TEST(OptimizerTest, VerificationKeepsTheBestCandidateThatExecutes) {
   execution.default_min_index = profiles.h / profiles.index_max;
   execution.contact = scene.tool.contact;
   const double spacing = 0.5 * profiles.cell;
+  const PlacementCandidate& first = searched.alternatives.front();
+  EXPECT_FALSE(ExecutePaths(scene, first.X_WB, first.X_WP, spacing, execution).executable)
+      << "the best candidate executes: the test needs one that does not";
 
   PlacementResult verified = searched;
   VerifyPlacementByExecution(scene, spacing, execution, &verified);
   ASSERT_EQ(verified.status, PlacementStatus::kFeasible);
   ASSERT_TRUE(verified.execution && verified.execution->executable);
-  const int k = verified.candidates_verified;
-  ASSERT_GE(k, 2) << "the best candidate executes: the test needs one that does not";
-  EXPECT_TRUE(verified.X_WP.isApprox(searched.alternatives[k - 1].X_WP, 0.0));
-  EXPECT_EQ(verified.value, searched.alternatives[k - 1].value);
-  EXPECT_LE(verified.value, searched.value);  // max_index: the later candidates are worse
-  for (int j = 0; j + 1 < k; ++j) {
-    // Under the sanitizers (each execution 80 times slower) the first and the last of them.
-    if (test::Sanitized() && j != 0 && j + 2 != k) continue;
-    const PlacementCandidate& c = searched.alternatives[j];
-    EXPECT_FALSE(ExecutePaths(scene, c.X_WB, c.X_WP, spacing, execution).executable) << j;
+  EXPECT_EQ(verified.value, verified.execution->paths[0].worst_index);
+  EXPECT_EQ(verified.value, verified.executed_index);
+  int chosen = -1;
+  for (std::size_t j = 0; j < searched.alternatives.size(); ++j) {
+    if (verified.X_WP.isApprox(searched.alternatives[j].X_WP, 0.0)) chosen = static_cast<int>(j);
   }
+  ASSERT_GE(chosen, 1);
+  EXPECT_EQ(verified.search_value, searched.alternatives[chosen].value);
+  int executed_again = 0;
+  for (std::size_t j = 0; j < searched.alternatives.size(); ++j) {
+    const PlacementCandidate& c = searched.alternatives[j];
+    if (static_cast<int>(j) == chosen || c.index_bound + 0.05 <= verified.value) continue;
+    // Under the sanitizers (each execution 80 times slower) every fourth of them.
+    if (test::Sanitized() && j % 4 != 0) continue;
+    const ExecutionResult e = ExecutePaths(scene, c.X_WB, c.X_WP, spacing, execution);
+    ++executed_again;
+    if (e.executable) EXPECT_LE(e.paths[0].worst_index, verified.value) << j;
+  }
+  EXPECT_GE(executed_again, 1);
   const ExecutionResult again = ExecutePaths(scene, verified.X_WB, verified.X_WP, spacing, execution);
   EXPECT_TRUE(again.executable);
   EXPECT_EQ(again.paths[0].worst_index, verified.execution->paths[0].worst_index);

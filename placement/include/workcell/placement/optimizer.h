@@ -42,6 +42,13 @@ struct PlacementOptions {
   /// Two candidates are distinct when some varied value differs by more than this fraction of
   /// its bound range, in [0, 1]. Default 0.1.
   double alternative_separation = 0.1;
+  /// When set and the paths give an orientation (HasOrientation): the candidates are executed
+  /// within the search, with these options at `spacing` (0: half the HPA cell), as
+  /// VerifyPlacementByExecution does; with the max_index objective the executed worst index is
+  /// then refined by a compass search over the varied values. Empty: region and clearance only.
+  std::optional<ExecutionOptions> execution;
+  /// Executions the max_index refinement may spend, >= 0 (0: none). Default 24.
+  int execution_refinements = 24;
 
   bool IsValid(std::string* error) const;
 };
@@ -79,14 +86,28 @@ struct PlacementCandidate {
   /// the points, fraction of index_max (negative: the map says some point's axis falls short);
   /// infinity without a map.
   double min_capability = std::numeric_limits<double>::infinity();
+  /// About the most an execution at the candidate reaches (fraction of index_max): the least
+  /// over the path points of the performance map's value, or of the capability map's in the
+  /// process's cone where it is asked; the map is sampled, so to about 0.05.
+  double index_bound = std::numeric_limits<double>::infinity();
   std::vector<double> values;  ///< the varied values (m, rad), in PlacementResult::varied order
+  /// The scene's own pose (clamped into the bounds): always kept when it meets region and
+  /// clearance, however near another candidate.
+  bool initial = false;
 };
 
 /// What the search found.
 struct PlacementResult {
   PlacementStatus status = PlacementStatus::kInfeasible;
   Objective objective = Objective::kMaxMargin;
-  double value = 0.0;     ///< objective at the result (m, index fraction, or m^2-like)
+  /// Objective at the result (m, index fraction, or m and rad combined): for max_index with
+  /// an execution that passes, the executed worst index, else the search's estimate.
+  double value = 0.0;
+  /// The objective as the search estimated it (the region distance, the performance map).
+  double search_value = 0.0;
+  /// When the result executes: the least worst index along its executed paths (fraction of
+  /// index_max), else NaN.
+  double executed_index = std::numeric_limits<double>::quiet_NaN();
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double min_margin = 0.0;     ///< smallest path-point margin (m), by the tabulated distance
@@ -121,8 +142,10 @@ struct PlacementResult {
   std::vector<Phase> phases;
   std::vector<std::string> varied;  ///< names of the variables searched, e.g. "workpiece.x"
   /// Candidates meeting region and clearance (exact), best first, distinct
-  /// (PlacementOptions::alternative_separation): the first is the result when status is
-  /// kFeasible; empty when it is kInfeasible.
+  /// (PlacementOptions::alternative_separation) among those of one search phase (vary: both
+  /// searches all the varied values, the workpiece's alone and the base's alone), and the
+  /// scene's own pose whenever it meets them (PlacementCandidate::initial): the first is the
+  /// result when status is kFeasible; empty when it is kInfeasible.
   std::vector<PlacementCandidate> alternatives;
   /// Set by VerifyPlacementByExecution: the execution at the returned placement, and how many
   /// alternatives were executed to find it (0 when the paths give no orientation).
@@ -146,13 +169,18 @@ using PlacementProgress = std::function<void(int done, int budget)>;
 /// the robot. Deterministic for given options.
 /// @throws InputError for options or scenes that cannot be searched (nothing to vary, the
 ///         max_index objective without a performance map).
+/// With options.execution, `execution_progress` is called with the candidates executed and
+/// their number.
 PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
                                   const HpaProfileSet& profiles, const PlacementOptions& options,
-                                  const PlacementProgress& progress = {});
+                                  const PlacementProgress& progress = {},
+                                  const PlacementProgress& execution_progress = {});
 
 /// Executes the paths (ExecutePaths, points at most `spacing` m apart) at result->alternatives,
 /// best first, and makes the first that executes the result (status kFeasible, its poses and
-/// values); when none does, the result is the best alternative with status kNotExecutable, its
+/// values); with the max_index objective, the one of highest executed worst index instead
+/// (every alternative whose map estimate, PlacementCandidate::index_bound, comes within 0.05 of
+/// the best executed so far is executed), its value that index. When none executes, the result is the best alternative with status kNotExecutable, its
 /// execution naming the failing path, point and reason. Sets result->execution and
 /// candidates_verified. Does nothing for an infeasible result or a scene whose paths give no
 /// orientation (HasOrientation). `progress` is called with the candidates executed and their
