@@ -312,6 +312,10 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   json["status"] = std::string(placement::ToString(result.status));
   json["objective"] = placement::ToString(result.objective);
   json["value"] = result.value;
+  // The search's own estimate beside what execution gave: for max_index the performance map's
+  // bound, against the executed worst index that `value` then is.
+  json["search_value"] = result.search_value;
+  if (std::isfinite(result.executed_index)) json["executed_index"] = result.executed_index;
   json["X_WP"] = Pose(result.X_WP);
   json["X_WB"] = Pose(result.X_WB);
   json["min_margin"] = result.min_margin;
@@ -386,6 +390,8 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   }
   // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
   static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
+                                   {"search_value", 6},  {"executed_index", kIndexDecimals},
+                                   {"refinement", 3},
                                    {"min_margin", 6},    {"min_clearance", 6},
                                    {"min_index", 6},     {"violation", 6}, {"seconds", 3},
                                    {"footprint_inside", 6},         {"min_capability", 6},
@@ -426,9 +432,20 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
                              (result.clearance_pair.empty() ? std::string("no bodies")
                                                             : result.clearance_pair) +
                              "), " + tail;
-  const std::string verified = std::to_string(result.candidates_verified) + " of " +
-                               std::to_string(result.alternatives.size()) +
-                               (result.alternatives.size() == 1 ? " candidate" : " candidates");
+  // The refinement's executions are counted apart: its points are not alternatives.
+  int refined = 0;
+  for (const placement::PlacementResult::Phase& phase : result.phases) {
+    if (phase.name == "refinement") refined = phase.evaluations;
+  }
+  const std::size_t alternatives =
+      result.alternatives.size() -
+      (!result.alternatives.empty() && result.alternatives.front().refined ? 1 : 0);
+  const std::string verified =
+      std::to_string(result.candidates_verified - refined) + " of " +
+      std::to_string(alternatives) + (alternatives == 1 ? " candidate" : " candidates") +
+      (refined > 0 ? ", then " + std::to_string(refined) + " refinement step" +
+                         (refined == 1 ? "" : "s")
+                   : std::string());
   std::string orientation;
   if (result.orientation_points > 0) {
     char line[160];

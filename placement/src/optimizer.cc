@@ -49,6 +49,8 @@ constexpr double kRefineGain = 1e-4;
 // Two objective values closer than this (m, or m and rad combined) are a tie, which the
 // executed worst index breaks.
 constexpr double kObjectiveTie = 1e-3;
+// The second pass over the candidates keeps them this fraction of alternative_separation apart.
+constexpr double kDenseSeparation = 0.1;
 
 enum class Var { kPx, kPy, kPz, kPyaw, kBx, kBy, kBz, kByaw };
 
@@ -706,8 +708,12 @@ namespace {
 
 // VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
 int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions& execution,
-                      PlacementResult* result, const PlacementProgress& progress) {
+                      PlacementResult* result, const PlacementProgress& progress,
+                      std::vector<double>* executed_indices = nullptr) {
   WORKCELL_CHECK(result != nullptr);
+  if (executed_indices) {
+    executed_indices->assign(result->alternatives.size(), std::numeric_limits<double>::quiet_NaN());
+  }
   std::string error;
   WORKCELL_CHECK(execution.IsValid(&error));
   if (!HasOrientation(scene)) {
@@ -748,6 +754,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     if (k == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
+    if (executed_indices) (*executed_indices)[k] = index;
     if (chosen < 0 || index > chosen_index) {
       chosen = k;
       chosen_index = index;
@@ -768,46 +775,54 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   return chosen;
 }
 
-// Compass search on the executed worst index, from `start` (the kept candidate the execution
-// chose): each poll moves one variable by +-step (unit coordinates) and counts when the point
-// meets region, clearance and support by the exact distance, its index bound could beat the
-// best by more than the map's slack, and it executes with a higher worst index; the first such
-// poll is taken and the polls begin again. When none improves the step halves, from
-// kRefineStep to kRefineMinStep, until `evaluations` executions are spent. An improvement
-// becomes the result and the first alternative.
+// What RefineByExecution found.
+struct Refined {
+  Candidate candidate;
+  double index = 0.0;
+  ExecutionResult run;
+};
+
+// Compass search on the executed worst index over the subspace's variables, from `start` (a
+// kept candidate that executes with worst index `start_index`): each poll moves one variable by
+// +-step (unit coordinates) and counts when the point meets region, clearance and support by
+// the exact distance, its index bound could beat the best by more than the map's slack, and it
+// executes with a higher worst index; the first such poll is taken and the polls begin again.
+// When none improves the step halves, from kRefineStep to kRefineMinStep, until `evaluations`
+// executions are spent (added to *spent). std::nullopt when nothing improves.
 template <typename Reported>
-void RefineByExecution(Problem* problem, const Scene& scene, double spacing,
-                       const ExecutionOptions& execution, const Candidate& start,
-                       int evaluations, PlacementResult* result, const Reported& reported) {
-  Candidate best = start;
-  double best_index = result->executed_index;
-  std::optional<ExecutionResult> best_run;
+std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, double spacing,
+                                         const ExecutionOptions& execution,
+                                         const Subspace& subspace, const Candidate& start,
+                                         double start_index, int evaluations, int* spent,
+                                         const Reported& reported) {
+  std::optional<Refined> best;
+  Candidate at = start;
+  double at_index = start_index;
   ExecutionOptions options = execution;
   options.stop_when_one_fails = true;  // a complete result when it executes
-  int spent = 0;
-  for (double step = kRefineStep; spent < evaluations && step >= kRefineMinStep;) {
+  int used = 0;
+  for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
     bool improved = false;
-    for (int d = 0; d < problem->dim() && !improved && spent < evaluations; ++d) {
+    for (std::size_t f = 0; f < subspace.free.size() && !improved && used < evaluations; ++f) {
+      const int d = subspace.free[f];
       for (const double sign : {1.0, -1.0}) {
-        std::vector<double> u = best.u;
+        std::vector<double> u = at.u;
         u[d] = std::clamp(u[d] + sign * step, 0.0, 1.0);
-        if (u[d] == best.u[d] || spent >= evaluations) continue;
-        Candidate trial{u, problem->Evaluate(u, /*exact=*/true), best.subspace};
+        if (u[d] == at.u[d] || used >= evaluations) continue;
+        Candidate trial{u, problem->Evaluate(u, /*exact=*/true), at.subspace};
         if (!trial.e.feasible()) continue;
-        if (std::min(trial.e.min_index, trial.e.capability_index) + kIndexBoundSlack <=
-            best_index) {
+        if (std::min(trial.e.min_index, trial.e.capability_index) + kIndexBoundSlack <= at_index) {
           continue;
         }
         const PlacementCandidate a = reported(trial);
         ExecutionResult run = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
-        ++spent;
-        ++result->candidates_verified;
+        ++used;
         if (!run.executable) continue;
         const double index = WorstExecutedIndex(run);
-        if (index > best_index + kRefineGain) {
-          best = std::move(trial);
-          best_index = index;
-          best_run = std::move(run);
+        if (index > at_index + kRefineGain) {
+          at = trial;
+          at_index = index;
+          best = Refined{std::move(trial), index, std::move(run)};
           improved = true;
           break;
         }
@@ -815,13 +830,8 @@ void RefineByExecution(Problem* problem, const Scene& scene, double spacing,
     }
     if (!improved) step *= 0.5;
   }
-  if (!best_run) return;
-  const PlacementCandidate a = reported(best);
-  ReportCandidate(a, result);
-  result->value = best_index;
-  result->executed_index = best_index;
-  result->execution = std::move(*best_run);
-  result->alternatives.insert(result->alternatives.begin(), a);
+  *spent += used;
+  return best;
 }
 
 }  // namespace
@@ -929,32 +939,42 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   std::optional<Candidate> chosen;
   std::vector<Candidate> kept;
   std::vector<int> kept_in(subspaces.size(), 0);
-  auto distinct = [&](const Candidate& c) {
+  auto distinct = [&](const Candidate& c, double separation) {
     for (const Candidate& k : kept) {
       if (k.subspace != c.subspace) continue;
       double d = 0.0;
       for (int i = 0; i < n; ++i) d = std::max(d, std::abs(c.u[i] - k.u[i]));
-      if (d <= options.alternative_separation) return false;
+      if (d <= separation) return false;
     }
     return true;
   };
   bool initial_kept = false;
-  for (const Candidate& c : refined) {
-    if (kept_in[c.subspace] >= options.alternatives && !c.initial) continue;
-    if (!kept.empty() && !c.e.feasible()) break;  // the rest are no better
-    if (!kept.empty() && !c.initial && !distinct(c)) continue;
-    Candidate exact = c;
-    exact.e = problem.Evaluate(c.u, /*exact=*/true);
-    if (exact.e.feasible()) {
-      if (kept.empty()) chosen = exact;
-      initial_kept = initial_kept || c.initial;
-      ++kept_in[c.subspace];
-      kept.push_back(exact);
-      continue;
+  std::vector<bool> tried(refined.size(), false);
+  auto keep = [&](double separation) {
+    for (std::size_t j = 0; j < refined.size(); ++j) {
+      const Candidate& c = refined[j];
+      if (tried[j]) continue;
+      if (kept_in[c.subspace] >= options.alternatives && !c.initial) continue;
+      if (!kept.empty() && !c.e.feasible()) break;  // the rest are no better
+      if (!kept.empty() && !c.initial && !distinct(c, separation)) continue;
+      tried[j] = true;
+      Candidate exact = c;
+      exact.e = problem.Evaluate(c.u, /*exact=*/true);
+      if (exact.e.feasible()) {
+        if (kept.empty()) chosen = exact;
+        initial_kept = initial_kept || c.initial;
+        ++kept_in[c.subspace];
+        kept.push_back(exact);
+        continue;
+      }
+      if (kept.empty() && (!chosen || exact.e.violation() < chosen->e.violation())) chosen = exact;
+      if (!c.e.feasible()) break;
     }
-    if (kept.empty() && (!chosen || exact.e.violation() < chosen->e.violation())) chosen = exact;
-    if (!c.e.feasible()) break;
-  }
+  };
+  // Distinct basins first; where the feasible set is too small to hold `alternatives` of them
+  // (a base in a pocket), closer ones after them.
+  keep(options.alternative_separation);
+  keep(options.alternative_separation * kDenseSeparation);
   if (!initial_kept && !kept.empty()) {
     // Ranked below the rest, or not distinct from a better one: kept all the same, in its
     // place by rank, so that a later check (execution) always sees the scene as given.
@@ -1010,14 +1030,41 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   if (progress) progress(budget, budget);
   if (options.execution) {
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
-    const int k = ExecuteCandidates(scene, spacing, *options.execution, &result, execution_progress);
+    std::vector<double> executed;
+    const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
+                                    execution_progress, &executed);
     if (k >= 0 && result.objective == Objective::kMaxIndex && options.execution_refinements > 0) {
+      // From each phase's best executed candidate, moving that phase's variables: what a
+      // narrower vary would refine, vary: both refines too.
       const auto refine_start = std::chrono::steady_clock::now();
-      const int before = result.candidates_verified;
-      RefineByExecution(&problem, scene, spacing, *options.execution, kept[k],
-                        options.execution_refinements, &result, reported);
+      int spent = 0;
+      std::optional<Refined> best;
+      for (std::size_t s = 0; s < subspaces.size(); ++s) {
+        int from = -1;
+        for (std::size_t j = 0; j < kept.size(); ++j) {
+          if (kept[j].subspace != static_cast<int>(s) || std::isnan(executed[j])) continue;
+          if (from < 0 || executed[j] > executed[from]) from = static_cast<int>(j);
+        }
+        if (from < 0) continue;
+        std::optional<Refined> r = RefineByExecution(
+            &problem, scene, spacing, *options.execution, subspaces[s], kept[from],
+            executed[from], options.execution_refinements, &spent, reported);
+        if (r && r->index > result.executed_index && (!best || r->index > best->index)) {
+          best = std::move(r);
+        }
+      }
+      result.candidates_verified += spent;
+      if (best) {
+        PlacementCandidate a = reported(best->candidate);
+        a.refined = true;
+        ReportCandidate(a, &result);
+        result.value = best->index;
+        result.executed_index = best->index;
+        result.execution = std::move(best->run);
+        result.alternatives.insert(result.alternatives.begin(), a);
+      }
       result.phases.push_back(
-          {"refinement", result.candidates_verified - before,
+          {"refinement", spent,
            std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start)
                .count()});
     }

@@ -183,6 +183,7 @@ placement::PlacementResult SmallPlacement() {
   result.status = placement::PlacementStatus::kFeasible;
   result.objective = placement::Objective::kMaxMargin;
   result.value = 0.0612345678;
+  result.search_value = 0.0612345678;
   result.X_WP = robot::PoseFromXyzRpy({1.0, -0.5, 0.2}, {0, 0, 30 * kDeg});
   result.min_margin = 0.0612345678;
   result.min_clearance = 0.012;
@@ -202,6 +203,7 @@ TEST(ReportsTest, PlacementJsonOfAFeasiblePlacement) {
   "status": "feasible",
   "objective": "max_margin",
   "value": 0.061235,
+  "search_value": 0.061235,
   "X_WP": {
     "xyz": [1, -0.5, 0.2],
     "rpy": [0, 0, 30]

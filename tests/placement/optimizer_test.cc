@@ -543,3 +543,72 @@ TEST(OptimizerTest, AdjustableFixtureAndPedestalHeightsAreSearched) {
 
 }  // namespace
 }  // namespace workcell::placement
+
+namespace workcell::placement {
+namespace {
+
+ExecutionOptions SceneExecution(const Scene& scene, const HpaProfileSet& profiles) {
+  ExecutionOptions execution;
+  execution.index = scene.hpa.options.index;
+  execution.index_max = profiles.index_max;
+  execution.default_min_index = profiles.h / profiles.index_max;
+  execution.contact = scene.tool.contact;
+  return execution;
+}
+
+// bench/cells/pocket_kr16: the base must stand in a 70 x 70 mm square of its 1 x 1 m bounds
+// (four floor guards around the footprint), and its east edge lets link 1 hit a guard. Every
+// seed finds a base in the pocket that executes, clear of the guards by an independent check.
+TEST(OptimizerTest, ABaseInANarrowPocketIsFoundWithEverySeed) {
+  Scene scene = io::LoadScene(std::string(WORKCELL_SOURCE_DIR) +
+                              "/bench/cells/pocket_kr16/scene.yaml");
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  PlacementOptions options;
+  options.execution = SceneExecution(scene, profiles);
+  // Under the sanitizers (each execution 80 times slower) one seed.
+  for (const std::uint64_t seed : test::Sanitized() ? std::vector<std::uint64_t>{1}
+                                                    : std::vector<std::uint64_t>{1, 2, 3}) {
+    options.seed = seed;
+    const PlacementResult result = OptimizePlacement(scene, region, profiles, options);
+    ASSERT_TRUE(result.feasible()) << "seed " << seed << ": " << result.BriefReport();
+    const Eigen::Vector3d p_WB = result.X_WB.translation();
+    EXPECT_LE(std::abs(p_WB.x()), 0.035 + 1e-6) << seed;
+    EXPECT_LE(std::abs(p_WB.y()), 0.035 + 1e-6) << seed;
+    EXPECT_GE(IndependentMinClearance(scene, result), scene.placement.clearance - 1e-3) << seed;
+    const ExecutionResult again = ExecutePaths(scene, result.X_WB, result.X_WP,
+                                               0.5 * profiles.cell, *options.execution);
+    EXPECT_TRUE(again.executable) << seed;
+    EXPECT_EQ(again.paths[0].worst_index, result.executed_index) << seed;
+    EXPECT_EQ(result.value, result.executed_index) << seed;
+  }
+}
+
+// More freedom never loses: the glue panel with vary: both (the base may move 0.3 m each way
+// about its given pose) executes at least as well as with vary: workpiece.
+TEST(OptimizerTest, VaryBothIsAtLeastAsGoodAsVaryWorkpiece) {
+  if (test::Sanitized()) GTEST_SKIP() << "two whole searches: run without the sanitizers";
+  Scene scene = io::LoadScene(SamplePath("glue_panel"));
+  const HpaProfileSet profiles = SceneProfiles(scene);
+  const HpaRegion region = SceneRegion(scene, profiles);
+  PlacementOptions options;
+  options.seed = scene.placement.seed;
+  options.execution = SceneExecution(scene, profiles);
+  options.alternatives = 16;  // any count keeps the guarantee; the test's time is in executions
+  const PlacementResult part = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(part.feasible()) << part.BriefReport();
+  scene.placement.vary = Vary::kBoth;
+  scene.robot_bounds.x = std::make_pair(-0.3, 0.3);
+  scene.robot_bounds.y = std::make_pair(-0.3, 0.3);
+  const PlacementResult both = OptimizePlacement(scene, region, profiles, options);
+  ASSERT_TRUE(both.feasible()) << both.BriefReport();
+  EXPECT_EQ(both.varied.size(), part.varied.size() + 2);
+  EXPECT_GE(both.executed_index, part.executed_index);
+  const ExecutionResult again =
+      ExecutePaths(scene, both.X_WB, both.X_WP, 0.5 * profiles.cell, *options.execution);
+  EXPECT_TRUE(again.executable);
+  EXPECT_EQ(again.paths[0].worst_index, both.executed_index);
+}
+
+}  // namespace
+}  // namespace workcell::placement

@@ -94,6 +94,8 @@ struct PlacementCandidate {
   /// The scene's own pose (clamped into the bounds): always kept when it meets region and
   /// clearance, however near another candidate.
   bool initial = false;
+  /// Found by the executed-index refinement (max_index), not by the search.
+  bool refined = false;
 };
 
 /// What the search found.
@@ -148,7 +150,8 @@ struct PlacementResult {
   /// result when status is kFeasible; empty when it is kInfeasible.
   std::vector<PlacementCandidate> alternatives;
   /// Set by VerifyPlacementByExecution: the execution at the returned placement, and how many
-  /// alternatives were executed to find it (0 when the paths give no orientation).
+  /// executions it took (alternatives, and the refinement's steps: its phase's evaluations;
+  /// 0 when the paths give no orientation).
   std::optional<ExecutionResult> execution;
   int candidates_verified = 0;
   /// Why execution was not checked (no orientation given, --no-execution, no feasible
