@@ -211,6 +211,20 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
       throw;
     }
   }();
+  if (with_placement) {
+    placement::PlacementSettings& p = scene.placement;
+    if (!p.objective_given) {
+      // With a process what matters is the executed worst index, which needs the map.
+      p.objective = placement::HasOrientation(scene) && profiles.grid
+                        ? placement::Objective::kMaxIndex
+                        : placement::Objective::kMaxMargin;
+    }
+    io::RunSetting s;
+    s.key = "placement.objective";
+    s.value = std::string(placement::ToString(p.objective)) +
+              (p.objective_given ? "" : " (default)");
+    settings.push_back(std::move(s));
+  }
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);
   return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings),
               std::move(coverage_warning)};

@@ -33,3 +33,7 @@ target_compile_definitions(capability_map_bench PRIVATE WORKCELL_SOURCE_DIR="${P
 add_executable(map_agreement_report map_agreement_report.cc)
 target_link_libraries(map_agreement_report PRIVATE workcell::hpa workcell::io)
 target_compile_definitions(map_agreement_report PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a benchmark: a placement cell's ground truth by exhaustive grid (bench/cells/*/truth.json).
+add_executable(grid_truth grid_truth.cc)
+target_link_libraries(grid_truth PRIVATE workcell::placement workcell::io)

@@ -369,6 +369,19 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
     orientation["points"] = result.orientation_points;
     orientation["map_passes"] = result.min_capability >= 0.0;
     orientation["min_capability"] = result.min_capability;
+    // Where the map says the axis cannot be held at min_index, stretch by stretch.
+    OrderedJson shortfalls = OrderedJson::array();
+    for (const placement::MapShortfall& m : result.map_shortfalls) {
+      OrderedJson f;
+      f["path"] = m.name;
+      f["points"] = {m.first_point, m.last_point};
+      f["p_W"] = {m.p_W.x(), m.p_W.y(), m.p_W.z()};
+      f["map_index"] = m.value;
+      f["min_index"] = m.min_index;
+      f["r"] = {m.r_min, m.r_max};
+      shortfalls.push_back(std::move(f));
+    }
+    orientation["shortfalls"] = std::move(shortfalls);
     json["orientation"] = std::move(orientation);
   }
   json["evaluations"] = result.evaluations;
@@ -395,6 +408,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
                                    {"min_margin", 6},    {"min_clearance", 6},
                                    {"min_index", 6},     {"violation", 6}, {"seconds", 3},
                                    {"footprint_inside", 6},         {"min_capability", 6},
+                                   {"map_index", kIndexDecimals},     {"r", kLengthDecimals},
                                    {"global", 3}, {"local", 3}, {"exact", 3}, {"execution", 3},
                                    {"worst_index", kIndexDecimals},   {"p_W", kLengthDecimals},
                                    {"max_joint_step", kJointDecimals}, {"limit", kJointDecimals}};
@@ -448,7 +462,7 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
                    : std::string());
   std::string orientation;
   if (result.orientation_points > 0) {
-    char line[160];
+    char line[512];
     std::snprintf(line, sizeof line,
                   "\norientation (capability map, %d points): %s (least margin %+.3f of index_max)",
                   result.orientation_points,
@@ -456,6 +470,18 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
                                                : "the map says some point falls short",
                   result.min_capability);
     orientation = line;
+    // The stretches the map rejects, the first three of them.
+    for (std::size_t k = 0; k < result.map_shortfalls.size() && k < 3; ++k) {
+      const placement::MapShortfall& m = result.map_shortfalls[k];
+      std::snprintf(line, sizeof line,
+                    "%s %s points %d-%d (r %.2f-%.2f m): the map's best index %.3f < min_index %.3f",
+                    k == 0 ? ":" : ";", m.name.c_str(), m.first_point, m.last_point, m.r_min,
+                    m.r_max, m.value, m.min_index);
+      orientation += line;
+    }
+    if (result.map_shortfalls.size() > 3) {
+      orientation += "; and " + std::to_string(result.map_shortfalls.size() - 3) + " more";
+    }
   }
   if (result.feasible()) {
     std::string out = "feasible: " + placed + orientation;
@@ -493,7 +519,7 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
            "or move one of them; no search was run" + also;
   }
   return "infeasible: no placement found; at the best point " + result.violated +
-         " is violated by " + fixed(1000.0 * result.violation, 1, "mm") + " (" + margins +
+         " is violated by " + placement::FormatViolation(result.violation) + " (" + margins +
          "), " + tail;
 }
 

@@ -760,6 +760,7 @@ class SceneReader {
                  "expected max_margin, max_index or min_displacement, found '" + objective + "'");
       }
       p->objective = *parsed;
+      p->objective_given = true;
     }
   }
 

@@ -7,6 +7,7 @@
 #include "workcell/placement/tessellation.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <optional>
 #include <limits>
@@ -558,10 +559,49 @@ fcl::AABBd WorldBox(const fcl::CollisionObjectd& object) {
   return fcl::AABBd(centre - radius, centre + radius);
 }
 
-bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+// Whether a box or cylinder touches a mesh with its box tree: FCL's own leaf test (libccd's
+// GJK, triangle against shape, both posed in W as FCL's traversal poses them) on the triangles
+// of the nodes whose sphere the shape's exact signed distance does not put outside it. (FCL's
+// shape-against-mesh query fits a box around the shape, a covariance and an eigen-decomposition,
+// on every call: on a wide cone's refinement most of an execution's time.)
+template <class ShapeT>
+bool ShapeTouchesMesh(const ShapeT& shape, const fcl::Transform3d& X_WS,
+                      const fcl::CollisionObjectd& mesh, const TriangleBvh& bvh,
+                      const std::function<double(const Eigen::Vector3d&)>& signed_S) {
+  const fcl::Transform3d& X_WM = mesh.getTransform();
+  const Eigen::Isometry3d X_SM(Eigen::Isometry3d(X_WS.matrix()).inverse() *
+                               Eigen::Isometry3d(X_WM.matrix()));
+  fcl::detail::GJKSolver_libccd<double> solver;
+  constexpr double kSlack = 1e-6;  // m: nodes this near are opened (GJK's own tolerance)
+  return bvh.AnyNear(
+      [&](const Eigen::Vector3d& centre_M, double r) { return signed_S(X_SM * centre_M) - r; },
+      kSlack, [&](int t) {
+        const Eigen::Vector3i& tri = bvh.triangle(t);
+        return solver.shapeTriangleIntersect(shape, X_WS, bvh.vertex(tri[0]), bvh.vertex(tri[1]),
+                                             bvh.vertex(tri[2]), X_WM);
+      });
+}
+
+bool Hits(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b,
+          const TriangleBvh* b_bvh = nullptr) {
   // The cheap bound first: FCL's shape-against-mesh query fits a box around the shape's
   // vertices (a covariance and an eigen-decomposition) on every call.
   if (!WorldBox(a).overlap(WorldBox(b))) return false;
+  if (b_bvh != nullptr) {
+    const fcl::CollisionGeometryd& g = *a.collisionGeometry();
+    if (g.getNodeType() == fcl::GEOM_BOX) {
+      const auto& box = static_cast<const fcl::Boxd&>(g);
+      const Eigen::Vector3d half = 0.5 * box.side;
+      return ShapeTouchesMesh(box, a.getTransform(), b, *b_bvh,
+                              [&](const Eigen::Vector3d& p) { return BoxDistance(p, half); });
+    }
+    if (g.getNodeType() == fcl::GEOM_CYLINDER) {
+      const auto& cylinder = static_cast<const fcl::Cylinderd&>(g);
+      return ShapeTouchesMesh(cylinder, a.getTransform(), b, *b_bvh, [&](const Eigen::Vector3d& p) {
+        return CylinderDistance(p, cylinder.radius, cylinder.lz);
+      });
+    }
+  }
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::collide(&a, &b, request, result);
@@ -760,7 +800,9 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
     if (const Body* obstacle = impl_->FirstHit(*tool.object)) return {"tool", obstacle->name};
     if (Body& near = impl_->tool_near_part; near.object && impl_->workpiece.object) {
       near.object->setTransform(fcl::Transform3d(X_WF * near.X_FrameBody));
-      if (Hits(*near.object, *impl_->workpiece.object)) return {"tool", "workpiece"};
+      if (Hits(*near.object, *impl_->workpiece.object, impl_->workpiece.bvh.get())) {
+        return {"tool", "workpiece"};
+      }
     }
   }
   // URDF robots: every moving link's meshes, posed by its joint frame.

@@ -740,15 +740,25 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
     }
   }
   refined->clear();
+  // Warm starts from nearly the same node end nearly the same: refined nodes of one branch
+  // within kSameTrack (rad) on every joint are one track, the better kept. (Else every point
+  // adds the branches' new tracks to the last point's: 214 tracks by the 240th point of a
+  // 50 deg cone, refined one by one.) The compass stops at 0.25 deg of tilt (4.4e-3 rad).
+  constexpr double kSameTrack = 1e-3;
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     const Node node = search->Refine(seeds[k], anchors[k]);
-    const bool seen = std::any_of(refined->begin(), refined->end(), [&](const Node& r) {
+    auto same = std::find_if(refined->begin(), refined->end(), [&](const Node& r) {
+      if (r.branch != node.branch) return false;
       for (int j = 0; j < 6; ++j) {
-        if (std::abs(r.q[j] - node.q[j]) > 1e-9) return false;
+        if (std::abs(r.q[j] - node.q[j]) > kSameTrack) return false;
       }
       return true;
     });
-    if (!seen) refined->push_back(node);
+    if (same == refined->end()) {
+      refined->push_back(node);
+    } else if (node.index > same->index) {
+      *same = node;
+    }
   }
   layer->insert(layer->end(), refined->begin(), refined->end());
 }

@@ -164,7 +164,7 @@ class Problem {
           targets_.push_back({points[i],
                               TravelTiltedAxis(axes[i], PathTangent(points, static_cast<int>(i)),
                                                process.travel_angle),
-                              cone, min_index});
+                              cone, min_index, static_cast<int>(k), static_cast<int>(i)});
         }
       }
     }
@@ -340,6 +340,37 @@ class Problem {
     return e;
   }
 
+  // The stretches of path points where the capability map falls short of min_index at the
+  // placement u: per path, each run of consecutive such points with its least map value.
+  std::vector<MapShortfall> MapShortfalls(const std::vector<double>& u) const {
+    std::vector<MapShortfall> out;
+    if (targets_.empty()) return out;
+    Eigen::Isometry3d X_WP, X_WB;
+    Poses(u, &X_WP, &X_WB);
+    const Eigen::Isometry3d X_HP = (X_WB * X_BH_).inverse() * X_WP;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      const OrientationTarget& target = targets_[t];
+      const Eigen::Vector3d p_H = X_HP * target.p_P;
+      const double v = CapabilityAt(p_H, X_HP.linear() * target.a_P, cones_[target.cone]);
+      if (v >= target.min_index) continue;
+      const double r = std::hypot(p_H.x(), p_H.y());
+      MapShortfall* last = out.empty() ? nullptr : &out.back();
+      if (last == nullptr || last->path != target.path || last->last_point + 1 != target.point) {
+        out.push_back({target.path, scene_.paths[target.path].name, target.point, target.point,
+                       X_WP * target.p_P, v, target.min_index, r, r});
+        continue;
+      }
+      last->last_point = target.point;
+      if (v < last->value) {
+        last->value = v;
+        last->p_W = X_WP * target.p_P;
+      }
+      last->r_min = std::min(last->r_min, r);
+      last->r_max = std::max(last->r_max, r);
+    }
+    return out;
+  }
+
  private:
   void Add(Var which, const std::string& name, const std::optional<std::pair<double, double>>& b,
            double initial, bool angle) {
@@ -390,6 +421,8 @@ class Problem {
     Eigen::Vector3d a_P;  // the required tool axis there, travel angle applied (unit, in P)
     int cone = 0;         // into cones_
     double min_index = 0.0;  // fraction of index_max
+    int path = 0;            // into scene.paths
+    int point = 0;           // among the path's densified points
   };
   const hpa::CapabilityMap* capability_ = nullptr;
   std::vector<hpa::ConeBins> cones_;
@@ -677,6 +710,13 @@ std::string_view ToString(PlacementStatus status) {
   return "?";
 }
 
+std::string FormatViolation(double metres) {
+  const double mm = 1000.0 * metres;
+  char text[64];
+  std::snprintf(text, sizeof text, std::abs(mm) >= 1.0 ? "%.1f mm" : "%.2g mm", mm);
+  return text;
+}
+
 std::string PlacementResult::BriefReport() const {
   char line[512];
   if (status == PlacementStatus::kFixedCollision) {
@@ -696,10 +736,10 @@ std::string PlacementResult::BriefReport() const {
                   seconds);
   } else {
     std::snprintf(line, sizeof line,
-                  "infeasible: no placement found; at the best point %s is violated by %.1f mm "
+                  "infeasible: no placement found; at the best point %s is violated by %s "
                   "(min margin %.1f mm, min clearance %.1f mm), %d evaluations, %.2f s",
-                  violated.c_str(), 1000 * violation, 1000 * min_margin, 1000 * min_clearance,
-                  evaluations, seconds);
+                  violated.c_str(), FormatViolation(violation).c_str(), 1000 * min_margin,
+                  1000 * min_clearance, evaluations, seconds);
   }
   return line;
 }
@@ -1011,6 +1051,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   end_phase("exact");
   result.phases = std::move(phases);
   result.orientation_points = problem.orientation_points();
+  std::vector<double> answer = chosen->u;  // the reported placement's unit coordinates
   const Evaluation& e = chosen->e;
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
   ReportCandidate(reported(*chosen), &result);
@@ -1033,6 +1074,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     std::vector<double> executed;
     const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
                                     execution_progress, &executed);
+    if (k >= 0) answer = kept[k].u;
     if (k >= 0 && result.objective == Objective::kMaxIndex && options.execution_refinements > 0) {
       // From each phase's best executed candidate, moving that phase's variables: what a
       // narrower vary would refine, vary: both refines too.
@@ -1062,6 +1104,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
         result.executed_index = best->index;
         result.execution = std::move(best->run);
         result.alternatives.insert(result.alternatives.begin(), a);
+        answer = best->candidate.u;
       }
       result.phases.push_back(
           {"refinement", spent,
@@ -1070,6 +1113,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     }
     result.evaluations = problem.evaluations();
   }
+  result.map_shortfalls = problem.MapShortfalls(answer);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -52,6 +52,11 @@ class TriangleBvh {
   template <class Bound, class Visit>
   void ForEachNear(Bound bound, double limit, Visit visit) const;
 
+  /// Whether `test(t)` holds for some triangle t in a node whose `bound(centre, radius)` (as in
+  /// Least) does not exceed `limit`; stops at the first.
+  template <class Bound, class Test>
+  bool AnyNear(Bound bound, double limit, Test test) const;
+
   int triangles() const { return static_cast<int>(triangles_.size()); }
   const Eigen::Vector3d& vertex(int v) const { return vertices_[v]; }
   const Eigen::Vector3i& triangle(int t) const { return triangles_[t]; }
@@ -103,9 +108,9 @@ double TriangleBvh::Least(Bound bound, Exact exact) const {
   return least;
 }
 
-template <class Bound, class Visit>
-void TriangleBvh::ForEachNear(Bound bound, double limit, Visit visit) const {
-  if (nodes_.empty()) return;
+template <class Bound, class Test>
+bool TriangleBvh::AnyNear(Bound bound, double limit, Test test) const {
+  if (nodes_.empty()) return false;
   int stack[64];
   int size = 0;
   stack[size++] = 0;
@@ -115,12 +120,23 @@ void TriangleBvh::ForEachNear(Bound bound, double limit, Visit visit) const {
       continue;
     }
     if (node.left < 0) {
-      for (int k = node.first; k < node.first + node.count; ++k) visit(order_[k]);
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        if (test(order_[k])) return true;
+      }
       continue;
     }
     stack[size++] = node.left;
     stack[size++] = node.right;
   }
+  return false;
+}
+
+template <class Bound, class Visit>
+void TriangleBvh::ForEachNear(Bound bound, double limit, Visit visit) const {
+  AnyNear(bound, limit, [&](int t) {
+    visit(t);
+    return false;
+  });
 }
 
 }  // namespace workcell::placement

@@ -236,7 +236,8 @@ TEST(ReportsTest, PlacementJsonCarriesTheOrientationAndThePhasesTimesLast) {
     "constraint": "capability map",
     "points": 41,
     "map_passes": true,
-    "min_capability": 0.062123
+    "min_capability": 0.062123,
+    "shortfalls": []
   },
   "evaluations": 1840,
   "phases": [
@@ -258,6 +259,46 @@ TEST(ReportsTest, PlacementJsonCarriesTheOrientationAndThePhasesTimesLast) {
   result.min_capability = -0.01;
   EXPECT_TRUE(Contains(PlacementJson(result, "x"), "\"map_passes\": false"));
   EXPECT_TRUE(Contains(PlacementSummary(result), "the map says some point falls short"));
+
+  // Where it falls short: each stretch with its points, worst point, value and reach.
+  placement::MapShortfall far;
+  far.name = "hem_bead";
+  far.first_point = 212;
+  far.last_point = 260;
+  far.p_W = Eigen::Vector3d(1.5, -0.25, 0.8);
+  far.value = 0.41;
+  far.min_index = 0.5;
+  far.r_min = 1.44;
+  far.r_max = 1.52;
+  result.map_shortfalls = {far};
+  EXPECT_TRUE(Contains(PlacementJson(result, "x"), R"("shortfalls": [
+      {
+        "path": "hem_bead",
+        "points": [212, 260],
+        "p_W": [1.5, -0.25, 0.8],
+        "map_index": 0.41,
+        "min_index": 0.5,
+        "r": [1.44, 1.52]
+      }
+    ])")) << PlacementJson(result, "x");
+  EXPECT_TRUE(Contains(PlacementSummary(result),
+                       "falls short (least margin -0.010 of index_max): hem_bead points 212-260 "
+                       "(r 1.44-1.52 m): the map's best index 0.410 < min_index 0.500"))
+      << PlacementSummary(result);
+}
+
+TEST(ReportsTest, ViolationsAreNeverPrintedAsZero) {
+  EXPECT_EQ(placement::FormatViolation(29.3054), "29305.4 mm");
+  EXPECT_EQ(placement::FormatViolation(1.2e-5), "0.012 mm");
+  EXPECT_EQ(placement::FormatViolation(4.1e-3), "4.1 mm");
+  placement::PlacementResult result = SmallPlacement();
+  result.status = placement::PlacementStatus::kInfeasible;
+  result.violated = "clearance (footprint/guard_n)";
+  result.violation = 1.2e-5;
+  EXPECT_TRUE(Contains(PlacementSummary(result),
+                       "clearance (footprint/guard_n) is violated by 0.012 mm"))
+      << PlacementSummary(result);
+  EXPECT_TRUE(Contains(result.BriefReport(), "is violated by 0.012 mm")) << result.BriefReport();
 }
 
 TEST(ReportsTest, PlacementJsonOfAnInfeasibleOneNamesTheViolatedConstraint) {

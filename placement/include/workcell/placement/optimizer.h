@@ -98,6 +98,18 @@ struct PlacementCandidate {
   bool refined = false;
 };
 
+/// A stretch of one path's points where the capability map says the tool's axis cannot be held
+/// at min_index: consecutive densified points `first_point` to `last_point` (from 0).
+struct MapShortfall {
+  int path = 0;          ///< into Scene::paths
+  std::string name;      ///< the path's name
+  int first_point = 0, last_point = 0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< the stretch's worst point, world (m)
+  double value = 0.0;      ///< the map's best index there with the axis in the cone (/ index_max)
+  double min_index = 0.0;  ///< what the path asks (/ index_max)
+  double r_min = 0.0, r_max = 0.0;  ///< the stretch's distance from joint 1's axis (m)
+};
+
 /// What the search found.
 struct PlacementResult {
   PlacementStatus status = PlacementStatus::kInfeasible;
@@ -133,6 +145,10 @@ struct PlacementResult {
   /// (map value - min_index), fraction of index_max. Candidates the map passes rank first.
   int orientation_points = 0;
   double min_capability = std::numeric_limits<double>::infinity();
+  /// Where the map falls short at the returned placement, path by path (OptimizePlacement's
+  /// answer; VerifyPlacementByExecution alone leaves it as it was); empty when the map passes
+  /// every point or is not asked.
+  std::vector<MapShortfall> map_shortfalls;
   /// One search phase: "global" (the Halton points), "local" (COBYLA), "exact" (the exact
   /// region distance on the candidates), "execution" (VerifyPlacementByExecution: evaluations
   /// are the candidates executed); seconds are wall time.
@@ -162,6 +178,10 @@ struct PlacementResult {
   /// One line: status, objective value, margin, clearance, evaluations, time.
   std::string BriefReport() const;
 };
+
+/// A violation (m, > 0) in mm as messages print it: one decimal from 1 mm ("29305.4 mm"), two
+/// significant digits below ("0.012 mm"), so that a violation never reads "0.0 mm".
+std::string FormatViolation(double metres);
 
 /// Called with evaluations done and the budget.
 using PlacementProgress = std::function<void(int done, int budget)>;

@@ -107,7 +107,11 @@ struct PlacementSettings {
   Vary vary = Vary::kWorkpiece;
   double margin = 0.0;             ///< m
   double clearance = 0.0;          ///< m
+  /// When the scene names none (objective_given false), the command line's cell loader takes
+  /// max_index where the paths give an orientation and the HPA has a performance map (the
+  /// executed worst index, margin a constraint), else max_margin.
   Objective objective = Objective::kMaxMargin;
+  bool objective_given = false;  ///< placement.objective was in the scene
   std::uint64_t seed = 1;  ///< seed of the search's global phase
 };
 
