@@ -624,12 +624,13 @@ std::vector<Candidate> Refine(Problem* problem, const Subspace& subspace,
   }
   const std::vector<double> u = context.Full(x);
   std::vector<Candidate> out = {{u, problem->Evaluate(u)}};
-  // Only a real gain: a point that meets the constraints the end point misses, or one better
-  // by more than a tie (COBYLA's last steps trade micrometres).
+  // Only a real gain: a point that meets what the end point misses (the constraints, or the
+  // capability map), or one better by more than a tie (COBYLA's last steps trade micrometres).
   if (context.best && context.best->u != u) {
     const Evaluation& b = context.best->e;
     const Evaluation& end = out.front().e;
     if ((b.feasible() && !end.feasible()) ||
+        (b.feasible() && b.oriented() && !end.oriented()) ||
         (b.feasible() && Better(b, end) && b.objective < end.objective - kObjectiveTie)) {
       out.push_back(std::move(*context.best));
     }

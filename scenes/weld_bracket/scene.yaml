@@ -39,4 +39,5 @@ placement:
   vary: workpiece
   margin: 0.02
   clearance: 0.005
-  objective: max_margin
+  # No objective: with a process it is the executed worst index (max_index), the margin a
+  # constraint.

@@ -1,0 +1,55 @@
+// The cheaper half of bench/cells/ against their ground truth (CELL/truth.json, an exhaustive
+// grid by bench/grid_truth, the command in bench/cells/truth.sh): with every seed tried, place
+// finds an executable placement where the grid found one, its objective within 2 % of the
+// grid's best or better, and says not_executable where the grid found none.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/run_workcell.h"
+#include "test_models.h"
+
+namespace workcell {
+namespace {
+
+namespace fs = std::filesystem;
+using test::RunWorkcell;
+using test::ScratchDir;
+using test::Slurp;
+
+constexpr double kWithin = 0.02;  // the objective may fall this fraction short of the grid's best
+
+class BenchCellTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BenchCellTest, PlaceMatchesTheGridsGroundTruth) {
+  const std::string cell = GetParam();
+  const fs::path dir = fs::path(WORKCELL_SOURCE_DIR) / "bench" / "cells" / cell;
+  const nlohmann::json truth = nlohmann::json::parse(Slurp(dir / "truth.json"));
+  const fs::path out = ScratchDir("bench_" + cell);
+  // Under the sanitizers (each execution 80 times slower) the first seed.
+  for (int seed = 1; seed <= (test::Sanitized() ? 1 : 3); ++seed) {
+    const fs::path run = out / ("seed" + std::to_string(seed));
+    const test::RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " --seed " +
+                                          std::to_string(seed) + " --quiet --out " + run.string());
+    const nlohmann::json placed = nlohmann::json::parse(Slurp(run / "placement.json"));
+    if (truth["executable"].get<int>() == 0) {
+      EXPECT_EQ(r.exit_code, 1) << cell << " seed " << seed << ": " << r.out << r.err;
+      EXPECT_EQ(placed["status"], "not_executable") << cell << " seed " << seed;
+      continue;
+    }
+    ASSERT_EQ(r.exit_code, 0) << cell << " seed " << seed << ": " << r.out << r.err;
+    ASSERT_EQ(placed["objective"], truth["objective"]);
+    const double best = truth["best"].get<double>();
+    EXPECT_GE(placed["value"].get<double>(), best * (1.0 - kWithin))
+        << cell << " seed " << seed << ": the grid's best " << best;
+    EXPECT_EQ(placed["execution"]["executable"], true) << cell << " seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cells, BenchCellTest,
+                         ::testing::Values("pocket_kr16", "pedestal_mh12", "unreachable_ur5"));
+
+}  // namespace
+}  // namespace workcell
