@@ -775,9 +775,15 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // worst index.
   const bool by_index = result->objective == Objective::kMaxIndex;
   std::optional<ExecutionResult> best;  // the chosen one's, else the first candidate's
+  bool best_raised = false;             // executed against a raised bar (below)
   int chosen = -1;
   double chosen_index = -kInf;
   result->candidates_verified = 0;
+  // max_index: a later candidate need only beat the best executed of its search phase, so it is
+  // asked that index at every point and fails at its first point below it (the chain above the
+  // bar is the same); per phase, so that each phase's best is known to the refinement.
+  std::vector<double> phase_best;
+  Scene raised = scene;
   for (int k = 0; k < total; ++k) {
     const PlacementCandidate& a = result->alternatives[k];
     if (progress) progress(k, total);
@@ -786,21 +792,38 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
         std::abs(a.value - result->alternatives[chosen].value) > kObjectiveTie) {
       continue;
     }
+    if (a.phase >= static_cast<int>(phase_best.size())) phase_best.resize(a.phase + 1, -kInf);
+    const double bar = by_index ? phase_best[a.phase] : -kInf;
+    for (std::size_t p = 0; p < raised.path_process.size(); ++p) {
+      const double own = scene.path_process[p].min_index.value_or(execution.default_min_index);
+      raised.path_process[p].min_index = std::max(own, bar + kRefineGain);
+    }
     // The first candidate is executed in full (its failures are the report when none
     // executes); the others only need a yes or no until one executes.
     ExecutionOptions options = execution;
     options.stop_when_one_fails = k > 0;
-    ExecutionResult executed = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    ExecutionResult executed =
+        ExecutePaths(std::isfinite(bar) ? raised : scene, a.X_WB, a.X_WP, spacing, options);
     ++result->candidates_verified;
     if (k == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
     if (executed_indices) (*executed_indices)[k] = index;
+    phase_best[a.phase] = std::max(phase_best[a.phase], index);
     if (chosen < 0 || index > chosen_index) {
       chosen = k;
       chosen_index = index;
       best = std::move(executed);
+      best_raised = std::isfinite(bar);
     }
+  }
+  if (best_raised) {
+    // Reported with the paths' own min_index.
+    ExecutionOptions options = execution;
+    options.stop_when_one_fails = true;
+    const PlacementCandidate& a = result->alternatives[chosen];
+    best = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    ++result->candidates_verified;
   }
   if (progress) progress(total, total);
   ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
@@ -841,6 +864,16 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
   double at_index = start_index;
   ExecutionOptions options = execution;
   options.stop_when_one_fails = true;  // a complete result when it executes
+  // A trial need only beat the best: asked that index at every point, one that cannot fails at
+  // its first point below it, not after the whole path (the chain above the bar is the same).
+  Scene raised = scene;
+  auto raise = [&](double bar) {
+    for (std::size_t k = 0; k < raised.path_process.size(); ++k) {
+      const double own = scene.path_process[k].min_index.value_or(execution.default_min_index);
+      raised.path_process[k].min_index = std::max(own, bar);
+    }
+  };
+  raise(at_index + kRefineGain);
   int used = 0;
   for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
     bool improved = false;
@@ -856,7 +889,7 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
           continue;
         }
         const PlacementCandidate a = reported(trial);
-        ExecutionResult run = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+        ExecutionResult run = ExecutePaths(raised, a.X_WB, a.X_WP, spacing, options);
         ++used;
         if (!run.executable) continue;
         const double index = WorstExecutedIndex(run);
@@ -864,12 +897,19 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
           at = trial;
           at_index = index;
           best = Refined{std::move(trial), index, std::move(run)};
+          raise(at_index + kRefineGain);
           improved = true;
           break;
         }
       }
     }
     if (!improved) step *= 0.5;
+  }
+  if (best) {
+    // Reported with the paths' own min_index: the same chain, the settings as asked.
+    const PlacementCandidate a = reported(best->candidate);
+    best->run = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    ++used;
   }
   *spent += used;
   return best;
@@ -1045,6 +1085,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     a.min_capability = c.e.min_capability;
     a.index_bound = std::min(c.e.min_index, c.e.capability_index);
     a.initial = c.initial;
+    a.phase = c.subspace;
     for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
     return a;
   };

@@ -25,10 +25,11 @@ class BenchCellTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BenchCellTest, PlaceMatchesTheGridsGroundTruth) {
   const std::string cell = GetParam();
+  // Under the sanitizers (each execution 80 times slower) the pocket alone, with its first seed.
+  if (test::Sanitized() && cell != "pocket_kr16") GTEST_SKIP() << "run without the sanitizers";
   const fs::path dir = fs::path(WORKCELL_SOURCE_DIR) / "bench" / "cells" / cell;
   const nlohmann::json truth = nlohmann::json::parse(Slurp(dir / "truth.json"));
   const fs::path out = ScratchDir("bench_" + cell);
-  // Under the sanitizers (each execution 80 times slower) the first seed.
   for (int seed = 1; seed <= (test::Sanitized() ? 1 : 3); ++seed) {
     const fs::path run = out / ("seed" + std::to_string(seed));
     const test::RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " --seed " +

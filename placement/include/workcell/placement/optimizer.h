@@ -96,6 +96,9 @@ struct PlacementCandidate {
   bool initial = false;
   /// Found by the executed-index refinement (max_index), not by the search.
   bool refined = false;
+  /// The search phase that found it: 0 for every varied value, with vary: both 1 for the
+  /// workpiece's alone and 2 for the base's alone.
+  int phase = 0;
 };
 
 /// A stretch of one path's points where the capability map says the tool's axis cannot be held
