@@ -747,6 +747,16 @@ std::string PlacementResult::BriefReport() const {
 
 namespace {
 
+// Each path's min_index in *raised (a copy of scene) set to the larger of its own (or the
+// default) and `bar` (fractions of index_max): an execution asked it fails at its first point
+// below the bar.
+void RaiseMinIndex(const Scene& scene, double default_min_index, double bar, Scene* raised) {
+  for (std::size_t k = 0; k < raised->path_process.size(); ++k) {
+    const double own = scene.path_process[k].min_index.value_or(default_min_index);
+    raised->path_process[k].min_index = std::max(own, bar);
+  }
+}
+
 // VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
 int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions& execution,
                       PlacementResult* result, const PlacementProgress& progress,
@@ -794,10 +804,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     }
     if (a.phase >= static_cast<int>(phase_best.size())) phase_best.resize(a.phase + 1, -kInf);
     const double bar = by_index ? phase_best[a.phase] : -kInf;
-    for (std::size_t p = 0; p < raised.path_process.size(); ++p) {
-      const double own = scene.path_process[p].min_index.value_or(execution.default_min_index);
-      raised.path_process[p].min_index = std::max(own, bar + kRefineGain);
-    }
+    RaiseMinIndex(scene, execution.default_min_index, bar + kRefineGain, &raised);
     // The first candidate is executed in full (its failures are the report when none
     // executes); the others only need a yes or no until one executes.
     ExecutionOptions options = execution;
@@ -868,10 +875,7 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
   // its first point below it, not after the whole path (the chain above the bar is the same).
   Scene raised = scene;
   auto raise = [&](double bar) {
-    for (std::size_t k = 0; k < raised.path_process.size(); ++k) {
-      const double own = scene.path_process[k].min_index.value_or(execution.default_min_index);
-      raised.path_process[k].min_index = std::max(own, bar);
-    }
+    RaiseMinIndex(scene, execution.default_min_index, bar, &raised);
   };
   raise(at_index + kRefineGain);
   int used = 0;
