@@ -154,7 +154,8 @@ struct PlacementResult {
   std::vector<MapShortfall> map_shortfalls;
   /// One search phase: "global" (the Halton points), "local" (COBYLA), "exact" (the exact
   /// region distance on the candidates), "execution" (VerifyPlacementByExecution: evaluations
-  /// are the candidates executed); seconds are wall time.
+  /// are the candidates executed), "refinement" (max_index: the compass search's executions);
+  /// seconds are wall time.
   struct Phase {
     std::string name;
     int evaluations = 0;
@@ -206,8 +207,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
 /// best first, and makes the first that executes the result (status kFeasible, its poses and
 /// values); with the max_index objective, the one of highest executed worst index instead
 /// (every alternative whose map estimate, PlacementCandidate::index_bound, comes within 0.05 of
-/// the best executed so far is executed), its value that index. When none executes, the result is the best alternative with status kNotExecutable, its
-/// execution naming the failing path, point and reason. Sets result->execution and
+/// the best executed so far is executed), its value that index. When none executes, the result
+/// is the best alternative with status kNotExecutable, its execution naming the failing path, point and reason. Sets result->execution and
 /// candidates_verified. Does nothing for an infeasible result or a scene whose paths give no
 /// orientation (HasOrientation). `progress` is called with the candidates executed and their
 /// number. Deterministic.
