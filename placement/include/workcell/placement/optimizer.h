@@ -209,8 +209,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
 /// (every alternative whose map estimate, PlacementCandidate::index_bound, comes within 0.05 of
 /// the best executed so far is executed), its value that index. When none executes, the result
 /// is the best alternative with status kNotExecutable, its execution naming the failing path,
-/// point and reason. Sets result->execution and candidates_verified. Does nothing for an infeasible result or a scene whose paths give no
-/// orientation (HasOrientation). `progress` is called with the candidates executed and their
+/// point and reason. Sets result->execution and candidates_verified. Does nothing for an
+/// infeasible result or a scene whose paths give no orientation (HasOrientation). `progress` is called with the candidates executed and their
 /// number. Deterministic.
 /// @throws std::logic_error for invalid execution options.
 void VerifyPlacementByExecution(const Scene& scene, double spacing,
