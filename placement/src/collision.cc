@@ -7,7 +7,6 @@
 #include "workcell/placement/tessellation.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <optional>
 #include <limits>
@@ -100,6 +99,12 @@ fcl::AABBd PosedBox(const fcl::CollisionObjectd& object) {
   const fcl::Vector3d centre = X * local.center();
   const fcl::Vector3d half = X.linear().cwiseAbs() * (0.5 * (local.max_ - local.min_));
   return fcl::AABBd(centre - half, centre + half);
+}
+
+// Clearances nearest first, equal ones in the order found.
+void SortNearestFirst(std::vector<Clearance>* clearances) {
+  std::stable_sort(clearances->begin(), clearances->end(),
+                   [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
 }
 
 // A lower bound of the signed distance of anything in box a to anything in box b: the boxes'
@@ -310,6 +315,22 @@ struct CollisionWorld::Impl {
     return {distance, bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
   }
 
+  // The pair as posed, when it fails: furniture that overlaps (its depth negated), else closer
+  // than `clearance` (a pair whose boxes stand `clearance` apart cannot be closer).
+  std::optional<Clearance> PairViolation(const Pair& p, double clearance) const {
+    if (p.furniture) {
+      const double depth = FurnitureOverlap(p);
+      if (depth > 0.0) return OfPair(p, -depth);
+      return std::nullopt;
+    }
+    if (GapBound(PosedBox(*bodies[p.a].body.object), PosedBox(*bodies[p.b].body.object)) >=
+        clearance) {
+      return std::nullopt;
+    }
+    if (Clearance c = OfPair(p); c.distance < clearance) return c;
+    return std::nullopt;
+  }
+
   // A box in W around the points p_P as placed by X_WP.
   static fcl::AABBd PointsBox(const std::vector<Eigen::Vector3d>& points_P,
                               const Eigen::Isometry3d& X_WP) {
@@ -425,22 +446,9 @@ std::vector<Clearance> CollisionWorld::Violations(const Eigen::Isometry3d& X_WP,
   std::vector<Clearance> out;
   impl_->Pose(X_WP, X_WB);
   for (const Impl::Pair& p : impl_->pairs) {
-    if (p.furniture) {
-      if (const double depth = impl_->FurnitureOverlap(p); depth > 0.0) {
-        out.push_back(impl_->OfPair(p, -depth));
-      }
-      continue;
-    }
-    // A pair whose boxes stand `clearance` apart cannot be closer.
-    if (GapBound(PosedBox(*impl_->bodies[p.a].body.object),
-                 PosedBox(*impl_->bodies[p.b].body.object)) >= clearance) {
-      continue;
-    }
-    const Clearance c = impl_->OfPair(p);
-    if (c.distance < clearance) out.push_back(c);
+    if (std::optional<Clearance> c = impl_->PairViolation(p, clearance)) out.push_back(*c);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
+  SortNearestFirst(&out);
   return out;
 }
 
@@ -452,17 +460,7 @@ std::vector<Clearance> CollisionWorld::FixedViolations(const std::vector<Eigen::
   impl_->Pose(X_WP, X_WB);
   for (const Impl::Pair& p : impl_->pairs) {
     if (p.moving) continue;
-    if (p.furniture) {
-      if (const double depth = impl_->FurnitureOverlap(p); depth > 0.0) {
-        out.push_back(impl_->OfPair(p, -depth));
-      }
-      continue;
-    }
-    if (GapBound(PosedBox(*impl_->bodies[p.a].body.object),
-                 PosedBox(*impl_->bodies[p.b].body.object)) >= clearance) {
-      continue;
-    }
-    if (const Clearance c = impl_->OfPair(p); c.distance < clearance) out.push_back(c);
+    if (std::optional<Clearance> c = impl_->PairViolation(p, clearance)) out.push_back(*c);
   }
   // Path points against the obstacles no variable moves relative to the part: per obstacle,
   // its nearest point.
@@ -478,8 +476,7 @@ std::vector<Clearance> CollisionWorld::FixedViolations(const std::vector<Eigen::
     }
     if (nearest.distance < clearance) out.push_back(nearest);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
+  SortNearestFirst(&out);
   return out;
 }
 
@@ -564,10 +561,10 @@ fcl::AABBd WorldBox(const fcl::CollisionObjectd& object) {
 // of the nodes whose sphere the shape's exact signed distance does not put outside it. (FCL's
 // shape-against-mesh query fits a box around the shape, a covariance and an eigen-decomposition,
 // on every call: on a wide cone's refinement most of an execution's time.)
-template <class ShapeT>
+template <class ShapeT, class SignedDistance>
 bool ShapeTouchesMesh(const ShapeT& shape, const fcl::Transform3d& X_WS,
                       const fcl::CollisionObjectd& mesh, const TriangleBvh& bvh,
-                      const std::function<double(const Eigen::Vector3d&)>& signed_S) {
+                      const SignedDistance& signed_S) {
   const fcl::Transform3d& X_WM = mesh.getTransform();
   const Eigen::Isometry3d X_SM(Eigen::Isometry3d(X_WS.matrix()).inverse() *
                                Eigen::Isometry3d(X_WM.matrix()));
