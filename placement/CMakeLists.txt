@@ -8,6 +8,7 @@ add_library(workcell_placement
   src/check.cc
   src/collision.cc
   src/execution.cc
+  src/mesh_cache.cc
   src/optimizer.cc
   src/polyline.cc
   src/profile_set.cc

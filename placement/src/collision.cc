@@ -2,6 +2,7 @@
 #include "workcell/placement/collision.h"
 
 #include "link_segment.h"
+#include "mesh_cache.h"
 #include "triangle_bvh.h"
 #include "workcell/placement/support.h"
 #include "workcell/placement/tessellation.h"
@@ -31,18 +32,8 @@ Geometry MakeGeometry(const Shape& shape) {
                                          shape.box_size.z());
     case Shape::Kind::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.radius, shape.height);
-    case Shape::Kind::kMesh: {
-      const TriangleMesh& mesh = shape.mesh;
-      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-      std::vector<fcl::Triangle> triangles;
-      triangles.reserve(mesh.triangles.size());
-      for (const Eigen::Vector3i& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-      model->beginModel();
-      model->addSubModel(vertices, triangles);
-      model->endModel();
-      return model;
-    }
+    case Shape::Kind::kMesh:
+      return internal::SharedFclMesh(shape.mesh);
     case Shape::Kind::kNone:
       break;
   }
@@ -66,7 +57,8 @@ Body MakeBody(const std::string& name, const Shape& shape, const Eigen::Isometry
   body.mesh = shape.kind == Shape::Kind::kMesh;
   body.X_FrameBody = X;
   if (body.geometry) {
-    body.object = std::make_unique<fcl::CollisionObjectd>(body.geometry, fcl::Transform3d(X));
+    body.object = body.mesh ? internal::MakeCollisionObject(body.geometry, X)
+                            : std::make_unique<fcl::CollisionObjectd>(body.geometry, fcl::Transform3d(X));
   }
   return body;
 }
@@ -238,7 +230,7 @@ struct CollisionWorld::Impl {
     Entry& e = bodies[k];
     e.body = MakeBody(name, shape, X);
     if (e.body.object && shape.kind == Shape::Kind::kMesh) {
-      e.body.bvh = std::make_shared<const TriangleBvh>(shape.mesh);
+      e.body.bvh = internal::SharedTriangleBvh(shape.mesh);
     }
     e.half = 0.5 * shape.box_size;
     e.radius = shape.radius;
@@ -734,7 +726,7 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
   const bool capsules = !scene.robot.links.empty();
   auto tree_of = [capsules](Body& body, const Shape& shape) {
     if (capsules && body.object && shape.kind == Shape::Kind::kMesh) {
-      body.bvh = std::make_shared<const TriangleBvh>(shape.mesh);
+      body.bvh = internal::SharedTriangleBvh(shape.mesh);
     }
   };
   for (const Obstacle& obstacle : PlacedObstacles(scene, X_WP)) {

@@ -1,17 +1,21 @@
 #include "workcell/placement/execution.h"
 
+#include "mesh_cache.h"
 #include "triangle_bvh.h"
 #include "workcell/placement/tessellation.h"
 
 #include <algorithm>
 #include <atomic>
+#include <barrier>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 
 #include "workcell/common/check.h"
 #include "workcell/common/input_error.h"
@@ -240,18 +244,25 @@ SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer) {
 // Calls f(m, motion) for every node m of `prev` within step of `node`, in the order of the
 // sorted key (callers break ties by m, so the order does not matter). A wrapped key's window
 // continues across +-pi.
+// An f that returns bool ends the scan by returning true.
 template <typename F>
 void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
                         const SortedLayer& sorted, const Node& node, double step, F&& f) {
   const double key = KeyValue(sorted, node);
   const auto begin = sorted.values.begin();
+  bool stop = false;
   const auto scan = [&](double from, double to) {
     const std::size_t lo = std::lower_bound(begin, sorted.values.end(), from) - begin;
     const std::size_t hi = std::upper_bound(begin, sorted.values.end(), to) - begin;
-    for (std::size_t w = lo; w < hi; ++w) {
+    for (std::size_t w = lo; w < hi && !stop; ++w) {
       const int m = sorted.order[w];
       double motion = 0.0;
-      if (Within(space, prev[m], node, step, &motion)) f(m, motion);
+      if (!Within(space, prev[m], node, step, &motion)) continue;
+      if constexpr (std::is_same_v<decltype(f(m, motion)), bool>) {
+        stop = f(m, motion);
+      } else {
+        f(m, motion);
+      }
     }
   };
   if (!sorted.wrapped || step >= kPi) {
@@ -360,7 +371,8 @@ std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh,
   WORKCELL_CHECK(!mesh.triangles.empty());
   // The nearest triangles by a box tree (a CAD part has tens of thousands), then in index order
   // as over the whole mesh: the same faces, the same sums.
-  const TriangleBvh bvh(mesh);
+  const std::shared_ptr<const TriangleBvh> tree = internal::SharedTriangleBvh(mesh);
+  const TriangleBvh& bvh = *tree;
   auto distance_to = [&](const Eigen::Vector3d& p, int t) {
     const Eigen::Vector3i& tri = mesh.triangles[t];
     return (ClosestOnTriangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
@@ -412,6 +424,74 @@ struct Chain {
   double jump_value = 0.0;
 };
 
+// No node of `layer` (point + 1) follows a reachable node of `prev` (point): the least jump
+// needed, over the reachable nodes of `prev` and every node of `layer`, into chain.jump_*.
+template <typename Reachable>
+void LeastJump(const JointSpace& space, const std::vector<Node>& prev, const Reachable& reachable,
+               const std::vector<Node>& layer, int point, Chain* chain) {
+  chain->jump_point = point;
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t m = 0; m < prev.size(); ++m) {
+    if (!reachable(static_cast<int>(m))) continue;
+    for (const Node& node : layer) {
+      double worst = 0.0;
+      int joint = 0;
+      for (int j = 0; j < 6; ++j) {
+        const double d = std::abs(Difference(space, j, prev[m].q[j], node.q[j]));
+        if (d > worst) {
+          worst = d;
+          joint = j;
+        }
+      }
+      if (worst < least) {
+        least = worst;
+        chain->jump_joint = joint + 1;
+        chain->jump_value = worst;
+      }
+    }
+  }
+}
+
+// Forward reachability as the layers are solved (pass 1 of ChooseChain without the
+// bottleneck): which nodes of each new layer follow, within step, a node reachable from the
+// first layer. The layers only lose nodes afterwards (collisions), so a layer none reaches
+// here is one no chain reaches: the path fails there, before the points after it are solved.
+class Reachability {
+ public:
+  Reachability(const JointSpace& space, double step) : space_(space), step_(step) {}
+
+  /// Adds the next layer, which must outlive the next call unchanged; false (and the jump in
+  /// *chain) when none of its nodes is reached.
+  bool Add(const std::vector<Node>& layer, int point, Chain* chain) {
+    std::vector<char> reached(layer.size(), 0);
+    bool any = false;
+    if (point == 0) {
+      std::fill(reached.begin(), reached.end(), 1);
+      any = !layer.empty();
+    } else {
+      const SortedLayer sorted = Sort(space_, *prev_);
+      for (std::size_t k = 0; k < layer.size(); ++k) {
+        ForEachPredecessor(space_, *prev_, sorted, layer[k], step_, [&](int m, double) {
+          return (reached[k] = reached_[m]) != 0;
+        });
+        any = any || reached[k] != 0;
+      }
+      if (!any) {
+        LeastJump(space_, *prev_, [&](int m) { return reached_[m] != 0; }, layer, point - 1, chain);
+      }
+    }
+    prev_ = &layer;
+    reached_.swap(reached);
+    return any;
+  }
+
+ private:
+  const JointSpace& space_;
+  double step_;
+  const std::vector<Node>* prev_ = nullptr;  // the layer added last, unchanged until the next
+  std::vector<char> reached_;
+};
+
 Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>& layers,
                   double step) {
   Chain chain;
@@ -435,28 +515,8 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
       }
     }
     if (!any) {
-      // No node of point i follows a reachable one of point i - 1: the least jump needed.
-      chain.jump_point = i - 1;
-      double least = std::numeric_limits<double>::infinity();
-      for (std::size_t m = 0; m < layers[i - 1].size(); ++m) {
-        if (best[i - 1][m] < 0.0) continue;
-        for (const Node& node : layers[i]) {
-          double worst = 0.0;
-          int joint = 0;
-          for (int j = 0; j < 6; ++j) {
-            const double d = std::abs(Difference(space, j, layers[i - 1][m].q[j], node.q[j]));
-            if (d > worst) {
-              worst = d;
-              joint = j;
-            }
-          }
-          if (worst < least) {
-            least = worst;
-            chain.jump_joint = joint + 1;
-            chain.jump_value = worst;
-          }
-        }
-      }
+      LeastJump(space, layers[i - 1], [&](int m) { return best[i - 1][m] >= 0.0; }, layers[i],
+                i - 1, &chain);
       return chain;
     }
   }
@@ -846,6 +906,17 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
     return removed;
   };
+  auto joint_jump = [&](const Chain& chain) {
+    fail(ExecutionFailureReason::kJointJump, chain.jump_point);
+    failure.joint = chain.jump_joint;
+    failure.value = chain.jump_value;
+    failure.limit = process.max_joint_step;
+  };
+  // A yes or no is asked: a point no chain reaches (before the arm's collisions) ends it there.
+  std::optional<Reachability> reachability;
+  if (options.stop_when_one_fails && !options.points_only) {
+    reachability.emplace(space, process.max_joint_step);
+  }
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
     const Eigen::Vector3d tangent = tangents.empty() ? PathTangent(points, i) : tangents[i];
     const OrientationFrame frame = FrameAt(axes[i], tangent, process.travel_angle);
@@ -926,6 +997,11 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       }
     }
     result.points[i].executable = true;
+    Chain jump;
+    if (reachability && !reachability->Add(layer, i, &jump)) {
+      joint_jump(jump);
+      break;
+    }
   }
 
   const double step = process.max_joint_step;
@@ -973,10 +1049,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       continue;
     }
     if (chain.nodes.empty()) {
-      fail(ExecutionFailureReason::kJointJump, chain.jump_point);
-      failure.joint = chain.jump_joint;
-      failure.value = chain.jump_value;
-      failure.limit = step;
+      joint_jump(chain);
       break;
     }
     bool removed = false;
@@ -1198,30 +1271,53 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
       }
     }
   };
+  // Every thread probes, then every thread waits until the suspects are known and runs its
+  // share of them, and waits again: a thread that went on to a path it probed clear would run
+  // it in full while the suspect fails (the other half of the time of a failing candidate).
+  std::barrier<> sync(threads);
+  std::vector<int> suspects;
   auto work = [&](int t) {
-    try {
-      robot::IkData ik(scene.robot);
-      const ArmCollisionWorld arm(scene, X_WB, X_WP, options.contact);
-      std::vector<char> done(paths, 0);
-      const auto run = [&](int k) {
-        result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
-                                     spacing, options, &ik, &arm, /*modular=*/true, {}, &counter);
-        done[k] = 1;
-        if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
-      };
-      if (probe) {
-        probe_work(t, &ik, &arm);
-        for (int k = t; k < paths; k += threads) {
-          if (suspected[k] && !one_failed.load()) run(k);
+    std::optional<robot::IkData> ik;
+    std::optional<ArmCollisionWorld> arm;
+    auto guarded = [&](auto&& step) {
+      if (errors[t]) return;
+      try {
+        step();
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    };
+    guarded([&] {
+      ik.emplace(scene.robot);
+      arm.emplace(scene, X_WB, X_WP, options.contact);
+    });
+    const auto run = [&](int k) {
+      result.paths[k] = ExecuteOne(scene, scene.paths[k], scene.path_process[k], X_BP, X_WP,
+                                   spacing, options, &*ik, &*arm, /*modular=*/true, {}, &counter);
+      if (result.paths[k].checked && !result.paths[k].executable) one_failed.store(true);
+    };
+    if (probe) {
+      guarded([&] { probe_work(t, &*ik, &*arm); });
+      sync.arrive_and_wait();
+      if (t == 0) {
+        for (int k = 0; k < paths; ++k) {
+          if (suspected[k]) suspects.push_back(k);
         }
       }
+      sync.arrive_and_wait();
+      guarded([&] {
+        for (std::size_t s = t; s < suspects.size() && !one_failed.load(); s += threads) {
+          run(suspects[s]);
+        }
+      });
+      sync.arrive_and_wait();
+    }
+    guarded([&] {
       for (int k = t; k < paths; k += threads) {
         if (options.stop_when_one_fails && one_failed.load()) break;
-        if (!done[k]) run(k);
+        if (!suspected[k]) run(k);
       }
-    } catch (...) {
-      errors[t] = std::current_exception();
-    }
+    });
   };
   std::vector<std::thread> workers;
   for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
