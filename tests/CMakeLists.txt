@@ -22,6 +22,10 @@ foreach(name IN ITEMS check collision execution execution_search optimizer polyl
                       tessellation)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
+# The mesh cache, an internal header over FCL's types.
+workcell_add_test(placement_mesh_cache_test placement/mesh_cache_test.cc LIBS workcell::placement)
+target_include_directories(placement_mesh_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
+target_link_libraries(placement_mesh_cache_test PRIVATE fcl)
 
 foreach(name IN ITEMS capability_map_file cell_figure figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map

@@ -210,6 +210,33 @@ TEST_F(ExecutionTest, TinyJointStepNeedsAJumpBetweenTheFirstPoints) {
   EXPECT_NE(failure.message.find("between points 0 and 1"), std::string::npos) << failure.message;
 }
 
+// A path with a corner, where the tool's frame turns with the travel, and a joint step the
+// straight parts keep: the jump is mid-path. A yes-or-no run (as the search's) names the same
+// jump and solves no point past it.
+TEST_F(ExecutionTest, AYesOrNoRunStopsAtTheFirstPointNoChainReaches) {
+  scene_.paths[0].points_P = {Eigen::Vector3d(0.9, -0.15, -0.2), Eigen::Vector3d(0.9, 0.15, -0.2),
+                              Eigen::Vector3d(0.5, 0.15, -0.2)};
+  scene_.path_process[0].max_joint_step = 1.2 * kDeg;
+  const ExecutionResult full = Run();
+  const ExecutionFailure& expected = full.paths[0].failure;
+  ASSERT_EQ(expected.reason, ExecutionFailureReason::kJointJump) << expected.message;
+  const int n = static_cast<int>(Densify(scene_.paths[0], kSpacing).size());
+  ASSERT_GT(expected.point, 10) << expected.message;
+  ASSERT_LT(expected.point + 10, n) << expected.message;
+  options_.stop_when_one_fails = true;
+  const ExecutionResult yes_no = Run();
+  const PathExecution& path = yes_no.paths[0];
+  EXPECT_FALSE(yes_no.executable);
+  EXPECT_EQ(path.failure.reason, expected.reason) << path.failure.message;
+  EXPECT_EQ(path.failure.point, expected.point);
+  EXPECT_EQ(path.failure.joint, expected.joint);
+  EXPECT_DOUBLE_EQ(path.failure.value, expected.value);
+  for (int i = expected.point + 2; i < n; ++i) {
+    EXPECT_EQ(path.points[i].candidates, 0) << "point " << i << " solved past the jump";
+  }
+  EXPECT_GT(full.paths[0].points[n - 1].candidates, 0) << "the full run solves every point";
+}
+
 TEST_F(ExecutionTest, JointOneOutsideItsNarrowedRangeIsNamedWithItsValue) {
   // Joint 1 confined to [10, 20] deg: the line lies at -9.5 .. +9.5 deg about joint 1 (the
   // wrist centre is the point raised by the tool, 0.9 m out), or behind at 170.5 .. 189.5 deg.
