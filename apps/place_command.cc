@@ -65,11 +65,21 @@ int RunPlace(const PlaceArgs& a) {
     placement::RequireExecutableSize(
         scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell);
   }
-  if (!a.no_execution) {
-    options.execution = ExecutionOptionsFor(cell);
-  }
   ProgressBar searching("placement search", "evaluations", !a.quiet);
   ProgressBar executing("execution", "candidates", !a.quiet);
+  // The candidate being executed, and its points as they are solved (ExecutePaths calls its
+  // progress under its lock; the candidates' count comes between two executions).
+  int candidate = 0, candidates = 0;
+  if (!a.no_execution) {
+    options.execution = ExecutionOptionsFor(cell);
+    options.execution->progress = [&](std::int64_t done, std::int64_t total) {
+      if (candidate < candidates) {
+        executing(candidate, candidates, "",
+                  "candidate " + std::to_string(candidate + 1) + ": point " + std::to_string(done) +
+                      "/" + std::to_string(total));
+      }
+    };
+  }
   int searched = 0, budget = 0;
   bool search_finished = false;
   auto finish_search = [&] {
@@ -86,6 +96,8 @@ int RunPlace(const PlaceArgs& a) {
       },
       [&](int done, int total) {
         finish_search();
+        candidate = done;
+        candidates = total;
         executing(done, total);
       });
   searched = std::min(result.evaluations, budget);

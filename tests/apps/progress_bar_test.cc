@@ -45,5 +45,23 @@ TEST(ProgressBarTest, FinishShowsTheCountReachedAndDisabledIsSilent) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
+TEST(ProgressBarTest, OffATerminalAHeartbeatLineCarriesTheDetail) {
+  // Within one quarter: silent with the default heartbeat, a line a call with none.
+  testing::internal::CaptureStderr();
+  ProgressBar slow("execution", "candidates", /*enabled=*/true);
+  slow(0, 32);
+  slow(0, 32, "", "candidate 1: point 40/516");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "execution: 0% (0/32 candidates)\n");
+  testing::internal::CaptureStderr();
+  ProgressBar fast("execution", "candidates", /*enabled=*/true, /*heartbeat_seconds=*/0.0);
+  fast(0, 32);
+  fast(0, 32, "", "candidate 1: point 40/516");
+  fast(8, 32);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "execution: 0% (0/32 candidates)\n"
+            "execution: 0% (0/32 candidates, candidate 1: point 40/516)\n"
+            "execution: 25% (8/32 candidates)\n");
+}
+
 }  // namespace
 }  // namespace workcell::cli
