@@ -51,7 +51,11 @@ std::string MountPoint(const fs::path& path) {
   throw InputError(path.string() + ": cannot write file (" + std::strerror(error) + ")");
 }
 
-// `dir` holds only what a previous set wrote (its manifest's files and the manifest).
+// Marks a staging folder as this tool's (removed before the commit: the manifest marks a set).
+constexpr char kStagingMarker[] = ".workcell-staging";
+
+// `dir` holds only what a previous set wrote: its manifest's files and the manifest, each a
+// plain file (a user's folder named like an output file is not ours).
 bool OnlyOurFiles(const fs::path& dir) {
   std::set<std::string> ours = {kManifest};
   std::ifstream manifest(dir / kManifest);
@@ -59,6 +63,7 @@ bool OnlyOurFiles(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (!ours.count(entry.path().filename().string())) return false;
+    if (!fs::is_regular_file(entry.symlink_status(ec))) return false;
   }
   return !ec;
 }
@@ -74,16 +79,43 @@ void KillHookAfterFiles(std::size_t written) {
 }
 
 // Removes the staging folders `.NAME.staging-PID` that runs killed before or during their commit
-// left beside `dir` (a kill after the swap leaves the previous set there). Called with the
-// folder's lock held, so that no live run owns any of them.
+// left beside `dir` (a kill after the swap leaves the previous set there): folders, not links,
+// holding the staging marker or a set's manifest; a user's entry of that name stays. Called with
+// the folder's lock held, so that no live run owns any of them.
 void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
   const std::string prefix = "." + name + ".staging-";
   std::error_code ec;
   std::vector<fs::path> stale;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) stale.push_back(entry.path());
+    const fs::path& p = entry.path();
+    if (p.filename().string().rfind(prefix, 0) != 0) continue;
+    if (!fs::is_directory(entry.symlink_status(ec))) continue;
+    if (fs::exists(p / kStagingMarker, ec) || fs::exists(p / kManifest, ec)) stale.push_back(p);
   }
   for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+// Opens and locks `lock` (created if missing): the descriptor, or -1 when another run holds it.
+// The lock file is removed by its holder at the end of the run, so a lock taken on a file that
+// was removed (or replaced) meanwhile is no lock: taken again on the file now at the path.
+int LockFile(const fs::path& lock, const fs::path& dir) {
+  for (;;) {
+    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      throw InputError(dir.string() + ": cannot create output directory (cannot open its lock " +
+                       lock.string() + ": " + std::strerror(errno) + ")");
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);
+      return -1;
+    }
+    struct stat held {}, at_path {};
+    if (::fstat(fd, &held) == 0 && ::stat(lock.c_str(), &at_path) == 0 &&
+        held.st_dev == at_path.st_dev && held.st_ino == at_path.st_ino) {
+      return fd;
+    }
+    ::close(fd);
+  }
 }
 
 }  // namespace
@@ -114,15 +146,39 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
   std::error_code ec;
   if (dir_.empty() || dir_ == "." || dir_ == "..") dir_ = fs::absolute(dir_, ec).lexically_normal();
   if (dir_.filename().empty()) dir_ = dir_.parent_path();  // "out/" -> "out"
-  const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
-  const std::string name = dir_.filename().string();
+  if (dir_.filename().empty()) {  // "/": no folder beside which to stage and swap
+    throw InputError(dir_.string() + ": cannot write outputs to the root folder (a set replaces "
+                     "its folder whole); choose a folder inside it");
+  }
+  fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
+  std::string name = dir_.filename().string();
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent, ec)) {
     throw InputError(dir_.string() + ": cannot create output directory (" +
                      (ec ? ec.message() : std::string("not a folder: ") + parent.string()) + ")");
   }
+  // One name for the folder, so that every name of it takes the same lock: the parent's real
+  // path, and a symbolic link's target (the set is written there; the link stays).
+  parent = fs::canonical(parent, ec);
+  if (ec) throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
+  if (fs::is_symlink(fs::symlink_status(parent / name, ec))) {
+    const fs::path target = fs::canonical(parent / name, ec);
+    if (ec || !fs::is_directory(target, ec)) {
+      throw InputError(dir_.string() + ": a symbolic link to " +
+                       fs::read_symlink(parent / name, ec).string() +
+                       ", which is not an existing folder: give the folder itself");
+    }
+    if (target.filename().empty()) {
+      throw InputError(dir_.string() + ": a symbolic link to the root folder: choose a folder "
+                       "inside it");
+    }
+    dir_ = target;
+    parent = target.parent_path();
+    name = target.filename().string();
+  }
+  target_ = parent / name;
   // The non-throwing calls throughout: a name the system refuses (too long) is an error message.
-  const fs::file_status status = fs::status(dir_, ec);
+  const fs::file_status status = fs::status(target_, ec);
   if (ec && status.type() != fs::file_type::not_found) {
     throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
   }
@@ -130,30 +186,31 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
     throw InputError(dir_.string() + ": cannot create output directory (a file of that name "
                      "exists)");
   }
-  const fs::path lock = parent / ("." + name + ".lock");
-  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  lock_ = parent / ("." + name + ".lock");
+  lock_fd_ = LockFile(lock_, dir_);
   if (lock_fd_ < 0) {
-    throw InputError(dir_.string() + ": cannot create output directory (cannot open its lock " +
-                     lock.string() + ": " + std::strerror(errno) + ")");
-  }
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
     throw InputError(dir_.string() + ": another workcell run is writing to this folder (lock " +
-                     lock.string() + " held): wait for it or choose another output folder");
+                     lock_.string() + " held): wait for it or choose another output folder");
   }
-  if (fs::is_directory(dir_, ec) && !OnlyOurFiles(dir_)) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
+  if (fs::is_directory(target_, ec) && !OnlyOurFiles(target_)) {
+    Unlock();
     throw InputError(dir_.string() + ": holds files workcell did not write there; outputs "
                      "replace their folder whole, so choose a new or empty output folder");
   }
   RemoveStaleStaging(parent, name);
   staging_ = parent / ("." + name + ".staging-" + std::to_string(::getpid()));
   fs::create_directories(staging_, ec);
+  if (!ec) {
+    try {
+      WriteTextFile(staging_ / kStagingMarker, "");
+    } catch (const InputError&) {
+      ec = std::make_error_code(std::errc::io_error);
+    }
+  }
   if (ec) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
+    fs::remove_all(staging_, ec);
+    staging_.clear();
+    Unlock();
     throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
   }
 }
@@ -161,7 +218,15 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
 OutputSet::~OutputSet() {
   std::error_code ec;
   if (!staging_.empty()) fs::remove_all(staging_, ec);
-  if (lock_fd_ >= 0) ::close(lock_fd_);
+  Unlock();
+}
+
+void OutputSet::Unlock() {
+  if (lock_fd_ < 0) return;
+  // Removed while held: a run that opened it meanwhile finds it gone and takes the lock anew.
+  ::unlink(lock_.c_str());
+  ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 fs::path OutputSet::Stage(const std::string& name) {
@@ -190,18 +255,20 @@ void OutputSet::Commit() {
   std::string manifest;
   for (const std::string& name : names_) manifest += name + "\n";
   WriteTextFile(staging_ / kManifest, manifest);
+  std::error_code removed;
+  fs::remove(staging_ / kStagingMarker, removed);  // the manifest marks the set from here on
   if (const char* hook = std::getenv("WORKCELL_TEST_KILL_BEFORE_COMMIT")) {
     if (*hook != '\0') ::raise(SIGKILL);  // tests: a kill with the new set staged, not in place
   }
   std::error_code ec;
-  if (fs::exists(dir_, ec)) {
+  if (fs::exists(target_, ec)) {
     // One atomic swap: the folder holds the old set or the new one, never a mix.
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
       throw InputError(dir_.string() + ": cannot put the outputs in place (" +
                        std::strerror(errno) + "); the previous outputs are untouched");
     }
   } else {
-    fs::rename(staging_, dir_, ec);
+    fs::rename(staging_, target_, ec);
     if (ec) {
       throw InputError(dir_.string() + ": cannot put the outputs in place (" + ec.message() +
                        ")");

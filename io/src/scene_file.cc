@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <numbers>
 #include <system_error>
@@ -70,7 +71,7 @@ class SceneReader {
       }
       for (std::size_t k = 0; k < obstacles.size(); ++k) {
         const std::string key = "obstacles[" + std::to_string(k) + "]";
-        placement::Obstacle obstacle = ReadObstacle(obstacles[k], key);
+        placement::Obstacle obstacle = ReadObstacle(obstacles[k], key, scene.obstacles.size());
         // Names are how supports, allowed contacts and reports refer to bodies: one each.
         const YAML::Node where = obstacles[k]["name"].IsDefined() ? obstacles[k]["name"] : obstacles[k];
         for (std::string_view reserved : {placement::kWorkpieceBody, placement::kFootprintBody,
@@ -95,10 +96,14 @@ class SceneReader {
     if (const YAML::Node placement = root["placement"]; placement.IsDefined()) {
       ReadPlacement(placement, &scene.placement);
     }
-    ReadSupport(root["workpiece"], &scene);
     if (const YAML::Node allowed = root["allowed_contacts"]; allowed.IsDefined()) {
       ReadAllowedContacts(allowed, &scene);
     }
+    // The meshes last: every key, value and file of the scene is checked before the first is
+    // read (a CAD part may take seconds; a mistyped key should not wait for it). The support
+    // then, as it stands the part's mesh on its obstacle.
+    for (const auto& load : deferred_) load(scene);
+    ReadSupport(root["workpiece"], &scene);
     return scene;
   }
 
@@ -164,8 +169,11 @@ class SceneReader {
     return b;
   }
 
-  // A shape given by one of box: [x, y, z], cylinder: {radius, height}, mesh: FILE.
-  placement::Shape ReadShape(const YAML::Node& node, const std::string& key) const {
+  // A shape given by one of box: [x, y, z], cylinder: {radius, height}, mesh: FILE. A mesh file
+  // is checked here and read after the whole scene (Read): `where` finds the shape again then.
+  using ShapeOf = std::function<placement::Shape&(placement::Scene&)>;
+  placement::Shape ReadShape(const YAML::Node& node, const std::string& key,
+                             ShapeOf where) const {
     placement::Shape shape;
     int kinds = 0;
     if (const YAML::Node box = node["box"]; box.IsDefined()) {
@@ -201,11 +209,14 @@ class SceneReader {
       if (std::string why; !internal::IsRegularFile(shape.mesh_file, &why)) {
         in_.Fail(file, file_key, "cannot open mesh file " + shape.mesh_file + " (" + why + ")");
       }
-      try {
-        shape.mesh = LoadMesh(shape.mesh_file, scale);
-      } catch (const InputError& e) {
-        in_.Fail(file, file_key, e.what());
-      }
+      deferred_.push_back([this, file, file_key, scale, where](placement::Scene& scene) {
+        placement::Shape& loaded = where(scene);
+        try {
+          loaded.mesh = LoadMesh(loaded.mesh_file, scale);
+        } catch (const InputError& e) {
+          in_.Fail(file, file_key, e.what());
+        }
+      });
     }
     if (kinds != 1) {
       in_.Fail(node, key, "expected exactly one of box, cylinder, mesh, found " +
@@ -261,16 +272,19 @@ class SceneReader {
       in_.Fail(model, "robot.model", e.what());
     }
     robot::RequireSixJoints(scene->robot);
-    // URDF robots: the moving links' collision meshes, for the execution check.
-    try {
-      scene->link_meshes = LoadLinkMeshes(scene->robot);
-    } catch (const InputError& e) {
-      in_.Fail(model, "robot.model", e.what());
-    }
+    // URDF robots: the moving links' collision meshes, for the execution check (read last).
+    deferred_.push_back([this, model](placement::Scene& scene) {
+      try {
+        scene.link_meshes = LoadLinkMeshes(scene.robot);
+      } catch (const InputError& e) {
+        in_.Fail(model, "robot.model", e.what());
+      }
+    });
     if (node["base"].IsDefined()) scene->X_WB = Pose(node["base"], "robot.base");
     if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
       in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});
-      scene->footprint = ReadShape(footprint, "robot.footprint");
+      scene->footprint = ReadShape(footprint, "robot.footprint",
+                                   [](placement::Scene& s) -> placement::Shape& { return s.footprint; });
       scene->X_BFoot = PoseOf(footprint, "robot.footprint");
     }
     if (const YAML::Node tool = node["tool"]; tool.IsDefined()) ReadTool(tool, scene);
@@ -283,12 +297,14 @@ class SceneReader {
       const robot::LinkMesh& mesh = scene->robot.base_meshes.front();
       scene->footprint.kind = placement::Shape::Kind::kMesh;
       scene->footprint.mesh_file = mesh.file;
-      try {
-        scene->footprint.mesh = LoadMesh(mesh.file, 1.0);
-      } catch (const InputError& e) {
-        in_.Fail(model, "robot.model", std::string("base link mesh: ") + e.what());
-      }
-      for (Eigen::Vector3d& v : scene->footprint.mesh.vertices) v = v.cwiseProduct(mesh.scale);
+      deferred_.push_back([this, model, mesh](placement::Scene& scene) {
+        try {
+          scene.footprint.mesh = LoadMesh(mesh.file, 1.0);
+        } catch (const InputError& e) {
+          in_.Fail(model, "robot.model", std::string("base link mesh: ") + e.what());
+        }
+        for (Eigen::Vector3d& v : scene.footprint.mesh.vertices) v = v.cwiseProduct(mesh.scale);
+      });
       scene->X_BFoot = mesh.X_LM;
     }
   }
@@ -402,7 +418,8 @@ class SceneReader {
     }
     if (const YAML::Node shape = node["shape"]; shape.IsDefined()) {
       in_.RequireMap(shape, "robot.tool.shape", {"box", "cylinder", "mesh", "xyz", "rpy"});
-      tool.shape = ReadShape(shape, "robot.tool.shape");
+      tool.shape = ReadShape(shape, "robot.tool.shape",
+                             [](placement::Scene& s) -> placement::Shape& { return s.tool.shape; });
       tool.X_FS = PoseOf(shape, "robot.tool.shape");
     }
   }
@@ -425,6 +442,10 @@ class SceneReader {
           in_.Fail(node[computed], std::string("hpa.") + computed,
                    "applies to a computed HPA, not to one read from hpa.file");
         }
+      }
+      // Before any mesh is read (the file itself is read after the scene).
+      if (std::string why; !internal::IsRegularFile(h.file, &why)) {
+        in_.Fail(node["file"], "hpa.file", "cannot open hpa.json file " + h.file + " (" + why + ")");
       }
       return;
     }
@@ -528,7 +549,8 @@ class SceneReader {
                                        "support", "support_inset"});
     // The part's shape: a mesh, or a box or cylinder centred on the part frame (as obstacles).
     if (node["mesh"].IsDefined() || node["box"].IsDefined() || node["cylinder"].IsDefined()) {
-      scene->workpiece_mesh = ReadShape(node, "workpiece");
+      scene->workpiece_mesh = ReadShape(
+          node, "workpiece", [](placement::Scene& s) -> placement::Shape& { return s.workpiece_mesh; });
     }
     if (process_node_.IsDefined()) RequireMeshForNormal(scene->process, process_node_, "process", *scene);
     const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
@@ -585,7 +607,9 @@ class SceneReader {
     }
   }
 
-  placement::Obstacle ReadObstacle(const YAML::Node& node, const std::string& key) const {
+  // Obstacle `index` of the scene's list, read from `node`.
+  placement::Obstacle ReadObstacle(const YAML::Node& node, const std::string& key,
+                                   std::size_t index) const {
     in_.RequireMap(node, key, {"name", "box", "cylinder", "mesh", "pose", "attach"});
     placement::Obstacle obstacle;
     obstacle.name = node["name"].IsDefined() ? in_.Text(node["name"], key + ".name") : key;
@@ -593,7 +617,9 @@ class SceneReader {
     if (obstacle.name.empty()) {
       in_.Fail(node["name"], key + ".name", "expected a non-empty name, found ''");
     }
-    obstacle.shape = ReadShape(node, key);
+    obstacle.shape = ReadShape(node, key, [index](placement::Scene& s) -> placement::Shape& {
+      return s.obstacles[index].shape;
+    });
     if (const YAML::Node attach = node["attach"]; attach.IsDefined()) {
       const std::string to = in_.Text(attach, key + ".attach");
       if (to == "workpiece") {
@@ -766,6 +792,8 @@ class SceneReader {
 
   YamlReader in_;
   io::Units units_;
+  // Mesh reads, in the scene's order, run once the rest is read (ReadShape).
+  mutable std::vector<std::function<void(placement::Scene&)>> deferred_;
   YAML::Node process_node_;  // the scene's `process:`, for messages
 };
 

@@ -85,10 +85,10 @@ TEST_F(OutputSetTest, ACommittedSetReplacesThePreviousOneWhole) {
     set.Commit();
   }
   EXPECT_EQ(RunOf(out), "new");
-  // No staging folder or previous set is left beside it.
-  int entries = 0;
-  for (const auto& e : fs::directory_iterator(dir_)) entries += e.path().filename() == "out" ? 0 : 1;
-  EXPECT_EQ(entries, 1);  // the lock file
+  // No staging folder, previous set or lock file is left beside it.
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename(), "out") << e.path();
+  }
 }
 
 TEST_F(OutputSetTest, ARunThatFailsLeavesThePreviousSetUntouched) {
@@ -136,18 +136,80 @@ TEST_F(OutputSetTest, AKillDuringARunLeavesTheOldSetOrTheNewOne) {
 TEST_F(OutputSetTest, TheNextRunRemovesTheStagingFoldersOfKilledRuns) {
   const fs::path out = dir_ / "out";
   WriteSet(out, "old");
-  // What two killed runs left: one staged half a set, the other had swapped and held the old one.
-  for (const char* pid : {"999999998", "999999999"}) {
-    fs::create_directories(dir_ / (std::string(".out.staging-") + pid));
-    std::ofstream(dir_ / (std::string(".out.staging-") + pid) / "a.json") << "{\"run\": \"dead\"";
+  // What two killed runs left: one staged half a set (its marker inside), the other had swapped
+  // and held the old set (its manifest inside).
+  const std::pair<const char*, const char*> left[] = {{"999999998", ".workcell-staging"},
+                                                      {"999999999", ".workcell-set"}};
+  for (const auto& [pid, mark] : left) {
+    const fs::path staging = dir_ / (std::string(".out.staging-") + pid);
+    fs::create_directories(staging);
+    std::ofstream(staging / "a.json") << "{\"run\": \"dead\"";
+    std::ofstream(staging / mark) << "";
   }
-  // Another folder's staging is not this set's to remove.
+  // Another folder's staging is not this set's to remove, nor a user's entries of such names.
   fs::create_directories(dir_ / ".other.staging-999999999");
+  fs::create_directories(dir_ / ".out.staging-mine");
+  std::ofstream(dir_ / ".out.staging-mine" / "notes.txt") << "the user's";
+  std::ofstream(dir_ / ".out.staging-file") << "the user's";
   WriteSet(out, "new");
   EXPECT_EQ(RunOf(out), "new");
   EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999998"));
   EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999999"));
   EXPECT_TRUE(fs::exists(dir_ / ".other.staging-999999999"));
+  EXPECT_EQ(Slurp(dir_ / ".out.staging-mine" / "notes.txt"), "the user's");
+  EXPECT_EQ(Slurp(dir_ / ".out.staging-file"), "the user's");
+  // The committed set carries its manifest, not the staging marker.
+  EXPECT_TRUE(fs::exists(out / ".workcell-set"));
+  EXPECT_FALSE(fs::exists(out / ".workcell-staging"));
+}
+
+TEST_F(OutputSetTest, AUserFolderNamedLikeAnOutputFileIsNotReplaced) {
+  const fs::path out = dir_ / "out";
+  WriteSet(out, "old");
+  fs::remove(out / "b.svg");
+  fs::create_directories(out / "b.svg");
+  std::ofstream(out / "b.svg" / "keep.txt") << "the user's";
+  const std::string message = ErrorOf([&] { WriteSet(out, "new"); });
+  EXPECT_TRUE(Has(message, "holds files workcell did not write there")) << message;
+  EXPECT_EQ(Slurp(out / "b.svg" / "keep.txt"), "the user's");
+}
+
+TEST_F(OutputSetTest, ASymbolicLinkIsFollowedUnderOneLock) {
+  const fs::path real = dir_ / "real", link = dir_ / "link";
+  WriteSet(real, "old");
+  fs::create_directory_symlink(real, link);
+  {
+    OutputSet set(link.string());
+    EXPECT_EQ(set.dir(), fs::canonical(real));
+    // The real name is the same folder: refused while the link's run holds it.
+    EXPECT_TRUE(Has(ErrorOf([&] { OutputSet other(real.string()); }), "another workcell run"));
+    set.Write("a.json", "{\"run\": \"new\"}\n");
+    set.Write("b.svg", "<svg>new</svg>\n");
+    set.Commit();
+  }
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(RunOf(real), "new");
+  EXPECT_EQ(RunOf(link), "new");
+  // A link to nothing is refused, naming its target.
+  fs::create_directory_symlink(dir_ / "missing", dir_ / "dangling");
+  const std::string message = ErrorOf([&] { OutputSet set((dir_ / "dangling").string()); });
+  EXPECT_TRUE(Has(message, "a symbolic link to " + (dir_ / "missing").string())) << message;
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
+TEST_F(OutputSetTest, ARefusedRunLeavesNothingAndTheRootIsRefused) {
+  std::ofstream(dir_ / "notes.txt") << "the user's own file";
+  ErrorOf([&] { OutputSet set(dir_.string()); });
+  const fs::path parent = dir_.parent_path();
+  EXPECT_FALSE(fs::exists(parent / ("." + dir_.filename().string() + ".lock")));
+  // A run that was not refused and ended without a commit leaves nothing either.
+  { OutputSet set((dir_ / "out").string()); }
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename(), "notes.txt") << e.path();
+  }
+  const std::string message = ErrorOf([&] { OutputSet set("/"); });
+  EXPECT_TRUE(Has(message, "cannot write outputs to the root folder")) << message;
+  EXPECT_FALSE(fs::exists("/..lock"));
 }
 
 TEST_F(OutputSetTest, ASecondRunToTheSameFolderIsRefused) {

@@ -73,6 +73,38 @@ class SceneTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// Every key and file is checked before a mesh is read: an unreadable (here: garbage) mesh is
+// not what a scene with a mistyped key or a missing hpa.file is told first.
+TEST_F(SceneTest, KeysAndFilesAreCheckedBeforeAnyMeshIsRead) {
+  Write("parts/garbage.stl", "solid nothing\nthis is not a mesh\n");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = SceneText();
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string garbage_obstacle =
+      "  - {name: post, cylinder: {radius: 50, height: 1000}}\n"
+      "  - {name: junk, mesh: parts/garbage.stl}\n";
+  const std::string post = "  - {name: post, cylinder: {radius: 50, height: 1000}}\n";
+  // The garbage mesh alone is refused, naming its key: it is read.
+  const std::string alone = Load(with(post, garbage_obstacle));
+  EXPECT_NE(alone.find("obstacles[2].mesh"), std::string::npos) << alone;
+  // A mistyped key of the last section read is named instead.
+  std::string typo = with(post, garbage_obstacle);
+  typo.replace(typo.find("clearance: 5"), 12, "clearence: 5");
+  const std::string key = Load(typo);
+  EXPECT_NE(key.find("clearence"), std::string::npos) << key;
+  EXPECT_EQ(key.find("obstacles[2].mesh"), std::string::npos) << key;
+  // And a missing hpa.file.
+  std::string missing = with(post, garbage_obstacle);
+  const std::string hpa = "hpa: {threshold: 0.6, samples: 1000, cell: 20, lists: 50, seed: 3}\n";
+  missing.replace(missing.find(hpa), hpa.size(), "hpa: {file: nowhere/hpa.json}\n");
+  const std::string file = Load(missing);
+  EXPECT_NE(file.find("hpa.file"), std::string::npos) << file;
+  EXPECT_NE(file.find("nowhere/hpa.json"), std::string::npos) << file;
+  EXPECT_EQ(file.find("obstacles[2].mesh"), std::string::npos) << file;
+}
+
 TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
   Write("scene.yaml", SceneText());
   const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
