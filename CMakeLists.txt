@@ -28,15 +28,21 @@ if(WORKCELL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
                       "libclang-rt-14-dev, scripts/install-deps.sh --fuzz)")
 endif()
 if(WORKCELL_SANITIZE OR WORKCELL_FUZZ)
-  set(workcell_sanitizers address,undefined)
-  if(WORKCELL_FUZZ)
-    # Coverage for libFuzzer in every library; the harnesses add -fsanitize=fuzzer (fuzz/).
-    set(workcell_sanitizers fuzzer-no-link,${workcell_sanitizers})
-  endif()
-  add_compile_options(-fsanitize=${workcell_sanitizers} -fno-sanitize-recover=undefined
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link: edge counters and a callback at every
+# comparison) for the code the harnesses reach: the readers (io) and the harnesses themselves
+# (fuzz/ adds -fsanitize=fuzzer). Not for the numerical libraries (robot, hpa, placement), where
+# a callback at every comparison made the sanitized end-to-end tests several times slower and
+# the fuzzers find nothing to cover.
+function(workcell_fuzz_coverage target)
+  if(WORKCELL_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 # One warning level, set per target (workcell_warnings) so that consumers of the installed
 # package never inherit it.

@@ -7,6 +7,7 @@ add_library(workcell_commands STATIC
   command_line.cc
   fk_command.cc
   hpa_command.cc
+  interrupt.cc
   model_options.cc
   place_command.cc
   progress_bar.cc

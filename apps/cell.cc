@@ -3,6 +3,9 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
 #include <variant>
 
 #include "command_line.h"
@@ -184,6 +187,28 @@ std::string DescribeSettings(const io::RunSettings& settings) {
   return text;
 }
 
+namespace {
+
+// A length flag larger than the robot's reach (robot::IkData::reach, the TCP's farthest from
+// joint 1's origin) was most likely meant in millimetres: said, not refused (a clearance that
+// large is a valid, if odd, request).
+std::vector<std::string> LengthWarnings(const CellOverrides& o, const robot::RobotModel& robot) {
+  const double reach = robot::IkData(robot).reach;
+  std::vector<std::string> warnings;
+  const std::pair<const char*, std::optional<double>> lengths[] = {
+      {"--margin", o.margin}, {"--clearance", o.clearance}};
+  for (const auto& [flag, value] : lengths) {
+    if (value && std::abs(*value) > reach) {
+      warnings.push_back(std::string(flag) + " " + FormatNumber(*value) +
+                         " m is larger than the robot's reach " + FormatFixed(reach, 2) +
+                         " m: lengths are in metres");
+    }
+  }
+  return warnings;
+}
+
+}  // namespace
+
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
               ProgressBar* sampling) {
   placement::Scene scene = io::LoadScene(scene_path);
@@ -226,8 +251,10 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
     settings.push_back(std::move(s));
   }
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);
+  std::vector<std::string> warnings = LengthWarnings(overrides, scene.robot);
+  if (!coverage_warning.empty()) warnings.push_back(std::move(coverage_warning));
   return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings),
-              std::move(coverage_warning)};
+              std::move(warnings)};
 }
 
 placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell) {

@@ -44,9 +44,11 @@ struct Cell {
   /// cell, seed for a computed one) and, when `with_placement`, placement.margin, clearance and
   /// seed, each with where it came from.
   io::RunSettings settings;
+  /// What the commands print as warnings, in order: a length flag beyond the robot's reach
+  /// ("--margin 30 m is larger than the robot's reach 1.6 m: lengths are in metres"), then
   /// hpa::CoverageWarning of the computed HPA at the scene's threshold (too few samples for the
-  /// cell size), or empty; the commands print it as `workcell hpa` does.
-  std::string coverage_warning;
+  /// cell size), as `workcell hpa` does.
+  std::vector<std::string> warnings;
 };
 
 /// The execution settings of the cell's paths: the HPA's index and index_max, its threshold as

@@ -8,6 +8,7 @@
 #include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
 #include "workcell/io/figures.h"
@@ -58,11 +59,12 @@ int RunCheck(const CheckArgs& a) {
   // Taken first: a second run to the same folder is refused before any work.
   std::optional<io::OutputSet> outputs;
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "check"));
+  if (outputs) SetInterruptFolder("workcell check", outputs->dir().string());
   log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
   ProgressBar bar("HPA sampling", "samples", !a.quiet);
   const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
-  if (!cell.coverage_warning.empty()) {
-    std::fprintf(stderr, "workcell check: warning: %s\n", cell.coverage_warning.c_str());
+  for (const std::string& warning : cell.warnings) {
+    std::fprintf(stderr, "workcell check: warning: %s\n", warning.c_str());
   }
   log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");

@@ -385,12 +385,54 @@ namespace {
 
 }  // namespace
 
+namespace {
+
+// The edit distance (insertions, deletions, substitutions) between a and b.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean --margin?)" for the command's long option nearest `arg` ("--margn"), when
+// it is within a third of the name's length (at least 2 edits); else "".
+std::string Suggestion(const CLI::App& command, const std::string& arg) {
+  std::size_t dash = arg.find_first_not_of('-');
+  const std::string word = arg.substr(dash == std::string::npos ? arg.size() : dash);
+  std::string best;
+  std::size_t least = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) {
+      const std::size_t d = EditDistance(word, name);
+      if (d < least) {
+        least = d;
+        best = name;
+      }
+    }
+  }
+  return best.empty() ? "" : " (did you mean --" + best + "?)";
+}
+
+}  // namespace
+
 void CheckArguments(const CLI::App& command) {
   const std::string see = " (see " + CommandName(command) + " --help)";
   std::vector<std::string> extras;
   for (const std::string& arg : command.remaining()) {
     if (arg == "--") continue;  // CLI11 keeps the end-of-options mark
-    if (LooksLikeOption(arg)) throw InputError("unknown option " + arg.substr(0, arg.find('=')) + see);
+    if (LooksLikeOption(arg)) {
+      const std::string name = arg.substr(0, arg.find('='));
+      throw InputError("unknown option " + name + Suggestion(command, name) + see);
+    }
     extras.push_back(arg);
   }
   if (extras.empty()) return;

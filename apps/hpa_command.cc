@@ -8,6 +8,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "model_options.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
@@ -109,6 +110,7 @@ int RunHpa(const HpaArgs& input) {
   // Taken first: a second run to the same folder is refused before any work.
   std::optional<io::OutputSet> outputs;
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.model, "hpa"));
+  if (outputs) SetInterruptFolder("workcell hpa", outputs->dir().string());
   const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
   log.Settings(Settings(a, model));
   log.Step("load model");

@@ -8,6 +8,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "workcell/common/input_error.h"
 
 namespace {
@@ -54,6 +55,7 @@ int Run(CLI::App& workcell, const std::vector<workcell::cli::Command>& commands,
 }  // namespace
 
 int main(int argc, char** argv) {
+  workcell::cli::InstallInterruptHandlers();
   CLI::App workcell("", "workcell");
   // Messages start with the command: "workcell hpa: error: ".
   auto name = [&] { return workcell::cli::CommandName(Chosen(workcell)); };

@@ -9,6 +9,7 @@
 #include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
 #include "workcell/io/figures.h"
@@ -39,10 +40,11 @@ int RunPlace(const PlaceArgs& a) {
   // Taken first: a second run to the same folder is refused before any work.
   std::optional<io::OutputSet> outputs;
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "place"));
+  if (outputs) SetInterruptFolder("workcell place", outputs->dir().string());
   ProgressBar sampling("HPA sampling", "samples", !a.quiet);
   const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/true, &sampling);
-  if (!cell.coverage_warning.empty()) {
-    std::fprintf(stderr, "workcell place: warning: %s\n", cell.coverage_warning.c_str());
+  for (const std::string& warning : cell.warnings) {
+    std::fprintf(stderr, "workcell place: warning: %s\n", warning.c_str());
   }
   const placement::Scene& scene = cell.scene;
   const placement::HpaRegion& region = cell.region;

@@ -1,10 +1,12 @@
 # libFuzzer harnesses, one per reader (WORKCELL_FUZZ=ON, clang only; the top-level CMakeLists
-# instruments the libraries with -fsanitize=fuzzer-no-link,address,undefined). Each harness
+# builds every library with -fsanitize=address,undefined and the readers, io, with libFuzzer's
+# coverage, workcell_fuzz_coverage). Each harness
 # writes libFuzzer's bytes to a file with the reader's extension and calls the reader; run them
 # with scripts/fuzz.sh, which also prepares their seed corpora and uses the dictionaries in dict/.
 add_library(workcell_fuzz_support STATIC fuzz_support.cc)
 target_link_libraries(workcell_fuzz_support PUBLIC workcell::io)
 workcell_warnings(workcell_fuzz_support)
+workcell_fuzz_coverage(workcell_fuzz_support)
 
 foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json capability_map)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)

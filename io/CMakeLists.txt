@@ -47,3 +47,4 @@ target_link_libraries(workcell_io
   PRIVATE yaml-cpp urdfdom::urdfdom_model assimp::assimp PkgConfig::DXFLIB
           nlohmann_json::nlohmann_json)
 workcell_warnings(workcell_io)
+workcell_fuzz_coverage(workcell_io)

@@ -15,7 +15,8 @@
 #
 # Installs clang and its libFuzzer runtime when missing (scripts/install-deps.sh --fuzz),
 # configures and builds build-fuzz/ (CC=clang CXX=clang++, -DWORKCELL_FUZZ=ON: every library
-# with -fsanitize=fuzzer-no-link,address,undefined, the harnesses of fuzz/ with
+# with -fsanitize=address,undefined, the readers (io) with -fsanitize=fuzzer-no-link too, the
+# harnesses of fuzz/ with
 # -fsanitize=fuzzer,address,undefined), prepares each reader's corpus in build-fuzz/corpus/NAME/
 # from the repository's sample files (models, scenes, their DXF, CSV and OBJ paths, the URDFs in
 # ../shared/data/robots when present, an hpa.json and a capability map computed by this build's

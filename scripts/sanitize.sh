@@ -7,8 +7,9 @@
 # Installs the missing packages first (scripts/install-deps.sh --tests --fuzz: clang and
 # libclang-rt-14-dev hold the sanitizer runtimes), configures build-fuzz/ with CC=clang
 # CXX=clang++ -DWORKCELL_FUZZ=ON -DWORKCELL_BUILD_TESTS=ON (every library compiled with
-# -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined, so that an
-# undefined-behaviour report fails its test as a memory error does), builds the tests and runs
+# -fsanitize=address,undefined -fno-sanitize-recover=undefined, so that an undefined-behaviour
+# report fails its test as a memory error does; io, the readers, with libFuzzer's coverage
+# -fsanitize=fuzzer-no-link as well), builds the tests and runs
 # ctest. It is the build scripts/fuzz.sh uses: the fuzzers that CI runs next need no second
 # build. LeakSanitizer is on (clang's default on Linux): a leak fails the program that leaks, the
 # workcell runs of the end-to-end tests too, except leaks inside assimp itself (fuzz/lsan.supp

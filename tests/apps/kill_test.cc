@@ -58,15 +58,16 @@ std::vector<std::string> Words(const std::string& text) {
   return words;
 }
 
-// Starts `workcell ARGS` in the source folder with `env` added, its output to /dev/null.
-pid_t Start(const std::string& args, const Env& env) {
+// Starts `workcell ARGS` in the source folder with `env` added, its output to /dev/null (its
+// stderr to the file `err` where given).
+pid_t Start(const std::string& args, const Env& env, const fs::path& err = {}) {
   const pid_t child = ::fork();
   if (child != 0) return child;
   for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
   const int null = ::open("/dev/null", O_RDWR);
   ::dup2(null, 0);
   ::dup2(null, 1);
-  ::dup2(null, 2);
+  ::dup2(err.empty() ? null : ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
   if (::chdir(WORKCELL_SOURCE_DIR) != 0) ::_exit(126);
   std::vector<std::string> words = Words(args);
   std::vector<char*> argv = {const_cast<char*>(WORKCELL_BINARY)};
@@ -180,6 +181,45 @@ TEST(KillTest, HpaKilledLeavesTheOldSetOrTheNewOne) {
   // Different thresholds: the sets' boundary files have different names too.
   KillRunsInto("hpa", "hpa models/puma560.yaml --samples 20000 --seed 1 --quiet",
                "hpa models/puma560.yaml --samples 30000 --seed 2 --threshold 0.6,0.7 --quiet", 4);
+}
+
+// Ctrl-C (SIGINT) and SIGTERM mid-run: one line saying the previous results are kept, exit
+// 130 / 143, the folder's set byte for byte; the next run goes ahead and leaves no staging.
+TEST(KillTest, InterruptedRunsSaySoExit130Or143AndKeepThePreviousSet) {
+  const fs::path scratch = fs::temp_directory_path() / "workcell_kill_interrupt";
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  const fs::path out = scratch / "out", err = scratch / "stderr.txt";
+  const std::string quick = "hpa models/puma560.yaml --samples 20000 --quiet --out " + out.string();
+  ASSERT_TRUE(ExitedZero(Wait(Start(quick, {}))));
+  const Set before = Snapshot(out);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    // Far more samples than it gets through: the signal comes once the first progress line is out.
+    fs::remove(err);
+    const pid_t child =
+        Start("hpa models/puma560.yaml --samples 4000000000 --out " + out.string(), {}, err);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (Slurp(err).find("sampling") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ::kill(child, signal);
+    const int status = Wait(child);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal << ": status " << status;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    const std::string text = Slurp(err);
+    const std::string line =
+        "workcell hpa: interrupted: the previous results in " + out.string() + " are kept\n";
+    EXPECT_NE(text.find(line), std::string::npos) << text;
+    EXPECT_EQ(text.find("interrupted"), text.rfind("interrupted")) << "one line: " << text;
+    EXPECT_EQ(Snapshot(out), before) << "signal " << signal;
+  }
+  ASSERT_TRUE(ExitedZero(Wait(Start(quick, {}))));
+  for (const auto& entry : fs::directory_iterator(scratch)) {
+    const std::string file = entry.path().filename().string();
+    EXPECT_EQ(file.find(".staging-"), std::string::npos) << "left behind: " << file;
+  }
+  fs::remove_all(scratch);
 }
 
 TEST(KillTest, PlaceKilledLeavesTheOldSetOrTheNewOne) {

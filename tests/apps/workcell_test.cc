@@ -206,6 +206,24 @@ TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
   }
 }
 
+// A margin meant in millimetres (30) runs as 30 m, but says first that it is larger than the
+// robot's reach; one within the reach says nothing. Both with the coverage warning's cheap run.
+TEST(WorkcellTest, ALengthBeyondTheReachWarnsThatLengthsAreInMetres) {
+  const fs::path out = ScratchDir("length_warning");
+  const RunResult large = RunWorkcell("place scenes/deburr_casting/scene.yaml --margin 30 "
+                                      "--clearance 2.5 -q --no-execution --out " +
+                                      (out / "large").string());
+  EXPECT_EQ(large.exit_code, 1) << large.err << large.out;
+  EXPECT_TRUE(Has(large.err, "workcell place: warning: --margin 30 m is larger than the robot's "
+                             "reach ")) << large.err;
+  EXPECT_TRUE(Has(large.err, "warning: --clearance 2.5 m is larger than the robot's reach"))
+      << large.err;
+  EXPECT_TRUE(Has(large.err, " m: lengths are in metres")) << large.err;
+  const RunResult fine = RunWorkcell("place scenes/deburr_casting/scene.yaml --margin 0.03 -q "
+                                     "--no-execution --out " + (out / "fine").string());
+  EXPECT_FALSE(Has(fine.err, "warning")) << fine.err;
+}
+
 TEST(WorkcellTest, EmptyProfileIsAResultWithExitZero) {
   const fs::path out = ScratchDir("empty");
   const RunResult r =
