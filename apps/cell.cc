@@ -1,6 +1,7 @@
 #include "cell.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
 #include "workcell/robot/inverse_kinematics.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::cli {
 namespace {
@@ -25,6 +27,23 @@ constexpr double kMaxExtent = 1000.0;
 // The capability map place computes beside a scene's HPA (SceneProfiles).
 constexpr int kPlacementMapBins = 16;
 constexpr double kPlacementMapCell = 0.04;
+
+// " --tool X,Y,Z,ROLL,PITCH,YAW" (m, deg) of the scene's robot.tool for `workcell hpa`, or "".
+std::string ToolFlag(const placement::Scene& scene) {
+  if (!scene.tool.given) return "";
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const Eigen::Vector3d xyz = scene.robot.X_FT.translation();
+  const Eigen::Vector3d rpy = robot::RpyFromRotation(scene.robot.X_FT.linear()) / kDeg;
+  // Ten significant digits: the scene's own numbers (30 deg, not 29.999999999999996), well within
+  // the chain record's rounding.
+  std::string flag = " --tool ";
+  for (int k = 0; k < 6; ++k) {
+    char number[32];
+    std::snprintf(number, sizeof(number), "%.10g", k < 3 ? xyz[k] : rpy[k - 3]);
+    flag += (k > 0 ? "," : "") + std::string(number);
+  }
+  return flag;
+}
 
 // The scene's HPA profile set: read from its hpa.file, or computed with its settings. Computing
 // takes about 0.1 s for 2,000,000 samples, so nothing is cached.
@@ -47,7 +66,7 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
                          saved.chain.hash + "; the scene's robot '" + scene.robot.name +
                          "' is " + robot.hash + "); here = the scene's robot, there = the " +
                          "file:" + what + "; compute the HPA for this robot (workcell hpa " +
-                         scene.model_path + ")");
+                         scene.model_path + ToolFlag(scene) + ")");
       }
     }
     return io::ReadHpaProfile(saved, scene.hpa.file, scene.hpa.threshold);

@@ -18,6 +18,7 @@
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::cli {
 namespace {
@@ -43,11 +44,31 @@ struct HpaArgs {
   std::vector<double> tool_axis;
   std::optional<double> tilt_deg;
   bool cone_sampling_given = false;
+  // The TCP from the flange: --tool X,Y,Z,ROLL,PITCH,YAW (m, deg), as a scene's robot.tool.
+  std::vector<double> tool;
   // The 4D capability map: --map (16 bins a side), --map-bins N, --map-cell M.
   bool map = false;
   std::optional<int> map_bins;
   bool map_cell_given = false;
 };
+
+// --tool X,Y,Z,ROLL,PITCH,YAW: the TCP in the flange frame (m, deg), the pose a scene's
+// robot.tool {xyz, rpy} gives, so that the HPA's chain record matches that scene's.
+// @throws InputError for other than 6 numbers or a TCP farther than 20 m from the flange.
+Eigen::Isometry3d ToolFromFlag(const std::vector<double>& v) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  constexpr double kMaxToolLength = 20.0;  // m, as a scene's robot.tool.xyz
+  if (v.size() != 6) {
+    throw InputError("--tool: expected 6 numbers X,Y,Z,ROLL,PITCH,YAW (m, deg), found " +
+                     std::to_string(v.size()));
+  }
+  const Eigen::Vector3d xyz(v[0], v[1], v[2]);
+  if (xyz.norm() > kMaxToolLength) {
+    throw InputError("--tool: expected a TCP within " + FormatNumber(kMaxToolLength) +
+                     " m of the flange, found " + FormatNumber(xyz.norm()) + " m");
+  }
+  return robot::PoseFromXyzRpy(xyz, Eigen::Vector3d(v[3], v[4], v[5]) * kDeg);
+}
 
 // The process cone from the flags (the axis normalised, the tilt in radians), or none.
 // @throws InputError for --tilt or --cone-sampling without --tool-axis, or an axis that is not
@@ -111,7 +132,8 @@ int RunHpa(const HpaArgs& input) {
   std::optional<io::OutputSet> outputs;
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.model, "hpa"));
   if (outputs) SetInterruptFolder("workcell hpa", outputs->dir().string());
-  const robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
+  robot::RobotModel model = io::LoadRobotModel(a.model, a.model_options);
+  if (!a.tool.empty()) model.X_FT = ToolFromFlag(a.tool);
   log.Settings(Settings(a, model));
   log.Step("load model");
 
@@ -268,6 +290,9 @@ Command AddHpaCommand(CLI::App* workcell) {
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
           "output folder (default: named after the input, e.g. motoman_mh12_hpa): hpa.json, "
           "hpa.svg, boundary_h<h>.csv; - for hpa.json on stdout and no folder");
+  AddNumberList(app, "--tool", &a->tool, "X,Y,Z,R,P,Y",
+                "the TCP from the flange, m and deg (roll, pitch, yaw): a scene's robot.tool "
+                "{xyz, rpy}, for an hpa.json that scene can read (default: the model's tool)");
   AddNumberList(app, "--tool-axis", &a->tool_axis, "X,Y,Z",
                 "process HPA: the tool's z axis (torch, nozzle, spindle) must lie within --tilt of "
                 "this direction in the HPA frame H; along joint 1's axis: 0,0,-1 (down) or 0,0,1");

@@ -104,6 +104,41 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
   EXPECT_NE(same.exit_code, 2) << same.err;
 }
 
+// A scene's robot.tool and an HPA of the bare model: refused with a `workcell hpa` command that
+// takes the tool (--tool, m and deg); the hpa.json that command writes serves the scene.
+TEST_F(CellTest, TheMismatchMessagesCommandMakesTheHpaOfTheScenesTool) {
+  const fs::path bare = Hpa(kMh12, "mh12_bare");
+  auto with_tool = [&](const std::string& name, const fs::path& hpa) {
+    const fs::path path = Scene(name, kMh12, hpa);
+    std::string text = Slurp(path);
+    const std::string base = "  base: {xyz: [0, 0, 0.45]}\n";
+    text.replace(text.find(base), base.size(),
+                 base + "  tool: {xyz: [0.02, 0, 0.35], rpy: [0, 30, 0]}\n");
+    std::ofstream(path) << text;
+    return path;
+  };
+  const RunResult refused = Run("check " + with_tool("mh12_torch", bare).string() +
+                                " --quiet --no-execution --out " + (dir_ / "t1").string());
+  ASSERT_EQ(refused.exit_code, 2) << refused.err;
+  const std::string command = "workcell hpa " + kMh12 + " --tool 0.02,0,0.35,0,30,0)";
+  ASSERT_TRUE(Has(refused.err, command)) << refused.err;
+  const fs::path out = dir_ / "mh12_torch_hpa";
+  const RunResult made = Run("hpa " + kMh12 + " --tool 0.02,0,0.35,0,30,0 --samples 100000 "
+                             "--cell 0.02 --quiet --out " + out.string());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const RunResult served = Run("check " + with_tool("mh12_torch_served", out / "hpa.json").string() +
+                               " --quiet --no-execution --out " + (dir_ / "t2").string());
+  EXPECT_NE(served.exit_code, 2) << served.err;
+  EXPECT_FALSE(Has(served.err, "another chain")) << served.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "t2" / "check.json"));
+  // Not six numbers: refused, naming the flag.
+  const RunResult five = Run("hpa " + kMh12 + " --tool 0,0,0.35,0,30 --quiet --out " +
+                             (dir_ / "five").string());
+  EXPECT_EQ(five.exit_code, 2);
+  EXPECT_TRUE(Has(five.err, "--tool: expected 6 numbers X,Y,Z,ROLL,PITCH,YAW (m, deg), found 5"))
+      << five.err;
+}
+
 TEST_F(CellTest, MaxIndexWorksWithASavedHpaAndNeedsItsMap) {
   const fs::path hpa = Hpa("models/motoman_mh12.yaml", "mh12_map");
   const fs::path scene = Scene("mh12_max_index", kMh12, hpa, "max_index");
