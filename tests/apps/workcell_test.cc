@@ -75,7 +75,7 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
   const std::map<std::string, std::vector<std::string>> expected = {
       {"hpa",
        {"--threshold", "--threshold-mode", "--samples", "--cell", "--lists", "--seed", "--index",
-        "--fit", "--kernel", "--threads", "--out", "--tool-axis", "--tilt", "--cone-sampling",
+        "--fit", "--kernel", "--threads", "--out", "--tool", "--tool-axis", "--tilt", "--cone-sampling",
         "--map", "--map-bins", "--map-cell", "--json", "--quiet", "--verbose", "--base",
         "--tip", "--package-path", "--help", "--version"}},
       {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
