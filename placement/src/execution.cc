@@ -469,10 +469,17 @@ class Reachability {
       std::fill(reached.begin(), reached.end(), 1);
       any = !layer.empty();
     } else {
-      const SortedLayer sorted = Sort(space_, *prev_);
+      // Only the reached nodes of the layer before can carry a chain on: the first within step
+      // of a node decides it.
+      before_.clear();
+      for (std::size_t m = 0; m < prev_->size(); ++m) {
+        if (reached_[m]) before_.push_back((*prev_)[m]);
+      }
+      const SortedLayer sorted = Sort(space_, before_);
       for (std::size_t k = 0; k < layer.size(); ++k) {
-        ForEachPredecessor(space_, *prev_, sorted, layer[k], step_, [&](int m, double) {
-          return (reached[k] = reached_[m]) != 0;
+        ForEachPredecessor(space_, before_, sorted, layer[k], step_, [&](int, double) {
+          reached[k] = 1;
+          return true;
         });
         any = any || reached[k] != 0;
       }
@@ -490,6 +497,7 @@ class Reachability {
   double step_;
   const std::vector<Node>* prev_ = nullptr;  // the layer added last, unchanged until the next
   std::vector<char> reached_;
+  std::vector<Node> before_;  // its reached nodes
 };
 
 Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>& layers,

@@ -90,8 +90,15 @@ void AddBranch(const JointVector& q, double index, int branch, double tolerance,
 // Returns the number of copies that did not fit.
 int ExpandWithinLimits(bool enumerate_turns, IkData* data);
 
-// Whether some copy q + 2 pi k of joint j's value lies within its limits.
-bool Fits(const IkData& data, int j, double q);
+// Whether some copy q + 2 pi k of joint j's value other than q itself lies within its limits.
+bool FitsAnotherTurn(const IkData& data, int j, double q);
+
+// Whether some copy q + 2 pi k of joint j's value lies within its limits: q itself, inline (a
+// solve asks it of every joint of every branch), else another turn.
+inline bool Fits(const IkData& data, int j, double q) {
+  if (q >= data.q_min[j] - kLimitTolerance && q <= data.q_max[j] + kLimitTolerance) return true;
+  return FitsAnotherTurn(data, j, q);
+}
 
 // options.index at q, by forward kinematics and the Jacobian (data->kinematics is overwritten).
 double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,

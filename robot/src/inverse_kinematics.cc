@@ -175,9 +175,8 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
   return static_cast<int>(truncated);
 }
 
-bool Fits(const IkData& data, int j, double q) {
+bool FitsAnotherTurn(const IkData& data, int j, double q) {
   constexpr double kTurnsPerRadian = 1.0 / kTwoPi;
-  if (q >= data.q_min[j] - kLimitTolerance && q <= data.q_max[j] + kLimitTolerance) return true;
   return FloorTurns((data.q_max[j] + kLimitTolerance - q) * kTurnsPerRadian) >=
          CeilTurns((data.q_min[j] - kLimitTolerance - q) * kTurnsPerRadian);
 }
