@@ -98,7 +98,7 @@ std::string RobotLooks(placement::Scene* scene) {
       const bool each = std::none_of(visual.link_meshes.begin(), visual.link_meshes.end(),
                                      [](const auto& m) { return m.empty(); });
       if (!each) return "collision meshes (a moving body has no visual mesh)";
-      scene->link_meshes = LoadLinkMeshes(visual);
+      scene->link_meshes = LoadLinkMeshes(visual, "visual");
       return "visual meshes";
     }
   } catch (const InputError& e) {

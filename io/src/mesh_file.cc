@@ -193,7 +193,8 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
   return std::move(walk.mesh);
 }
 
-std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model) {
+std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model,
+                                                    const std::string& kind) {
   std::vector<placement::TriangleMesh> links;
   if (model.link_meshes.empty()) return links;
   // Robots often name one file twice (a link's two collision elements, or mirrored links).
@@ -207,7 +208,7 @@ std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& mod
         try {
           it = files.emplace(mesh.file, LoadMesh(mesh.file, 1.0)).first;
         } catch (const InputError& e) {
-          throw InputError(model.source + ": collision mesh of the link after joint " +
+          throw InputError(model.source + ": " + kind + " mesh of the link after joint " +
                            std::to_string(i + 1) + ": " + e.what());
         }
       }

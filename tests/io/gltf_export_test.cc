@@ -229,6 +229,47 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   fs::remove(file);
 }
 
+// A visual mesh that does not load (garbage in one STL): the robot is drawn with its collision
+// meshes, and the reason names that visual mesh, its link and its file.
+TEST(GltfExportTest, AnUnreadableVisualMeshIsNamedAsTheVisualOne) {
+  const fs::path robot = fs::path(WORKCELL_SHARED_DIR) / "data" / "robots" / "motoman_mh12";
+  if (!fs::exists(robot)) GTEST_SKIP() << "no " << robot << " (../shared is absent)";
+  const fs::path dir = fs::temp_directory_path() / ("gltf_bad_visual_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(robot, dir / "motoman_mh12", fs::copy_options::recursive);
+  const fs::path garbage = dir / "motoman_mh12" / "meshes" / "visual" / "mh12_link_3_u.stl";
+  std::ofstream(garbage, std::ios::trunc) << "solid nothing\nthis is not a mesh\n";
+  std::ofstream(dir / "probe.csv") << "0,0,0\n0.002,0,0\n";
+  std::ofstream(dir / "scene.yaml")
+      << "robot: {model: " << (dir / "motoman_mh12" / "urdf" / "mh12.urdf").string() << "}\n"
+      << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
+  const placement::Scene scene = LoadScene((dir / "scene.yaml").string());
+  placement::PlacementResult result;
+  result.X_WP = scene.X_WP;
+  result.X_WB = scene.X_WB;
+  // An executed point, so that the robot is drawn.
+  placement::PathExecution path;
+  path.checked = true;
+  placement::ExecutedPoint point;
+  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+  path.points = {point};
+  result.execution.emplace();
+  result.execution->checked = true;
+  result.execution->paths = {path};
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  const fs::path file = dir / "cell.glb";
+  ExportPlacedCell(scene, result, region, file.string());
+  std::ifstream in(file, std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string looks = GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"];
+  EXPECT_EQ(looks.rfind("collision meshes (visual meshes: ", 0), 0u) << looks;
+  EXPECT_NE(looks.find("visual mesh of the link after joint 3"), std::string::npos) << looks;
+  EXPECT_NE(looks.find("mh12_link_3_u.stl"), std::string::npos) << looks;
+  EXPECT_EQ(looks.find("collision mesh of"), std::string::npos) << looks;
+  fs::remove_all(dir);
+}
+
 // The robot of a URDF: its visual meshes where the URDF has them (the KUKA's COLLADA files, the
 // MH12's STL), its collision meshes where it has none (the ABB), and the file says which.
 TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {

@@ -29,7 +29,10 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale);
 /// each file's URDF scale and pose X_LM applied, so its vertices are in joint i's rotated frame
 /// (KinematicsData::X_BJ[i]), metres. Each file is read once however many links name it. Empty
 /// when the model has no link meshes (DH models); an entry with no meshes stays empty.
-/// @throws InputError naming the file and the joint, as LoadMesh does.
-std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model);
+/// `kind` names the meshes in messages ("collision", or "visual" for a model whose link_meshes
+/// are its visual ones).
+/// @throws InputError naming the file, the kind and the joint, as LoadMesh does.
+std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& model,
+                                                    const std::string& kind = "collision");
 
 }  // namespace workcell::io
