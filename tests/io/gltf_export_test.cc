@@ -229,6 +229,26 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   fs::remove(file);
 }
 
+// The bytes of `scene`'s cell.glb (written to `file`) at the scene's own poses with one executed
+// point, so that the robot is drawn.
+std::string GlbWithTheRobot(const placement::Scene& scene, const placement::HpaRegion& region,
+                            const fs::path& file) {
+  placement::PlacementResult result;
+  result.X_WP = scene.X_WP;
+  result.X_WB = scene.X_WB;
+  placement::PathExecution path;
+  path.checked = true;
+  placement::ExecutedPoint point;
+  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+  path.points = {point};
+  result.execution.emplace();
+  result.execution->checked = true;
+  result.execution->paths = {path};
+  ExportPlacedCell(scene, result, region, file.string());
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // A visual mesh that does not load (garbage in one STL): the robot is drawn with its collision
 // meshes, and the reason names that visual mesh, its link and its file.
 TEST(GltfExportTest, AnUnreadableVisualMeshIsNamedAsTheVisualOne) {
@@ -245,23 +265,8 @@ TEST(GltfExportTest, AnUnreadableVisualMeshIsNamedAsTheVisualOne) {
       << "robot: {model: " << (dir / "motoman_mh12" / "urdf" / "mh12.urdf").string() << "}\n"
       << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
   const placement::Scene scene = LoadScene((dir / "scene.yaml").string());
-  placement::PlacementResult result;
-  result.X_WP = scene.X_WP;
-  result.X_WB = scene.X_WB;
-  // An executed point, so that the robot is drawn.
-  placement::PathExecution path;
-  path.checked = true;
-  placement::ExecutedPoint point;
-  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
-  path.points = {point};
-  result.execution.emplace();
-  result.execution->checked = true;
-  result.execution->paths = {path};
   const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
-  const fs::path file = dir / "cell.glb";
-  ExportPlacedCell(scene, result, region, file.string());
-  std::ifstream in(file, std::ios::binary);
-  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string glb = GlbWithTheRobot(scene, region, dir / "cell.glb");
   const std::string looks = GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"];
   EXPECT_EQ(looks.rfind("collision meshes (visual meshes: ", 0), 0u) << looks;
   EXPECT_NE(looks.find("visual mesh of the link after joint 3"), std::string::npos) << looks;
@@ -291,21 +296,7 @@ TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {
         << "robot: {model: " << (robots / c.urdf).string() << "}\n"
         << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
     const placement::Scene scene = LoadScene((dir / "scene.yaml").string());
-    placement::PlacementResult result;
-    result.X_WP = scene.X_WP;
-    result.X_WB = scene.X_WB;
-    placement::PathExecution path;
-    path.checked = true;
-    placement::ExecutedPoint point;
-    point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
-    path.points = {point};
-    result.execution.emplace();
-    result.execution->checked = true;
-    result.execution->paths = {path};
-    const fs::path file = dir / "cell.glb";
-    ExportPlacedCell(scene, result, region, file.string());
-    std::ifstream in(file, std::ios::binary);
-    const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string glb = GlbWithTheRobot(scene, region, dir / "cell.glb");
     const std::string looks = GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"];
     // The triangles of each link as drawn, against each kind of mesh the URDF gives.
     std::vector<std::string> missing;
