@@ -1,6 +1,7 @@
 #include "workcell/io/gltf_export.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdint>
 #include <fstream>
@@ -180,22 +181,34 @@ TEST(GltfExportTest, EachPathNodeGivesItsColourScaleInItsExtras) {
       << importer.GetErrorString();
 }
 
-TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
-  const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
+// The joints (rad) of the one executed point GlbWithTheRobot draws the robot at.
+constexpr std::array<double, 6> kDrawnJoints = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+
+// The bytes of `scene`'s cell.glb (written to `file`) at the scene's own poses with one executed
+// point (kDrawnJoints), so that the robot is drawn.
+std::string GlbWithTheRobot(const placement::Scene& scene, const placement::HpaRegion& region,
+                            const fs::path& file) {
   placement::PlacementResult result;
   result.X_WP = scene.X_WP;
   result.X_WB = scene.X_WB;
   placement::PathExecution path;
   path.checked = true;
   placement::ExecutedPoint point;
-  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
+  point.q = kDrawnJoints;
   path.points = {point};
   result.execution.emplace();
   result.execution->checked = true;
   result.execution->paths = {path};
+  ExportPlacedCell(scene, result, region, file.string());
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
+  const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
   const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
   const fs::path file = fs::temp_directory_path() / ("gltf_robot_" + std::to_string(::getpid()) + ".glb");
-  ExportPlacedCell(scene, result, region, file.string());
+  GlbWithTheRobot(scene, region, file);
   Assimp::Importer importer;
   const aiScene* read = importer.ReadFile(file.string(), 0);
   ASSERT_NE(read, nullptr) << importer.GetErrorString();
@@ -215,7 +228,7 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   // The torch's tip within 20 mm of the TCP at q (its nozzle ends 15 mm short of it).
   robot::KinematicsData data;
   robot::JointVector q(6);
-  for (int j = 0; j < 6; ++j) q[j] = point.q[j];
+  for (int j = 0; j < 6; ++j) q[j] = kDrawnJoints[j];
   robot::ForwardKinematics(scene.robot, q, &data);
   const Eigen::Vector3d tcp = scene.X_WB * data.X_BT.translation();
   double nearest = 1e9;
@@ -227,26 +240,6 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   EXPECT_LT(nearest, 0.02);
   EXPECT_GT(nearest, 0.005);
   fs::remove(file);
-}
-
-// The bytes of `scene`'s cell.glb (written to `file`) at the scene's own poses with one executed
-// point, so that the robot is drawn.
-std::string GlbWithTheRobot(const placement::Scene& scene, const placement::HpaRegion& region,
-                            const fs::path& file) {
-  placement::PlacementResult result;
-  result.X_WP = scene.X_WP;
-  result.X_WB = scene.X_WB;
-  placement::PathExecution path;
-  path.checked = true;
-  placement::ExecutedPoint point;
-  point.q = {0.3, -0.4, 0.2, 0.1, -0.6, 0.5};
-  path.points = {point};
-  result.execution.emplace();
-  result.execution->checked = true;
-  result.execution->paths = {path};
-  ExportPlacedCell(scene, result, region, file.string());
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // A visual mesh that does not load (garbage in one STL): the robot is drawn with its collision
