@@ -111,19 +111,28 @@ std::vector<OrientationParameters> CoarseOrientations(const ProcessSettings& pro
     for (int k = 0; k < n; ++k) spins.push_back(kTwoPi * k / n);
   }
   const int rings = CoarseRings(process, options);
-  const double spacing = rings > 0 ? process.tilt / rings : 0.0;
   std::vector<OrientationParameters> out;
-  for (int k = 0; k <= rings; ++k) {
-    const double alpha = spacing * k;
-    const int azimuths =
-        k == 0 ? 1
-               : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / spacing - 1e-9)));
-    for (int m = 0; m < azimuths; ++m) {
-      const double phi = kTwoPi * m / azimuths;
-      for (const double psi : spins) {
-        out.push_back({alpha * std::cos(phi), alpha * std::sin(phi), psi});
+  // The cone's rings, then those of the cone half as wide while it is wider than twice the
+  // narrow lattice (max_rings * ring_step), so that a wide cone keeps orientations near the axis.
+  double tilt = process.tilt;
+  for (int level = 0; level == 0 || tilt > 2.0 * options.max_rings * options.ring_step; ++level) {
+    const double spacing = rings > 0 ? tilt / rings : 0.0;
+    // A narrower cone's axis and outer ring are the wider one's axis and inner ring.
+    const int first = level == 0 ? 0 : 1, last = level == 0 ? rings : rings - 1;
+    for (int k = first; k <= last; ++k) {
+      const double alpha = spacing * k;
+      const int azimuths =
+          k == 0 ? 1
+                 : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / spacing - 1e-9)));
+      for (int m = 0; m < azimuths; ++m) {
+        const double phi = kTwoPi * m / azimuths;
+        for (const double psi : spins) {
+          out.push_back({alpha * std::cos(phi), alpha * std::sin(phi), psi});
+        }
       }
     }
+    if (rings == 0) break;
+    tilt *= 0.5;
   }
   return out;
 }

@@ -142,9 +142,10 @@ TEST_F(ExecutionTest, WideConesKeepTheCoarsePassBoundedAndStillRaiseTheIndex) {
     const ExecutionResult result = Run();
     ExpectExecutes(result.paths[0], scene_.path_process[0]);
     EXPECT_GE(result.paths[0].worst_index, narrow - kIndexTol) << tilt;
-    // 2 rings at tilt / 2 and tilt, ceil(2 pi sin(alpha) / (tilt / 2)) axes each: at most 1 + 6
-    // + 8 however wide, times 12 spins.
-    EXPECT_LE(result.paths[0].orientations, (1 + 7 + 13) * 12) << tilt;
+    // 2 rings at tilt / 2 and tilt, ceil(2 pi sin(alpha) / (tilt / 2)) axes each, at most 7 and
+    // 13; below 90 deg at most 2 inner rings of narrower cones, at most 7 axes each (alpha equal
+    // to their spacing): bounded however wide, times 12 spins.
+    EXPECT_LE(result.paths[0].orientations, (1 + 7 + 13 + 2 * 7) * 12) << tilt;
   }
 }
 

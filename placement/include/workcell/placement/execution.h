@@ -25,8 +25,11 @@ namespace workcell::placement {
 /// angles alpha_k = tilt k / n (alpha_0 = 0: the axis itself; with tilt 0 only it), ring k with
 /// max(1, ceil(2 pi sin(alpha_k) / (tilt / n))) azimuths; about each axis the spin psi (the TCP
 /// x axis's angle from the path direction) every spin_step over 360 deg when free, or [min, max]
-/// in ceil((max - min) / spin_step) equal steps, both ends included. The count does not grow
-/// with the cone. Then (refine) each branch's best solution, and each solution refined at the
+/// in ceil((max - min) / spin_step) equal steps, both ends included. A cone wider than twice
+/// max_rings * ring_step adds the inner rings (alpha_k, k < n) of the cone half as wide, and so
+/// on while that one is: a wide cone keeps orientations near the axis (at tilt 75 the welding
+/// cell's stitch seam needed a joint jump with the 2 rings of 37.5 and 75 deg alone). The count
+/// does not grow with the cone: at most 2 more rings of at most 7 axes below 90 deg. Then (refine) each branch's best solution, and each solution refined at the
 /// point before, is refined by a compass search over the tilt and the spin that maximises its
 /// branch's index, from half the coarse spacing down to 0.25 deg (tilt) and 0.5 deg (spin).
 /// The layered graph takes the coarse and the refined solutions.
