@@ -692,13 +692,27 @@ class OrientationSearch {
   /// that the refined track stays a chain.
   Node Refine(const Node& seed, const Node* anchor = nullptr) {
     anchor_ = anchor;
-    // Collisions are asked of the result only, and of every improving step only when the
-    // result collides (a query costs as much as several steps).
+    // Collisions are asked of the result only (a query costs as much as several steps). When
+    // it collides, the steps it took cross into the collision once as the tool turns into an
+    // obstacle: a bisection over them finds the last clear one, and a search asking every
+    // improving step continues from there with the step sizes it had. A seed that collides
+    // itself is searched that way from the start.
     gate_ = false;
-    Node best = RefineFrom(seed);
+    path_.clear();
+    const Step start{seed, tilt_step_, spin_step_};
+    Node best = RefineFrom(start, &path_);
     if (!Clear(&best)) {
+      Step from = start;
+      if (Clear(&path_.front().node)) {
+        std::size_t lo = 0, hi = path_.size() - 1;  // clear, colliding
+        while (hi - lo > 1) {
+          const std::size_t mid = (lo + hi) / 2;
+          (Clear(&path_[mid].node) ? lo : hi) = mid;
+        }
+        from = path_[lo];
+      }
       gate_ = true;
-      best = RefineFrom(seed);
+      best = RefineFrom(from, nullptr);
       gate_ = false;
     }
     anchor_ = nullptr;
@@ -706,14 +720,28 @@ class OrientationSearch {
   }
 
  private:
-  Node RefineFrom(const Node& seed) {
+  // A node of the search with the step sizes it was reached with.
+  struct Step {
+    Node node;
+    double dt = 0.0, dpsi = 0.0;
+  };
+
+  // The compass search from `start`; every node it moves to, the start first, in *path (when
+  // not null).
+  Node RefineFrom(const Step& start, std::vector<Step>* path) {
     constexpr double kMinTiltStep = 0.25 * kDeg, kMinSpinStep = 0.5 * kDeg;
     constexpr int kMaxEvaluations = 100;
     constexpr double kImprovement = 1e-9;  // in fractions of index_max
-    Node best = seed;
-    double dt = tilt_step_, dpsi = spin_step_;
-    int evaluations = 0;
-    while ((dt >= kMinTiltStep || dpsi >= kMinSpinStep) && evaluations < kMaxEvaluations) {
+    Node best = start.node;
+    double dt = start.dt, dpsi = start.dpsi;
+    if (path != nullptr) path->push_back(start);
+    // A search that asks collisions ends after kMaxQueries of them: near a wide cone's edge
+    // the tool turns into the part at most improving steps, and each query costs as much as
+    // several steps; the coarse nodes stay in the graph whatever the refinement finds.
+    constexpr int kMaxQueries = 3;
+    int evaluations = 0, queries = 0;
+    while ((dt >= kMinTiltStep || dpsi >= kMinSpinStep) && evaluations < kMaxEvaluations &&
+           queries < kMaxQueries) {
       Node step_best = best;
       // Moves: +-tx, +-ty, then radial and tangential +-dt (so that an optimum on the cone's edge
       // is followed along it), then +-dpsi.
@@ -749,12 +777,13 @@ class OrientationSearch {
         Node candidate;
         ++evaluations;
         if (Evaluate(o, best, &candidate) && candidate.index > step_best.index + kImprovement &&
-            (!gate_ || Clear(&candidate))) {
+            (!gate_ || (queries++ < kMaxQueries && Clear(&candidate)))) {
           step_best = candidate;
         }
       }
       if (step_best.index > best.index + kImprovement) {
         best = step_best;
+        if (path != nullptr) path->push_back({best, dt, dpsi});
       } else {
         dt *= 0.5;
         dpsi *= 0.5;
@@ -782,6 +811,7 @@ class OrientationSearch {
   robot::IkData* ik_;
   const Node* anchor_ = nullptr;
   bool gate_ = false;
+  std::vector<Step> path_;
   double tilt_step_ = 0.0, spin_step_ = 0.0;
   Eigen::Isometry3d X_BP_ = Eigen::Isometry3d::Identity();
   OrientationFrame frame_;
