@@ -99,6 +99,18 @@ void SortNearestFirst(std::vector<Clearance>* clearances) {
                    [](const Clearance& a, const Clearance& b) { return a.distance < b.distance; });
 }
 
+// Whether the spheres around two bodies' boxes, posed in their frame, meet.
+bool SpheresMeet(const Body& a, const Body& b) {
+  const auto sphere = [](const Body& body) {
+    const fcl::AABBd& local = body.object->collisionGeometry()->aabb_local;
+    return std::pair<Eigen::Vector3d, double>(body.X_FrameBody * local.center(),
+                                              0.5 * (local.max_ - local.min_).norm());
+  };
+  const auto [centre_a, radius_a] = sphere(a);
+  const auto [centre_b, radius_b] = sphere(b);
+  return (centre_a - centre_b).norm() <= radius_a + radius_b;
+}
+
 // A lower bound of the signed distance of anything in box a to anything in box b: the boxes'
 // gap, or minus infinity where they overlap (a penetration is not bounded by the boxes).
 double GapBound(const fcl::AABBd& a, const fcl::AABBd& b) {
@@ -216,6 +228,7 @@ struct CollisionWorld::Impl {
   static constexpr int kFirstObstacle = 2;
   int obstacles = 0;
   std::vector<Pair> pairs;
+  std::vector<int> moving_pairs, fixed_pairs;  // indices into pairs, furniture left out
   // Per obstacle: whether path points are checked against it, and whether that pair moves.
   std::vector<bool> point_checked, point_moving;
   std::unique_ptr<fcl::CollisionObjectd> probe;  // a tiny sphere, for points against meshes
@@ -262,11 +275,15 @@ struct CollisionWorld::Impl {
   Clearance Least(bool moving) const {
     std::vector<int> candidates;
     std::vector<double> bounds;
-    for (int i = 0; i < static_cast<int>(pairs.size()); ++i) {
-      if (pairs[i].moving != moving || pairs[i].furniture) continue;
+    // Each body's box once (a body is in as many pairs as there are obstacles).
+    std::vector<std::optional<fcl::AABBd>> boxes(bodies.size());
+    const auto box = [&](int k) -> const fcl::AABBd& {
+      if (!boxes[k]) boxes[k] = PosedBox(*bodies[k].body.object);
+      return *boxes[k];
+    };
+    for (const int i : moving ? moving_pairs : fixed_pairs) {
       candidates.push_back(i);
-      bounds.push_back(GapBound(PosedBox(*bodies[pairs[i].a].body.object),
-                                PosedBox(*bodies[pairs[i].b].body.object)));
+      bounds.push_back(GapBound(box(pairs[i].a), box(pairs[i].b)));
     }
     Clearance least{std::numeric_limits<double>::infinity(), "", -1};
     int least_pair = -1;
@@ -376,6 +393,9 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       if (!A.body.object || !B.body.object) continue;
       // Two obstacles in one frame: the cell's own furniture, checked for overlap only.
       if (a >= first && A.frame == B.frame) {
+        // Only where their bounding spheres meet (in any pose of the frame, as they move
+        // together): a rack of 5,000 boxes would else hold 12.5 million pairs.
+        if (!SpheresMeet(A.body, B.body)) continue;
         if (!scene.ContactAllowed(A.body.name, B.body.name)) {
           impl_->pairs.push_back({a, b, /*moving=*/false, /*furniture=*/true});
         }
@@ -391,6 +411,10 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       const bool moving = A.frame != B.frame && (varies(A.frame) || varies(B.frame));
       impl_->pairs.push_back({a, b, moving});
     }
+  }
+  for (int i = 0; i < static_cast<int>(impl_->pairs.size()); ++i) {
+    const Impl::Pair& p = impl_->pairs[i];
+    if (!p.furniture) (p.moving ? impl_->moving_pairs : impl_->fixed_pairs).push_back(i);
   }
   for (int k = first; k < n; ++k) {
     const Impl::Entry& e = impl_->bodies[k];

@@ -868,6 +868,20 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
     }
   }
   layer->insert(layer->end(), refined->begin(), refined->end());
+  // The tracks that go on to the next point: per branch the kTracksPerBranch best, clear ones
+  // first (a colliding track may come clear further along). A wide cone's tracks otherwise
+  // multiply with its local optima.
+  constexpr int kTracksPerBranch = 3;
+  std::stable_sort(refined->begin(), refined->end(), [](const Node& a, const Node& b) {
+    return a.clear != b.clear ? a.clear : a.index > b.index;
+  });
+  std::vector<Node> kept;
+  for (const Node& node : *refined) {
+    const auto same = std::count_if(kept.begin(), kept.end(),
+                                    [&](const Node& k) { return k.branch == node.branch; });
+    if (same < kTracksPerBranch) kept.push_back(node);
+  }
+  refined->swap(kept);
 }
 
 PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
