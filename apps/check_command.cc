@@ -27,10 +27,12 @@ struct CheckArgs {
   bool quiet = false;
   bool verbose = false;
   bool no_execution = false;
+  bool go_on = false;  // --continue
 };
 
 // Execution of the scene's paths at the check's spacing, rated against the HPA's index_max.
-void CheckExecution(const Cell& cell, bool off, bool progress, placement::CheckResult* result) {
+void CheckExecution(const Cell& cell, bool off, bool go_on, bool progress,
+                    placement::CheckResult* result) {
   const placement::Scene& scene = cell.scene;
   if (off) {
     result->execution_skipped = "--no-execution";
@@ -41,6 +43,7 @@ void CheckExecution(const Cell& cell, bool off, bool progress, placement::CheckR
     return;
   }
   placement::ExecutionOptions options = ExecutionOptionsFor(cell);
+  options.continue_past_failures = go_on;
   ProgressBar bar("execution check", "points", progress);
   std::int64_t last = 0, all = 0;  // written under ExecutePaths' lock, read after it returns
   options.progress = [&](std::int64_t done, std::int64_t total) {
@@ -76,7 +79,7 @@ int RunCheck(const CheckArgs& a) {
   log.Step("check paths");
   result.collisions = placement::CheckCollisions(scene, result.spacing);
   log.Step("check collisions");
-  CheckExecution(cell, a.no_execution, !a.quiet, &result);
+  CheckExecution(cell, a.no_execution, a.go_on, !a.quiet, &result);
   const bool executed = result.execution && result.execution->checked;
   if (executed) log.Step("check execution");
 
@@ -115,6 +118,9 @@ Command AddCheckCommand(CLI::App* workcell) {
       "check.svg, prints a table per path. With a process orientation (process.tool_axis, a\n"
       "path's tool_axis or per-point axes) it also solves the inverse kinematics along every\n"
       "path and chooses one joint solution per point (trajectory.csv); --no-execution skips it.\n"
+      "A path stops at its first failing point; --continue solves the points after it too and\n"
+      "names every failing stretch (check.json: each point's \"failure\"; points never solved\n"
+      "have \"joints\": null).\n"
       "--threshold, --samples, --cell and --seed stand for\n"
       "the scene's hpa: keys (lengths in m; --samples, --cell and --seed need a computed HPA,\n"
       "not hpa.file); check.json's \"settings\" says which values were used and where they came\n"
@@ -133,8 +139,11 @@ Command AddCheckCommand(CLI::App* workcell) {
           "output folder (default: SCENE_FOLDER_check): check.json, check.svg, trajectory.csv; - "
           "for check.json on stdout and no folder");
   AddFlag(app, "--json", &a->json, "also write check.json to stdout (the table goes to stderr)");
-  AddFlag(app, "--no-execution", &a->no_execution,
+  CLI::Option* no_execution = AddFlag(app, "--no-execution", &a->no_execution,
           "check the region only, not the inverse kinematics along the paths");
+  AddFlag(app, "--continue", &a->go_on,
+          "solve every point past a failing one, and name every failing stretch of a path")
+      ->excludes(no_execution);
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");
   return {app, [a] { return RunCheck(*a); }};

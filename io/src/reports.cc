@@ -37,6 +37,29 @@ constexpr int kIndexDecimals = 9;
 
 // A path's execution: executable, worst_index, the settings and, when it fails, where and why
 // (angles in deg, index values as fractions).
+// The runs of consecutive points failing for the same reason, "12-40 no_ik, 55 collision";
+// empty unless more than one point fails (ExecutionOptions::continue_past_failures).
+std::string FailingStretches(const placement::PathExecution& path) {
+  std::string out;
+  int failing = 0;
+  const auto& points = path.points;
+  for (std::size_t i = 0; i < points.size();) {
+    const placement::ExecutionFailureReason reason = points[i].failure;
+    std::size_t j = i + 1;
+    while (j < points.size() && points[j].failure == reason) ++j;
+    if (reason != placement::ExecutionFailureReason::kNone) {
+      failing += static_cast<int>(j - i);
+      if (!out.empty()) out += ", ";
+      out += std::to_string(i);
+      if (j - i > 1) out += "-" + std::to_string(j - 1);
+      out += " ";
+      out += placement::ToString(reason);
+    }
+    i = j;
+  }
+  return failing > 1 ? out : "";
+}
+
 void AddExecution(const placement::PathExecution& path, OrderedJson* p) {
   (*p)["executable"] = path.executable;
   (*p)["worst_index"] = path.worst_index;
@@ -150,11 +173,19 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
       q["margin"] = point.margin;
       if (executed && i < executed->points.size()) {
         const placement::ExecutedPoint& e = executed->points[i];
-        OrderedJson joints = OrderedJson::array();
-        for (const double qj : e.q) joints.push_back(qj / kDeg);
-        q["joints"] = std::move(joints);
-        q["index"] = e.index;
+        if (e.solved) {
+          OrderedJson joints = OrderedJson::array();
+          for (const double qj : e.q) joints.push_back(qj / kDeg);
+          q["joints"] = std::move(joints);
+          q["index"] = e.index;
+        } else {  // past the failure that ended the path: not searched
+          q["joints"] = nullptr;
+          q["index"] = nullptr;
+        }
         q["executable"] = e.executable;
+        if (e.failure != placement::ExecutionFailureReason::kNone) {
+          q["failure"] = std::string(placement::ToString(e.failure));
+        }
       }
       points.push_back(std::move(q));
     }
@@ -210,8 +241,13 @@ std::string TrajectoryCsv(const placement::ExecutionResult& execution) {
     if (!path.checked || !path.executable) continue;
     for (std::size_t i = 0; i < path.points.size(); ++i) {
       out += std::to_string(k) + "," + std::to_string(i);
-      for (const double q : path.points[i].q) out += "," + FormatFixed(q / kDeg, kJointDecimals);
-      out += "," + FormatFixed(path.points[i].index, kIndexDecimals) + "\n";
+      for (const double q : path.points[i].q) {
+        out += ',';
+        out += FormatFixed(q / kDeg, kJointDecimals);
+      }
+      out += ',';
+      out += FormatFixed(path.points[i].index, kIndexDecimals);
+      out += '\n';
     }
   }
   return out;
@@ -244,6 +280,9 @@ std::string CheckSummary(const placement::CheckResult& result) {
                " (min_index " + FormatFixed(path.min_index, 3) + ")\n";
       } else {
         out += path.name + ": not executable: " + path.failure.message + "\n";
+        if (const std::string stretches = FailingStretches(path); !stretches.empty()) {
+          out += "  failing points: " + stretches + "\n";
+        }
       }
     }
   } else if (!result.execution_skipped.empty()) {

@@ -360,6 +360,9 @@ bool ExecutionOptions::IsValid(std::string* error) const {
     return fail("default_min_index: expected [0, 1]");
   }
   if (!(contact >= 0.0 && std::isfinite(contact))) return fail("contact: expected >= 0 m");
+  if (continue_past_failures && (stop_when_one_fails || points_only)) {
+    return fail("continue_past_failures: excludes stop_when_one_fails and points_only");
+  }
   return true;
 }
 
@@ -978,7 +981,21 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   if (options.stop_when_one_fails && !options.points_only) {
     reachability.emplace(space, process.max_joint_step);
   }
+  // continue_past_failures: the path's first failure, kept while the later points are solved.
+  ExecutionFailure first_failure;
+  const bool go_on = options.continue_past_failures;
+  // A point's own failure (in `failure`): whether the path ends there.
+  auto point_fails = [&](int i) {
+    result.points[i].failure = failure.reason;
+    if (!go_on) return true;
+    if (first_failure.reason == ExecutionFailureReason::kNone) first_failure = failure;
+    failure = ExecutionFailure{};
+    layers[i].clear();
+    refined_before.clear();
+    return false;
+  };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+    result.points[i].solved = true;
     const Eigen::Vector3d tangent = tangents.empty() ? PathTangent(points, i) : tangents[i];
     const OrientationFrame frame = FrameAt(axes[i], tangent, process.travel_angle);
     bool outside_limits = false;
@@ -1025,20 +1042,23 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
         }
         DiagnoseLimits(scene.robot, poses, &failure);
       }
-      break;
+      if (point_fails(i)) break;
+      continue;
     }
     if (best < result.min_index) {
       fail(ExecutionFailureReason::kIndexBelowMin, i);
       failure.value = best;
       failure.limit = result.min_index;
-      break;
+      if (point_fails(i)) break;
+      continue;
     }
     // Solutions below min_index are no candidates.
     std::erase_if(layer, [&](const Node& node) { return node.index < result.min_index; });
-    if (options.stop_when_one_fails && arm != nullptr && !arm->empty()) {
+    if ((options.stop_when_one_fails || go_on) && arm != nullptr && !arm->empty()) {
       // A yes or no is asked: a point where every solution collides ends it here, before the
-      // inverse kinematics of the points after it. Best index first, so that a clear point
-      // costs one query; the colliding solutions found leave the layer, the clear one is marked.
+      // inverse kinematics of the points after it (or, going on, is named and passed). Best
+      // index first, so that a clear point costs one query; the colliding solutions found
+      // leave the layer, the clear one is marked.
       std::vector<int> order(layer.size());
       std::iota(order.begin(), order.end(), 0);
       std::stable_sort(order.begin(), order.end(),
@@ -1054,7 +1074,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       std::erase_if(layer, [](const Node& node) { return node.index < 0.0; });
       if (!any_clear) {
         collision_failure(i);
-        break;
+        if (point_fails(i)) break;
+        continue;
       }
     }
     result.points[i].executable = true;
@@ -1065,6 +1086,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     }
   }
 
+  if (first_failure.reason != ExecutionFailureReason::kNone) failure = first_failure;
   const double step = process.max_joint_step;
   // The chain, with the arm's collisions checked lazily: the chosen chain's nodes are checked;
   // at a point where one collides every node of that point is checked, the colliding ones

@@ -82,7 +82,7 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
               "--version"}},
       {"check",
        {"--threshold", "--samples", "--cell", "--seed", "--process-hpa", "--out", "--json",
-        "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
+        "--no-execution", "--continue", "--quiet", "--verbose", "--help", "--version"}},
       {"place",
        {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin", "--clearance", "--out",
         "--json", "--seed", "--candidates", "--no-execution", "--quiet", "--verbose", "--help", "--version"}},

@@ -117,6 +117,7 @@ placement::CheckResult SmallExecutedCheck(bool executable) {
   point.q = {0, 10 * kDeg, -20 * kDeg, 30 * kDeg, 45 * kDeg, -90 * kDeg};
   point.index = 0.75;
   point.executable = true;
+  point.solved = true;
   path.points = {point, point};
   path.points[1].executable = executable;
   if (!executable) {
@@ -156,6 +157,31 @@ TEST(ReportsTest, CheckJsonCarriesTheExecutionInDegreesAndTheFailure) {
   EXPECT_EQ(failed["paths"][0]["points"][1]["executable"], false);
   const std::string summary = CheckSummary(SmallExecutedCheck(false));
   EXPECT_TRUE(Contains(summary, "seam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5")) << summary;
+}
+
+// A point never solved (past the failure that ended its path) has null joints and index, not
+// zeros; a point failing on its own says why; more than one failing point is listed as
+// stretches in the summary.
+TEST(ReportsTest, UnsolvedPointsAreNullAndFailingStretchesAreListed) {
+  placement::CheckResult result = SmallExecutedCheck(false);
+  placement::PathExecution& path = result.execution->paths[0];
+  path.points[1].solved = false;
+  path.points[0].failure = placement::ExecutionFailureReason::kNoIk;
+  const nlohmann::json json = nlohmann::json::parse(CheckJson(result));
+  const nlohmann::json& points = json["paths"][0]["points"];
+  EXPECT_TRUE(points[1]["joints"].is_null());
+  EXPECT_TRUE(points[1]["index"].is_null());
+  EXPECT_FALSE(points[1].contains("failure"));
+  EXPECT_EQ(points[0]["failure"], "no_ik");
+  EXPECT_TRUE(points[0]["joints"].is_array());
+  // One failing point: the path's failure says it all.
+  EXPECT_FALSE(Contains(CheckSummary(result), "failing points")) << CheckSummary(result);
+  path.points[1].solved = true;
+  path.points[1].failure = placement::ExecutionFailureReason::kNoIk;
+  EXPECT_TRUE(Contains(CheckSummary(result), "  failing points: 0-1 no_ik\n")) << CheckSummary(result);
+  path.points[1].failure = placement::ExecutionFailureReason::kCollision;
+  EXPECT_TRUE(Contains(CheckSummary(result), "  failing points: 0 no_ik, 1 collision\n"))
+      << CheckSummary(result);
 }
 
 TEST(ReportsTest, CheckJsonWithoutExecutionSaysWhyAndKeepsTodaysKeys) {

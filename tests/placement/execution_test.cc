@@ -390,6 +390,49 @@ TEST(SurfaceNormalAxesTest, FaceNormalOnAFaceAndTheBisectorOnAnEdge) {
   EXPECT_LT((axes[2] - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), kAngleTol);
 }
 
+// A path out beyond the reach and back: the run stops at the first point beyond it, and the
+// points after it are not solved; going on, the same first failure, the whole stretch beyond
+// the reach named point by point, and the points back within it solved and usable.
+TEST_F(ExecutionTest, GoingOnPastAFailureNamesTheWholeStretchAndSolvesThePointsAfterIt) {
+  scene_.paths[0].points_P = {Eigen::Vector3d(0.9, -0.15, -0.2), Eigen::Vector3d(3.0, 0.0, -0.2),
+                              Eigen::Vector3d(0.9, 0.15, -0.2)};
+  const std::vector<Eigen::Vector3d> points = Densify(scene_.paths[0], kSpacing);
+  const int n = static_cast<int>(points.size());
+  const ExecutionResult stopped = Run();
+  ASSERT_EQ(stopped.paths.size(), 1u);
+  const PathExecution& a = stopped.paths[0];
+  ASSERT_EQ(a.failure.reason, ExecutionFailureReason::kNoIk) << a.failure.message;
+  const int first = a.failure.point;
+  EXPECT_EQ(a.points[first].failure, ExecutionFailureReason::kNoIk);
+  EXPECT_TRUE(a.points[first].solved);
+  for (int i = first + 1; i < n; ++i) EXPECT_FALSE(a.points[i].solved) << "point " << i;
+
+  options_.continue_past_failures = true;
+  const ExecutionResult going_on = Run();
+  const PathExecution& b = going_on.paths[0];
+  EXPECT_FALSE(b.executable);
+  EXPECT_EQ(b.failure.point, first);
+  EXPECT_EQ(b.failure.reason, ExecutionFailureReason::kNoIk);
+  EXPECT_EQ(b.failure.message, a.failure.message);
+  int failing = 0, last_failing = -1;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_TRUE(b.points[i].solved) << "point " << i;
+    // Every point beyond the reach (about 1.6 m with the tool) fails, and only those.
+    const bool beyond = b.points[i].failure != ExecutionFailureReason::kNone;
+    EXPECT_EQ(beyond, !b.points[i].executable) << "point " << i;
+    if (beyond) {
+      EXPECT_EQ(b.points[i].failure, ExecutionFailureReason::kNoIk) << "point " << i;
+      EXPECT_GT(points[i].norm(), 1.4) << "point " << i;
+      ++failing;
+      last_failing = i;
+    }
+  }
+  EXPECT_GT(failing, 10);
+  ASSERT_LT(last_failing, n - 1);
+  EXPECT_TRUE(b.points[n - 1].executable);
+  EXPECT_GE(b.points[n - 1].index, b.min_index);
+}
+
 TEST(ExecutionOptionsTest, IsValidNamesTheField) {
   ExecutionOptions options;
   std::string error;
@@ -400,6 +443,12 @@ TEST(ExecutionOptionsTest, IsValidNamesTheField) {
   options.spin_step = 0.0;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("spin_step"), std::string::npos);
+  options.spin_step = 0.5;
+  options.continue_past_failures = true;
+  EXPECT_TRUE(options.IsValid(&error));
+  options.stop_when_one_fails = true;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("continue_past_failures"), std::string::npos);
 }
 
 }  // namespace

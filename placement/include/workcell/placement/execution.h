@@ -68,6 +68,12 @@ struct ExecutionOptions {
   /// ExecutePaths asks it first of every path at every 8th point when stop_when_one_fails, so
   /// that a candidate failing anywhere fails before any path is chained. Default false.
   bool points_only = false;
+  /// Solve every point of a path, past the points that fail on their own (no solution, the
+  /// limits, min_index, every solution colliding), so that each failing point is named
+  /// (ExecutedPoint::failure) and not only the first. The path's failure stays its first; a
+  /// path with a failing point does not execute, and no chain is chosen over it. Excludes
+  /// stop_when_one_fails and points_only. Default false (`check --continue`).
+  bool continue_past_failures = false;
   /// Called as points are solved: (points done, points in all paths), from any of the threads
   /// but never two at once; empty for none. Paths that stop at a failing point leave the count
   /// short of the total.
@@ -124,6 +130,12 @@ struct ExecutedPoint {
   bool executable = false;
   /// Kept solutions at the point (the layer's size in the graph).
   int candidates = 0;
+  /// The point's inverse kinematics ran: false for the points after a failure that ended the
+  /// path (their q and index mean nothing).
+  bool solved = false;
+  /// Why the point fails on its own (ExecutionOptions::continue_past_failures names every such
+  /// point; otherwise only the path's first failure is a point's), kNone when it does not.
+  ExecutionFailureReason failure = ExecutionFailureReason::kNone;
 };
 
 /// One path's execution.
