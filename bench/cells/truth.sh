@@ -23,3 +23,4 @@ grid weld_rack_500 workpiece.x=9 workpiece.y=7 workpiece.yaw=13
 grid cone_glue_irb2400 workpiece.x=7 workpiece.y=7 workpiece.yaw=13
 grid glue_both_irb2400 workpiece.x=5 workpiece.y=5 workpiece.yaw=7 robot.x=3 robot.y=3 robot.yaw=3
 grid door_panel_kr16 workpiece.x=7 workpiece.y=7 workpiece.yaw=7
+grid door_pedestal_kr16 workpiece.x=7 workpiece.y=7 workpiece.yaw=7 robot.z=9

@@ -212,58 +212,119 @@ bool Within(const JointSpace& space, const Node& a, const Node& b, double step, 
   return true;
 }
 
-// Predecessor candidates of a node: layer i sorted by one joint's value (the one with the
-// largest spread), so that only a window of +- step is compared.
+// Predecessor candidates of a node: layer i binned by one joint's value (bins at least step
+// wide) and sorted within each bin by another's, so that only the window of +- step on the
+// second joint in the bins within step on the first is compared.
 struct SortedLayer {
-  int key = 0;
-  bool wrapped = false;        // the key is a wide joint: values wrapped to [-pi, pi]
-  std::vector<int> order;      // node indices sorted by q[key]
+  int key = 0, bin_key = 0;
+  bool wrapped = false, bin_wrapped = false;  // wide joints: values wrapped to [-pi, pi]
+  double bin_lo = 0.0, bin_width = 1.0;
+  int bins = 1;
+  std::vector<int> starts;     // bin b holds order[starts[b], starts[b + 1])
+  std::vector<int> order;      // node indices by bin, then by q[key]
   std::vector<double> values;  // q[key] in that order
 };
 
-double KeyValue(const SortedLayer& s, const Node& node) {
-  return s.wrapped ? std::remainder(node.q[s.key], kTwoPi) : node.q[s.key];
+// q modulo 2 pi into [-pi, pi] (a node's joints are within a few turns of 0).
+double Wrapped(double q) {
+  if (std::abs(q) > 8.0 * kTwoPi) return std::remainder(q, kTwoPi);
+  while (q > kPi) q -= kTwoPi;
+  while (q < -kPi) q += kTwoPi;
+  return q;
 }
 
-SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer) {
+double KeyValue(const SortedLayer& s, const Node& node) {
+  return s.wrapped ? Wrapped(node.q[s.key]) : node.q[s.key];
+}
+
+int BinOf(const SortedLayer& s, const Node& node) {
+  const double v = s.bin_wrapped ? Wrapped(node.q[s.bin_key]) : node.q[s.bin_key];
+  return std::clamp(static_cast<int>(std::floor((v - s.bin_lo) / s.bin_width)), 0, s.bins - 1);
+}
+
+// The nodes k of `layer` with keep(k), sorted by the two joints whose windows of +- step hold
+// the fewest pairs (the joint of largest spread may still bunch the nodes: a shoulder's two
+// branches half a turn apart, each branch's nodes within a few degrees).
+template <typename Keep>
+SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double step, Keep&& keep) {
   SortedLayer s;
-  double best_spread = -1.0;
+  for (int k = 0; k < static_cast<int>(layer.size()); ++k) {
+    if (keep(k)) s.order.push_back(k);
+  }
+  // Per joint, the pairs in the same or neighbouring bins of width step (at most kBins).
+  constexpr int kBins = 256;
+  std::array<long long, 6> pairs{};
+  std::array<double, 6> lo{}, hi{};
   for (int j = 0; j < 6; ++j) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Node& n : layer) {
-      const double value = space.wide[j] ? std::remainder(n.q[j], kTwoPi) : n.q[j];
-      lo = std::min(lo, value);
-      hi = std::max(hi, value);
+    lo[j] = std::numeric_limits<double>::infinity();
+    hi[j] = -lo[j];
+    for (const int k : s.order) {
+      const double v = space.wide[j] ? Wrapped(layer[k].q[j]) : layer[k].q[j];
+      lo[j] = std::min(lo[j], v);
+      hi[j] = std::max(hi[j], v);
     }
-    if (hi - lo > best_spread) {
-      best_spread = hi - lo;
-      s.key = j;
+    const double width = std::max(step, (hi[j] - lo[j]) / (kBins - 1));
+    std::array<int, kBins> count{};
+    for (const int k : s.order) {
+      const double v = space.wide[j] ? Wrapped(layer[k].q[j]) : layer[k].q[j];
+      ++count[std::min(kBins - 1, static_cast<int>((v - lo[j]) / width))];
+    }
+    for (int b = 0; b < kBins; ++b) {
+      pairs[j] += static_cast<long long>(count[b]) * (count[b] + (b + 1 < kBins ? count[b + 1] : 0));
     }
   }
+  std::array<int, 6> joints{0, 1, 2, 3, 4, 5};
+  std::stable_sort(joints.begin(), joints.end(), [&](int a, int b) { return pairs[a] < pairs[b]; });
+  s.bin_key = joints[0];
+  s.key = joints[1];
   s.wrapped = space.wide[s.key];
+  s.bin_wrapped = space.wide[s.bin_key];
+  if (s.bin_wrapped && !s.order.empty()) {
+    // Bins tile the circle, so that the neighbours of the first and last bins wrap.
+    s.bins = std::max(1, std::min(kBins, static_cast<int>(kTwoPi / step)));
+    s.bin_lo = -kPi;
+    s.bin_width = kTwoPi / s.bins;
+  } else if (!s.order.empty()) {
+    s.bin_lo = lo[s.bin_key];
+    s.bin_width = std::max(step, (hi[s.bin_key] - lo[s.bin_key]) / (kBins - 1));
+    s.bins = std::min(kBins, static_cast<int>((hi[s.bin_key] - lo[s.bin_key]) / s.bin_width) + 1);
+  }
+  std::vector<int> bin(layer.size(), 0);
   std::vector<double> keys(layer.size());
-  for (std::size_t k = 0; k < layer.size(); ++k) keys[k] = KeyValue(s, layer[k]);
-  s.order.resize(layer.size());
-  std::iota(s.order.begin(), s.order.end(), 0);
-  std::stable_sort(s.order.begin(), s.order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-  for (int k : s.order) s.values.push_back(keys[k]);
+  for (const int k : s.order) {
+    bin[k] = BinOf(s, layer[k]);
+    keys[k] = KeyValue(s, layer[k]);
+  }
+  std::stable_sort(s.order.begin(), s.order.end(), [&](int a, int b) {
+    return bin[a] != bin[b] ? bin[a] < bin[b] : keys[a] < keys[b];
+  });
+  s.starts.assign(s.bins + 1, 0);
+  for (const int k : s.order) ++s.starts[bin[k] + 1];
+  for (int b = 0; b < s.bins; ++b) s.starts[b + 1] += s.starts[b];
+  for (const int k : s.order) s.values.push_back(keys[k]);
   return s;
 }
 
-// Calls f(m, motion) for every node m of `prev` within step of `node`, in the order of the
-// sorted key (callers break ties by m, so the order does not matter). A wrapped key's window
-// continues across +-pi.
+SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double step) {
+  return Sort(space, layer, step, [](int) { return true; });
+}
+
+// Calls f(m, motion) for every node m of `prev` within step of `node` (callers break ties by
+// m, so the order does not matter). Windows of a wrapped joint continue across +-pi.
 // An f that returns bool ends the scan by returning true.
 template <typename F>
 void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
                         const SortedLayer& sorted, const Node& node, double step, F&& f) {
+  if (sorted.order.empty()) return;
   const double key = KeyValue(sorted, node);
-  const auto begin = sorted.values.begin();
   bool stop = false;
-  const auto scan = [&](double from, double to) {
-    const std::size_t lo = std::lower_bound(begin, sorted.values.end(), from) - begin;
-    const std::size_t hi = std::upper_bound(begin, sorted.values.end(), to) - begin;
-    for (std::size_t w = lo; w < hi && !stop; ++w) {
+  // The nodes of bin b whose key lies in [from, to].
+  const auto scan = [&](int b, double from, double to) {
+    const auto first = sorted.values.begin() + sorted.starts[b];
+    const auto last = sorted.values.begin() + sorted.starts[b + 1];
+    const auto lo = std::lower_bound(first, last, from) - sorted.values.begin();
+    const auto hi = std::upper_bound(first, last, to) - sorted.values.begin();
+    for (auto w = lo; w < hi && !stop; ++w) {
       const int m = sorted.order[w];
       double motion = 0.0;
       if (!Within(space, prev[m], node, step, &motion)) continue;
@@ -274,20 +335,36 @@ void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
       }
     }
   };
-  if (!sorted.wrapped || step >= kPi) {
-    scan(sorted.wrapped ? -kPi : key - step, sorted.wrapped ? kPi : key + step);
+  // [key - step, key + step] of bin b, on the circle for a wrapped key: one interval, or two
+  // where it crosses +-pi (disjoint, so no node is visited twice).
+  const auto window = [&](int b) {
+    if (!sorted.wrapped) return scan(b, key - step, key + step);
+    if (step >= kPi) return scan(b, -kPi, kPi);
+    if (key - step < -kPi) {
+      scan(b, -kPi, key + step);
+      scan(b, key - step + kTwoPi, kPi);
+    } else if (key + step > kPi) {
+      scan(b, key - step, kPi);
+      scan(b, -kPi, key + step - kTwoPi);
+    } else {
+      scan(b, key - step, key + step);
+    }
+  };
+  // The bins within step of the node's: its own and its neighbours (bins are >= step wide),
+  // each once.
+  const int own = BinOf(sorted, node);
+  if (sorted.bins <= 3) {
+    for (int b = 0; b < sorted.bins && !stop; ++b) window(b);
     return;
   }
-  // [key - step, key + step] on the circle: one interval, or two where it crosses +-pi
-  // (disjoint, so no node is visited twice).
-  if (key - step < -kPi) {
-    scan(-kPi, key + step);
-    scan(key - step + kTwoPi, kPi);
-  } else if (key + step > kPi) {
-    scan(key - step, kPi);
-    scan(-kPi, key + step - kTwoPi);
-  } else {
-    scan(key - step, key + step);
+  for (int d = -1; d <= 1 && !stop; ++d) {
+    int b = own + d;
+    if (sorted.bin_wrapped) {
+      b = (b + sorted.bins) % sorted.bins;
+    } else if (b < 0 || b >= sorted.bins) {
+      continue;
+    }
+    window(b);
   }
 }
 
@@ -487,7 +564,7 @@ class Reachability {
       for (std::size_t m = 0; m < prev_->size(); ++m) {
         if (reached_[m]) before_.push_back((*prev_)[m]);
       }
-      const SortedLayer sorted = Sort(space_, before_);
+      const SortedLayer sorted = Sort(space_, before_, step_);
       for (std::size_t k = 0; k < layer.size(); ++k) {
         ForEachPredecessor(space_, before_, sorted, layer[k], step_, [&](int, double) {
           reached[k] = 1;
@@ -522,13 +599,19 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
   best[0].resize(layers[0].size());
   for (std::size_t k = 0; k < layers[0].size(); ++k) best[0][k] = layers[0][k].index;
   for (int i = 1; i < n; ++i) {
-    const SortedLayer sorted = Sort(space, layers[i - 1]);
+    // Only the reached nodes can be predecessors; a node's value is capped by its own index,
+    // so the scan ends at the first predecessor that reaches it.
+    const SortedLayer sorted =
+        Sort(space, layers[i - 1], step, [&](int m) { return best[i - 1][m] >= 0.0; });
     best[i].assign(layers[i].size(), -1.0);
     bool any = false;
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
       double b = -1.0;
-      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step,
-                         [&](int m, double) { b = std::max(b, best[i - 1][m]); });
+      const double cap = layers[i][k].index;
+      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step, [&](int m, double) {
+        b = std::max(b, best[i - 1][m]);
+        return b >= cap;
+      });
       if (b >= 0.0) {
         best[i][k] = std::min(b, layers[i][k].index);
         any = true;
@@ -551,7 +634,9 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
     if (layers[0][k].index >= bottleneck) cost[0][k] = 0.0;
   }
   for (int i = 1; i < n; ++i) {
-    const SortedLayer sorted = Sort(space, layers[i - 1]);
+    // Only nodes on some chain at the bottleneck can be predecessors.
+    const SortedLayer sorted =
+        Sort(space, layers[i - 1], step, [&](int m) { return cost[i - 1][m] < kInf; });
     cost[i].assign(layers[i].size(), kInf);
     parent[i].assign(layers[i].size(), -1);
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
