@@ -75,7 +75,7 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
   if (with_placement && placement::HasOrientation(scene)) {
     // The search's orientation preference: a capability map from the same samples. Coarse
     // (40 mm cells, 256 bins), so that a scene's 2,000,000 samples fill it: measured against
-    // inverse kinematics as the search asks it (centres in the cone; README) it agrees on 90.8
+    // inverse kinematics as the search asks it (centres in the cone; docs/benchmarks.md) it agrees on 90.8
     // to 95.7 % of random points and axes and misses what inverse kinematics reaches on 1.3 to
     // 3.6 % of them, which is why the search ranks by it rather than requiring it.
     options.map_bins = kPlacementMapBins;

@@ -29,7 +29,7 @@ add_executable(capability_map_bench capability_map_bench.cc)
 target_link_libraries(capability_map_bench PRIVATE workcell::hpa workcell::io benchmark::benchmark)
 target_compile_definitions(capability_map_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Not a benchmark: the README's table of the capability map against inverse kinematics.
+# Not a benchmark: docs/benchmarks.md's table of the capability map against inverse kinematics.
 add_executable(map_agreement_report map_agreement_report.cc)
 target_link_libraries(map_agreement_report PRIVATE workcell::hpa workcell::io)
 target_compile_definitions(map_agreement_report PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // Prints the capability map's agreement with inverse kinematics for every shipped model (the
-// README's table): `map_agreement_report [SAMPLES] [POINTS] [MAP_CELL] [BINS_PER_SIDE]
+// docs/benchmarks.md's table): `map_agreement_report [SAMPLES] [POINTS] [MAP_CELL] [BINS_PER_SIDE]
 // [touch|centre]`, defaults 100,000,000, 5,000, 0.02 m, 16 and touch (the UR5, without a closed
 // form, a tenth of the points).
 #include <algorithm>

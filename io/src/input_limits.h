@@ -1,7 +1,7 @@
 #pragma once
 
-// Bounds on finite-but-absurd values that more than one reader checks (the README's limits
-// table), written once so that the model file and the scene cannot disagree.
+// Bounds on finite-but-absurd values that more than one reader checks ("What a run may ask for"
+// in docs/commands.md), written once so that the model file and the scene cannot disagree.
 namespace workcell::io {
 
 /// The longest length a robot may have (m): a DH row's a or d, a model file's flange or tool

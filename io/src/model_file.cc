@@ -35,7 +35,7 @@ bool IsUrdfPath(const std::string& path) {
   return LowerExtension(path) == ".urdf";
 }
 
-// What a model file may say: bounds on finite-but-absurd values (the README's limits table).
+// What a model file may say: bounds on finite-but-absurd values (the limits in docs/commands.md).
 constexpr double kMaxLinkLength = kMaxRobotLength;  // m, per DH length and tool offset
 constexpr double kMaxJointAngle = 20 * std::numbers::pi;  // rad: 10 turns
 

@@ -37,7 +37,7 @@ std::string Resolve(const std::string& scene, const std::string& relative) {
 #define WORKCELL_PROCESS_KEYS "tool_axis", "travel_angle", "tilt", "spin", "min_index", "max_joint_step"
 constexpr std::initializer_list<const char*> kProcessKeys = {WORKCELL_PROCESS_KEYS};
 
-// The largest length a scene may give (m): the README's limits table.
+// The largest length a scene may give (m): the limits in docs/commands.md.
 constexpr double kMaxExtent = 1000.0;
 // The farthest a TCP may lie from the flange (m): as for a model file's tool.
 constexpr double kMaxToolLength = kMaxRobotLength;

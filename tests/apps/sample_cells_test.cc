@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_workcell.h"
+#include "test_models.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/robot/kinematics.h"
 
@@ -108,7 +109,23 @@ TEST_P(SampleCellTest, PlacesExecutesAndThePlacedSceneChecks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SampleCellTest,
-                         ::testing::Values("weld_bracket", "glue_panel", "deburr_casting"));
+                         ::testing::Values("first_cell", "weld_bracket", "glue_panel", "deburr_casting"));
+
+// The tutorial's scene is scenes/first_cell/scene.yaml, byte for byte: the yaml block after
+// its marker line.
+TEST(SampleCellsTest, TheTutorialShowsTheFirstCellsSceneAsItIs) {
+  const std::string tutorial = Slurp(test::SourcePath("docs/tutorial.md"));
+  const std::string marker = "<!-- first_cell/scene.yaml:";
+  const std::size_t at = tutorial.find(marker);
+  ASSERT_NE(at, std::string::npos) << "docs/tutorial.md has no " << marker;
+  const std::size_t open = tutorial.find("```yaml\n", at);
+  ASSERT_NE(open, std::string::npos);
+  const std::size_t begin = open + 8;
+  const std::size_t end = tutorial.find("```\n", begin);
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(tutorial.substr(begin, end - begin),
+            Slurp(test::SourcePath("scenes/first_cell/scene.yaml")));
+}
 
 // The glue panel as drawn: every bead point lies in the IRB 2400's HPA, but with the nozzle
 // normal to the panel its far corner is out of reach: check exits 1 naming the path, the point

@@ -16,7 +16,7 @@ namespace workcell::hpa {
 namespace {
 
 // Measured at these settings (5 M samples, 20 mm cells, 256 bins, 10 deg cone, h = 0.5):
-// 92.0 to 96.0 % agreement, map-only 14 to 32 of 400, inverse-kinematics-only 0 to 2 (README,
+// 92.0 to 96.0 % agreement, map-only 14 to 32 of 400, inverse-kinematics-only 0 to 2 (docs/benchmarks.md,
 // "Capability map"). The floors leave room for the points' spread, not for a regression.
 const double kAgreementFloor = 0.88;
 const double kIkOnlyCeiling = 0.02;  // the map rarely misses what inverse kinematics reaches

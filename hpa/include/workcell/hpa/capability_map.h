@@ -181,7 +181,7 @@ class ConeBins {
   /// The largest code in `values` (one cell's bins) over the bins the cone of half-angle tilt
   /// about `axis_c` (unit, in the cell's cylindrical frame) touches; 0 for none.
   IndexCode ConeMax(const IndexCode* values, const Eigen::Vector3d& axis_c) const;
-  /// Neighbour candidates per bin, on average (for the README's figures).
+  /// Neighbour candidates per bin, on average (for docs/benchmarks.md's figures).
   double mean_candidates() const;
 
  private:

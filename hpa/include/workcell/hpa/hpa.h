@@ -172,7 +172,7 @@ const HpaProfile* FindProfile(const HpaResult& result, double threshold);
 
 /// The coverage below which `workcell hpa` warns that the sample count is too low for the cell
 /// size: more than 1 % of the cells inside the boundary are holes. Measured at 10 mm cells,
-/// thresholds 0.5/0.6/0.7 (README, "Coverage"): at 2,000,000 samples the KUKA KR 16-2
+/// thresholds 0.5/0.6/0.7 (docs/outputs.md, "Coverage"): at 2,000,000 samples the KUKA KR 16-2
 /// (0.977/0.971/0.963) and the UR5 (0.989/0.984/0.977) are below it, the MH12 (0.999/0.999/0.997)
 /// above; the MH12 at 5,000,000 is at 0.999 and the KUKA at 10,000,000 at 0.994 or more.
 inline constexpr double kMinCoverage = 0.99;
