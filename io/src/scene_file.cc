@@ -576,34 +576,44 @@ class SceneReader {
       }
       scene->path_files.push_back(resolved);
       const double scale = FileScale(paths[k], key);
-      std::vector<placement::Polyline> loaded;
-      try {
-        loaded = LoadPaths(resolved, scale);
-      } catch (const InputError& e) {
-        in_.Fail(file, key + ".file", e.what());
-      }
-      for (placement::Polyline& polyline : loaded) {
-        for (std::size_t i = 0; i < polyline.points_P.size(); ++i) {
-          const Eigen::Vector3d& p = polyline.points_P[i];
-          if (p.cwiseAbs().maxCoeff() > kMaxExtent) {
-            in_.Fail(file, key + ".file",
-                     resolved + ": point " + std::to_string(i + 1) + " of " + polyline.name +
-                         " lies " + FormatNumber(p.cwiseAbs().maxCoeff()) +
-                         " m out: expected path points within " + FormatNumber(kMaxExtent) +
-                         " m of the part frame");
-          }
-        }
-        // Named as the scene file writes the path, not by the absolute path it resolved to.
-        if (polyline.name.rfind(resolved, 0) == 0) {
-          polyline.name = shown + polyline.name.substr(resolved.size());
-        }
-        scene->paths.push_back(std::move(polyline));
-        scene->path_process.push_back(process);
-      }
+      // Read with the meshes, after every key (a path file may be a CAD export of its own).
+      deferred_.push_back([this, file, key, resolved, scale, shown, process](placement::Scene& s) {
+        LoadPathFile(file, key, resolved, scale, shown, process, &s);
+      });
     }
     if (node["pose"].IsDefined()) scene->X_WP = Pose(node["pose"], "workpiece.pose");
     if (node["bounds"].IsDefined()) {
       scene->workpiece_bounds = ReadBounds(node["bounds"], "workpiece.bounds", {"x", "y", "z", "yaw"});
+    }
+  }
+
+  // The polylines of one workpiece.paths entry, appended to the scene's paths in file order.
+  void LoadPathFile(const YAML::Node& file, const std::string& key, const std::string& resolved,
+                    double scale, const std::string& shown,
+                    const placement::ProcessSettings& process, placement::Scene* scene) const {
+    std::vector<placement::Polyline> loaded;
+    try {
+      loaded = LoadPaths(resolved, scale);
+    } catch (const InputError& e) {
+      in_.Fail(file, key + ".file", e.what());
+    }
+    for (placement::Polyline& polyline : loaded) {
+      for (std::size_t i = 0; i < polyline.points_P.size(); ++i) {
+        const Eigen::Vector3d& p = polyline.points_P[i];
+        if (p.cwiseAbs().maxCoeff() > kMaxExtent) {
+          in_.Fail(file, key + ".file",
+                   resolved + ": point " + std::to_string(i + 1) + " of " + polyline.name +
+                       " lies " + FormatNumber(p.cwiseAbs().maxCoeff()) +
+                       " m out: expected path points within " + FormatNumber(kMaxExtent) +
+                       " m of the part frame");
+        }
+      }
+      // Named as the scene file writes the path, not by the absolute path it resolved to.
+      if (polyline.name.rfind(resolved, 0) == 0) {
+        polyline.name = shown + polyline.name.substr(resolved.size());
+      }
+      scene->paths.push_back(std::move(polyline));
+      scene->path_process.push_back(process);
     }
   }
 

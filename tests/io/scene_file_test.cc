@@ -103,6 +103,15 @@ TEST_F(SceneTest, KeysAndFilesAreCheckedBeforeAnyMeshIsRead) {
   EXPECT_NE(file.find("hpa.file"), std::string::npos) << file;
   EXPECT_NE(file.find("nowhere/hpa.json"), std::string::npos) << file;
   EXPECT_EQ(file.find("obstacles[2].mesh"), std::string::npos) << file;
+  // A path file that does not parse is read with the meshes: a mistyped key is named first.
+  Write("parts/garbage.csv", "x,y,z\n1,2\n");
+  std::string bad_path = with("parts/bead.csv", "parts/garbage.csv");
+  const std::string path_alone = Load(bad_path);
+  EXPECT_NE(path_alone.find("workpiece.paths[0].file"), std::string::npos) << path_alone;
+  bad_path.replace(bad_path.find("clearance: 5"), 12, "clearence: 5");
+  const std::string path_key = Load(bad_path);
+  EXPECT_NE(path_key.find("clearence"), std::string::npos) << path_key;
+  EXPECT_EQ(path_key.find("garbage.csv"), std::string::npos) << path_key;
 }
 
 TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
