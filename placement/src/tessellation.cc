@@ -15,6 +15,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
+// The robot's links and the footprint (orange) apart at a glance.
+const char* const kRobotColour = "#4e79a7";
 
 }  // namespace
 
@@ -151,6 +153,45 @@ std::vector<Eigen::Vector3i> Triangulate(const std::vector<Eigen::Vector2d>& p) 
 
 }  // namespace
 
+TriangleMesh CapsuleMesh(double radius, double length, int sides) {
+  WORKCELL_CHECK(radius > 0.0 && length >= 0.0 && sides >= 4);
+  const int rings = std::max(1, sides / 4);  // per hemisphere, pole excluded
+  TriangleMesh mesh;
+  // Latitude rows from the bottom pole's ring to the top pole's: the lower hemisphere's rings
+  // (at z = -length / 2), then the upper's (at z = +length / 2); the two equators are joined by
+  // the cylinder's side (none when length is 0: the equators coincide, so one is dropped).
+  std::vector<std::pair<double, double>> rows;  // (ring radius, z)
+  for (int k = rings - 1; k >= 0; --k) {
+    const double phi = 0.5 * kPi * k / rings;  // from the equator down
+    rows.emplace_back(radius * std::cos(phi), -0.5 * length - radius * std::sin(phi));
+  }
+  for (int k = length > 0.0 ? 0 : 1; k < rings; ++k) {
+    const double phi = 0.5 * kPi * k / rings;
+    rows.emplace_back(radius * std::cos(phi), 0.5 * length + radius * std::sin(phi));
+  }
+  const int bottom = 0;
+  mesh.vertices.emplace_back(0.0, 0.0, -0.5 * length - radius);
+  for (const auto& [r, z] : rows) {
+    for (int s = 0; s < sides; ++s) {
+      const double a = 2.0 * kPi * s / sides;
+      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+  }
+  const int top = static_cast<int>(mesh.vertices.size());
+  mesh.vertices.emplace_back(0.0, 0.0, 0.5 * length + radius);
+  const auto at = [&](int row, int s) { return 1 + row * sides + (s % sides); };
+  for (int s = 0; s < sides; ++s) mesh.triangles.emplace_back(bottom, at(0, s + 1), at(0, s));
+  for (int row = 0; row + 1 < static_cast<int>(rows.size()); ++row) {
+    for (int s = 0; s < sides; ++s) {
+      mesh.triangles.emplace_back(at(row, s), at(row, s + 1), at(row + 1, s + 1));
+      mesh.triangles.emplace_back(at(row, s), at(row + 1, s + 1), at(row + 1, s));
+    }
+  }
+  const int last = static_cast<int>(rows.size()) - 1;
+  for (int s = 0; s < sides; ++s) mesh.triangles.emplace_back(top, at(last, s), at(last, s + 1));
+  return mesh;
+}
+
 std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X_WB,
                                   const std::array<double, 6>& q) {
   const robot::RobotModel& model = scene.robot;
@@ -166,21 +207,18 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
     const std::string name = "link " + std::to_string(i + 1);
     if (i < static_cast<int>(scene.link_meshes.size())) {
       if (scene.link_meshes[i].triangles.empty()) continue;
-      bodies.push_back({name, posed(scene.link_meshes[i], X_WB * data.X_BJ[i]), "#f28e2b"});
+      bodies.push_back({name, posed(scene.link_meshes[i], X_WB * data.X_BJ[i]), kRobotColour});
       continue;
     }
     if (i >= static_cast<int>(model.links.size()) || model.links[i].radius <= 0.0) continue;
-    // The collision check's capsule drawn as its cylinder; one whose ends coincide is a sphere,
-    // drawn as the cylinder that holds it, along the joint's axis.
+    // The collision check's capsule; one whose ends coincide is a sphere.
     const Segment seg = LinkSegment(model, data, i);
     const double length = (seg.b - seg.a).norm();
-    Shape cylinder;
-    cylinder.kind = Shape::Kind::kCylinder;
-    cylinder.radius = seg.radius;
-    cylinder.height = length < 1e-9 ? 2.0 * cylinder.radius : length;
     Eigen::Isometry3d X_BC = CapsulePose(seg);
     if (length < 1e-9) X_BC.linear() = data.X_BJ[i].linear();
-    bodies.push_back({name, posed(ShapeMesh(cylinder, 24), X_WB * X_BC), "#f28e2b"});
+    bodies.push_back({name, posed(CapsuleMesh(seg.radius, length < 1e-9 ? 0.0 : length, 24),
+                                  X_WB * X_BC),
+                      kRobotColour});
   }
   if (scene.tool.shape.kind != Shape::Kind::kNone) {
     const Eigen::Isometry3d X_WF = X_WB * data.X_BJ[n - 1] * model.X_NF;

@@ -57,6 +57,29 @@ TEST(TessellationTest, BoxesAndCylindersAreClosedAndFaceOutwards) {
   EXPECT_TRUE(ShapeMesh(Shape()).triangles.empty());
 }
 
+// A capsule is closed, faces outwards, spans 2 r across and length + 2 r along z, and holds
+// nearly the volume of its cylinder and sphere (inscribed: a little less); length 0 is a sphere.
+TEST(TessellationTest, CapsulesAreClosedWithTheirRoundEnds) {
+  for (const double length : {0.0, 0.3}) {
+    const double r = 0.41;
+    const TriangleMesh mesh = CapsuleMesh(r, length, 24);
+    EXPECT_TRUE(ClosedAndOriented(mesh)) << length;
+    Eigen::Vector3d lo = mesh.vertices[0], hi = mesh.vertices[0];
+    for (const Eigen::Vector3d& v : mesh.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+      // Every vertex on the surface: r from the segment.
+      const double z = std::clamp(v.z(), -0.5 * length, 0.5 * length);
+      EXPECT_NEAR((v - Eigen::Vector3d(0, 0, z)).norm(), r, 1e-12);
+    }
+    EXPECT_NEAR(hi.x() - lo.x(), 2.0 * r, 1e-12);
+    EXPECT_NEAR(hi.z() - lo.z(), length + 2.0 * r, 1e-12);
+    const double exact = kPi * r * r * length + 4.0 / 3.0 * kPi * r * r * r;
+    EXPECT_LT(Volume(mesh), exact);
+    EXPECT_GT(Volume(mesh), 0.95 * exact) << length;
+  }
+}
+
 TEST(TessellationTest, ConvexHullDropsInteriorPoints) {
   const std::vector<Eigen::Vector2d> points = {{0, 0}, {1, 0}, {0.5, 0.5}, {1, 1}, {0, 1},
                                                {0.2, 0.8}, {1, 0}};

@@ -21,6 +21,12 @@ namespace workcell::placement {
 /// so that the triangles hold the whole cylinder.
 TriangleMesh ShapeMesh(const Shape& shape, int cylinder_sides = 48, bool circumscribed = false);
 
+/// A capsule as triangles, closed and counter-clockwise seen from outside: the points within
+/// `radius` (m, > 0) of the segment from z = -length / 2 to z = length / 2 (length >= 0 m; 0
+/// gives a sphere), `sides` >= 4 around and sides / 4 rings on each hemisphere, its vertices on
+/// the surface (inscribed).
+TriangleMesh CapsuleMesh(double radius, double length, int sides = 24);
+
 /// The convex hull of points (Andrew's monotone chain), counter-clockwise, without repeated
 /// points; fewer than 3 points are returned as they are.
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
