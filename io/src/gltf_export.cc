@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::io {
 namespace {
@@ -116,14 +119,97 @@ struct ColourScale {
   double full = 0.0;          // m: green
 };
 
+// The robot's nodes and their motion: each drawn in its link's frame J (the tool in the last
+// link's), posed by X_WJ at each time of the executed paths (its first at the static pose).
+struct RobotMotion {
+  std::vector<unsigned> meshes;                  // the glTF mesh of each robot node
+  std::vector<float> times;                      // s, one per executed point
+  std::vector<std::vector<Eigen::Isometry3d>> X_WJ;  // per node, per time
+};
+
+// Seconds between two executed points of a path, and between the last point of one path and
+// the first of the next (the viewer interpolates the links' poses between them: the joints'
+// own motion there is not the executed one).
+constexpr float kSecondsPerPoint = 0.05f;
+constexpr float kSecondsBetweenPaths = 1.0f;
+
+void PutF32(std::string* out, float v) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  internal::PutU32(out, bits);
+}
+
 std::uint32_t Le32(const std::string& b, std::size_t at) {
   return static_cast<std::uint32_t>(internal::GetLittleEndian(b, at, 4));
 }
 
+// Appends `floats` to the buffer as one bufferView and accessor of `type` ("SCALAR", "VEC3",
+// "VEC4"); returns the accessor's index.
+int AddAccessor(const std::vector<float>& floats, const char* type, int width, bool min_max,
+                nlohmann::json* gltf, std::string* bin) {
+  const std::size_t offset = bin->size();
+  for (const float f : floats) PutF32(bin, f);
+  nlohmann::json& views = (*gltf)["bufferViews"];
+  views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 4 * floats.size()}});
+  nlohmann::json accessor = {{"bufferView", views.size() - 1}, {"componentType", 5126},
+                             {"count", floats.size() / width}, {"type", type}};
+  if (min_max) {  // glTF asks them of an animation's input
+    accessor["min"] = {*std::min_element(floats.begin(), floats.end())};
+    accessor["max"] = {*std::max_element(floats.begin(), floats.end())};
+  }
+  (*gltf)["accessors"].push_back(accessor);
+  (*gltf)["buffers"][0]["byteLength"] = bin->size();
+  return static_cast<int>((*gltf)["accessors"].size()) - 1;
+}
+
+// The robot's nodes posed (translation and rotation, glTF's TRS) at the first time, and, with
+// more than one time, the animation "execution" that moves them along the executed paths.
+template <typename Malformed>
+void AddRobotMotion(const RobotMotion& motion, nlohmann::json* gltf, std::string* bin,
+                    const Malformed& malformed) {
+  if (motion.meshes.empty() || motion.times.empty()) return;
+  nlohmann::json channels = nlohmann::json::array(), samplers = nlohmann::json::array();
+  const int input = motion.times.size() > 1
+                        ? AddAccessor(motion.times, "SCALAR", 1, true, gltf, bin)
+                        : -1;
+  for (std::size_t k = 0; k < motion.meshes.size(); ++k) {
+    int node = -1;
+    for (std::size_t i = 0; i < (*gltf)["nodes"].size(); ++i) {
+      if ((*gltf)["nodes"][i].value("mesh", -1) == static_cast<int>(motion.meshes[k])) {
+        node = static_cast<int>(i);
+      }
+    }
+    if (node < 0) throw malformed();
+    std::vector<float> translations, rotations;
+    for (const Eigen::Isometry3d& X : motion.X_WJ[k]) {
+      const Eigen::Quaterniond r(X.linear());
+      for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(X.translation()[c]));
+      for (const double c : {r.x(), r.y(), r.z(), r.w()}) rotations.push_back(static_cast<float>(c));
+    }
+    nlohmann::json& n = (*gltf)["nodes"][node];
+    n.erase("matrix");
+    n["translation"] = {translations[0], translations[1], translations[2]};
+    n["rotation"] = {rotations[0], rotations[1], rotations[2], rotations[3]};
+    if (input < 0) continue;
+    for (const auto& [values, what, type, width] :
+         {std::tuple{&translations, "translation", "VEC3", 3},
+          std::tuple{&rotations, "rotation", "VEC4", 4}}) {
+      const int output = AddAccessor(*values, type, width, false, gltf, bin);
+      samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", what}}}});
+    }
+  }
+  if (input >= 0) {
+    (*gltf)["animations"] = {{{"name", "execution"}, {"channels", channels}, {"samplers", samplers}}};
+  }
+}
+
 // The GLB (glTF 2.0 binary container: a 12-byte header, a JSON chunk padded with spaces to 4
-// bytes, a BIN chunk) with `extras` added to the named path nodes and to the scene.
+// bytes, a BIN chunk) with `extras` added to the named path nodes and to the scene, and the
+// robot's nodes posed and animated.
 std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale>& scales,
-                           const std::string& robot_meshes, const std::string& path) {
+                           const std::string& robot_meshes, const RobotMotion& motion,
+                           const std::string& path) {
   const auto malformed = [&] {
     return InputError(path + ": cannot write the 3D cell: assimp's GLB is not as glTF 2.0 lays "
                              "it out");
@@ -152,17 +238,68 @@ std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale
           {"worst_margin", c.worst_margin}};
     }
   }
+  // The BIN chunk: its length, "BIN\0", the buffer's bytes (4-byte aligned).
+  const std::size_t bin_at = 20 + static_cast<std::size_t>(json_length);
+  if (bin_at + 8 > glb.size() || glb.compare(bin_at + 4, 4, std::string("BIN\0", 4)) != 0) {
+    throw malformed();
+  }
+  std::string bin = glb.substr(bin_at + 8, Le32(glb, bin_at));
+  AddRobotMotion(motion, &gltf, &bin, malformed);
   std::string json = gltf.dump();
   json.resize((json.size() + 3) / 4 * 4, ' ');
-  const std::string rest = glb.substr(20 + json_length);  // the BIN chunk, header and all
   std::string out = "glTF";
   internal::PutU32(&out, 2);
-  internal::PutU32(&out, static_cast<std::uint32_t>(12 + 8 + json.size() + rest.size()));
+  internal::PutU32(&out, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
   internal::PutU32(&out, static_cast<std::uint32_t>(json.size()));
   out += "JSON";
   out += json;
-  out += rest;
+  internal::PutU32(&out, static_cast<std::uint32_t>(bin.size()));
+  out += std::string("BIN\0", 4);
+  out += bin;
   return out;
+}
+
+// The robot's bodies at joints q0 appended to `bodies`, each in its link's frame (the tool in
+// the last link's), and in *motion their meshes' indices and their frames' poses X_WJ at q0
+// and then at every point of every executable path in turn.
+void AddRobot(const placement::Scene& looks, const placement::PlacementResult& result,
+              const placement::PathExecution& shown, std::vector<placement::PlacedBody>* bodies,
+              RobotMotion* motion) {
+  const std::array<double, 6>& q0 = shown.points[0].q;
+  const robot::RobotModel& model = looks.robot;
+  const int n = model.num_joints();
+  const auto frames = [&](const std::array<double, 6>& q) {
+    robot::KinematicsData data;
+    robot::ForwardKinematics(model, Eigen::Map<const Eigen::Matrix<double, 6, 1>>(q.data()), &data);
+    std::vector<Eigen::Isometry3d> X_WJ(n);
+    for (int i = 0; i < n; ++i) X_WJ[i] = result.X_WB * data.X_BJ[i];
+    return X_WJ;
+  };
+  const std::vector<Eigen::Isometry3d> at_q0 = frames(q0);
+  std::vector<int> link_of;  // per robot body, its frame
+  for (placement::PlacedBody& body : placement::ArmBodies(looks, result.X_WB, q0)) {
+    const int link = body.name == "tool" ? n - 1 : std::stoi(body.name.substr(5)) - 1;
+    const Eigen::Isometry3d X_JW = at_q0[link].inverse();
+    for (Eigen::Vector3d& v : body.mesh_W.vertices) v = X_JW * v;
+    motion->meshes.push_back(static_cast<unsigned>(bodies->size()));
+    link_of.push_back(link);
+    bodies->push_back(std::move(body));
+  }
+  motion->X_WJ.assign(link_of.size(), {});
+  const auto add = [&](float time, const std::vector<Eigen::Isometry3d>& X_WJ) {
+    motion->times.push_back(time);
+    for (std::size_t k = 0; k < link_of.size(); ++k) motion->X_WJ[k].push_back(X_WJ[link_of[k]]);
+  };
+  add(0.0f, at_q0);
+  float time = 0.0f;
+  for (const placement::PathExecution& path : result.execution->paths) {
+    if (!path.checked || !path.executable) continue;
+    // The shown path's first point is the static pose, time 0.
+    for (std::size_t i = &path == &shown ? 1 : 0; i < path.points.size(); ++i) {
+      time += i == 0 ? kSecondsBetweenPaths : kSecondsPerPoint;
+      add(time, frames(path.points[i].q));
+    }
+  }
 }
 
 }  // namespace
@@ -176,14 +313,13 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   // The robot at the first point of the first path it executes (or tries to), when the
   // execution ran: a URDF's visual meshes when it has every one, else what the checks use.
   std::string robot_meshes = "none";
+  RobotMotion motion;
   if (result.execution) {
     placement::Scene looks = scene;
     robot_meshes = RobotLooks(&looks);
     for (const placement::PathExecution& path : result.execution->paths) {
       if (!path.checked || path.points.empty()) continue;
-      for (placement::PlacedBody& body : placement::ArmBodies(looks, result.X_WB, path.points[0].q)) {
-        bodies.push_back(std::move(body));
-      }
+      AddRobot(looks, result, path, &bodies, &motion);
       break;
     }
   }
@@ -254,7 +390,7 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
     scales.push_back({"path " + line->name, line->worst_margin, full});
   }
   WriteTextFile(path, WithPathExtras(std::string(static_cast<const char*>(blob->data), blob->size),
-                                     scales, robot_meshes, path));
+                                     scales, robot_meshes, motion, path));
 }
 
 }  // namespace workcell::io

@@ -261,8 +261,10 @@ class BrowserGlbTest : public ::testing::Test {
                   dir_ / "view.html");
   }
 
-  // Screenshots view.html with `glb` as its cell.glb; false and a message on failure.
-  bool Render(const fs::path& glb, Image* image, std::string* error) const {
+  // Screenshots view.html (with `hash`, "" or "#end") with `glb` as its cell.glb; false and a
+  // message on failure.
+  bool Render(const fs::path& glb, Image* image, std::string* error,
+              const std::string& hash = "") const {
     fs::copy_file(glb, dir_ / "cell.glb", fs::copy_options::overwrite_existing);
     const fs::path shot = dir_ / "shot.png";
     fs::remove(shot);
@@ -271,7 +273,7 @@ class BrowserGlbTest : public ::testing::Test {
         " --allow-file-access-from-files --hide-scrollbars --no-first-run"
         " --user-data-dir='" + (dir_ / "profile").string() + "' --window-size=" +
         std::to_string(kWidth) + "," + std::to_string(kHeight) + " --virtual-time-budget=20000 ";
-    const std::string page = "'file://" + (dir_ / "view.html").string() + "'";
+    const std::string page = "'file://" + (dir_ / "view.html").string() + hash + "'";
     const std::string command = "timeout 120 '" + chromium_ + "'" + flags + "--screenshot='" +
                                 shot.string() + "' " + page + " > '" +
                                 (dir_ / "chromium.log").string() + "' 2>&1";
@@ -289,13 +291,13 @@ class BrowserGlbTest : public ::testing::Test {
   }
 
   // The page's title after it ran: "rendered", or the loader's error.
-  std::string PageTitle() const {
+  std::string PageTitle(const std::string& hash = "") const {
     const std::string command = "timeout 120 '" + chromium_ +
                                 "' --headless=new --no-sandbox --use-angle=swiftshader "
                                 "--enable-unsafe-swiftshader --allow-file-access-from-files "
                                 "--user-data-dir='" + (dir_ / "profile").string() +
                                 "' --virtual-time-budget=20000 --dump-dom 'file://" +
-                                (dir_ / "view.html").string() + "' 2>/dev/null";
+                                (dir_ / "view.html").string() + hash + "' 2>/dev/null";
     std::string dom;
     if (FILE* pipe = popen(command.c_str(), "r")) {
       char buffer[4096];
@@ -334,6 +336,69 @@ TEST_F(BrowserGlbTest, ThreeJsShowsTheCellUprightWithTheRobotAndTheRegion) {
   const Verdict control = Judge(lying_image);
   std::printf("cell.glb without its Y-up turn: %s\n", control.detail.c_str());
   EXPECT_FALSE(control.table_level) << "a Z-up glb passed as upright: " << control.detail;
+}
+
+// The pixel column and row of a point of the cell's x-z plane (the camera looks along its +y):
+// from the table's box in the screenshot, whose x extent [x_lo, x_hi] and top z are known.
+struct TableScale {
+  double px_per_m = 0.0, x0 = 0.0, row_top = 0.0, x_lo = 0.0, z_top = 0.0;
+  std::array<double, 2> Pixel(double x, double z) const {
+    return {x0 + (x - x_lo) * px_per_m, row_top - (z - z_top) * px_per_m};
+  }
+};
+
+// cell.glb plays the job: at the animation's start the torch's tip is at the first executed
+// point of the first path, at its end at the last point of the last path (each within the
+// torch's box in the screenshot, a few pixels of slack), and the torch has moved between them.
+TEST_F(BrowserGlbTest, TheAnimationTakesTheTorchFromTheFirstPathPointToTheLast) {
+  const RunResult placed = RunWorkcell("place scenes/weld_bracket/scene.yaml --quiet --out '" +
+                                       (dir_ / "place").string() + "'");
+  ASSERT_EQ(placed.exit_code, 0) << placed.err;
+  const RunResult checked = RunWorkcell("check '" + (dir_ / "place" / "scene.placed.yaml").string() +
+                                        "' --quiet --out '" + (dir_ / "check").string() + "'");
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  const nlohmann::json check = nlohmann::json::parse(Slurp(dir_ / "check" / "check.json"));
+  const nlohmann::json& paths = check["paths"];
+  const std::vector<double> first = paths.front()["points"].front()["p_W"].get<std::vector<double>>();
+  const std::vector<double> last = paths.back()["points"].back()["p_W"].get<std::vector<double>>();
+  const fs::path glb = dir_ / "place" / "cell.glb";
+  // The table of scenes/weld_bracket: 1.2 m along x centred at x = 1.0, its top at z = 0.325.
+  constexpr double kTableXLo = 0.4, kTableLength = 1.2, kTableTop = 0.325;
+  const auto red = [](const auto& p) { return p[0] > 200 && p[1] < 60 && p[2] < 60; };
+  const auto magenta = [](const auto& p) { return p[0] > 200 && p[1] < 60 && p[2] > 200; };
+  std::array<Blob, 2> torch;
+  std::array<TableScale, 2> scale;
+  for (int k = 0; k < 2; ++k) {
+    const std::string hash = k == 0 ? "" : "#end";
+    Image image;
+    std::string error;
+    ASSERT_TRUE(Render(glb, &image, &error, hash)) << error;
+    const Blob table = Find(image, 0, image.width / 2, red);
+    torch[k] = Find(image, 0, image.width / 2, magenta);
+    ASSERT_GE(table.count, 200) << "page: " << PageTitle(hash);
+    ASSERT_GE(torch[k].count, 20) << "page: " << PageTitle(hash);
+    scale[k].px_per_m = (table.x1 - table.x0 + 1) / kTableLength;
+    scale[k].x0 = table.x0;
+    scale[k].row_top = table.y0;
+    scale[k].x_lo = kTableXLo;
+    scale[k].z_top = kTableTop;
+  }
+  EXPECT_NE(PageTitle("#end").find("rendered at "), std::string::npos) << PageTitle("#end");
+  constexpr double kSlack = 4.0;  // px: the blob's edge pixels and the table's
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<double>& p = k == 0 ? first : last;
+    const std::array<double, 2> at = scale[k].Pixel(p[0], p[2]);
+    std::printf("%s: the path point at pixel (%.1f, %.1f), the torch's box x %d..%d y %d..%d\n",
+                k == 0 ? "start" : "end", at[0], at[1], torch[k].x0, torch[k].x1, torch[k].y0,
+                torch[k].y1);
+    EXPECT_GE(at[0], torch[k].x0 - kSlack) << k;
+    EXPECT_LE(at[0], torch[k].x1 + kSlack) << k;
+    EXPECT_GE(at[1], torch[k].y0 - kSlack) << k;
+    EXPECT_LE(at[1], torch[k].y1 + kSlack) << k;
+  }
+  const int moved = std::abs(torch[1].x0 - torch[0].x0) + std::abs(torch[1].x1 - torch[0].x1) +
+                    std::abs(torch[1].y0 - torch[0].y0) + std::abs(torch[1].y1 - torch[0].y1);
+  EXPECT_GT(moved, 4) << "the torch did not move";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <filesystem>
@@ -217,8 +218,10 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
     root = root->mChildren[0];
   }
   std::map<std::string, const aiMesh*> meshes;
+  std::map<std::string, aiMatrix4x4> poses;  // each node's transform in W (the root's frame)
   for (unsigned k = 0; k < root->mNumChildren; ++k) {
     meshes[root->mChildren[k]->mName.C_Str()] = read->mMeshes[root->mChildren[k]->mMeshes[0]];
+    poses[root->mChildren[k]->mName.C_Str()] = root->mChildren[k]->mTransformation;
   }
   // The MH12's capsules (link 4 and 5 spheres at the wrist), and the torch.
   for (const char* name : {"link 1", "link 2", "link 3", "link 4", "link 5", "link 6", "tool"}) {
@@ -234,11 +237,92 @@ TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   double nearest = 1e9;
   const aiMesh* tool = meshes["tool"];
   for (unsigned v = 0; v < tool->mNumVertices; ++v) {
-    const aiVector3D& p = tool->mVertices[v];
+    const aiVector3D p = poses["tool"] * tool->mVertices[v];
     nearest = std::min(nearest, (Eigen::Vector3d(p.x, p.y, p.z) - tcp).norm());
   }
   EXPECT_LT(nearest, 0.02);
   EXPECT_GT(nearest, 0.005);
+  fs::remove(file);
+}
+
+// The floats of accessor `a` of a GLB's JSON `gltf` and BIN chunk `bin`.
+std::vector<float> AccessorFloats(const nlohmann::json& gltf, const std::string& bin, int a) {
+  const nlohmann::json& accessor = gltf["accessors"][a];
+  const nlohmann::json& view = gltf["bufferViews"][accessor["bufferView"].get<int>()];
+  const int width = accessor["type"] == "VEC4" ? 4 : accessor["type"] == "VEC3" ? 3 : 1;
+  std::vector<float> out(accessor["count"].get<std::size_t>() * width);
+  std::memcpy(out.data(), bin.data() + view["byteOffset"].get<std::size_t>(), 4 * out.size());
+  return out;
+}
+
+// An executed path plays in cell.glb: the animation "execution" moves every robot node, one key
+// a point, and its last keys put the links where forward kinematics puts them at the last point
+// (the tool's node at the flange's frame); its first keys are the nodes' static pose.
+TEST(GltfExportTest, TheExecutedPathPlaysAsTheRobotsAnimation) {
+  const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  const fs::path file = fs::temp_directory_path() / ("gltf_anim_" + std::to_string(::getpid()) + ".glb");
+  placement::PlacementResult result;
+  result.X_WP = scene.X_WP;
+  result.X_WB = scene.X_WB;
+  placement::PathExecution path;
+  path.checked = true;
+  path.executable = true;
+  constexpr int kPoints = 5;
+  for (int i = 0; i < kPoints; ++i) {
+    placement::ExecutedPoint point;
+    point.q = kDrawnJoints;
+    point.q[0] += 0.1 * i;
+    point.q[5] -= 0.2 * i;
+    path.points.push_back(point);
+  }
+  result.execution.emplace();
+  result.execution->checked = true;
+  result.execution->paths = {path};
+  ExportPlacedCell(scene, result, region, file.string());
+  std::ifstream in(file, std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::uint32_t json_length = 0, bin_length = 0;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
+  ASSERT_EQ(glb.size(), 20u + json_length + 8u + bin_length);
+  const nlohmann::json gltf = nlohmann::json::parse(glb.substr(20, json_length));
+  const std::string bin = glb.substr(28 + json_length, bin_length);
+  EXPECT_EQ(gltf["buffers"][0]["byteLength"].get<std::size_t>(), bin.size());
+  ASSERT_EQ(gltf["animations"].size(), 1u);
+  const nlohmann::json& animation = gltf["animations"][0];
+  EXPECT_EQ(animation["name"], "execution");
+  robot::KinematicsData last;
+  robot::JointVector q(6);
+  for (int j = 0; j < 6; ++j) q[j] = path.points.back().q[j];
+  robot::ForwardKinematics(scene.robot, q, &last);
+  int animated = 0;
+  for (const nlohmann::json& channel : animation["channels"]) {
+    const nlohmann::json& node = gltf["nodes"][channel["target"]["node"].get<int>()];
+    const nlohmann::json& sampler = animation["samplers"][channel["sampler"].get<int>()];
+    const std::vector<float> times = AccessorFloats(gltf, bin, sampler["input"]);
+    ASSERT_EQ(times.size(), static_cast<std::size_t>(kPoints));
+    EXPECT_FLOAT_EQ(times.back(), 0.05f * (kPoints - 1));
+    const std::vector<float> values = AccessorFloats(gltf, bin, sampler["output"]);
+    const std::string name = node["name"];
+    const int link = name == "tool" ? 5 : std::stoi(name.substr(5)) - 1;
+    const Eigen::Isometry3d X_WJ = scene.X_WB * last.X_BJ[link];
+    EXPECT_FALSE(node.contains("matrix")) << name;
+    if (channel["target"]["path"] == "translation") {
+      ++animated;
+      const std::size_t at = values.size() - 3;
+      const Eigen::Vector3d p(values[at], values[at + 1], values[at + 2]);
+      EXPECT_LT((p - X_WJ.translation()).norm(), 1e-6) << name;
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(values[c], node["translation"][c].get<float>()) << name;
+    } else {
+      ASSERT_EQ(channel["target"]["path"], "rotation");
+      const std::size_t at = values.size() - 4;
+      const Eigen::Quaterniond r(values[at + 3], values[at], values[at + 1], values[at + 2]);
+      EXPECT_LT(r.angularDistance(Eigen::Quaterniond(X_WJ.linear())), 1e-5) << name;
+      for (int c = 0; c < 4; ++c) EXPECT_EQ(values[c], node["rotation"][c].get<float>()) << name;
+    }
+  }
+  EXPECT_EQ(animated, 7);  // the MH12's six capsules and the torch
   fs::remove(file);
 }
 
