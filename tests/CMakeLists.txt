@@ -67,7 +67,7 @@ target_link_libraries(apps_browser_glb_test PRIVATE ZLIB::ZLIB nlohmann_json::nl
 set_tests_properties(apps_browser_glb_test PROPERTIES TIMEOUT 600)
 # The sample cells of scenes/: place, execute, check the placed scene.
 workcell_add_test(apps_sample_cells_test apps/sample_cells_test.cc LIBS workcell::io)
-target_link_libraries(apps_sample_cells_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(apps_sample_cells_test PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
 # The cheaper half of bench/cells/ against their grids' ground truth.
 workcell_add_test(apps_bench_cells_test apps/bench_cells_test.cc LIBS workcell::io)
 target_link_libraries(apps_bench_cells_test PRIVATE nlohmann_json::nlohmann_json)

@@ -33,6 +33,27 @@ bool InsideLoops(const Loops& loops, const Eigen::Vector2d& rz) {
   return inside;
 }
 
+// The loops without zero-length edges (the smoothed profile may repeat a point to within
+// round-off, which the revolved mesh would turn into a ring of zero-area triangles): a point
+// within kSamePoint of the one before it, or the last of the first, is dropped, and a loop
+// left with fewer than 3 points with it.
+Loops WithoutRepeatedPoints(Loops loops) {
+  constexpr double kSamePoint = 1e-9;  // m
+  const auto same = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - b).norm() < kSamePoint;
+  };
+  Loops out;
+  for (auto& loop : loops) {
+    std::vector<Eigen::Vector2d> kept;
+    for (const Eigen::Vector2d& p : loop) {
+      if (kept.empty() || !same(p, kept.back())) kept.push_back(p);
+    }
+    while (kept.size() > 1 && same(kept.back(), kept.front())) kept.pop_back();
+    if (kept.size() >= 3) out.push_back(std::move(kept));
+  }
+  return out;
+}
+
 }  // namespace
 
 double SignedDistanceToLoops(const Loops& loops, const Eigen::Vector2d& rz) {
@@ -75,8 +96,8 @@ double AzimuthSector::SignedDistance(double x, double y) const {
 }
 
 HpaRegion::HpaRegion(Loops front, Loops back, double q1_min, double q1_max)
-    : front_(std::move(front)),
-      back_(std::move(back)),
+    : front_(WithoutRepeatedPoints(std::move(front))),
+      back_(WithoutRepeatedPoints(std::move(back))),
       front_sector_(q1_min, q1_max),
       back_sector_(q1_min + kPi, q1_max + kPi) {}
 

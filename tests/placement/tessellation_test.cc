@@ -155,5 +155,19 @@ TEST(TessellationTest, RegionMeshIsClosedForAFullTurnASectorAndALoopOnTheAxis) {
   }
 }
 
+// A profile that repeats a point to within round-off (as a smoothed boundary may, at its seam)
+// and closes on its first point: the region drops the repeats, and its mesh has no ring of
+// zero-area triangles.
+TEST(TessellationTest, RegionMeshOfAProfileRepeatingAPointIsClosedWithoutZeroAreaTriangles) {
+  const Loops repeating = {{{0.4, 0.0}, {0.9, 0.0}, {0.9, 1e-15}, {0.9, 0.5}, {0.4, 0.5},
+                            {0.4, 0.0}}};
+  for (const auto& [q_min, q_max] : {std::pair{-kPi, kPi}, std::pair{-1.0, 0.5}}) {
+    const HpaRegion region(repeating, {}, q_min, q_max);
+    const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());
+    EXPECT_TRUE(ClosedAndOriented(mesh)) << q_min << " " << q_max;
+    EXPECT_GT(SmallestArea(mesh), 1e-9) << q_min << " " << q_max;
+  }
+}
+
 }  // namespace
 }  // namespace workcell::placement

@@ -51,7 +51,8 @@ class AzimuthSector {
 /// folded profile.
 class HpaRegion {
  public:
-  /// `front` and `back` are smoothed loops in (r, z); q1 limits in radians.
+  /// `front` and `back` are smoothed loops in (r, z) (m; a point repeating the one before it is
+  /// dropped, and a loop left with fewer than 3); q1 limits in radians.
   HpaRegion(Loops front, Loops back, double q1_min, double q1_max);
 
   bool Contains(const Eigen::Vector3d& p_H) const;
