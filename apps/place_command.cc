@@ -58,7 +58,7 @@ int RunPlace(const PlaceArgs& a) {
   options.alternatives = a.candidates;
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(options.seed) + (a.overrides.place_seed ? "" : " (the scene's)") +
+               std::to_string(options.seed) + (a.overrides.place_seed ? " (--seed)" : "") +
                ", out " + (outputs ? outputs->dir().string() : "stdout"));
   log.Settings(DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
