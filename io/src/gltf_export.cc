@@ -278,11 +278,10 @@ void AddRobot(const placement::Scene& looks, const placement::PlacementResult& r
   const std::vector<Eigen::Isometry3d> at_q0 = frames(q0);
   std::vector<int> link_of;  // per robot body, its frame
   for (placement::PlacedBody& body : placement::ArmBodies(looks, result.X_WB, q0)) {
-    const int link = body.name == "tool" ? n - 1 : std::stoi(body.name.substr(5)) - 1;
-    const Eigen::Isometry3d X_JW = at_q0[link].inverse();
+    const Eigen::Isometry3d X_JW = at_q0[body.frame].inverse();
     for (Eigen::Vector3d& v : body.mesh_W.vertices) v = X_JW * v;
     motion->meshes.push_back(static_cast<unsigned>(bodies->size()));
-    link_of.push_back(link);
+    link_of.push_back(body.frame);
     bodies->push_back(std::move(body));
   }
   motion->X_WJ.assign(link_of.size(), {});

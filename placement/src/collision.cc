@@ -165,6 +165,7 @@ struct CollisionWorld::Impl {
     Shape::Kind kind = Shape::Kind::kNone;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents
     double radius = 0.0, height = 0.0;               // cylinder
+    fcl::AABBd box;                                  // in W, as posed by Pose()
     // Signed distance of a point in the body's frame to a box or cylinder (negative inside).
     double Signed(const Eigen::Vector3d& p) const {
       return kind == Shape::Kind::kBox ? BoxDistance(p, half) : CylinderDistance(p, radius, height);
@@ -265,6 +266,7 @@ struct CollisionWorld::Impl {
                                   : e.frame == Frame::kRobot   ? X_WB * e.body.X_FrameBody
                                                                : e.body.X_FrameBody;
       e.body.object->setTransform(fcl::Transform3d(X));
+      e.box = PosedBox(*e.body.object);
     }
   }
 
@@ -275,15 +277,9 @@ struct CollisionWorld::Impl {
   Clearance Least(bool moving) const {
     std::vector<int> candidates;
     std::vector<double> bounds;
-    // Each body's box once (a body is in as many pairs as there are obstacles).
-    std::vector<std::optional<fcl::AABBd>> boxes(bodies.size());
-    const auto box = [&](int k) -> const fcl::AABBd& {
-      if (!boxes[k]) boxes[k] = PosedBox(*bodies[k].body.object);
-      return *boxes[k];
-    };
     for (const int i : moving ? moving_pairs : fixed_pairs) {
       candidates.push_back(i);
-      bounds.push_back(GapBound(box(pairs[i].a), box(pairs[i].b)));
+      bounds.push_back(GapBound(bodies[pairs[i].a].box, bodies[pairs[i].b].box));
     }
     Clearance least{std::numeric_limits<double>::infinity(), "", -1};
     int least_pair = -1;
@@ -307,7 +303,7 @@ struct CollisionWorld::Impl {
     constexpr double kFurnitureTolerance = 1e-3;  // m
     const Entry& a = bodies[p.a];
     const Entry& b = bodies[p.b];
-    if (GapBound(PosedBox(*a.body.object), PosedBox(*b.body.object)) > 0.0) return 0.0;
+    if (GapBound(a.box, b.box) > 0.0) return 0.0;
     fcl::CollisionRequestd request(1, true);
     fcl::CollisionResultd result;
     fcl::collide(a.body.object.get(), b.body.object.get(), request, result);
@@ -332,7 +328,7 @@ struct CollisionWorld::Impl {
       if (depth > 0.0) return OfPair(p, -depth);
       return std::nullopt;
     }
-    if (GapBound(PosedBox(*bodies[p.a].body.object), PosedBox(*bodies[p.b].body.object)) >=
+    if (GapBound(bodies[p.a].box, bodies[p.b].box) >=
         clearance) {
       return std::nullopt;
     }
@@ -510,8 +506,7 @@ Clearance CollisionWorld::QueryPoints(const std::vector<Eigen::Vector3d>& points
   for (int k = 0; k < impl_->obstacles; ++k) {
     if (!impl_->point_checked[k] || impl_->point_moving[k] != moving) continue;
     candidates.push_back(k);
-    bounds.push_back(
-        GapBound(points_box, PosedBox(*impl_->bodies[Impl::kFirstObstacle + k].body.object)));
+    bounds.push_back(GapBound(points_box, impl_->bodies[Impl::kFirstObstacle + k].box));
   }
   int least_k = -1;
   LeastFirst(bounds, [&](int c) {
@@ -541,8 +536,9 @@ std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::
   std::vector<int> near;
   for (int k = 0; k < impl_->obstacles; ++k) {
     if (!impl_->point_checked[k]) continue;
-    const fcl::CollisionObjectd& o = *impl_->bodies[Impl::kFirstObstacle + k].body.object;
-    if (GapBound(points_box, PosedBox(o)) < clearance) near.push_back(k);
+    if (GapBound(points_box, impl_->bodies[Impl::kFirstObstacle + k].box) < clearance) {
+      near.push_back(k);
+    }
   }
   for (std::size_t i = 0; i < points_P.size(); ++i) {
     Clearance nearest{std::numeric_limits<double>::infinity(), "", static_cast<int>(i)};

@@ -180,14 +180,18 @@ JointSpace JointSpaceOf(const robot::RobotModel& model) {
   return space;
 }
 
+// q modulo 2 pi into [-pi, pi] (a node's joints and their differences are within a few turns
+// of 0; a URDF's huge range is left to std::remainder).
+double Wrapped(double q) {
+  if (std::abs(q) > 8.0 * kTwoPi) return std::remainder(q, kTwoPi);
+  while (q > kPi) q -= kTwoPi;
+  while (q < -kPi) q += kTwoPi;
+  return q;
+}
+
 // a - b, modulo 2 pi into [-pi, pi] for a wide joint (both copies are within a few turns of 0).
 double Difference(const JointSpace& space, int j, double a, double b) {
-  double d = a - b;
-  if (!space.wide[j]) return d;
-  if (std::abs(d) > 8.0 * kTwoPi) return std::remainder(d, kTwoPi);  // a URDF's huge range
-  while (d > kPi) d -= kTwoPi;
-  while (d < -kPi) d += kTwoPi;
-  return d;
+  return space.wide[j] ? Wrapped(a - b) : a - b;
 }
 
 // The largest move of one joint from b to a (joints as stored in a node or a solution).
@@ -224,14 +228,6 @@ struct SortedLayer {
   std::vector<int> order;      // node indices by bin, then by q[key]
   std::vector<double> values;  // q[key] in that order
 };
-
-// q modulo 2 pi into [-pi, pi] (a node's joints are within a few turns of 0).
-double Wrapped(double q) {
-  if (std::abs(q) > 8.0 * kTwoPi) return std::remainder(q, kTwoPi);
-  while (q > kPi) q -= kTwoPi;
-  while (q < -kPi) q += kTwoPi;
-  return q;
-}
 
 double KeyValue(const SortedLayer& s, const Node& node) {
   return s.wrapped ? Wrapped(node.q[s.key]) : node.q[s.key];
@@ -906,6 +902,19 @@ class OrientationSearch {
   Eigen::Vector3d p_P_ = Eigen::Vector3d::Zero();
 };
 
+// Of the nodes at(0), ..., at(n - 1), in that order, the first per_branch of each branch.
+template <typename At>
+std::vector<Node> FirstPerBranch(std::size_t n, At&& at, int per_branch) {
+  std::vector<Node> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node& node = at(i);
+    const auto same = std::count_if(out.begin(), out.end(),
+                                    [&](const Node& o) { return o.branch == node.branch; });
+    if (same < per_branch) out.push_back(node);
+  }
+  return out;
+}
+
 // Adds the refined continuation of each branch's best node, and of each node refined at the
 // point before (warm starts, so that a refined track runs along the path), to `layer`; the
 // refined nodes, for the next point, in *refined.
@@ -914,19 +923,14 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
   // Per branch its kSeedsPerBranch best coarse nodes, best first (ties to the earlier node); more
   // than one changed no sample cell's result.
   constexpr int kSeedsPerBranch = 1;
-  std::vector<Node> seeds;
-  std::vector<const Node*> anchors;
   std::vector<int> order(layer->size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return (*layer)[a].index > (*layer)[b].index; });
-  for (const int k : order) {
-    const Node& node = (*layer)[k];
-    const auto same = std::count_if(seeds.begin(), seeds.end(),
-                                    [&](const Node& s) { return s.branch == node.branch; });
-    if (same < kSeedsPerBranch) seeds.push_back(node);
-  }
-  anchors.assign(seeds.size(), nullptr);
+  std::vector<Node> seeds = FirstPerBranch(
+      order.size(), [&](std::size_t i) -> const Node& { return (*layer)[order[i]]; },
+      kSeedsPerBranch);
+  std::vector<const Node*> anchors(seeds.size(), nullptr);
   for (const Node& node : previous) {
     Node warm;
     if (search->Evaluate(node.orientation, node, &warm)) {
@@ -963,13 +967,9 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
   std::stable_sort(refined->begin(), refined->end(), [](const Node& a, const Node& b) {
     return a.clear != b.clear ? a.clear : a.index > b.index;
   });
-  std::vector<Node> kept;
-  for (const Node& node : *refined) {
-    const auto same = std::count_if(kept.begin(), kept.end(),
-                                    [&](const Node& k) { return k.branch == node.branch; });
-    if (same < kTracksPerBranch) kept.push_back(node);
-  }
-  refined->swap(kept);
+  *refined = FirstPerBranch(
+      refined->size(), [&](std::size_t i) -> const Node& { return (*refined)[i]; },
+      kTracksPerBranch);
 }
 
 PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,

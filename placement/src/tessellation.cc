@@ -207,7 +207,7 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
     const std::string name = "link " + std::to_string(i + 1);
     if (i < static_cast<int>(scene.link_meshes.size())) {
       if (scene.link_meshes[i].triangles.empty()) continue;
-      bodies.push_back({name, posed(scene.link_meshes[i], X_WB * data.X_BJ[i]), kRobotColour});
+      bodies.push_back({name, posed(scene.link_meshes[i], X_WB * data.X_BJ[i]), kRobotColour, i});
       continue;
     }
     if (i >= static_cast<int>(model.links.size()) || model.links[i].radius <= 0.0) continue;
@@ -218,12 +218,12 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
     if (length < 1e-9) X_BC.linear() = data.X_BJ[i].linear();
     bodies.push_back({name, posed(CapsuleMesh(seg.radius, length < 1e-9 ? 0.0 : length, 24),
                                   X_WB * X_BC),
-                      kRobotColour});
+                      kRobotColour, i});
   }
   if (scene.tool.shape.kind != Shape::Kind::kNone) {
     const Eigen::Isometry3d X_WF = X_WB * data.X_BJ[n - 1] * model.X_NF;
     bodies.push_back({"tool", posed(ShapeMesh(scene.tool.shape, 24), X_WF * scene.tool.X_FS),
-                      "#59a14f"});
+                      "#59a14f", n - 1});
   }
   return bodies;
 }

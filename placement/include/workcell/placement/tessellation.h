@@ -36,6 +36,9 @@ struct PlacedBody {
   std::string name;
   TriangleMesh mesh_W;
   std::string colour;  ///< "#rrggbb" for figures and the 3D export
+  /// For a robot body (ArmBodies), the index into KinematicsData::X_BJ of the joint frame it is
+  /// rigid with (i for "link i+1", the last for "tool"); -1 for the cell's other bodies.
+  int frame = -1;
 };
 
 /// Every body of the cell at the placement `result`: the obstacles, the robot footprint (at
@@ -43,9 +46,9 @@ struct PlacedBody {
 std::vector<PlacedBody> PlacedBodies(const Scene& scene, const PlacementResult& result);
 
 /// The robot posed at joints `q` (rad) with its base at X_WB, as triangles in W: "link 1" to
-/// "link 6" (a URDF robot's collision meshes, Scene::link_meshes; a DH model's link capsules as
-/// cylinders of their radius between consecutive joint origins, a sphere's as the cylinder
-/// holding it, none for a radius of 0) and
+/// "link 6" (a URDF robot's collision meshes, Scene::link_meshes; a DH model's link capsules of
+/// their radius between consecutive joint origins, a sphere where they coincide, none for a
+/// radius of 0) and
 /// "tool" (robot.tool.shape), skipping what the scene does not give.
 std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X_WB,
                                   const std::array<double, 6>& q);
