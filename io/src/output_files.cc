@@ -80,8 +80,9 @@ void KillHookAfterFiles(std::size_t written) {
 
 // Removes the staging folders `.NAME.staging-PID` that runs killed before or during their commit
 // left beside `dir` (a kill after the swap leaves the previous set there): folders, not links,
-// holding the staging marker or a set's manifest; a user's entry of that name stays. Called with
-// the folder's lock held, so that no live run owns any of them.
+// holding the staging marker or a set's manifest, or empty (a run killed between making its
+// staging folder and writing the marker into it); a user's entry of that name with anything in
+// it stays. Called with the folder's lock held, so that no live run owns any of them.
 void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
   const std::string prefix = "." + name + ".staging-";
   std::error_code ec;
@@ -90,7 +91,10 @@ void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
     const fs::path& p = entry.path();
     if (p.filename().string().rfind(prefix, 0) != 0) continue;
     if (!fs::is_directory(entry.symlink_status(ec))) continue;
-    if (fs::exists(p / kStagingMarker, ec) || fs::exists(p / kManifest, ec)) stale.push_back(p);
+    if (fs::exists(p / kStagingMarker, ec) || fs::exists(p / kManifest, ec) ||
+        fs::is_empty(p, ec)) {
+      stale.push_back(p);
+    }
   }
   for (const fs::path& p : stale) fs::remove_all(p, ec);
 }

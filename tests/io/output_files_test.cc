@@ -146,6 +146,8 @@ TEST_F(OutputSetTest, TheNextRunRemovesTheStagingFoldersOfKilledRuns) {
     std::ofstream(staging / "a.json") << "{\"run\": \"dead\"";
     std::ofstream(staging / mark) << "";
   }
+  // A run killed between making its staging folder and marking it left it empty.
+  fs::create_directories(dir_ / ".out.staging-999999997");
   // Another folder's staging is not this set's to remove, nor a user's entries of such names.
   fs::create_directories(dir_ / ".other.staging-999999999");
   fs::create_directories(dir_ / ".out.staging-mine");
@@ -155,6 +157,7 @@ TEST_F(OutputSetTest, TheNextRunRemovesTheStagingFoldersOfKilledRuns) {
   EXPECT_EQ(RunOf(out), "new");
   EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999998"));
   EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999999"));
+  EXPECT_FALSE(fs::exists(dir_ / ".out.staging-999999997"));
   EXPECT_TRUE(fs::exists(dir_ / ".other.staging-999999999"));
   EXPECT_EQ(Slurp(dir_ / ".out.staging-mine" / "notes.txt"), "the user's");
   EXPECT_EQ(Slurp(dir_ / ".out.staging-file"), "the user's");
