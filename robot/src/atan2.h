@@ -13,6 +13,7 @@
 // machine. The error is below 5e-16 rad (tests/robot/atan2_test.cc), against half a unit in the
 // last place for glibc: far below the solver's 1e-9 tolerances. Zero, infinite and NaN arguments
 // go to std::atan2.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -30,9 +31,8 @@ inline constexpr std::array<double, 17> kAtanSixteenths = {
 /// The angle of (x, y) in [-pi, pi], as std::atan2(y, x) to within 5e-16 rad.
 inline double Atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
-  const bool steep = ay > ax;
-  const double a = steep ? ax : ay, b = steep ? ay : ax;
-  if (!(b > 0.0 && b < HUGE_VAL) || !(a < HUGE_VAL)) return std::atan2(y, x);
+  const double a = std::min(ax, ay), b = std::max(ax, ay);
+  if (!(ax < HUGE_VAL && ay < HUGE_VAL && b > 0.0)) return std::atan2(y, x);
   const int k = static_cast<int>(a / b * 16.0 + 0.5);
   const double t_k = k * (1.0 / 16.0);  // exact
   const double u = (a - t_k * b) / (b + t_k * a);
@@ -40,10 +40,14 @@ inline double Atan2(double y, double x) {
   // u (1 - u^2/3 + u^4/5 - u^6/7 + u^8/9 - u^10/11), Horner from the small end.
   const double p =
       ((((-1.0 / 11.0 * u2 + 1.0 / 9.0) * u2 - 1.0 / 7.0) * u2 + 1.0 / 5.0) * u2 - 1.0 / 3.0);
-  double r = kAtanSixteenths[k] + (u + u * u2 * p);
-  if (steep) r = std::numbers::pi / 2 - r;
-  if (x < 0.0) r = std::numbers::pi - r;
-  return std::signbit(y) ? -r : r;
+  const double r = kAtanSixteenths[k] + (u + u * u2 * p);
+  // The octant undone without branches (which way it goes is a coin toss for the branch
+  // predictor): s r + o with s = +-1 and o in {0, pi/2} or {0, pi} is exactly r, pi/2 - r or
+  // pi - r.
+  const double steep = ay > ax, left = x < 0.0;
+  const double r1 = steep * (std::numbers::pi / 2) + (1.0 - 2.0 * steep) * r;
+  const double r2 = left * std::numbers::pi + (1.0 - 2.0 * left) * r1;
+  return std::copysign(r2, y);
 }
 
 }  // namespace workcell::robot::internal

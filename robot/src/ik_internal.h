@@ -58,6 +58,15 @@ struct Angle {
     const double inverse = 1.0 / std::sqrt(n2);  // one division, not two
     return {c * inverse, s * inverse};
   }
+  // The same for a vector that is a unit one but for round-off (|c^2 + s^2 - 1| below 1e-8):
+  // Newton's step for 1 / sqrt(n2) from 1, 1.5 - 0.5 n2, is off by 3/8 (n2 - 1)^2 < 4e-17
+  // relative, without the square root and the division in the chain of a solve.
+  static Angle UnitDirection(double c, double s) {
+    const double n2 = c * c + s * s;
+    if (!(std::abs(n2 - 1.0) < 1e-8)) return Direction(c, s);
+    const double inverse = 1.5 - 0.5 * n2;
+    return {c * inverse, s * inverse};
+  }
   Angle Inverse() const { return {c, -s}; }
   // The angle of the sum: (c1 + i s1)(c2 + i s2).
   Angle operator*(const Angle& o) const { return {c * o.c - s * o.s, s * o.c + c * o.s}; }

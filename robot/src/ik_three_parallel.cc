@@ -205,10 +205,12 @@ int CircleRoots(const CircleQuartic& f, std::array<double, 4>* roots) {
   return n;
 }
 
-// Joints 1 and 5 as (cos, sin) pairs, with their branch flags (bit 0 and bit 2).
+// Joints 1 and 5 as (cos, sin) pairs, with their branch flags (bit 0 and bit 2), then as angles
+// (rad).
 struct Pair {
   Angle x, y;
   int flags = 0;
+  double q0 = 0.0, q4 = 0.0;
 };
 
 // The pairs of equations A and B; *unreachable when joint 1's sinusoid has no root.
@@ -224,7 +226,7 @@ int SolvePairs(const IkData& d, const Equations& e, std::array<Pair, 4>* pairs) 
     for (int i = 0; i < num_roots; ++i) {
       const Angle x = Angle::Of(roots[i]);
       const Eigen::Vector2d y = f.A * Eigen::Vector2d(x.c, x.s) + f.b;
-      (*pairs)[n++] = {x, Angle::Direction(y[0], y[1]), (i & 1) | ((i >> 1) << 2)};
+      (*pairs)[n++] = {x, Angle::UnitDirection(y[0], y[1]), (i & 1) | ((i >> 1) << 2)};
     }
     return n;
   }
@@ -256,7 +258,7 @@ int SolvePairs(const IkData& d, const Equations& e, std::array<Pair, 4>* pairs) 
     for (int wrist = 0; wrist < 2; ++wrist) {
       if (wrist == 1 && nu == 0.0) break;
       const Eigen::Vector2d y = c * t.v + (wrist == 0 ? nu : -nu) * v_perp;
-      (*pairs)[n++] = {xs[i], Angle::Direction(y[0], y[1]), i | (wrist << 2)};
+      (*pairs)[n++] = {xs[i], Angle::UnitDirection(y[0], y[1]), i | (wrist << 2)};
     }
   }
   return n;
@@ -272,23 +274,122 @@ std::array<double, 2> Planar(const IkData::ThreeParallel& t, const Eigen::Vector
   return {t.e1.dot(v), t.e2.dot(v)};
 }
 
+// E_0^-1 G: the motion left for joints 2 to 6 once joint 1 is at x (shared by the pairs of one
+// x). E_0^-1 p = o_0 + R_0^T (p - o_0), R_0^T = c I - s [w]x + (1 - c) w w^T.
+Eigen::Isometry3d AfterJoint1(const IkData& d, const Angle& x, const Eigen::Isometry3d& G) {
+  const Eigen::Vector3d& w = d.w[0];
+  Eigen::Matrix3d cross;
+  cross << 0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0;
+  const Eigen::Matrix3d R0_T =
+      x.c * Eigen::Matrix3d::Identity() - x.s * cross + (1.0 - x.c) * w * w.transpose();
+  Eigen::Isometry3d Gx;
+  Gx.linear() = R0_T * G.linear();
+  Gx.translation() = d.o[0] + R0_T * (G.translation() - d.o[0]);
+  return Gx;
+}
+
 // det J of a solution, up to its sign: the columns of joints 3 and 4 minus joint 2's are
 // translations normal to h, so a Laplace expansion leaves (the signed area of axes 2, 3, 4 in the
 // plane) times the 3 x 3 minor of (w . e1, w . e2, moment about h from o_2) of joints 1, 5 and
 // 6, in the frame turned by -q_0 about axis 1 (det J depends on neither the frame nor the
-// reference point). The minor does not depend on the elbow; the area does.
-double WristMinor(const IkData& d, const Eigen::Isometry3d& G, const Equations& e,
-                  const Pair& pair, const Angle& a6, const Angle& theta) {
+// reference point). The minor does not depend on the elbow; the area does. Gx = E_0^-1 G.
+double WristMinor(const IkData& d, const Eigen::Isometry3d& Gx, const Pair& pair,
+                  const Angle& a6, const Angle& theta) {
   const IkData::ThreeParallel& t = d.three_parallel;
   const Eigen::Vector3d w5 = RotateVector(t.h, theta, d.w[4]);
   const Eigen::Vector3d w6 = RotateVector(t.h, theta, RotateVector(d.w[4], pair.y, d.w[5]));
-  const Eigen::Vector3d p5 = InverseMotion(
-      d, 0, pair.x, G * InverseMotion(d, 5, a6, d.o[4]));
-  const Eigen::Vector3d p6 = d.o[0] + RotateVector(d.w[0], pair.x.Inverse(), e.a_A);
+  const Eigen::Vector3d p5 = Gx * InverseMotion(d, 5, a6, d.o[4]);
+  const Eigen::Vector3d p6 = Gx * d.o[5];
   const auto column = [&](const Eigen::Vector3d& w, const Eigen::Vector3d& p) {
     return Eigen::Vector3d(t.e1.dot(w), t.e2.dot(w), (p - d.o[1]).cross(w).dot(t.h));
   };
   return column(d.w[0], d.o[0]).dot(column(w5, p5).cross(column(w6, p6)));
+}
+
+// What the solutions of one pair share: joint 6, theta = q_1 + s3 q_2 + s4 q_3 and the elbow
+// angle as (cos, sin), then as angles (rad).
+struct Shared {
+  bool used = false;
+  Angle a6, theta;
+  double cos_elbow = 1.0, sin_elbow = 0.0;
+  double q5 = 0.0, theta_angle = 0.0, elbow = 0.0;
+};
+
+// One solution before its joint values: its pair, its elbow (0 up, 1 down), joint 2 as a
+// multiple of (cos, sin) then as an angle, and its index.
+struct Candidate {
+  int pair = 0, up = 0;
+  Angle a1;
+  double q1 = 0.0;
+  double index = 0.0;
+};
+
+// The geometry of every solution, without a joint value: joint 6 (subproblem 1), theta
+// (subproblem 1 about h), joints 2 and 3 (the planar two-link arm). Returns the number of
+// candidates.
+int SolveCandidates(const IkData& d, const Eigen::Isometry3d& G, const IkOptions& options,
+                    const std::array<Pair, 4>& pairs, int num_pairs, std::array<Shared, 4>* shared,
+                    std::array<Candidate, 8>* candidates) {
+  const IkData::ThreeParallel& t = d.three_parallel;
+  const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
+  const Angle q6_free = Angle::Of(std::clamp(0.0, d.q_min[5], d.q_max[5]));
+  const int only = options.only_branch;
+  // E_0^-1 G for the joint 1 of the pair before (the pairs of one root of joint 1 are adjacent).
+  Eigen::Isometry3d Gx = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d Gx_T_h = Eigen::Vector3d::Zero();
+  Angle Gx_x;
+  bool have_Gx = false;
+  int n = 0;
+  for (int p = 0; p < num_pairs; ++p) {
+    const Pair& pair = pairs[p];
+    if (only >= 0 && (only & 5) != pair.flags) continue;
+    if (!have_Gx || pair.x.c != Gx_x.c || pair.x.s != Gx_x.s) {
+      Gx = AfterJoint1(d, pair.x, G);
+      Gx_T_h = Gx.linear().transpose() * t.h;
+      Gx_x = pair.x;
+      have_Gx = true;
+    }
+    Shared& sh = (*shared)[p];
+    // Joint 6: R_5 takes R_G^T R_0 h to R_4^T h; free (0) when both lie on axis 6.
+    sh.a6 = q6_free;
+    Subproblem1(d.w[5], Gx_T_h, RotateVector(d.w[4], pair.y.Inverse(), t.h), &sh.a6);
+    // theta = q_1 + s3 q_2 + s4 q_3: R(h, theta) = R_0^T R_G R_5^T R_4^T, on e1.
+    const Eigen::Vector3d m =
+        Gx.linear() * RotateVector(d.w[5], sh.a6.Inverse(),
+                                   RotateVector(d.w[4], pair.y.Inverse(), t.e1));
+    // m lies in the plane normal to h (R(h, theta) e1) but for round-off.
+    sh.theta = Angle::UnitDirection(t.e1.dot(m), t.e2.dot(m));
+    // Joints 2 and 3: o_3 (joint 4's axis) is where E_1 E_2 take it: E_0^-1 G E_5^-1 E_4^-1 o_3.
+    const Eigen::Vector3d p3 =
+        Gx * InverseMotion(d, 5, sh.a6, InverseMotion(d, 4, pair.y, d.o[3]));
+    const std::array<double, 2> D = Planar(t, p3 - d.o[1]);
+    // |D|^2 = |l2 + e^{i phi} l3|^2: cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
+    const double kappa = (D[0] * D[0] + D[1] * D[1] - t.l2_2 - t.l3_2) * t.inverse_2g_abs;
+    if (std::abs(kappa) > 1.0 + kElbowTolerance) continue;
+    sh.cos_elbow = std::clamp(kappa, -1.0, 1.0);
+    sh.sin_elbow = std::sqrt(std::max(0.0, 1.0 - sh.cos_elbow * sh.cos_elbow));
+    const double minor = yoshikawa ? WristMinor(d, Gx, pair, sh.a6, sh.theta) : 0.0;
+    for (int up = 0; up < 2; ++up) {
+      if (up == 1 && sh.sin_elbow == 0.0) break;  // stretched or folded: one solution
+      if (only >= 0 && ((only >> 1) & 1) != up) continue;
+      const double se = up == 0 ? sh.sin_elbow : -sh.sin_elbow;
+      const Angle phi{sh.cos_elbow * t.cos_beta + se * t.sin_beta,
+                      se * t.cos_beta - sh.cos_elbow * t.sin_beta};
+      const double e_re = t.l2[0] + phi.c * t.l3[0] - phi.s * t.l3[1];
+      const double e_im = t.l2[1] + phi.s * t.l3[0] + phi.c * t.l3[1];
+      // e^{i q_1} = D / e, as the unnormalised D conj(e) (atan2 needs no length); free (0) when
+      // joint 4's axis is on joint 2's.
+      Candidate& c = (*candidates)[n++];
+      c.pair = p;
+      c.up = up;
+      c.a1 = Angle{D[0] * e_re + D[1] * e_im, D[1] * e_re - D[0] * e_im};
+      // The signed area of axes 2, 3, 4 in the plane, (e^{i q_1} l2) x D, is
+      // Im(conj(l2) e) |D| / |e| = |g| sin(phi + beta) with |D| = |e|: +-|g| sin(elbow).
+      c.index = std::abs(t.g_abs * sh.sin_elbow * minor);
+      sh.used = true;
+    }
+  }
+  return n;
 }
 
 }  // namespace
@@ -319,6 +420,8 @@ std::string DetectThreeParallel(IkData* d) {
   t.g_abs = std::sqrt(t.g_re * t.g_re + t.g_im * t.g_im);
   t.cos_beta = t.g_re / t.g_abs;
   t.sin_beta = t.g_im / t.g_abs;
+  t.beta = std::atan2(t.g_im, t.g_re);
+  t.inverse_2g_abs = 1.0 / (2.0 * t.g_abs);
   const Sinusoid A = AlongAfterRotation(t.h, w[4], o[5] - o[4]);
   const Sinusoid B = AlongAfterRotation(t.h, w[4], w[5]);
   t.Q << A.c, A.s, B.c, B.s;
@@ -349,72 +452,53 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
                              const IkOptions& options, IkData* d) {
   d->num_branches = 0;
   d->num_solutions = 0;
-  int overflow = 0;
   const IkData::ThreeParallel& t = d->three_parallel;
   const Eigen::Isometry3d G = Motion(*d, X_BT);
   const Equations e = Build(*d, G);
   std::array<Pair, 4> pairs;
   const int num_pairs = SolvePairs(*d, e, &pairs);
-  const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
-  const Angle q6_free = Angle::Of(std::clamp(0.0, d->q_min[5], d->q_max[5]));
+  std::array<Shared, 4> shared;
+  std::array<Candidate, 8> candidates;
   bool outside_limits = false;
-  JointVector q(6);
+  const int n = SolveCandidates(*d, G, options, pairs, num_pairs, &shared, &candidates);
+  // The joint values last, in loops of independent atan2 calls: each is a chain of two
+  // divisions, and calls that wait on nothing overlap (interleaved with the geometry above,
+  // each waited for its own: 45 % of a solve).
+  const int only = options.only_branch;
   for (int p = 0; p < num_pairs; ++p) {
-    const Pair& pair = pairs[p];
-    const int only = options.only_branch;
+    Pair& pair = pairs[p];
+    Shared& sh = shared[p];
     if (only >= 0 && (only & 5) != pair.flags) continue;
-    q[0] = pair.x.value();
-    q[4] = pair.y.value();
-    if (!Fits(*d, 0, q[0]) || !Fits(*d, 4, q[4])) {
+    pair.q0 = pair.x.value();
+    pair.q4 = pair.y.value();
+    // A pair whose joint 1 or 5 fits no copy within its limits: out, whatever its elbow.
+    if (!Fits(*d, 0, pair.q0) || !Fits(*d, 4, pair.q4)) {
+      outside_limits = true;
+      sh.used = false;
+      continue;
+    }
+    if (!sh.used) continue;
+    sh.q5 = sh.a6.value();
+    sh.theta_angle = sh.theta.value();
+    sh.elbow = Atan2(sh.sin_elbow, sh.cos_elbow);
+  }
+  for (int i = 0; i < n; ++i) candidates[i].q1 = candidates[i].a1.value();
+  int overflow = 0;
+  JointVector q(6);
+  for (int i = 0; i < n; ++i) {
+    const Candidate& c = candidates[i];
+    const Pair& pair = pairs[c.pair];
+    const Shared& sh = shared[c.pair];
+    if (!sh.used) continue;
+    // psi = theta - q_1 - phi with phi = +-elbow - beta.
+    const double phi = Wrap((c.up == 0 ? sh.elbow : -sh.elbow) - t.beta);
+    q << pair.q0, c.q1, t.s3 * phi, t.s4 * Wrap(sh.theta_angle - c.q1 - phi),
+        pair.q4, sh.q5;
+    if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 5, q[5])) {
       outside_limits = true;
       continue;
     }
-    // Joint 6: R_5 takes R_G^T R_0 h to R_4^T h; free (0) when both lie on axis 6.
-    Angle a6 = q6_free;
-    Subproblem1(d->w[5], G.linear().transpose() * RotateVector(d->w[0], pair.x, t.h),
-                RotateVector(d->w[4], pair.y.Inverse(), t.h), &a6);
-    q[5] = a6.value();
-    // theta = q_1 + s3 q_2 + s4 q_3: R(h, theta) = R_0^T R_G R_5^T R_4^T, on e1.
-    const Eigen::Vector3d m = RotateVector(
-        d->w[0], pair.x.Inverse(),
-        G.linear() * RotateVector(d->w[5], a6.Inverse(),
-                                  RotateVector(d->w[4], pair.y.Inverse(), t.e1)));
-    const Angle theta = Angle::Direction(t.e1.dot(m), t.e2.dot(m));
-    // Joints 2 and 3: o_3 (joint 4's axis) is where E_1 E_2 take it: E_0^-1 G E_5^-1 E_4^-1 o_3.
-    const Eigen::Vector3d p3 = InverseMotion(
-        *d, 0, pair.x,
-        G * InverseMotion(*d, 5, a6, InverseMotion(*d, 4, pair.y, d->o[3])));
-    const std::array<double, 2> D = Planar(t, p3 - d->o[1]);
-    // |D|^2 = |l2 + e^{i phi} l3|^2: cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
-    const double kappa = (D[0] * D[0] + D[1] * D[1] - t.l2_2 - t.l3_2) / (2.0 * t.g_abs);
-    if (std::abs(kappa) > 1.0 + kElbowTolerance) continue;
-    const double cos_elbow = std::clamp(kappa, -1.0, 1.0);
-    const double sin_elbow = std::sqrt(std::max(0.0, 1.0 - cos_elbow * cos_elbow));
-    const double minor = yoshikawa ? WristMinor(*d, G, e, pair, a6, theta) : 0.0;
-    for (int up = 0; up < 2; ++up) {
-      if (up == 1 && sin_elbow == 0.0) break;  // stretched or folded: one solution
-      if (only >= 0 && ((only >> 1) & 1) != up) continue;
-      const double se = up == 0 ? sin_elbow : -sin_elbow;
-      const Angle phi{cos_elbow * t.cos_beta + se * t.sin_beta,
-                      se * t.cos_beta - cos_elbow * t.sin_beta};
-      const double e_re = t.l2[0] + phi.c * t.l3[0] - phi.s * t.l3[1];
-      const double e_im = t.l2[1] + phi.s * t.l3[0] + phi.c * t.l3[1];
-      // e^{i q_1} = D / e; free (0) when joint 4's axis is on joint 2's.
-      const Angle a1 = Angle::Direction(D[0] * e_re + D[1] * e_im, D[1] * e_re - D[0] * e_im);
-      const Angle psi = theta * a1.Inverse() * phi.Inverse();
-      q[1] = a1.value();
-      q[2] = t.s3 > 0.0 ? phi.value() : phi.Inverse().value();
-      q[3] = t.s4 > 0.0 ? psi.value() : psi.Inverse().value();
-      if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 5, q[5])) {
-        outside_limits = true;
-        continue;
-      }
-      // The signed area of axes 2, 3, 4 in the plane: (e^{i q_1} l2) x D.
-      const double o3_re = a1.c * t.l2[0] - a1.s * t.l2[1];
-      const double o3_im = a1.s * t.l2[0] + a1.c * t.l2[1];
-      const double index = std::abs((o3_re * D[1] - o3_im * D[0]) * minor);
-      AddBranch(q, index, pair.flags | (up << 1), options.duplicate_tolerance, d, &overflow);
-    }
+    AddBranch(q, c.index, pair.flags | (c.up << 1), options.duplicate_tolerance, d, &overflow);
   }
   return FinishClosedForm(model, options, outside_limits, overflow, d);
 }

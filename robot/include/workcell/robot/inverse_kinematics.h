@@ -182,6 +182,8 @@ struct IkData {
     /// |l2|^2, |l3|^2, g = conj(l2) l3 as (re, im), |g|, and beta = arg(g) as (cos, sin).
     double l2_2 = 0.0, l3_2 = 0.0, g_re = 0.0, g_im = 0.0, g_abs = 0.0;
     double cos_beta = 1.0, sin_beta = 0.0;
+    double beta = 0.0;             ///< arg(g), rad
+    double inverse_2g_abs = 0.0;   ///< 1 / (2 |g|), 1/m^2
     Eigen::Isometry3d X_T0B = Eigen::Isometry3d::Identity();  ///< (X_BT at q = 0)^-1
   } three_parallel;
   // Scratch of one solve.
