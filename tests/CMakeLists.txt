@@ -26,6 +26,9 @@ endforeach()
 workcell_add_test(placement_mesh_cache_test placement/mesh_cache_test.cc LIBS workcell::placement)
 target_include_directories(placement_mesh_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
 target_link_libraries(placement_mesh_cache_test PRIVATE fcl)
+# The candidates' lookahead, an internal header.
+workcell_add_test(placement_lookahead_test placement/lookahead_test.cc LIBS workcell::placement)
+target_include_directories(placement_lookahead_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
 
 foreach(name IN ITEMS capability_map_file cell_figure figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map

@@ -1080,6 +1080,9 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     return false;
   };
   for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+      return PathExecution{};
+    }
     result.points[i].solved = true;
     const Eigen::Vector3d tangent = tangents.empty() ? PathTangent(points, i) : tangents[i];
     const OrientationFrame frame = FrameAt(axes[i], tangent, process.travel_angle);

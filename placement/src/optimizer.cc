@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include <nlopt.hpp>
 
@@ -20,6 +22,7 @@
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
 #include "workcell/placement/support.h"
+#include "lookahead.h"
 
 namespace workcell::placement {
 namespace {
@@ -757,6 +760,16 @@ void RaiseMinIndex(const Scene& scene, double default_min_index, double bar, Sce
   }
 }
 
+// How many candidates ExecuteCandidates executes at once: the cores (ExecutionOptions::threads,
+// 0 for one per core) that one candidate's paths leave idle (a one-path cell executes on one).
+int CandidatesAtOnce(const Scene& scene, const ExecutionOptions& execution) {
+  const int cores = execution.threads > 0
+                        ? execution.threads
+                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int paths = std::max(1, static_cast<int>(scene.paths.size()));
+  return std::max(1, cores / std::min(paths, cores));
+}
+
 // VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
 int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions& execution,
                       PlacementResult* result, const PlacementProgress& progress,
@@ -792,38 +805,90 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // max_index: a later candidate need only beat the best executed of its search phase, so it is
   // asked that index at every point and fails at its first point below it (the chain above the
   // bar is the same); per phase, so that each phase's best is known to the refinement.
-  std::vector<double> phase_best;
-  Scene raised = scene;
-  for (int k = 0; k < total; ++k) {
+  int phases = 0;
+  for (const PlacementCandidate& a : result->alternatives) phases = std::max(phases, a.phase + 1);
+  std::vector<double> phase_best(phases, -kInf);
+  // Whether candidate k's turn runs it, and with which bar, from what the turns before found.
+  const auto skipped = [&](int k) {
     const PlacementCandidate& a = result->alternatives[k];
-    if (progress) progress(k, total);
-    if (by_index && chosen >= 0 && a.index_bound + kIndexBoundSlack <= chosen_index) continue;
-    if (!by_index && chosen >= 0 &&
-        std::abs(a.value - result->alternatives[chosen].value) > kObjectiveTie) {
-      continue;
-    }
-    if (a.phase >= static_cast<int>(phase_best.size())) phase_best.resize(a.phase + 1, -kInf);
-    const double bar = by_index ? phase_best[a.phase] : -kInf;
-    RaiseMinIndex(scene, execution.default_min_index, bar + kRefineGain, &raised);
-    // The first candidate is executed in full (its failures are the report when none
-    // executes); the others only need a yes or no until one executes.
+    if (by_index && chosen >= 0 && a.index_bound + kIndexBoundSlack <= chosen_index) return true;
+    return !by_index && chosen >= 0 &&
+           std::abs(a.value - result->alternatives[chosen].value) > kObjectiveTie;
+  };
+  const auto bar_of = [&](int k) {
+    return by_index ? phase_best[result->alternatives[k].phase] : -kInf;
+  };
+  // The candidate's points are reported by the run whose turn it is, and never while the
+  // candidates' count is.
+  std::mutex reporting;
+  // Candidate k executed with `bar`: the first in full (its failures are the report when none
+  // executes), the others only to a yes or no until one executes.
+  const int at_once = CandidatesAtOnce(scene, execution);
+  const auto execute = [&](int k, double bar, bool current, const std::atomic<bool>* cancel) {
+    const PlacementCandidate& a = result->alternatives[k];
     ExecutionOptions options = execution;
     options.stop_when_one_fails = k > 0;
-    ExecutionResult executed =
-        ExecutePaths(std::isfinite(bar) ? raised : scene, a.X_WB, a.X_WP, spacing, options);
+    options.cancel = cancel;
+    if (at_once > 1) {
+      options.threads = 1;
+      options.progress = {};
+      if (current && execution.progress) {
+        options.progress = [&](std::int64_t done, std::int64_t all) {
+          std::lock_guard lock(reporting);
+          execution.progress(done, all);
+        };
+      }
+    }
+    if (!std::isfinite(bar)) return ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
+    Scene raised = scene;
+    RaiseMinIndex(scene, execution.default_min_index, bar + kRefineGain, &raised);
+    return ExecutePaths(raised, a.X_WB, a.X_WP, spacing, options);
+  };
+  // With cores that one candidate's paths leave idle, the candidates of the next turns run
+  // ahead, each with its phase's bar as it stands; each turn then takes its own under the same
+  // rules (internal::Lookahead), so the result is the one of executing them one by one.
+  std::optional<internal::Lookahead<ExecutionResult>> lookahead;
+  if (at_once > 1) {
+    lookahead.emplace(
+        total, at_once, 2 * at_once,
+        [&](int j) -> std::optional<double> {
+          if (skipped(j)) return std::nullopt;
+          return bar_of(j);
+        },
+        execute);
+  }
+  const auto record = [&](auto&& f) {
+    if (lookahead) {
+      lookahead->Update(f);
+    } else {
+      f();
+    }
+  };
+  for (int k = 0; k < total; ++k) {
+    const PlacementCandidate& a = result->alternatives[k];
+    if (progress) {
+      std::lock_guard lock(reporting);
+      progress(k, total);
+    }
+    if (skipped(k)) continue;
+    const double bar = bar_of(k);
+    ExecutionResult executed = lookahead ? lookahead->Take(k, bar) : execute(k, bar, true, nullptr);
     ++result->candidates_verified;
     if (k == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
     if (executed_indices) (*executed_indices)[k] = index;
-    phase_best[a.phase] = std::max(phase_best[a.phase], index);
-    if (chosen < 0 || index > chosen_index) {
-      chosen = k;
-      chosen_index = index;
-      best = std::move(executed);
-      best_raised = std::isfinite(bar);
-    }
+    record([&] {
+      phase_best[a.phase] = std::max(phase_best[a.phase], index);
+      if (chosen < 0 || index > chosen_index) {
+        chosen = k;
+        chosen_index = index;
+        best = std::move(executed);
+        best_raised = std::isfinite(bar);
+      }
+    });
   }
+  lookahead.reset();  // the runs ahead that no turn took end here
   if (best_raised) {
     // Reported with the paths' own min_index.
     ExecutionOptions options = execution;

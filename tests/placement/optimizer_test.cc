@@ -387,8 +387,20 @@ TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
   EXPECT_FALSE(ExecutePaths(scene, first.X_WB, first.X_WP, spacing, execution).executable)
       << "the best candidate executes: the test needs one that does not";
 
+  // One path on 3 threads: the candidates of the next turns run ahead, 3 at once; on one
+  // thread they run one by one. The results are the same.
+  ASSERT_EQ(scene.paths.size(), 1u);
+  ExecutionOptions ahead = execution;
+  ahead.threads = 3;
   PlacementResult verified = searched;
-  VerifyPlacementByExecution(scene, spacing, execution, &verified);
+  VerifyPlacementByExecution(scene, spacing, ahead, &verified);
+  ExecutionOptions one_by_one = execution;
+  one_by_one.threads = 1;
+  PlacementResult serial = searched;
+  VerifyPlacementByExecution(scene, spacing, one_by_one, &serial);
+  EXPECT_TRUE(serial.X_WP.isApprox(verified.X_WP, 0.0));
+  EXPECT_EQ(serial.value, verified.value);
+  EXPECT_EQ(serial.candidates_verified, verified.candidates_verified);
   ASSERT_EQ(verified.status, PlacementStatus::kFeasible);
   ASSERT_TRUE(verified.execution && verified.execution->executable);
   EXPECT_EQ(verified.value, verified.execution->paths[0].worst_index);

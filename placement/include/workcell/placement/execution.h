@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <numbers>
@@ -78,6 +79,9 @@ struct ExecutionOptions {
   /// but never two at once; empty for none. Paths that stop at a failing point leave the count
   /// short of the total.
   std::function<void(std::int64_t done, std::int64_t total)> progress;
+  /// Set true by another thread to end the run at its next point: the result is then
+  /// incomplete and to be discarded. Null (the default) for none.
+  const std::atomic<bool>* cancel = nullptr;
 
   /// True when every value is usable; else false and a message in *error naming the field.
   bool IsValid(std::string* error) const;
