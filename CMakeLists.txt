@@ -60,6 +60,7 @@ add_subdirectory(robot)
 add_subdirectory(hpa)
 add_subdirectory(placement)
 add_subdirectory(io)
+add_subdirectory(cell)
 add_subdirectory(apps)
 
 include(cmake/WorkcellInstall.cmake)

@@ -1,7 +1,6 @@
 # The `workcell` command: argument parsing (CLI11) and glue over the libraries. The commands live
 # in an internal library apart from main.cc.
 add_library(workcell_commands STATIC
-  cell.cc
   cell_options.cc
   check_command.cc
   command_line.cc
@@ -13,7 +12,7 @@ add_library(workcell_commands STATIC
   progress_bar.cc
   verbose_log.cc)
 target_include_directories(workcell_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(workcell_commands PUBLIC workcell::io CLI11::CLI11)
+target_link_libraries(workcell_commands PUBLIC workcell::cell CLI11::CLI11)
 # --version prints the project version.
 target_compile_definitions(workcell_commands PRIVATE WORKCELL_VERSION="${PROJECT_VERSION}")
 workcell_warnings(workcell_commands)

@@ -6,14 +6,14 @@
 
 namespace workcell::cli {
 
-void AddCellOptions(CLI::App* command, CellOverrides* o, bool placement) {
+void AddCellOptions(CLI::App* command, cell::CellOverrides* o, bool placement) {
   AddNumber(command, "--threshold", &o->threshold, "H",
             "the HPA threshold (default: the scene's hpa.threshold)");
   AddWholeNumber(command, "--samples", &o->samples, 1, std::numeric_limits<std::int64_t>::max(),
                  "N", "Monte Carlo joint samples of a computed HPA (default: hpa.samples)");
   AddNumber(command, "--cell", &o->cell, "M",
             "grid cell side of a computed HPA, m (default: hpa.cell)");
-  AddWholeNumber(command, o->hpa_seed_flag, &o->hpa_seed, 0, kMaxSceneSeed, "S",
+  AddWholeNumber(command, o->hpa_seed_flag, &o->hpa_seed, 0, cell::kMaxSceneSeed, "S",
                  "seed of a computed HPA's sampling (default: hpa.seed)");
   AddFlag(command, "--process-hpa", &o->process_hpa,
           "the region: the process HPA of the cone the scene's process: gives (its "

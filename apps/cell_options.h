@@ -1,6 +1,6 @@
 #pragma once
 
-#include "cell.h"
+#include "workcell/cell/cell.h"
 
 namespace CLI {
 class App;
@@ -12,6 +12,6 @@ namespace workcell::cli {
 /// `overrides` (std::nullopt when not given): --threshold, --samples, --cell and the HPA seed
 /// (`hpa_seed_flag`: check's --seed, place's --hpa-seed); with `placement`, --margin and
 /// --clearance. Lengths in metres.
-void AddCellOptions(CLI::App* command, CellOverrides* overrides, bool placement);
+void AddCellOptions(CLI::App* command, cell::CellOverrides* overrides, bool placement);
 
 }  // namespace workcell::cli

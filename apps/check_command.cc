@@ -4,7 +4,6 @@
 #include <memory>
 #include <optional>
 
-#include "cell.h"
 #include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
@@ -14,6 +13,7 @@
 #include "workcell/io/figures.h"
 #include "workcell/io/output_files.h"
 #include "workcell/io/reports.h"
+#include "workcell/cell/check_job.h"
 #include "workcell/placement/check.h"
 
 namespace workcell::cli {
@@ -22,39 +22,13 @@ namespace {
 struct CheckArgs {
   std::string scene;
   std::string out;
-  CellOverrides overrides;
+  cell::CellOverrides overrides;
   bool json = false;
   bool quiet = false;
   bool verbose = false;
   bool no_execution = false;
   bool go_on = false;  // --continue
 };
-
-// Execution of the scene's paths at the check's spacing, rated against the HPA's index_max.
-void CheckExecution(const Cell& cell, bool off, bool go_on, bool progress,
-                    placement::CheckResult* result) {
-  const placement::Scene& scene = cell.scene;
-  if (off) {
-    result->execution_skipped = "--no-execution";
-    return;
-  }
-  if (!placement::HasOrientation(scene)) {
-    result->execution_skipped = std::string(placement::kNoOrientationGiven);
-    return;
-  }
-  placement::ExecutionOptions options = ExecutionOptionsFor(cell);
-  options.continue_past_failures = go_on;
-  ProgressBar bar("execution check", "points", progress);
-  std::int64_t last = 0, all = 0;  // written under ExecutePaths' lock, read after it returns
-  options.progress = [&](std::int64_t done, std::int64_t total) {
-    last = done;
-    all = total;
-    bar(done, total);
-  };
-  result->execution =
-      placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result->spacing, options);
-  if (all > 0) bar.Finish(last, all);
-}
 
 int RunCheck(const CheckArgs& a) {
   VerboseLog log("workcell check", a.verbose);
@@ -64,24 +38,33 @@ int RunCheck(const CheckArgs& a) {
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "check"));
   if (outputs) SetInterruptFolder("workcell check", outputs->dir().string());
   log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
-  ProgressBar bar("HPA sampling", "samples", !a.quiet);
-  const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/false, &bar);
+  ProgressBar sampling("HPA sampling", "samples", !a.quiet);
+  const cell::Cell cell = cell::LoadCell(a.scene, a.overrides, /*with_placement=*/false,
+                                         [&](std::int64_t samples) { return SamplingProgress(&sampling, samples); });
   for (const std::string& warning : cell.warnings) {
     std::fprintf(stderr, "workcell check: warning: %s\n", warning.c_str());
   }
-  log.Settings(DescribeSettings(cell.settings));
+  log.Settings(cell::DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   const placement::Scene& scene = cell.scene;
-  placement::CheckResult result =
-      placement::CheckPaths(cell.region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths,
-                            0.5 * cell.profiles.cell);
+  ProgressBar bar("execution check", "points", !a.quiet);
+  std::int64_t last = 0, all = 0;  // written under ExecutePaths' lock, read after it returns
+  cell::CheckOptions options;
+  options.execute = !a.no_execution;
+  options.continue_past_failures = a.go_on;
+  options.progress = [&](std::int64_t done, std::int64_t total) {
+    last = done;
+    all = total;
+    bar(done, total);
+  };
+  options.step_done = [&](std::string_view step) {
+    if (step == "check execution" && all > 0) bar.Finish(last, all);
+    log.Step(std::string(step));
+  };
+  placement::CheckResult result = cell::Check(cell, options);
   result.scene = a.scene;
-  log.Step("check paths");
-  result.collisions = placement::CheckCollisions(scene, result.spacing);
-  log.Step("check collisions");
-  CheckExecution(cell, a.no_execution, a.go_on, !a.quiet, &result);
+  if (a.no_execution) result.execution_skipped = "--no-execution";
   const bool executed = result.execution && result.execution->checked;
-  if (executed) log.Step("check execution");
 
   const std::string json = io::CheckJson(result, cell.settings);
   if (outputs) {

@@ -474,14 +474,4 @@ std::string ParseErrorMessage(const CLI::App& command, const CLI::ParseError& er
   return what;  // ValidationError: ours, "--cell: expected a number > 0, found 'abc'"
 }
 
-std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys) {
-  for (const std::string& key : keys) {
-    if (message.rfind(key + ": ", 0) != 0) continue;
-    std::string flag = key;  // a key's underscores are the flag's dashes (tool_axis, --tool-axis)
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    return "--" + flag + message.substr(key.size());
-  }
-  return message;
-}
-
 }  // namespace workcell::cli

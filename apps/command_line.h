@@ -113,8 +113,4 @@ void CheckArguments(const CLI::App& command);
 /// what was found, without the "workcell CMD: error: " prefix.
 std::string ParseErrorMessage(const CLI::App& command, const CLI::ParseError& error);
 
-/// `message` from a library that starts with an option key ("cell: expected ..."), with the key
-/// replaced by the flag ("--cell: expected ...") when the key is one of `keys`; else unchanged.
-std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys);
-
 }  // namespace workcell::cli

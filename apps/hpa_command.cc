@@ -12,6 +12,7 @@
 #include "model_options.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
+#include "workcell/cell/cell.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa.h"
@@ -125,7 +126,7 @@ int RunHpa(const HpaArgs& input) {
   }
   const hpa::HpaOptions& options = a.options;
   std::string error;
-  if (!options.IsValid(&error)) throw InputError(WithFlagName(error, kFlagKeys));
+  if (!options.IsValid(&error)) throw InputError(cell::WithFlagName(error, kFlagKeys));
   VerboseLog log("workcell hpa", a.verbose);
   const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
@@ -143,7 +144,7 @@ int RunHpa(const HpaArgs& input) {
     try {
       return hpa::ComputeHpa(model, options, SamplingProgress(&bar, options.samples));
     } catch (const InputError& e) {
-      throw InputError(WithFlagName(e.what(), kFlagKeys));
+      throw InputError(cell::WithFlagName(e.what(), kFlagKeys));
     }
   }();
   const double seconds =

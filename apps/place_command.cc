@@ -5,13 +5,13 @@
 #include <memory>
 #include <optional>
 
-#include "cell.h"
 #include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
 #include "interrupt.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
+#include "workcell/cell/place_job.h"
 #include "workcell/io/figures.h"
 #include "workcell/io/gltf_export.h"
 #include "workcell/io/output_files.h"
@@ -26,7 +26,7 @@ namespace {
 struct PlaceArgs {
   std::string scene;
   std::string out;
-  CellOverrides overrides;  ///< place_seed: --seed, the search's (std::nullopt: placement.seed)
+  cell::CellOverrides overrides;  ///< place_seed: --seed, the search's (std::nullopt: placement.seed)
   bool json = false;
   bool quiet = false;
   bool verbose = false;
@@ -42,7 +42,9 @@ int RunPlace(const PlaceArgs& a) {
   if (!to_stdout) outputs.emplace(OutputFolder(a.out, a.scene, "place"));
   if (outputs) SetInterruptFolder("workcell place", outputs->dir().string());
   ProgressBar sampling("HPA sampling", "samples", !a.quiet);
-  const Cell cell = LoadCell(a.scene, a.overrides, /*with_placement=*/true, &sampling);
+  const cell::Cell cell =
+      cell::LoadCell(a.scene, a.overrides, /*with_placement=*/true,
+                     [&](std::int64_t samples) { return SamplingProgress(&sampling, samples); });
   for (const std::string& warning : cell.warnings) {
     std::fprintf(stderr, "workcell place: warning: %s\n", warning.c_str());
   }
@@ -53,55 +55,46 @@ int RunPlace(const PlaceArgs& a) {
     std::fprintf(stderr, "workcell place: warning: %s: the workpiece has no mesh: the part itself "
                          "is not collision-checked (its paths are)\n", a.scene.c_str());
   }
-  placement::PlacementOptions options;
-  options.seed = scene.placement.seed;
-  options.alternatives = a.candidates;
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(options.seed) + (a.overrides.place_seed ? " (--seed)" : "") +
+               std::to_string(scene.placement.seed) + (a.overrides.place_seed ? " (--seed)" : "") +
                ", out " + (outputs ? outputs->dir().string() : "stdout"));
-  log.Settings(DescribeSettings(cell.settings));
+  log.Settings(cell::DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
-  // A path too long to execute is refused before the search, not after it.
-  if (!a.no_execution) {
-    placement::RequireExecutableSize(
-        scene, options.spacing > 0 ? options.spacing : 0.5 * cell.profiles.cell);
-  }
   ProgressBar searching("placement search", "evaluations", !a.quiet);
   ProgressBar executing("execution", "candidates", !a.quiet);
   // The candidate being executed, and its points as they are solved (ExecutePaths calls its
   // progress under its lock; the candidates' count comes between two executions).
   int candidate = 0, candidates = 0;
-  if (!a.no_execution) {
-    options.execution = ExecutionOptionsFor(cell);
-    options.execution->progress = [&](std::int64_t done, std::int64_t total) {
-      if (candidate < candidates) {
-        executing(candidate, candidates, "",
-                  "candidate " + std::to_string(candidate + 1) + ": point " + std::to_string(done) +
-                      "/" + std::to_string(total));
-      }
-    };
-  }
   int searched = 0, budget = 0;
   bool search_finished = false;
   auto finish_search = [&] {
     if (!search_finished) searching.Finish(searched, budget);
     search_finished = true;
   };
-  placement::PlacementResult result = placement::OptimizePlacement(
-      scene, region, cell.profiles, options,
-      [&](int done, int total) {
-        // The search's last report is its budget, whatever it used: Finish shows the count.
-        if (done < total) searching(done, total);
-        searched = std::max(searched, std::min(done, total));
-        budget = total;
-      },
-      [&](int done, int total) {
-        finish_search();
-        candidate = done;
-        candidates = total;
-        executing(done, total);
-      });
+  cell::PlaceOptions options;
+  options.candidates = a.candidates;
+  options.execute = !a.no_execution;
+  options.search_progress = [&](int done, int total) {
+    // The search's last report is its budget, whatever it used: Finish shows the count.
+    if (done < total) searching(done, total);
+    searched = std::max(searched, std::min(done, total));
+    budget = total;
+  };
+  options.execution_progress = [&](int done, int total) {
+    finish_search();
+    candidate = done;
+    candidates = total;
+    executing(done, total);
+  };
+  options.point_progress = [&](std::int64_t done, std::int64_t total) {
+    if (candidate < candidates) {
+      executing(candidate, candidates, "",
+                "candidate " + std::to_string(candidate + 1) + ": point " + std::to_string(done) +
+                    "/" + std::to_string(total));
+    }
+  };
+  placement::PlacementResult result = cell::Place(cell, options);
   searched = std::min(result.evaluations, budget);
   finish_search();
   log.Step("placement search and execution");

@@ -1,6 +1,6 @@
 # Installs workcell as the CMake package `workcell`:
-#   <prefix>/include/workcell/{common,robot,hpa,placement,io}/*.h   public headers
-#   <prefix>/lib/libworkcell_{robot,hpa,placement,io}.a             static libraries
+#   <prefix>/include/workcell/{common,robot,hpa,placement,io,cell}/*.h   public headers
+#   <prefix>/lib/libworkcell_{robot,hpa,placement,io,cell}.a             static libraries
 #   <prefix>/bin/workcell                                            the command
 #   <prefix>/lib/cmake/workcell/                                     workcellConfig.cmake, version,
 #                                                                    targets
@@ -19,7 +19,7 @@ set(workcell_install_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/workcell)
 
 # The libraries, bottom up; each one's target is workcell_<name>, exported as workcell::<name>
 # (EXPORT_NAME is set beside each add_library), and its headers are <name>/include/workcell/.
-set(workcell_libraries common robot hpa placement io)
+set(workcell_libraries common robot hpa placement io cell)
 foreach(name IN LISTS workcell_libraries)
   install(TARGETS workcell_${name} EXPORT workcellTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

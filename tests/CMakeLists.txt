@@ -30,6 +30,9 @@ target_link_libraries(placement_mesh_cache_test PRIVATE fcl)
 workcell_add_test(placement_lookahead_test placement/lookahead_test.cc LIBS workcell::placement)
 target_include_directories(placement_lookahead_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
 
+# The cell library's jobs.
+workcell_add_test(cell_jobs_test cell/jobs_test.cc LIBS workcell::cell)
+
 foreach(name IN ITEMS capability_map_file cell_figure figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
                       performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file

@@ -8,7 +8,7 @@
 # 2. A public header includes only "workcell/..." headers in quotes: a quoted private header
 #    (io/src/json_writer.h, hpa/src/philox.h, ...) is not installed.
 # 3. Each library's headers and sources include only "workcell/<lib>/" headers of itself and the
-#    libraries below it (common <- robot <- hpa <- placement <- io <- apps).
+#    libraries below it (common <- robot <- hpa <- placement <- io <- cell <- apps).
 # 4. The private third-party headers appear only in the sources of the library that links them
 #    (placement: FCL, NLopt; io: the parsers); apps reaches them through io's API only.
 cmake_minimum_required(VERSION 3.22)
@@ -26,13 +26,14 @@ set(layers_robot common robot)
 set(layers_hpa common robot hpa)
 set(layers_placement common robot hpa placement)
 set(layers_io common robot hpa placement io)
-set(layers_apps common robot hpa placement io)
+set(layers_cell common robot hpa placement io cell)
+set(layers_apps common robot hpa placement io cell)
 
 set(violations "")
 set(checked 0)
 set(include_regex "^[ \t]*#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
 
-foreach(lib IN ITEMS common robot hpa placement io apps)
+foreach(lib IN ITEMS common robot hpa placement io cell apps)
   file(GLOB_RECURSE files LIST_DIRECTORIES false
     "${WORKCELL_SOURCE_DIR}/${lib}/*.h" "${WORKCELL_SOURCE_DIR}/${lib}/*.hpp"
     "${WORKCELL_SOURCE_DIR}/${lib}/*.cc" "${WORKCELL_SOURCE_DIR}/${lib}/*.cpp")

@@ -6,7 +6,7 @@
 #   the prefix for headers;
 # - every installed header compiles on its own with only its library linked (so it includes
 #   nothing that is not installed: a private header, a PRIVATE dependency's header);
-# - a program using robot, hpa, placement and io links and runs (ctest: workcell_consumer);
+# - a program using robot, hpa, placement, io and cell links and runs (ctest: workcell_consumer);
 # - the installed command runs (ctest: installed_workcell_fk).
 cmake_minimum_required(VERSION 3.22)
 project(workcell_consumer LANGUAGES CXX)
@@ -26,7 +26,7 @@ if(NOT at EQUAL 0)
   message(FATAL_ERROR "found workcell in ${workcell_DIR}, not under ${WORKCELL_PREFIX}")
 endif()
 
-set(libraries common robot hpa placement io)
+set(libraries common robot hpa placement io cell)
 foreach(name IN LISTS libraries)
   if(NOT TARGET workcell::${name})
     message(FATAL_ERROR "the package gives no target workcell::${name}")
@@ -75,7 +75,7 @@ foreach(name IN LISTS libraries)
 endforeach()
 
 add_executable(workcell_consumer main.cc)
-target_link_libraries(workcell_consumer PRIVATE workcell::placement workcell::io)
+target_link_libraries(workcell_consumer PRIVATE workcell::placement workcell::io workcell::cell)
 
 enable_testing()
 add_test(NAME workcell_consumer

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "workcell/cell/cell.h"
+#include "workcell/cell/check_job.h"
 #include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/hpa_json.h"
@@ -128,6 +130,18 @@ int main(int argc, char** argv) {
     const placement::PlacementResult placed =
         placement::OptimizePlacement(scene, scene_region, profiles, search);
     Expect(placed.evaluations > 0, "the placement search evaluates");
+
+    // The cell library: the tutorial's cell loaded (its HPA computed) and checked as given.
+    cell::CellOverrides fewer;
+    fewer.samples = 200000;
+    const cell::Cell first = cell::LoadCell(
+        (repo / "scenes/first_cell/scene.yaml").string(), fewer,
+        /*with_placement=*/false);
+    cell::CheckOptions check_options;
+    check_options.execute = false;
+    const placement::CheckResult first_check = cell::Check(first, check_options);
+    Expect(first_check.points > 0 && first_check.collisions.has_value(),
+           "the cell library checks a cell");
 
     std::cout << "workcell_consumer: puma560 HPA " << FormatFixed(profile.area_m2, 3)
               << " m^2 (" << profile.loops.size() << " loop(s)), deepest "

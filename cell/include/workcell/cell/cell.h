@@ -1,10 +1,14 @@
 #pragma once
 
+// A cell as `check` and `place` start from it: the scene with the command line's values in place
+// of its own, its HPA (read from hpa.file, matched by kinematics, or computed) and the revolved
+// region, with the settings used and where each came from.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "progress_bar.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
 #include "workcell/placement/execution.h"
@@ -12,7 +16,7 @@
 #include "workcell/placement/region.h"
 #include "workcell/placement/scene.h"
 
-namespace workcell::cli {
+namespace workcell::cell {
 
 /// The largest seed a scene file takes (a YAML number holds whole numbers exactly up to 2^53),
 /// and so the largest of the flags that stand for hpa.seed.
@@ -59,12 +63,21 @@ placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell);
 /// with the flag that gave it.
 std::string DescribeSettings(const io::RunSettings& settings);
 
+/// The HPA sampling's progress for a run of `samples` samples a pass (the count asked for:
+/// hpa::ComputeHpa reports done of passes x samples); empty for none.
+using SamplingProgress = std::function<hpa::ProgressCallback(std::int64_t samples)>;
+
 /// Loads the scene, applies `overrides`, reads its hpa.file (matched to the scene's robot) or
-/// computes its HPA (`sampling`, when not null, shows the sampling: one bar a pass of the
-/// samples used), and builds the region.
+/// computes its HPA (reporting to `sampling`'s callback when given), and builds the region.
+/// `with_placement`: the placement settings are recorded too, the objective's default is
+/// chosen, and a computed HPA carries the capability map the search ranks by.
 /// @throws InputError for a bad scene or override, or an override that does not apply (--samples,
 ///         --cell, the HPA seed with hpa.file), naming the flag.
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides,
-              bool with_placement, ProgressBar* sampling);
+              bool with_placement, const SamplingProgress& sampling = {});
 
-}  // namespace workcell::cli
+/// `message` ("cell: expected ...") with its leading key, when it is one of `keys`, turned into
+/// that key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes).
+std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys);
+
+}  // namespace workcell::cell

@@ -1,4 +1,4 @@
-#include "cell.h"
+#include "workcell/cell/cell.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,6 @@
 #include <utility>
 #include <variant>
 
-#include "command_line.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/io/hpa_json.h"
@@ -19,7 +18,7 @@
 #include "workcell/robot/inverse_kinematics.h"
 #include "workcell/robot/pose.h"
 
-namespace workcell::cli {
+namespace workcell::cell {
 namespace {
 
 // The scene file's bound on lengths (io/scene_file.cc): within a kilometre.
@@ -228,18 +227,26 @@ std::vector<std::string> LengthWarnings(const CellOverrides& o, const robot::Rob
 
 }  // namespace
 
+std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys) {
+  for (const std::string& key : keys) {
+    if (message.rfind(key + ": ", 0) != 0) continue;
+    std::string flag = key;  // a key's underscores are the flag's dashes (tool_axis, --tool-axis)
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    return "--" + flag + message.substr(key.size());
+  }
+  return message;
+}
+
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
-              ProgressBar* sampling) {
+              const SamplingProgress& sampling) {
   placement::Scene scene = io::LoadScene(scene_path);
   io::RunSettings settings = ApplyOverrides(overrides, with_placement, &scene);
   std::string coverage_warning;
   placement::HpaProfileSet profiles = [&] {
     try {
-      return SceneProfiles(scene,
-                           sampling == nullptr
-                               ? hpa::ProgressCallback()
-                               : SamplingProgress(sampling, scene.hpa.options.samples),
-                           &coverage_warning, with_placement);
+      return SceneProfiles(
+          scene, sampling ? sampling(scene.hpa.options.samples) : hpa::ProgressCallback(),
+          &coverage_warning, with_placement);
     } catch (const InputError& e) {
       // hpa::ComputeHpa names its option ("cell: expected a cell smaller than half the robot's
       // reach ..."): the flag when the value came from the command line, else the scene key.
@@ -285,4 +292,4 @@ placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell) {
   return options;
 }
 
-}  // namespace workcell::cli
+}  // namespace workcell::cell
