@@ -943,36 +943,72 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
     RaiseMinIndex(scene, execution.default_min_index, bar, &raised);
   };
   raise(at_index + kRefineGain);
+  // A round's polls are evaluated first (the region, clearance and bound), then executed in
+  // order until one improves; with a core to spare, the next polls' executions run ahead
+  // (internal::Lookahead, all with the round's bar), so that the result is the one of running
+  // them one by one.
+  struct Poll {
+    Candidate trial;
+    PlacementCandidate reported;
+    bool viable = false;
+  };
+  const int at_once = CandidatesAtOnce(scene, execution);
   int used = 0;
   for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
-    bool improved = false;
-    for (std::size_t f = 0; f < subspace.free.size() && !improved && used < evaluations; ++f) {
-      const int d = subspace.free[f];
+    std::vector<Poll> polls;
+    for (const int d : subspace.free) {
       for (const double sign : {1.0, -1.0}) {
         std::vector<double> u = at.u;
         u[d] = std::clamp(u[d] + sign * step, 0.0, 1.0);
-        if (u[d] == at.u[d] || used >= evaluations) continue;
-        Candidate trial{u, problem->Evaluate(u, /*exact=*/true), at.subspace};
-        if (!trial.e.feasible()) continue;
-        if (std::min(trial.e.min_index, trial.e.capability_index) + kIndexBoundSlack <= at_index) {
-          continue;
-        }
-        const PlacementCandidate a = reported(trial);
-        ExecutionResult run = ExecutePaths(raised, a.X_WB, a.X_WP, spacing, options);
-        ++used;
-        if (!run.executable) continue;
-        const double index = WorstExecutedIndex(run);
-        if (index > at_index + kRefineGain) {
-          at = trial;
-          at_index = index;
-          best = Refined{std::move(trial), index, std::move(run)};
-          raise(at_index + kRefineGain);
-          improved = true;
-          break;
-        }
+        if (u[d] == at.u[d]) continue;
+        Poll poll{Candidate{u, problem->Evaluate(u, /*exact=*/true), at.subspace}, {}, false};
+        poll.viable = poll.trial.e.feasible() &&
+                      std::min(poll.trial.e.min_index, poll.trial.e.capability_index) +
+                              kIndexBoundSlack > at_index;
+        if (poll.viable) poll.reported = reported(poll.trial);
+        polls.push_back(std::move(poll));
       }
     }
-    if (!improved) step *= 0.5;
+    const int n = static_cast<int>(polls.size());
+    const auto execute = [&](int j, double, bool current, const std::atomic<bool>* cancel) {
+      ExecutionOptions each = options;
+      each.cancel = cancel;
+      if (at_once > 1) {
+        each.threads = 1;
+        if (!current) each.progress = {};
+      }
+      return ExecutePaths(raised, polls[j].reported.X_WB, polls[j].reported.X_WP, spacing, each);
+    };
+    std::optional<internal::Lookahead<ExecutionResult>> lookahead;
+    if (at_once > 1) {
+      lookahead.emplace(
+          n, at_once, 2 * at_once,
+          [&](int j) -> std::optional<double> {
+            if (!polls[j].viable) return std::nullopt;
+            return 0.0;  // one bar for the round
+          },
+          execute);
+    }
+    bool improved = false;
+    for (int j = 0; j < n && !improved && used < evaluations; ++j) {
+      if (!polls[j].viable) continue;
+      ExecutionResult run = lookahead ? lookahead->Take(j, 0.0) : execute(j, 0.0, true, nullptr);
+      ++used;
+      if (!run.executable) continue;
+      const double index = WorstExecutedIndex(run);
+      if (index > at_index + kRefineGain) {
+        at = polls[j].trial;
+        at_index = index;
+        best = Refined{std::move(polls[j].trial), index, std::move(run)};
+        improved = true;
+      }
+    }
+    lookahead.reset();  // the polls ahead that no turn took end here
+    if (improved) {
+      raise(at_index + kRefineGain);
+    } else {
+      step *= 0.5;
+    }
   }
   if (best) {
     // Reported with the paths' own min_index: the same chain, the settings as asked.

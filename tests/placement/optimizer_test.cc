@@ -620,6 +620,24 @@ TEST(OptimizerTest, VaryBothIsAtLeastAsGoodAsVaryWorkpiece) {
       ExecutePaths(scene, both.X_WB, both.X_WP, 0.5 * profiles.cell, *options.execution);
   EXPECT_TRUE(again.executable);
   EXPECT_EQ(again.paths[0].worst_index, both.executed_index);
+
+  // Its refinement by execution, one poll at a time (one thread) or the next polls ahead (3):
+  // the same answer, evaluations and executions.
+  ASSERT_TRUE(std::any_of(both.phases.begin(), both.phases.end(),
+                          [](const auto& phase) { return phase.name == "refinement"; }));
+  PlacementOptions one_by_one = options;
+  one_by_one.execution->threads = 1;
+  const PlacementResult serial = OptimizePlacement(scene, region, profiles, one_by_one);
+  PlacementOptions ahead = options;
+  ahead.execution->threads = 3;
+  const PlacementResult parallel = OptimizePlacement(scene, region, profiles, ahead);
+  for (const PlacementResult* r : {&serial, &parallel}) {
+    EXPECT_TRUE(r->X_WP.isApprox(both.X_WP, 0.0));
+    EXPECT_TRUE(r->X_WB.isApprox(both.X_WB, 0.0));
+    EXPECT_EQ(r->executed_index, both.executed_index);
+    EXPECT_EQ(r->evaluations, both.evaluations);
+    EXPECT_EQ(r->candidates_verified, both.candidates_verified);
+  }
 }
 
 }  // namespace
