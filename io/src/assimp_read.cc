@@ -38,7 +38,9 @@ std::vector<std::size_t> Claimants(const Assimp::Importer& importer, const std::
     if (desc == nullptr || desc->mFileExtensions == nullptr) continue;
     std::istringstream extensions(desc->mFileExtensions);
     for (std::string ext; extensions >> ext;) {
-      const std::string suffix = "." + Lower(ext);
+      // Appended, not "." + ...: GCC 12 warns of a false overlap there (-Wrestrict, bug 105651).
+      std::string suffix(1, '.');
+      suffix += Lower(ext);
       if (name.size() >= suffix.size() &&
           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
         claimants.push_back(i);

@@ -76,9 +76,19 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-std::string Vector(const Eigen::Vector3d& v) {
-  return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
+// "[a, b, ...]". Appended, not "[" + ...: GCC 12 warns of a false overlap there (-Wrestrict,
+// bug 105651).
+template <class V>
+std::string List(const V& v, double scale = 1.0) {
+  std::string text(1, '[');
+  for (int k = 0; k < static_cast<int>(v.size()); ++k) {
+    if (k > 0) text += ", ";
+    text += FormatNumber(v[k] * scale);
+  }
+  return text += ']';
 }
+
+std::string Vector(const Eigen::Vector3d& v) { return List(v); }
 
 }  // namespace
 
@@ -124,11 +134,8 @@ std::vector<std::string> HeaderDifferences(const CapabilityMapHeader& file,
     for (std::size_t k = 0; k < file.limits.size(); ++k) {
       if ((file.limits[k] - expected.limits[k]).cwiseAbs().maxCoeff() > kHeaderTol) {
         const double deg = 180.0 / 3.14159265358979323846;
-        differ("joint " + std::to_string(k + 1) + " limits (deg)",
-               "[" + FormatNumber(file.limits[k].x() * deg) + ", " +
-                   FormatNumber(file.limits[k].y() * deg) + "]",
-               "[" + FormatNumber(expected.limits[k].x() * deg) + ", " +
-                   FormatNumber(expected.limits[k].y() * deg) + "]");
+        differ("joint " + std::to_string(k + 1) + " limits (deg)", List(file.limits[k], deg),
+               List(expected.limits[k], deg));
       }
     }
   }

@@ -261,7 +261,11 @@ SvgWriter& SvgWriter::RootAttributes(const SvgAttributes& attributes) {
   std::string more;
   for (const SvgAttribute& a : attributes) {
     WORKCELL_CHECK(IsPlainName(a.name));
-    WORKCELL_CHECK(root.find(" " + std::string(a.name) + "=\"") == std::string_view::npos);
+    // Appended, not " " + ...: GCC 12 warns of a false overlap there (-Wrestrict, bug 105651).
+    std::string key(1, ' ');
+    key += a.name;
+    key += "=\"";
+    WORKCELL_CHECK(root.find(key) == std::string_view::npos);
     more += ' ';
     more += a.name;
     more += "=\"";
