@@ -53,6 +53,18 @@ function(workcell_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
+# A library of the project, `name` (robot, hpa, ...): the target workcell_<name>, aliased and
+# installed as workcell::<name>, with its public headers in <name>/include/ and the warnings on.
+function(workcell_add_library name)
+  add_library(workcell_${name} ${ARGN})
+  add_library(workcell::${name} ALIAS workcell_${name})
+  set_target_properties(workcell_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(workcell_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  workcell_warnings(workcell_${name})
+endfunction()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The command line of `workcell` (apps/): header-only, Debian's libcli11-dev.

@@ -18,7 +18,7 @@ include(CMakePackageConfigHelpers)
 set(workcell_install_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/workcell)
 
 # The libraries, bottom up; each one's target is workcell_<name>, exported as workcell::<name>
-# (EXPORT_NAME is set beside each add_library), and its headers are <name>/include/workcell/.
+# (workcell_add_library in the top CMakeLists.txt), and its headers are <name>/include/workcell/.
 set(workcell_libraries common robot hpa placement io cell)
 foreach(name IN LISTS workcell_libraries)
   install(TARGETS workcell_${name} EXPORT workcellTargets

@@ -1,6 +1,6 @@
 # The paper's HPA pipeline: sampler and fast kernel, performance grid, row-sweep boundary,
 # smoothing, the HPA frame. Built on workcell::robot; reads and writes no files.
-add_library(workcell_hpa
+workcell_add_library(hpa
   src/boundary.cc
   src/capability_agreement.cc
   src/binning_lanes.cc
@@ -14,13 +14,7 @@ add_library(workcell_hpa
   src/polygon.cc
   src/sampler.cc
   src/smoothing.cc)
-add_library(workcell::hpa ALIAS workcell_hpa)
-set_target_properties(workcell_hpa PROPERTIES EXPORT_NAME hpa)  # installed as workcell::hpa
-target_include_directories(workcell_hpa PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_hpa PUBLIC workcell::robot PRIVATE Threads::Threads)
-workcell_warnings(workcell_hpa)
 
 # The fast kernel's translation unit alone gets the vectorising flags (no -ffast-math anywhere;
 # -fno-math-errno lets sqrt be one vector instruction: IEEE results, errno unused).

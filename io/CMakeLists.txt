@@ -8,7 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
-add_library(workcell_io
+workcell_add_library(io
   src/assimp_read.cc
   src/cell_figure.cc
   src/figure_scales.cc
@@ -35,16 +35,10 @@ add_library(workcell_io
   src/scene_file.cc
   src/urdf_file.cc
   src/yaml_reader.cc)
-add_library(workcell::io ALIAS workcell_io)
-set_target_properties(workcell_io PROPERTIES EXPORT_NAME io)  # installed as workcell::io
-target_include_directories(workcell_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 # urdfdom 3.0's config gives urdfdom::urdfdom_model, which brings console_bridge and tinyxml,
 # both used directly by urdf_file.cc.
 target_link_libraries(workcell_io
   PUBLIC workcell::placement workcell::hpa workcell::robot
   PRIVATE yaml-cpp urdfdom::urdfdom_model assimp::assimp PkgConfig::DXFLIB
           nlohmann_json::nlohmann_json)
-workcell_warnings(workcell_io)
 workcell_fuzz_coverage(workcell_io)
