@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "figure_scales.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
 
 namespace workcell::io {

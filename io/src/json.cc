@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
 
 namespace workcell::io {

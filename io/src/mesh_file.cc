@@ -26,7 +26,7 @@
 
 #include "assimp_read.h"
 #include "file_util.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {

@@ -9,7 +9,7 @@
 
 #include "file_util.h"
 #include "path_formats.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io {

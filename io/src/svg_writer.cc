@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
 
 namespace workcell::io {

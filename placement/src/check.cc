@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 

@@ -17,7 +17,7 @@
 #include <thread>
 #include <type_traits>
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/collision.h"

@@ -17,7 +17,7 @@
 #include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/pose.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"

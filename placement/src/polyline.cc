@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 

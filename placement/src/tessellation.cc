@@ -3,7 +3,7 @@
 #include "link_segment.h"
 #include "workcell/placement/support.h"
 
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 #include "workcell/robot/kinematics.h"
 
 #include <algorithm>

@@ -20,7 +20,7 @@
 #include <cmath>
 
 #include "ik_internal.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::robot::internal {
 namespace {

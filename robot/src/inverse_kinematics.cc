@@ -9,7 +9,7 @@
 
 #include "atan2.h"
 #include "ik_internal.h"
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::robot {
 namespace internal {

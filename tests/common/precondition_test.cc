@@ -1,4 +1,4 @@
-#include "workcell/common/check.h"
+#include "workcell/common/precondition.h"
 
 #include <stdexcept>
 #include <string>
@@ -15,9 +15,9 @@ int Half(int even) {
   return even / 2;
 }
 
-TEST(CheckTest, APreconditionThatHoldsPassesThrough) { EXPECT_EQ(Half(8), 4); }
+TEST(PreconditionTest, APreconditionThatHoldsPassesThrough) { EXPECT_EQ(Half(8), 4); }
 
-TEST(CheckTest, ABrokenPreconditionIsALogicErrorNamingTheCondition) {
+TEST(PreconditionTest, ABrokenPreconditionIsALogicErrorNamingTheCondition) {
   try {
     Half(3);
     FAIL() << "no exception";
@@ -26,7 +26,7 @@ TEST(CheckTest, ABrokenPreconditionIsALogicErrorNamingTheCondition) {
   } catch (const std::logic_error& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("precondition failed: even % 2 == 0"), std::string::npos) << message;
-    EXPECT_NE(message.find("check_test.cc:"), std::string::npos) << message;
+    EXPECT_NE(message.find("precondition_test.cc:"), std::string::npos) << message;
   }
 }
 
