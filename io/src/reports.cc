@@ -35,8 +35,11 @@ constexpr int kJointDecimals = 9;
 // Index fractions to 1e-9.
 constexpr int kIndexDecimals = 9;
 
-// A path's execution: executable, worst_index, the settings and, when it fails, where and why
-// (angles in deg, index values as fractions).
+// "12" or "12-40": a run of consecutive point numbers.
+std::string PointRun(int from, int to) {
+  return to != from ? std::to_string(from) + "-" + std::to_string(to) : std::to_string(from);
+}
+
 // The runs of consecutive points failing for the same reason, "12-40 no_ik, 55 collision";
 // empty unless more than one point fails (ExecutionOptions::continue_past_failures).
 std::string FailingStretches(const placement::PathExecution& path) {
@@ -50,8 +53,7 @@ std::string FailingStretches(const placement::PathExecution& path) {
     if (reason != placement::ExecutionFailureReason::kNone) {
       failing += static_cast<int>(j - i);
       if (!out.empty()) out += ", ";
-      out += std::to_string(i);
-      if (j - i > 1) out += "-" + std::to_string(j - 1);
+      out += PointRun(static_cast<int>(i), static_cast<int>(j - 1));
       out += " ";
       out += placement::ToString(reason);
     }
@@ -60,6 +62,8 @@ std::string FailingStretches(const placement::PathExecution& path) {
   return failing > 1 ? out : "";
 }
 
+// A path's execution: executable, worst_index, the settings and, when it fails, where and why
+// (angles in deg, index values as fractions).
 void AddExecution(const placement::PathExecution& path, OrderedJson* p) {
   (*p)["executable"] = path.executable;
   (*p)["worst_index"] = path.worst_index;
@@ -319,8 +323,7 @@ std::string CheckSummary(const placement::CheckResult& result) {
           ++count;
           ++j;
         }
-        runs += (runs.empty() ? "" : ", ") + std::to_string(from) +
-                (to != from ? "-" + std::to_string(to) : std::string());
+        runs += (runs.empty() ? "" : ", ") + PointRun(from, to);
       }
       out += "collision: " + first.path + (count == 1 ? " point " : " points ") + runs + ": " +
              (nearest < 0.0 ? FormatFixed(-1000.0 * nearest, 1) + " mm inside "
