@@ -274,6 +274,11 @@ std::array<double, 2> Planar(const IkData::ThreeParallel& t, const Eigen::Vector
   return {t.e1.dot(v), t.e2.dot(v)};
 }
 
+// Whether options.only_branch asks for the pair's shoulder and wrist (bits 0 and 2).
+bool Asked(const IkOptions& options, const Pair& pair) {
+  return options.only_branch < 0 || (options.only_branch & 5) == pair.flags;
+}
+
 // E_0^-1 G: the motion left for joints 2 to 6 once joint 1 is at x (shared by the pairs of one
 // x). E_0^-1 p = o_0 + R_0^T (p - o_0), R_0^T = c I - s [w]x + (1 - c) w w^T.
 Eigen::Isometry3d AfterJoint1(const IkData& d, const Angle& x, const Eigen::Isometry3d& G) {
@@ -342,7 +347,7 @@ int SolveCandidates(const IkData& d, const Eigen::Isometry3d& G, const IkOptions
   int n = 0;
   for (int p = 0; p < num_pairs; ++p) {
     const Pair& pair = pairs[p];
-    if (only >= 0 && (only & 5) != pair.flags) continue;
+    if (!Asked(options, pair)) continue;
     if (!have_Gx || pair.x.c != Gx_x.c || pair.x.s != Gx_x.s) {
       Gx = AfterJoint1(d, pair.x, G);
       Gx_T_h = Gx.linear().transpose() * t.h;
@@ -464,11 +469,10 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
   // The joint values last, in loops of independent atan2 calls: each is a chain of two
   // divisions, and calls that wait on nothing overlap (interleaved with the geometry above,
   // each waited for its own: 45 % of a solve).
-  const int only = options.only_branch;
   for (int p = 0; p < num_pairs; ++p) {
     Pair& pair = pairs[p];
     Shared& sh = shared[p];
-    if (only >= 0 && (only & 5) != pair.flags) continue;
+    if (!Asked(options, pair)) continue;
     pair.q0 = pair.x.value();
     pair.q4 = pair.y.value();
     // A pair whose joint 1 or 5 fits no copy within its limits: out, whatever its elbow.

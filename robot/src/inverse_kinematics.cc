@@ -83,24 +83,17 @@ bool BranchLess(const IkData::Solution& a, const IkData::Solution& b) {
 
 void AddBranch(const JointVector& q, double index, int branch, double tolerance, IkData* data,
                int* overflow) {
-  const auto known = [&](const JointVector& wrapped) {
-    for (int k = 0; k < data->num_branches; ++k) {
-      if (SameModuloTwoPi(data->branches[k].q, wrapped, tolerance)) return true;
-    }
-    return false;
-  };
+  JointVector wrapped(q.size());
+  for (int i = 0; i < q.size(); ++i) wrapped[i] = Wrap(q[i]);
+  for (int k = 0; k < data->num_branches; ++k) {
+    if (SameModuloTwoPi(data->branches[k].q, wrapped, tolerance)) return;
+  }
   if (data->num_branches == kMaxIkBranches) {
-    JointVector wrapped(q.size());
-    for (int i = 0; i < q.size(); ++i) wrapped[i] = Wrap(q[i]);
-    if (!known(wrapped)) ++*overflow;
+    ++*overflow;
     return;
   }
-  // Written in place into the next free slot, counted only when no branch before it is the same.
-  IkData::Solution& s = data->branches[data->num_branches];
-  s.q.resize(q.size());
-  for (int i = 0; i < q.size(); ++i) s.q[i] = Wrap(q[i]);
-  if (known(s.q)) return;
-  ++data->num_branches;
+  IkData::Solution& s = data->branches[data->num_branches++];
+  s.q = wrapped;
   s.index = index;
   s.branch = branch;
 }
@@ -152,21 +145,21 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
       }
       total = std::min(total * count[j], kMaxCopies);
     }
-    // Odometer over the copies, joint 6 fastest: ascending lexicographic order. `current` is
-    // the copy at the odometer's reading; a step changes the joints that turn over.
-    if (total == 1 && first == std::array<double, 6>{base.q[0], base.q[1], base.q[2], base.q[3],
-                                                     base.q[4], base.q[5]}) {
-      // The usual case: the branch itself is its only copy.
+    const auto copy = [&](int j, int k) {
+      return ClampIntoLimits(first[j] + kTwoPi * k, data->q_min[j], data->q_max[j]);
+    };
+    if (total == 1) {  // the usual case, one copy: the odometer's first reading, without it
       if (data->num_solutions == kMaxIkSolutions) {
         truncated = std::min(truncated + 1, kMaxCopies);
         continue;
       }
-      data->solutions[data->num_solutions++] = base;
+      IkData::Solution& s = data->solutions[data->num_solutions++];
+      s = base;
+      for (int j = 0; j < 6; ++j) s.q[j] = copy(j, 0);
       continue;
     }
-    const auto copy = [&](int j, int k) {
-      return ClampIntoLimits(first[j] + kTwoPi * k, data->q_min[j], data->q_max[j]);
-    };
+    // Odometer over the copies, joint 6 fastest: ascending lexicographic order. `current` is
+    // the copy at the odometer's reading; a step changes the joints that turn over.
     JointVector current(6);
     for (int j = 0; j < 6; ++j) current[j] = copy(j, 0);
     std::array<int, 6> k{};
