@@ -39,8 +39,9 @@ int RunCheck(const CheckArgs& a) {
   if (outputs) SetInterruptFolder("workcell check", outputs->dir().string());
   log.Settings("scene " + a.scene + ", out " + (outputs ? outputs->dir().string() : "stdout"));
   ProgressBar sampling("HPA sampling", "samples", !a.quiet);
-  const cell::Cell cell = cell::LoadCell(a.scene, a.overrides, /*with_placement=*/false,
-                                         [&](std::int64_t samples) { return SamplingProgress(&sampling, samples); });
+  const cell::Cell cell =
+      cell::LoadCell(a.scene, a.overrides, /*with_placement=*/false,
+                     [&](std::int64_t samples) { return SamplingProgress(&sampling, samples); });
   for (const std::string& warning : cell.warnings) {
     std::fprintf(stderr, "workcell check: warning: %s\n", warning.c_str());
   }

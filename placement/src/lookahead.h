@@ -29,10 +29,11 @@ class Lookahead {
   /// progress); *cancel turns true when the result will not be used.
   using Run = std::function<Result(int j, double key, bool current, const std::atomic<bool>* cancel)>;
 
-  /// `workers` threads (>= 1) run the jobs of the next `window` turns (>= 1).
+  /// `workers` threads run the jobs of the next `window` turns (>= 1); with none, each job runs
+  /// at its turn on the thread that takes it.
   Lookahead(int n, int workers, int window, Plan plan, Run run)
       : slots_(n), window_(std::max(1, window)), plan_(std::move(plan)), run_(std::move(run)) {
-    for (int w = 0; w < std::max(1, workers); ++w) threads_.emplace_back([this] { Work(); });
+    for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
   }
 
   ~Lookahead() {

@@ -760,14 +760,32 @@ void RaiseMinIndex(const Scene& scene, double default_min_index, double bar, Sce
   }
 }
 
-// How many candidates ExecuteCandidates executes at once: the cores (ExecutionOptions::threads,
-// 0 for one per core) that one candidate's paths leave idle (a one-path cell executes on one).
-int CandidatesAtOnce(const Scene& scene, const ExecutionOptions& execution) {
+// How many executions of the scene's paths run at once (candidates, refinement polls): the cores
+// (ExecutionOptions::threads, 0 for one per core) that one execution's paths leave idle (a
+// one-path cell executes on one).
+int ExecutionsAtOnce(const Scene& scene, const ExecutionOptions& execution) {
   const int cores = execution.threads > 0
                         ? execution.threads
                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int paths = std::max(1, static_cast<int>(scene.paths.size()));
   return std::max(1, cores / std::min(paths, cores));
+}
+
+// The workers of an internal::Lookahead over executions, `at_once` of them run together: none
+// for one (each runs at its turn, its paths on ExecutionOptions::threads).
+int LookaheadWorkers(int at_once) { return at_once > 1 ? at_once : 0; }
+
+// The options of one of `at_once` executions run together: one thread each when more than one,
+// the points reported only by the run whose turn it is (`current`), and `cancel` for the runs
+// no turn takes.
+ExecutionOptions RunOptions(ExecutionOptions options, int at_once, bool current,
+                            const std::atomic<bool>* cancel) {
+  options.cancel = cancel;
+  if (at_once > 1) {
+    options.threads = 1;
+    if (!current) options.progress = {};
+  }
+  return options;
 }
 
 // VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
@@ -823,21 +841,16 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   std::mutex reporting;
   // Candidate k executed with `bar`: the first in full (its failures are the report when none
   // executes), the others only to a yes or no until one executes.
-  const int at_once = CandidatesAtOnce(scene, execution);
+  const int at_once = ExecutionsAtOnce(scene, execution);
   const auto execute = [&](int k, double bar, bool current, const std::atomic<bool>* cancel) {
     const PlacementCandidate& a = result->alternatives[k];
-    ExecutionOptions options = execution;
+    ExecutionOptions options = RunOptions(execution, at_once, current, cancel);
     options.stop_when_one_fails = k > 0;
-    options.cancel = cancel;
-    if (at_once > 1) {
-      options.threads = 1;
-      options.progress = {};
-      if (current && execution.progress) {
-        options.progress = [&](std::int64_t done, std::int64_t all) {
-          std::lock_guard lock(reporting);
-          execution.progress(done, all);
-        };
-      }
+    if (options.progress) {
+      options.progress = [&](std::int64_t done, std::int64_t all) {
+        std::lock_guard lock(reporting);
+        execution.progress(done, all);
+      };
     }
     if (!std::isfinite(bar)) return ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
     Scene raised = scene;
@@ -848,22 +861,13 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // ahead, each with its phase's bar as it stands; each turn then takes its own under the same
   // rules (internal::Lookahead), so the result is the one of executing them one by one.
   std::optional<internal::Lookahead<ExecutionResult>> lookahead;
-  if (at_once > 1) {
-    lookahead.emplace(
-        total, at_once, 2 * at_once,
-        [&](int j) -> std::optional<double> {
-          if (skipped(j)) return std::nullopt;
-          return bar_of(j);
-        },
-        execute);
-  }
-  const auto record = [&](auto&& f) {
-    if (lookahead) {
-      lookahead->Update(f);
-    } else {
-      f();
-    }
-  };
+  lookahead.emplace(
+      total, LookaheadWorkers(at_once), 2 * at_once,
+      [&](int j) -> std::optional<double> {
+        if (skipped(j)) return std::nullopt;
+        return bar_of(j);
+      },
+      execute);
   for (int k = 0; k < total; ++k) {
     const PlacementCandidate& a = result->alternatives[k];
     if (progress) {
@@ -872,13 +876,13 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     }
     if (skipped(k)) continue;
     const double bar = bar_of(k);
-    ExecutionResult executed = lookahead ? lookahead->Take(k, bar) : execute(k, bar, true, nullptr);
+    ExecutionResult executed = lookahead->Take(k, bar);
     ++result->candidates_verified;
     if (k == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
     if (executed_indices) (*executed_indices)[k] = index;
-    record([&] {
+    lookahead->Update([&] {
       phase_best[a.phase] = std::max(phase_best[a.phase], index);
       if (chosen < 0 || index > chosen_index) {
         chosen = k;
@@ -952,7 +956,7 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
     PlacementCandidate reported;
     bool viable = false;
   };
-  const int at_once = CandidatesAtOnce(scene, execution);
+  const int at_once = ExecutionsAtOnce(scene, execution);
   int used = 0;
   for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
     std::vector<Poll> polls;
@@ -970,29 +974,21 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
       }
     }
     const int n = static_cast<int>(polls.size());
-    const auto execute = [&](int j, double, bool current, const std::atomic<bool>* cancel) {
-      ExecutionOptions each = options;
-      each.cancel = cancel;
-      if (at_once > 1) {
-        each.threads = 1;
-        if (!current) each.progress = {};
-      }
-      return ExecutePaths(raised, polls[j].reported.X_WB, polls[j].reported.X_WP, spacing, each);
-    };
     std::optional<internal::Lookahead<ExecutionResult>> lookahead;
-    if (at_once > 1) {
-      lookahead.emplace(
-          n, at_once, 2 * at_once,
-          [&](int j) -> std::optional<double> {
-            if (!polls[j].viable) return std::nullopt;
-            return 0.0;  // one bar for the round
-          },
-          execute);
-    }
+    lookahead.emplace(
+        n, LookaheadWorkers(at_once), 2 * at_once,
+        [&](int j) -> std::optional<double> {
+          if (!polls[j].viable) return std::nullopt;
+          return 0.0;  // one bar for the round
+        },
+        [&](int j, double, bool current, const std::atomic<bool>* cancel) {
+          return ExecutePaths(raised, polls[j].reported.X_WB, polls[j].reported.X_WP, spacing,
+                              RunOptions(options, at_once, current, cancel));
+        });
     bool improved = false;
     for (int j = 0; j < n && !improved && used < evaluations; ++j) {
       if (!polls[j].viable) continue;
-      ExecutionResult run = lookahead ? lookahead->Take(j, 0.0) : execute(j, 0.0, true, nullptr);
+      ExecutionResult run = lookahead->Take(j, 0.0);
       ++used;
       if (!run.executable) continue;
       const double index = WorstExecutedIndex(run);

@@ -65,7 +65,7 @@ TEST(LookaheadTest, TheTurnsTakeWhatRunningEachJobAtItsTurnGives) {
   constexpr int kJobs = 60;
   const std::vector<double> expected = Sequential(kJobs);
   ASSERT_GT(expected.size(), 20u);
-  for (const int workers : {1, 2, 3}) {
+  for (const int workers : {0, 1, 2, 3}) {
     for (const int window : {1, 2, 6}) {
       std::atomic<int> runs{0};
       EXPECT_EQ(Ahead(kJobs, workers, window, &runs), expected)
