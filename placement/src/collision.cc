@@ -799,12 +799,12 @@ bool ArmCollisionWorld::empty() const {
 }
 
 ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
-                                    const robot::KinematicsData& data) const {
+                                    const robot::KinematicsData& data, Parts parts) const {
   ArmContact contact;
   const Eigen::Isometry3d X_WF = impl_->X_WB * data.X_BJ[model.num_joints() - 1] * model.X_NF;
   // The tool against the obstacles, and but for its last `contact` (its tip works on the part)
   // against the workpiece.
-  if (Body& tool = impl_->tool; tool.object) {
+  if (Body& tool = impl_->tool; tool.object && parts != Parts::kLinks) {
     tool.object->setTransform(fcl::Transform3d(X_WF * tool.X_FrameBody));
     if (const Body* obstacle = impl_->FirstHit(*tool.object)) return {"tool", obstacle->name};
     if (Body& near = impl_->tool_near_part; near.object && impl_->workpiece.object) {
@@ -814,6 +814,7 @@ ArmContact ArmCollisionWorld::Query(const robot::RobotModel& model,
       }
     }
   }
+  if (parts == Parts::kTool) return contact;
   // URDF robots: every moving link's meshes, posed by its joint frame.
   const int meshes = std::min(static_cast<int>(impl_->links.size()), model.num_joints());
   for (int i = 0; i < meshes; ++i) {

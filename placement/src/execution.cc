@@ -150,6 +150,9 @@ struct PointCounter {
   }
 };
 
+// Node::tool before the tool is checked, and when it touches nothing.
+constexpr int kToolUnknown = -2, kToolClear = -1;
+
 // One kept solution: a node of the layered graph.
 struct Node {
   std::array<double, 6> q;
@@ -157,6 +160,12 @@ struct Node {
   bool clear = false;  // checked against the arm's collisions, and free
   int branch = -1;     // the inverse kinematics' branch (-1: a chain of no closed form)
   OrientationParameters orientation;
+  // The coarse orientation's index (-1: a refined one). A point's nodes of one coarse
+  // orientation lie next to each other in its layer and share the tool's pose.
+  int coarse = -1;
+  // The tool's contacts at this node: kToolUnknown, kToolClear, or the index of the contact
+  // in the execution's list of tool contacts.
+  int tool = kToolUnknown;
 };
 
 // The joints whose range exceeds 2 pi (a UR's +-360 deg, an MH12's joint 6) hold a solution in
@@ -775,6 +784,7 @@ class OrientationSearch {
   /// (the node refined at the point before) every step stays within max_joint_step of it, so
   /// that the refined track stays a chain.
   Node Refine(const Node& seed, const Node* anchor = nullptr) {
+    constexpr double kWarmStepScale = 0.25;
     anchor_ = anchor;
     // Collisions are asked of the result only (a query costs as much as several steps). When
     // it collides, the steps it took cross into the collision once as the tool turns into an
@@ -783,7 +793,11 @@ class OrientationSearch {
     // itself is searched that way from the start.
     gate_ = false;
     path_.clear();
-    const Step start{seed, tilt_step_, spin_step_};
+    // A warm start (the optimum of the point before, moved to this point) is near this point's
+    // optimum: its search begins at a quarter of the coarse steps, two halvings on.
+    const double scale = anchor != nullptr ? kWarmStepScale : 1.0;
+    opportunistic_ = anchor != nullptr;
+    const Step start{seed, scale * tilt_step_, scale * spin_step_};
     Node best = RefineFrom(start, &path_);
     if (!Clear(&best)) {
       Step from = start;
@@ -824,12 +838,16 @@ class OrientationSearch {
     // several steps; the coarse nodes stay in the graph whatever the refinement finds.
     constexpr int kMaxQueries = 3;
     int evaluations = 0, queries = 0;
+    // Opportunistic polls: the first move that improves is taken, and the next poll begins
+    // with it (an optimum that moves along the path is followed in one direction).
+    int first_move = 0;
     while ((dt >= kMinTiltStep || dpsi >= kMinSpinStep) && evaluations < kMaxEvaluations &&
            queries < kMaxQueries) {
       Node step_best = best;
       // Moves: +-tx, +-ty, then radial and tangential +-dt (so that an optimum on the cone's edge
       // is followed along it), then +-dpsi.
-      for (int move = 0; move < 10; ++move) {
+      for (int m = 0; m < 10; ++m) {
+        const int move = (first_move + m) % 10;
         OrientationParameters o = best.orientation;
         const double sign = move % 2 == 0 ? 1.0 : -1.0;
         if (move < 8) {
@@ -863,6 +881,10 @@ class OrientationSearch {
         if (Evaluate(o, best, &candidate) && candidate.index > step_best.index + kImprovement &&
             (!gate_ || (queries++ < kMaxQueries && Clear(&candidate)))) {
           step_best = candidate;
+          if (opportunistic_) {
+            first_move = move;
+            break;
+          }
         }
       }
       if (step_best.index > best.index + kImprovement) {
@@ -895,6 +917,7 @@ class OrientationSearch {
   robot::IkData* ik_;
   const Node* anchor_ = nullptr;
   bool gate_ = false;
+  bool opportunistic_ = false;
   std::vector<Step> path_;
   double tilt_step_ = 0.0, spin_step_ = 0.0;
   Eigen::Isometry3d X_BP_ = Eigen::Isometry3d::Identity();
@@ -1010,12 +1033,42 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   };
   robot::KinematicsData kinematics;
   std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
-  auto collides = [&](int i, Node* node) {
+  std::vector<ArmContact> tool_contacts;  // the distinct contacts of the tool, Node::tool
+  // The tool's contacts at node k of point i, for it and the nodes of its coarse orientation
+  // (the same TCP pose: their tool poses differ by the inverse kinematics' round-off).
+  auto tool_at = [&](int i, int k) {
+    std::vector<Node>& layer = layers[i];
+    const ArmContact contact = arm->Query(scene.robot, kinematics, ArmCollisionWorld::Parts::kTool);
+    int state = kToolClear;
+    if (contact.hit()) {
+      auto known = std::find_if(tool_contacts.begin(), tool_contacts.end(), [&](const ArmContact& c) {
+        return c.body == contact.body && c.other == contact.other;
+      });
+      state = static_cast<int>(known - tool_contacts.begin());
+      if (known == tool_contacts.end()) tool_contacts.push_back(contact);
+    }
+    const int coarse = layer[k].coarse;
+    layer[k].tool = state;
+    if (coarse < 0) return;
+    for (int m = k - 1; m >= 0 && layer[m].coarse == coarse; --m) layer[m].tool = state;
+    const int size = static_cast<int>(layer.size());
+    for (int m = k + 1; m < size && layer[m].coarse == coarse; ++m) layer[m].tool = state;
+  };
+  auto collides = [&](int i, int k) {
+    Node* node = &layers[i][k];
     if (node->clear) return false;
-    robot::JointVector q(6);
-    for (int j = 0; j < 6; ++j) q[j] = node->q[j];
-    robot::ForwardKinematics(scene.robot, q, &kinematics);
-    const ArmContact contact = arm->Query(scene.robot, kinematics);
+    ArmContact contact;
+    if (node->tool >= 0) {
+      contact = tool_contacts[node->tool];
+    } else {
+      robot::JointVector q(6);
+      for (int j = 0; j < 6; ++j) q[j] = node->q[j];
+      robot::ForwardKinematics(scene.robot, q, &kinematics);
+      if (node->tool == kToolUnknown) tool_at(i, k);
+      contact = node->tool >= 0
+                    ? tool_contacts[node->tool]
+                    : arm->Query(scene.robot, kinematics, ArmCollisionWorld::Parts::kLinks);
+    }
     if (contact.hit()) {
       contacts[i] = contact;
       return true;
@@ -1032,9 +1085,9 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   // is the failure. Whether any node was removed.
   auto check_point = [&](int i) {
     bool removed = false;
-    for (Node& node : layers[i]) {
-      if (collides(i, &node)) {
-        node.index = -1.0;
+    for (int k = 0; k < static_cast<int>(layers[i].size()); ++k) {
+      if (collides(i, k)) {
+        layers[i][k].index = -1.0;
         removed = true;
       }
     }
@@ -1088,7 +1141,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     const OrientationFrame frame = FrameAt(axes[i], tangent, process.travel_angle);
     bool outside_limits = false;
     std::vector<Node>& layer = layers[i];
-    for (const OrientationParameters& o : coarse) {
+    for (int c = 0; c < static_cast<int>(coarse.size()); ++c) {
+      const OrientationParameters& o = coarse[c];
       Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
       X_PT.linear() = RotationOf(frame, o);
       X_PT.translation() = points[i];
@@ -1100,6 +1154,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
         node.index = ik->solutions[s].index / options.index_max;
         node.branch = ik->solutions[s].branch;
         node.orientation = o;
+        node.coarse = c;
         layer.push_back(node);
       }
     }
@@ -1153,7 +1208,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
                        [&](int a, int b) { return layer[a].index > layer[b].index; });
       bool any_clear = false;
       for (const int k : order) {
-        if (!collides(i, &layer[k])) {
+        if (!collides(i, k)) {
           any_clear = true;
           break;
         }
@@ -1226,7 +1281,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     bool removed = false;
     if (round < kLazyRounds && !all_checked) {
       for (int i = 0; i < n && failure.reason == ExecutionFailureReason::kNone; ++i) {
-        if (!collides(i, &layers[i][chain.nodes[i]])) continue;
+        if (!collides(i, chain.nodes[i])) continue;
         // Where the chain's node hits something, the point's other solutions (its neighbours
         // in the orientation cone) mostly do too: check them all now rather than one a round,
         // as each round chooses the chain over every layer again (the expensive part).
@@ -1353,7 +1408,7 @@ void RequireExecutableSize(const Scene& scene, double spacing) {
     if (!oriented) continue;
     // The vertices alone may already be too many: no densifying needed to say so.
     std::int64_t n = static_cast<std::int64_t>(path.points_P.size());
-    if (n <= kMaxExecutedPathPoints) n = static_cast<std::int64_t>(Densify(path, spacing).size());
+    if (n <= kMaxExecutedPathPoints) n = static_cast<std::int64_t>(DensifiedSize(path, spacing));
     if (n <= kMaxExecutedPathPoints) continue;
     throw InputError(path.name + ": " + std::to_string(n) + " points to execute (" +
                      std::to_string(path.points_P.size()) +
@@ -1416,7 +1471,7 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   if (options.progress) {
     counter.report = &options.progress;
     for (const Polyline& path : scene.paths) {
-      counter.total += static_cast<std::int64_t>(Densify(path, spacing).size());
+      counter.total += static_cast<std::int64_t>(DensifiedSize(path, spacing));
     }
   }
   // A yes or no: first every path's every 8th point (and its last) on its own, no refinement, no
@@ -1447,6 +1502,15 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   // it in full while the suspect fails (the other half of the time of a failing candidate).
   std::barrier<> sync(threads);
   std::vector<int> suspects;
+  // Each thread takes the next path not taken, the paths of most points first, so that the
+  // threads end together (a path's result does not depend on the thread that runs it).
+  std::vector<int> longest_first(paths);
+  std::iota(longest_first.begin(), longest_first.end(), 0);
+  std::vector<std::size_t> sizes(paths);
+  for (int k = 0; k < paths; ++k) sizes[k] = DensifiedSize(scene.paths[k], spacing);
+  std::stable_sort(longest_first.begin(), longest_first.end(),
+                   [&](int a, int b) { return sizes[a] > sizes[b]; });
+  std::atomic<int> next_path{0}, next_suspect{0};
   auto work = [&](int t) {
     std::optional<robot::IkData> ik;
     std::optional<ArmCollisionWorld> arm;
@@ -1477,16 +1541,17 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
       }
       sync.arrive_and_wait();
       guarded([&] {
-        for (std::size_t s = t; s < suspects.size() && !one_failed.load(); s += threads) {
+        for (int s = next_suspect++; s < static_cast<int>(suspects.size()) && !one_failed.load();
+             s = next_suspect++) {
           run(suspects[s]);
         }
       });
       sync.arrive_and_wait();
     }
     guarded([&] {
-      for (int k = t; k < paths; k += threads) {
+      for (int s = next_path++; s < paths; s = next_path++) {
         if (options.stop_when_one_fails && one_failed.load()) break;
-        if (!suspected[k]) run(k);
+        if (!suspected[longest_first[s]]) run(longest_first[s]);
       }
     });
   };

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <thread>
@@ -37,13 +38,14 @@ constexpr double kPenalty = 1e3;
 // Polishing: a candidate the local phase left outside its constraints by at most kPolishRange
 // (m) is moved until it meets each with kPolishMargin (m) to spare, in kPolishSteps bisections
 // (the segment to its anchor halved each step: 2^-24 of it, below a micrometre on any bound).
+// A refinement poll is executed only when its map estimate (PlacementCandidate::index_bound)
+// comes within this much of the best executed index (fraction of index_max). A heuristic, not a
+// bound: executions reach up to about 0.2 above the map; a wider slack executes more polls and
+// moves the compass to other local optima, not higher ones on the sample cells.
+constexpr double kPollEstimateSlack = 0.05;
 constexpr double kPolishRange = 0.005;
 constexpr double kPolishMargin = 1e-5;
 constexpr int kPolishSteps = 24;
-// The performance map's value at a point (the best index of any orientation there, per cell,
-// interpolated) bounds what any execution reaches there, to about this much (fraction of
-// index_max): the map is sampled, and interpolated between cell centres.
-constexpr double kIndexBoundSlack = 0.05;
 // The executed-index refinement's compass steps (unit coordinates: fractions of each bound's
 // range), first and last, and the least gain in worst index (fraction of index_max) it takes.
 constexpr double kRefineStep = 0.04;
@@ -100,8 +102,9 @@ struct Evaluation {
   // points, as a fraction of index_max; +infinity without a map. A preference, not a
   // requirement: the map is a necessary-ish filter, the execution check decides.
   double min_capability = kInf;
-  // The least map value itself over those points (fraction of index_max): about the most an
-  // execution there reaches (kIndexBoundSlack); +infinity without a map.
+  // The least map value itself over those points (fraction of index_max): an estimate of
+  // what an execution there reaches, not a bound (the map keeps the best of the orientations
+  // it sampled: executions reach up to 0.2 more); +infinity without a map.
   double capability_index = kInf;
   double g_orientation = -kInf;  // <= 0 when the map passes every point
   bool oriented() const { return g_orientation <= kFeasibilityTol; }
@@ -809,11 +812,11 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   }
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(result->alternatives.size());
-  // max_index: the executed worst index decides, so every candidate whose map estimate could
-  // beat the best executed one is executed (branch and bound, the estimate the bound). The
-  // other objectives are the search's own: the first candidate that executes is the answer,
-  // unless a later one of the same objective value (kObjectiveTie) executes with a higher
-  // worst index.
+  // max_index: the executed worst index decides, so every candidate is executed, against the
+  // best executed index so far (below), which a candidate that cannot beat it fails at its
+  // first point below. The other objectives are the search's own: the first candidate that
+  // executes is the answer, unless a later one of the same objective value (kObjectiveTie)
+  // executes with a higher worst index.
   const bool by_index = result->objective == Objective::kMaxIndex;
   std::optional<ExecutionResult> best;  // the chosen one's, else the first candidate's
   bool best_raised = false;             // executed against a raised bar (below)
@@ -829,7 +832,6 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // Whether candidate k's turn runs it, and with which bar, from what the turns before found.
   const auto skipped = [&](int k) {
     const PlacementCandidate& a = result->alternatives[k];
-    if (by_index && chosen >= 0 && a.index_bound + kIndexBoundSlack <= chosen_index) return true;
     return !by_index && chosen >= 0 &&
            std::abs(a.value - result->alternatives[chosen].value) > kObjectiveTie;
   };
@@ -839,13 +841,23 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // The candidate's points are reported by the run whose turn it is, and never while the
   // candidates' count is.
   std::mutex reporting;
-  // Candidate k executed with `bar`: the first in full (its failures are the report when none
-  // executes), the others only to a yes or no until one executes.
+  // The turns' candidates: max_index, the highest map estimate of the executed index first
+  // (PlacementCandidate::index_bound; the search's value is the position-only estimate), so
+  // that the bar is high early and the others fail fast against it; else the search's order.
+  std::vector<int> order(total);
+  std::iota(order.begin(), order.end(), 0);
+  if (by_index) {
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return result->alternatives[a].index_bound > result->alternatives[b].index_bound;
+    });
+  }
+  // Turn t's candidate executed with `bar`: the first in full (its failures are the report when
+  // none executes), the others only to a yes or no until one executes.
   const int at_once = ExecutionsAtOnce(scene, execution);
-  const auto execute = [&](int k, double bar, bool current, const std::atomic<bool>* cancel) {
-    const PlacementCandidate& a = result->alternatives[k];
+  const auto execute = [&](int t, double bar, bool current, const std::atomic<bool>* cancel) {
+    const PlacementCandidate& a = result->alternatives[order[t]];
     ExecutionOptions options = RunOptions(execution, at_once, current, cancel);
-    options.stop_when_one_fails = k > 0;
+    options.stop_when_one_fails = t > 0;
     if (options.progress) {
       options.progress = [&](std::int64_t done, std::int64_t all) {
         std::lock_guard lock(reporting);
@@ -863,22 +875,23 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   std::optional<internal::Lookahead<ExecutionResult>> lookahead;
   lookahead.emplace(
       total, LookaheadWorkers(at_once), 2 * at_once,
-      [&](int j) -> std::optional<double> {
-        if (skipped(j)) return std::nullopt;
-        return bar_of(j);
+      [&](int t) -> std::optional<double> {
+        if (skipped(order[t])) return std::nullopt;
+        return bar_of(order[t]);
       },
       execute);
-  for (int k = 0; k < total; ++k) {
+  for (int t = 0; t < total; ++t) {
+    const int k = order[t];
     const PlacementCandidate& a = result->alternatives[k];
     if (progress) {
       std::lock_guard lock(reporting);
-      progress(k, total);
+      progress(t, total);
     }
     if (skipped(k)) continue;
     const double bar = bar_of(k);
-    ExecutionResult executed = lookahead->Take(k, bar);
+    ExecutionResult executed = lookahead->Take(t, bar);
     ++result->candidates_verified;
-    if (k == 0) best = executed;
+    if (t == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
     if (executed_indices) (*executed_indices)[k] = index;
@@ -902,7 +915,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     ++result->candidates_verified;
   }
   if (progress) progress(total, total);
-  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : 0], result);
+  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : order[0]], result);
   result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
   if (chosen >= 0) {
     result->executed_index = chosen_index;
@@ -925,7 +938,7 @@ struct Refined {
 // Compass search on the executed worst index over the subspace's variables, from `start` (a
 // kept candidate that executes with worst index `start_index`): each poll moves one variable by
 // +-step (unit coordinates) and counts when the point meets region, clearance and support by
-// the exact distance, its index bound could beat the best by more than the map's slack, and it
+// the exact distance, its map estimate comes within kPollEstimateSlack of the best, and it
 // executes with a higher worst index; the first such poll is taken and the polls begin again.
 // When none improves the step halves, from kRefineStep to kRefineMinStep, until `evaluations`
 // executions are spent (added to *spent). std::nullopt when nothing improves.
@@ -968,7 +981,7 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
         Poll poll{Candidate{u, problem->Evaluate(u, /*exact=*/true), at.subspace}, {}, false};
         poll.viable = poll.trial.e.feasible() &&
                       std::min(poll.trial.e.min_index, poll.trial.e.capability_index) +
-                              kIndexBoundSlack > at_index;
+                              kPollEstimateSlack > at_index;
         if (poll.viable) poll.reported = reported(poll.trial);
         polls.push_back(std::move(poll));
       }

@@ -57,6 +57,12 @@ std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacin
   return out;
 }
 
+std::size_t DensifiedSize(const Polyline& polyline, double max_spacing) {
+  std::size_t n = 0;
+  Subdivide(polyline, max_spacing, [&](std::size_t, std::size_t, std::size_t) { ++n; });
+  return n;
+}
+
 std::vector<Eigen::Vector3d> DensifyAxes(const Polyline& polyline, double max_spacing) {
   const std::vector<Eigen::Vector3d>& a = polyline.axes_P;
   if (a.empty()) return {};

@@ -282,14 +282,15 @@ class ToolContactTest : public CollisionTest {
   }
   // The flange above the cube's top face (z = 0.05) with the tool pointing down, its tip
   // `depth` below the face.
-  ArmContact QueryAtDepth(const Scene& scene, double depth) {
+  ArmContact QueryAtDepth(const Scene& scene, double depth,
+                          ArmCollisionWorld::Parts parts = ArmCollisionWorld::Parts::kAll) {
     Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
     X_BF.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // z down
     X_BF.translation() = Eigen::Vector3d(0, 0, 0.05 - depth + kLength);
     data_.X_BJ[5] = X_BF;
     const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
                                 kContact);
-    return dut.Query(scene.robot, data_);
+    return dut.Query(scene.robot, data_, parts);
   }
   static constexpr double kLength = 0.3, kContact = 0.005;
   robot::KinematicsData data_;
@@ -333,6 +334,19 @@ TEST_F(ToolContactTest, ToolBodyAcrossThePartIsCaughtForPrimitiveAndMeshTools) {
   EXPECT_EQ(contact.other, "workpiece");
   // And its tip alone in the part (pointing down, in by half of contact) is allowed.
   EXPECT_FALSE(QueryAtDepth(meshed, 0.5 * kContact).hit());
+}
+
+// The tool's body through the part: the query of the tool alone names it, the query of the
+// links alone (this chain has none) does not; with the tool clear, neither names anything.
+TEST_F(ToolContactTest, PartsSplitTheQueryIntoToolAndLinks) {
+  using Parts = ArmCollisionWorld::Parts;
+  const ArmContact all = QueryAtDepth(scene_, 0.05);
+  ASSERT_EQ(all.body, "tool");
+  const ArmContact tool = QueryAtDepth(scene_, 0.05, Parts::kTool);
+  EXPECT_EQ(tool.body, all.body);
+  EXPECT_EQ(tool.other, all.other);
+  EXPECT_FALSE(QueryAtDepth(scene_, 0.05, Parts::kLinks).hit());
+  EXPECT_FALSE(QueryAtDepth(scene_, -0.01, Parts::kTool).hit());
 }
 
 // Among 400 obstacles, two through the tool's body and the rest well clear of it: the contact

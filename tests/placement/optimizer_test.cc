@@ -411,10 +411,12 @@ TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
   }
   ASSERT_GE(chosen, 1);
   EXPECT_EQ(verified.search_value, searched.alternatives[chosen].value);
+  // Every candidate is executed, whatever its map estimate (which executions exceed by up to
+  // about 0.2): none executes with a higher worst index than the chosen one.
   int executed_again = 0;
   for (std::size_t j = 0; j < searched.alternatives.size(); ++j) {
     const PlacementCandidate& c = searched.alternatives[j];
-    if (static_cast<int>(j) == chosen || c.index_bound + 0.05 <= verified.value) continue;
+    if (static_cast<int>(j) == chosen) continue;
     // Under the sanitizers (each execution 80 times slower) every fourth of them.
     if (test::Sanitized() && j % 4 != 0) continue;
     const ExecutionResult e = ExecutePaths(scene, c.X_WB, c.X_WP, spacing, execution);
@@ -426,8 +428,17 @@ TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
   EXPECT_TRUE(again.executable);
   EXPECT_EQ(again.paths[0].worst_index, verified.execution->paths[0].worst_index);
 
-  // A min_index no point reaches: none executes; the result is the best candidate, and its
-  // execution says where and why.
+  // The estimates only order the work: ranked the other way round, the candidates give the
+  // same answer, to the gain a later candidate must beat an earlier one by (1e-4).
+  constexpr double kBeatBy = 1e-4;
+  PlacementResult reversed = searched;
+  for (PlacementCandidate& c : reversed.alternatives) c.index_bound = -c.index_bound;
+  VerifyPlacementByExecution(scene, spacing, execution, &reversed);
+  ASSERT_EQ(reversed.status, PlacementStatus::kFeasible);
+  EXPECT_NEAR(reversed.value, verified.value, kBeatBy);
+
+  // A min_index no point reaches: none executes; the result is the candidate executed first,
+  // and its execution says where and why.
   Scene demanding = scene;
   for (ProcessSettings& p : demanding.path_process) p.min_index = 1.0;
   PlacementResult none = searched;
@@ -435,7 +446,14 @@ TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
   EXPECT_EQ(none.status, PlacementStatus::kNotExecutable);
   EXPECT_FALSE(none.feasible());
   EXPECT_EQ(none.candidates_verified, static_cast<int>(searched.alternatives.size()));
-  EXPECT_TRUE(none.X_WP.isApprox(searched.alternatives[0].X_WP, 0.0));
+  // The first executed: the highest map estimate (the first of equal ones).
+  std::size_t first_turn = 0;
+  for (std::size_t j = 1; j < searched.alternatives.size(); ++j) {
+    if (searched.alternatives[j].index_bound > searched.alternatives[first_turn].index_bound) {
+      first_turn = j;
+    }
+  }
+  EXPECT_TRUE(none.X_WP.isApprox(searched.alternatives[first_turn].X_WP, 0.0));
   ASSERT_TRUE(none.execution);
   EXPECT_FALSE(none.execution->executable);
   EXPECT_NE(none.execution->paths[0].failure.reason, ExecutionFailureReason::kNone);

@@ -105,6 +105,7 @@ TEST(DensifyTest, SpacingBoundHoldsAndVerticesStayInOrder) {
       expected += static_cast<std::size_t>(std::ceil(length / kSpacing)) - 1;
     }
     EXPECT_EQ(n, expected);
+    EXPECT_EQ(DensifiedSize(polyline, kSpacing), n);
   }
 }
 
@@ -112,6 +113,9 @@ TEST(DensifyTest, RepeatedVertexAndTinyPolylines) {
   EXPECT_EQ(Densify(MakePolyline({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, false), 1.0).size(), 3u);
   EXPECT_EQ(Densify(MakePolyline({{1, 2, 3}}, false), 0.1).size(), 1u);
   EXPECT_TRUE(Densify(MakePolyline({}, true), 0.1).empty());
+  EXPECT_EQ(DensifiedSize(MakePolyline({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, false), 1.0), 3u);
+  EXPECT_EQ(DensifiedSize(MakePolyline({{1, 2, 3}}, false), 0.1), 1u);
+  EXPECT_EQ(DensifiedSize(MakePolyline({}, true), 0.1), 0u);
 }
 
 TEST(DensifyTest, NonPositiveSpacingThrows) {
@@ -130,6 +134,7 @@ TEST(DensifyTest, ASegmentThatNeedsTooManyPointsIsBadInput) {
     EXPECT_NE(std::string(e.what()).find("test: segment 1 is 400000 m long"), std::string::npos)
         << e.what();
   }
+  EXPECT_THROW(DensifiedSize(polyline, 0.001), InputError);
 }
 
 }  // namespace

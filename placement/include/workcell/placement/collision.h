@@ -124,11 +124,16 @@ class ArmCollisionWorld {
   /// obstacles or a workpiece mesh).
   bool empty() const;
 
+  /// Which bodies a query checks: the tool's contacts depend on the flange's pose only, so
+  /// that configurations sharing it (the branches of one TCP pose) can share them.
+  enum class Parts { kAll, kTool, kLinks };
+
   /// The first body pair in contact (the tool, then link meshes, then link capsules, each in
   /// chain order; obstacles in scene order, then the workpiece) with the arm at the frames
-  /// ForwardKinematics left in `data` (X_BJ, X_BT). `model` is the scene's robot (the one the
-  /// instance was built from: its link meshes are per joint).
-  ArmContact Query(const robot::RobotModel& model, const robot::KinematicsData& data) const;
+  /// ForwardKinematics left in `data` (X_BJ, X_BT), of the bodies `parts` names. `model` is
+  /// the scene's robot (the one the instance was built from: its link meshes are per joint).
+  ArmContact Query(const robot::RobotModel& model, const robot::KinematicsData& data,
+                   Parts parts = Parts::kAll) const;
 
  private:
   struct Impl;

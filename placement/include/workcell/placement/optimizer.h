@@ -86,9 +86,10 @@ struct PlacementCandidate {
   /// the points, fraction of index_max (negative: the map says some point's axis falls short);
   /// infinity without a map.
   double min_capability = std::numeric_limits<double>::infinity();
-  /// About the most an execution at the candidate reaches (fraction of index_max): the least
-  /// over the path points of the performance map's value, or of the capability map's in the
-  /// process's cone where it is asked; the map is sampled, so to about 0.05.
+  /// An estimate of the executed worst index at the candidate (fraction of index_max): the
+  /// least over the path points of the performance map's value, or of the capability map's in
+  /// the process's cone where it is asked. Not a bound: the maps keep the best orientation they
+  /// sampled, and executions, which refine the orientation, reach up to about 0.2 more.
   double index_bound = std::numeric_limits<double>::infinity();
   std::vector<double> values;  ///< the varied values (m, rad), in PlacementResult::varied order
   /// The scene's own pose (clamped into the bounds): always kept when it meets region and
@@ -206,8 +207,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
 /// Executes the paths (ExecutePaths, points at most `spacing` m apart) at result->alternatives,
 /// best first, and makes the first that executes the result (status kFeasible, its poses and
 /// values); with the max_index objective, the one of highest executed worst index instead
-/// (every alternative whose map estimate, PlacementCandidate::index_bound, comes within 0.05 of
-/// the best executed so far is executed), its value that index. When none executes, the result
+/// (every alternative is executed, highest PlacementCandidate::index_bound first, each against
+/// the best executed so far), its value that index. When none executes, the result
 /// is the best alternative with status kNotExecutable, its execution naming the failing path,
 /// point and reason. Sets result->execution and candidates_verified. Does nothing for an
 /// infeasible result or a scene whose paths give no orientation (HasOrientation). `progress` is called with the candidates executed and their

@@ -27,6 +27,9 @@ struct Polyline {
 ///         10,000,000 points; std::logic_error unless max_spacing is finite and > 0.
 std::vector<Eigen::Vector3d> Densify(const Polyline& polyline, double max_spacing);
 
+/// How many points Densify returns, without making them. Same throws as Densify.
+std::size_t DensifiedSize(const Polyline& polyline, double max_spacing);
+
 /// The per-point tool axes at the points Densify returns (same count and order): between two
 /// vertices the axis is interpolated linearly and normalised (a vertex's own axis at a vertex).
 /// Empty when the polyline has no axes_P. Same throws as Densify; std::logic_error when axes_P
