@@ -784,7 +784,6 @@ class OrientationSearch {
   /// (the node refined at the point before) every step stays within max_joint_step of it, so
   /// that the refined track stays a chain.
   Node Refine(const Node& seed, const Node* anchor = nullptr) {
-    constexpr double kWarmStepScale = 0.25;
     anchor_ = anchor;
     // Collisions are asked of the result only (a query costs as much as several steps). When
     // it collides, the steps it took cross into the collision once as the tool turns into an
@@ -793,11 +792,7 @@ class OrientationSearch {
     // itself is searched that way from the start.
     gate_ = false;
     path_.clear();
-    // A warm start (the optimum of the point before, moved to this point) is near this point's
-    // optimum: its search begins at a quarter of the coarse steps, two halvings on.
-    const double scale = anchor != nullptr ? kWarmStepScale : 1.0;
-    opportunistic_ = anchor != nullptr;
-    const Step start{seed, scale * tilt_step_, scale * spin_step_};
+    const Step start{seed, tilt_step_, spin_step_};
     Node best = RefineFrom(start, &path_);
     if (!Clear(&best)) {
       Step from = start;
@@ -838,16 +833,12 @@ class OrientationSearch {
     // several steps; the coarse nodes stay in the graph whatever the refinement finds.
     constexpr int kMaxQueries = 3;
     int evaluations = 0, queries = 0;
-    // Opportunistic polls: the first move that improves is taken, and the next poll begins
-    // with it (an optimum that moves along the path is followed in one direction).
-    int first_move = 0;
     while ((dt >= kMinTiltStep || dpsi >= kMinSpinStep) && evaluations < kMaxEvaluations &&
            queries < kMaxQueries) {
       Node step_best = best;
       // Moves: +-tx, +-ty, then radial and tangential +-dt (so that an optimum on the cone's edge
       // is followed along it), then +-dpsi.
-      for (int m = 0; m < 10; ++m) {
-        const int move = (first_move + m) % 10;
+      for (int move = 0; move < 10; ++move) {
         OrientationParameters o = best.orientation;
         const double sign = move % 2 == 0 ? 1.0 : -1.0;
         if (move < 8) {
@@ -881,10 +872,6 @@ class OrientationSearch {
         if (Evaluate(o, best, &candidate) && candidate.index > step_best.index + kImprovement &&
             (!gate_ || (queries++ < kMaxQueries && Clear(&candidate)))) {
           step_best = candidate;
-          if (opportunistic_) {
-            first_move = move;
-            break;
-          }
         }
       }
       if (step_best.index > best.index + kImprovement) {
@@ -917,7 +904,6 @@ class OrientationSearch {
   robot::IkData* ik_;
   const Node* anchor_ = nullptr;
   bool gate_ = false;
-  bool opportunistic_ = false;
   std::vector<Step> path_;
   double tilt_step_ = 0.0, spin_step_ = 0.0;
   Eigen::Isometry3d X_BP_ = Eigen::Isometry3d::Identity();

@@ -791,10 +791,23 @@ ExecutionOptions RunOptions(ExecutionOptions options, int at_once, bool current,
   return options;
 }
 
-// VerifyPlacementByExecution's work; the index of the alternative chosen, or -1.
+// The execution reported at a placement: the paths' own min_index (the chain a raised bar
+// found, with the settings as asked).
+ExecutionResult ReportedExecution(const Scene& scene, double spacing,
+                                  const ExecutionOptions& execution,
+                                  const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WP) {
+  ExecutionOptions options = execution;
+  options.stop_when_one_fails = true;
+  return ExecutePaths(scene, X_WB, X_WP, spacing, options);
+}
+
+// VerifyPlacementByExecution's work; the index of the alternative chosen, or -1. When the
+// chosen one ran against a raised bar, its run is executed again for the report, unless
+// `report_later` is given: then it is set, and result->execution is the raised run.
 int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions& execution,
                       PlacementResult* result, const PlacementProgress& progress,
-                      std::vector<double>* executed_indices = nullptr) {
+                      std::vector<double>* executed_indices = nullptr,
+                      bool* report_later = nullptr) {
   WORKCELL_CHECK(result != nullptr);
   if (executed_indices) {
     executed_indices->assign(result->alternatives.size(), std::numeric_limits<double>::quiet_NaN());
@@ -906,13 +919,10 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     });
   }
   lookahead.reset();  // the runs ahead that no turn took end here
-  if (best_raised) {
-    // Reported with the paths' own min_index.
-    ExecutionOptions options = execution;
-    options.stop_when_one_fails = true;
+  if (report_later != nullptr) *report_later = best_raised;
+  if (best_raised && report_later == nullptr) {
     const PlacementCandidate& a = result->alternatives[chosen];
-    best = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
-    ++result->candidates_verified;
+    best = ReportedExecution(scene, spacing, execution, a.X_WB, a.X_WP);
   }
   if (progress) progress(total, total);
   ReportCandidate(result->alternatives[chosen >= 0 ? chosen : order[0]], result);
@@ -1020,10 +1030,8 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
     }
   }
   if (best) {
-    // Reported with the paths' own min_index: the same chain, the settings as asked.
     const PlacementCandidate a = reported(best->candidate);
-    best->run = ExecutePaths(scene, a.X_WB, a.X_WP, spacing, options);
-    ++used;
+    best->run = ReportedExecution(scene, spacing, execution, a.X_WB, a.X_WP);
   }
   *spent += used;
   return best;
@@ -1228,8 +1236,9 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   if (options.execution) {
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
     std::vector<double> executed;
+    bool report_later = false;  // the chosen candidate's run for the report, unless refined
     const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
-                                    execution_progress, &executed);
+                                    execution_progress, &executed, &report_later);
     if (k >= 0) answer = kept[k].u;
     if (k >= 0 && result.objective == Objective::kMaxIndex && options.execution_refinements > 0) {
       // From each phase's best executed candidate, moving that phase's variables: what a
@@ -1261,11 +1270,16 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
         result.execution = std::move(best->run);
         result.alternatives.insert(result.alternatives.begin(), a);
         answer = best->candidate.u;
+        report_later = false;
       }
       result.phases.push_back(
           {"refinement", spent,
            std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start)
                .count()});
+    }
+    if (report_later) {
+      result.execution =
+          ReportedExecution(scene, spacing, *options.execution, result.X_WB, result.X_WP);
     }
     result.evaluations = problem.evaluations();
   }
