@@ -334,10 +334,20 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
   for (const placement::CheckedPath& p : check.paths) {
     if (p.points.size() > 1) lines.push_back(&p);
   }
+  // Each half of the region its own node (a viewer can hide either): two solids that may
+  // overlap, each closed; the back only where it is a solid of its own.
+  std::vector<std::pair<std::string, placement::TriangleMesh>> halves;
+  for (const auto& [name, half] :
+       {std::pair{"HPA region, arm reaching out", placement::RegionHalf::kFront},
+        std::pair{"HPA region, arm reaching back over its base", placement::RegionHalf::kBack}}) {
+    placement::TriangleMesh mesh = placement::RegionMesh(region, X_WH, half);
+    if (!mesh.triangles.empty()) halves.emplace_back(name, std::move(mesh));
+  }
   aiScene out;
   out.mRootNode = new aiNode("cell");
   const unsigned n_bodies = static_cast<unsigned>(bodies.size());
-  const unsigned n_meshes = n_bodies + static_cast<unsigned>(lines.size()) + 1;
+  const unsigned n_regions = static_cast<unsigned>(halves.size());
+  const unsigned n_meshes = n_bodies + static_cast<unsigned>(lines.size()) + n_regions;
   out.mNumMaterials = n_meshes;
   out.mMaterials = new aiMaterial*[n_meshes];
   out.mNumMeshes = n_meshes;
@@ -360,9 +370,12 @@ void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementR
     out.mMaterials[m] = Material("path " + lines[k]->name + scale, 1.0f, 1.0f, 1.0f, 1.0f);
     out.mMeshes[m] = PathLines(*lines[k], full, m);
   }
-  out.mMaterials[n_meshes - 1] = Material("HPA region", 0.17f, 0.63f, 0.17f, 0.35f);
-  out.mMeshes[n_meshes - 1] = ToAiMesh(placement::RegionMesh(region, X_WH), n_meshes - 1);
-  out.mMeshes[n_meshes - 1]->mName = aiString("HPA region");
+  for (unsigned k = 0; k < n_regions; ++k) {
+    const unsigned m = n_meshes - n_regions + k;
+    out.mMaterials[m] = Material(halves[k].first, 0.17f, 0.63f, 0.17f, 0.35f);
+    out.mMeshes[m] = ToAiMesh(halves[k].second, m);
+    out.mMeshes[m]->mName = aiString(halves[k].first);
+  }
   // glTF is Y-up, the cell Z-up: the root turns W into glTF's frame (x, z, -y), so that every
   // viewer shows the floor as the floor. One child node per body, named as the body.
   out.mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0,   //

@@ -228,7 +228,25 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
   return bodies;
 }
 
-TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH) {
+namespace {
+
+// Whether two sets of loops hold the same points in the same order, to kSameVertex (m).
+bool SameLoops(const Loops& a, const Loops& b) {
+  constexpr double kSameVertex = 1e-12;
+  if (a.size() != b.size()) return false;
+  for (std::size_t l = 0; l < a.size(); ++l) {
+    if (a[l].size() != b[l].size()) return false;
+    for (std::size_t k = 0; k < a[l].size(); ++k) {
+      if ((a[l][k] - b[l][k]).norm() > kSameVertex) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
+                        RegionHalf half) {
   TriangleMesh mesh;
   // A point on joint 1's axis (r below this) is one vertex for every azimuth.
   constexpr double kOnAxis = 1e-9;
@@ -292,8 +310,14 @@ TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH) 
       }
     }
   };
-  sweep(region.front(), region.front_sector());
-  sweep(region.back(), region.back_sector());
+  if (half != RegionHalf::kBack) sweep(region.front(), region.front_sector());
+  if (half == RegionHalf::kFront) return mesh;
+  // Full turns of the same loops are one surface: with joint 1 free over a whole turn (a UR's
+  // +-360 deg), reaching back over the base sweeps the solid reaching out does; its second copy
+  // would be every triangle twice (a viewer joining equal vertices sees edges of 4 triangles).
+  const bool same_solid = region.front_sector().full() && region.back_sector().full() &&
+                          SameLoops(region.front(), region.back());
+  if (!same_solid) sweep(region.back(), region.back_sector());
   return mesh;
 }
 

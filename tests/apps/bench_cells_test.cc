@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/region_mesh_defects.h"
 #include "apps/run_workcell.h"
 #include "test_models.h"
 
@@ -35,6 +36,7 @@ TEST_P(BenchCellTest, PlaceMatchesTheGridsGroundTruth) {
     const test::RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " --seed " +
                                           std::to_string(seed) + " --quiet --out " + run.string());
     const nlohmann::json placed = nlohmann::json::parse(Slurp(run / "placement.json"));
+    EXPECT_EQ(test::RegionMeshDefects(run / "cell.glb"), "") << cell << " seed " << seed;
     if (truth["executable"].get<int>() == 0) {
       EXPECT_EQ(r.exit_code, 1) << cell << " seed " << seed << ": " << r.out << r.err;
       EXPECT_EQ(placed["status"], "not_executable") << cell << " seed " << seed;

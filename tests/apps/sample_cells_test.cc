@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/region_mesh_defects.h"
 #include "apps/run_workcell.h"
 #include "test_models.h"
 #include "workcell/io/scene_file.h"
@@ -83,36 +84,6 @@ void ExpectTrajectoryHolds(const fs::path& scene_file, const fs::path& check_dir
   }
 }
 
-// What is wrong with cell.glb's region mesh: "" when it is closed (every edge shared by two
-// triangles) and holds no zero-area triangle, else the counts.
-std::string RegionMeshDefects(const fs::path& glb) {
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(glb.string(), 0);
-  if (scene == nullptr) return std::string("unreadable: ") + importer.GetErrorString();
-  const aiMesh* region = nullptr;
-  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
-    if (std::string(scene->mMeshes[k]->mName.C_Str()) == "HPA region") region = scene->mMeshes[k];
-  }
-  if (region == nullptr) return "no mesh named HPA region";
-  std::map<std::pair<unsigned, unsigned>, int> edges;
-  int zero_area = 0;
-  for (unsigned f = 0; f < region->mNumFaces; ++f) {
-    const aiFace& face = region->mFaces[f];
-    if (face.mNumIndices != 3) return "a face of " + std::to_string(face.mNumIndices) + " vertices";
-    const aiVector3D& a = region->mVertices[face.mIndices[0]];
-    const aiVector3D u = region->mVertices[face.mIndices[1]] - a;
-    const aiVector3D v = region->mVertices[face.mIndices[2]] - a;
-    if ((u ^ v).Length() < 1e-12f) ++zero_area;
-    for (int e = 0; e < 3; ++e) {
-      const unsigned i = face.mIndices[e], j = face.mIndices[(e + 1) % 3];
-      ++edges[{std::min(i, j), std::max(i, j)}];
-    }
-  }
-  const auto open = std::count_if(edges.begin(), edges.end(), [](const auto& e) { return e.second != 2; });
-  if (zero_area == 0 && open == 0) return "";
-  return std::to_string(zero_area) + " zero-area triangles, " + std::to_string(open) +
-         " edges not shared by two triangles";
-}
 
 class SampleCellTest : public ::testing::TestWithParam<const char*> {};
 
@@ -133,7 +104,7 @@ TEST_P(SampleCellTest, PlacesExecutesAndThePlacedSceneChecks) {
     EXPECT_GE(path["worst_index"].get<double>(), path["min_index"].get<double>()) << path["name"];
   }
   EXPECT_TRUE(fs::exists(out / "place" / "trajectory.csv"));
-  EXPECT_EQ(RegionMeshDefects(out / "place" / "cell.glb"), "");
+  EXPECT_EQ(test::RegionMeshDefects(out / "place" / "cell.glb"), "");
 
   const fs::path placed = out / "place" / "scene.placed.yaml";
   const test::RunResult check =

@@ -71,7 +71,7 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
   const std::vector<std::string> expected_names = {
       "table", "fence", "robot footprint", "workpiece", "path part.obj:seam_front",
       "path part.obj:seam_back", "path seams.dxf:stitch", "path seams.dxf:tack", "path bead.csv",
-      "HPA region"};
+      "HPA region, arm reaching out"};
   EXPECT_EQ(names, expected_names);
   // Each path a line primitive through its checked points, coloured per vertex by margin.
   const placement::CheckResult check = placement::CheckPaths(

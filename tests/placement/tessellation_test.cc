@@ -155,6 +155,25 @@ TEST(TessellationTest, RegionMeshIsClosedForAFullTurnASectorAndALoopOnTheAxis) {
   }
 }
 
+// Joint 1 over more than a turn (a UR's +-360 deg) with the back loops those of the front: the
+// two halves are one solid, swept once (not every triangle twice, on vertices a viewer joins).
+TEST(TessellationTest, RegionMeshOfTwoFullTurnsOfTheSameLoopsIsOneSurface) {
+  const Loops loops = {{{0.4, -0.5}, {0.9, -0.5}, {0.9, -0.2}}};
+  const TriangleMesh front_only =
+      RegionMesh(HpaRegion(loops, {}, -2 * kPi, 2 * kPi), Eigen::Isometry3d::Identity());
+  const TriangleMesh both =
+      RegionMesh(HpaRegion(loops, loops, -2 * kPi, 2 * kPi), Eigen::Isometry3d::Identity());
+  ASSERT_FALSE(front_only.triangles.empty());
+  EXPECT_EQ(both.triangles.size(), front_only.triangles.size());
+  EXPECT_TRUE(ClosedAndOriented(both));
+  // Over less than a turn each half is its own sector, both swept.
+  const TriangleMesh sectors =
+      RegionMesh(HpaRegion(loops, loops, -2.9, 2.9), Eigen::Isometry3d::Identity());
+  const TriangleMesh front_sector =
+      RegionMesh(HpaRegion(loops, {}, -2.9, 2.9), Eigen::Isometry3d::Identity());
+  EXPECT_GT(sectors.triangles.size(), front_sector.triangles.size());
+}
+
 // A profile that repeats a point to within round-off (as a smoothed boundary may, at its seam)
 // and closes on its first point: the region drops the repeats, and its mesh has no ring of
 // zero-area triangles.

@@ -57,7 +57,10 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
 /// 5 degrees, the region's frame H placed at X_WH. Each loop gives a closed surface facing
 /// outwards: a full turn closes on itself, a sector is capped at both ends by the loop's polygon
 /// (ear clipping), and a loop vertex on joint 1's axis is one vertex, its degenerate triangles
-/// dropped.
-TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH);
+/// dropped. When both halves are full turns of the same loops, they are one surface: the
+/// front's (the back alone is then empty).
+enum class RegionHalf { kBoth, kFront, kBack };
+TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
+                        RegionHalf half = RegionHalf::kBoth);
 
 }  // namespace workcell::placement
