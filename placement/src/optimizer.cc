@@ -35,14 +35,15 @@ constexpr double kFeasibilityTol = kClearanceTolerance;
 constexpr double kYawWeight = 0.5;
 // A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).
 constexpr double kPenalty = 1e3;
+// A refinement poll is executed only when its map estimate (PlacementCandidate::index_bound)
+// comes within this much of the best executed index (fraction of index_max). A heuristic, not a
+// bound (executions reach up to about 0.2 above the map): executing every poll moved the sample
+// cells' answers both ways (welding 0.838 to 0.841, gluing 0.713 to 0.708) and took the glue
+// cell with `vary: both` from 1.2 to 2.9 s.
+constexpr double kPollEstimateSlack = 0.05;
 // Polishing: a candidate the local phase left outside its constraints by at most kPolishRange
 // (m) is moved until it meets each with kPolishMargin (m) to spare, in kPolishSteps bisections
 // (the segment to its anchor halved each step: 2^-24 of it, below a micrometre on any bound).
-// A refinement poll is executed only when its map estimate (PlacementCandidate::index_bound)
-// comes within this much of the best executed index (fraction of index_max). A heuristic, not a
-// bound: executions reach up to about 0.2 above the map; a wider slack executes more polls and
-// moves the compass to other local optima, not higher ones on the sample cells.
-constexpr double kPollEstimateSlack = 0.05;
 constexpr double kPolishRange = 0.005;
 constexpr double kPolishMargin = 1e-5;
 constexpr int kPolishSteps = 24;
@@ -831,7 +832,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // executes is the answer, unless a later one of the same objective value (kObjectiveTie)
   // executes with a higher worst index.
   const bool by_index = result->objective == Objective::kMaxIndex;
-  std::optional<ExecutionResult> best;  // the chosen one's, else the first candidate's
+  std::optional<ExecutionResult> best;  // the chosen one's, else the first turn's
   bool best_raised = false;             // executed against a raised bar (below)
   int chosen = -1;
   double chosen_index = -kInf;

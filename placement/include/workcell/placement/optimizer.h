@@ -209,8 +209,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
 /// values); with the max_index objective, the one of highest executed worst index instead
 /// (every alternative is executed, highest PlacementCandidate::index_bound first, each against
 /// the best executed so far), its value that index. When none executes, the result
-/// is the best alternative with status kNotExecutable, its execution naming the failing path,
-/// point and reason. Sets result->execution and candidates_verified. Does nothing for an
+/// is the alternative executed first (the best, or with max_index the highest index_bound)
+/// with status kNotExecutable, its execution naming the failing path, point and reason. Sets result->execution and candidates_verified. Does nothing for an
 /// infeasible result or a scene whose paths give no orientation (HasOrientation). `progress` is called with the candidates executed and their
 /// number. Deterministic.
 /// @throws std::logic_error for invalid execution options.
