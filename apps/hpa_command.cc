@@ -125,8 +125,11 @@ int RunHpa(const HpaArgs& input) {
     a.options.map_bins = a.map_bins.value_or(hpa::DirectionBins::kDefaultPerSide);
   }
   const hpa::HpaOptions& options = a.options;
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError(cell::WithFlagName(error, kFlagKeys));
+  try {
+    options.RequireValid();
+  } catch (const InputError& e) {
+    throw InputError(cell::WithFlagName(e, kFlagKeys));
+  }
   VerboseLog log("workcell hpa", a.verbose);
   const bool to_stdout = OutToStdout(a.out);
   // Taken first: a second run to the same folder is refused before any work.
@@ -144,7 +147,7 @@ int RunHpa(const HpaArgs& input) {
     try {
       return hpa::ComputeHpa(model, options, SamplingProgress(&bar, options.samples));
     } catch (const InputError& e) {
-      throw InputError(cell::WithFlagName(e.what(), kFlagKeys));
+      throw InputError(cell::WithFlagName(e, kFlagKeys));
     }
   }();
   const double seconds =

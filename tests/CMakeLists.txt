@@ -1,6 +1,6 @@
 # One test program per source file, mirroring the source tree, plus end-to-end tests of the
 # workcell command (apps/).
-foreach(name IN ITEMS number_format precondition)
+foreach(name IN ITEMS input_error number_format precondition)
   workcell_add_test(common_${name}_test common/${name}_test.cc LIBS workcell::common)
 endforeach()
 

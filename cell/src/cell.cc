@@ -138,10 +138,11 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
   if (o.place_seed) p.seed = static_cast<std::uint64_t>(*o.place_seed);
   if (!saved) {
     hpa.options.thresholds = {hpa.threshold};
-    std::string error;
     // The scene's own values passed this check when it was read: a failure is an override's.
-    if (!hpa.options.IsValid(&error)) {
-      throw InputError(WithFlagName(error, {"threshold", "samples", "cell"}));
+    try {
+      hpa.options.RequireValid();
+    } catch (const InputError& e) {
+      throw InputError(WithFlagName(e, {"threshold", "samples", "cell"}));
     }
   }
 
@@ -227,14 +228,11 @@ std::vector<std::string> LengthWarnings(const CellOverrides& o, const robot::Rob
 
 }  // namespace
 
-std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys) {
-  for (const std::string& key : keys) {
-    if (message.rfind(key + ": ", 0) != 0) continue;
-    std::string flag = key;  // a key's underscores are the flag's dashes (tool_axis, --tool-axis)
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    return "--" + flag + message.substr(key.size());
-  }
-  return message;
+std::string WithFlagName(const InputError& error, const std::vector<std::string>& keys) {
+  if (std::find(keys.begin(), keys.end(), error.key()) == keys.end()) return error.what();
+  std::string flag = error.key();  // a key's underscores are the flag's dashes (--tool-axis)
+  for (char& c : flag) c = c == '_' ? '-' : c;
+  return "--" + flag + ": " + error.detail();
 }
 
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
@@ -248,15 +246,14 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
           scene, sampling ? sampling(scene.hpa.options.samples) : hpa::ProgressCallback(),
           &coverage_warning, with_placement);
     } catch (const InputError& e) {
-      // hpa::ComputeHpa names its option ("cell: expected a cell smaller than half the robot's
-      // reach ..."): the flag when the value came from the command line, else the scene key.
+      // hpa::ComputeHpa names its option (InputError::key, "cell"): the flag when the value
+      // came from the command line, else the scene key.
       const std::string what = e.what();
       // The saved HPA holds no profile of the threshold asked for.
       if (!scene.hpa.file.empty() && overrides.threshold) throw InputError("--threshold: " + what);
       for (const io::RunSetting& s : settings) {
-        const std::string name = s.key.substr(s.key.find('.') + 1);
-        if (what.rfind(name + ": ", 0) != 0) continue;
-        throw InputError(s.from_command_line ? s.flag + what.substr(name.size())
+        if (e.key().empty() || s.key != "hpa." + e.key()) continue;
+        throw InputError(s.from_command_line ? s.flag + ": " + e.detail()
                                              : scene.path + ": hpa." + what);
       }
       throw;

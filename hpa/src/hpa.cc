@@ -48,23 +48,24 @@ std::optional<ConeSampling> ConeSamplingFromString(std::string_view s) {
   return std::nullopt;
 }
 
-bool ToolCone::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error != nullptr) *error = message;
+bool ToolCone::IsValid(std::string* error, std::string* key) const {
+  auto fail = [&](const std::string& name, const std::string& detail) {
+    if (error != nullptr) *error = name + ": " + detail;
+    if (key != nullptr) *key = name;
     return false;
   };
   const auto deg = [](double rad) { return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg"; };
   if (!axis_H.allFinite() || std::abs(axis_H.norm() - 1.0) > 1e-9) {
-    return fail("tool_axis: expected a unit vector, found length " + FormatNumber(axis_H.norm()));
+    return fail("tool_axis", "expected a unit vector, found length " + FormatNumber(axis_H.norm()));
   }
   if (axis_H.head<2>().norm() > 1e-9) {
-    return fail("tool_axis: the process HPA revolves about joint 1 only for a tool axis along "
+    return fail("tool_axis", "the process HPA revolves about joint 1 only for a tool axis along "
                 "it (0,0,1 or 0,0,-1 in the HPA frame H); found one " +
                 deg(std::acos(std::min(1.0, std::abs(axis_H.z())))) +
                 " from it, whose cone turns with joint 1");
   }
   if (!std::isfinite(tilt) || tilt < 0.0 || tilt >= 0.5 * std::numbers::pi) {
-    return fail("tilt: expected a cone half-angle in [0, 90) deg, found " + deg(tilt));
+    return fail("tilt", "expected a cone half-angle in [0, 90) deg, found " + deg(tilt));
   }
   return true;
 }
@@ -79,50 +80,51 @@ std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s) {
   return std::nullopt;
 }
 
-bool HpaOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error != nullptr) *error = message;
+bool HpaOptions::IsValid(std::string* error, std::string* key) const {
+  auto fail = [&](const std::string& name, const std::string& detail) {
+    if (error != nullptr) *error = name + ": " + detail;
+    if (key != nullptr) *key = name;
     return false;
   };
   if (samples < 1 || samples > kMaxSamples) {
-    return fail("samples: expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
+    return fail("samples", "expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
                 " (about 100 s per pass on 2 cores), found " + std::to_string(samples));
   }
-  if (thresholds.empty()) return fail("threshold: expected at least one threshold, found none");
+  if (thresholds.empty()) return fail("threshold", "expected at least one threshold, found none");
   if (thresholds.size() > kMaxThresholds) {
-    return fail("threshold: expected at most " + std::to_string(kMaxThresholds) +
+    return fail("threshold", "expected at most " + std::to_string(kMaxThresholds) +
                 " thresholds, found " + std::to_string(thresholds.size()));
   }
   for (double h : thresholds) {
     if (!std::isfinite(h) || h <= 0.0) {
-      return fail("threshold: expected values > 0, found " + FormatNumber(h));
+      return fail("threshold", "expected values > 0, found " + FormatNumber(h));
     }
     if (threshold_mode == ThresholdMode::kRelative && h >= 1.0) {
-      return fail("threshold: a relative threshold is a fraction of index_max in (0, 1) (1 or "
+      return fail("threshold", "a relative threshold is a fraction of index_max in (0, 1) (1 or "
                   "more leaves no sample), found " +
                   FormatNumber(h) + " (an absolute threshold mode takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
-    return fail("cell: expected a cell size > 0 m, found " + FormatNumber(cell));
+    return fail("cell", "expected a cell size > 0 m, found " + FormatNumber(cell));
   }
   if (lists < 1 || lists > kMaxLists) {
-    return fail("lists: expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
+    return fail("lists", "expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
                 std::to_string(lists));
   }
-  if (tool_cone.has_value() && !tool_cone->IsValid(error)) return false;
+  if (tool_cone.has_value() && !tool_cone->IsValid(error, key)) return false;
   if (map_bins != 0 &&
       (map_bins < DirectionBins::kMinPerSide || map_bins > DirectionBins::kMaxPerSide)) {
-    return fail("map_bins: expected 0 (no capability map) or " +
+    return fail("map_bins", "expected 0 (no capability map) or " +
                 std::to_string(DirectionBins::kMinPerSide) + " to " +
                 std::to_string(DirectionBins::kMaxPerSide) + " direction bins a side, found " +
                 std::to_string(map_bins));
   }
   if (!std::isfinite(map_cell) || map_cell <= 0.0) {
-    return fail("map_cell: expected a cell size > 0 m, found " + FormatNumber(map_cell));
+    return fail("map_cell", "expected a cell size > 0 m, found " + FormatNumber(map_cell));
   }
   if (threads < 0 || threads > kMaxThreads) {
-    return fail("threads: expected 0 (all cores) to " + std::to_string(kMaxThreads) +
+    return fail("threads", "expected 0 (all cores) to " + std::to_string(kMaxThreads) +
                 ", found " + std::to_string(threads));
   }
   return true;
@@ -186,10 +188,16 @@ std::string CoverageWarning(const HpaResult& result, const HpaProfile& profile) 
          "cells (raise the samples or the cell size)";
 }
 
+void HpaOptions::RequireValid() const {
+  std::string error, key;
+  if (!IsValid(&error, &key)) {
+    throw InputError(key, error.substr(key.size() + 2));  // error is "KEY: DETAIL"
+  }
+}
+
 HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      const ProgressCallback& progress) {
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError(error);
+  options.RequireValid();
   robot::RequireSixJoints(model);
 
   HpaResult result;
@@ -225,7 +233,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
                      " m; expected a robot within " + FormatNumber(kMaxReach) + " m");
   }
   if (options.cell > 0.5 * reach) {
-    throw InputError("cell: expected a cell smaller than half the robot's reach of " +
+    throw InputError("cell", "expected a cell smaller than half the robot's reach of " +
                      FormatNumber(reach) + " m (" + model.source + "), found " +
                      FormatNumber(options.cell) + " m");
   }
@@ -235,7 +243,7 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   const double grid_bytes =
       PerformanceGrid::CellCount(options.cell, grid_reach) * PerformanceGrid::kBytesPerCell;
   if (grid_bytes * (threads + 1) * (process ? 2 : 1) > kMaxGridBytes) {
-    throw InputError("threads: " + std::to_string(threads) + " workers with a grid of " +
+    throw InputError("threads", std::to_string(threads) + " workers with a grid of " +
                      FormatNumber(std::round(grid_bytes / 1e6)) + " MB each (cell " +
                      FormatNumber(options.cell) + " m) need more than " +
                      FormatNumber(kMaxGridBytes / 1e9) + " GB: use fewer threads or a larger cell");
@@ -245,18 +253,18 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   const double map_reach = reach * (1.0 + 1e-9) + options.map_cell;
   if (with_map) {
     if (options.map_cell > 0.5 * reach) {
-      throw InputError("map_cell: expected a cell smaller than half the robot's reach of " +
+      throw InputError("map_cell", "expected a cell smaller than half the robot's reach of " +
                        FormatNumber(reach) + " m (" + model.source + "), found " +
                        FormatNumber(options.map_cell) + " m");
     }
     try {
       PerformanceGrid::CheckSize(options.map_cell, map_reach);
     } catch (const InputError& e) {
-      throw InputError("map_" + std::string(e.what()));  // "cell: ..." of the map's cell
+      throw InputError("map_" + e.key(), e.detail());  // the map's cell
     }
     const double map_bytes = CapabilityMap::Bytes(options.map_cell, map_reach, options.map_bins);
     if (map_bytes * (threads + 1) > kMaxGridBytes) {
-      throw InputError("threads: " + std::to_string(threads) + " workers with a capability map of " +
+      throw InputError("threads", std::to_string(threads) + " workers with a capability map of " +
                        FormatNumber(std::round(map_bytes / 1e6)) + " MB each (map cell " +
                        FormatNumber(options.map_cell) + " m, " +
                        std::to_string(options.map_bins * options.map_bins) +

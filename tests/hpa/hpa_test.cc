@@ -129,28 +129,46 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
   struct Case {
     void (*edit)(HpaOptions*);
     const char* message;
+    const char* key;
   };
   const Case cases[] = {
-      {[](HpaOptions* o) { o->samples = 0; }, "samples"},
-      {[](HpaOptions* o) { o->thresholds = {}; }, "threshold"},
-      {[](HpaOptions* o) { o->thresholds = {1.5}; }, "fraction of index_max"},
-      {[](HpaOptions* o) { o->thresholds = {-0.1}; }, "threshold"},
-      {[](HpaOptions* o) { o->cell = 0.0; }, "cell"},
-      {[](HpaOptions* o) { o->lists = 0; }, "lists"},
-      {[](HpaOptions* o) { o->threads = -1; }, "threads"},
-      {[](HpaOptions* o) { o->thresholds = {1.0}; }, "1 or more leaves no sample"},
-      {[](HpaOptions* o) { o->samples = kMaxSamples + 1; }, "samples: expected a count from 1 to"},
-      {[](HpaOptions* o) { o->samples = std::numeric_limits<std::int64_t>::max(); }, "samples"},
-      {[](HpaOptions* o) { o->threads = kMaxThreads + 1; }, "threads: expected 0 (all cores) to 256"},
-      {[](HpaOptions* o) { o->lists = kMaxLists + 1; }, "lists"},
-      {[](HpaOptions* o) { o->thresholds = std::vector<double>(101, 0.5); }, "at most 100"},
+      {[](HpaOptions* o) { o->samples = 0; }, "samples", "samples"},
+      {[](HpaOptions* o) { o->thresholds = {}; }, "threshold", "threshold"},
+      {[](HpaOptions* o) { o->thresholds = {1.5}; }, "fraction of index_max", "threshold"},
+      {[](HpaOptions* o) { o->thresholds = {-0.1}; }, "threshold", "threshold"},
+      {[](HpaOptions* o) { o->cell = 0.0; }, "cell", "cell"},
+      {[](HpaOptions* o) { o->lists = 0; }, "lists", "lists"},
+      {[](HpaOptions* o) { o->threads = -1; }, "threads", "threads"},
+      {[](HpaOptions* o) { o->thresholds = {1.0}; }, "1 or more leaves no sample", "threshold"},
+      {[](HpaOptions* o) { o->samples = kMaxSamples + 1; }, "samples: expected a count from 1 to",
+       "samples"},
+      {[](HpaOptions* o) { o->samples = std::numeric_limits<std::int64_t>::max(); }, "samples",
+       "samples"},
+      {[](HpaOptions* o) { o->threads = kMaxThreads + 1; }, "threads: expected 0 (all cores) to 256",
+       "threads"},
+      {[](HpaOptions* o) { o->lists = kMaxLists + 1; }, "lists", "lists"},
+      {[](HpaOptions* o) { o->thresholds = std::vector<double>(101, 0.5); }, "at most 100",
+       "threshold"},
+      {[](HpaOptions* o) { o->map_cell = -1.0; }, "map_cell: expected a cell size > 0 m", "map_cell"},
+      {[](HpaOptions* o) { o->tool_cone = ToolCone{Eigen::Vector3d(0, 0, 1), 2.0}; },
+       "tilt: expected a cone half-angle", "tilt"},
   };
   for (const Case& c : cases) {
     HpaOptions options;
     c.edit(&options);
-    std::string error;
-    EXPECT_FALSE(options.IsValid(&error));
+    std::string error, key;
+    EXPECT_FALSE(options.IsValid(&error, &key));
     EXPECT_NE(error.find(c.message), std::string::npos) << error;
+    EXPECT_EQ(key, c.key) << error;
+    // The same as an InputError whose key names the option and whose message is the error's.
+    try {
+      options.RequireValid();
+      ADD_FAILURE() << "RequireValid passed: " << error;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), c.key);
+      EXPECT_EQ(std::string(e.what()), error);
+      EXPECT_EQ(e.key() + ": " + e.detail(), error);
+    }
   }
   std::string error;
   EXPECT_TRUE(HpaOptions().IsValid(&error)) << error;
@@ -166,6 +184,18 @@ TEST(HpaTest, WorkBeyondTheMachineIsRefusedBeforeAnyAllocation) {
     FAIL() << "200 grids of 40 MB were allocated";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("threads: 200 workers"), std::string::npos) << e.what();
+    EXPECT_EQ(e.key(), "threads");
+  }
+  // The capability map's cell named as its own option, not as the grid's.
+  HpaOptions map = SmallRun();
+  map.map_bins = 8;
+  map.map_cell = 1e-6;
+  try {
+    ComputeHpa(model, map);
+    FAIL() << "a capability map of 1 micrometre cells was allocated";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "map_cell") << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("map_cell: ", 0), 0u) << e.what();
   }
   robot::RobotModel huge = model;
   huge.joints[2].X_PJ.translation().x() = 1e6;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
 #include "workcell/placement/execution.h"
@@ -76,8 +77,8 @@ using SamplingProgress = std::function<hpa::ProgressCallback(std::int64_t sample
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides,
               bool with_placement, const SamplingProgress& sampling = {});
 
-/// `message` ("cell: expected ...") with its leading key, when it is one of `keys`, turned into
-/// that key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes).
-std::string WithFlagName(const std::string& message, const std::vector<std::string>& keys);
+/// The message of `error` with its key (InputError::key), when that is one of `keys`, named as
+/// the key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes).
+std::string WithFlagName(const InputError& error, const std::vector<std::string>& keys);
 
 }  // namespace workcell::cell

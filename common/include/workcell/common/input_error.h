@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace workcell {
 
@@ -13,6 +14,19 @@ namespace workcell {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  /// Bad input of the setting `key` (an option's or a key's name: "samples", "map_cell"): the
+  /// message is "KEY: DETAIL", and key() says which setting, so that a front end can name it
+  /// its own way (a command-line flag, a scene key) without reading the message.
+  InputError(std::string key, const std::string& detail)
+      : std::runtime_error(key + ": " + detail), key_(std::move(key)), detail_(detail) {}
+
+  /// The setting the error is about; empty when the message alone names it.
+  const std::string& key() const { return key_; }
+  /// What is wrong with the setting: the message after "KEY: " (empty without a key).
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string key_, detail_;
 };
 
 }  // namespace workcell

@@ -80,8 +80,11 @@ struct HpaOptions {
   double map_cell = 0.02;
 
   /// True when every field is usable and within the bounds above; otherwise false with a
-  /// message naming the option (its key: `samples`, `cell`, ...), what was expected and found.
-  bool IsValid(std::string* error) const;
+  /// message "KEY: what was expected and found" in *error and the option's key (`samples`,
+  /// `cell`, ...) in *key (each when not null).
+  bool IsValid(std::string* error, std::string* key = nullptr) const;
+  /// @throws InputError with the failing option's key (InputError::key) unless IsValid.
+  void RequireValid() const;
 };
 
 /// One closed loop of a profile.
