@@ -26,9 +26,8 @@ YamlReader::YamlReader(std::string path, const std::string& what) : path_(std::m
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& key,
                       const std::string& what) const {
-  std::string where = path_;
-  if (node.IsDefined() && node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
-  throw InputError(where + ": " + (key.empty() ? "" : key + ": ") + what);
+  const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  throw InputError(path_, line, key, what);
 }
 
 std::string YamlReader::Found(const YAML::Node& node) {

@@ -19,5 +19,17 @@ TEST(InputErrorTest, AKeyedErrorCarriesItsKeyAndDetailBesideTheMessage) {
   EXPECT_TRUE(located.detail().empty());
 }
 
+TEST(InputErrorTest, AnErrorInAFileCarriesTheFileLineAndKey) {
+  const InputError at("scene.yaml", 14, "obstacles[0].name", "expected a non-empty name, found ''");
+  EXPECT_EQ(std::string(at.what()),
+            "scene.yaml:14: obstacles[0].name: expected a non-empty name, found ''");
+  EXPECT_EQ(at.file(), "scene.yaml");
+  EXPECT_EQ(at.line(), 14);
+  EXPECT_EQ(at.key(), "obstacles[0].name");
+  EXPECT_EQ(at.detail(), "expected a non-empty name, found ''");
+  // Line and key unknown: the file alone.
+  EXPECT_EQ(std::string(InputError("part.obj", 0, "", "empty mesh").what()), "part.obj: empty mesh");
+}
+
 }  // namespace
 }  // namespace workcell

@@ -625,6 +625,16 @@ TEST_F(SceneTest, ExtremeButNonZeroAxesAreDirectionsAndEmptyNamesAreRefused) {
   const std::string error = Load(text);
   EXPECT_NE(error.find("obstacles[1].name: expected a non-empty name, found ''"), std::string::npos)
       << error;
+  // The same as fields, for a front end to place without reading the message.
+  try {
+    LoadScene((dir_ / "scene.yaml").string());
+    FAIL() << "an obstacle named '' was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "scene.yaml").string());
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.key(), "obstacles[1].name");
+    EXPECT_EQ(e.detail(), "expected a non-empty name, found ''");
+  }
 }
 
 }  // namespace

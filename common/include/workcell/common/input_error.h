@@ -20,13 +20,34 @@ class InputError : public std::runtime_error {
   InputError(std::string key, const std::string& detail)
       : std::runtime_error(key + ": " + detail), key_(std::move(key)), detail_(detail) {}
 
+  /// Bad input at `line` (from 1; 0 when not known) of `file`, of the key `key` (may be empty):
+  /// the message is "FILE:LINE: KEY: DETAIL" (without the parts not known).
+  InputError(std::string file, int line, std::string key, const std::string& detail)
+      : std::runtime_error(Located(file, line, key, detail)), key_(std::move(key)),
+        detail_(detail), file_(std::move(file)), line_(line) {}
+
   /// The setting the error is about; empty when the message alone names it.
   const std::string& key() const { return key_; }
-  /// What is wrong with the setting: the message after "KEY: " (empty without a key).
+  /// What is wrong with the setting: the message after "KEY: " (empty without a key or file).
   const std::string& detail() const { return detail_; }
+  /// The file the bad input is in, and its line (from 1): empty and 0 when not given.
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
 
  private:
-  std::string key_, detail_;
+  static std::string Located(const std::string& file, int line, const std::string& key,
+                             const std::string& detail) {
+    // Appended piece by piece: GCC 12 warns of a false overlap in chained + (-Wrestrict, bug
+    // 105651).
+    std::string message = file;
+    if (line > 0) message.append(":").append(std::to_string(line));
+    message.append(": ");
+    if (!key.empty()) message.append(key).append(": ");
+    return message.append(detail);
+  }
+
+  std::string key_, detail_, file_;
+  int line_ = 0;
 };
 
 }  // namespace workcell
