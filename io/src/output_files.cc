@@ -99,6 +99,19 @@ void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
   for (const fs::path& p : stale) fs::remove_all(p, ec);
 }
 
+// Removes a set's folder (a staging folder, or the previous set after the swap) with its
+// marker and manifest last, so that a run killed while removing it leaves a folder that
+// RemoveStaleStaging still knows as the tool's own (marked, or empty).
+void RemoveSetFolder(const fs::path& dir, std::error_code& ec) {
+  std::vector<fs::path> rest;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file != kManifest && file != kStagingMarker) rest.push_back(entry.path());
+  }
+  for (const fs::path& p : rest) fs::remove_all(p, ec);
+  fs::remove_all(dir, ec);
+}
+
 // Opens and locks `lock` (created if missing): the descriptor, or -1 when another run holds it.
 // The lock file is removed by its holder at the end of the run, so a lock taken on a file that
 // was removed (or replaced) meanwhile is no lock: taken again on the file now at the path.
@@ -221,7 +234,7 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
 
 OutputSet::~OutputSet() {
   std::error_code ec;
-  if (!staging_.empty()) fs::remove_all(staging_, ec);
+  if (!staging_.empty() && fs::exists(staging_, ec)) RemoveSetFolder(staging_, ec);
   Unlock();
 }
 
@@ -279,7 +292,7 @@ void OutputSet::Commit() {
     }
   }
   committed_ = true;
-  fs::remove_all(staging_, ec);  // after the swap: the previous set
+  RemoveSetFolder(staging_, ec);  // after the swap: the previous set
 }
 
 }  // namespace workcell::io
