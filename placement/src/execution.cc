@@ -213,16 +213,21 @@ double LargestMove(const JointSpace& space, const A& a, const B& b) {
   return largest;
 }
 
-// Whether every joint moves at most `step` from a to b; adds the motion to *motion.
-bool Within(const JointSpace& space, const Node& a, const Node& b, double step, double* motion) {
+// Whether every joint moves at most `step` from a to b; the motion (sum of |dq|) in *motion.
+bool Within(const JointSpace& space, const std::array<double, 6>& a,
+            const std::array<double, 6>& b, double step, double* motion) {
   double sum = 0.0;
   for (int j = 0; j < 6; ++j) {
-    const double d = std::abs(Difference(space, j, a.q[j], b.q[j]));
+    const double d = std::abs(Difference(space, j, a[j], b[j]));
     if (d > step) return false;
     sum += d;
   }
   *motion = sum;
   return true;
+}
+
+bool Within(const JointSpace& space, const Node& a, const Node& b, double step, double* motion) {
+  return Within(space, a.q, b.q, step, motion);
 }
 
 // Predecessor candidates of a node: layer i binned by one joint's value (bins at least step
@@ -236,6 +241,7 @@ struct SortedLayer {
   std::vector<int> starts;     // bin b holds order[starts[b], starts[b + 1])
   std::vector<int> order;      // node indices by bin, then by q[key]
   std::vector<double> values;  // q[key] in that order
+  std::vector<std::array<double, 6>> q;  // the nodes' joints in that order (read in sequence)
 };
 
 double KeyValue(const SortedLayer& s, const Node& node) {
@@ -306,20 +312,29 @@ SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double
   s.starts.assign(s.bins + 1, 0);
   for (const int k : s.order) ++s.starts[bin[k] + 1];
   for (int b = 0; b < s.bins; ++b) s.starts[b + 1] += s.starts[b];
-  for (const int k : s.order) s.values.push_back(keys[k]);
+  s.values.reserve(s.order.size());
+  s.q.reserve(s.order.size());
+  for (const int k : s.order) {
+    s.values.push_back(keys[k]);
+    s.q.push_back(layer[k].q);
+  }
   return s;
 }
 
-SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double step) {
-  return Sort(space, layer, step, [](int) { return true; });
+// |a - b| of two values of the sorted joint, on the circle for a wrapped one.
+double Gap(const SortedLayer& sorted, double a, double b) {
+  const double d = std::abs(a - b);
+  return sorted.wrapped && d > kPi ? kTwoPi - d : d;
 }
 
-// Calls f(m, motion) for every node m of `prev` within step of `node` (callers break ties by
-// m, so the order does not matter). Windows of a wrapped joint continue across +-pi.
-// An f that returns bool ends the scan by returning true.
-template <typename F>
-void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
-                        const SortedLayer& sorted, const Node& node, double step, F&& f) {
+// Calls f(m, motion) for every node m of the sorted layer within step of `node` but those skip(w, gap)
+// passes over (w: m's place in sorted.order, gap: the two nodes' Gap on the sorted joint; asked
+// first, as it costs less than the joints' test); callers break ties by m, so the order does
+// not matter. Windows of a wrapped joint continue across +-pi. An f that returns bool ends
+// the scan by returning true.
+template <typename Skip, typename F>
+void ForEachPredecessor(const JointSpace& space, const SortedLayer& sorted, const Node& node,
+                        double step, Skip&& skip, F&& f) {
   if (sorted.order.empty()) return;
   const double key = KeyValue(sorted, node);
   bool stop = false;
@@ -332,7 +347,10 @@ void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
     for (auto w = lo; w < hi && !stop; ++w) {
       const int m = sorted.order[w];
       double motion = 0.0;
-      if (!Within(space, prev[m], node, step, &motion)) continue;
+      if (skip(static_cast<int>(w), Gap(sorted, sorted.values[w], key)) ||
+          !Within(space, sorted.q[w], node.q, step, &motion)) {
+        continue;
+      }
       if constexpr (std::is_same_v<decltype(f(m, motion)), bool>) {
         stop = f(m, motion);
       } else {
@@ -371,6 +389,13 @@ void ForEachPredecessor(const JointSpace& space, const std::vector<Node>& prev,
     }
     window(b);
   }
+}
+
+template <typename F>
+void ForEachPredecessor(const JointSpace& space, const SortedLayer& sorted, const Node& node,
+                        double step, F&& f) {
+  ForEachPredecessor(space, sorted, node, step, [](int, double) { return false; },
+                     std::forward<F>(f));
 }
 
 // Which joint keeps an out-of-limit solution out, for the failure message: solutions of the
@@ -546,6 +571,45 @@ void LeastJump(const JointSpace& space, const std::vector<Node>& prev, const Rea
   }
 }
 
+// Where a layer's nodes of one coarse orientation begin (they lie together, in the order of the
+// orientations, the refined ones after them), so that a node's likely predecessor (the one of
+// its orientation and branch at the point before) is found at once.
+class Counterparts {
+ public:
+  explicit Counterparts(const std::vector<Node>& layer) : layer_(layer) {
+    refined_ = static_cast<int>(layer.size());
+    for (int k = 0; k < static_cast<int>(layer.size()); ++k) {
+      const int c = layer[k].coarse;
+      if (c < 0) {
+        refined_ = std::min(refined_, k);
+        continue;
+      }
+      if (c >= static_cast<int>(first_.size())) first_.resize(c + 1, -1);
+      if (first_[c] < 0) first_[c] = k;
+    }
+  }
+
+  /// Calls f(m) for the nodes m of the layer of node's coarse orientation and branch (of a
+  /// refined node: the refined ones of its branch).
+  template <typename F>
+  void ForEach(const Node& node, F&& f) const {
+    const int size = static_cast<int>(layer_.size());
+    int m = refined_;
+    if (node.coarse >= 0) {
+      if (node.coarse >= static_cast<int>(first_.size()) || first_[node.coarse] < 0) return;
+      m = first_[node.coarse];
+    }
+    for (; m < size && layer_[m].coarse == node.coarse; ++m) {
+      if (layer_[m].branch == node.branch) f(m);
+    }
+  }
+
+ private:
+  const std::vector<Node>& layer_;
+  std::vector<int> first_;
+  int refined_ = 0;
+};
+
 // Forward reachability as the layers are solved (pass 1 of ChooseChain without the
 // bottleneck): which nodes of each new layer follow, within step, a node reachable from the
 // first layer. The layers only lose nodes afterwards (collisions), so a layer none reaches
@@ -564,18 +628,31 @@ class Reachability {
       any = !layer.empty();
     } else {
       // Only the reached nodes of the layer before can carry a chain on: the first within step
-      // of a node decides it.
-      before_.clear();
-      for (std::size_t m = 0; m < prev_->size(); ++m) {
-        if (reached_[m]) before_.push_back((*prev_)[m]);
-      }
-      const SortedLayer sorted = Sort(space_, before_, step_);
+      // of a node decides it, its likely predecessor tried first; the layer before is sorted
+      // only when that leaves nodes open.
+      const std::vector<Node>& prev = *prev_;
+      const Counterparts likely(prev);
+      open_.clear();
       for (std::size_t k = 0; k < layer.size(); ++k) {
-        ForEachPredecessor(space_, before_, sorted, layer[k], step_, [&](int, double) {
-          reached[k] = 1;
-          return true;
+        double motion = 0.0;
+        likely.ForEach(layer[k], [&](int m) {
+          if (!reached[k] && reached_[m] && Within(space_, prev[m], layer[k], step_, &motion)) {
+            reached[k] = 1;
+          }
         });
+        if (!reached[k]) open_.push_back(static_cast<int>(k));
         any = any || reached[k] != 0;
+      }
+      if (!open_.empty()) {
+        const SortedLayer sorted =
+            Sort(space_, prev, step_, [&](int m) { return reached_[m] != 0; });
+        for (const int k : open_) {
+          ForEachPredecessor(space_, sorted, layer[k], step_, [&](int, double) {
+            reached[k] = 1;
+            return true;
+          });
+          any = any || reached[k] != 0;
+        }
       }
       if (!any) {
         LeastJump(space_, *prev_, [&](int m) { return reached_[m] != 0; }, layer, point - 1, chain);
@@ -591,9 +668,13 @@ class Reachability {
   double step_;
   const std::vector<Node>* prev_ = nullptr;  // the layer added last, unchanged until the next
   std::vector<char> reached_;
-  std::vector<Node> before_;  // its reached nodes
+  std::vector<int> open_;  // the new layer's nodes their likely predecessors leave open
 };
 
+// The chain of least total joint motion (sum over points of sum over joints of |dq|) among the
+// chains of the largest bottleneck (smallest index along the chain). Each node's likely
+// predecessor is tried first, so that the scan over the others can pass over those that cannot
+// improve on it (the result is the full scan's).
 Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>& layers,
                   double step) {
   Chain chain;
@@ -601,34 +682,48 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
   // Pass 1 (bottleneck): best[i][k] = the largest smallest index of a chain ending at node k,
   // -1 where none reaches it.
   std::vector<std::vector<double>> best(n);
+  std::vector<double> sorted_best, sorted_cost;  // the layer before's values in sorted order
   best[0].resize(layers[0].size());
   for (std::size_t k = 0; k < layers[0].size(); ++k) best[0][k] = layers[0][k].index;
   for (int i = 1; i < n; ++i) {
+    const std::vector<Node>& prev = layers[i - 1];
     // Only the reached nodes can be predecessors; a node's value is capped by its own index,
     // so the scan ends at the first predecessor that reaches it.
-    const SortedLayer sorted =
-        Sort(space, layers[i - 1], step, [&](int m) { return best[i - 1][m] >= 0.0; });
+    const SortedLayer sorted = Sort(space, prev, step, [&](int m) { return best[i - 1][m] >= 0.0; });
+    sorted_best.clear();
+    for (const int m : sorted.order) sorted_best.push_back(best[i - 1][m]);
+    const Counterparts likely(prev);
     best[i].assign(layers[i].size(), -1.0);
     bool any = false;
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
+      const Node& node = layers[i][k];
       double b = -1.0;
-      const double cap = layers[i][k].index;
-      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step, [&](int m, double) {
-        b = std::max(b, best[i - 1][m]);
-        return b >= cap;
+      double motion = 0.0;
+      likely.ForEach(node, [&](int m) {
+        if (best[i - 1][m] > b && Within(space, prev[m], node, step, &motion)) b = best[i - 1][m];
       });
+      // A predecessor no better than the best so far changes nothing.
+      if (b < node.index) {
+        ForEachPredecessor(
+            space, sorted, node, step, [&](int w, double) { return sorted_best[w] <= b; },
+            [&](int m, double) {
+              b = best[i - 1][m];
+              return b >= node.index;
+            });
+      }
       if (b >= 0.0) {
-        best[i][k] = std::min(b, layers[i][k].index);
+        best[i][k] = std::min(b, node.index);
         any = true;
       }
     }
     if (!any) {
-      LeastJump(space, layers[i - 1], [&](int m) { return best[i - 1][m] >= 0.0; }, layers[i],
-                i - 1, &chain);
+      LeastJump(space, prev, [&](int m) { return best[i - 1][m] >= 0.0; }, layers[i], i - 1,
+                &chain);
       return chain;
     }
   }
   const double bottleneck = *std::max_element(best[n - 1].begin(), best[n - 1].end());
+  chain.bottleneck = bottleneck;
   // Pass 2: the least total motion over chains whose every node reaches the bottleneck.
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> cost(n);
@@ -639,22 +734,35 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
     if (layers[0][k].index >= bottleneck) cost[0][k] = 0.0;
   }
   for (int i = 1; i < n; ++i) {
+    const std::vector<Node>& prev = layers[i - 1];
     // Only nodes on some chain at the bottleneck can be predecessors.
-    const SortedLayer sorted =
-        Sort(space, layers[i - 1], step, [&](int m) { return cost[i - 1][m] < kInf; });
+    const SortedLayer sorted = Sort(space, prev, step, [&](int m) { return cost[i - 1][m] < kInf; });
+    sorted_cost.clear();
+    for (const int m : sorted.order) sorted_cost.push_back(cost[i - 1][m]);
+    const Counterparts likely(prev);
     cost[i].assign(layers[i].size(), kInf);
     parent[i].assign(layers[i].size(), -1);
     for (std::size_t k = 0; k < layers[i].size(); ++k) {
-      if (layers[i][k].index < bottleneck) continue;
-      ForEachPredecessor(space, layers[i - 1], sorted, layers[i][k], step,
-                         [&](int m, double motion) {
-                           const double c = cost[i - 1][m] + motion;
-                           // Ties to the earlier node: the same chain whatever the window order.
-                           if (c < cost[i][k] || (c == cost[i][k] && m < parent[i][k])) {
-                             cost[i][k] = c;
-                             parent[i][k] = m;
-                           }
-                         });
+      const Node& node = layers[i][k];
+      if (node.index < bottleneck) continue;
+      const auto offer = [&](int m, double motion) {
+        const double c = cost[i - 1][m] + motion;
+        // Ties to the earlier node: the same chain whatever the window order.
+        if (c < cost[i][k] || (c == cost[i][k] && m < parent[i][k])) {
+          cost[i][k] = c;
+          parent[i][k] = m;
+        }
+      };
+      likely.ForEach(node, [&](int m) {
+        double motion = 0.0;
+        if (cost[i - 1][m] < kInf && Within(space, prev[m], node, step, &motion)) offer(m, motion);
+      });
+      // The motion is at least the gap on the sorted joint, so a predecessor whose cost and gap
+      // exceed the best so far cannot be chosen (the margin covers the sums' rounding).
+      constexpr double kRounding = 1e-12;
+      ForEachPredecessor(
+          space, sorted, node, step,
+          [&](int w, double gap) { return sorted_cost[w] + gap - kRounding > cost[i][k]; }, offer);
     }
   }
   int k = static_cast<int>(std::min_element(cost[n - 1].begin(), cost[n - 1].end()) -
@@ -665,7 +773,6 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
     chain.nodes[i] = k;
     k = parent[i][k];
   }
-  chain.bottleneck = bottleneck;
   return chain;
 }
 
@@ -1453,12 +1560,13 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
   std::vector<std::exception_ptr> errors(threads);
   std::atomic<bool> one_failed{false};
+  // Each path's densified points (the progress's total, the order of the work).
+  std::vector<std::size_t> sizes(paths);
+  for (int k = 0; k < paths; ++k) sizes[k] = DensifiedSize(scene.paths[k], spacing);
   PointCounter counter;
   if (options.progress) {
     counter.report = &options.progress;
-    for (const Polyline& path : scene.paths) {
-      counter.total += static_cast<std::int64_t>(DensifiedSize(path, spacing));
-    }
+    for (const std::size_t size : sizes) counter.total += static_cast<std::int64_t>(size);
   }
   // A yes or no: first every path's every 8th point (and its last) on its own, no refinement, no
   // chain. A path that fails there is a suspect, executed in full first (its own run decides:
@@ -1492,8 +1600,6 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   // threads end together (a path's result does not depend on the thread that runs it).
   std::vector<int> longest_first(paths);
   std::iota(longest_first.begin(), longest_first.end(), 0);
-  std::vector<std::size_t> sizes(paths);
-  for (int k = 0; k < paths; ++k) sizes[k] = DensifiedSize(scene.paths[k], spacing);
   std::stable_sort(longest_first.begin(), longest_first.end(),
                    [&](int a, int b) { return sizes[a] > sizes[b]; });
   std::atomic<int> next_path{0}, next_suspect{0};
