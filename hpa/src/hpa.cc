@@ -48,10 +48,11 @@ std::optional<ConeSampling> ConeSamplingFromString(std::string_view s) {
   return std::nullopt;
 }
 
-bool ToolCone::IsValid(std::string* error, std::string* key) const {
-  auto fail = [&](const std::string& name, const std::string& detail) {
-    if (error != nullptr) *error = name + ": " + detail;
+bool ToolCone::IsValid(std::string* error, std::string* key, std::string* detail) const {
+  auto fail = [&](const std::string& name, const std::string& what) {
+    if (error != nullptr) *error = name + ": " + what;
     if (key != nullptr) *key = name;
+    if (detail != nullptr) *detail = what;
     return false;
   };
   const auto deg = [](double rad) { return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg"; };
@@ -80,10 +81,11 @@ std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s) {
   return std::nullopt;
 }
 
-bool HpaOptions::IsValid(std::string* error, std::string* key) const {
-  auto fail = [&](const std::string& name, const std::string& detail) {
-    if (error != nullptr) *error = name + ": " + detail;
+bool HpaOptions::IsValid(std::string* error, std::string* key, std::string* detail) const {
+  auto fail = [&](const std::string& name, const std::string& what) {
+    if (error != nullptr) *error = name + ": " + what;
     if (key != nullptr) *key = name;
+    if (detail != nullptr) *detail = what;
     return false;
   };
   if (samples < 1 || samples > kMaxSamples) {
@@ -112,7 +114,7 @@ bool HpaOptions::IsValid(std::string* error, std::string* key) const {
     return fail("lists", "expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
                 std::to_string(lists));
   }
-  if (tool_cone.has_value() && !tool_cone->IsValid(error, key)) return false;
+  if (tool_cone.has_value() && !tool_cone->IsValid(error, key, detail)) return false;
   if (map_bins != 0 &&
       (map_bins < DirectionBins::kMinPerSide || map_bins > DirectionBins::kMaxPerSide)) {
     return fail("map_bins", "expected 0 (no capability map) or " +
@@ -189,10 +191,8 @@ std::string CoverageWarning(const HpaResult& result, const HpaProfile& profile) 
 }
 
 void HpaOptions::RequireValid() const {
-  std::string error, key;
-  if (!IsValid(&error, &key)) {
-    throw InputError(key, error.substr(key.size() + 2));  // error is "KEY: DETAIL"
-  }
+  std::string key, detail;
+  if (!IsValid(nullptr, &key, &detail)) throw InputError(key, detail);
 }
 
 HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,

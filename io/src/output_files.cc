@@ -225,10 +225,12 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
     }
   }
   if (ec) {
-    fs::remove_all(staging_, ec);
+    const std::string reason = ec.message();  // before the clean-up sets ec again
+    std::error_code ignored;
+    RemoveSetFolder(staging_, ignored);
     staging_.clear();
     Unlock();
-    throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
+    throw InputError(dir_.string() + ": cannot create output directory (" + reason + ")");
   }
 }
 

@@ -80,9 +80,10 @@ struct HpaOptions {
   double map_cell = 0.02;
 
   /// True when every field is usable and within the bounds above; otherwise false with a
-  /// message "KEY: what was expected and found" in *error and the option's key (`samples`,
-  /// `cell`, ...) in *key (each when not null).
-  bool IsValid(std::string* error, std::string* key = nullptr) const;
+  /// message "KEY: what was expected and found" in *error, the option's key (`samples`,
+  /// `cell`, ...) in *key and what was expected and found in *detail (each when not null).
+  bool IsValid(std::string* error, std::string* key = nullptr,
+               std::string* detail = nullptr) const;
   /// @throws InputError with the failing option's key (InputError::key) unless IsValid.
   void RequireValid() const;
 };

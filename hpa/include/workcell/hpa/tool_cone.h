@@ -23,8 +23,9 @@ struct ToolCone {
   /// True when axis_H is finite, of unit length within 1e-9 and along H's z axis (within
   /// 1e-9 in its x, y components), and tilt is in [0, pi/2); otherwise false with a message
   /// naming the key (`tool_axis`, `tilt`), what was expected and what was found (angles in deg),
-  /// and the key alone in *key (each when not null).
-  bool IsValid(std::string* error, std::string* key = nullptr) const;
+  /// the key alone in *key and the rest of the message in *detail (each when not null).
+  bool IsValid(std::string* error, std::string* key = nullptr,
+               std::string* detail = nullptr) const;
 };
 
 /// How the process HPA draws samples whose tool axis lies in the cone.
