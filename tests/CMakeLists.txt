@@ -29,6 +29,9 @@ target_link_libraries(placement_mesh_cache_test PRIVATE fcl)
 # The candidates' lookahead, an internal header.
 workcell_add_test(placement_lookahead_test placement/lookahead_test.cc LIBS workcell::placement)
 target_include_directories(placement_lookahead_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
+# The refinement's runs ahead, an internal header.
+workcell_add_test(placement_speculation_test placement/speculation_test.cc LIBS workcell::placement)
+target_include_directories(placement_speculation_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)
 
 # The cell library's jobs.
 workcell_add_test(cell_jobs_test cell/jobs_test.cc LIBS workcell::cell)

@@ -24,6 +24,7 @@
 #include "workcell/placement/collision.h"
 #include "workcell/placement/support.h"
 #include "lookahead.h"
+#include "speculation.h"
 
 namespace workcell::placement {
 namespace {
@@ -293,6 +294,15 @@ class Problem {
 
   Evaluation Evaluate(const std::vector<double>& u, bool exact = false) {
     ++evaluations_;
+    return Compute(u, exact);
+  }
+
+  /// Evaluate's value without counting it (a look ahead of the search's own evaluations, which
+  /// the count reports).
+  Evaluation Preview(const std::vector<double>& u, bool exact) { return Compute(u, exact); }
+
+ private:
+  Evaluation Compute(const std::vector<double>& u, bool exact) {
     Eigen::Isometry3d X_WP, X_WB;
     Poses(u, &X_WP, &X_WB);
     const Eigen::Isometry3d X_HP = (X_WB * X_BH_).inverse() * X_WP;
@@ -347,6 +357,7 @@ class Problem {
     return e;
   }
 
+ public:
   // The stretches of path points where the capability map falls short of min_index at the
   // placement u: per path, each run of consecutive such points with its least map value.
   std::vector<MapShortfall> MapShortfalls(const std::vector<double>& u) const {
@@ -966,70 +977,100 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
   options.stop_when_one_fails = true;  // a complete result when it executes
   // A trial need only beat the best: asked that index at every point, one that cannot fails at
   // its first point below it, not after the whole path (the chain above the bar is the same).
-  Scene raised = scene;
-  auto raise = [&](double bar) {
-    RaiseMinIndex(scene, execution.default_min_index, bar, &raised);
-  };
-  raise(at_index + kRefineGain);
-  // A round's polls are evaluated first (the region, clearance and bound), then executed in
-  // order until one improves; with a core to spare, the next polls' executions run ahead
-  // (internal::Lookahead, all with the round's bar), so that the result is the one of running
-  // them one by one.
-  struct Poll {
-    Candidate trial;
-    PlacementCandidate reported;
-    bool viable = false;
+  // The scene raised to each bar a run is asked against (runs of two rounds may overlap).
+  std::mutex scenes_mutex;
+  std::vector<std::pair<double, std::shared_ptr<const Scene>>> raised;
+  auto raised_to = [&](double bar) {
+    std::lock_guard lock(scenes_mutex);
+    for (const auto& [b, r] : raised) {
+      if (b == bar) return r;
+    }
+    auto r = std::make_shared<Scene>(scene);
+    RaiseMinIndex(scene, execution.default_min_index, bar, r.get());
+    raised.emplace_back(bar, r);
+    return std::shared_ptr<const Scene>(r);
   };
   const int at_once = ExecutionsAtOnce(scene, execution);
-  int used = 0;
-  for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
+  internal::Speculation<ExecutionResult> runs(
+      LookaheadWorkers(at_once),
+      [&](const std::vector<double>& u, double bar, bool current,
+          const std::atomic<bool>* cancel) {
+        Eigen::Isometry3d X_WP, X_WB;
+        problem->Poses(u, &X_WP, &X_WB);
+        return ExecutePaths(*raised_to(bar), X_WB, X_WP, spacing,
+                            RunOptions(options, at_once, current, cancel));
+      });
+  // A round's polls: each variable moved by +-step from `from`, evaluated (the region,
+  // clearance and bound; `count`: as the search's own evaluations, else a look ahead) and
+  // viable when feasible and its map estimate comes within kPollEstimateSlack of `index`.
+  struct Poll {
+    Candidate trial;
+    bool viable = false;
+  };
+  auto round = [&](const Candidate& from, double index, double step, bool count) {
     std::vector<Poll> polls;
     for (const int d : subspace.free) {
       for (const double sign : {1.0, -1.0}) {
-        std::vector<double> u = at.u;
+        std::vector<double> u = from.u;
         u[d] = std::clamp(u[d] + sign * step, 0.0, 1.0);
-        if (u[d] == at.u[d]) continue;
-        Poll poll{Candidate{u, problem->Evaluate(u, /*exact=*/true), at.subspace}, {}, false};
-        poll.viable = poll.trial.e.feasible() &&
-                      std::min(poll.trial.e.min_index, poll.trial.e.capability_index) +
-                              kPollEstimateSlack > at_index;
-        if (poll.viable) poll.reported = reported(poll.trial);
+        if (u[d] == from.u[d]) continue;
+        const Evaluation e = count ? problem->Evaluate(u, /*exact=*/true)
+                                   : problem->Preview(u, /*exact=*/true);
+        Poll poll{Candidate{u, e, from.subspace}, false};
+        poll.viable = e.feasible() &&
+                      std::min(e.min_index, e.capability_index) + kPollEstimateSlack > index;
         polls.push_back(std::move(poll));
       }
     }
+    return polls;
+  };
+  // Before poll j of `polls` is asked, with cores to spare: what is likely asked after it, run
+  // ahead against the round's bar, taking turns: the round's next polls (if j fails) and the
+  // next round's from j (if it improves: its bar will be higher, which a run against a lower
+  // bar answers); as many as the runs at once and the budget left allow.
+  auto expect = [&](const std::vector<Poll>& polls, int j, double bar, double step, int left) {
+    using Request = internal::Speculation<ExecutionResult>::Request;
+    std::vector<Request> if_fails, if_improves;
+    for (std::size_t k = j + 1; k < polls.size(); ++k) {
+      if (polls[k].viable) if_fails.push_back({polls[k].trial.u, bar});
+    }
+    for (const Poll& next : round(polls[j].trial, at_index, step, /*count=*/false)) {
+      if (next.viable) if_improves.push_back({next.trial.u, bar});
+    }
+    std::vector<Request> likely{{polls[j].trial.u, bar}};
+    const std::size_t most = 1 + static_cast<std::size_t>(std::min(left - 1, 2 * at_once));
+    for (std::size_t k = 0; k < std::max(if_fails.size(), if_improves.size()); ++k) {
+      for (const std::vector<Request>* list : {&if_fails, &if_improves}) {
+        if (k < list->size() && likely.size() < most) likely.push_back((*list)[k]);
+      }
+    }
+    runs.Expect(std::move(likely));
+  };
+  // The polls executed in order until one improves; each answer is the one of running the poll
+  // when asked (a run at the same point against a lower bar answers it).
+  int used = 0;
+  for (double step = kRefineStep; used < evaluations && step >= kRefineMinStep;) {
+    std::vector<Poll> polls = round(at, at_index, step, /*count=*/true);
+    const double bar = at_index + kRefineGain;
     const int n = static_cast<int>(polls.size());
-    std::optional<internal::Lookahead<ExecutionResult>> lookahead;
-    lookahead.emplace(
-        n, LookaheadWorkers(at_once), 2 * at_once,
-        [&](int j) -> std::optional<double> {
-          if (!polls[j].viable) return std::nullopt;
-          return 0.0;  // one bar for the round
-        },
-        [&](int j, double, bool current, const std::atomic<bool>* cancel) {
-          return ExecutePaths(raised, polls[j].reported.X_WB, polls[j].reported.X_WP, spacing,
-                              RunOptions(options, at_once, current, cancel));
-        });
     bool improved = false;
     for (int j = 0; j < n && !improved && used < evaluations; ++j) {
       if (!polls[j].viable) continue;
-      ExecutionResult run = lookahead->Take(j, 0.0);
+      if (at_once > 1) expect(polls, j, bar, step, evaluations - used);
+      ExecutionResult run = runs.Get(polls[j].trial.u, bar);
       ++used;
       if (!run.executable) continue;
       const double index = WorstExecutedIndex(run);
-      if (index > at_index + kRefineGain) {
+      if (index > bar) {
         at = polls[j].trial;
         at_index = index;
         best = Refined{std::move(polls[j].trial), index, std::move(run)};
         improved = true;
       }
     }
-    lookahead.reset();  // the polls ahead that no turn took end here
-    if (improved) {
-      raise(at_index + kRefineGain);
-    } else {
-      step *= 0.5;
-    }
+    if (!improved) step *= 0.5;
   }
+  runs.Expect({});  // the runs ahead that no poll took end here
   if (best) {
     const PlacementCandidate a = reported(best->candidate);
     best->run = ReportedExecution(scene, spacing, execution, a.X_WB, a.X_WP);
