@@ -30,9 +30,12 @@ class Lookahead {
   using Run = std::function<Result(int j, double key, bool current, const std::atomic<bool>* cancel)>;
 
   /// `workers` threads run the jobs of the next `window` turns (>= 1); with none, each job runs
-  /// at its turn on the thread that takes it.
-  Lookahead(int n, int workers, int window, Plan plan, Run run)
-      : slots_(n), window_(std::max(1, window)), plan_(std::move(plan)), run_(std::move(run)) {
+  /// at its turn on the thread that takes it. With `lower_key_serves`, a result run with a key
+  /// no higher than its turn's serves the turn (keys as bars a result must reach, which the
+  /// caller checks the result against).
+  Lookahead(int n, int workers, int window, Plan plan, Run run, bool lower_key_serves = false)
+      : slots_(n), window_(std::max(1, window)), plan_(std::move(plan)), run_(std::move(run)),
+        lower_key_serves_(lower_key_serves) {
     for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
   }
 
@@ -56,7 +59,10 @@ class Lookahead {
     changed_.notify_all();
     Slot& slot = slots_[k];
     for (;;) {
-      if (slot.state == State::kDone && slot.key == key) break;  // -inf == -inf
+      if (slot.state == State::kDone &&
+          (slot.key == key || (lower_key_serves_ && slot.key < key))) {  // -inf == -inf
+        break;
+      }
       if (slot.state == State::kDone) slot.state = State::kIdle;  // started with another key
       if (slot.state == State::kIdle) {  // its workers are busy ahead: run it here
         slot.state = State::kRunning;
@@ -150,6 +156,7 @@ class Lookahead {
   const int window_;
   const Plan plan_;
   const Run run_;
+  const bool lower_key_serves_;
   std::mutex mutex_;
   std::condition_variable changed_, done_;
   int turn_ = 0;

@@ -896,7 +896,9 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   };
   // With cores that one candidate's paths leave idle, the candidates of the next turns run
   // ahead, each with its phase's bar as it stands; each turn then takes its own under the same
-  // rules (internal::Lookahead), so the result is the one of executing them one by one.
+  // rules (internal::Lookahead), a run against a lower bar than its turn's serving it (it
+  // executes with the same worst index when that reaches the turn's bar, and a failure is one
+  // at any higher bar), so the result is the one of executing them one by one.
   std::optional<internal::Lookahead<ExecutionResult>> lookahead;
   lookahead.emplace(
       total, LookaheadWorkers(at_once), 2 * at_once,
@@ -904,7 +906,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
         if (skipped(order[t])) return std::nullopt;
         return bar_of(order[t]);
       },
-      execute);
+      execute, /*lower_key_serves=*/true);
   for (int t = 0; t < total; ++t) {
     const int k = order[t];
     const PlacementCandidate& a = result->alternatives[k];
@@ -919,6 +921,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     if (t == 0) best = executed;
     if (!executed.executable) continue;
     const double index = WorstExecutedIndex(executed);
+    if (std::isfinite(bar) && index < bar + kRefineGain) continue;  // a lower bar's run
     if (executed_indices) (*executed_indices)[k] = index;
     lookahead->Update([&] {
       phase_best[a.phase] = std::max(phase_best[a.phase], index);

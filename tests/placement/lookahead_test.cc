@@ -1,5 +1,6 @@
 // internal::Lookahead: the turns' results are those of running each job at its turn, whatever
-// the workers and the window; a job's error comes back at its turn; runs no turn takes end.
+// the workers and the window (a result of a lower key serving a turn only when asked); a job's
+// error comes back at its turn; runs no turn takes end.
 #include "lookahead.h"
 
 #include <atomic>
@@ -72,6 +73,32 @@ TEST(LookaheadTest, TheTurnsTakeWhatRunningEachJobAtItsTurnGives) {
           << workers << " workers, window " << window;
       // Every turn that runs ran at least once; stale keys ran again.
       EXPECT_GE(runs.load(), static_cast<int>(expected.size()));
+    }
+  }
+}
+
+TEST(LookaheadTest, ALowerKeysResultServesAHigherTurnOnlyWhenAsked) {
+  // Each job reports the key it ran with; the turns' keys rise, so that runs ahead go stale.
+  for (const bool lower_serves : {false, true}) {
+    for (const int workers : {0, 2}) {
+      double key_now = 0.0;
+      Lookahead<double> lookahead(
+          12, workers, 4, [&](int) -> std::optional<double> { return key_now; },
+          [](int, double key, bool, const std::atomic<bool>*) {
+            std::this_thread::sleep_for(std::chrono::microseconds(300));
+            return key;
+          },
+          lower_serves);
+      for (int t = 0; t < 12; ++t) {
+        const double key = t / 3;  // 0, 0, 0, 1, 1, 1, ...
+        lookahead.Update([&] { key_now = key; });
+        const double ran = lookahead.Take(t, key);
+        if (lower_serves) {
+          EXPECT_LE(ran, key) << "turn " << t;
+        } else {
+          EXPECT_EQ(ran, key) << "turn " << t;
+        }
+      }
     }
   }
 }
