@@ -52,7 +52,8 @@ TEST_P(BenchCellTest, PlaceMatchesTheGridsGroundTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cells, BenchCellTest,
-                         ::testing::Values("pocket_kr16", "pedestal_mh12", "unreachable_ur5"));
+                         ::testing::Values("pocket_kr16", "pedestal_mh12", "unreachable_ur5",
+                                           "weld_rack_500", "ur5_weld_bracket"));
 
 }  // namespace
 }  // namespace workcell
