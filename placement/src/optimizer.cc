@@ -301,6 +301,37 @@ class Problem {
   /// the count reports).
   Evaluation Preview(const std::vector<double>& u, bool exact) { return Compute(u, exact); }
 
+  // The stretches of path points where the capability map falls short of min_index at the
+  // placement u: per path, each run of consecutive such points with its least map value.
+  std::vector<MapShortfall> MapShortfalls(const std::vector<double>& u) const {
+    std::vector<MapShortfall> out;
+    if (targets_.empty()) return out;
+    Eigen::Isometry3d X_WP, X_WB;
+    Poses(u, &X_WP, &X_WB);
+    const Eigen::Isometry3d X_HP = (X_WB * X_BH_).inverse() * X_WP;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+      const OrientationTarget& target = targets_[t];
+      const Eigen::Vector3d p_H = X_HP * target.p_P;
+      const double v = CapabilityAt(p_H, X_HP.linear() * target.a_P, cones_[target.cone]);
+      if (v >= target.min_index) continue;
+      const double r = std::hypot(p_H.x(), p_H.y());
+      MapShortfall* last = out.empty() ? nullptr : &out.back();
+      if (last == nullptr || last->path != target.path || last->last_point + 1 != target.point) {
+        out.push_back({target.path, scene_.paths[target.path].name, target.point, target.point,
+                       X_WP * target.p_P, v, target.min_index, r, r});
+        continue;
+      }
+      last->last_point = target.point;
+      if (v < last->value) {
+        last->value = v;
+        last->p_W = X_WP * target.p_P;
+      }
+      last->r_min = std::min(last->r_min, r);
+      last->r_max = std::max(last->r_max, r);
+    }
+    return out;
+  }
+
  private:
   Evaluation Compute(const std::vector<double>& u, bool exact) {
     Eigen::Isometry3d X_WP, X_WB;
@@ -357,39 +388,6 @@ class Problem {
     return e;
   }
 
- public:
-  // The stretches of path points where the capability map falls short of min_index at the
-  // placement u: per path, each run of consecutive such points with its least map value.
-  std::vector<MapShortfall> MapShortfalls(const std::vector<double>& u) const {
-    std::vector<MapShortfall> out;
-    if (targets_.empty()) return out;
-    Eigen::Isometry3d X_WP, X_WB;
-    Poses(u, &X_WP, &X_WB);
-    const Eigen::Isometry3d X_HP = (X_WB * X_BH_).inverse() * X_WP;
-    for (std::size_t t = 0; t < targets_.size(); ++t) {
-      const OrientationTarget& target = targets_[t];
-      const Eigen::Vector3d p_H = X_HP * target.p_P;
-      const double v = CapabilityAt(p_H, X_HP.linear() * target.a_P, cones_[target.cone]);
-      if (v >= target.min_index) continue;
-      const double r = std::hypot(p_H.x(), p_H.y());
-      MapShortfall* last = out.empty() ? nullptr : &out.back();
-      if (last == nullptr || last->path != target.path || last->last_point + 1 != target.point) {
-        out.push_back({target.path, scene_.paths[target.path].name, target.point, target.point,
-                       X_WP * target.p_P, v, target.min_index, r, r});
-        continue;
-      }
-      last->last_point = target.point;
-      if (v < last->value) {
-        last->value = v;
-        last->p_W = X_WP * target.p_P;
-      }
-      last->r_min = std::min(last->r_min, r);
-      last->r_max = std::max(last->r_max, r);
-    }
-    return out;
-  }
-
- private:
   void Add(Var which, const std::string& name, const std::optional<std::pair<double, double>>& b,
            double initial, bool angle) {
     if (!b || !(b->second > b->first)) return;  // absent or equal bounds: fixed
