@@ -26,6 +26,16 @@ namespace {
 // per-sample generator makes even that irrelevant to the result).
 constexpr std::int64_t kBlockSize = 1 << 14;
 
+// An IsValid's failure: "KEY: WHAT" in *error, the key in *key, what in *detail (each when not
+// null); false.
+bool Invalid(const std::string& name, const std::string& what, std::string* error,
+             std::string* key, std::string* detail) {
+  if (error != nullptr) *error = name + ": " + what;
+  if (key != nullptr) *key = name;
+  if (detail != nullptr) *detail = what;
+  return false;
+}
+
 }  // namespace
 
 std::string_view ToString(SamplingKernel kernel) {
@@ -50,10 +60,7 @@ std::optional<ConeSampling> ConeSamplingFromString(std::string_view s) {
 
 bool ToolCone::IsValid(std::string* error, std::string* key, std::string* detail) const {
   auto fail = [&](const std::string& name, const std::string& what) {
-    if (error != nullptr) *error = name + ": " + what;
-    if (key != nullptr) *key = name;
-    if (detail != nullptr) *detail = what;
-    return false;
+    return Invalid(name, what, error, key, detail);
   };
   const auto deg = [](double rad) { return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg"; };
   if (!axis_H.allFinite() || std::abs(axis_H.norm() - 1.0) > 1e-9) {
@@ -83,10 +90,7 @@ std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s) {
 
 bool HpaOptions::IsValid(std::string* error, std::string* key, std::string* detail) const {
   auto fail = [&](const std::string& name, const std::string& what) {
-    if (error != nullptr) *error = name + ": " + what;
-    if (key != nullptr) *key = name;
-    if (detail != nullptr) *detail = what;
-    return false;
+    return Invalid(name, what, error, key, detail);
   };
   if (samples < 1 || samples > kMaxSamples) {
     return fail("samples", "expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
