@@ -11,6 +11,7 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 workcell_add_library(io
   src/assimp_read.cc
   src/cell_figure.cc
+  src/elevation.cc
   src/figure_scales.cc
   src/figures.cc
   src/figures_execution.cc
@@ -19,6 +20,7 @@ workcell_add_library(io
   src/hpa_json.cc
   src/hpa_outputs.cc
   src/json.cc
+  src/label_layout.cc
   src/mesh_file.cc
   src/model_file.cc
   src/output_files.cc

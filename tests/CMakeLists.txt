@@ -36,14 +36,14 @@ target_include_directories(placement_speculation_test PRIVATE ${PROJECT_SOURCE_D
 # The cell library's jobs.
 workcell_add_test(cell_jobs_test cell/jobs_test.cc LIBS workcell::cell)
 
-foreach(name IN ITEMS capability_map_file cell_figure figures figures_execution gltf_export hpa_json hpa_outputs json mesh_file model_file output_files
+foreach(name IN ITEMS capability_map_file cell_figure elevation figures figures_execution gltf_export hpa_json hpa_outputs json label_layout mesh_file model_file output_files
                       performance_map
                       path_file placed_scene reports ros_package scene_file svg_writer urdf_file
                       yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
 # Tests of io's private headers, and nlohmann_json to parse what the serializer writes.
-foreach(name IN ITEMS cell_figure json svg_writer yaml_reader)
+foreach(name IN ITEMS cell_figure elevation json label_layout svg_writer yaml_reader)
   target_include_directories(io_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)

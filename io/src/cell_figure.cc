@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "elevation.h"
 #include "figure_scales.h"
 #include "figures_execution.h"
+#include "label_layout.h"
 #include "svg_writer.h"
 #include "workcell/common/number_format.h"
 #include "workcell/io/figures.h"
@@ -44,14 +46,15 @@ struct View {
   double v_lo() const { return v_hi - h / scale; }
 };
 
-// The view of the box [lo, hi] in a w x h frame at equal scale: centred, or from its top-left.
+// The view of the box [lo, hi] in a w x h frame at equal scale, centred across; up and down
+// centred too, or with the spare height above it (`on_bottom`: the frame's bottom is lo's).
 View Fit(double x0, double y0, double w, double h, const Vector2d& lo, const Vector2d& hi,
-         bool centred) {
+         bool on_bottom) {
   const Vector2d span = (hi - lo).cwiseMax(Vector2d(1e-3, 1e-3));
   const double scale = std::min(w / span.x(), h / span.y());
-  if (!centred) return {x0, y0, w, h, lo.x(), hi.y(), scale};
   const Vector2d c = 0.5 * (lo + hi);
-  return {x0, y0, w, h, c.x() - 0.5 * w / scale, c.y() + 0.5 * h / scale, scale};
+  const double v_hi = on_bottom ? lo.y() + h / scale : c.y() + 0.5 * h / scale;
+  return {x0, y0, w, h, c.x() - 0.5 * w / scale, v_hi, scale};
 }
 
 // Multiples of `step` within [lo, hi], at most 40 (a counter, not a sum: no value of lo can make
@@ -77,9 +80,6 @@ SvgAttributes Label(double x, double y, const char* anchor = "start", double siz
   return {{"x", x},         {"y", y},          {"text-anchor", anchor}, {"font-size", size},
           {"stroke", "white"}, {"stroke-width", 3}, {"paint-order", "stroke"}};
 }
-
-// About how wide `text` is at `size` (sans-serif averages 0.56 em a character).
-double TextWidth(const std::string& text, double size = 11) { return 0.56 * size * text.size(); }
 
 // A name at (x, y), moved left or right as needed to stay inside the view's frame.
 void NameInView(const View& view, double x, double y, const std::string& text, SvgWriter* svg) {
@@ -240,42 +240,6 @@ bool HoldsOrigin(const std::vector<Vector2d>& hull) {
   return true;
 }
 
-// A body revolved about joint 1 into the (r, z) plane of H: the convex hull of (r, z) over its
-// vertices and points along its edges (r is not linear along an edge), and down to r = 0 when
-// the body holds the axis.
-std::vector<Vector2d> Silhouette(const placement::TriangleMesh& mesh_W,
-                                 const Eigen::Isometry3d& X_HW) {
-  std::vector<Vector3d> v_H;
-  v_H.reserve(mesh_W.vertices.size());
-  for (const Vector3d& v : mesh_W.vertices) v_H.push_back(X_HW * v);
-  const int steps = mesh_W.triangles.size() > kMaxDrawnTriangles ? 1 : 8;
-  std::vector<Vector2d> rz, xy;
-  double z_lo = INFINITY, z_hi = -INFINITY;
-  for (const Vector3d& v : v_H) {
-    rz.emplace_back(std::hypot(v.x(), v.y()), v.z());
-    xy.push_back(v.head<2>());
-    z_lo = std::min(z_lo, v.z());
-    z_hi = std::max(z_hi, v.z());
-  }
-  if (steps > 1) {
-    for (const Eigen::Vector3i& t : mesh_W.triangles) {
-      for (int e = 0; e < 3; ++e) {
-        const Vector3d& a = v_H[t[e]];
-        const Vector3d& b = v_H[t[(e + 1) % 3]];
-        for (int s = 1; s < steps; ++s) {
-          const Vector3d p = a + (b - a) * (static_cast<double>(s) / steps);
-          rz.emplace_back(std::hypot(p.x(), p.y()), p.z());
-        }
-      }
-    }
-  }
-  if (HoldsOrigin(placement::ConvexHull(xy))) {
-    rz.emplace_back(0.0, z_lo);
-    rz.emplace_back(0.0, z_hi);
-  }
-  return placement::ConvexHull(rz);
-}
-
 // "xyz [1, 0.1, 0.325] m, rpy [0, 0, 30] deg", as a scene file gives a pose (mm and 0.1 deg).
 std::string PoseText(const Eigen::Isometry3d& X) {
   const Vector3d rpy = robot::RpyFromRotation(X.rotation()) * (180.0 / kPi);
@@ -326,110 +290,300 @@ void ColourBar(double x, double y, double width, const std::string& title,
   svg->End().Newline();
 }
 
-// The side view: the profiles, the floor and the base, the bodies' silhouettes, the points.
+// The side view's bodies: their parts within this much (rad) of the paths' azimuths.
+constexpr double kWedgePad = 5.0 * kPi / 180.0;
+
+// The azimuths of H the side view faces: the paths' points', widened by kWedgePad.
+AzimuthWedge FacingWedge(const placement::CheckResult& result) {
+  std::vector<Vector2d> xy;
+  for (const placement::CheckedPath& path : result.paths) {
+    for (const placement::CheckedPoint& p : path.points) xy.push_back(p.p_H.head<2>());
+  }
+  return PathsWedge(xy, kWedgePad);
+}
+
+// Why point i of path k fails its execution: kNone when it does not or was not executed.
+placement::ExecutionFailureReason FailureAt(const placement::CheckResult& result, std::size_t k,
+                                            std::size_t i) {
+  const placement::PathExecution* e = ExecutionOf(result, k);
+  if (e == nullptr) return placement::ExecutionFailureReason::kNone;
+  if (e->points[i].failure != placement::ExecutionFailureReason::kNone) return e->points[i].failure;
+  return e->failure.point == static_cast<int>(i) ? e->failure.reason
+                                                 : placement::ExecutionFailureReason::kNone;
+}
+
+// A point where its path fails to execute: a ring about its mark, the reason as its tooltip.
+void FailingMark(double x, double y, placement::ExecutionFailureReason reason, SvgWriter* svg) {
+  svg->Begin("circle", {{"class", "failing-point"}, {"cx", x}, {"cy", y}, {"r", 5.5},
+                        {"fill", "none"}, {"stroke", kOutside}, {"stroke-width", 1.4}});
+  svg->Title(std::string(placement::ToString(reason))).End();
+}
+
+// Every path point at at(point) (SVG units): its margin's dot or cross, ringed where it fails.
+template <typename At>
+void PathPoints(const placement::CheckResult& result, double margin_top, At at, SvgWriter* svg) {
+  for (std::size_t k = 0; k < result.paths.size(); ++k) {
+    const placement::CheckedPath& path = result.paths[k];
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      const placement::CheckedPoint& p = path.points[i];
+      const Vector2d xy = at(p);
+      PointMark(xy.x(), xy.y(), p.margin / margin_top, !p.inside, svg);
+      const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
+      if (reason != placement::ExecutionFailureReason::kNone) FailingMark(xy.x(), xy.y(), reason, svg);
+    }
+  }
+}
+
+// Where a body's name may go about its outline's box (lo, hi in SVG units), best first: inside
+// its top-left corner when it fits, above it, below it, beside it.
+std::vector<Vector2d> NameSpots(const Vector2d& lo, const Vector2d& hi, const std::string& name) {
+  const double w = TextWidth(name);
+  std::vector<Vector2d> spots;
+  if (hi.x() - lo.x() > w + 6 && hi.y() - lo.y() > 16) spots.emplace_back(lo.x() + 3, lo.y() + 13);
+  spots.insert(spots.end(), {{lo.x(), lo.y() - 4},
+                             {hi.x() - w, lo.y() - 4},
+                             {lo.x(), hi.y() + 13},
+                             {hi.x() + 4, lo.y() + 13},
+                             {lo.x() - w - 4, lo.y() + 13},
+                             {hi.x() + 4, hi.y()},
+                             {lo.x() - w - 4, hi.y()}});
+  return spots;
+}
+
+// One half of the region as the side view's plane cuts it, on one side of the axis.
+struct Section {
+  const placement::Loops* loops;
+  double sign;  // +1 towards the paths, -1 behind the axis
+  const char* fill;
+  const char* stroke;
+  const char* cls;
+};
+
+// On each side of the axis, the halves of the region whose sector holds that side's azimuth.
+std::vector<Section> RegionSections(const placement::HpaRegion& region,
+                                    const AzimuthWedge& facing) {
+  std::vector<Section> sections;
+  for (const double sign : {1.0, -1.0}) {
+    const double a = facing.centre + (sign > 0 ? 0.0 : kPi);
+    if (region.front_sector().Contains(std::cos(a), std::sin(a))) {
+      sections.push_back({&region.front(), sign, kFrontFill, kFrontStroke, "region-front"});
+    }
+    if (region.back_sector().Contains(std::cos(a), std::sin(a))) {
+      sections.push_back({&region.back(), sign, kBackFill, kBackStroke, "region-back"});
+    }
+  }
+  return sections;
+}
+
+// A body's part within one of the side view's wedges, turned into the plane: (u, z) in m.
+struct Outline {
+  const placement::PlacedBody* body;
+  std::vector<Vector2d> uz;
+  bool behind;
+};
+
+// Every body's parts within the wedge facing the paths (u = r) and the one behind (u = -r).
+std::vector<Outline> BodyOutlines(const CellDrawing& cell, const AzimuthWedge& facing) {
+  const Eigen::Isometry3d X_HW = cell.X_WH.inverse();
+  const AzimuthWedge behind = OppositeWedge(facing);
+  std::vector<Outline> outlines;
+  for (const placement::PlacedBody& body : cell.bodies) {
+    std::vector<Vector3d> v_H;
+    std::vector<Vector2d> xy;
+    for (const Vector3d& v : body.mesh_W.vertices) {
+      v_H.push_back(X_HW * v);
+      xy.push_back(v_H.back().head<2>());
+    }
+    const bool holds_axis = HoldsOrigin(placement::ConvexHull(xy));
+    const int steps = body.mesh_W.triangles.size() > kMaxDrawnTriangles ? 1 : 8;
+    for (const AzimuthWedge* wedge : {&facing, &behind}) {
+      if (wedge->half_width <= 0.0) continue;
+      std::vector<Vector2d> uz =
+          WedgeSilhouette(v_H, body.mesh_W.triangles, *wedge, holds_axis, steps);
+      if (uz.size() < 3) continue;
+      if (wedge == &behind) {
+        for (Vector2d& v : uz) v.x() = -v.x();
+      }
+      outlines.push_back({&body, std::move(uz), wedge == &behind});
+    }
+  }
+  return outlines;
+}
+
+// The side view's extent in (u, z), m: the axis, the region above the floor, the bodies and the
+// points, 0.1 m to spare, but under the lowest of them only a band of floor (22 units) when
+// nothing stands below the floor.
+// Returns (lo, hi).
+std::pair<Vector2d, Vector2d> SideViewExtent(const placement::CheckResult& result,
+                                             const std::vector<Section>& sections,
+                                             const std::vector<Outline>& outlines, bool floor,
+                                             double z_floor) {
+  Vector2d lo(0.0, 0.0), hi(0.0, 0.0);
+  const auto add = [&](const Vector2d& v) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  };
+  for (const Section& section : sections) {
+    for (const auto& loop : *section.loops) {
+      for (const auto& v : loop) add({section.sign * v.x(), std::max(v.y(), z_floor)});
+    }
+  }
+  for (const Outline& outline : outlines) {
+    for (const Vector2d& v : outline.uz) add(v);
+  }
+  for (const placement::CheckedPath& path : result.paths) {
+    for (const placement::CheckedPoint& p : path.points) add({p.r, p.z});
+  }
+  if (floor) add({0.0, z_floor});
+  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 0.2;
+  lo -= Vector2d(0.1, floor && lo.y() >= z_floor ? std::max(0.05, 22.0 * span / kPanel) : 0.1);
+  hi += Vector2d(0.1, 0.1);
+  return {lo, hi};
+}
+
+// The side view's names over everything, inside the frame, none over another: the base's and
+// the floor's first, then each body's once, by its outline facing the paths when it has one.
+// `boxes` are the outlines' boxes in SVG units; (x_b, y_b) the base's mark.
+void SideViewNames(const View& view, const std::vector<Outline>& outlines,
+                   const std::vector<std::pair<Vector2d, Vector2d>>& boxes, double x_b,
+                   double y_b, const std::string& base, double y_floor, bool floor,
+                   SvgWriter* svg) {
+  LabelLayout labels(view.x0, view.y0, view.w, view.h);
+  const double w_base = TextWidth(base);
+  const Vector2d at_base = labels.Place(base, {{x_b + 10, y_b + 15},
+                                               {x_b + 10, y_b - 6},
+                                               {x_b - 10 - w_base, y_b + 15},
+                                               {x_b - 10 - w_base, y_b - 6}});
+  svg->Text(Label(at_base.x(), at_base.y()), base).Newline();
+  if (floor) {
+    const double w = TextWidth("floor");
+    const Vector2d at = labels.Place("floor", {{view.x0 + view.w - 6 - w, y_floor + 14},
+                                               {view.x0 + 6, y_floor + 14}});
+    svg->Text(Label(at.x(), at.y()), "floor").Newline();
+  }
+  std::vector<const placement::PlacedBody*> named;
+  for (const bool behind_pass : {false, true}) {
+    for (std::size_t k = 0; k < outlines.size(); ++k) {
+      const placement::PlacedBody* body = outlines[k].body;
+      if (outlines[k].behind != behind_pass ||
+          std::find(named.begin(), named.end(), body) != named.end()) {
+        continue;
+      }
+      named.push_back(body);
+      const Vector2d at =
+          labels.Place(body->name, NameSpots(boxes[k].first, boxes[k].second, body->name));
+      svg->Text(Label(at.x(), at.y()), body->name).Newline();
+    }
+  }
+}
+
+// The side view, a true elevation: the vertical plane through joint 1's axis and the paths,
+// u > 0 towards them and u < 0 behind the axis. The region is drawn as the plane cuts it,
+// above the floor; each body by its part within the paths' wedge of azimuths (and the wedge
+// opposite, behind), turned about joint 1 into the plane, as the points are.
 void SideView(const placement::CheckResult& result, const placement::HpaRegion& region,
-              const CellDrawing& cell, double top, double margin_top, SvgWriter* svg) {
+              const CellDrawing& cell, const AzimuthWedge& facing, double top, double margin_top,
+              SvgWriter* svg) {
   const Eigen::Isometry3d X_HW = cell.X_WH.inverse();
   // H upright in W: heights read from the floor; else z is H's own.
   const bool upright = cell.X_WH.rotation()(2, 2) > 1.0 - 1e-9;
   const bool floor = cell.floor && upright;
-  const double z_floor = floor ? -cell.X_WH.translation().z() : 0.0;  // in H
-  Vector2d lo(0.0, 0.0), hi(region.max_r(), 0.0);
-  for (const placement::Loops* loops : {&region.front(), &region.back()}) {
-    for (const auto& loop : *loops) {
-      for (const auto& v : loop) {
-        lo.y() = std::min(lo.y(), v.y());
-        hi.y() = std::max(hi.y(), v.y());
-      }
-    }
-  }
-  for (const placement::CheckedPath& path : result.paths) {
-    for (const placement::CheckedPoint& p : path.points) {
-      hi.x() = std::max(hi.x(), p.r);
-      lo.y() = std::min(lo.y(), p.z);
-      hi.y() = std::max(hi.y(), p.z);
-    }
-  }
-  if (floor) lo.y() = std::min(lo.y(), z_floor);
-  lo -= Vector2d(0.0, 0.1);
-  hi += Vector2d(0.1, 0.1);
-  const View view = Fit(kLeft, top, kPanel, kPanel, lo, hi, /*centred=*/false);
-  const double step = NiceStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 10.0);
+  const double z_floor = floor ? -cell.X_WH.translation().z() : -INFINITY;  // in H
+  const AzimuthWedge behind = OppositeWedge(facing);
+  const std::vector<Section> sections = RegionSections(region, facing);
+  const std::vector<Outline> outlines = BodyOutlines(cell, facing);
 
-  svg->BeginGroup({{"class", "side-view"}}).Newline();
+  const auto [lo, hi] = SideViewExtent(result, sections, outlines, floor, z_floor);
+  // The spare height above: the frame's bottom is the bottom of what is drawn.
+  const View view = Fit(kLeft, top, kPanel, kPanel, lo, hi, /*on_bottom=*/true);
+  const double step = NiceStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 10.0);
+  const double y_floor = floor ? view.Y(z_floor) : view.y0 + view.h;
+
+  svg->BeginGroup({{"class", "side-view"},
+                   {"data-azimuth", FormatFixed(facing.centre * 180.0 / kPi, 3)},
+                   {"data-half-width", FormatFixed(facing.half_width * 180.0 / kPi, 3)}})
+      .Newline();
   ClipTo(view, "side-view-frame", svg);
   svg->BeginGroup({{"clip-path", "url(#side-view-frame)"}}).Newline();
+  // The region is cut at the floor (the robot cannot reach into it), the bodies are not (what
+  // stands below the floor is there).
   if (floor) {
-    svg->Element("rect", {{"class", "floor"}, {"x", view.x0}, {"y", view.Y(z_floor)},
-                          {"width", view.w}, {"height", std::max(0.0, view.y0 + view.h - view.Y(z_floor))},
+    svg->Element("rect", {{"class", "floor"}, {"x", view.x0}, {"y", y_floor}, {"width", view.w},
+                          {"height", std::max(0.0, view.y0 + view.h - y_floor)},
                           {"fill", kFloorFill}});
-    svg->Element("line", {{"x1", view.x0}, {"y1", view.Y(z_floor)}, {"x2", view.x0 + view.w},
-                          {"y2", view.Y(z_floor)}, {"stroke", "#7a6a4f"}, {"stroke-width", 1.4}})
+    svg->Element("line", {{"x1", view.x0}, {"y1", y_floor}, {"x2", view.x0 + view.w},
+                          {"y2", y_floor}, {"stroke", "#7a6a4f"}, {"stroke-width", 1.4}})
         .Newline();
   }
-  auto profile = [&](const placement::Loops& loops, const char* fill, const char* stroke,
-                     const char* cls) {
-    for (const auto& loop : loops) {
+  for (const Section& section : sections) {
+    for (const auto& loop : *section.loops) {
       std::vector<Vector2d> xy;
-      for (const auto& v : loop) xy.emplace_back(view.X(v.x()), view.Y(v.y()));
-      svg->Element("polygon", {{"class", cls}, {"fill", fill}, {"stroke", stroke},
-                               {"points", SvgPoints(xy)}})
+      for (const auto& v : AboveHeight(loop, z_floor)) {
+        xy.emplace_back(view.X(section.sign * v.x()), view.Y(v.y()));
+      }
+      if (xy.size() < 3) continue;
+      svg->Element("polygon", {{"class", section.cls}, {"fill", section.fill},
+                               {"stroke", section.stroke}, {"points", SvgPoints(xy)}})
           .Newline();
     }
-  };
-  profile(region.front(), kFrontFill, kFrontStroke, "region-front");
-  profile(region.back(), kBackFill, kBackStroke, "region-back");
-  // Joint 1's axis and the base frame's height on it.
+  }
+  // Joint 1's axis.
   svg->Element("line", {{"x1", view.X(0)}, {"y1", view.y0}, {"x2", view.X(0)},
                         {"y2", view.y0 + view.h}, {"stroke", "#555"},
                         {"stroke-dasharray", "8 3 2 3"}})
       .Newline();
-  // Each body's silhouette; its name inside when it fits, else above its top-left corner.
-  std::vector<std::pair<Vector2d, std::string>> names;
-  for (const placement::PlacedBody& body : cell.bodies) {
-    const std::vector<Vector2d> hull = Silhouette(body.mesh_W, X_HW);
-    if (hull.size() < 3) continue;
+  std::vector<std::pair<Vector2d, Vector2d>> boxes;  // of each outline, SVG units
+  for (const Outline& outline : outlines) {
     std::vector<Vector2d> xy;
     Vector2d lo_px(INFINITY, INFINITY), hi_px(-INFINITY, -INFINITY);
-    for (const Vector2d& v : hull) {
+    for (const Vector2d& v : outline.uz) {
       xy.emplace_back(view.X(v.x()), view.Y(v.y()));
       lo_px = lo_px.cwiseMin(xy.back());
       hi_px = hi_px.cwiseMax(xy.back());
     }
-    svg->Begin("polygon", {{"class", "silhouette"}, {"fill", body.colour}, {"fill-opacity", 0.4},
-                           {"stroke", "#333"}, {"stroke-width", 0.8}, {"points", SvgPoints(xy)}});
-    svg->Title(body.name).End().Newline();
-    const bool fits = hi_px.x() - lo_px.x() > TextWidth(body.name) + 6 && hi_px.y() - lo_px.y() > 16;
-    names.emplace_back(fits ? Vector2d(lo_px.x() + 3, lo_px.y() + 13) : Vector2d(lo_px.x(), lo_px.y() - 4),
-                       body.name);
+    boxes.emplace_back(lo_px, hi_px);
+    svg->Begin("polygon", {{"class", "silhouette"},
+                           {"data-side", outline.behind ? "behind" : "facing"},
+                           {"fill", outline.body->colour},
+                           {"fill-opacity", 0.4},
+                           {"stroke", "#333"},
+                           {"stroke-width", 0.8},
+                           {"points", SvgPoints(xy)}});
+    svg->Title(outline.body->name).End().Newline();
   }
   const Vector3d p_HBo = X_HW * cell.X_WB.translation();
   const double x_b = view.X(std::hypot(p_HBo.x(), p_HBo.y())), y_b = view.Y(p_HBo.z());
   svg->Element("path", {{"d", SvgPathData().MoveTo(x_b - 7, y_b).LineTo(x_b + 7, y_b)},
                         {"stroke", "black"}, {"stroke-width", 2}});
-  for (const placement::CheckedPath& path : result.paths) {
-    for (const placement::CheckedPoint& p : path.points) {
-      PointMark(view.X(p.r), view.Y(p.z), p.margin / margin_top, !p.inside, svg);
-    }
-  }
-  svg->Newline().End().Newline();
-  // Names over everything, kept inside the frame.
-  for (const auto& [at, name] : names) NameInView(view, at.x(), at.y(), name, svg);
-  // The base's height when it stands above the floor (a pedestal, a riser), under its mark.
-  const double base_height = cell.X_WB.translation().z();
-  NameInView(view, x_b + 10, y_b + 15,
-             floor && base_height > 0.005 ? "base B, " + FormatFixed(base_height, 3) + " m up"
-                                          : "base B",
+  PathPoints(result, margin_top,
+             [&](const placement::CheckedPoint& p) { return Vector2d(view.X(p.r), view.Y(p.z)); },
              svg);
-  if (floor) {
-    NameInView(view, view.x0 + view.w - 6 - TextWidth("floor"), view.Y(z_floor) + 14, "floor", svg);
-  }
-  ViewAxes(view, step, floor ? -z_floor : 0.0, false, "r: distance from joint 1's axis [m]",
+  svg->Newline().End().Newline();
+
+  const double base_height = cell.X_WB.translation().z();
+  SideViewNames(view, outlines, boxes, x_b, y_b,
+                floor && base_height > 0.005 ? "base B, " + FormatFixed(base_height, 3) + " m up"
+                                             : "base B",
+                y_floor, floor, svg);
+  ViewAxes(view, step, floor ? -z_floor : 0.0, false,
+           "u: from joint 1's axis towards the paths (behind it < 0) [m]",
            floor ? "height above the floor [m]" : "z along joint 1's axis, from the HPA frame [m]",
            svg);
+  const double a0 = (facing.centre - facing.half_width) * 180.0 / kPi;
+  const double a1 = (facing.centre + facing.half_width) * 180.0 / kPi;
+  const std::string wedge_words =
+      facing.full() ? "every azimuth"
+                    : "azimuths " + FormatFixed(a0, 0) + " to " + FormatFixed(a1, 0) + " deg of H";
   svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 50}, {"text-anchor", "middle"},
              {"font-weight", "bold"}},
-            "side view: turned about joint 1 into its (r, z) plane")
+            "side view: the vertical plane through joint 1 and the paths")
+      .Newline();
+  svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 65}, {"text-anchor", "middle"}},
+            "the region as the plane cuts it; bodies and points within")
+      .Newline();
+  svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 80}, {"text-anchor", "middle"}},
+            wedge_words + (behind.half_width > 0.0 ? " (and behind)" : "") +
+                ", turned about joint 1 into it")
       .Newline();
   svg->End().Newline();
 }
@@ -437,7 +591,8 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
 // The floor plan: W from above, the region cut at the paths' median height, the bodies, the
 // robot, the points, a scale bar.
 void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion& region,
-               const CellDrawing& cell, double top, double margin_top, SvgWriter* svg) {
+               const CellDrawing& cell, const AzimuthWedge& facing, double top,
+               double margin_top, SvgWriter* svg) {
   const bool upright = cell.X_WH.rotation()(2, 2) > 1.0 - 1e-9;
   const bool floor = cell.floor && upright;
   std::vector<double> heights;
@@ -466,7 +621,7 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   }
   lo -= Vector2d(0.1, 0.1);
   hi += Vector2d(0.1, 0.1);
-  const View view = Fit(kLeft + kPanel + kGap, top, kPanel, kPanel, lo, hi, /*centred=*/true);
+  const View view = Fit(kLeft + kPanel + kGap, top, kPanel, kPanel, lo, hi, /*on_bottom=*/false);
   const double step = NiceStep(std::max(view.u_hi() - view.u_lo, view.v_hi - view.v_lo()), 8.0);
 
   svg->BeginGroup({{"class", "floor-plan"}}).Newline();
@@ -518,15 +673,30 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   svg->Element("circle", {{"cx", view.X(o_W.x())}, {"cy", view.Y(o_W.y())}, {"r", 3.5},
                           {"fill", "black"}})
       .Newline();
-  for (const placement::CheckedPath& path : result.paths) {
-    for (const placement::CheckedPoint& p : path.points) {
-      PointMark(view.X(p.p_W.x()), view.Y(p.p_W.y()), p.margin / margin_top, !p.inside, svg);
-    }
+  // The side view's plane, dashed across the whole frame.
+  const Vector3d d_W = cell.X_WH.rotation() *
+                       Vector3d(std::cos(facing.centre), std::sin(facing.centre), 0.0);
+  if (d_W.head<2>().norm() > 1e-6) {
+    const Vector2d d = d_W.head<2>().normalized() * (view.w + view.h) / view.scale;
+    svg->Element("line", {{"class", "elevation-plane"}, {"x1", view.X(o_W.x() - d.x())},
+                          {"y1", view.Y(o_W.y() - d.y())}, {"x2", view.X(o_W.x() + d.x())},
+                          {"y2", view.Y(o_W.y() + d.y())}, {"stroke", "#555"},
+                          {"stroke-width", 0.9}, {"stroke-dasharray", "6 4"}})
+        .Newline();
   }
+  PathPoints(result, margin_top,
+             [&](const placement::CheckedPoint& p) {
+               return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
+             },
+             svg);
   svg->Newline();
   svg->End().Newline();
-  // Names last, over everything and inside the frame: the workpiece's at its centroid, an
-  // obstacle's inside its top-left corner (the part stands on one: their centroids meet).
+  // Names last, over everything, inside the frame and none over another: the workpiece's and
+  // the footprint's at their centroids, an obstacle's inside its top-left corner (the part
+  // stands on one: their centroids meet), each moved to a free spot when that one is taken.
+  LabelLayout labels(view.x0, view.y0, view.w, view.h);
+  const double bx = view.x0 + 14, by = view.y0 + view.h - 16;  // the scale bar's
+  labels.Avoid({bx, by - 16, bx + step * view.scale + 30, by + 2});
   bool footprint = false;
   for (const placement::PlacedBody& body : cell.bodies) {
     std::vector<Vector2d> xy;
@@ -534,24 +704,29 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
     const std::vector<Vector2d> hull = placement::ConvexHull(xy);
     if (hull.size() < 3) continue;
     footprint |= body.name == "robot footprint";
-    Vector2d at;
+    Vector2d lo_px(INFINITY, INFINITY), hi_px(-INFINITY, -INFINITY);
+    for (const Vector2d& v : hull) {
+      lo_px = lo_px.cwiseMin(Vector2d(view.X(v.x()), view.Y(v.y())));
+      hi_px = hi_px.cwiseMax(Vector2d(view.X(v.x()), view.Y(v.y())));
+    }
+    std::vector<Vector2d> spots;
     if (body.name == "workpiece" || body.name == "robot footprint") {
       const Vector2d c = Centroid(hull);
-      at = Vector2d(view.X(c.x()) - TextWidth(body.name) / 2, view.Y(c.y()) + 4);
+      Vector2d at(view.X(c.x()) - TextWidth(body.name) / 2, view.Y(c.y()) + 4);
       if (body.name == "robot footprint") at.y() += 16;  // under joint 1's dot
-    } else {
-      Vector2d lo_xy(INFINITY, INFINITY), hi_xy(-INFINITY, -INFINITY);
-      for (const Vector2d& v : hull) {
-        lo_xy = lo_xy.cwiseMin(v);
-        hi_xy = hi_xy.cwiseMax(v);
-      }
-      at = Vector2d(view.X(lo_xy.x()) + 3, view.Y(hi_xy.y()) + 13);
+      spots.push_back(at);
     }
-    NameInView(view, at.x(), at.y(), body.name, svg);
+    for (const Vector2d& spot : NameSpots(lo_px, hi_px, body.name)) spots.push_back(spot);
+    const Vector2d at = labels.Place(body.name, spots);
+    svg->Text(Label(at.x(), at.y()), body.name).Newline();
   }
-  if (!footprint) NameInView(view, view.X(o_W.x()) + 8, view.Y(o_W.y()) - 8, "robot", svg);
+  if (!footprint) {
+    const Vector2d at = labels.Place("robot", {{view.X(o_W.x()) + 8, view.Y(o_W.y()) - 8},
+                                               {view.X(o_W.x()) - 38, view.Y(o_W.y()) - 8},
+                                               {view.X(o_W.x()) + 8, view.Y(o_W.y()) + 18}});
+    svg->Text(Label(at.x(), at.y()), "robot").Newline();
+  }
   // The scale bar, bottom left.
-  const double bx = view.x0 + 14, by = view.y0 + view.h - 16;
   svg->BeginGroup({{"class", "scale-bar"}});
   svg->Element("path", {{"d", SvgPathData()
                                   .MoveTo(bx, by - 4)
@@ -610,7 +785,7 @@ double PartView(const placement::CheckResult& result, const CellDrawing& cell, d
   }
   for (int panel = 0; panel < (any_index ? 2 : 1); ++panel) {
     const View view = Fit(kLeft + panel * (kPanel + kGap), top + title_h, kPanel, frame_h, lo, hi,
-                          /*centred=*/true);
+                          /*on_bottom=*/false);
     svg->Text({{"x", view.x0}, {"y", top + 14}, {"font-weight", "bold"}},
               panel == 0 ? "part view: the workpiece from above in its frame P, paths by margin"
                          : "the same, paths by the index of the joint solution")
@@ -664,6 +839,10 @@ double PartView(const placement::CheckResult& result, const CellDrawing& cell, d
         } else {
           svg->Element("circle", {{"cx", line[i].x()}, {"cy", line[i].y()}, {"r", 2.6},
                                   {"fill", "white"}, {"stroke", "#888"}});
+        }
+        const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
+        if (reason != placement::ExecutionFailureReason::kNone) {
+          FailingMark(line[i].x(), line[i].y(), reason, svg);
         }
       }
       svg->Newline();
@@ -766,8 +945,24 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
             "path point outside the HPA region (" + std::to_string(result.outside) + " of " +
                 std::to_string(result.points) + ")")
       .Newline();
+  double bottom = 62.0;
+  if (result.execution && result.execution->checked) {
+    int failing = 0;
+    for (std::size_t k = 0; k < result.paths.size(); ++k) {
+      for (std::size_t i = 0; i < result.paths[k].points.size(); ++i) {
+        failing += FailureAt(result, k, i) != placement::ExecutionFailureReason::kNone ? 1 : 0;
+      }
+    }
+    svg->Element("circle", {{"cx", rx + 6}, {"cy", top + 68}, {"r", 5.5}, {"fill", "none"},
+                            {"stroke", kOutside}, {"stroke-width", 1.4}});
+    svg->Text({{"x", rx + 16}, {"y", top + 72}},
+              "where a path fails to execute, in every view (" + std::to_string(failing) +
+                  (failing == 1 ? " point)" : " points)"))
+        .Newline();
+    bottom = 80.0;
+  }
   svg->End().Newline();
-  return std::max(y - top, 62.0) + 10.0;
+  return std::max(y - top, bottom) + 10.0;
 }
 
 }  // namespace
@@ -793,9 +988,10 @@ std::string CheckSvg(const placement::CheckResult& result, const placement::HpaR
              heading[k])
         .Newline();
   }
-  SideView(result, region, cell, views_top, margin_top, &svg);
-  FloorPlan(result, region, cell, views_top, margin_top, &svg);
-  double y = views_top + kPanel + 74;
+  const AzimuthWedge facing = FacingWedge(result);
+  SideView(result, region, cell, facing, views_top, margin_top, &svg);
+  FloorPlan(result, region, cell, facing, views_top, margin_top, &svg);
+  double y = views_top + kPanel + 104;
   y += Legend(result, cell, y, margin_top, &svg);
   y += PartView(result, cell, y + 10, margin_top, &svg) + 10;
   if (panels) {

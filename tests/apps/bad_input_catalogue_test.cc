@@ -10,15 +10,24 @@
 //   ...                   are decoded in the body of a `binary:` file (use `binary:` for `file:`)
 //   >>>
 //   dir: NAME             an empty folder in the case's folder
+//   link: NAME -> TARGET  a symbolic link NAME in the case's folder to TARGET (as written)
+//   setup: ARGS           `workcell ARGS` run before `run:`, which must exit 0 (any number)
+//   replace: NAME: A => B after the setups, every A in the case's file NAME becomes B (A must
+//                         occur)
 //   run: ARGS             `workcell ARGS`; {NAME} is replaced by the path of the case's file or
 //                         folder NAME, {dir} by the case's folder, {src} by the source directory
 //                         ({dir} and {src} are replaced in file bodies too)
 //   exit: N               the expected exit code
 //   expect: TEXT          a string stderr must contain ({NAME} replaced as in run:)
+//   output: TEXT          a string stdout must contain ({NAME} replaced as in run:)
+//   lines: N              stderr holds exactly N lines
+//   exists: NAME          after the run, the case's folder holds NAME (not followed if a link)
+//   absent: NAME          after the run, it does not
 //   timeout: S            seconds before the run is stopped (default 60; exit 124 then)
 //   known: WHY            today's behaviour is wrong (a bug): the test fails with this label
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -41,14 +50,24 @@ struct CatalogueFile {
   bool directory = false;
 };
 
+// A text replacement in one of the case's files, after its setup runs.
+struct CatalogueReplace {
+  std::string file, from, to;
+};
+
 struct CatalogueCase {
   std::string name;
   int line = 0;  // of its "case:" line in the catalogue
   std::vector<CatalogueFile> files;
+  std::vector<std::pair<std::string, std::string>> links;  // name, target
+  std::vector<std::string> setups;
+  std::vector<CatalogueReplace> replaces;
+  std::vector<std::string> exists, absent;
+  int lines = -1;  // of stderr; -1: any number
   std::string run;
   int exit_code = -1;
   int timeout = 60;  // seconds
-  std::vector<std::string> expects;
+  std::vector<std::string> expects, outputs;
   std::string known;
   std::string parse_error;  // a malformed record: the test fails with this
   bool bad_name = false;    // not usable as a test name
@@ -142,6 +161,31 @@ std::vector<CatalogueCase> LoadCatalogue() {
       c.files.push_back({value, key == "binary" ? Decode(body) : body, false});
     } else if (key == "dir") {
       c.files.push_back({value, "", true});
+    } else if (key == "link") {
+      const std::size_t arrow = value.find(" -> ");
+      if (arrow == std::string::npos) {
+        fail("expected 'link: NAME -> TARGET', found '" + value + "'");
+        continue;
+      }
+      c.links.emplace_back(value.substr(0, arrow), value.substr(arrow + 4));
+    } else if (key == "setup") {
+      c.setups.push_back(value);
+    } else if (key == "replace") {
+      const std::size_t colon2 = value.find(": "), arrow = value.find(" => ");
+      if (colon2 == std::string::npos || arrow == std::string::npos || arrow < colon2) {
+        fail("expected 'replace: NAME: A => B', found '" + value + "'");
+        continue;
+      }
+      c.replaces.push_back({value.substr(0, colon2), value.substr(colon2 + 2, arrow - colon2 - 2),
+                            value.substr(arrow + 4)});
+    } else if (key == "output") {
+      c.outputs.push_back(value);
+    } else if (key == "lines") {
+      c.lines = std::atoi(value.c_str());
+    } else if (key == "exists") {
+      c.exists.push_back(value);
+    } else if (key == "absent") {
+      c.absent.push_back(value);
     } else if (key == "run") {
       c.run = value;
     } else if (key == "exit") {
@@ -202,13 +246,36 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
     }
     names[f.name] = path.string();
   }
+  for (const auto& [name, target] : c.links) {
+    fs::create_symlink(target, dir / name);
+    names[name] = (dir / name).string();
+  }
+  // `workcell ARGS` from the source folder, its output into the case's .stdout and .stderr.
+  const auto run = [&](const std::string& args) {
+    const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && timeout " +
+                                std::to_string(c.timeout) + " '" + WORKCELL_BINARY + "' " + args +
+                                " >'" + (dir / ".stdout").string() + "' 2>'" +
+                                (dir / ".stderr").string() + "' </dev/null";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  for (const std::string& setup : c.setups) {
+    const std::string args = Substitute(setup, names);
+    ASSERT_EQ(run(args), 0) << "case " << c.name << ": setup workcell " << args << "\nstderr: "
+                            << Slurp(dir / ".stderr");
+  }
+  for (const CatalogueReplace& r : c.replaces) {
+    std::string text = Slurp(dir / r.file);
+    ASSERT_NE(text.find(r.from), std::string::npos)
+        << "case " << c.name << ": '" << r.from << "' is not in " << r.file;
+    for (std::size_t at = text.find(r.from); at != std::string::npos;
+         at = text.find(r.from, at + r.to.size())) {
+      text.replace(at, r.from.size(), r.to);
+    }
+    std::ofstream(dir / r.file, std::ios::binary) << text;
+  }
   const std::string args = Substitute(c.run, names);
-  const std::string command = std::string("cd '") + WORKCELL_SOURCE_DIR + "' && timeout " +
-                              std::to_string(c.timeout) + " '" +
-                              WORKCELL_BINARY + "' " + args + " >'" + (dir / ".stdout").string() +
-                              "' 2>'" + (dir / ".stderr").string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const int exit_code = run(args);
   const std::string err = Slurp(dir / ".stderr");
   const std::string where = "case " + c.name + " (catalogue.txt line " + std::to_string(c.line) +
                             "): workcell " + args + "\nstderr: " + err;
@@ -222,6 +289,22 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
   for (const std::string& expect : c.expects) {
     const std::string text = Substitute(expect, names);
     EXPECT_NE(err.find(text), std::string::npos) << "expected in stderr: " << text << "\n" << where;
+  }
+  const std::string out = Slurp(dir / ".stdout");
+  for (const std::string& output : c.outputs) {
+    const std::string text = Substitute(output, names);
+    EXPECT_NE(out.find(text), std::string::npos) << "expected in stdout: " << text << "\n"
+                                                 << where << "stdout: " << out;
+  }
+  if (c.lines >= 0) {
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), c.lines) << where;
+  }
+  for (const std::string& name : c.exists) {
+    EXPECT_TRUE(fs::exists(fs::symlink_status(dir / name))) << "expected " << name << "\n" << where;
+  }
+  for (const std::string& name : c.absent) {
+    EXPECT_FALSE(fs::exists(fs::symlink_status(dir / name))) << "not expected: " << name << "\n"
+                                                             << where;
   }
   if (c.exit_code == 2) {
     // One line "workcell CMD: error: ..." as for every bad input.

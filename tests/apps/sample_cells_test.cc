@@ -17,8 +17,11 @@
 
 #include "apps/region_mesh_defects.h"
 #include "apps/run_workcell.h"
+#include "io/svg_tags.h"
 #include "test_models.h"
 #include "workcell/io/scene_file.h"
+#include "workcell/placement/optimizer.h"
+#include "workcell/placement/tessellation.h"
 #include "workcell/robot/kinematics.h"
 
 namespace workcell {
@@ -84,6 +87,79 @@ void ExpectTrajectoryHolds(const fs::path& scene_file, const fs::path& check_dir
   }
 }
 
+// Two convex polygons overlap by more than `depth` (SVG units) along every separating axis
+// their edges offer.
+bool ConvexOverlap(const std::vector<std::pair<double, double>>& a,
+                   const std::vector<std::pair<double, double>>& b, double depth) {
+  for (const auto* polygon : {&a, &b}) {
+    for (std::size_t k = 0; k < polygon->size(); ++k) {
+      const auto& [x0, y0] = (*polygon)[k];
+      const auto& [x1, y1] = (*polygon)[(k + 1) % polygon->size()];
+      const double nx = y0 - y1, ny = x1 - x0;
+      const double norm = std::hypot(nx, ny);
+      if (norm < 1e-9) continue;
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      for (int side = 0; side < 2; ++side) {
+        for (const auto& [x, y] : side == 0 ? a : b) {
+          const double t = (x * nx + y * ny) / norm;
+          lo[side] = std::min(lo[side], t);
+          hi[side] = std::max(hi[side], t);
+        }
+      }
+      if (std::min(hi[0], hi[1]) - std::max(lo[0], lo[1]) < depth) return false;
+    }
+  }
+  return true;
+}
+
+// place.svg's side view draws no body over the workpiece that does not touch it in the placed
+// cell: a body whose box in W is more than 1 mm from the workpiece's has no silhouette that
+// overlaps the workpiece's on the same side of joint 1 by more than half a unit. `apart` counts
+// the silhouettes so checked.
+void ExpectNoBodyDrawnThroughThePart(const fs::path& placed_scene, const fs::path& svg,
+                                     int* apart) {
+  const placement::Scene scene = io::LoadScene(placed_scene.string());
+  placement::PlacementResult at;
+  at.X_WP = scene.X_WP;
+  at.X_WB = scene.X_WB;
+  std::map<std::string, Eigen::AlignedBox3d> boxes;
+  for (const placement::PlacedBody& body : placement::PlacedBodies(scene, at)) {
+    for (const Eigen::Vector3d& v : body.mesh_W.vertices) boxes[body.name].extend(v);
+  }
+  ASSERT_EQ(boxes.count("workpiece"), 1u);
+  const Eigen::AlignedBox3d part = boxes["workpiece"];
+  const std::vector<test::Tag> tags = test::Tags(Slurp(svg));
+  const std::vector<std::vector<test::Tag>> sides = test::Elements(tags, "side-view");
+  ASSERT_EQ(sides.size(), 1u);
+  // Each silhouette: its body's name, its side and its outline.
+  struct Drawn {
+    std::string name, side;
+    std::vector<std::pair<double, double>> outline;
+  };
+  std::vector<Drawn> drawn;
+  for (const std::vector<test::Tag>& e : test::Elements(sides[0], "silhouette")) {
+    ASSERT_GE(e.size(), 2u);
+    ASSERT_EQ(e[1].name, "title");
+    drawn.push_back({e[1].text, e[0].Attribute("data-side"), test::Points(e[0])});
+  }
+  int part_outlines = 0;
+  *apart = 0;
+  for (const Drawn& w : drawn) {
+    if (w.name != "workpiece") continue;
+    ++part_outlines;
+    for (const Drawn& other : drawn) {
+      if (other.name == "workpiece" || other.side != w.side) continue;
+      const Eigen::AlignedBox3d& box = boxes.at(other.name);
+      const double gap = (box.min() - part.max()).cwiseMax(part.min() - box.max()).maxCoeff();
+      if (gap <= 1e-3) continue;  // touches the part, or may
+      ++*apart;
+      EXPECT_FALSE(ConvexOverlap(w.outline, other.outline, 0.5))
+          << other.name << " is drawn through the workpiece in " << svg << " (" << gap
+          << " m apart in the cell)";
+    }
+  }
+  EXPECT_GE(part_outlines, 1) << svg;
+}
 
 class SampleCellTest : public ::testing::TestWithParam<const char*> {};
 
@@ -105,6 +181,12 @@ TEST_P(SampleCellTest, PlacesExecutesAndThePlacedSceneChecks) {
   }
   EXPECT_TRUE(fs::exists(out / "place" / "trajectory.csv"));
   EXPECT_EQ(test::RegionMeshDefects(out / "place" / "cell.glb"), "");
+  int apart = 0;
+  ExpectNoBodyDrawnThroughThePart(out / "place" / "scene.placed.yaml", out / "place" / "place.svg",
+                                  &apart);
+  // The casting's cell: the footprint is drawn beside the part (the column, a quarter turn
+  // away, not at all), so the check above is not empty there.
+  if (name == "deburr_casting") EXPECT_GE(apart, 1);
 
   const fs::path placed = out / "place" / "scene.placed.yaml";
   const test::RunResult check =

@@ -147,6 +147,34 @@ TEST_F(CellFigureTest, FloorPlanDrawsEveryBodyWhereItStandsWithItsName) {
   }
 }
 
+// The side view's wedge of azimuths (rad, in H) as its group states it.
+struct StatedWedge {
+  double centre, half_width;
+  bool Holds(double azimuth) const {
+    return std::abs(std::remainder(azimuth - centre, 2 * std::numbers::pi)) <= half_width + 1e-6;
+  }
+};
+StatedWedge WedgeOf(const std::vector<Tag>& side) {
+  return {side[0].Number("data-azimuth") * kDeg, side[0].Number("data-half-width") * kDeg};
+}
+
+// The nearest and farthest distance from H's z axis of the rectangle [x0, x1] x [y0, y1] of H
+// within the wedge (or its opposite, `behind`), on a grid of n x n points: independent of the
+// figure's clipping.
+std::pair<double, double> RectangleRange(double x0, double x1, double y0, double y1,
+                                         const StatedWedge& wedge, bool behind, int n = 1000) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
+      if (!wedge.Holds(std::atan2(y, x) + (behind ? std::numbers::pi : 0.0))) continue;
+      lo = std::min(lo, std::hypot(x, y));
+      hi = std::max(hi, std::hypot(x, y));
+    }
+  }
+  return {lo, hi};
+}
+
 TEST_F(CellFigureTest, SideViewPutsTheFloorAtZeroAndEachSilhouetteAtItsHeightAndDistance) {
   const std::vector<std::vector<Tag>> sides = Elements(Tags(CheckSvg(scene_, result_, region_)),
                                                        "side-view");
@@ -158,29 +186,44 @@ TEST_F(CellFigureTest, SideViewPutsTheFloorAtZeroAndEachSilhouetteAtItsHeightAnd
   ASSERT_EQ(floors.size(), 1u);
   EXPECT_NEAR(floors[0][0].Number("y"), z(0.0), kCoordinateTol);
 
-  // (name, nearest and farthest distance from joint 1's axis, lowest and highest point), from
-  // the scene file: the table's top at 0.325 m, the fence's front 1.875 m out, the footprint
-  // a cylinder of 0.3 m about the axis up to the base at 0.45 m.
+  // The plane faces the paths: its wedge holds every point's azimuth, 5 deg to spare at most.
+  const StatedWedge wedge = WedgeOf(side);
+  double widest = 0.0;
+  for (const placement::CheckedPath& path : result_.paths) {
+    for (const placement::CheckedPoint& p : path.points) {
+      const double a = std::atan2(p.p_H.y(), p.p_H.x());
+      EXPECT_TRUE(wedge.Holds(a)) << a / kDeg;
+      widest = std::max(widest, std::abs(std::remainder(a - wedge.centre, 2 * std::numbers::pi)));
+    }
+  }
+  EXPECT_NEAR(wedge.half_width, widest + 5 * kDeg, 1e-3 * kDeg);
+
+  // (name, nearest and farthest distance from joint 1's axis within the wedge, lowest and
+  // highest point), from the scene file: the table's top at 0.325 m over x 0.4 to 1.6 and
+  // y -0.4 to 0.4, the fence 1.875 to 1.925 m out over y -1 to 1, the footprint a cylinder of
+  // 0.3 m about the axis up to the base at 0.45 m (H is B, 0.45 m up).
   struct Expected {
     const char* name;
-    double r_min, r_max, z_min, z_max;
+    std::pair<double, double> r;
+    double z_min, z_max;
   };
   const Expected expected[] = {
-      {"table", 0.4, std::hypot(1.6, 0.4), 0.275, 0.325},
-      {"fence", 1.875, std::hypot(1.925, 1.0), 0.0, 1.8},
-      {"robot footprint", 0.0, 0.3, 0.0, 0.45},
+      {"table", RectangleRange(0.4, 1.6, -0.4, 0.4, wedge, false), 0.275, 0.325},
+      {"fence", RectangleRange(1.875, 1.925, -1.0, 1.0, wedge, false), 0.0, 1.8},
+      {"robot footprint", {0.0, 0.3}, 0.0, 0.45},
   };
   for (const Expected& e : expected) {
     const std::optional<Tag> silhouette = Titled(side, "silhouette", e.name);
     ASSERT_TRUE(silhouette.has_value()) << e.name;
+    EXPECT_EQ(silhouette->Attribute("data-side"), "facing") << e.name;
     Box2 drawn;
     for (const auto& [u, v] : test::Points(*silhouette)) drawn.Add({ValueAt(r, u), ValueAt(z, v)});
-    EXPECT_NEAR(drawn.lo.x(), e.r_min, kMetreTol) << e.name;
-    EXPECT_NEAR(drawn.hi.x(), e.r_max, kMetreTol) << e.name;
+    EXPECT_NEAR(drawn.lo.x(), e.r.first, kMetreTol) << e.name;
+    EXPECT_NEAR(drawn.hi.x(), e.r.second, kMetreTol) << e.name;
     EXPECT_NEAR(drawn.lo.y(), e.z_min, kMetreTol) << e.name;
     EXPECT_NEAR(drawn.hi.y(), e.z_max, kMetreTol) << e.name;
   }
-  // The points at their (r, height above the floor): H is B, 0.45 m up.
+  // The points at their (r, height above the floor).
   const std::vector<const Tag*> dots = Dots(side);
   ASSERT_EQ(static_cast<int>(dots.size()), result_.points - result_.outside);
   std::size_t k = 0;
@@ -192,6 +235,74 @@ TEST_F(CellFigureTest, SideViewPutsTheFloorAtZeroAndEachSilhouetteAtItsHeightAnd
       ++k;
     }
   }
+}
+
+TEST_F(CellFigureTest, SideViewIsAnElevationOfWhatFacesThePathsAndWhatStandsBehindAboveTheFloor) {
+  // A pillar a quarter turn from the paths (as a column beside the robot), a cabinet behind it.
+  placement::Scene scene = scene_;
+  const auto box = [](const std::string& name, const Eigen::Vector3d& size,
+                      const Eigen::Vector3d& centre) {
+    placement::Obstacle o;
+    o.name = name;
+    o.shape.kind = placement::Shape::Kind::kBox;
+    o.shape.box_size = size;
+    o.X_AO.translation() = centre;
+    return o;
+  };
+  scene.obstacles.push_back(box("pillar", {0.3, 0.3, 2.5}, {0.0, 1.0, 1.25}));
+  scene.obstacles.push_back(box("cabinet", {0.4, 0.6, 1.2}, {-1.2, 0.0, 0.6}));
+  // A region reaching 0.6 m below the floor (z = -0.45 in H), as a sampled HPA does.
+  const placement::HpaRegion region({Rectangle(0.6, 1.4, -1.05, 0.9)},
+                                    {Rectangle(0.5, 0.8, -0.3, 0.9)}, -170 * kDeg, 170 * kDeg);
+  const placement::CheckResult result = placement::CheckPaths(
+      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.01);
+  const std::vector<Tag> tags = Tags(CheckSvg(scene, result, region));
+  const std::vector<Tag> side = Elements(tags, "side-view").at(0);
+  const Scale u = StatedScale(side, "tick-x");
+  const Scale z = StatedScale(side, "tick-y");
+  const StatedWedge wedge = WedgeOf(side);
+
+  // The pillar is in the floor plan but not in the elevation; the cabinet stands behind the
+  // axis (u < 0) as far as its part within the wedge opposite the paths' reaches.
+  EXPECT_TRUE(Titled(Elements(tags, "floor-plan").at(0), "body", "pillar").has_value());
+  EXPECT_FALSE(Titled(side, "silhouette", "pillar").has_value());
+  const std::vector<std::string> texts = Texts(side);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "pillar"), 0);
+  const std::optional<Tag> cabinet = Titled(side, "silhouette", "cabinet");
+  ASSERT_TRUE(cabinet.has_value());
+  EXPECT_EQ(cabinet->Attribute("data-side"), "behind");
+  Box2 drawn;
+  for (const auto& [x, y] : test::Points(*cabinet)) drawn.Add({ValueAt(u, x), ValueAt(z, y)});
+  const auto [near, far] = RectangleRange(-1.4, -1.0, -0.3, 0.3, wedge, /*behind=*/true);
+  EXPECT_NEAR(drawn.hi.x(), -near, kMetreTol);
+  EXPECT_NEAR(drawn.lo.x(), -far, kMetreTol);
+  EXPECT_NEAR(drawn.hi.y(), 1.2, kMetreTol);
+
+  // The region as the plane cuts it: the front half towards the paths (joint 1 turns it to
+  // their azimuth), the back half behind the axis (the arm reaching back over the base), and
+  // nothing of either below the floor.
+  for (const char* cls : {"region-front", "region-back"}) {
+    const std::vector<std::vector<Tag>> polygons = Elements(side, cls);
+    ASSERT_EQ(polygons.size(), 1u) << cls;
+    Box2 section;
+    for (const auto& [x, y] : test::Points(polygons[0][0])) {
+      section.Add({ValueAt(u, x), ValueAt(z, y)});
+    }
+    const bool front = std::string(cls) == "region-front";
+    EXPECT_NEAR(section.lo.x(), front ? 0.6 : -0.8, kMetreTol) << cls;
+    EXPECT_NEAR(section.hi.x(), front ? 1.4 : -0.5, kMetreTol) << cls;
+    EXPECT_NEAR(section.lo.y(), front ? 0.0 : 0.15, kMetreTol) << cls;
+  }
+  // The frame ends a band of floor (22 units) below the floor, not at the region's lowest point.
+  double bottom = NAN;
+  for (const Tag& t : side) {
+    if (t.name == "rect" && t.Attribute("fill") == "none" && t.Attribute("stroke") == "black") {
+      bottom = t.Number("y") + t.Number("height");
+    }
+  }
+  EXPECT_GT(bottom - z(0.0), 10.0);
+  EXPECT_LT(bottom - z(0.0), 30.0);
+  EXPECT_LT(bottom - z(0.0), 0.6 * (z(0.0) - z(1.0)));
 }
 
 TEST_F(CellFigureTest, PointsAreColouredByMarginOnTheScaleTheLegendStates) {

@@ -43,13 +43,17 @@ struct CellDrawing {
 CellDrawing SceneDrawing(const placement::Scene& scene, const Eigen::Isometry3d& X_WP,
                          const Eigen::Isometry3d& X_WB);
 
-/// check.svg: the cell seen from the side in joint 1's (r, z) plane (the HPA region's profiles,
-/// the floor and the base's height, each body's silhouette revolved into that plane, the path
-/// points) and from above as a floor plan in W (every body outlined and named, the HPA region's
-/// cross-section at the paths' median height within joint 1's sectors, the robot's joint-1 axis
-/// and its x direction, ticks in metres and a scale bar), path points coloured by their margin
-/// (red 0, yellow half, green the figure's largest; outside: red crosses) with a colour bar and
-/// a plain-words legend; then a part view: the workpiece from above in P with each path numbered
+/// check.svg: the cell seen from the side as an elevation in the vertical plane through joint 1
+/// and the paths (the HPA region as the plane cuts it, on each side of the axis the halves
+/// whose sector holds that side's azimuth, cut at the floor; the floor and the base's height;
+/// each body by its part within the paths' wedge of azimuths, 5 deg to spare, and within the
+/// wedge opposite, turned about joint 1 into the plane; the path points at their (r, z)) and from
+/// above as a floor plan in W (every body outlined and named, the side view's plane dashed, the
+/// HPA region's cross-section at the paths' median height within joint 1's sectors, the
+/// robot's joint-1 axis and its x direction, ticks in metres and a scale bar), path points
+/// coloured by their margin (red 0, yellow half, green the figure's largest; outside: red
+/// crosses; ringed in red in every view where their path fails to execute) with a colour bar
+/// and a plain-words legend; names placed so that none covers another; then a part view: the workpiece from above in P with each path numbered
 /// at one end and listed under it with its worst margin (and worst index), coloured by margin, and, when result.execution was checked, beside it by
 /// the index of each point's joint solution (fraction of index_max, min_index marked). Then,
 /// when result.execution was checked and `robot` is given, below the views a block per checked
