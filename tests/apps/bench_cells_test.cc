@@ -1,9 +1,12 @@
 // The cheaper half of bench/cells/ against their ground truth (CELL/truth.json, an exhaustive
 // grid by bench/grid_truth, the command in bench/cells/truth.sh): with every seed tried, place
 // finds an executable placement where the grid found one, its objective within 2 % of the
-// grid's best or better, and says not_executable where the grid found none.
+// grid's best or better, and says not_executable where the grid found none. The other half's
+// region meshes are checked without their search.
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -54,6 +57,40 @@ TEST_P(BenchCellTest, PlaceMatchesTheGridsGroundTruth) {
 INSTANTIATE_TEST_SUITE_P(Cells, BenchCellTest,
                          ::testing::Values("pocket_kr16", "pedestal_mh12", "unreachable_ur5",
                                            "weld_rack_500", "ur5_weld_bracket"));
+
+// The region in cell.glb depends on the robot, its tool and the HPA settings alone: the cells
+// not placed above are placed without execution (the door's generated mesh, door.stl, which a
+// clone lacks, stood in for by the glue panel's), and each region half is closed with no
+// zero-area triangle.
+TEST(BenchCellsTest, TheOtherCellsRegionMeshesAreClosed) {
+  if (test::Sanitized()) GTEST_SKIP() << "run without the sanitizers";
+  const fs::path src = WORKCELL_SOURCE_DIR;
+  for (const char* cell : {"cone_glue_irb2400", "glue_both_irb2400", "door_panel_kr16",
+                           "door_pedestal_kr16", "weld_rack_5000"}) {
+    const fs::path dir = src / "bench" / "cells" / cell;
+    const fs::path out = ScratchDir(std::string("bench_region_") + cell);
+    fs::path scene = dir / "scene.yaml";
+    const bool door = Slurp(scene).find("door.stl") != std::string::npos;
+    if (door && !fs::exists(src / "bench/cells/door_panel_kr16/door.stl")) {
+      std::string text = Slurp(scene);
+      const std::pair<std::string, std::string> moves[] = {
+          {"../../../models/", (src / "models").string() + "/"}, {"../door_panel_kr16/", ""}};
+      for (const auto& [from, to] : moves) {
+        for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from)) {
+          text.replace(at, from.size(), to);
+        }
+      }
+      fs::copy_file(src / "bench/cells/door_panel_kr16/bead.csv", out / "bead.csv");
+      fs::copy_file(src / "scenes/glue_panel/panel.stl", out / "door.stl");
+      scene = out / "scene.yaml";
+      std::ofstream(scene) << text;
+    }
+    const test::RunResult r = RunWorkcell("place " + scene.string() +
+                                          " --no-execution --quiet --out " + (out / "place").string());
+    ASSERT_TRUE(fs::exists(out / "place" / "cell.glb")) << cell << ": " << r.out << r.err;
+    EXPECT_EQ(test::RegionMeshDefects(out / "place" / "cell.glb"), "") << cell;
+  }
+}
 
 }  // namespace
 }  // namespace workcell
