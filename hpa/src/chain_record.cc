@@ -27,9 +27,11 @@ std::string Vector(const Eigen::Vector3d& v) {
   return Rounded(v.x()) + "," + Rounded(v.y()) + "," + Rounded(v.z());
 }
 
-// Short form for messages, to the rounding: a DH table's 6e-17 reads 0.
+// Short form for messages, to the rounding (1e-9: nine decimals): a DH table's 6e-17 reads 0,
+// and 0.969 reads 0.969 (the rounded double's shortest text, 0.9690000000000001, would not).
 std::string Short(const Eigen::Vector3d& v) {
-  const auto f = [](double x) { return FormatNumber(std::round(x / kChainRounding) * kChainRounding + 0.0); };
+  static_assert(kChainRounding == 1e-9);
+  const auto f = [](double x) { return FormatFixed(x, 9); };
   // Appended, not "[" + ...: g++ 12 warns (-Wrestrict, a false positive) on the latter here.
   std::string out = "[";
   out += f(v.x());
