@@ -334,6 +334,17 @@ void PathPoints(const placement::CheckResult& result, double margin_top, At at, 
   }
 }
 
+// Keeps names off every path point's mark, at at(point) (SVG units).
+template <typename At>
+void AvoidPoints(const placement::CheckResult& result, At at, LabelLayout* labels) {
+  for (const placement::CheckedPath& path : result.paths) {
+    for (const placement::CheckedPoint& p : path.points) {
+      const Vector2d xy = at(p);
+      labels->Avoid({xy.x() - 3.5, xy.y() - 3.5, xy.x() + 3.5, xy.y() + 3.5});
+    }
+  }
+}
+
 // Where a body's name may go about its outline's box (lo, hi in SVG units), best first: inside
 // its top-left corner when it fits, above it, below it, beside it.
 std::vector<Vector2d> NameSpots(const Vector2d& lo, const Vector2d& hi, const std::string& name) {
@@ -447,8 +458,8 @@ std::pair<Vector2d, Vector2d> SideViewExtent(const placement::CheckResult& resul
 void SideViewNames(const View& view, const std::vector<Outline>& outlines,
                    const std::vector<std::pair<Vector2d, Vector2d>>& boxes, double x_b,
                    double y_b, const std::string& base, double y_floor, bool floor,
-                   SvgWriter* svg) {
-  LabelLayout labels(view.x0, view.y0, view.w, view.h);
+                   LabelLayout* layout, SvgWriter* svg) {
+  LabelLayout& labels = *layout;
   const double w_base = TextWidth(base);
   const Vector2d at_base = labels.Place(base, {{x_b + 10, y_b + 15},
                                                {x_b + 10, y_b - 6},
@@ -561,10 +572,14 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
   svg->Newline().End().Newline();
 
   const double base_height = cell.X_WB.translation().z();
+  LabelLayout labels(view.x0, view.y0, view.w, view.h);
+  AvoidPoints(result, [&](const placement::CheckedPoint& p) {
+    return Vector2d(view.X(p.r), view.Y(p.z));
+  }, &labels);
   SideViewNames(view, outlines, boxes, x_b, y_b,
                 floor && base_height > 0.005 ? "base B, " + FormatFixed(base_height, 3) + " m up"
                                              : "base B",
-                y_floor, floor, svg);
+                y_floor, floor, &labels, svg);
   ViewAxes(view, step, floor ? -z_floor : 0.0, false,
            "u: from joint 1's axis towards the paths (behind it < 0) [m]",
            floor ? "height above the floor [m]" : "z along joint 1's axis, from the HPA frame [m]",
@@ -695,6 +710,9 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   // the footprint's at their centroids, an obstacle's inside its top-left corner (the part
   // stands on one: their centroids meet), each moved to a free spot when that one is taken.
   LabelLayout labels(view.x0, view.y0, view.w, view.h);
+  AvoidPoints(result, [&](const placement::CheckedPoint& p) {
+    return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
+  }, &labels);
   const double bx = view.x0 + 14, by = view.y0 + view.h - 16;  // the scale bar's
   labels.Avoid({bx, by - 16, bx + step * view.scale + 30, by + 2});
   bool footprint = false;
@@ -903,11 +921,12 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
   };
   svg->BeginGroup({{"class", "legend"}}).Newline();
   swatch(x, y, "#2ca02c55", kFrontStroke);
-  svg->Text({{"x", x + 20}, {"y", y}}, "HPA region: the robot moves well here, arm reaching out")
+  svg->Text({{"x", x + 20}, {"y", y}}, "HPA region: the robot moves well here, reaching out")
       .Newline();
   y += 18;
   swatch(x, y, "#1f77b455", kBackStroke);
-  svg->Text({{"x", x + 20}, {"y", y}}, "HPA region, arm reaching back over its base").Newline();
+  svg->Text({{"x", x + 20}, {"y", y}}, "HPA region, reaching back over its base (behind joint 1)")
+      .Newline();
   y += 18;
   // One swatch per kind of body drawn, in the order they come.
   std::vector<std::pair<std::string, std::string>> kinds;  // colour, words
