@@ -8,10 +8,10 @@ class App;
 
 namespace workcell::cli {
 
-/// The flags of `check` and `place` that stand for the scene's HPA and placement keys, into
-/// `overrides` (std::nullopt when not given): --threshold, --samples, --cell and the HPA seed
-/// (`hpa_seed_flag`: check's --seed, place's --hpa-seed); with `placement`, --margin and
-/// --clearance. Lengths in metres.
+/// The flags of `check` and `place` that stand for the scene's hpa: and (with `placement`)
+/// placement: keys, one for each declared setting with a flag (io/scene_settings.h), spelled as
+/// `overrides->flags` renames them, into `overrides->values`; and --process-hpa. Lengths in
+/// metres.
 void AddCellOptions(CLI::App* command, cell::CellOverrides* overrides, bool placement);
 
 }  // namespace workcell::cli

@@ -93,7 +93,7 @@ int RunCheck(const CheckArgs& a) {
 
 Command AddCheckCommand(CLI::App* workcell) {
   auto a = std::make_shared<CheckArgs>();
-  a->overrides.hpa_seed_flag = "--seed";
+  a->overrides.flags[io::kHpaSeed.Name()] = "--seed";
   CLI::App* app = AddCommand(
       workcell, "check", "do the scene's workpiece paths lie in the revolved HPA region?",
       "Checks whether every point of the scene's workpiece paths, placed as the scene says,\n"

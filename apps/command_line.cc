@@ -280,7 +280,9 @@ CLI::Option* AddPositiveNumber(CLI::App* command, const std::string& names, doub
 
 namespace {
 
-CLI::Option* AddNumberInto(CLI::App* command, const std::string& names,
+}  // namespace
+
+CLI::Option* AddNumber(CLI::App* command, const std::string& names,
                            std::function<void(double)> store, const std::string& metavar,
                            const std::string& help) {
   return command
@@ -292,16 +294,14 @@ CLI::Option* AddNumberInto(CLI::App* command, const std::string& names,
       });
 }
 
-}  // namespace
-
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, double* value,
                        const std::string& metavar, const std::string& help) {
-  return AddNumberInto(command, names, [value](double v) { *value = v; }, metavar, help);
+  return AddNumber(command, names, [value](double v) { *value = v; }, metavar, help);
 }
 
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optional<double>* value,
                        const std::string& metavar, const std::string& help) {
-  return AddNumberInto(command, names, [value](double v) { *value = v; }, metavar, help);
+  return AddNumber(command, names, [value](double v) { *value = v; }, metavar, help);
 }
 
 CLI::Option* AddNumberList(CLI::App* command, const std::string& names,

@@ -61,6 +61,11 @@ CLI::Option* AddPositiveNumber(CLI::App* command, const std::string& names, doub
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, double* value,
                        const std::string& metavar, const std::string& help);
 
+/// AddNumber handing the value to `store`.
+CLI::Option* AddNumber(CLI::App* command, const std::string& names,
+                       std::function<void(double)> store, const std::string& metavar,
+                       const std::string& help);
+
 /// AddNumber into an optional: std::nullopt until the option is given.
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optional<double>* value,
                        const std::string& metavar, const std::string& help);

@@ -26,7 +26,7 @@ namespace {
 struct PlaceArgs {
   std::string scene;
   std::string out;
-  cell::CellOverrides overrides;  ///< place_seed: --seed, the search's (std::nullopt: placement.seed)
+  cell::CellOverrides overrides;  ///< with --seed, the search's (placement.seed)
   bool json = false;
   bool quiet = false;
   bool verbose = false;
@@ -57,7 +57,7 @@ int RunPlace(const PlaceArgs& a) {
   }
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(scene.placement.seed) + (a.overrides.place_seed ? " (--seed)" : "") +
+               std::to_string(scene.placement.seed) + (a.overrides.values.count(io::kPlacementSeed.Name()) ? " (--seed)" : "") +
                ", out " + (outputs ? outputs->dir().string() : "stdout"));
   log.Settings(cell::DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
@@ -134,7 +134,6 @@ int RunPlace(const PlaceArgs& a) {
 
 Command AddPlaceCommand(CLI::App* workcell) {
   auto a = std::make_shared<PlaceArgs>();
-  a->overrides.hpa_seed_flag = "--hpa-seed";
   CLI::App* app = AddCommand(
       workcell, "place",
       "place the workpiece or the robot base so that they do, without collisions",
@@ -171,9 +170,6 @@ Command AddPlaceCommand(CLI::App* workcell) {
   AddFlag(app, "--json", &a->json,
           "also write placement.json to stdout (the summary goes to stderr)");
   // The range of hpa --seed.
-  AddWholeNumber(app, "--seed", &a->overrides.place_seed, 0,
-                 std::numeric_limits<std::int64_t>::max(), "S",
-                 "seed of the search (default: the scene's placement.seed, else 1)");
   AddWholeNumber(app, "--candidates", &a->candidates, 1, 1000, "N",
                  "distinct candidates meeting region and clearance to execute, best first "
                  "(default 32)");

@@ -35,6 +35,7 @@ workcell_add_library(io
   src/reports.cc
   src/svg_writer.cc
   src/scene_file.cc
+  src/scene_settings.cc
   src/urdf_file.cc
   src/yaml_reader.cc)
 # urdfdom 3.0's config gives urdfdom::urdfdom_model, which brings console_bridge and tinyxml,

@@ -1,11 +1,13 @@
 #include "workcell/cell/cell.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -13,6 +15,7 @@
 #include "workcell/common/number_format.h"
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/scene_file.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
 #include "workcell/robot/inverse_kinematics.h"
@@ -88,102 +91,170 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
   return placement::ProfileSetFromResult(result, scene.hpa.threshold);
 }
 
+// Puts each override into the field its setting declares, checked as the scene file's key is
+// (the message naming the flag), refusing one for a computed HPA beside hpa.file.
+class OverrideArchive {
+ public:
+  OverrideArchive(const CellOverrides& o, const placement::Scene& scene)
+      : o_(o), scene_(scene) {}
+
+  template <typename T>
+  void Visit(const io::Setting& s, T* field) {
+    const auto it = o_.values.find(s.Name());
+    if (it == o_.values.end()) return;
+    ++used_;
+    const std::string flag = o_.FlagOf(s);
+    if (s.computed_only && !scene_.hpa.file.empty()) NotApplicable(flag);
+    const double v = it->second;
+    const std::string unit = s.kind == io::SettingKind::kLength ? " m" : "";
+    if constexpr (std::is_enum_v<T>) {
+      throw InputError(flag + ": expected " + s.Expected() + ", found the number " +
+                       FormatNumber(v));
+    } else {
+      if (s.kind == io::SettingKind::kLength && !(std::abs(v) <= kMaxExtent)) {
+        throw InputError(flag + ": expected a length within " + FormatNumber(kMaxExtent) +
+                         " m, found " + FormatNumber(v) + " m");
+      }
+      // Above a cap the message does not state, the options' IsValid says the real limit.
+      if (!s.Accepts(s.stated_max ? v : std::min(v, s.max))) {
+        throw InputError(flag + ": expected " + s.Expected() + ", found " + FormatNumber(v) + unit);
+      }
+      *field = static_cast<T>(v);
+    }
+  }
+  [[noreturn]] void NotApplicable(const std::string& flag) const {
+    throw InputError(flag + ": applies to an HPA computed from the scene's hpa: settings, but " +
+                     scene_.path + " reads its HPA from hpa.file " + scene_.hpa.file + " (drop " +
+                     flag + ", or hpa.file from the scene)");
+  }
+  std::size_t used() const { return used_; }
+
+ private:
+  const CellOverrides& o_;
+  const placement::Scene& scene_;
+  std::size_t used_ = 0;
+};
+
+// The declared settings a run records (io::Setting::recorded), each with where it came from;
+// a computed HPA's only when it is computed.
+class RecordArchive {
+ public:
+  RecordArchive(const CellOverrides& o, bool saved, io::RunSettings* out)
+      : o_(o), saved_(saved), out_(out) {}
+
+  template <typename T>
+  void Visit(const io::Setting& s, T* field) {
+    if (!s.recorded || (saved_ && s.computed_only)) return;
+    io::RunSetting r;
+    r.key = s.Name();
+    if constexpr (std::is_enum_v<T>) {
+      r.value = std::string(io::SettingWords<T>::Name(*field));
+    } else if (s.kind == io::SettingKind::kWhole) {
+      r.value = static_cast<std::int64_t>(*field);
+    } else {
+      r.value = static_cast<double>(*field);
+    }
+    r.is_length = s.kind == io::SettingKind::kLength;
+    r.from_command_line = o_.values.count(r.key) > 0;
+    r.flag = o_.FlagOf(s);
+    out_->push_back(std::move(r));
+  }
+
+ private:
+  const CellOverrides& o_;
+  bool saved_;
+  io::RunSettings* out_;
+};
+
+// The flag of the hpa: setting whose key (HpaOptions' own, "cell") an InputError names, when
+// the command line gave it; empty otherwise.
+std::string OverriddenFlag(const CellOverrides& o, const std::string& key) {
+  std::string flag;
+  io::ForEachSetting(
+      [&](const io::Setting& s) {
+        if (s.section == io::kHpaThreshold.section && s.key == key && o.values.count(s.Name())) {
+          flag = o.FlagOf(s);
+        }
+      },
+      /*with_placement=*/false);
+  return flag;
+}
+
+// --process-hpa: the process cone of the scene's `process:` becomes hpa.tool_axis and hpa.tilt.
+void ApplyProcessHpa(placement::Scene* scene) {
+  placement::SceneHpa& hpa = scene->hpa;
+  if (hpa.options.tool_cone) {
+    throw InputError("--process-hpa: " + scene->path +
+                     " gives hpa.tool_axis already: drop it, or --process-hpa");
+  }
+  try {
+    hpa.options.tool_cone = placement::ProcessCone(*scene);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--process-hpa: ") + e.what());
+  }
+}
+
 // Command-line overrides put into the scene, checked as the scene file's keys are; the settings
 // used, with where they came from.
 io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
                                placement::Scene* scene) {
   placement::SceneHpa& hpa = scene->hpa;
   const bool saved = !hpa.file.empty();
-  auto not_applicable = [&](const char* flag) {
-    throw InputError(std::string(flag) + ": applies to an HPA computed from the scene's hpa: " +
-                     "settings, but " + scene->path + " reads its HPA from hpa.file " + hpa.file +
-                     " (drop " + flag + ", or hpa.file from the scene)");
-  };
-  if (saved && o.samples) not_applicable("--samples");
-  if (saved && o.cell) not_applicable("--cell");
-  if (saved && o.hpa_seed) not_applicable(o.hpa_seed_flag.c_str());
-  if (saved && o.process_hpa) not_applicable("--process-hpa");
-  if (o.process_hpa) {
-    if (hpa.options.tool_cone) {
-      throw InputError("--process-hpa: " + scene->path +
-                       " gives hpa.tool_axis already: drop it, or --process-hpa");
-    }
-    try {
-      hpa.options.tool_cone = placement::ProcessCone(*scene);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--process-hpa: ") + e.what());
+  OverrideArchive apply(o, *scene);
+  if (saved && o.process_hpa) apply.NotApplicable("--process-hpa");
+  if (o.process_hpa) ApplyProcessHpa(scene);
+  io::VisitHpaSettings(&hpa, &apply);
+  if (with_placement) io::VisitPlacementSettings(&scene->placement, &apply);
+  if (apply.used() != o.values.size()) {
+    std::vector<std::string> names;
+    io::ForEachSetting([&](const io::Setting& s) { names.push_back(s.Name()); }, with_placement);
+    for (const auto& [name, value] : o.values) {
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw InputError(name + ": expected the name of a setting this command takes (" + list +
+                       ")");
     }
   }
-  auto length = [](const char* flag, double v) {
-    if (!(std::abs(v) <= kMaxExtent)) {
-      throw InputError(std::string(flag) + ": expected a length within " +
-                       FormatNumber(kMaxExtent) + " m, found " + FormatNumber(v) + " m");
-    }
-    return v;
-  };
-
-  if (o.threshold) hpa.threshold = *o.threshold;
-  if (o.samples) hpa.options.samples = *o.samples;
-  if (o.cell) hpa.options.cell = length("--cell", *o.cell);
-  if (o.hpa_seed) hpa.options.seed = static_cast<std::uint64_t>(*o.hpa_seed);
-  placement::PlacementSettings& p = scene->placement;
-  if (o.margin) p.margin = length("--margin", *o.margin);
-  if (o.clearance) {
-    p.clearance = length("--clearance", *o.clearance);
-    if (p.clearance < 0.0) {
-      throw InputError("--clearance: expected a length >= 0, found " + FormatNumber(p.clearance) +
-                       " m");
-    }
-  }
-  if (o.place_seed) p.seed = static_cast<std::uint64_t>(*o.place_seed);
   if (!saved) {
     hpa.options.thresholds = {hpa.threshold};
     // The scene's own values passed this check when it was read: a failure is an override's.
     try {
       hpa.options.RequireValid();
     } catch (const InputError& e) {
-      throw InputError(WithFlagName(e, {"threshold", "samples", "cell"}));
+      const std::string flag = OverriddenFlag(o, e.key());
+      if (flag.empty()) throw;
+      throw InputError(flag + ": " + e.detail());
     }
   }
 
   io::RunSettings settings;
-  auto add = [&](std::string key, auto value, bool given, const char* flag, bool is_length) {
+  auto add = [&](std::string key, auto value, bool given, const char* flag) {
     io::RunSetting s;
     s.key = std::move(key);
     s.value = value;
-    s.is_length = is_length;
     s.from_command_line = given;
     s.flag = flag;
     settings.push_back(std::move(s));
   };
-  if (saved) add("hpa.file", hpa.file, false, "", false);
-  add("hpa.threshold", hpa.threshold, o.threshold.has_value(), "--threshold", false);
+  if (saved) add("hpa.file", hpa.file, false, "");
+  RecordArchive record(o, saved, &settings);
+  io::VisitHpaSettings(&hpa, &record);
   if (!saved) {
-    add("hpa.samples", hpa.options.samples, o.samples.has_value(), "--samples", false);
-    add("hpa.cell", hpa.options.cell, o.cell.has_value(), "--cell", true);
-    add("hpa.seed", static_cast<std::int64_t>(hpa.options.seed), o.hpa_seed.has_value(),
-        o.hpa_seed_flag.c_str(), false);
     if (const std::optional<hpa::ToolCone>& cone = hpa.options.tool_cone) {
       // The region is the process HPA of this cone.
       add("hpa.tool_axis", FormatNumber(cone->axis_H.x()) + "," + FormatNumber(cone->axis_H.y()) +
                                "," + FormatNumber(cone->axis_H.z()),
-          o.process_hpa, "--process-hpa", false);
-      add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, o.process_hpa, "--process-hpa",
-          false);
-      add("hpa.cone_sampling", std::string(hpa::ToString(hpa.options.cone_sampling)), false, "",
-          false);
+          o.process_hpa, "--process-hpa");
+      add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, o.process_hpa, "--process-hpa");
+      add("hpa.cone_sampling", std::string(hpa::ToString(hpa.options.cone_sampling)), false, "");
     }
   }
   // The inverse kinematics' class of the chain, which decides its solver (closed forms, or the
   // numerical one).
   const auto ik = std::make_unique<robot::IkData>(scene->robot);
-  add("robot.ik", std::string(robot::ToString(ik->chain_class)), false, "", false);
-  if (with_placement) {
-    add("placement.margin", p.margin, o.margin.has_value(), "--margin", true);
-    add("placement.clearance", p.clearance, o.clearance.has_value(), "--clearance", true);
-    add("placement.seed", static_cast<std::int64_t>(p.seed), o.place_seed.has_value(), "--seed",
-        false);
-  }
+  add("robot.ik", std::string(robot::ToString(ik->chain_class)), false, "");
+  if (with_placement) io::VisitPlacementSettings(&scene->placement, &record);
   return settings;
 }
 
@@ -214,19 +285,25 @@ namespace {
 std::vector<std::string> LengthWarnings(const CellOverrides& o, const robot::RobotModel& robot) {
   const double reach = robot::IkData(robot).reach;
   std::vector<std::string> warnings;
-  const std::pair<const char*, std::optional<double>> lengths[] = {
-      {"--margin", o.margin}, {"--clearance", o.clearance}};
-  for (const auto& [flag, value] : lengths) {
-    if (value && std::abs(*value) > reach) {
-      warnings.push_back(std::string(flag) + " " + FormatNumber(*value) +
+  io::ForEachSetting([&](const io::Setting& s) {
+    const auto it = o.values.find(s.Name());
+    if (s.kind != io::SettingKind::kLength || it == o.values.end()) return;
+    if (std::abs(it->second) > reach) {
+      warnings.push_back(o.FlagOf(s) + " " + FormatNumber(it->second) +
                          " m is larger than the robot's reach " + FormatFixed(reach, 2) +
                          " m: lengths are in metres");
     }
-  }
+  });
   return warnings;
 }
 
 }  // namespace
+
+std::string CellOverrides::FlagOf(const io::Setting& setting) const {
+  const auto it = flags.find(setting.Name());
+  if (it != flags.end()) return it->second;
+  return setting.flag.empty() ? setting.Name() : std::string(setting.flag);
+}
 
 std::string WithFlagName(const InputError& error, const std::vector<std::string>& keys) {
   if (std::find(keys.begin(), keys.end(), error.key()) == keys.end()) return error.what();
@@ -250,7 +327,9 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
       // came from the command line, else the scene key.
       const std::string what = e.what();
       // The saved HPA holds no profile of the threshold asked for.
-      if (!scene.hpa.file.empty() && overrides.threshold) throw InputError("--threshold: " + what);
+      if (!scene.hpa.file.empty() && overrides.values.count(io::kHpaThreshold.Name()) > 0) {
+        throw InputError(overrides.FlagOf(io::kHpaThreshold) + ": " + what);
+      }
       for (const io::RunSetting& s : settings) {
         if (e.key().empty() || s.key != "hpa." + e.key()) continue;
         throw InputError(s.from_command_line ? s.flag + ": " + e.detail()
@@ -268,7 +347,7 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
                         : placement::Objective::kMaxMargin;
     }
     io::RunSetting s;
-    s.key = "placement.objective";
+    s.key = io::kPlacementObjective.Name();
     s.value = std::string(placement::ToString(p.objective)) +
               (p.objective_given ? "" : " (default)");
     settings.push_back(std::move(s));

@@ -5,19 +5,23 @@
 #include <functional>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <system_error>
+#include <type_traits>
+#include <vector>
 
 #include "workcell/robot/pose.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/path_file.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/placement/support.h"
 #include "direction.h"
 #include "input_limits.h"
 #include "file_util.h"
-#include "direction.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -424,25 +428,69 @@ class SceneReader {
     }
   }
 
+  // Reads each declared setting (scene_settings.h) that the section `node` gives: numbers
+  // within their bounds, lengths in the scene's unit, words from their list.
+  struct SettingReader {
+    const SceneReader& r;
+    const YAML::Node& node;
+    template <typename T>
+    void Visit(const Setting& s, T* field) const {
+      const YAML::Node value = node[std::string(s.key)];
+      if (!value.IsDefined()) return;
+      const std::string key = s.Name();
+      const auto refuse = [&] {
+        r.in_.Fail(value, key, "expected " + s.Expected() + ", found " + YamlReader::Found(value));
+      };
+      if constexpr (std::is_enum_v<T>) {
+        const std::optional<T> word = SettingWords<T>::Parse(r.in_.Text(value, key));
+        if (!word) refuse();
+        *field = *word;
+      } else {
+        const double v =
+            s.kind == SettingKind::kLength ? r.Length(value, key) : r.in_.Number(value, key);
+        if (!s.Accepts(v)) refuse();
+        *field = static_cast<T>(v);
+      }
+    }
+  };
+  // The keys of a section: `before`, the declared settings, then `after`.
+  struct KeyList {
+    std::vector<std::string> keys;
+    const YAML::Node* node = nullptr;  // with it: the declared keys `node` gives, computed_only
+    template <typename T>
+    void Visit(const Setting& s, T*) {
+      if (node == nullptr || (s.computed_only && (*node)[std::string(s.key)].IsDefined())) {
+        keys.emplace_back(s.key);
+      }
+    }
+  };
+
   void ReadHpa(const YAML::Node& node, placement::Scene* scene) const {
     placement::SceneHpa& h = scene->hpa;
     if (!node.IsDefined()) return;  // defaults: computed, threshold 0.5
-    in_.RequireMap(node, "hpa", {"file", "threshold", "threshold_mode", "samples", "cell", "lists",
-                                 "seed", "index", "fit", "tool_axis", "tilt", "cone_sampling"});
-    if (node["threshold"].IsDefined()) h.threshold = in_.Number(node["threshold"], "hpa.threshold");
+    KeyList allowed{{"file"}};
+    VisitHpaSettings(&h, &allowed);
+    allowed.keys.insert(allowed.keys.end(), {"tool_axis", "tilt", "cone_sampling"});
+    in_.RequireMap(node, "hpa", allowed.keys);
     if (node["file"].IsDefined()) {
       h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
       // Here, where the scene's line is known: the hpa.json reader would name only the folder.
       if (std::error_code ec; fs::is_directory(h.file, ec)) {
         in_.Fail(node["file"], "hpa.file", "expected a hpa.json file, found a directory: " + h.file);
       }
-      for (const char* computed : {"samples", "cell", "lists", "seed", "index", "fit",
-                                   "threshold_mode", "tool_axis", "tilt", "cone_sampling"}) {
-        if (node[computed].IsDefined()) {
-          in_.Fail(node[computed], std::string("hpa.") + computed,
-                   "applies to a computed HPA, not to one read from hpa.file");
-        }
+      KeyList computed{{}, &node};
+      VisitHpaSettings(&h, &computed);
+      for (const char* cone : {"tool_axis", "tilt", "cone_sampling"}) {
+        if (node[cone].IsDefined()) computed.keys.emplace_back(cone);
       }
+      if (!computed.keys.empty()) {
+        const std::string& key = computed.keys.front();
+        in_.Fail(node[key], "hpa." + key, "applies to a computed HPA, not to one read from hpa.file");
+      }
+    }
+    SettingReader reader{*this, node};
+    VisitHpaSettings(&h, &reader);
+    if (!h.file.empty()) {
       // Before any mesh is read (the file itself is read after the scene).
       if (std::string why; !internal::IsRegularFile(h.file, &why)) {
         in_.Fail(node["file"], "hpa.file", "cannot open hpa.json file " + h.file + " (" + why + ")");
@@ -450,57 +498,6 @@ class SceneReader {
       return;
     }
     hpa::HpaOptions& o = h.options;
-    if (node["samples"].IsDefined()) {
-      const double samples = in_.Number(node["samples"], "hpa.samples");
-      if (samples < 1 || samples != std::floor(samples) || samples > 1e12) {
-        in_.Fail(node["samples"], "hpa.samples", "expected a whole number >= 1, found " +
-                                                     YamlReader::Found(node["samples"]));
-      }
-      o.samples = static_cast<std::int64_t>(samples);
-    }
-    if (node["cell"].IsDefined()) o.cell = PositiveLength(node["cell"], "hpa.cell");
-    if (node["lists"].IsDefined()) {
-      const double lists = in_.Number(node["lists"], "hpa.lists");
-      if (lists < 1 || lists != std::floor(lists) || lists > 1e6) {
-        in_.Fail(node["lists"], "hpa.lists", "expected a whole number >= 1, found " +
-                                                 YamlReader::Found(node["lists"]));
-      }
-      o.lists = static_cast<int>(lists);
-    }
-    if (node["seed"].IsDefined()) {
-      const double seed = in_.Number(node["seed"], "hpa.seed");
-      if (seed < 0 || seed != std::floor(seed) || seed > 9e15) {
-        in_.Fail(node["seed"], "hpa.seed", "expected a whole number >= 0, found " +
-                                               YamlReader::Found(node["seed"]));
-      }
-      o.seed = static_cast<std::uint64_t>(seed);
-    }
-    if (node["index"].IsDefined()) {
-      const auto index = robot::PerformanceIndexFromString(in_.Text(node["index"], "hpa.index"));
-      if (!index) {
-        in_.Fail(node["index"], "hpa.index", "expected yoshikawa, inverse_condition or "
-                                             "min_singular, found " + YamlReader::Found(node["index"]));
-      }
-      o.index = *index;
-    }
-    if (node["fit"].IsDefined()) {
-      const auto fit = hpa::LineFitFromString(in_.Text(node["fit"], "hpa.fit"));
-      if (!fit) {
-        in_.Fail(node["fit"], "hpa.fit", "expected tls or ols, found " +
-                                             YamlReader::Found(node["fit"]));
-      }
-      o.fit = *fit;
-    }
-    if (node["threshold_mode"].IsDefined()) {
-      const auto mode =
-          hpa::ThresholdModeFromString(in_.Text(node["threshold_mode"], "hpa.threshold_mode"));
-      if (!mode) {
-        in_.Fail(node["threshold_mode"], "hpa.threshold_mode",
-                 "expected relative or absolute, found " +
-                     YamlReader::Found(node["threshold_mode"]));
-      }
-      o.threshold_mode = *mode;
-    }
     ReadToolCone(node, &o);
     o.thresholds = {h.threshold};
     std::string error;
@@ -738,15 +735,12 @@ class SceneReader {
   }
 
   void ReadPlacement(const YAML::Node& node, placement::PlacementSettings* p) const {
-    in_.RequireMap(node, "placement", {"vary", "margin", "clearance", "objective", "seed"});
-    if (node["seed"].IsDefined()) {
-      const double seed = in_.Number(node["seed"], "placement.seed");
-      if (seed < 0 || seed != std::floor(seed) || seed > 9e15) {
-        in_.Fail(node["seed"], "placement.seed", "expected a whole number >= 0, found " +
-                                                     YamlReader::Found(node["seed"]));
-      }
-      p->seed = static_cast<std::uint64_t>(seed);
-    }
+    KeyList allowed{{"vary"}};
+    VisitPlacementSettings(p, &allowed);
+    in_.RequireMap(node, "placement", allowed.keys);
+    SettingReader reader{*this, node};
+    VisitPlacementSettings(p, &reader);
+    p->objective_given = node[std::string(kPlacementObjective.key)].IsDefined();
     if (const YAML::Node vary = node["vary"]; vary.IsDefined()) {
       if (vary.IsSequence()) {
         // A list of what varies: [workpiece], [base], [workpiece, base].
@@ -780,23 +774,6 @@ class SceneReader {
         }
         p->vary = *parsed;
       }
-    }
-    if (node["margin"].IsDefined()) p->margin = Length(node["margin"], "placement.margin");
-    if (node["clearance"].IsDefined()) {
-      p->clearance = Length(node["clearance"], "placement.clearance");
-      if (p->clearance < 0.0) {
-        in_.Fail(node["clearance"], "placement.clearance", "expected a length >= 0");
-      }
-    }
-    if (node["objective"].IsDefined()) {
-      const std::string objective = in_.Text(node["objective"], "placement.objective");
-      const auto parsed = placement::ObjectiveFromString(objective);
-      if (!parsed) {
-        in_.Fail(node["objective"], "placement.objective",
-                 "expected max_margin, max_index or min_displacement, found '" + objective + "'");
-      }
-      p->objective = *parsed;
-      p->objective_given = true;
     }
   }
 

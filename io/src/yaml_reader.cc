@@ -39,6 +39,11 @@ std::string YamlReader::Found(const YAML::Node& node) {
 
 void YamlReader::RequireMap(const YAML::Node& node, const std::string& key,
                             std::initializer_list<const char*> allowed) const {
+  RequireMap(node, key, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::RequireMap(const YAML::Node& node, const std::string& key,
+                            const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) Fail(node, key, "expected a mapping, found " + Found(node));
   std::set<std::string> seen;
   for (const auto& entry : node) {
@@ -50,9 +55,9 @@ void YamlReader::RequireMap(const YAML::Node& node, const std::string& key,
     }
     bool known = false;
     std::string list;
-    for (const char* a : allowed) {
+    for (const std::string& a : allowed) {
       known = known || name == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
+      list += (list.empty() ? "" : ", ") + a;
     }
     if (!known) {
       Fail(entry.first, key.empty() ? name : key + "." + name,

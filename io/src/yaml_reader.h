@@ -37,6 +37,8 @@ class YamlReader {
   /// Throws unless `node` is a mapping whose keys are all in `allowed`.
   void RequireMap(const YAML::Node& node, const std::string& key,
                   std::initializer_list<const char*> allowed) const;
+  void RequireMap(const YAML::Node& node, const std::string& key,
+                  const std::vector<std::string>& allowed) const;
   /// map[name], throwing when it is absent or null; `key` is its full name for messages.
   YAML::Node Required(const YAML::Node& map, const char* name, const std::string& key) const;
   double Number(const YAML::Node& node, const std::string& key) const;

@@ -84,8 +84,9 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
        {"--threshold", "--samples", "--cell", "--seed", "--process-hpa", "--out", "--json",
         "--no-execution", "--continue", "--quiet", "--verbose", "--help", "--version"}},
       {"place",
-       {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin", "--clearance", "--out",
-        "--json", "--seed", "--candidates", "--no-execution", "--quiet", "--verbose", "--help", "--version"}},
+       {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin", "--clearance",
+        "--seed", "--out", "--json", "--candidates", "--no-execution", "--quiet", "--verbose", "--help",
+        "--version"}},
   };
   for (const auto& [command, options] : expected) {
     const RunResult r = RunWorkcell(command + " --help");
@@ -530,9 +531,11 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--lists 4294967297",
        "--lists: expected a whole number from 1 to 2147483647, found 4294967297"},
       {puma + "--seed -1", "--seed: expected a whole number >= 0, found -1"},
-      {"place " + weld + " --seed -1", "--seed: expected a whole number >= 0, found -1"},
+      // placement.seed's bounds, as the scene's and check's --seed (hpa.seed) have them.
+      {"place " + weld + " --seed -1",
+       "--seed: expected a whole number from 0 to 9000000000000000, found -1"},
       {"place " + weld + " --seed 18446744073709551616",
-       "--seed: expected a whole number from 0 to 9223372036854775807, found 18446744073709551616"},
+       "--seed: expected a whole number from 0 to 9000000000000000, found 18446744073709551616"},
       // Numbers, lists and names.
       {puma + "--cell abc", "--cell: expected a number > 0, found 'abc'"},
       {puma + "--cell -1", "--cell: expected a number > 0, found -1"},

@@ -21,7 +21,7 @@ std::string FirstCell() { return std::string(WORKCELL_SOURCE_DIR) + "/scenes/fir
 // The tutorial's cell with a smaller HPA (the run's own 2,000,000 samples take longer).
 Cell Load(bool with_placement) {
   CellOverrides overrides;
-  overrides.samples = 400000;
+  overrides.values[io::kHpaSamples.Name()] = 400000;
   return LoadCell(FirstCell(), overrides, with_placement);
 }
 
@@ -38,13 +38,34 @@ TEST(JobsTest, LoadCellAppliesTheOverridesAndSaysWhereEachSettingCameFrom) {
   EXPECT_GT(cell.profiles.index_max, 0.0);
 
   CellOverrides bad;
-  bad.cell = -0.02;
+  bad.values[io::kHpaCell.Name()] = -0.02;
   try {
     LoadCell(FirstCell(), bad, false);
     ADD_FAILURE() << "a negative --cell was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--cell: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()), "--cell: expected a length > 0, found -0.02 m");
   }
+  // A command's own spelling of a flag names it; a name no setting has is refused.
+  bad.flags[io::kHpaCell.Name()] = "--grid";
+  try {
+    LoadCell(FirstCell(), bad, false);
+    ADD_FAILURE() << "a negative --grid was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--grid: ", 0), 0u) << e.what();
+  }
+  CellOverrides unknown;
+  unknown.values["hpa.sample"] = 1000;
+  try {
+    LoadCell(FirstCell(), unknown, false);
+    ADD_FAILURE() << "an unknown setting was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("hpa.sample: expected the name of a setting", 0), 0u)
+        << e.what();
+  }
+  // placement: settings only where the run places.
+  CellOverrides margin;
+  margin.values[io::kPlacementMargin.Name()] = 0.01;
+  EXPECT_THROW(LoadCell(FirstCell(), margin, false), InputError);
 }
 
 TEST(JobsTest, CheckRunsEveryStepAndExecutesThePaths) {

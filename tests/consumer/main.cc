@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
 
     // The cell library: the tutorial's cell loaded (its HPA computed) and checked as given.
     cell::CellOverrides fewer;
-    fewer.samples = 200000;
+    fewer.values[io::kHpaSamples.Name()] = 200000;
     const cell::Cell first = cell::LoadCell(
         (repo / "scenes/first_cell/scene.yaml").string(), fewer,
         /*with_placement=*/false);

@@ -5,6 +5,7 @@
 // region, with the settings used and where each came from.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/placement/execution.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/placement/region.h"
@@ -23,21 +25,23 @@ namespace workcell::cell {
 /// and so the largest of the flags that stand for hpa.seed.
 constexpr std::int64_t kMaxSceneSeed = 9'000'000'000'000'000;
 
-/// Values given on the command line of `check` or `place` in place of the scene's; std::nullopt
-/// keeps the scene's. SI units, whatever the scene's `units:` say. Each is checked as the scene's
-/// key is (same bounds), with messages naming the flag.
+/// Values given on the command line of `check` or `place` (or by a script) in place of the
+/// scene's.
 struct CellOverrides {
-  std::optional<double> threshold;         ///< --threshold: hpa.threshold
-  std::optional<std::int64_t> samples;     ///< --samples: hpa.samples (a computed HPA only)
-  std::optional<double> cell;              ///< --cell: hpa.cell, m (a computed HPA only)
-  std::optional<std::int64_t> hpa_seed;    ///< hpa.seed (a computed HPA only)
-  std::string hpa_seed_flag = "--hpa-seed";  ///< its flag: check's --seed, place's --hpa-seed
-  std::optional<double> margin;            ///< --margin: placement.margin, m
-  std::optional<double> clearance;         ///< --clearance: placement.clearance, m
-  std::optional<std::int64_t> place_seed;  ///< place --seed: placement.seed
+  /// By the setting's name (io::Setting::Name: "hpa.samples", "placement.margin"; the settings
+  /// io/scene_settings.h declares, numbers only), in SI units whatever the scene's `units:` say,
+  /// a whole number as a double (exact to 2^53). Each is checked as the scene's key is (the same
+  /// bounds), with messages naming its flag.
+  std::map<std::string, double> values;
+  /// A command's own flag for a setting where it differs from the declaration's, by the
+  /// setting's name (check's --seed for hpa.seed).
+  std::map<std::string, std::string> flags;
   /// --process-hpa: the region is the process HPA of the cone the scene's `process:` gives
   /// (placement::ProcessCone), as hpa.tool_axis and hpa.tilt would set it (a computed HPA only).
   bool process_hpa = false;
+
+  /// `setting`'s flag as the command spells it; its name when it has none.
+  std::string FlagOf(const io::Setting& setting) const;
 };
 
 /// What `check` and `place` start from: the scene, its HPA profile set and the revolved region.
@@ -78,7 +82,8 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides,
               bool with_placement, const SamplingProgress& sampling = {});
 
 /// The message of `error` with its key (InputError::key), when that is one of `keys`, named as
-/// the key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes).
+/// the key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes): for the
+/// flags of `workcell hpa`, which spell HpaOptions' keys.
 std::string WithFlagName(const InputError& error, const std::vector<std::string>& keys);
 
 }  // namespace workcell::cell
