@@ -38,8 +38,6 @@ std::string Resolve(const std::string& scene, const std::string& relative) {
 }
 
 // The process keys, of `process:` and of a path entry (design notes, "Scene keys for the process").
-#define WORKCELL_PROCESS_KEYS "tool_axis", "travel_angle", "tilt", "spin", "min_index", "max_joint_step"
-constexpr std::initializer_list<const char*> kProcessKeys = {WORKCELL_PROCESS_KEYS};
 
 // The largest length a scene may give (m): the limits in docs/commands.md.
 constexpr double kMaxExtent = 1000.0;
@@ -64,7 +62,7 @@ class SceneReader {
     ReadRobot(in_.Required(root, "robot", "robot"), &scene);
     ReadHpa(root["hpa"], &scene);
     if (const YAML::Node process = root["process"]; process.IsDefined()) {
-      in_.RequireMap(process, "process", kProcessKeys);
+      in_.RequireMap(process, "process", ProcessKeys({}));
       ReadProcess(process, "process", &scene.process);
       process_node_ = process;
     }
@@ -335,22 +333,8 @@ class SceneReader {
         p->tool_axis.direction_P = *unit;
       }
     }
-    if (const YAML::Node travel = node["travel_angle"]; travel.IsDefined()) {
-      const double v = units_.angle * in_.Number(travel, key + ".travel_angle");
-      if (!(std::abs(v) < 90.0 * kDeg)) {
-        in_.Fail(travel, key + ".travel_angle", "expected an angle between -90 and 90 deg, found " +
-                                                    YamlReader::Found(travel));
-      }
-      p->travel_angle = v;
-    }
-    if (const YAML::Node tilt = node["tilt"]; tilt.IsDefined()) {
-      const double v = units_.angle * in_.Number(tilt, key + ".tilt");
-      if (!(v >= 0.0 && v < 90.0 * kDeg)) {
-        in_.Fail(tilt, key + ".tilt", "expected a cone half-angle >= 0 and < 90 deg, found " +
-                                          YamlReader::Found(tilt));
-      }
-      p->tilt = v;
-    }
+    SettingReader reader{*this, node, key};
+    VisitProcessSettings(p, &reader);
     if (const YAML::Node spin = node["spin"]; spin.IsDefined()) {
       if (spin.IsScalar() && spin.Scalar() == "free") {
         p->spin.reset();
@@ -364,22 +348,6 @@ class SceneReader {
         in_.Fail(spin, key + ".spin", "expected free or [min, max] (deg from the path direction), found " +
                                           YamlReader::Found(spin));
       }
-    }
-    if (const YAML::Node index = node["min_index"]; index.IsDefined()) {
-      const double v = in_.Number(index, key + ".min_index");
-      if (!(v >= 0.0 && v <= 1.0)) {
-        in_.Fail(index, key + ".min_index", "expected a fraction of index_max in [0, 1], found " +
-                                                YamlReader::Found(index));
-      }
-      p->min_index = v;
-    }
-    if (const YAML::Node step = node["max_joint_step"]; step.IsDefined()) {
-      const double v = units_.angle * in_.Number(step, key + ".max_joint_step");
-      if (!(v > 0.0 && v <= 360.0 * kDeg)) {
-        in_.Fail(step, key + ".max_joint_step", "expected an angle > 0 and <= 360 deg, found " +
-                                                    YamlReader::Found(step));
-      }
-      p->max_joint_step = v;
     }
   }
 
@@ -433,11 +401,12 @@ class SceneReader {
   struct SettingReader {
     const SceneReader& r;
     const YAML::Node& node;
+    std::string prefix = "";  // of the keys in messages; empty: the setting's section
     template <typename T>
     void Visit(const Setting& s, T* field) const {
       const YAML::Node value = node[std::string(s.key)];
       if (!value.IsDefined()) return;
-      const std::string key = s.Name();
+      const std::string key = prefix.empty() ? s.Name() : prefix + "." + std::string(s.key);
       const auto refuse = [&] {
         r.in_.Fail(value, key, "expected " + s.Expected() + ", found " + YamlReader::Found(value));
       };
@@ -446,10 +415,15 @@ class SceneReader {
         if (!word) refuse();
         *field = *word;
       } else {
-        const double v =
-            s.kind == SettingKind::kLength ? r.Length(value, key) : r.in_.Number(value, key);
+        const double v = s.kind == SettingKind::kLength  ? r.Length(value, key)
+                         : s.kind == SettingKind::kAngle ? r.units_.angle * r.in_.Number(value, key)
+                                                         : r.in_.Number(value, key);
         if (!s.Accepts(v)) refuse();
-        *field = static_cast<T>(v);
+        if constexpr (std::is_same_v<T, std::optional<double>>) {
+          *field = v;
+        } else {
+          *field = static_cast<T>(v);
+        }
       }
     }
   };
@@ -464,6 +438,17 @@ class SceneReader {
       }
     }
   };
+
+  // The keys a process: section (or a path, after `before`) takes: the axis, the declared
+  // settings, the spin.
+  static std::vector<std::string> ProcessKeys(std::vector<std::string> before) {
+    KeyList keys{std::move(before)};
+    keys.keys.emplace_back("tool_axis");
+    placement::ProcessSettings p;
+    VisitProcessSettings(&p, &keys);
+    keys.keys.emplace_back("spin");
+    return keys.keys;
+  }
 
   void ReadHpa(const YAML::Node& node, placement::Scene* scene) const {
     placement::SceneHpa& h = scene->hpa;
@@ -557,7 +542,7 @@ class SceneReader {
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
-      in_.RequireMap(paths[k], key, {"file", "name", "units", "scale", WORKCELL_PROCESS_KEYS});
+      in_.RequireMap(paths[k], key, ProcessKeys({"file", "name", "units", "scale"}));
       placement::ProcessSettings process = scene->process;
       ReadProcess(paths[k], key, &process);
       RequireMeshForNormal(process, paths[k], key, *scene);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -18,15 +19,21 @@ struct DefaultText {
     std::string value;
     if constexpr (std::is_enum_v<T>) {
       value = std::string(SettingWords<T>::Name(*field));
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      value = field->has_value() ? FormatNumber(**field) : "";
     } else {
-      value = FormatNumber(static_cast<double>(*field));
+      const double v = static_cast<double>(*field);
+      value = FormatNumber(s.kind == SettingKind::kAngle ? v / kSettingDeg : v);
     }
     if (!s.default_text.empty()) value = std::string(s.default_text);
     // "whole number from 1 to 10000000000", "length > 0", "one of: tls or ols".
-    const std::string type =
-        s.kind == SettingKind::kWord ? "one of: " + std::string(s.words) : s.Expected().substr(2);
-    section_rows += "| `" + s.Name() + "` | " + type + " | " +
-                    (s.kind == SettingKind::kLength ? "m" : "") + " | " + value + " | " +
+    const std::string expected = s.Expected();
+    const std::string type = s.kind == SettingKind::kWord ? "one of: " + std::string(s.words)
+                                                          : expected.substr(expected.find(' ') + 1);
+    const char* unit = s.kind == SettingKind::kLength  ? "m"
+                       : s.kind == SettingKind::kAngle ? "deg"
+                                                       : "";
+    section_rows += "| `" + s.Name() + "` | " + type + " | " + unit + " | " + value + " | " +
                     std::string(s.doc) +
                     (s.flag.empty() ? "" : " (flag `" + std::string(s.flag) + "`)") +
                     (s.computed_only ? "; a computed HPA only" : "") + " |\n";
@@ -38,6 +45,7 @@ struct DefaultText {
 std::string Setting::Name() const { return std::string(section) + "." + std::string(key); }
 
 std::string Setting::Expected() const {
+  if (!expected_text.empty()) return std::string(expected_text);
   switch (kind) {
     case SettingKind::kWord:
       return std::string(words);
@@ -48,6 +56,8 @@ std::string Setting::Expected() const {
     case SettingKind::kLength:
       if (above) return "a length > " + FormatNumber(min);
       return std::isfinite(min) ? "a length >= " + FormatNumber(min) : "a length";
+    case SettingKind::kAngle:
+      return "an angle";
     case SettingKind::kNumber:
       break;
   }
@@ -58,22 +68,21 @@ bool Setting::Accepts(double value) const {
   if (!std::isfinite(value)) return false;
   if (kind == SettingKind::kWhole && value != std::floor(value)) return false;
   if (above ? !(value > min) : !(value >= min)) return false;
-  return value <= max;
+  return below ? value < max : value <= max;
 }
 
 std::string SceneSettingsMarkdown() {
   placement::Scene scene;
   std::string text;
-  for (int section = 0; section < 2; ++section) {
+  const char* titles[] = {"`hpa:`", "`process:` (and each path of `workpiece.paths`, for itself)",
+                          "`placement:`"};
+  for (int section = 0; section < 3; ++section) {
     DefaultText rows;
-    if (section == 0) {
-      VisitHpaSettings(&scene.hpa, &rows);
-    } else {
-      VisitPlacementSettings(&scene.placement, &rows);
-    }
-    text += std::string(section == 0 ? "`hpa:`" : "`placement:`") + "\n\n" +
-            "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n" +
-            rows.section_rows + (section == 0 ? "\n" : "");
+    if (section == 0) VisitHpaSettings(&scene.hpa, &rows);
+    if (section == 1) VisitProcessSettings(&scene.process, &rows);
+    if (section == 2) VisitPlacementSettings(&scene.placement, &rows);
+    text += std::string(section > 0 ? "\n" : "") + titles[section] + "\n\n" +
+            "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n" + rows.section_rows;
   }
   return text;
 }

@@ -52,8 +52,10 @@ Probe ProbeOf(const Setting& s) {
       return {"7", std::to_string(static_cast<long long>(s.min) - 1), 7.0};
     case SettingKind::kLength:
       return {"0.037", s.above || s.min == 0 ? "-1" : "5000", 0.037};
+    case SettingKind::kAngle:  // degrees, the scene's default unit
+      return {"12", s.below ? "90" : "-1", 12 * kSettingDeg};
     case SettingKind::kNumber:
-      return {"0.55", ".nan", 0.55};
+      return {"0.55", std::isfinite(s.max) ? "2" : ".nan", 0.55};
   }
   return {};
 }
@@ -65,6 +67,9 @@ struct ExpectProbed {
     const Probe p = ProbeOf(s);
     if constexpr (std::is_enum_v<T>) {
       EXPECT_EQ(std::string(SettingWords<T>::Name(*field)), p.good) << s.Name();
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      ASSERT_TRUE(field->has_value()) << s.Name();
+      EXPECT_DOUBLE_EQ(**field, p.good_si) << s.Name();
     } else {
       EXPECT_DOUBLE_EQ(static_cast<double>(*field), p.good_si) << s.Name();
     }
@@ -80,19 +85,34 @@ class SceneSettingsTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // A scene whose hpa: and placement: sections hold `hpa` and `placement` (flow mappings' bodies).
-  std::string Write(const std::string& hpa, const std::string& placement) const {
+  // A scene whose hpa:, placement: and process: sections (and its path's own) hold these
+  // (flow mappings' bodies).
+  std::string Write(const std::string& hpa, const std::string& placement,
+                    const std::string& process = "", const std::string& path_process = "") const {
     const fs::path path = dir_ / "scene.yaml";
     std::ofstream(path) << "robot: {model: " << WORKCELL_SOURCE_DIR
                         << "/models/motoman_mh12.yaml}\n"
                         << "hpa: {" << hpa << "}\n"
-                        << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [1, 0, 0.5]}}\n"
+                        << "process: {tool_axis: [0, 0, -1]" << (process.empty() ? "" : ", ")
+                        << process << "}\n"
+                        << "workpiece: {paths: [{file: seam.csv" << (path_process.empty() ? "" : ", ")
+                        << path_process << "}], pose: {xyz: [1, 0, 0.5]}}\n"
                         << "placement: {" << placement << "}\n";
     return path.string();
   }
 
   fs::path dir_;
 };
+
+// An unbounded length is refused beyond a kilometre, an unbounded number when not finite, the
+// rest as their declaration words it.
+void ExpectRefusedAsDeclared(const Setting& s, const InputError& e) {
+  const bool bounded = std::isfinite(s.min) || std::isfinite(s.max);
+  const std::string expected = s.kind == SettingKind::kNumber && !bounded ? "expected a finite number"
+                               : s.Expected() == "a length"              ? "expected a length within"
+                                                            : "expected " + s.Expected() + ", found";
+  EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+}
 
 TEST_F(SceneSettingsTest, TheReaderTakesEveryDeclaredSettingAndRefusesWhatItsBoundsRefuse) {
   std::string hpa, placement;
@@ -105,6 +125,16 @@ TEST_F(SceneSettingsTest, TheReaderTakesEveryDeclaredSettingAndRefusesWhatItsBou
   VisitHpaSettings(&scene.hpa, &expect);
   VisitPlacementSettings(&scene.placement, &expect);
   EXPECT_TRUE(scene.placement.objective_given);
+  // process:, and a path's own process keys.
+  std::string process;
+  ForEachProcessSetting([&](const Setting& s) {
+    process += (process.empty() ? "" : ", ") + std::string(s.key) + ": " + ProbeOf(s).good;
+  });
+  for (const bool own : {false, true}) {
+    const placement::Scene with = LoadScene(Write("", "", own ? "" : process, own ? process : ""));
+    placement::ProcessSettings read = own ? with.path_process.at(0) : with.process;
+    VisitProcessSettings(&read, &expect);
+  }
 
   ForEachSetting([&](const Setting& s) {
     const Probe p = ProbeOf(s);
@@ -115,11 +145,18 @@ TEST_F(SceneSettingsTest, TheReaderTakesEveryDeclaredSettingAndRefusesWhatItsBou
       ADD_FAILURE() << s.Name() << ": " << p.bad << " was accepted";
     } catch (const InputError& e) {
       EXPECT_EQ(e.key(), s.Name()) << e.what();
-      // An unbounded length is refused beyond a kilometre, a number when not finite.
-      const std::string expected = s.kind == SettingKind::kNumber ? "expected a finite number"
-                                   : s.Expected() == "a length"   ? "expected a length within"
-                                                                  : "expected " + s.Expected() + ", found";
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      ExpectRefusedAsDeclared(s, e);
+    }
+  });
+  ForEachProcessSetting([&](const Setting& s) {
+    const std::string entry = std::string(s.key) + ": " + ProbeOf(s).bad;
+    try {
+      LoadScene(Write("", "", "", entry));
+      ADD_FAILURE() << s.Name() << ": " << entry << " was accepted in a path";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "workpiece.paths[0]." + std::string(s.key)) << e.what();
+      ExpectRefusedAsDeclared(s, e);
+
     }
   });
 }

@@ -1,11 +1,11 @@
 #pragma once
-// The scalar settings of a scene's `hpa:` and `placement:` sections, each declared once: its key,
+// The scalar settings of a scene's `hpa:`, `process:` and `placement:` sections, each declared once: its key,
 // kind, bounds, flag and one-line doc, with the field it sets. The scene reader, the flags of
 // `check` and `place`, the run's settings record (the "settings" of check.json and
 // placement.json, scene.placed.yaml's header) and docs/scene.md's tables all come from these
-// lists (VisitHpaSettings, VisitPlacementSettings), in the shape of Drake's Serialize(Archive*).
-// Keys with a structure of their own (hpa.file, hpa.tool_axis, hpa.tilt, hpa.cone_sampling,
-// placement.vary) are read where they are.
+// lists (VisitHpaSettings, VisitProcessSettings, VisitPlacementSettings), in the shape of Drake's
+// Serialize(Archive*). Keys with a structure of their own (hpa.file, hpa.tool_axis, hpa.tilt,
+// hpa.cone_sampling, process.tool_axis, process.spin, placement.vary) are read where they are.
 #include <limits>
 #include <optional>
 #include <string>
@@ -14,6 +14,7 @@
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/smoothing.h"
+#include "workcell/placement/process.h"
 #include "workcell/placement/scene.h"
 #include "workcell/robot/performance_index.h"
 
@@ -23,6 +24,7 @@ namespace workcell::io {
 enum class SettingKind {
   kNumber,  ///< a number
   kLength,  ///< a length: m inside, the scene's length unit in its file, m on the command line
+  kAngle,   ///< an angle: rad inside, the scene's angle unit in its file, deg in the docs
   kWhole,   ///< a whole number
   kWord,    ///< one of the words `Setting::words` lists
 };
@@ -32,11 +34,12 @@ struct Setting {
   std::string_view section;  ///< "hpa"
   std::string_view key;      ///< "samples"
   SettingKind kind = SettingKind::kNumber;
-  /// Bounds (SI), inclusive, or exclusive below when `above`; infinite: none (a length is within
-  /// a kilometre anyway).
+  /// Bounds (SI), inclusive, or exclusive below when `above` and above when `below`; infinite:
+  /// none (a length is within a kilometre anyway).
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool above = false;
+  bool below = false;
   /// Whether messages state `max`; false for a cap against overflow, below which the options'
   /// own IsValid states the real limit (hpa.samples: HpaOptions, with the time it takes).
   bool stated_max = true;
@@ -50,6 +53,8 @@ struct Setting {
   bool recorded = false;
   /// The default as the docs state it; empty: the default-constructed field's value.
   std::string_view default_text;
+  /// What Expected() says, where the kind's own words would not (angles, stated in degrees).
+  std::string_view expected_text;
   std::string_view doc;  ///< one line: what it sets, for --help and docs/scene.md
 
   /// "hpa.samples".
@@ -145,6 +150,31 @@ inline constexpr Setting kPlacementSeed{
     .flag = "--seed", .metavar = "S", .recorded = true,
     .doc = "the seed of the search's global phase"};
 
+inline constexpr double kSettingDeg = 3.14159265358979323846 / 180.0;
+
+inline constexpr Setting kProcessTravelAngle{
+    .section = "process", .key = "travel_angle", .kind = SettingKind::kAngle,
+    .min = -90 * kSettingDeg, .max = 90 * kSettingDeg, .above = true, .below = true,
+    .expected_text = "an angle between -90 and 90 deg",
+    .doc = "the tool axis tilted in the plane of the axis and the path direction: towards the "
+           "travel (push) when > 0, away from it (drag) when < 0"};
+inline constexpr Setting kProcessTilt{
+    .section = "process", .key = "tilt", .kind = SettingKind::kAngle, .min = 0,
+    .max = 90 * kSettingDeg, .below = true,
+    .expected_text = "a cone half-angle >= 0 and < 90 deg",
+    .doc = "the half-angle of the cone about the (travel-tilted) axis the tool's z axis may "
+           "lie in"};
+inline constexpr Setting kProcessMinIndex{
+    .section = "process", .key = "min_index", .kind = SettingKind::kNumber, .min = 0, .max = 1,
+    .default_text = "hpa.threshold (relative)",
+    .expected_text = "a fraction of index_max in [0, 1]",
+    .doc = "the fraction of index_max every executed point must reach"};
+inline constexpr Setting kProcessMaxJointStep{
+    .section = "process", .key = "max_joint_step", .kind = SettingKind::kAngle, .min = 0,
+    .max = 360 * kSettingDeg, .above = true,
+    .expected_text = "an angle > 0 and <= 360 deg",
+    .doc = "the largest move of any joint between consecutive path points"};
+
 /// Visits the scalar settings of `hpa:` as a->Visit(setting, &field), fields being double,
 /// std::int64_t, int, std::uint64_t or an enum with SettingWords, in the order docs list them.
 template <typename Archive>
@@ -157,6 +187,16 @@ void VisitHpaSettings(placement::SceneHpa* h, Archive* a) {
   a->Visit(kHpaSeed, &h->options.seed);
   a->Visit(kHpaIndex, &h->options.index);
   a->Visit(kHpaFit, &h->options.fit);
+}
+
+/// Visits the scalar settings of `process:` (and of each path, which may give its own) as
+/// VisitHpaSettings does; min_index is a std::optional<double> (absent: the HPA's threshold).
+template <typename Archive>
+void VisitProcessSettings(placement::ProcessSettings* p, Archive* a) {
+  a->Visit(kProcessTravelAngle, &p->travel_angle);
+  a->Visit(kProcessTilt, &p->tilt);
+  a->Visit(kProcessMinIndex, &p->min_index);
+  a->Visit(kProcessMaxJointStep, &p->max_joint_step);
 }
 
 /// Visits the scalar settings of `placement:` as VisitHpaSettings does.
@@ -179,7 +219,8 @@ struct SettingCaller {
 };
 }  // namespace internal
 
-/// Calls f(setting) for each declared setting of `hpa:`, then (`with_placement`) of `placement:`.
+/// Calls f(setting) for each declared setting of `hpa:`, then (`with_placement`) of `placement:`:
+/// the settings a run's overrides may name.
 template <typename F>
 void ForEachSetting(F&& f, bool with_placement = true) {
   placement::SceneHpa h;
@@ -189,7 +230,15 @@ void ForEachSetting(F&& f, bool with_placement = true) {
   if (with_placement) VisitPlacementSettings(&p, &caller);
 }
 
-/// docs/scene.md's reference tables of both sections (Markdown: key, type, unit, default,
+/// Calls f(setting) for each declared setting of `process:`.
+template <typename F>
+void ForEachProcessSetting(F&& f) {
+  placement::ProcessSettings p;
+  internal::SettingCaller<std::remove_reference_t<F>> caller{&f};
+  VisitProcessSettings(&p, &caller);
+}
+
+/// docs/scene.md's reference tables of the three sections (Markdown: key, type, unit, default,
 /// meaning), the defaults those of a default scene.
 std::string SceneSettingsMarkdown();
 
