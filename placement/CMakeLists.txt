@@ -13,6 +13,7 @@ workcell_add_library(placement
   src/polyline.cc
   src/profile_set.cc
   src/region.cc
+  src/objective.cc
   src/scene.cc
   src/support.cc
   src/tessellation.cc

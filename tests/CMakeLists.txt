@@ -22,6 +22,8 @@ foreach(name IN ITEMS check collision execution execution_search optimizer polyl
                       tessellation)
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
+# The objectives' table, which links nothing else.
+workcell_add_test(placement_objective_test placement/objective_test.cc LIBS workcell::placement)
 # The mesh cache, an internal header over FCL's types.
 workcell_add_test(placement_mesh_cache_test placement/mesh_cache_test.cc LIBS workcell::placement)
 target_include_directories(placement_mesh_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/placement/src)

@@ -14,6 +14,7 @@
 #include "workcell/common/number_format.h"
 #include "workcell/io/figures.h"
 #include "workcell/placement/check.h"
+#include "workcell/placement/objective.h"
 #include "workcell/placement/tessellation.h"
 #include "workcell/robot/pose.h"
 
@@ -1083,9 +1084,7 @@ std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementRe
                                  ? "Best placement, not executable"
                                  : "Best infeasible placement";
   const std::string objective(placement::ToString(result.objective));
-  const std::string value = result.objective == placement::Objective::kMaxIndex
-                                ? FormatFixed(result.value, 3) + " of index_max"
-                                : FormatFixed(1000 * result.value, 1) + " mm";
+  const std::string value = placement::ObjectiveOf(result.objective).Format(result.value);
   std::string line = "objective " + objective + ": " + value + "; worst margin " +
                      FormatFixed(1000 * check.worst_margin, 1) + " mm, " +
                      std::to_string(check.outside) + " of " + std::to_string(check.points) +

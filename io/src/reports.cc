@@ -8,6 +8,7 @@
 
 #include "json.h"
 #include "workcell/common/number_format.h"
+#include "workcell/placement/objective.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
@@ -464,18 +465,7 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
     std::snprintf(text, sizeof text, "%.*f %s", decimals, v, unit);
     return std::string(text);
   };
-  std::string value;
-  switch (result.objective) {
-    case placement::Objective::kMaxMargin:
-      value = fixed(1000.0 * result.value, 1, "mm");
-      break;
-    case placement::Objective::kMaxIndex:
-      value = fixed(result.value, 3, "of index_max");
-      break;
-    case placement::Objective::kMinDisplacement:  // a yaw radian counts as 0.5 m
-      value = fixed(result.value, 3, "m");
-      break;
-  }
+  const std::string value = placement::ObjectiveOf(result.objective).Format(result.value);
   const std::string margins = "min margin " + fixed(1000.0 * result.min_margin, 1, "mm") +
                               ", min clearance " +
                               (std::isfinite(result.min_clearance)

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "workcell/common/number_format.h"
+#include "workcell/placement/objective.h"
 
 namespace workcell::io {
 namespace {
@@ -83,6 +84,12 @@ std::string SceneSettingsMarkdown() {
     if (section == 2) VisitPlacementSettings(&scene.placement, &rows);
     text += std::string(section > 0 ? "\n" : "") + titles[section] + "\n\n" +
             "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n" + rows.section_rows;
+  }
+  text += "\n`placement.objective` (placement/objective.h, a row each)\n\n"
+          "| objective | what it measures | printed in |\n|---|---|---|\n";
+  for (const placement::ObjectiveDef& def : placement::Objectives()) {
+    text += "| `" + std::string(def.name) + "` | " + std::string(def.measures) + " | " +
+            std::string(def.unit) + " |\n";
   }
   return text;
 }

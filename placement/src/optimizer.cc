@@ -2,6 +2,8 @@
 // from the scene's own pose). The only file that knows NLopt.
 #include "workcell/placement/optimizer.h"
 
+#include "workcell/placement/objective.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,8 +34,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A constraint within this of its bound counts as met (m).
 constexpr double kFeasibilityTol = kClearanceTolerance;
-// In min_displacement, one radian of yaw weighs as much as half a metre.
-constexpr double kYawWeight = 0.5;
 // A value NLopt may see in place of anything non-finite (NaN makes COBYLA hang).
 constexpr double kPenalty = 1e3;
 // A refinement poll is executed only when its map estimate (PlacementCandidate::index_bound)
@@ -138,6 +138,7 @@ class Problem {
   Problem(const Scene& scene, const HpaRegion& region, const HpaProfileSet& profiles,
           const PlacementOptions& options)
       : scene_(scene),
+        objective_(ObjectiveOf(scene.placement.objective)),
         region_(region),
         table_step_(options.table_step > 0 ? options.table_step : 0.5 * profiles.cell),
         collision_(scene),
@@ -208,7 +209,7 @@ class Problem {
                        " with min < max for at least one of x, y" +
                        (vary == Vary::kBase ? std::string("") : ", z") + ", yaw)");
     }
-    if (scene.placement.objective == Objective::kMaxIndex) {
+    if (objective_.executed_index_decides) {
       if (!profiles.grid) {
         throw InputError(scene.path + ": placement.objective: max_index needs the performance "
                          "map: the hpa.file has none (no performance_map, or an hpa.json older than it): "
@@ -371,20 +372,13 @@ class Problem {
       }
       e.g_orientation = Finite(-e.min_capability);
     }
-    const Objective objective = scene_.placement.objective;
-    if (objective == Objective::kMaxMargin) {
-      e.objective = Finite(-e.min_margin);
-    } else if (objective == Objective::kMaxIndex) {
-      e.objective = Finite(-e.min_index);
-    } else {
-      double sum = 0.0;
-      for (int k = 0; k < dim(); ++k) {
-        const Variable& v = variables_[k];
-        const double d = (Value(k, u) - v.initial) * (v.angle ? kYawWeight : 1.0);
-        sum += d * d;
-      }
-      e.objective = Finite(std::sqrt(sum));
+    double sum = 0.0;
+    for (int k = 0; k < dim(); ++k) {
+      const Variable& v = variables_[k];
+      const double d = (Value(k, u) - v.initial) * (v.angle ? kYawMetres : 1.0);
+      sum += d * d;
     }
+    e.objective = Finite(objective_.minimised({e.min_margin, e.min_index, std::sqrt(sum)}));
     return e;
   }
 
@@ -445,6 +439,7 @@ class Problem {
   std::vector<OrientationTarget> targets_;
 
   const Scene& scene_;
+  const ObjectiveDef& objective_;
   std::optional<SupportGeometry> support_;
   const HpaRegion& region_;
   // The region's distance table, built at the first evaluation that needs it (0.24 s for the
@@ -840,7 +835,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // first point below. The other objectives are the search's own: the first candidate that
   // executes is the answer, unless a later one of the same objective value (kObjectiveTie)
   // executes with a higher worst index.
-  const bool by_index = result->objective == Objective::kMaxIndex;
+  const bool by_index = ObjectiveOf(result->objective).executed_index_decides;
   std::optional<ExecutionResult> best;  // the chosen one's, else the first turn's
   bool best_raised = false;             // executed against a raised bar (below)
   int chosen = -1;
@@ -1239,9 +1234,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
   auto reported = [&](const Candidate& c) {
     PlacementCandidate a;
     problem.Poses(c.u, &a.X_WP, &a.X_WB);
-    a.value = result.objective == Objective::kMaxMargin  ? c.e.min_margin
-              : result.objective == Objective::kMaxIndex ? c.e.min_index
-                                                         : c.e.objective;
+    a.value = ObjectiveOf(result.objective).reported({c.e.min_margin, c.e.min_index, c.e.objective});
     a.min_margin = c.e.min_margin;
     a.min_clearance = problem.has_collision() ? c.e.clearance : kInf;
     a.clearance_pair = c.e.pair;
@@ -1283,7 +1276,8 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
                                     execution_progress, &executed, &report_later);
     if (k >= 0) answer = kept[k].u;
-    if (k >= 0 && result.objective == Objective::kMaxIndex && options.execution_refinements > 0) {
+    if (k >= 0 && ObjectiveOf(result.objective).executed_index_decides &&
+        options.execution_refinements > 0) {
       // From each phase's best executed candidate, moving that phase's variables: what a
       // narrower vary would refine, vary: both refines too.
       const auto refine_start = std::chrono::steady_clock::now();

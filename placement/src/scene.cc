@@ -1,5 +1,7 @@
 #include "workcell/placement/scene.h"
 
+#include "workcell/placement/objective.h"
+
 namespace workcell::placement {
 
 std::string_view ToString(Frame frame) {
@@ -44,21 +46,11 @@ std::optional<Vary> VaryFromString(std::string_view s) {
   return std::nullopt;
 }
 
-std::string_view ToString(Objective objective) {
-  switch (objective) {
-    case Objective::kMaxMargin:
-      return "max_margin";
-    case Objective::kMaxIndex:
-      return "max_index";
-    case Objective::kMinDisplacement:
-      break;
-  }
-  return "min_displacement";
-}
+std::string_view ToString(Objective objective) { return ObjectiveOf(objective).name; }
 
 std::optional<Objective> ObjectiveFromString(std::string_view s) {
-  for (Objective o : {Objective::kMaxMargin, Objective::kMaxIndex, Objective::kMinDisplacement}) {
-    if (s == ToString(o)) return o;
+  for (const ObjectiveDef& def : Objectives()) {
+    if (s == def.name) return def.id;
   }
   return std::nullopt;
 }

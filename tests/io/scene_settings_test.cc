@@ -19,6 +19,7 @@
 
 #include "workcell/common/input_error.h"
 #include "workcell/io/scene_file.h"
+#include "workcell/placement/objective.h"
 
 namespace workcell::io {
 namespace {
@@ -183,6 +184,11 @@ TEST(SettingTest, BoundsAndWordsAreStatedAsDeclared) {
     names.push_back(s.Name());
   });
   EXPECT_EQ(names.size(), 12u);
+  // placement.objective's words name every objective of placement's table.
+  for (const placement::ObjectiveDef& def : placement::Objectives()) {
+    EXPECT_NE(std::string(kPlacementObjective.words).find(std::string(def.name)), std::string::npos)
+        << def.name;
+  }
 }
 
 TEST(SettingTest, DocsSceneMdHoldsTheDeclaredTables) {
