@@ -90,6 +90,21 @@ void NameInView(const View& view, double x, double y, const std::string& text, S
   svg->Text(Label(x, y), text).Newline();
 }
 
+// Light grid lines every `step` (the vertical axis's values shifted by v_shift, as ViewAxes
+// labels them), under everything.
+void Grid(const View& view, double step, double v_shift, SvgWriter* svg) {
+  svg->BeginGroup({{"stroke", "#e6e6e6"}, {"stroke-width", 0.8}});
+  for (double u : Ticks(view.u_lo, view.u_hi(), step)) {
+    svg->Element("line", {{"x1", view.X(u)}, {"y1", view.y0}, {"x2", view.X(u)},
+                          {"y2", view.y0 + view.h}});
+  }
+  for (double v : Ticks(view.v_lo() + v_shift, view.v_hi + v_shift, step)) {
+    svg->Element("line", {{"x1", view.x0}, {"y1", view.Y(v - v_shift)},
+                          {"x2", view.x0 + view.w}, {"y2", view.Y(v - v_shift)}});
+  }
+  svg->End().Newline();
+}
+
 // The frame, ticks every `step` along both axes (labels: the value plus `v_shift` on the
 // vertical axis), light grid lines when `grid`, and the axis titles.
 void ViewAxes(const View& view, double step, double v_shift, bool grid, const std::string& u_title,
@@ -98,17 +113,7 @@ void ViewAxes(const View& view, double step, double v_shift, bool grid, const st
   const double bottom = view.y0 + view.h;
   const std::vector<double> us = Ticks(view.u_lo, view.u_hi(), step);
   const std::vector<double> vs = Ticks(view.v_lo() + v_shift, view.v_hi + v_shift, step);
-  if (grid) {
-    svg->BeginGroup({{"stroke", "#e6e6e6"}, {"stroke-width", 0.8}});
-    for (double u : us) {
-      svg->Element("line", {{"x1", view.X(u)}, {"y1", view.y0}, {"x2", view.X(u)}, {"y2", bottom}});
-    }
-    for (double v : vs) {
-      svg->Element("line", {{"x1", view.x0}, {"y1", view.Y(v - v_shift)},
-                            {"x2", view.x0 + view.w}, {"y2", view.Y(v - v_shift)}});
-    }
-    svg->End().Newline();
-  }
+  if (grid) Grid(view, step, v_shift, svg);
   svg->Element("rect", {{"x", view.x0}, {"y", view.y0}, {"width", view.w}, {"height", view.h},
                         {"fill", "none"}, {"stroke", "black"}})
       .Newline();
@@ -604,22 +609,20 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
   svg->End().Newline();
 }
 
-// The floor plan: W from above, the region cut at the paths' median height, the bodies, the
-// robot, the points, a scale bar.
-void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion& region,
-               const CellDrawing& cell, const AzimuthWedge& facing, double top,
-               double margin_top, SvgWriter* svg) {
-  const bool upright = cell.X_WH.rotation()(2, 2) > 1.0 - 1e-9;
-  const bool floor = cell.floor && upright;
+// The paths' median height in H, where the floor plan cuts the region (0 for no points).
+double MedianHeight(const placement::CheckResult& result) {
   std::vector<double> heights;
   for (const placement::CheckedPath& path : result.paths) {
     for (const placement::CheckedPoint& p : path.points) heights.push_back(p.p_H.z());
   }
-  double z_cut = 0.0;
-  if (!heights.empty()) {
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    z_cut = heights[heights.size() / 2];
-  }
+  if (heights.empty()) return 0.0;
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
+}
+
+// The floor plan's view: the region's reach about joint 1, every body and point, 0.1 m spare.
+View FloorPlanView(const placement::CheckResult& result, const placement::HpaRegion& region,
+                   const CellDrawing& cell, double top) {
   const Vector3d o_W = cell.X_WH.translation();
   const double reach = region.max_r();
   Vector2d lo = o_W.head<2>() - Vector2d(reach, reach), hi = o_W.head<2>() + Vector2d(reach, reach);
@@ -637,23 +640,12 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   }
   lo -= Vector2d(0.1, 0.1);
   hi += Vector2d(0.1, 0.1);
-  const View view = Fit(kLeft + kPanel + kGap, top, kPanel, kPanel, lo, hi, /*on_bottom=*/false);
-  const double step = NiceStep(std::max(view.u_hi() - view.u_lo, view.v_hi - view.v_lo()), 8.0);
+  return Fit(kLeft + kPanel + kGap, top, kPanel, kPanel, lo, hi, /*on_bottom=*/false);
+}
 
-  svg->BeginGroup({{"class", "floor-plan"}}).Newline();
-  ClipTo(view, "floor-plan-frame", svg);
-  svg->BeginGroup({{"clip-path", "url(#floor-plan-frame)"}}).Newline();
-  // The grid under everything.
-  svg->BeginGroup({{"stroke", "#e6e6e6"}, {"stroke-width", 0.8}});
-  for (double u : Ticks(view.u_lo, view.u_hi(), step)) {
-    svg->Element("line", {{"x1", view.X(u)}, {"y1", view.y0}, {"x2", view.X(u)},
-                          {"y2", view.y0 + view.h}});
-  }
-  for (double v : Ticks(view.v_lo(), view.v_hi, step)) {
-    svg->Element("line", {{"x1", view.x0}, {"y1", view.Y(v)}, {"x2", view.x0 + view.w},
-                          {"y2", view.Y(v)}});
-  }
-  svg->End().Newline();
+// The region cut at z_cut of H: each half's annuli within the sector joint 1 turns it to.
+void FloorPlanRegion(const placement::HpaRegion& region, const CellDrawing& cell, double z_cut,
+                     const View& view, SvgWriter* svg) {
   const struct {
     const placement::Loops* loops;
     const placement::AzimuthSector* sector;
@@ -670,18 +662,20 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
           .Newline();
     }
   }
-  for (const placement::PlacedBody& body : cell.bodies) {
-    std::vector<Vector2d> xy;
-    for (const Vector3d& v : body.mesh_W.vertices) xy.push_back(v.head<2>());
-    const std::vector<Vector2d> hull = placement::ConvexHull(xy);
-    if (hull.size() < 3) continue;
-    std::vector<Vector2d> drawn;
-    for (const Vector2d& v : hull) drawn.emplace_back(view.X(v.x()), view.Y(v.y()));
-    svg->Begin("polygon", {{"class", "body"}, {"fill", body.colour}, {"fill-opacity", 0.45},
-                           {"stroke", "#333"}, {"points", SvgPoints(drawn)}});
-    svg->Title(body.name).End().Newline();
-  }
-  // The robot: joint 1's axis and the base's x direction (0.25 m).
+}
+
+// A body's outline from above: the convex hull of its vertices in W's (x, y).
+std::vector<Vector2d> PlanHull(const placement::PlacedBody& body) {
+  std::vector<Vector2d> xy;
+  for (const Vector3d& v : body.mesh_W.vertices) xy.push_back(v.head<2>());
+  return placement::ConvexHull(xy);
+}
+
+// The robot from above (joint 1's axis and the base's x direction, 0.25 m) and the side view's
+// plane, dashed across the whole frame.
+void FloorPlanRobot(const CellDrawing& cell, const AzimuthWedge& facing, const View& view,
+                    SvgWriter* svg) {
+  const Vector3d o_W = cell.X_WH.translation();
   const Vector3d b_W = cell.X_WB.translation();
   const Vector3d x_W = b_W + 0.25 * cell.X_WB.rotation().col(0);
   svg->Element("line", {{"x1", view.X(b_W.x())}, {"y1", view.Y(b_W.y())}, {"x2", view.X(x_W.x())},
@@ -689,7 +683,6 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   svg->Element("circle", {{"cx", view.X(o_W.x())}, {"cy", view.Y(o_W.y())}, {"r", 3.5},
                           {"fill", "black"}})
       .Newline();
-  // The side view's plane, dashed across the whole frame.
   const Vector3d d_W = cell.X_WH.rotation() *
                        Vector3d(std::cos(facing.centre), std::sin(facing.centre), 0.0);
   if (d_W.head<2>().norm() > 1e-6) {
@@ -700,27 +693,23 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
                           {"stroke-width", 0.9}, {"stroke-dasharray", "6 4"}})
         .Newline();
   }
-  PathPoints(result, margin_top,
-             [&](const placement::CheckedPoint& p) {
-               return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
-             },
-             svg);
-  svg->Newline();
-  svg->End().Newline();
-  // Names last, over everything, inside the frame and none over another: the workpiece's and
-  // the footprint's at their centroids, an obstacle's inside its top-left corner (the part
-  // stands on one: their centroids meet), each moved to a free spot when that one is taken.
+}
+
+// The floor plan's names, over everything, inside the frame and none over another (nor over
+// the points and the scale bar at (bx, by)): the workpiece's and the footprint's at their
+// centroids, an obstacle's inside its top-left corner (the part stands on one: their centroids
+// meet), each moved to a free spot when that one is taken; "robot" by joint 1 without a footprint.
+void FloorPlanNames(const placement::CheckResult& result, const CellDrawing& cell,
+                    const View& view, double scale_bar_width, double bx, double by,
+                    SvgWriter* svg) {
   LabelLayout labels(view.x0, view.y0, view.w, view.h);
   AvoidPoints(result, [&](const placement::CheckedPoint& p) {
     return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
   }, &labels);
-  const double bx = view.x0 + 14, by = view.y0 + view.h - 16;  // the scale bar's
-  labels.Avoid({bx, by - 16, bx + step * view.scale + 30, by + 2});
+  labels.Avoid({bx, by - 16, bx + scale_bar_width + 30, by + 2});
   bool footprint = false;
   for (const placement::PlacedBody& body : cell.bodies) {
-    std::vector<Vector2d> xy;
-    for (const Vector3d& v : body.mesh_W.vertices) xy.push_back(v.head<2>());
-    const std::vector<Vector2d> hull = placement::ConvexHull(xy);
+    const std::vector<Vector2d> hull = PlanHull(body);
     if (hull.size() < 3) continue;
     footprint |= body.name == "robot footprint";
     Vector2d lo_px(INFINITY, INFINITY), hi_px(-INFINITY, -INFINITY);
@@ -740,22 +729,63 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
     svg->Text(Label(at.x(), at.y()), body.name).Newline();
   }
   if (!footprint) {
+    const Vector3d o_W = cell.X_WH.translation();
     const Vector2d at = labels.Place("robot", {{view.X(o_W.x()) + 8, view.Y(o_W.y()) - 8},
                                                {view.X(o_W.x()) - 38, view.Y(o_W.y()) - 8},
                                                {view.X(o_W.x()) + 8, view.Y(o_W.y()) + 18}});
     svg->Text(Label(at.x(), at.y()), "robot").Newline();
   }
-  // The scale bar, bottom left.
+}
+
+// A scale bar `width` wide for `step` metres, its left end at (bx, by).
+void ScaleBar(double bx, double by, double width, double step, SvgWriter* svg) {
   svg->BeginGroup({{"class", "scale-bar"}});
   svg->Element("path", {{"d", SvgPathData()
                                   .MoveTo(bx, by - 4)
                                   .LineTo(bx, by)
-                                  .LineTo(bx + step * view.scale, by)
-                                  .LineTo(bx + step * view.scale, by - 4)},
+                                  .LineTo(bx + width, by)
+                                  .LineTo(bx + width, by - 4)},
                         {"fill", "none"}, {"stroke", "black"}, {"stroke-width", 1.6}});
-  svg->Text(Label(bx + step * view.scale / 2, by - 6, "middle"),
-            Decimals(step, StepDecimals(step)) + " m");
+  svg->Text(Label(bx + width / 2, by - 6, "middle"), Decimals(step, StepDecimals(step)) + " m");
   svg->End().Newline();
+}
+
+// The floor plan: W from above, the region cut at the paths' median height, the bodies, the
+// robot, the points, a scale bar.
+void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion& region,
+               const CellDrawing& cell, const AzimuthWedge& facing, double top,
+               double margin_top, SvgWriter* svg) {
+  const bool upright = cell.X_WH.rotation()(2, 2) > 1.0 - 1e-9;
+  const bool floor = cell.floor && upright;
+  const double z_cut = MedianHeight(result);
+  const View view = FloorPlanView(result, region, cell, top);
+  const double step = NiceStep(std::max(view.u_hi() - view.u_lo, view.v_hi - view.v_lo()), 8.0);
+
+  svg->BeginGroup({{"class", "floor-plan"}}).Newline();
+  ClipTo(view, "floor-plan-frame", svg);
+  svg->BeginGroup({{"clip-path", "url(#floor-plan-frame)"}}).Newline();
+  Grid(view, step, 0.0, svg);
+  FloorPlanRegion(region, cell, z_cut, view, svg);
+  for (const placement::PlacedBody& body : cell.bodies) {
+    const std::vector<Vector2d> hull = PlanHull(body);
+    if (hull.size() < 3) continue;
+    std::vector<Vector2d> drawn;
+    for (const Vector2d& v : hull) drawn.emplace_back(view.X(v.x()), view.Y(v.y()));
+    svg->Begin("polygon", {{"class", "body"}, {"fill", body.colour}, {"fill-opacity", 0.45},
+                           {"stroke", "#333"}, {"points", SvgPoints(drawn)}});
+    svg->Title(body.name).End().Newline();
+  }
+  FloorPlanRobot(cell, facing, view, svg);
+  PathPoints(result, margin_top,
+             [&](const placement::CheckedPoint& p) {
+               return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
+             },
+             svg);
+  svg->Newline();
+  svg->End().Newline();
+  const double bx = view.x0 + 14, by = view.y0 + view.h - 16;  // the scale bar, bottom left
+  FloorPlanNames(result, cell, view, step * view.scale, bx, by, svg);
+  ScaleBar(bx, by, step * view.scale, step, svg);
   ViewAxes(view, step, 0.0, false, "x [m], world frame W", "y [m], world frame W", svg);
   const double cut_height = floor ? z_cut + cell.X_WH.translation().z() : z_cut;
   svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 50}, {"text-anchor", "middle"},
@@ -766,123 +796,73 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   svg->End().Newline();
 }
 
-// The part view(s): the workpiece in P from above, the paths on it coloured by margin and, with
-// a checked execution, by index beside it; each path named at its first point. Returns the
-// height taken.
-double PartView(const placement::CheckResult& result, const CellDrawing& cell, double top,
-                double margin_top, SvgWriter* svg) {
-  const Eigen::Isometry3d X_PW = cell.X_WP.inverse();
-  std::vector<std::vector<Vector3d>> points_P;
-  Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-  for (const placement::CheckedPath& path : result.paths) {
-    points_P.emplace_back();
-    for (const placement::CheckedPoint& p : path.points) {
-      points_P.back().push_back(X_PW * p.p_W);
-      lo = lo.cwiseMin(points_P.back().back().head<2>());
-      hi = hi.cwiseMax(points_P.back().back().head<2>());
-    }
-  }
-  for (const Vector3d& v : cell.workpiece_P.vertices) {
-    lo = lo.cwiseMin(v.head<2>());
-    hi = hi.cwiseMax(v.head<2>());
-  }
-  if (!(lo.x() <= hi.x())) return 0.0;  // nothing to draw
-  const double pad = std::max(0.02, 0.06 * (hi - lo).maxCoeff());
-  lo -= Vector2d(pad, pad);
-  hi += Vector2d(pad, pad);
-  const Vector2d span = hi - lo;
-  const double frame_h = std::clamp(kPanel * span.y() / span.x(), 160.0, 320.0);
-  bool any_index = false;
-  for (std::size_t k = 0; k < result.paths.size(); ++k) any_index |= ExecutionOf(result, k) != nullptr;
-  const double title_h = 30.0;
-  const double step = NiceStep(std::max(span.x(), span.y()), 6.0);
-  std::vector<Vector2d> mesh_hull;
-  {
-    std::vector<Vector2d> xy;
-    for (const Vector3d& v : cell.workpiece_P.vertices) xy.push_back(v.head<2>());
-    mesh_hull = placement::ConvexHull(xy);
-  }
-  for (int panel = 0; panel < (any_index ? 2 : 1); ++panel) {
-    const View view = Fit(kLeft + panel * (kPanel + kGap), top + title_h, kPanel, frame_h, lo, hi,
-                          /*on_bottom=*/false);
-    svg->Text({{"x", view.x0}, {"y", top + 14}, {"font-weight", "bold"}},
-              panel == 0 ? "part view: the workpiece from above in its frame P, paths by margin"
-                         : "the same, paths by the index of the joint solution")
-        .Newline();
-    const std::string id = panel == 0 ? "part-margin" : "part-index";
-    svg->BeginGroup({{"class", id}}).Newline();
-    ClipTo(view, id + "-frame", svg);
-    svg->BeginGroup({{"clip-path", "url(#" + id + "-frame)"}}).Newline();
-    if (cell.workpiece_P.triangles.size() <= kMaxDrawnTriangles) {
-      // Every triangle counter-clockwise as seen from above (SVG's y runs down: clockwise on
-      // screen), so that the nonzero rule fills their union once.
-      SvgPathData d;
-      for (const Eigen::Vector3i& t : cell.workpiece_P.triangles) {
-        Vector2d q[3];
-        for (int e = 0; e < 3; ++e) {
-          const Vector3d& v = cell.workpiece_P.vertices[t[e]];
-          q[e] = Vector2d(view.X(v.x()), view.Y(v.y()));
-        }
-        const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
-        if (std::abs(area) < 1e-9) continue;
-        if (area > 0) std::swap(q[1], q[2]);
-        d.MoveTo(q[0].x(), q[0].y()).LineTo(q[1].x(), q[1].y()).LineTo(q[2].x(), q[2].y()).Close();
+// The workpiece filled triangle by triangle (up to kMaxDrawnTriangles) and outlined by its
+// convex hull `mesh_hull`, in the part view's frame.
+void PartOutline(const CellDrawing& cell, const std::vector<Vector2d>& mesh_hull, const View& view,
+                 SvgWriter* svg) {
+  if (cell.workpiece_P.triangles.size() <= kMaxDrawnTriangles) {
+    // Every triangle counter-clockwise as seen from above (SVG's y runs down: clockwise on
+    // screen), so that the nonzero rule fills their union once.
+    SvgPathData d;
+    for (const Eigen::Vector3i& t : cell.workpiece_P.triangles) {
+      Vector2d q[3];
+      for (int e = 0; e < 3; ++e) {
+        const Vector3d& v = cell.workpiece_P.vertices[t[e]];
+        q[e] = Vector2d(view.X(v.x()), view.Y(v.y()));
       }
-      if (!d.str().empty()) {
-        svg->Element("path", {{"class", "workpiece"}, {"fill", "#9467bd"}, {"fill-opacity", 0.22},
-                              {"d", d}})
-            .Newline();
-      }
+      const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+      if (std::abs(area) < 1e-9) continue;
+      if (area > 0) std::swap(q[1], q[2]);
+      d.MoveTo(q[0].x(), q[0].y()).LineTo(q[1].x(), q[1].y()).LineTo(q[2].x(), q[2].y()).Close();
     }
-    if (mesh_hull.size() >= 3) {
-      std::vector<Vector2d> xy;
-      for (const Vector2d& v : mesh_hull) xy.emplace_back(view.X(v.x()), view.Y(v.y()));
-      svg->Element("polygon", {{"fill", "none"}, {"stroke", "#9467bd"}, {"points", SvgPoints(xy)}})
+    if (!d.str().empty()) {
+      svg->Element("path", {{"class", "workpiece"}, {"fill", "#9467bd"}, {"fill-opacity", 0.22},
+                            {"d", d}})
           .Newline();
     }
-    for (std::size_t k = 0; k < result.paths.size(); ++k) {
-      const placement::CheckedPath& path = result.paths[k];
-      const placement::PathExecution* execution = panel == 1 ? ExecutionOf(result, k) : nullptr;
-      std::vector<Vector2d> line;
-      for (const Vector3d& p : points_P[k]) line.emplace_back(view.X(p.x()), view.Y(p.y()));
-      svg->Begin("polyline", {{"class", "path"}, {"fill", "none"}, {"stroke", "#555"},
-                              {"stroke-width", 1}, {"points", SvgPoints(line)}});
-      svg->Title(path.name).End();
-      for (std::size_t i = 0; i < path.points.size(); ++i) {
-        const placement::CheckedPoint& p = path.points[i];
-        if (panel == 0) {
-          PointMark(line[i].x(), line[i].y(), p.margin / margin_top, !p.inside, svg);
-        } else if (execution != nullptr && execution->points[i].candidates > 0) {
-          const placement::ExecutedPoint& e = execution->points[i];
-          PointMark(line[i].x(), line[i].y(), e.index, e.index < execution->min_index, svg);
-        } else {
-          svg->Element("circle", {{"cx", line[i].x()}, {"cy", line[i].y()}, {"r", 2.6},
-                                  {"fill", "white"}, {"stroke", "#888"}});
-        }
-        const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
-        if (reason != placement::ExecutionFailureReason::kNone) {
-          FailingMark(line[i].x(), line[i].y(), reason, svg);
-        }
-      }
-      svg->Newline();
-    }
-    svg->End().Newline();
-    // Each path's number by one of its ends, alternately its first and its last point, so that
-    // the numbers of parallel seams do not sit on one another.
-    for (std::size_t k = 0; k < result.paths.size(); ++k) {
-      if (points_P[k].empty()) continue;
-      const bool first = k % 2 == 0;
-      const Vector3d& p = first ? points_P[k].front() : points_P[k].back();
-      const std::string number = std::to_string(k + 1);
-      NameInView(view, view.X(p.x()) + (first ? -8 - TextWidth(number) : 8), view.Y(p.y()) + 4,
-                 number, svg);
-    }
-    ViewAxes(view, step, 0.0, true, "x [m] in P", "y [m] in P", svg);
-    svg->End().Newline();
   }
-  double y = top + title_h + frame_h + 56;
-  // The paths by number, with what makes one tight: its worst margin and, executed, its worst
-  // index; two columns.
+  if (mesh_hull.size() >= 3) {
+    std::vector<Vector2d> xy;
+    for (const Vector2d& v : mesh_hull) xy.emplace_back(view.X(v.x()), view.Y(v.y()));
+    svg->Element("polygon", {{"fill", "none"}, {"stroke", "#9467bd"}, {"points", SvgPoints(xy)}})
+        .Newline();
+  }
+}
+
+// One path of a part view: its polyline and each point's mark, by margin (panel 0) or by the
+// index of its joint solution (panel 1: a cross below min_index, white without a solution),
+// ringed where the path fails.
+void PartPath(const placement::CheckResult& result, std::size_t k, int panel, double margin_top,
+              const std::vector<Vector2d>& line, SvgWriter* svg) {
+  const placement::CheckedPath& path = result.paths[k];
+  const placement::PathExecution* execution = panel == 1 ? ExecutionOf(result, k) : nullptr;
+  svg->Begin("polyline", {{"class", "path"}, {"fill", "none"}, {"stroke", "#555"},
+                          {"stroke-width", 1}, {"points", SvgPoints(line)}});
+  svg->Title(path.name).End();
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    const placement::CheckedPoint& p = path.points[i];
+    if (panel == 0) {
+      PointMark(line[i].x(), line[i].y(), p.margin / margin_top, !p.inside, svg);
+    } else if (execution != nullptr && execution->points[i].candidates > 0) {
+      const placement::ExecutedPoint& e = execution->points[i];
+      PointMark(line[i].x(), line[i].y(), e.index, e.index < execution->min_index, svg);
+    } else {
+      svg->Element("circle", {{"cx", line[i].x()}, {"cy", line[i].y()}, {"r", 2.6},
+                              {"fill", "white"}, {"stroke", "#888"}});
+    }
+    const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
+    if (reason != placement::ExecutionFailureReason::kNone) {
+      FailingMark(line[i].x(), line[i].y(), reason, svg);
+    }
+  }
+  svg->Newline();
+}
+
+// Under the part views: the paths by number with what makes one tight (its worst margin and,
+// executed, its worst index) in two columns, and the index's colour bar when `any_index`.
+// Returns the height taken.
+double PathList(const placement::CheckResult& result, bool any_index, double y0, SvgWriter* svg) {
+  double y = y0;
   const std::size_t rows = (result.paths.size() + 1) / 2;
   svg->BeginGroup({{"class", "path-list"}}).Newline();
   for (std::size_t k = 0; k < result.paths.size(); ++k) {
@@ -908,7 +888,75 @@ double PartView(const placement::CheckResult& result, const CellDrawing& cell, d
     svg->Text({{"x", x + 16}, {"y", y + 72}}, "no joint solution, or not searched").Newline();
     y += 80;
   }
-  return y - top;
+  return y - y0;
+}
+
+// The part view(s): the workpiece in P from above, the paths on it coloured by margin and, with
+// a checked execution, by index beside it; each path named at its first point. Returns the
+// height taken.
+double PartView(const placement::CheckResult& result, const CellDrawing& cell, double top,
+                double margin_top, SvgWriter* svg) {
+  const Eigen::Isometry3d X_PW = cell.X_WP.inverse();
+  std::vector<std::vector<Vector3d>> points_P;
+  Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const placement::CheckedPath& path : result.paths) {
+    points_P.emplace_back();
+    for (const placement::CheckedPoint& p : path.points) {
+      points_P.back().push_back(X_PW * p.p_W);
+      lo = lo.cwiseMin(points_P.back().back().head<2>());
+      hi = hi.cwiseMax(points_P.back().back().head<2>());
+    }
+  }
+  std::vector<Vector2d> xy;
+  for (const Vector3d& v : cell.workpiece_P.vertices) {
+    lo = lo.cwiseMin(v.head<2>());
+    hi = hi.cwiseMax(v.head<2>());
+    xy.push_back(v.head<2>());
+  }
+  if (!(lo.x() <= hi.x())) return 0.0;  // nothing to draw
+  const std::vector<Vector2d> mesh_hull = placement::ConvexHull(xy);
+  const double pad = std::max(0.02, 0.06 * (hi - lo).maxCoeff());
+  lo -= Vector2d(pad, pad);
+  hi += Vector2d(pad, pad);
+  const Vector2d span = hi - lo;
+  const double frame_h = std::clamp(kPanel * span.y() / span.x(), 160.0, 320.0);
+  bool any_index = false;
+  for (std::size_t k = 0; k < result.paths.size(); ++k) any_index |= ExecutionOf(result, k) != nullptr;
+  const double title_h = 30.0;
+  const double step = NiceStep(std::max(span.x(), span.y()), 6.0);
+  for (int panel = 0; panel < (any_index ? 2 : 1); ++panel) {
+    const View view = Fit(kLeft + panel * (kPanel + kGap), top + title_h, kPanel, frame_h, lo, hi,
+                          /*on_bottom=*/false);
+    svg->Text({{"x", view.x0}, {"y", top + 14}, {"font-weight", "bold"}},
+              panel == 0 ? "part view: the workpiece from above in its frame P, paths by margin"
+                         : "the same, paths by the index of the joint solution")
+        .Newline();
+    const std::string id = panel == 0 ? "part-margin" : "part-index";
+    svg->BeginGroup({{"class", id}}).Newline();
+    ClipTo(view, id + "-frame", svg);
+    svg->BeginGroup({{"clip-path", "url(#" + id + "-frame)"}}).Newline();
+    PartOutline(cell, mesh_hull, view, svg);
+    for (std::size_t k = 0; k < result.paths.size(); ++k) {
+      std::vector<Vector2d> line;
+      for (const Vector3d& p : points_P[k]) line.emplace_back(view.X(p.x()), view.Y(p.y()));
+      PartPath(result, k, panel, margin_top, line, svg);
+    }
+    svg->End().Newline();
+    // Each path's number by one of its ends, alternately its first and its last point, so that
+    // the numbers of parallel seams do not sit on one another.
+    for (std::size_t k = 0; k < result.paths.size(); ++k) {
+      if (points_P[k].empty()) continue;
+      const bool first = k % 2 == 0;
+      const Vector3d& p = first ? points_P[k].front() : points_P[k].back();
+      const std::string number = std::to_string(k + 1);
+      NameInView(view, view.X(p.x()) + (first ? -8 - TextWidth(number) : 8), view.Y(p.y()) + 4,
+                 number, svg);
+    }
+    ViewAxes(view, step, 0.0, true, "x [m] in P", "y [m] in P", svg);
+    svg->End().Newline();
+  }
+  const double list_top = top + title_h + frame_h + 56;
+  return list_top + PathList(result, any_index, list_top, svg) - top;
 }
 
 // The legend under the two views, in plain words; returns its height.
