@@ -1075,52 +1075,32 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
   return best;
 }
 
-}  // namespace
+// The result of a scene whose fixed pairs (furniture, or what no variable moves) fail: every
+// failing pair, nearest first, at the scene's own poses; no search.
+PlacementResult FixedCollisionResult(const Problem& problem, const Scene& scene,
+                                     std::vector<Clearance> failing) {
+  const Clearance fixed = failing.front();
+  PlacementResult result;
+  result.status = PlacementStatus::kFixedCollision;
+  result.objective = scene.placement.objective;
+  for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
+  problem.Poses(problem.InitialUnit(), &result.X_WP, &result.X_WB);
+  result.min_clearance = fixed.distance;
+  result.clearance_pair = fixed.pair;
+  result.fixed_collisions = std::move(failing);
+  result.violated = "clearance (" + fixed.pair + ")";
+  result.violation = scene.placement.clearance - fixed.distance;
+  return result;
+}
 
-
-PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
-                                  const HpaProfileSet& profiles, const PlacementOptions& options,
-                                  const PlacementProgress& progress,
-                                  const PlacementProgress& execution_progress) {
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("placement options: " + error);
-  const auto start = std::chrono::steady_clock::now();
-  Problem problem(scene, region, profiles, options);
-  const int n = problem.dim();
-  // Pairs no variable moves are what they are at any placement: checked once, at the scene's.
-  if (std::vector<Clearance> failing = problem.FixedViolations(); !failing.empty()) {
-    const Clearance fixed = failing.front();
-    PlacementResult result;
-    result.status = PlacementStatus::kFixedCollision;
-    result.objective = scene.placement.objective;
-    for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
-    problem.Poses(problem.InitialUnit(), &result.X_WP, &result.X_WB);
-    result.min_clearance = fixed.distance;
-    result.clearance_pair = fixed.pair;
-    result.fixed_collisions = std::move(failing);
-    result.violated = "clearance (" + fixed.pair + ")";
-    result.violation = scene.placement.clearance - fixed.distance;
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  }
-  const std::vector<Subspace> subspaces = Subspaces(problem, scene.placement.vary);
-  const int budget = static_cast<int>(subspaces.size()) *
-                     (options.global_samples + (options.starts + 1) * options.local_evaluations);
-  std::vector<PlacementResult::Phase> phases;
-  auto phase_start = std::chrono::steady_clock::now();
-  int phase_evaluations = 0;
-  auto end_phase = [&](const char* name) {
-    const auto now = std::chrono::steady_clock::now();
-    phases.push_back({name, problem.evaluations() - phase_evaluations,
-                      std::chrono::duration<double>(now - phase_start).count()});
-    phase_start = now;
-    phase_evaluations = problem.evaluations();
-  };
-  const std::vector<double> initial = problem.InitialUnit();
-
-  // Global phase, per subspace: a Halton sequence over its variables, shifted by a seeded
-  // random vector (Cranley-Patterson); the others stay at the scene's values.
+// The global phase, per subspace: a Halton sequence over its variables, shifted by a seeded
+// random vector (Cranley-Patterson); the others stay at the scene's values. Each subspace's
+// candidates best first.
+std::vector<std::vector<Candidate>> GlobalPhase(Problem* problem,
+                                                const std::vector<Subspace>& subspaces,
+                                                const PlacementOptions& options,
+                                                const PlacementProgress& progress, int budget) {
+  const std::vector<double> initial = problem->InitialUnit();
   std::vector<std::vector<Candidate>> global(subspaces.size());
   for (std::size_t s = 0; s < subspaces.size(); ++s) {
     const std::vector<int>& free = subspaces[s].free;
@@ -1134,16 +1114,24 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
         u[free[d]] = std::fmod(
             RadicalInverse(static_cast<std::uint64_t>(k) + 1, kPrimes[d]) + shift[d], 1.0);
       }
-      global[s].push_back({u, problem.Evaluate(u), static_cast<int>(s)});
-      if (progress && k % 64 == 0) progress(problem.evaluations(), budget);
+      global[s].push_back({u, problem->Evaluate(u), static_cast<int>(s)});
+      if (progress && k % 64 == 0) progress(problem->evaluations(), budget);
     }
     std::stable_sort(global[s].begin(), global[s].end(), BetterCandidate);
   }
-  end_phase("global");
+  return global;
+}
 
-  // Local phase, per subspace: COBYLA from the scene's own pose and from the best global
-  // points; each run gives its end point and the best point it passed through.
-  std::vector<Candidate> refined = {{initial, problem.Evaluate(initial), 0, /*initial=*/true}};
+// The local phase, per subspace: COBYLA from the scene's own pose and from the best global
+// points, each run giving its end point and the best point it passed through; what it left
+// just outside a constraint is polished inside it. Returns every candidate, the global ones
+// too, best first (the scene's own pose first among equals).
+std::vector<Candidate> LocalPhase(Problem* problem, const std::vector<Subspace>& subspaces,
+                                  const std::vector<std::vector<Candidate>>& global,
+                                  const PlacementOptions& options,
+                                  const PlacementProgress& progress, int budget) {
+  const std::vector<double> initial = problem->InitialUnit();
+  std::vector<Candidate> refined = {{initial, problem->Evaluate(initial), 0, /*initial=*/true}};
   std::vector<Candidate> pool;  // every candidate, for the polishing's anchors
   for (std::size_t s = 0; s < subspaces.size(); ++s) {
     pool.insert(pool.end(), global[s].begin(), global[s].end());
@@ -1152,34 +1140,42 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
       starts.push_back(global[s][k].u);
     }
     for (const std::vector<double>& u0 : starts) {
-      for (Candidate& c : Refine(&problem, subspaces[s], u0, options.local_evaluations)) {
+      for (Candidate& c : Refine(problem, subspaces[s], u0, options.local_evaluations)) {
         c.subspace = static_cast<int>(s);
         refined.push_back(std::move(c));
       }
-      if (progress) progress(problem.evaluations(), budget);
+      if (progress) progress(problem->evaluations(), budget);
     }
   }
   pool.insert(pool.end(), refined.begin(), refined.end());
-  // What the local phase left just outside a constraint is moved inside it.
   for (Candidate& c : refined) {
     if (c.e.feasible() || c.e.violation() > kPolishRange) continue;
-    if (std::optional<Candidate> p = Polish(&problem, c, pool)) c = std::move(*p);
+    if (std::optional<Candidate> p = Polish(problem, c, pool)) c = std::move(*p);
   }
   for (const std::vector<Candidate>& g : global) refined.insert(refined.end(), g.begin(), g.end());
   std::stable_sort(refined.begin(), refined.end(), BetterCandidate);
-  end_phase("local");
+  return refined;
+}
 
-  // The answer is checked with the exact region distance; the tables only guided the search.
-  // Feasible candidates are exact-checked best first, and the distinct ones that pass are kept
-  // as alternatives (a later check, such as execution, may reject the best): up to
-  // options.alternatives of each subspace, distinct within it, so that what a subspace alone
-  // would keep is kept; the scene's own pose is kept whenever it passes.
-  PlacementResult result;
-  result.objective = scene.placement.objective;
-  for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
+// What the exact check keeps: the chosen candidate (the best feasible, else the least
+// violating) and the feasible alternatives, best first.
+struct Kept {
   std::optional<Candidate> chosen;
   std::vector<Candidate> kept;
-  std::vector<int> kept_in(subspaces.size(), 0);
+};
+
+// The answer is checked with the exact region distance; the tables only guided the search.
+// Feasible candidates are exact-checked best first, and the distinct ones that pass are kept
+// as alternatives (a later check, such as execution, may reject the best): up to
+// options.alternatives of each subspace, distinct within it, so that what a subspace alone
+// would keep is kept; the scene's own pose is kept whenever it passes.
+Kept KeepExact(Problem* problem, const std::vector<Candidate>& refined, std::size_t subspaces,
+               const PlacementOptions& options) {
+  const int n = problem->dim();
+  Kept out;
+  std::optional<Candidate>& chosen = out.chosen;
+  std::vector<Candidate>& kept = out.kept;
+  std::vector<int> kept_in(subspaces, 0);
   auto distinct = [&](const Candidate& c, double separation) {
     for (const Candidate& k : kept) {
       if (k.subspace != c.subspace) continue;
@@ -1200,7 +1196,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
       if (!kept.empty() && !c.initial && !distinct(c, separation)) continue;
       tried[j] = true;
       Candidate exact = c;
-      exact.e = problem.Evaluate(c.u, /*exact=*/true);
+      exact.e = problem->Evaluate(c.u, /*exact=*/true);
       if (exact.e.feasible()) {
         if (kept.empty()) chosen = exact;
         initial_kept = initial_kept || c.initial;
@@ -1223,50 +1219,148 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     for (const Candidate& c : refined) {
       if (c.initial) exact = c;
     }
-    exact.e = problem.Evaluate(exact.u, /*exact=*/true);
+    exact.e = problem->Evaluate(exact.u, /*exact=*/true);
     if (exact.e.feasible()) {
       const auto at = std::upper_bound(kept.begin(), kept.end(), exact, BetterCandidate);
       kept.insert(at, exact);
       chosen = kept.front();
     }
   }
-  // A candidate as the result reports it: poses, the objective's value, margin, clearance.
-  auto reported = [&](const Candidate& c) {
-    PlacementCandidate a;
-    problem.Poses(c.u, &a.X_WP, &a.X_WB);
-    a.value = ObjectiveOf(result.objective).reported({c.e.min_margin, c.e.min_index, c.e.objective});
-    a.min_margin = c.e.min_margin;
-    a.min_clearance = problem.has_collision() ? c.e.clearance : kInf;
-    a.clearance_pair = c.e.pair;
-    a.min_index = c.e.min_index;
-    a.footprint_inside = c.e.footprint;
-    a.min_capability = c.e.min_capability;
-    a.index_bound = std::min(c.e.min_index, c.e.capability_index);
-    a.initial = c.initial;
-    a.phase = c.subspace;
-    for (int i = 0; i < n; ++i) a.values.push_back(problem.Value(i, c.u));
-    return a;
+  return out;
+}
+
+// A candidate as the result reports it: poses, the objective's value, margin, clearance.
+PlacementCandidate ReportedCandidate(const Problem& problem, Objective objective,
+                                     const Candidate& c) {
+  PlacementCandidate a;
+  problem.Poses(c.u, &a.X_WP, &a.X_WB);
+  a.value = ObjectiveOf(objective).reported({c.e.min_margin, c.e.min_index, c.e.objective});
+  a.min_margin = c.e.min_margin;
+  a.min_clearance = problem.has_collision() ? c.e.clearance : kInf;
+  a.clearance_pair = c.e.pair;
+  a.min_index = c.e.min_index;
+  a.footprint_inside = c.e.footprint;
+  a.min_capability = c.e.min_capability;
+  a.index_bound = std::min(c.e.min_index, c.e.capability_index);
+  a.initial = c.initial;
+  a.phase = c.subspace;
+  for (int i = 0; i < problem.dim(); ++i) a.values.push_back(problem.Value(i, c.u));
+  return a;
+}
+
+// What the chosen candidate violates most, when it is infeasible: margin, clearance or support.
+void ReportViolation(const Evaluation& e, const Scene& scene, PlacementResult* result) {
+  const double margin_violation = std::max(0.0, e.g_margin);
+  const double clearance_violation = std::max(0.0, e.g_clearance);
+  const double support_violation = std::max(0.0, e.g_support);
+  result->violated = margin_violation >= std::max(clearance_violation, support_violation)
+                         ? "margin"
+                     : clearance_violation >= support_violation
+                         ? "clearance (" + e.pair + ")"
+                         : "support (the part's footprint leaves " +
+                               scene.obstacles[scene.support].name + "'s top face)";
+  result->violation = std::max({margin_violation, clearance_violation, support_violation});
+}
+
+// max_index: from each phase's best executed candidate (`executed`, NaN where a kept candidate
+// was not executed), the refinement by execution moving that phase's variables (what a narrower
+// vary would refine, vary: both refines too); the best improvement, if any, becomes the result.
+// Returns whether it did (*answer is then its unit coordinates).
+bool RefineExecuted(Problem* problem, const Scene& scene, double spacing,
+                    const PlacementOptions& options, const std::vector<Subspace>& subspaces,
+                    const std::vector<Candidate>& kept, const std::vector<double>& executed,
+                    PlacementResult* result, std::vector<double>* answer) {
+  const auto refine_start = std::chrono::steady_clock::now();
+  const auto reported = [&](const Candidate& c) {
+    return ReportedCandidate(*problem, result->objective, c);
   };
-  for (const Candidate& k : kept) result.alternatives.push_back(reported(k));
+  int spent = 0;
+  std::optional<Refined> best;
+  for (std::size_t s = 0; s < subspaces.size(); ++s) {
+    int from = -1;
+    for (std::size_t j = 0; j < kept.size(); ++j) {
+      if (kept[j].subspace != static_cast<int>(s) || std::isnan(executed[j])) continue;
+      if (from < 0 || executed[j] > executed[from]) from = static_cast<int>(j);
+    }
+    if (from < 0) continue;
+    std::optional<Refined> r = RefineByExecution(
+        problem, scene, spacing, *options.execution, subspaces[s], kept[from], executed[from],
+        options.execution_refinements, &spent, reported);
+    if (r && r->index > result->executed_index && (!best || r->index > best->index)) {
+      best = std::move(r);
+    }
+  }
+  result->candidates_verified += spent;
+  if (best) {
+    PlacementCandidate a = reported(best->candidate);
+    a.refined = true;
+    ReportCandidate(a, result);
+    result->value = best->index;
+    result->executed_index = best->index;
+    result->execution = std::move(best->run);
+    result->alternatives.insert(result->alternatives.begin(), a);
+    *answer = best->candidate.u;
+  }
+  result->phases.push_back(
+      {"refinement", spent,
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start).count()});
+  return best.has_value();
+}
+
+}  // namespace
+
+PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
+                                  const HpaProfileSet& profiles, const PlacementOptions& options,
+                                  const PlacementProgress& progress,
+                                  const PlacementProgress& execution_progress) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("placement options: " + error);
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  Problem problem(scene, region, profiles, options);
+  // Pairs no variable moves are what they are at any placement: checked once, at the scene's.
+  if (std::vector<Clearance> failing = problem.FixedViolations(); !failing.empty()) {
+    PlacementResult result = FixedCollisionResult(problem, scene, std::move(failing));
+    result.seconds = seconds();
+    return result;
+  }
+  const std::vector<Subspace> subspaces = Subspaces(problem, scene.placement.vary);
+  const int budget = static_cast<int>(subspaces.size()) *
+                     (options.global_samples + (options.starts + 1) * options.local_evaluations);
+  std::vector<PlacementResult::Phase> phases;
+  auto phase_start = std::chrono::steady_clock::now();
+  int phase_evaluations = 0;
+  auto end_phase = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    phases.push_back({name, problem.evaluations() - phase_evaluations,
+                      std::chrono::duration<double>(now - phase_start).count()});
+    phase_start = now;
+    phase_evaluations = problem.evaluations();
+  };
+  const std::vector<std::vector<Candidate>> global =
+      GlobalPhase(&problem, subspaces, options, progress, budget);
+  end_phase("global");
+  const std::vector<Candidate> refined =
+      LocalPhase(&problem, subspaces, global, options, progress, budget);
+  end_phase("local");
+  const Kept exact = KeepExact(&problem, refined, subspaces.size(), options);
+
+  PlacementResult result;
+  result.objective = scene.placement.objective;
+  for (const Variable& v : problem.variables()) result.varied.push_back(v.name);
+  for (const Candidate& k : exact.kept) {
+    result.alternatives.push_back(ReportedCandidate(problem, result.objective, k));
+  }
   end_phase("exact");
   result.phases = std::move(phases);
   result.orientation_points = problem.orientation_points();
-  std::vector<double> answer = chosen->u;  // the reported placement's unit coordinates
-  const Evaluation& e = chosen->e;
+  std::vector<double> answer = exact.chosen->u;  // the reported placement's unit coordinates
+  const Evaluation& e = exact.chosen->e;
   result.status = e.feasible() ? PlacementStatus::kFeasible : PlacementStatus::kInfeasible;
-  ReportCandidate(reported(*chosen), &result);
-  if (!result.feasible()) {
-    const double margin_violation = std::max(0.0, e.g_margin);
-    const double clearance_violation = std::max(0.0, e.g_clearance);
-    const double support_violation = std::max(0.0, e.g_support);
-    result.violated = margin_violation >= std::max(clearance_violation, support_violation)
-                          ? "margin"
-                      : clearance_violation >= support_violation
-                          ? "clearance (" + e.pair + ")"
-                          : "support (the part's footprint leaves " + scene.obstacles[scene.support].name +
-                                "'s top face)";
-    result.violation = std::max({margin_violation, clearance_violation, support_violation});
-  }
+  ReportCandidate(ReportedCandidate(problem, result.objective, *exact.chosen), &result);
+  if (!result.feasible()) ReportViolation(e, scene, &result);
   result.evaluations = problem.evaluations();
   if (progress) progress(budget, budget);
   if (options.execution) {
@@ -1275,44 +1369,12 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     bool report_later = false;  // the chosen candidate's run for the report, unless refined
     const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
                                     execution_progress, &executed, &report_later);
-    if (k >= 0) answer = kept[k].u;
+    if (k >= 0) answer = exact.kept[k].u;
     if (k >= 0 && ObjectiveOf(result.objective).executed_index_decides &&
-        options.execution_refinements > 0) {
-      // From each phase's best executed candidate, moving that phase's variables: what a
-      // narrower vary would refine, vary: both refines too.
-      const auto refine_start = std::chrono::steady_clock::now();
-      int spent = 0;
-      std::optional<Refined> best;
-      for (std::size_t s = 0; s < subspaces.size(); ++s) {
-        int from = -1;
-        for (std::size_t j = 0; j < kept.size(); ++j) {
-          if (kept[j].subspace != static_cast<int>(s) || std::isnan(executed[j])) continue;
-          if (from < 0 || executed[j] > executed[from]) from = static_cast<int>(j);
-        }
-        if (from < 0) continue;
-        std::optional<Refined> r = RefineByExecution(
-            &problem, scene, spacing, *options.execution, subspaces[s], kept[from],
-            executed[from], options.execution_refinements, &spent, reported);
-        if (r && r->index > result.executed_index && (!best || r->index > best->index)) {
-          best = std::move(r);
-        }
-      }
-      result.candidates_verified += spent;
-      if (best) {
-        PlacementCandidate a = reported(best->candidate);
-        a.refined = true;
-        ReportCandidate(a, &result);
-        result.value = best->index;
-        result.executed_index = best->index;
-        result.execution = std::move(best->run);
-        result.alternatives.insert(result.alternatives.begin(), a);
-        answer = best->candidate.u;
-        report_later = false;
-      }
-      result.phases.push_back(
-          {"refinement", spent,
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start)
-               .count()});
+        options.execution_refinements > 0 &&
+        RefineExecuted(&problem, scene, spacing, options, subspaces, exact.kept, executed,
+                       &result, &answer)) {
+      report_later = false;
     }
     if (report_later) {
       result.execution =
@@ -1321,8 +1383,7 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     result.evaluations = problem.evaluations();
   }
   result.map_shortfalls = problem.MapShortfalls(answer);
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = seconds();
   return result;
 }
 
