@@ -192,184 +192,237 @@ std::string ReadText(const std::string& path) {
 
 }  // namespace
 
-std::string PlacedSceneYaml(const placement::Scene& scene, const placement::PlacementResult& result,
-                            const std::string& out_dir, const RunSettings& settings) {
-  const io::YamlReader in(scene.path, "scene");
-  const io::Units units = in.ReadUnits(in.root());
-  const YAML::Node& original = in.root();
-  const std::string text = ReadText(scene.path);
-  // The placed tree (what the file must hold), and the same changes as splices of the original
-  // text, which keep its comments, order and layout. Any change that cannot be spliced safely
-  // makes `spliced` false: the tree is then emitted whole, without the comments.
-  YAML::Node root = Unaliased(original);
-  std::vector<Splice> splices;
-  bool spliced = true;
-  const auto set_scalar = [&](const YAML::Node& node, YAML::Node target, const std::string& value) {
+namespace {
+
+// The placed tree (what the file must hold), and the same changes as splices of the original
+// text, which keep its comments, order and layout. Any change that cannot be spliced safely
+// makes `spliced` false: the tree is then emitted whole, without the comments.
+class PlacedEdit {
+ public:
+  explicit PlacedEdit(const std::string& path)
+      : in_(path, "scene"),
+        units_(in_.ReadUnits(in_.root())),
+        original_(in_.root()),
+        text_(ReadText(path)),
+        root_(Unaliased(original_)) {}
+
+  const YAML::Node& original() const { return original_; }
+  YAML::Node& root() { return root_; }
+  const io::Units& units() const { return units_; }
+
+  // `target` of the placed tree set to `value`, and the scalar `node` of the text replaced.
+  void SetScalar(const YAML::Node& node, YAML::Node target, const std::string& value) {
     target = value;
     Splice s;
-    if (spliced && ScalarExtent(text, node, &s)) {
+    if (spliced_ && ScalarExtent(text_, node, &s)) {
       s.text = ScalarText(value);
-      splices.push_back(std::move(s));
+      splices_.push_back(std::move(s));
     } else {
-      spliced = false;
+      spliced_ = false;
     }
-  };
-  const auto set_pose = [&](const char* parent, const char* key, const Eigen::Isometry3d& X) {
-    const YAML::Node pose = PoseNode(X, units);
-    const YAML::Node node = original[parent][key];
-    root[parent][key] = pose;
-    const int pos = node.IsDefined() ? node.Mark().pos : -1;
-    if (!spliced || pos < 0 || static_cast<std::size_t>(pos) >= text.size() ||
-        text[static_cast<std::size_t>(pos)] != '{') {
-      spliced = false;  // absent, or written as a block: not replaceable in place
-      return;
-    }
-    const std::size_t end = FlowEnd(text, static_cast<std::size_t>(pos));
-    if (end == std::string::npos) {
-      spliced = false;
-      return;
-    }
-    splices.push_back({static_cast<std::size_t>(pos), end, PoseText(pose)});
-  };
-  // A pose the search varied, or one that differs from the scene's: the others stay as written.
-  const placement::Vary vary = scene.placement.vary;
-  const auto moved = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-    return !a.matrix().isApprox(b.matrix(), 1e-12);
-  };
-  if (vary != placement::Vary::kBase || moved(result.X_WP, scene.X_WP)) {
-    set_pose("workpiece", "pose", result.X_WP);
-  }
-  if (vary != placement::Vary::kWorkpiece || moved(result.X_WB, scene.X_WB)) {
-    set_pose("robot", "base", result.X_WB);
   }
 
-  // Every file the scene names, relative to where the placed scene is written.
-  const fs::path out(out_dir);
-  const auto set_file = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
+  // parent.key set to the pose X, replaced in the text when written there as a flow mapping.
+  void SetPose(const char* parent, const char* key, const Eigen::Isometry3d& X) {
+    const YAML::Node pose = PoseNode(X, units_);
+    const YAML::Node node = original_[parent][key];
+    root_[parent][key] = pose;
+    const int pos = node.IsDefined() ? node.Mark().pos : -1;
+    if (!spliced_ || pos < 0 || static_cast<std::size_t>(pos) >= text_.size() ||
+        text_[static_cast<std::size_t>(pos)] != '{') {
+      spliced_ = false;  // absent, or written as a block: not replaceable in place
+      return;
+    }
+    const std::size_t end = FlowEnd(text_, static_cast<std::size_t>(pos));
+    if (end == std::string::npos) {
+      spliced_ = false;
+      return;
+    }
+    splices_.push_back({static_cast<std::size_t>(pos), end, PoseText(pose)});
+  }
+
+  // A file name the scene gives at `node` (or mesh: {file: ...}), made relative to `out`.
+  void SetPath(const YAML::Node& node, YAML::Node target, const std::string& resolved,
+               const fs::path& out) {
+    if (node.IsMap() && node["file"].IsDefined()) {
+      SetFile(node["file"], target["file"], resolved, out);
+    } else {
+      SetFile(node, target, resolved, out);
+    }
+  }
+
+  // Text inserted after the scalar `node` (", name: X" in a flow mapping, a line in a block).
+  void InsertAfter(const YAML::Node& node, const std::string& text) {
+    Splice s;
+    if (spliced_ && ScalarExtent(text_, node, &s)) {
+      s.begin = s.end;
+      s.text = text;
+      splices_.push_back(std::move(s));
+    } else {
+      spliced_ = false;
+    }
+  }
+
+  // The tree changed where the text cannot follow: it is emitted whole.
+  void Unspliced() { spliced_ = false; }
+
+  // The placed scene under `header`: the spliced text when it reads back as the placed tree,
+  // else the tree emitted by yaml-cpp.
+  std::string Finish(const std::string& header) {
+    if (spliced_) {
+      std::sort(splices_.begin(), splices_.end(),
+                [](const Splice& a, const Splice& b) { return a.begin < b.begin; });
+      std::string placed;
+      std::size_t at = 0;
+      bool overlap = false;
+      for (const Splice& s : splices_) {
+        if (s.begin < at) overlap = true;
+        if (overlap) break;
+        placed += text_.substr(at, s.begin - at) + s.text;
+        at = s.end;
+      }
+      placed += text_.substr(at);
+      if (!placed.empty() && placed.back() != '\n') placed += "\n";
+      // The splices are checked, not trusted: the text must read back as the placed tree.
+      try {
+        if (!overlap && SameTree(YAML::Load(placed), root_)) return header + placed;
+      } catch (const YAML::Exception&) {
+      }
+    }
+    YAML::Emitter emitter;
+    emitter << root_;
+    return header + "# (re-written by yaml-cpp: the original's comments could not be kept)\n" +
+           std::string(emitter.c_str()) + "\n";
+  }
+
+ private:
+  void SetFile(const YAML::Node& node, YAML::Node target, const std::string& resolved,
+               const fs::path& out) {
     if (!node.IsDefined() || !node.IsScalar()) return;
     const std::string placed = PlacedPath(node.Scalar(), resolved, out);
-    if (placed != node.Scalar()) set_scalar(node, target, placed);
-  };
-  // mesh: {file: FILE, units: ...}: the file is what moves.
-  const auto set_path = [&](const YAML::Node& node, YAML::Node target, const std::string& resolved) {
-    if (node.IsMap() && node["file"].IsDefined()) {
-      set_file(node["file"], target["file"], resolved);
-    } else {
-      set_file(node, target, resolved);
-    }
-  };
-  set_path(original["robot"]["model"], root["robot"]["model"], scene.model_path);
+    if (placed != node.Scalar()) SetScalar(node, target, placed);
+  }
+
+  const io::YamlReader in_;
+  const io::Units units_;
+  const YAML::Node& original_;
+  const std::string text_;
+  YAML::Node root_;
+  std::vector<Splice> splices_;
+  bool spliced_ = true;
+};
+
+// Every file the scene names, relative to where the placed scene is written (`out`).
+void PlaceFiles(const placement::Scene& scene, const fs::path& out, PlacedEdit* edit) {
+  const YAML::Node& original = edit->original();
+  YAML::Node& root = edit->root();
+  edit->SetPath(original["robot"]["model"], root["robot"]["model"], scene.model_path, out);
   // A footprint mesh the scene names (not a URDF's base link, which the model brings).
   if (scene.footprint.kind == placement::Shape::Kind::kMesh &&
       original["robot"]["footprint"].IsDefined()) {
-    set_path(original["robot"]["footprint"]["mesh"], root["robot"]["footprint"]["mesh"],
-             scene.footprint.mesh_file);
+    edit->SetPath(original["robot"]["footprint"]["mesh"], root["robot"]["footprint"]["mesh"],
+                  scene.footprint.mesh_file, out);
   }
   if (scene.workpiece_mesh.kind == placement::Shape::Kind::kMesh) {
-    set_path(original["workpiece"]["mesh"], root["workpiece"]["mesh"],
-             scene.workpiece_mesh.mesh_file);
+    edit->SetPath(original["workpiece"]["mesh"], root["workpiece"]["mesh"],
+                  scene.workpiece_mesh.mesh_file, out);
   }
   for (std::size_t k = 0; k < scene.path_files.size(); ++k) {
     const YAML::Node entry = original["workpiece"]["paths"][k];
     const YAML::Node file = entry["file"];
-    set_path(file, root["workpiece"]["paths"][k]["file"], scene.path_files[k]);
+    edit->SetPath(file, root["workpiece"]["paths"][k]["file"], scene.path_files[k], out);
     // Reports name a path as the scene writes it: keep the original's name for them.
     if (!entry["name"].IsDefined() && file.IsScalar() &&
         PlacedPath(file.Scalar(), scene.path_files[k], out) != file.Scalar()) {
       root["workpiece"]["paths"][k]["name"] = file.Scalar();
-      Splice s;
-      if (spliced && ScalarExtent(text, file, &s)) {
-        const bool flow = entry.Style() == YAML::EmitterStyle::Flow;
-        std::string indent;
-        for (const auto& member : entry) {
-          if (member.first.Scalar() == "file") indent.assign(member.first.Mark().column, ' ');
-        }
-        s.begin = s.end;
-        s.text = (flow ? ", name: " : "\n" + indent + "name: ") + ScalarText(file.Scalar());
-        splices.push_back(std::move(s));
-      } else {
-        spliced = false;
+      const bool flow = entry.Style() == YAML::EmitterStyle::Flow;
+      std::string indent;
+      for (const auto& member : entry) {
+        if (member.first.Scalar() == "file") indent.assign(member.first.Mark().column, ' ');
       }
+      edit->InsertAfter(file, (flow ? ", name: " : "\n" + indent + "name: ") +
+                                  ScalarText(file.Scalar()));
     }
   }
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     if (scene.obstacles[k].shape.kind == placement::Shape::Kind::kMesh) {
-      set_path(original["obstacles"][k]["mesh"], root["obstacles"][k]["mesh"],
-               scene.obstacles[k].shape.mesh_file);
+      edit->SetPath(original["obstacles"][k]["mesh"], root["obstacles"][k]["mesh"],
+                    scene.obstacles[k].shape.mesh_file, out);
     }
   }
   if (scene.tool.shape.kind == placement::Shape::Kind::kMesh) {
-    set_path(original["robot"]["tool"]["shape"]["mesh"], root["robot"]["tool"]["shape"]["mesh"],
-             scene.tool.shape.mesh_file);
+    edit->SetPath(original["robot"]["tool"]["shape"]["mesh"],
+                  root["robot"]["tool"]["shape"]["mesh"], scene.tool.shape.mesh_file, out);
   }
-  if (!scene.hpa.file.empty()) set_path(original["hpa"]["file"], root["hpa"]["file"], scene.hpa.file);
+  if (!scene.hpa.file.empty()) {
+    edit->SetPath(original["hpa"]["file"], root["hpa"]["file"], scene.hpa.file, out);
+  }
+}
 
-  // The values the command line gave, in their keys: the placed scene reproduces the run.
+// A setting's value as the scene file writes it (a length in its unit, a cone's tilt in its
+// angle unit, to a nanodegree: 10 + 5 deg came back from radians as 14.999999999999998).
+std::string SceneValue(const RunSetting& setting, const io::Units& units) {
+  if (const double* v = std::get_if<double>(&setting.value)) {
+    if (setting.key == "hpa.tilt_deg") {
+      return FormatFixed(*v * (std::numbers::pi / 180.0) / units.angle, 9);
+    }
+    return FormatShortest(setting.is_length ? *v / units.length : *v);
+  }
+  if (const std::int64_t* n = std::get_if<std::int64_t>(&setting.value)) return std::to_string(*n);
+  return std::get<std::string>(setting.value);
+}
+
+// The values the command line gave, in their keys, so that the placed scene reproduces the run;
+// returns them as the header lists them ("placement.margin (--margin), ...").
+std::string PlaceSettings(const RunSettings& settings, PlacedEdit* edit) {
   std::string given;
   for (const RunSetting& setting : settings) {
     if (!setting.from_command_line) continue;
     const std::size_t dot = setting.key.find('.');
     const std::string section = setting.key.substr(0, dot);
-    std::string key = setting.key.substr(dot + 1);
-    std::string value;
-    if (const double* v = std::get_if<double>(&setting.value)) {
-      value = FormatShortest(setting.is_length ? *v / units.length : *v);
-      // --process-hpa's cone: the report's hpa.tilt_deg is the scene's hpa.tilt, in its unit.
-      if (setting.key == "hpa.tilt_deg") {
-        key = "tilt";
-        // To a nanodegree: the cone's tilt is a sum of angles converted to radians, and 10 + 5
-        // deg came back as 14.999999999999998.
-        value = FormatFixed(*v * (std::numbers::pi / 180.0) / units.angle, 9);
-      }
-    } else if (const std::int64_t* n = std::get_if<std::int64_t>(&setting.value)) {
-      value = std::to_string(*n);
-    } else {
-      value = std::get<std::string>(setting.value);
-    }
-    const YAML::Node node = original[section][key];
+    // --process-hpa's cone: the report's hpa.tilt_deg is the scene's hpa.tilt.
+    const std::string key = setting.key == "hpa.tilt_deg" ? "tilt" : setting.key.substr(dot + 1);
+    const std::string value = SceneValue(setting, edit->units());
+    const YAML::Node node = edit->original()[section][key];
     if (setting.key == "hpa.tool_axis") {
       // "x,y,z" as the scene writes a direction: [x, y, z].
       YAML::Node axis(YAML::NodeType::Sequence);
       std::stringstream parts(value);
       for (std::string part; std::getline(parts, part, ',');) axis.push_back(part);
       axis.SetStyle(YAML::EmitterStyle::Flow);
-      root[section][key] = axis;
-      spliced = false;
+      edit->root()[section][key] = axis;
+      edit->Unspliced();
     } else if (node.IsDefined() && node.IsScalar()) {
-      set_scalar(node, root[section][key], value);
+      edit->SetScalar(node, edit->root()[section][key], value);
     } else {
-      root[section][key] = value;  // a key the scene does not write: the tree is emitted whole
-      spliced = false;
+      edit->root()[section][key] = value;  // a key the scene does not write: emitted whole
+      edit->Unspliced();
     }
     given += (given.empty() ? "" : ", ") + section + "." + key + " (" + setting.flag + ")";
   }
+  return given;
+}
 
-  const std::string header = "# Placed by `workcell place` from " + scene.path + "\n" +
-                             (given.empty() ? "" : "# From the command line: " + given + "\n");
-  if (spliced) {
-    std::sort(splices.begin(), splices.end(),
-              [](const Splice& a, const Splice& b) { return a.begin < b.begin; });
-    std::string placed;
-    std::size_t at = 0;
-    bool overlap = false;
-    for (const Splice& s : splices) {
-      if (s.begin < at) overlap = true;
-      if (overlap) break;
-      placed += text.substr(at, s.begin - at) + s.text;
-      at = s.end;
-    }
-    placed += text.substr(at);
-    if (!placed.empty() && placed.back() != '\n') placed += "\n";
-    // The splices are checked, not trusted: the text must read back as the placed tree.
-    try {
-      if (!overlap && SameTree(YAML::Load(placed), root)) return header + placed;
-    } catch (const YAML::Exception&) {
-    }
+}  // namespace
+
+std::string PlacedSceneYaml(const placement::Scene& scene, const placement::PlacementResult& result,
+                            const std::string& out_dir, const RunSettings& settings) {
+  PlacedEdit edit(scene.path);
+  // A pose the search varied, or one that differs from the scene's: the others stay as written.
+  const placement::Vary vary = scene.placement.vary;
+  const auto moved = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return !a.matrix().isApprox(b.matrix(), 1e-12);
+  };
+  if (vary != placement::Vary::kBase || moved(result.X_WP, scene.X_WP)) {
+    edit.SetPose("workpiece", "pose", result.X_WP);
   }
-  YAML::Emitter emitter;
-  emitter << root;
-  return header + "# (re-written by yaml-cpp: the original's comments could not be kept)\n" +
-         std::string(emitter.c_str()) + "\n";
+  if (vary != placement::Vary::kWorkpiece || moved(result.X_WB, scene.X_WB)) {
+    edit.SetPose("robot", "base", result.X_WB);
+  }
+  PlaceFiles(scene, fs::path(out_dir), &edit);
+  const std::string given = PlaceSettings(settings, &edit);
+  return edit.Finish("# Placed by `workcell place` from " + scene.path + "\n" +
+                     (given.empty() ? "" : "# From the command line: " + given + "\n"));
 }
 
 }  // namespace workcell::io
