@@ -383,7 +383,11 @@ std::string PlaceSettings(const RunSettings& settings, PlacedEdit* edit) {
     // --process-hpa's cone: the report's hpa.tilt_deg is the scene's hpa.tilt.
     const std::string key = setting.key == "hpa.tilt_deg" ? "tilt" : setting.key.substr(dot + 1);
     const std::string value = SceneValue(setting, edit->units());
-    const YAML::Node node = edit->original()[section][key];
+    // The scene may have no such section at all: a const node's missing member is invalid, and
+    // anything but IsDefined on it throws.
+    const YAML::Node section_node = edit->original()[section];
+    const YAML::Node node =
+        section_node.IsDefined() && section_node.IsMap() ? section_node[key] : YAML::Node();
     if (setting.key == "hpa.tool_axis") {
       // "x,y,z" as the scene writes a direction: [x, y, z].
       YAML::Node axis(YAML::NodeType::Sequence);

@@ -1004,6 +1004,25 @@ namespace {
 // A URDF robot whose base link has a collision mesh, in a scene without robot.footprint: that
 // mesh is the footprint, for place as for check, and the placed scene (which names the URDF,
 // not the mesh) checks again.
+// A flag for a section the scene does not write (the tutorial's cell has no hpa:): the placed
+// scene gains the section and reproduces the run.
+TEST(WorkcellTest, AFlagForASectionTheSceneLacksIsWrittenIntoThePlacedScene) {
+  const fs::path out = ScratchDir("flag_new_section");
+  const RunResult place = RunWorkcell("place scenes/first_cell/scene.yaml --samples 300000 "
+                                      "--no-execution --quiet --out " + (out / "place").string());
+  ASSERT_EQ(place.exit_code, 0) << place.err << place.out;
+  const std::string placed = Slurp(out / "place" / "scene.placed.yaml");
+  EXPECT_TRUE(Has(placed, "# From the command line: hpa.samples (--samples)")) << placed;
+  EXPECT_TRUE(Has(placed, "samples: 300000")) << placed;
+  const RunResult check = RunWorkcell("check " + (out / "place" / "scene.placed.yaml").string() +
+                                      " --no-execution --quiet --out " + (out / "check").string());
+  EXPECT_EQ(check.exit_code, 0) << check.err << check.out;
+  // The placed scene's own value now: check.json says it came from the scene.
+  const nlohmann::json json = nlohmann::json::parse(Slurp(out / "check" / "check.json"));
+  EXPECT_EQ(json["settings"]["hpa.samples"]["value"], 300000) << json["settings"];
+  EXPECT_EQ(json["settings"]["hpa.samples"]["from"], "scene") << json["settings"];
+}
+
 TEST(WorkcellTest, UrdfBaseMeshIsTheFootprintForPlaceAndThePlacedSceneChecks) {
   const std::string robots = WORKCELL_SHARED_DIR "/data/robots";
   if (!fs::exists(robots)) GTEST_SKIP() << robots << " is absent: the URDFs are read from there";
