@@ -806,6 +806,49 @@ ExecutionResult ReportedExecution(const Scene& scene, double spacing,
   return ExecutePaths(scene, X_WB, X_WP, spacing, options);
 }
 
+// Whether the candidates are not executed, said in result->execution_skipped: the paths give
+// no orientation, or no candidate meets the region and clearance.
+bool ExecutionSkipped(const Scene& scene, PlacementResult* result) {
+  if (!HasOrientation(scene)) {
+    result->execution_skipped = std::string(kNoOrientationGiven);
+    return true;
+  }
+  if (result->status == PlacementStatus::kInfeasible ||
+      result->status == PlacementStatus::kFixedCollision || result->alternatives.empty()) {
+    result->execution_skipped = "no placement meets the region and clearance";
+    return true;
+  }
+  return false;
+}
+
+// The candidates' turns: max_index, the highest map estimate of the executed index first
+// (PlacementCandidate::index_bound; the search's value is the position-only estimate), so that
+// the bar is high early and the others fail fast against it; else the search's order.
+std::vector<int> TurnOrder(const PlacementResult& result, bool by_index) {
+  std::vector<int> order(result.alternatives.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (by_index) {
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return result.alternatives[a].index_bound > result.alternatives[b].index_bound;
+    });
+  }
+  return order;
+}
+
+// The chosen candidate (chosen >= 0, executing with worst index chosen_index) into the result
+// as its placement, or, when none executes, the first turn's as the best not executable; `best`
+// the run reported.
+void ReportExecuted(int chosen, double chosen_index, int first, bool by_index,
+                    std::optional<ExecutionResult> best, PlacementResult* result) {
+  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : first], result);
+  result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
+  if (chosen >= 0) {
+    result->executed_index = chosen_index;
+    if (by_index) result->value = chosen_index;
+  }
+  result->execution = std::move(best);
+}
+
 // VerifyPlacementByExecution's work; the index of the alternative chosen, or -1. When the
 // chosen one ran against a raised bar, its run is executed again for the report, unless
 // `report_later` is given: then it is set, and result->execution is the raised run.
@@ -819,15 +862,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   }
   std::string error;
   WORKCELL_CHECK(execution.IsValid(&error));
-  if (!HasOrientation(scene)) {
-    result->execution_skipped = std::string(kNoOrientationGiven);
-    return -1;
-  }
-  if (result->status == PlacementStatus::kInfeasible ||
-      result->status == PlacementStatus::kFixedCollision || result->alternatives.empty()) {
-    result->execution_skipped = "no placement meets the region and clearance";
-    return -1;
-  }
+  if (ExecutionSkipped(scene, result)) return -1;
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(result->alternatives.size());
   // max_index: the executed worst index decides, so every candidate is executed, against the
@@ -859,16 +894,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
   // The candidate's points are reported by the run whose turn it is, and never while the
   // candidates' count is.
   std::mutex reporting;
-  // The turns' candidates: max_index, the highest map estimate of the executed index first
-  // (PlacementCandidate::index_bound; the search's value is the position-only estimate), so
-  // that the bar is high early and the others fail fast against it; else the search's order.
-  std::vector<int> order(total);
-  std::iota(order.begin(), order.end(), 0);
-  if (by_index) {
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return result->alternatives[a].index_bound > result->alternatives[b].index_bound;
-    });
-  }
+  const std::vector<int> order = TurnOrder(*result, by_index);
   // Turn t's candidate executed with `bar`: the first in full (its failures are the report when
   // none executes), the others only to a yes or no until one executes.
   const int at_once = ExecutionsAtOnce(scene, execution);
@@ -933,13 +959,7 @@ int ExecuteCandidates(const Scene& scene, double spacing, const ExecutionOptions
     best = ReportedExecution(scene, spacing, execution, a.X_WB, a.X_WP);
   }
   if (progress) progress(total, total);
-  ReportCandidate(result->alternatives[chosen >= 0 ? chosen : order[0]], result);
-  result->status = chosen >= 0 ? PlacementStatus::kFeasible : PlacementStatus::kNotExecutable;
-  if (chosen >= 0) {
-    result->executed_index = chosen_index;
-    if (by_index) result->value = chosen_index;
-  }
-  result->execution = std::move(best);
+  ReportExecuted(chosen, chosen_index, order[0], by_index, std::move(best), result);
   result->phases.push_back(
       {"execution", result->candidates_verified,
        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
