@@ -306,6 +306,79 @@ std::string Detect(const RobotModel& model, IkData* d) {
   return {};
 }
 
+// What the wrist (joints 4-6) solves from, the same for every arm solution of one target.
+struct WristSetup {
+  Eigen::Vector3d w6_perp5, w5_x_w6_perp5, w6_x_v6, n45;
+  double k45 = 0.0, n45_2 = 0.0;
+  Angle q4_free;
+};
+
+// Joints 4-6 for the arm solution q[0..2] (its rotation about axis 2 by a23 = q2 + phi, and
+// R1^T R_target's w6 and v6): e^{w4 q4} e^{w5 q5} e^{w6 q6} = M = R03^T R_target (axes at
+// q = 0), both wrist flips; each solution within the limits is added as a branch of the
+// shoulder and elbow's bits, its Yoshikawa index det_arm * det_wrist. Inlined: the closed form's
+// hot loop.
+[[gnu::always_inline]] inline void SolveWrist(const WristSetup& ws, const Angle& a23,
+                                              const Eigen::Vector3d& R1t_w6,
+                                              const Eigen::Vector3d& R1t_v6, double det_arm,
+                                              bool yoshikawa, int arm_bits,
+                                              const IkOptions& options, JointVector* q_io,
+                                              IkData* d, bool* outside_limits, int* overflow) {
+  JointVector& q = *q_io;
+  const auto& w = d->w;
+  const int only = options.only_branch;
+  const double k45 = ws.k45, n45_2 = ws.n45_2;
+  const Eigen::Vector3d& n45 = ws.n45;
+  const Eigen::Vector3d& p = w[5];
+  const Eigen::Vector3d target = RotateVector(w[1], a23.Inverse(), R1t_w6);
+  // Subproblem 2: c = e^{w5 q5} p = e^{-w4 q4} target = alpha w4 + beta w5 + gamma w4 x w5.
+  const double alpha = (w[3].dot(target) - k45 * w[4].dot(p)) / (1.0 - k45 * k45);
+  const double beta2 = (w[4].dot(p) - k45 * w[3].dot(target)) / (1.0 - k45 * k45);
+  // gamma^2 |w4 x w5|^2 = 1 - alpha^2 - beta^2 - 2 alpha beta k. With w4 perpendicular to w5
+  // (every shipped wrist) that is |w4 x target|^2 - beta^2, which keeps its precision at the
+  // wrist singularity (target on axis 4) where 1 - alpha^2 would leave ~1e-16, i.e. a
+  // spurious q5 of ~1e-8 rad.
+  const double gamma2 =
+      std::abs(k45) < kSingularTolerance
+          ? (w[3].cross(target).squaredNorm() - beta2 * beta2) / n45_2
+          : (1.0 - alpha * alpha - beta2 * beta2 - 2.0 * alpha * beta2 * k45) / n45_2;
+  if (gamma2 < -kWristTolerance) return;
+  const double gamma = std::sqrt(std::max(0.0, gamma2));
+  const Eigen::Vector3d Mv6 = RotateVector(w[1], a23.Inverse(), R1t_v6);
+  bool wrist_singular = false;  // joint 4 was free in the first wrist solution
+  for (int flip = 0; flip < 2; ++flip) {
+    if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
+    const double g = flip == 0 ? gamma : -gamma;
+    if (flip == 1 && d->wrist_flip_by_pi && !wrist_singular) {
+      // e^{w4 pi} e^{-w5 q5} e^{w6 pi} = e^{w5 q5} when w4 is normal to w5 and w6 = +-w4:
+      // the flipped wrist is (q4 + pi, -q5, q6 + pi), no subproblem needed.
+      q[3] = Wrap(q[3] + std::numbers::pi);
+      q[4] = -q[4];
+      q[5] = Wrap(q[5] + std::numbers::pi);
+    } else {
+      const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
+      const Angle a5 = Angle::Direction(ws.w6_perp5.dot(c), ws.w5_x_w6_perp5.dot(c));
+      // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
+      Angle a4 = ws.q4_free;
+      wrist_singular = !Subproblem1(w[3], c, target, &a4);
+      const Eigen::Vector3d v =
+          RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
+      q[3] = a4.value();
+      q[4] = a5.value();
+      q[5] = internal::Atan2(ws.w6_x_v6.dot(v), d->v6.dot(v));  // scale-free: not normalised
+    }
+    // flip 1 may start from flip 0's joints, so both are solved; the other is not kept.
+    if (only >= 0 && ((only >> 2) & 1) != flip) continue;
+    if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 4, q[4]) ||
+        !Fits(*d, 5, q[5])) {
+      *outside_limits = true;
+      continue;
+    }
+    const double index = yoshikawa ? std::abs(det_arm * g * n45_2) : 0.0;
+    AddBranch(q, index, arm_bits | (flip << 2), options.duplicate_tolerance, d, overflow);
+  }
+}
+
 IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT,
                           const IkOptions& options, IkData* d) {
   IkSummary summary;
@@ -324,9 +397,10 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   // whose first vectors are fixed: with p_perp = p - w (w . p), the angle is that of
   // (p_perp . x, (w x p_perp) . x) for any x, projected or not. Neither can be singular: w6 is
   // not parallel to w5 (Detect) and v6 is normal to w6.
-  const Eigen::Vector3d w6_perp5 = w[5] - w[4] * w[4].dot(w[5]);
-  const Eigen::Vector3d w5_x_w6_perp5 = w[4].cross(w6_perp5);
-  const Eigen::Vector3d w6_x_v6 = w[5].cross(d->v6);
+  WristSetup ws;
+  ws.w6_perp5 = w[5] - w[4] * w[4].dot(w[5]);
+  ws.w5_x_w6_perp5 = w[4].cross(ws.w6_perp5);
+  ws.w6_x_v6 = w[5].cross(d->v6);
   const Eigen::Vector3d s = d->R_BS.transpose() * (p_BC - d->o[0]);
   const double b = d->parameters.b;
   // Joint 1: rotate the wrist centre into the arm's plane y_S = b.
@@ -341,12 +415,12 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
   const double g_re = d->l2[0] * d->l3[0] + d->l2[1] * d->l3[1];
   const double g_im = d->l2[0] * d->l3[1] - d->l2[1] * d->l3[0];
   const double g_abs = std::sqrt(g_re * g_re + g_im * g_im);
-  const double k45 = w[3].dot(w[4]);
-  const Eigen::Vector3d n45 = w[3].cross(w[4]);
-  const double n45_2 = n45.squaredNorm();
+  ws.k45 = w[3].dot(w[4]);
+  ws.n45 = w[3].cross(w[4]);
+  ws.n45_2 = ws.n45.squaredNorm();
+  ws.q4_free = Angle::Of(ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]));
   const bool yoshikawa = options.index == PerformanceIndex::kYoshikawa;
   const double cos_beta = g_re / g_abs, sin_beta = g_im / g_abs;
-  const Angle q4_free = Angle::Of(ClampIntoLimits(0.0, d->q_min[3], d->q_max[3]));
   bool outside_limits = false;
   JointVector q(6);
   const int only = options.only_branch;
@@ -405,58 +479,9 @@ IkSummary SolveClosedForm(const RobotModel& model, const Eigen::Isometry3d& X_BT
         const Eigen::Vector3d c3 = w[2].cross(C1 - o3);
         det_arm = c1.dot(c2.cross(c3));
       }
-      // Joints 4-6: e^{w4 q4} e^{w5 q5} e^{w6 q6} = M = R03^T R_target (axes at q = 0). Axes 2
-      // and 3 are parallel: R2 R3 is one rotation about axis 2 by q2 + s3 q3 = q2 + phi.
-      const Angle a23 = a2 * phi;
-      const Eigen::Vector3d& p = w[5];
-      const Eigen::Vector3d target = RotateVector(w[1], a23.Inverse(), R1t_w6);
-      // Subproblem 2: c = e^{w5 q5} p = e^{-w4 q4} target = alpha w4 + beta w5 + gamma w4 x w5.
-      const double alpha = (w[3].dot(target) - k45 * w[4].dot(p)) / (1.0 - k45 * k45);
-      const double beta2 = (w[4].dot(p) - k45 * w[3].dot(target)) / (1.0 - k45 * k45);
-      // gamma^2 |w4 x w5|^2 = 1 - alpha^2 - beta^2 - 2 alpha beta k. With w4 perpendicular to w5
-      // (every shipped wrist) that is |w4 x target|^2 - beta^2, which keeps its precision at the
-      // wrist singularity (target on axis 4) where 1 - alpha^2 would leave ~1e-16, i.e. a
-      // spurious q5 of ~1e-8 rad.
-      const double gamma2 =
-          std::abs(k45) < kSingularTolerance
-              ? (w[3].cross(target).squaredNorm() - beta2 * beta2) / n45_2
-              : (1.0 - alpha * alpha - beta2 * beta2 - 2.0 * alpha * beta2 * k45) / n45_2;
-      if (gamma2 < -kWristTolerance) continue;
-      const double gamma = std::sqrt(std::max(0.0, gamma2));
-      const Eigen::Vector3d Mv6 = RotateVector(w[1], a23.Inverse(), R1t_v6);
-      bool wrist_singular = false;  // joint 4 was free in the first wrist solution
-      for (int flip = 0; flip < 2; ++flip) {
-        if (flip == 1 && gamma == 0.0) break;  // wrist singular: one solution
-        const double g = flip == 0 ? gamma : -gamma;
-        if (flip == 1 && d->wrist_flip_by_pi && !wrist_singular) {
-          // e^{w4 pi} e^{-w5 q5} e^{w6 pi} = e^{w5 q5} when w4 is normal to w5 and w6 = +-w4:
-          // the flipped wrist is (q4 + pi, -q5, q6 + pi), no subproblem needed.
-          q[3] = Wrap(q[3] + std::numbers::pi);
-          q[4] = -q[4];
-          q[5] = Wrap(q[5] + std::numbers::pi);
-        } else {
-          const Eigen::Vector3d c = alpha * w[3] + beta2 * w[4] + g * n45;
-          const Angle a5 = Angle::Direction(w6_perp5.dot(c), w5_x_w6_perp5.dot(c));
-          // When c lies on axis 4 (axes 4 and 6 aligned) joint 4 is free: 0, within its limits.
-          Angle a4 = q4_free;
-          wrist_singular = !Subproblem1(w[3], c, target, &a4);
-          const Eigen::Vector3d v =
-              RotateVector(w[4], a5.Inverse(), RotateVector(w[3], a4.Inverse(), Mv6));
-          q[3] = a4.value();
-          q[4] = a5.value();
-          q[5] = internal::Atan2(w6_x_v6.dot(v), d->v6.dot(v));  // scale-free: not normalised
-        }
-        // flip 1 may start from flip 0's joints, so both are solved; the other is not kept.
-        if (only >= 0 && ((only >> 2) & 1) != flip) continue;
-        if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 4, q[4]) ||
-            !Fits(*d, 5, q[5])) {
-          outside_limits = true;
-          continue;
-        }
-        const double index = yoshikawa ? std::abs(det_arm * g * n45_2) : 0.0;
-        AddBranch(q, index, shoulder | (up << 1) | (flip << 2), options.duplicate_tolerance, d,
-                  &overflow);
-      }
+      // Axes 2 and 3 are parallel: R2 R3 is one rotation about axis 2 by q2 + s3 q3 = q2 + phi.
+      SolveWrist(ws, a2 * phi, R1t_w6, R1t_v6, det_arm, yoshikawa, shoulder | (up << 1), options,
+                 &q, d, &outside_limits, &overflow);
     }
   }
   return FinishClosedForm(model, options, outside_limits, overflow, d);
