@@ -178,9 +178,11 @@ inline Vl SolveWristLanes(const FastKernelConstants& kc, const Vd R[9], const Vd
   return ok;
 }
 
-template <bool kSphericalWrist, bool kConditioned>
-void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64_t first,
-                  SampleBlock* out, int offset) {
+// The pack's uniforms of Eq. 4 (SampleJoints' word layout: joints (2, 3) from Philox block 0,
+// (4, 5) from block 1, joint 6 from block 2) for the samples first to first + kWidth - 1, and
+// SampleUniforms' spare word's low bit (the conditioned wrist's coin).
+[[gnu::always_inline]] inline void DrawUniforms(std::uint64_t seed, std::uint64_t first, Vd u[6],
+                                                Vu* coin) {
   Vu index;
   for (int i = 0; i < kWidth; ++i) index[i] = first + static_cast<std::uint64_t>(i);
   const Vu k_lo = index & std::uint64_t{0xffffffffu};
@@ -188,9 +190,6 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
   const std::uint32_t key0 = static_cast<std::uint32_t>(seed);
   const std::uint32_t key1 = static_cast<std::uint32_t>(seed >> 32);
   const Vu zero = Vu{} + std::uint64_t{0};
-  // Eq. 4 in SampleJoints' word layout: joints (2, 3) from block 0, (4, 5) from block 1,
-  // joint 6 from block 2.
-  Vd u[6];
   Vu b0, b1, b2, b3;
   Philox(k_lo, k_hi, zero, zero, key0, key1, &b0, &b1, &b2, &b3);
   u[1] = Uniform(b0, b1);
@@ -200,8 +199,104 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
   u[4] = Uniform(b2, b3);
   Philox(k_lo, k_hi, zero + 2, zero, key0, key1, &b0, &b1, &b2, &b3);
   u[5] = Uniform(b0, b1);
-  const Vu coin = b2 & std::uint64_t{1};  // SampleUniforms' spare word
+  *coin = b2 & std::uint64_t{1};
+}
 
+// Conditioned sampling: joint 6's angle as drawn (into c_q[5], s_q[5]), its tool axis w6 in
+// joint 6's frame, and the tool axis d on the cone's cap from (u_4, u_5).
+[[gnu::always_inline]] inline void ConeDraw(const FastKernelConstants& kc, const Vd u[6],
+                                            Vd c_q[6], Vd s_q[6], Vd d[3], Vd w6[3]) {
+  const FastKernelConstants::Joint& j6 = kc.joints[5];
+  SinCos((j6.q_min + u[5] * j6.q_span) + j6.offset, &s_q[5], &c_q[5]);
+  Vd M6[9];
+  JointRotation(j6, c_q[5], s_q[5], M6);
+  for (int r = 0; r < 3; ++r) {
+    w6[r] = M6[3 * r] * kc.z_NT[0] + M6[3 * r + 1] * kc.z_NT[1] + M6[3 * r + 2] * kc.z_NT[2];
+  }
+  const FastKernelConstants::Cone& cn = kc.cone;
+  const Vd cos_alpha = 1.0 - u[3] * cn.one_minus_cos_tilt;
+  const Vd sin2 = 1.0 - cos_alpha * cos_alpha;
+  const Vd sin_alpha = Sqrt(sin2 < 0.0 ? Vd{} + 0.0 : sin2);
+  Vd s_psi, c_psi;
+  SinCos(u[4] * 6.283185307179586, &s_psi, &c_psi);
+  for (int e = 0; e < 3; ++e) {
+    d[e] = cos_alpha * cn.a[e] + sin_alpha * (c_psi * cn.e1[e] + s_psi * cn.e2[e]);
+  }
+}
+
+// Conditioned sampling, joints 4 and 5: the coin's wrist solution for the axis d, and the other
+// one where that has a joint beyond its limits; the lanes where either fits.
+[[gnu::always_inline]] inline Vl ConditionedWrist(const FastKernelConstants& kc, const Vd R[9],
+                                                  const Vd d[3], const Vd w6[3], Vu coin,
+                                                  Vd c_q[6], Vd s_q[6]) {
+  const Vl upper = reinterpret_cast<Vl>(coin) != 0;
+  Vl valid = SolveWristLanes(kc, R, d, w6, upper, &c_q[3], &s_q[3], &c_q[4], &s_q[4]);
+  bool all = true;
+  for (int i = 0; i < kWidth; ++i) all = all && valid[i] != 0;
+  if (!all) {
+    Vd c4, s4, c5, s5;
+    const Vl other = SolveWristLanes(kc, R, d, w6, ~upper, &c4, &s4, &c5, &s5) & ~valid;
+    c_q[3] = other ? c4 : c_q[3];
+    s_q[3] = other ? s4 : s_q[3];
+    c_q[4] = other ? c5 : c_q[4];
+    s_q[4] = other ? s5 : s_q[4];
+    valid |= other;
+  }
+  return valid;
+}
+
+// Eq. 3 at a point on axis 6, p_w = p_6 + s z_6 (the wrist centre, or joint 6's origin):
+// v_i = z_i x (p_w - p_i), v_6 = 0; the Jacobian's determinant, |det| the Yoshikawa index.
+template <bool kSphericalWrist>
+[[gnu::always_inline]] inline Vd JacobianDeterminant(const FastKernelConstants& kc,
+                                                     const Vd z[6][3], const Vd p[6][3]) {
+  Vd p_w[3];
+  for (int e = 0; e < 3; ++e) p_w[e] = p[5][e] + kc.wrist_offset * z[5][e];
+  Vd v[5][3];
+  for (int i = 0; i < 5; ++i) {
+    const Vd d0 = p_w[0] - p[i][0], d1 = p_w[1] - p[i][1], d2 = p_w[2] - p[i][2];
+    v[i][0] = z[i][1] * d2 - z[i][2] * d1;
+    v[i][1] = z[i][2] * d0 - z[i][0] * d2;
+    v[i][2] = z[i][0] * d1 - z[i][1] * d0;
+  }
+  if constexpr (kSphericalWrist) {
+    return Triple(v[0], v[1], v[2]) * Triple(z[3], z[4], z[5]);
+  } else {
+    Vd det = Vd{} + 0.0;
+    for (const Minor& m : kMinors) {
+      det += m.sign * Triple(v[m.s[0]], v[m.s[1]], v[m.s[2]]) *
+             Triple(z[m.sc[0]], z[m.sc[1]], z[m.sc[2]]);
+    }
+    return det;
+  }
+}
+
+// The tool reference point (Eq. 5), the index w and the tool axis of the pack (flange pose
+// R, t) into lanes offset.. of `out`.
+[[gnu::always_inline]] inline void StorePack(const FastKernelConstants& kc, const Vd R[9],
+                                             const Vd t[3], Vd w, SampleBlock* out, int offset) {
+  const Vd x = t[0] + R[0] * kc.t_NT[0] + R[1] * kc.t_NT[1] + R[2] * kc.t_NT[2];
+  const Vd y = t[1] + R[3] * kc.t_NT[0] + R[4] * kc.t_NT[1] + R[5] * kc.t_NT[2];
+  const Vd zz = t[2] + R[6] * kc.t_NT[0] + R[7] * kc.t_NT[1] + R[8] * kc.t_NT[2];
+  std::memcpy(out->x.data() + offset, &x, sizeof x);
+  std::memcpy(out->y.data() + offset, &y, sizeof y);
+  std::memcpy(out->z.data() + offset, &zz, sizeof zz);
+  std::memcpy(out->w.data() + offset, &w, sizeof w);
+  Vd axis[3];
+  for (int r = 0; r < 3; ++r) {
+    axis[r] = R[3 * r] * kc.z_NT[0] + R[3 * r + 1] * kc.z_NT[1] + R[3 * r + 2] * kc.z_NT[2];
+  }
+  std::memcpy(out->ax.data() + offset, &axis[0], sizeof axis[0]);
+  std::memcpy(out->ay.data() + offset, &axis[1], sizeof axis[1]);
+  std::memcpy(out->az.data() + offset, &axis[2], sizeof axis[2]);
+}
+
+template <bool kSphericalWrist, bool kConditioned>
+void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64_t first,
+                  SampleBlock* out, int offset) {
+  Vd u[6];
+  Vu coin;
+  DrawUniforms(seed, first, u, &coin);
   // Eq. 5: X_BJ = X_BP * X_PJ * Rot(a, theta), Rodrigues with the per-joint constants.
   Vd R[9], t[3], z[6][3], p[6][3];
   for (int e = 0; e < 9; ++e) R[e] = Vd{} + kc.R_HJ1[e];
@@ -210,47 +305,14 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
     z[0][e] = Vd{} + kc.z_H[e];
     p[0][e] = t[e];
   }
-  // Conditioned sampling: joint 6's angle as drawn, the tool axis d on the cap (u_4, u_5).
   Vd c_q[6], s_q[6];
   Vl valid = Vl{} + 0 == 0;
   Vd d[3], w6[3];
-  if constexpr (kConditioned) {
-    const FastKernelConstants::Joint& j6 = kc.joints[5];
-    SinCos((j6.q_min + u[5] * j6.q_span) + j6.offset, &s_q[5], &c_q[5]);
-    Vd M6[9];
-    JointRotation(j6, c_q[5], s_q[5], M6);
-    for (int r = 0; r < 3; ++r) {
-      w6[r] = M6[3 * r] * kc.z_NT[0] + M6[3 * r + 1] * kc.z_NT[1] + M6[3 * r + 2] * kc.z_NT[2];
-    }
-    const FastKernelConstants::Cone& cn = kc.cone;
-    const Vd cos_alpha = 1.0 - u[3] * cn.one_minus_cos_tilt;
-    const Vd sin2 = 1.0 - cos_alpha * cos_alpha;
-    const Vd sin_alpha = Sqrt(sin2 < 0.0 ? Vd{} + 0.0 : sin2);
-    Vd s_psi, c_psi;
-    SinCos(u[4] * 6.283185307179586, &s_psi, &c_psi);
-    for (int e = 0; e < 3; ++e) {
-      d[e] = cos_alpha * cn.a[e] + sin_alpha * (c_psi * cn.e1[e] + s_psi * cn.e2[e]);
-    }
-  }
+  if constexpr (kConditioned) ConeDraw(kc, u, c_q, s_q, d, w6);
   for (int j = 1; j < 6; ++j) {
     const FastKernelConstants::Joint& jc = kc.joints[j];
     Vd s, c;
-    if (kConditioned && j == 3) {
-      // The coin's wrist solution, and the other one where that has a joint beyond its limits.
-      const Vl upper = reinterpret_cast<Vl>(coin) != 0;
-      valid = SolveWristLanes(kc, R, d, w6, upper, &c_q[3], &s_q[3], &c_q[4], &s_q[4]);
-      bool all = true;
-      for (int i = 0; i < kWidth; ++i) all = all && valid[i] != 0;
-      if (!all) {
-        Vd c4, s4, c5, s5;
-        const Vl other = SolveWristLanes(kc, R, d, w6, ~upper, &c4, &s4, &c5, &s5) & ~valid;
-        c_q[3] = other ? c4 : c_q[3];
-        s_q[3] = other ? s4 : s_q[3];
-        c_q[4] = other ? c5 : c_q[4];
-        s_q[4] = other ? s5 : s_q[4];
-        valid |= other;
-      }
-    }
+    if (kConditioned && j == 3) valid = ConditionedWrist(kc, R, d, w6, coin, c_q, s_q);
     if (kConditioned && j >= 3) {
       c = c_q[j];
       s = s_q[j];
@@ -271,46 +333,10 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
     }
     for (int e = 0; e < 9; ++e) R[e] = R_new[e];
   }
-
-  // Eq. 3 at a point on axis 6, p_w = p_6 + s z_6 (the wrist centre, or joint 6's origin):
-  // v_i = z_i x (p_w - p_i), and v_6 = 0.
-  Vd p_w[3];
-  for (int e = 0; e < 3; ++e) p_w[e] = p[5][e] + kc.wrist_offset * z[5][e];
-  Vd v[5][3];
-  for (int i = 0; i < 5; ++i) {
-    const Vd d0 = p_w[0] - p[i][0], d1 = p_w[1] - p[i][1], d2 = p_w[2] - p[i][2];
-    v[i][0] = z[i][1] * d2 - z[i][2] * d1;
-    v[i][1] = z[i][2] * d0 - z[i][0] * d2;
-    v[i][2] = z[i][0] * d1 - z[i][1] * d0;
-  }
-  Vd det;
-  if constexpr (kSphericalWrist) {
-    det = Triple(v[0], v[1], v[2]) * Triple(z[3], z[4], z[5]);
-  } else {
-    det = Vd{} + 0.0;
-    for (const Minor& m : kMinors) {
-      det += m.sign * Triple(v[m.s[0]], v[m.s[1]], v[m.s[2]]) *
-             Triple(z[m.sc[0]], z[m.sc[1]], z[m.sc[2]]);
-    }
-  }
+  const Vd det = JacobianDeterminant<kSphericalWrist>(kc, z, p);
   Vd w = det < 0.0 ? -det : det;
   if constexpr (kConditioned) w = valid ? w : Vd{} - 1.0;
-
-  // The tool reference point (Eq. 5).
-  const Vd x = t[0] + R[0] * kc.t_NT[0] + R[1] * kc.t_NT[1] + R[2] * kc.t_NT[2];
-  const Vd y = t[1] + R[3] * kc.t_NT[0] + R[4] * kc.t_NT[1] + R[5] * kc.t_NT[2];
-  const Vd zz = t[2] + R[6] * kc.t_NT[0] + R[7] * kc.t_NT[1] + R[8] * kc.t_NT[2];
-  std::memcpy(out->x.data() + offset, &x, sizeof x);
-  std::memcpy(out->y.data() + offset, &y, sizeof y);
-  std::memcpy(out->z.data() + offset, &zz, sizeof zz);
-  std::memcpy(out->w.data() + offset, &w, sizeof w);
-  Vd axis[3];
-  for (int r = 0; r < 3; ++r) {
-    axis[r] = R[3 * r] * kc.z_NT[0] + R[3 * r + 1] * kc.z_NT[1] + R[3 * r + 2] * kc.z_NT[2];
-  }
-  std::memcpy(out->ax.data() + offset, &axis[0], sizeof axis[0]);
-  std::memcpy(out->ay.data() + offset, &axis[1], sizeof axis[1]);
-  std::memcpy(out->az.data() + offset, &axis[2], sizeof axis[2]);
+  StorePack(kc, R, t, w, out, offset);
 }
 
 }  // namespace
