@@ -14,8 +14,7 @@ namespace {
 // or any number (the bounds are the scene key's, checked with the scene).
 void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides* o) {
   const std::string flag = o->FlagOf(s);
-  const std::string help = std::string(s.doc) +
-                           (s.kind == io::SettingKind::kLength ? ", m" : "") +
+  const std::string help = std::string(s.doc) + (s.kind == io::SettingKind::kLength ? ", m" : "") +
                            " (default: the scene's " + s.Name() +
                            (s.computed_only ? "; a computed HPA only)" : ")");
   const std::string name = s.Name();
@@ -29,8 +28,8 @@ void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides
         [o, name](std::int64_t v) { o->values[name] = static_cast<double>(v); },
         std::string(s.metavar), help);
   } else {
-    AddNumber(command, flag, [o, name](double v) { o->values[name] = v; },
-                  std::string(s.metavar), help);
+    AddNumber(
+        command, flag, [o, name](double v) { o->values[name] = v; }, std::string(s.metavar), help);
   }
 }
 
@@ -39,7 +38,8 @@ void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides
 void AddCellOptions(CLI::App* command, cell::CellOverrides* o, bool placement) {
   io::ForEachSetting(
       [&](const io::Setting& s) {
-        if (!s.flag.empty() && s.section == io::kHpaThreshold.section) AddSettingFlag(command, s, o);
+        if (!s.flag.empty() && s.section == io::kHpaThreshold.section)
+          AddSettingFlag(command, s, o);
       },
       /*with_placement=*/false);
   AddFlag(command, "--process-hpa", &o->process_hpa,

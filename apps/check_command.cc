@@ -10,10 +10,10 @@
 #include "interrupt.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
+#include "workcell/cell/check_job.h"
 #include "workcell/io/figures.h"
 #include "workcell/io/output_files.h"
 #include "workcell/io/reports.h"
-#include "workcell/cell/check_job.h"
 #include "workcell/placement/check.h"
 
 namespace workcell::cli {
@@ -123,8 +123,9 @@ Command AddCheckCommand(CLI::App* workcell) {
           "output folder (default: SCENE_FOLDER_check): check.json, check.svg, trajectory.csv; - "
           "for check.json on stdout and no folder");
   AddFlag(app, "--json", &a->json, "also write check.json to stdout (the table goes to stderr)");
-  CLI::Option* no_execution = AddFlag(app, "--no-execution", &a->no_execution,
-          "check the region only, not the inverse kinematics along the paths");
+  CLI::Option* no_execution =
+      AddFlag(app, "--no-execution", &a->no_execution,
+              "check the region only, not the inverse kinematics along the paths");
   AddFlag(app, "--continue", &a->go_on,
           "solve every point past a failing one, and name every failing stretch of a path")
       ->excludes(no_execution);

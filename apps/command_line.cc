@@ -38,8 +38,7 @@ std::string ReadNumberList(const std::string& text, std::vector<double>* values)
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
     const std::optional<double> value = ParseNumber(item);
     if (!value) {
       return "expected comma-separated numbers, found " + Quoted(item) + " in " + Quoted(text);
@@ -229,7 +228,9 @@ void SetUpCommand(CLI::App* command, std::string details) {
   // CLI11's own help flag acts after every option has been read (and checked); these act where
   // they stand, so `--help` wins over a bad value after it.
   command->set_help_flag();
-  command->add_flag_callback("-h,--help", [] { throw CLI::CallForHelp(); }, "show this help and exit")
+  command
+      ->add_flag_callback(
+          "-h,--help", [] { throw CLI::CallForHelp(); }, "show this help and exit")
       ->trigger_on_parse();
   command->set_version_flag("--version", VersionText(), "print the version and exit")
       ->trigger_on_parse();
@@ -256,8 +257,7 @@ CLI::Option* AddFlag(CLI::App* command, const std::string& names, bool* value,
 }
 
 CLI::Option* AddText(CLI::App* command, const std::string& names, std::string* value,
-                     const std::string& what, const std::string& metavar,
-                     const std::string& help) {
+                     const std::string& what, const std::string& metavar, const std::string& help) {
   return command->add_option(names, *value, help)
       ->type_name(metavar)
       ->check([what](const std::string& text) {
@@ -278,13 +278,11 @@ CLI::Option* AddPositiveNumber(CLI::App* command, const std::string& names, doub
       });
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 CLI::Option* AddNumber(CLI::App* command, const std::string& names,
-                           std::function<void(double)> store, const std::string& metavar,
-                           const std::string& help) {
+                       std::function<void(double)> store, const std::string& metavar,
+                       const std::string& help) {
   return command
       ->add_option_function<std::string>(
           names, [store](const std::string& text) { store(*ParseNumber(text)); }, help)
@@ -296,17 +294,18 @@ CLI::Option* AddNumber(CLI::App* command, const std::string& names,
 
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, double* value,
                        const std::string& metavar, const std::string& help) {
-  return AddNumber(command, names, [value](double v) { *value = v; }, metavar, help);
+  return AddNumber(
+      command, names, [value](double v) { *value = v; }, metavar, help);
 }
 
 CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optional<double>* value,
                        const std::string& metavar, const std::string& help) {
-  return AddNumber(command, names, [value](double v) { *value = v; }, metavar, help);
+  return AddNumber(
+      command, names, [value](double v) { *value = v; }, metavar, help);
 }
 
-CLI::Option* AddNumberList(CLI::App* command, const std::string& names,
-                           std::vector<double>* values, const std::string& metavar,
-                           const std::string& help) {
+CLI::Option* AddNumberList(CLI::App* command, const std::string& names, std::vector<double>* values,
+                           const std::string& metavar, const std::string& help) {
   return command
       ->add_option_function<std::string>(
           names,

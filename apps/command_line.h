@@ -4,14 +4,13 @@
 // text that lists every option, option values checked with messages that name the option, what
 // was expected and what was found, and CLI11's errors turned into such messages.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace workcell::cli {
 
@@ -71,9 +70,8 @@ CLI::Option* AddNumber(CLI::App* command, const std::string& names, std::optiona
                        const std::string& metavar, const std::string& help);
 
 /// Comma-separated decimal numbers, each finite.
-CLI::Option* AddNumberList(CLI::App* command, const std::string& names,
-                           std::vector<double>* values, const std::string& metavar,
-                           const std::string& help);
+CLI::Option* AddNumberList(CLI::App* command, const std::string& names, std::vector<double>* values,
+                           const std::string& metavar, const std::string& help);
 
 /// A whole decimal number in [min, max], handed to `store`. Values beyond max (or beyond what
 /// std::int64_t holds) are errors, never truncated.
@@ -83,9 +81,8 @@ CLI::Option* AddWholeNumber(CLI::App* command, const std::string& names, std::in
 
 /// AddWholeNumber into *value; [min, max] must lie within T's range.
 template <typename T>
-CLI::Option* AddWholeNumber(CLI::App* command, const std::string& names, T* value,
-                            std::int64_t min, std::int64_t max, const std::string& metavar,
-                            const std::string& help) {
+CLI::Option* AddWholeNumber(CLI::App* command, const std::string& names, T* value, std::int64_t min,
+                            std::int64_t max, const std::string& metavar, const std::string& help) {
   return AddWholeNumber(
       command, names, min, max, [value](std::int64_t v) { *value = static_cast<T>(v); }, metavar,
       help);

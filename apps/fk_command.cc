@@ -63,8 +63,8 @@ int RunFk(const FkArgs& a) {
       const char* unit = a.deg ? " deg" : " rad";
       std::cerr << "workcell fk: warning: joint " << i + 1 << " (" << joint.name << ") at "
                 << FormatNumber(values[i]) << unit << " is outside its limits ["
-                << FormatFixed(joint.q_min / scale, 6) << ", " << FormatFixed(joint.q_max / scale, 6)
-                << "]" << unit << "\n";
+                << FormatFixed(joint.q_min / scale, 6) << ", "
+                << FormatFixed(joint.q_max / scale, 6) << "]" << unit << "\n";
     }
   }
   robot::KinematicsData data;

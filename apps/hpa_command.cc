@@ -1,7 +1,7 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
-#include <cmath>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -29,9 +29,9 @@ constexpr std::int64_t kMaxThreads = hpa::kMaxThreads;
 
 // The keys of hpa::HpaOptions that are flags of this command: a library message naming one
 // (HpaOptions::IsValid, the grid) names the flag instead.
-const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell",     "lists",
-                                            "threads", "tool_axis", "tilt",  "map_bins",
-                                            "map_cell"};
+const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell",
+                                            "lists",   "threads",   "tool_axis",
+                                            "tilt",    "map_bins",  "map_cell"};
 
 struct HpaArgs {
   std::string model;
@@ -81,8 +81,10 @@ std::optional<hpa::ToolCone> ConeFromFlags(const HpaArgs& a) {
     return std::nullopt;
   }
   if (a.tool_axis.size() != 3) {
-    throw InputError("--tool-axis: expected 3 numbers X,Y,Z (a direction in the HPA frame H), "
-                     "found " + std::to_string(a.tool_axis.size()));
+    throw InputError(
+        "--tool-axis: expected 3 numbers X,Y,Z (a direction in the HPA frame H), "
+        "found " +
+        std::to_string(a.tool_axis.size()));
   }
   const Eigen::Vector3d axis(a.tool_axis[0], a.tool_axis[1], a.tool_axis[2]);
   if (!(axis.norm() > 0.0) || !std::isfinite(axis.norm())) {
@@ -173,8 +175,8 @@ int RunHpa(const HpaArgs& input) {
                "loops", "status");
   for (const hpa::HpaProfile& p : result.profiles) {
     std::fprintf(text, "%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
-                FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(),
-                p.empty() ? "empty" : "ok");
+                 FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(),
+                 p.empty() ? "empty" : "ok");
     if (p.empty()) {
       std::fprintf(stderr,
                    "threshold %s: no sample has an index above h = %s: the profile is empty "
@@ -216,18 +218,16 @@ int RunHpa(const HpaArgs& input) {
     const hpa::CapabilityMap& map = *result.capability;
     std::size_t reached = 0;
     for (std::size_t c = 0; c < map.num_cells(); ++c) reached += map.reached(c) ? 1 : 0;
-    std::fprintf(text,
-                 "capability map: %zu cells of %s m reached, %d direction bins of %.4f sr each\n",
-                 reached, FormatNumber(map.cell()).c_str(), map.bins().size(),
-                 map.bins().bin_area_sr());
+    std::fprintf(
+        text, "capability map: %zu cells of %s m reached, %d direction bins of %.4f sr each\n",
+        reached, FormatNumber(map.cell()).c_str(), map.bins().size(), map.bins().bin_area_sr());
   }
   if (outputs) {
     const std::string out = outputs->dir().string();
-    std::fprintf(text,
-                 "wrote %s/hpa.json, %s/hpa_map.bin%s, %s/hpa.svg and %zu boundary CSV file(s)\n",
-                 out.c_str(), out.c_str(),
-                 result.capability ? (", " + out + "/hpa_cmap.bin").c_str() : "", out.c_str(),
-                 result.profiles.size());
+    std::fprintf(
+        text, "wrote %s/hpa.json, %s/hpa_map.bin%s, %s/hpa.svg and %zu boundary CSV file(s)\n",
+        out.c_str(), out.c_str(), result.capability ? (", " + out + "/hpa_cmap.bin").c_str() : "",
+        out.c_str(), result.profiles.size());
   }
   return 0;
 }
@@ -265,21 +265,19 @@ Command AddHpaCommand(CLI::App* workcell) {
   AddChoice(app, "--threshold-mode", &a->options.threshold_mode, &hpa::ThresholdModeFromString,
             "relative or absolute", "MODE",
             "relative (default: h is a fraction of index_max) | absolute");
-  AddWholeNumber(app, "--samples", &a->options.samples, 1,
-                 std::numeric_limits<std::int64_t>::max(), "N",
-                 "Monte Carlo joint samples, Eq. 4 (default " + std::to_string(defaults.samples) +
-                     ")");
-  AddPositiveNumber(app, "--cell", &a->options.cell, "M",
-                    "grid cell side in metres, Eq. 9 (default " + FormatNumber(defaults.cell) +
-                        ")");
+  AddWholeNumber(
+      app, "--samples", &a->options.samples, 1, std::numeric_limits<std::int64_t>::max(), "N",
+      "Monte Carlo joint samples, Eq. 4 (default " + std::to_string(defaults.samples) + ")");
+  AddPositiveNumber(
+      app, "--cell", &a->options.cell, "M",
+      "grid cell side in metres, Eq. 9 (default " + FormatNumber(defaults.cell) + ")");
   AddWholeNumber(app, "--lists", &a->options.lists, 1, std::numeric_limits<int>::max(), "N",
                  "point lists N_l of the smoothing, Section 2.5 (default " +
                      std::to_string(defaults.lists) + ")");
   // hpa.json writes the seed as a signed 64-bit integer.
-  AddWholeNumber(app, "--seed", &a->options.seed, 0, std::numeric_limits<std::int64_t>::max(),
-                 "S",
-                 "seed of the counter-based generator (default " + std::to_string(defaults.seed) +
-                     ")");
+  AddWholeNumber(
+      app, "--seed", &a->options.seed, 0, std::numeric_limits<std::int64_t>::max(), "S",
+      "seed of the counter-based generator (default " + std::to_string(defaults.seed) + ")");
   AddChoice(app, "--index", &a->options.index, &robot::PerformanceIndexFromString,
             "yoshikawa, inverse_condition or min_singular", "NAME",
             "yoshikawa (default) | inverse_condition | min_singular");
@@ -309,13 +307,14 @@ Command AddHpaCommand(CLI::App* workcell) {
       "5 solved for it) | rejection (the paper's samples whose axis falls in the cone)");
   AddFlag(app, "--map", &a->map,
           "also build the 4D capability map, hpa_cmap.bin (16 x 16 direction bins, 20 mm cells)");
-  AddWholeNumber(app, "--map-bins", &a->map_bins, hpa::DirectionBins::kMinPerSide,
-                 hpa::DirectionBins::kMaxPerSide, "N",
-                 "the map's direction bins a side: N^2 equal-area bins (default 16; implies --map)");
-  CLI::Option* map_cell = AddPositiveNumber(
-      app, "--map-cell", &a->options.map_cell, "M",
-      "the map's cell side in metres (default " + FormatNumber(defaults.map_cell) +
-          "; implies --map)");
+  AddWholeNumber(
+      app, "--map-bins", &a->map_bins, hpa::DirectionBins::kMinPerSide,
+      hpa::DirectionBins::kMaxPerSide, "N",
+      "the map's direction bins a side: N^2 equal-area bins (default 16; implies --map)");
+  CLI::Option* map_cell =
+      AddPositiveNumber(app, "--map-cell", &a->options.map_cell, "M",
+                        "the map's cell side in metres (default " +
+                            FormatNumber(defaults.map_cell) + "; implies --map)");
   AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");
   AddFlag(app, "-q,--quiet", &a->quiet, "no progress bar");
   AddFlag(app, "-v,--verbose", &a->verbose, "print the settings and the time of each step");

@@ -34,7 +34,8 @@ void InstallInterruptHandlers() {
 }
 
 void SetInterruptFolder(const std::string& command, const std::string& dir) {
-  const std::string text = command + ": interrupted: the previous results in " + dir + " are kept\n";
+  const std::string text =
+      command + ": interrupted: the previous results in " + dir + " are kept\n";
   const std::size_t n = std::min(text.size(), sizeof(line) - 1);
   ready.store(false);
   std::memcpy(line, text.data(), n);

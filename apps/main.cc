@@ -61,8 +61,7 @@ int main(int argc, char** argv) {
   auto name = [&] { return workcell::cli::CommandName(Chosen(workcell)); };
   try {
     workcell::cli::SetUpCommand(
-        &workcell,
-        "Lays out industrial robot cells around a robot's High Performance Area (HPA).");
+        &workcell, "Lays out industrial robot cells around a robot's High Performance Area (HPA).");
     workcell.require_subcommand(0, 1);
     const std::vector<workcell::cli::Command> commands = {
         workcell::cli::AddHpaCommand(&workcell), workcell::cli::AddFkCommand(&workcell),

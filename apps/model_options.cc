@@ -33,7 +33,8 @@ void AddModelOptions(CLI::App* command, io::ModelLoadOptions* options) {
           "--package-path",
           [options](const std::vector<std::string>& values) {
             for (const std::string& value : values) {
-              for (std::string& dir : Folders(value)) options->package_paths.push_back(std::move(dir));
+              for (std::string& dir : Folders(value))
+                options->package_paths.push_back(std::move(dir));
             }
           },
           "URDF: package:// search folders, after the URDF's own (repeatable, A:B)")

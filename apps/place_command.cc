@@ -52,13 +52,16 @@ int RunPlace(const PlaceArgs& a) {
   const placement::HpaRegion& region = cell.region;
   if (scene.placement.vary != placement::Vary::kBase &&
       scene.workpiece_mesh.kind == placement::Shape::Kind::kNone) {
-    std::fprintf(stderr, "workcell place: warning: %s: the workpiece has no mesh: the part itself "
-                         "is not collision-checked (its paths are)\n", a.scene.c_str());
+    std::fprintf(stderr,
+                 "workcell place: warning: %s: the workpiece has no mesh: the part itself "
+                 "is not collision-checked (its paths are)\n",
+                 a.scene.c_str());
   }
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
-               std::to_string(scene.placement.seed) + (a.overrides.values.count(io::kPlacementSeed.Name()) ? " (--seed)" : "") +
-               ", out " + (outputs ? outputs->dir().string() : "stdout"));
+               std::to_string(scene.placement.seed) +
+               (a.overrides.values.count(io::kPlacementSeed.Name()) ? " (--seed)" : "") + ", out " +
+               (outputs ? outputs->dir().string() : "stdout"));
   log.Settings(cell::DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
   ProgressBar searching("placement search", "evaluations", !a.quiet);

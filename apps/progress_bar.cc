@@ -63,8 +63,7 @@ hpa::ProgressCallback SamplingProgress(ProgressBar* bar, std::int64_t samples) {
     if (samples <= 0) return;
     const std::int64_t passes = std::max<std::int64_t>(1, total / samples);
     // done == k * samples ends pass k (it does not start pass k + 1).
-    const std::int64_t pass =
-        std::clamp<std::int64_t>((done + samples - 1) / samples, 1, passes);
+    const std::int64_t pass = std::clamp<std::int64_t>((done + samples - 1) / samples, 1, passes);
     (*bar)(done - (pass - 1) * samples, samples,
            passes > 1 ? "pass " + std::to_string(pass) + "/" + std::to_string(passes) : "");
   };

@@ -16,7 +16,8 @@ void VerboseLog::Step(const std::string& step) {
   const auto now = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(now - last_).count();
   last_ = now;
-  if (enabled_) std::fprintf(stderr, "%s: time: %s %.3f s\n", command_.c_str(), step.c_str(), seconds);
+  if (enabled_)
+    std::fprintf(stderr, "%s: time: %s %.3f s\n", command_.c_str(), step.c_str(), seconds);
 }
 
 }  // namespace workcell::cli

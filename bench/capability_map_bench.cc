@@ -1,9 +1,9 @@
 // The 4D capability map: adding samples (ns per sample, one core), building it in ComputeHpa's
 // pass (the whole sampling job, both cores) and cone queries (per second, one core).
+#include <benchmark/benchmark.h>
+
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/fast_kernel.h"
@@ -27,7 +27,8 @@ const std::vector<SampleBlock>& Blocks() {
   static const std::vector<SampleBlock> blocks = [] {
     const FastKernel kernel(Mh12(), robot::PerformanceIndex::kYoshikawa);
     std::vector<SampleBlock> out(16384);
-    for (std::size_t b = 0; b < out.size(); ++b) kernel.Evaluate(1, b * kFastBlock, kFastBlock, &out[b]);
+    for (std::size_t b = 0; b < out.size(); ++b)
+      kernel.Evaluate(1, b * kFastBlock, kFastBlock, &out[b]);
     return out;
   }();
   return blocks;
@@ -42,10 +43,11 @@ void BM_MapAdd(benchmark::State& state) {
     for (const SampleBlock& block : blocks) map.AddBlock(block, kFastBlock);
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(blocks.size()) * kFastBlock);
-  state.counters["ns/sample"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * blocks.size() * kFastBlock,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(blocks.size()) *
+                          kFastBlock);
+  state.counters["ns/sample"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * blocks.size() * kFastBlock,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // `workcell hpa --map` minus process start and files, one pass (an absolute threshold): the
@@ -110,9 +112,21 @@ void BM_ConeQuery(benchmark::State& state) {
 }
 
 BENCHMARK(BM_MapAdd)->Args({16, 20})->Args({16, 200})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 0})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
-BENCHMARK(BM_HpaWithMap)->Args({20'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
-BENCHMARK(BM_HpaWithMap)->Args({100'000'000, 16})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_HpaWithMap)
+    ->Args({20'000'000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->UseRealTime();
+BENCHMARK(BM_HpaWithMap)
+    ->Args({20'000'000, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->UseRealTime();
+BENCHMARK(BM_HpaWithMap)
+    ->Args({100'000'000, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 BENCHMARK(BM_ConeQuery)->ArgsProduct({{0, 10, 20, 45}, {0, 1, 2, 3}});
 
 }  // namespace

@@ -96,7 +96,8 @@ Scene Posed(const Scene& scene, const std::vector<Axis>& axes, const std::vector
 }
 
 [[noreturn]] void Usage(const std::string& why) {
-  std::fprintf(stderr, "grid_truth: %s\nusage: grid_truth SCENE [NAME=STEPS | NAME=LO:HI:STEPS ...]\n",
+  std::fprintf(stderr,
+               "grid_truth: %s\nusage: grid_truth SCENE [NAME=STEPS | NAME=LO:HI:STEPS ...]\n",
                why.c_str());
   std::exit(2);
 }
@@ -111,7 +112,8 @@ int main(int argc, char** argv) {
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     const std::size_t eq = arg.find('=');
-    if (eq == std::string::npos) Usage("expected NAME=STEPS or NAME=LO:HI:STEPS, found '" + arg + "'");
+    if (eq == std::string::npos)
+      Usage("expected NAME=STEPS or NAME=LO:HI:STEPS, found '" + arg + "'");
     const std::string name = arg.substr(0, eq);
     auto it = std::find_if(axes.begin(), axes.end(), [&](const Axis& x) { return x.name == name; });
     if (it == axes.end()) Usage("'" + name + "' is not varied by the scene");
@@ -128,7 +130,8 @@ int main(int argc, char** argv) {
     } else {
       Usage("'" + arg + "': expected STEPS or LO:HI:STEPS");
     }
-    if (it->steps < 1 || it->steps > 1000 || !(it->hi >= it->lo)) Usage("'" + arg + "': empty grid");
+    if (it->steps < 1 || it->steps > 1000 || !(it->hi >= it->lo))
+      Usage("'" + arg + "': empty grid");
   }
 
   const hpa::HpaResult hpa_result = hpa::ComputeHpa(scene.robot, scene.hpa.options);
@@ -208,8 +211,9 @@ int main(int argc, char** argv) {
                 d ? "," : "", axes[d].name.c_str(), axes[d].lo * unit, axes[d].hi * unit,
                 axes[d].steps);
   }
-  std::printf("\n  ],\n  \"poses\": %ld,\n  \"inside\": %ld,\n  \"clear\": %ld,\n  \"executable\": %ld",
-              total, inside, clear, executable);
+  std::printf(
+      "\n  ],\n  \"poses\": %ld,\n  \"inside\": %ld,\n  \"clear\": %ld,\n  \"executable\": %ld",
+      total, inside, clear, executable);
   if (executable > 0) {
     const double shown = objective == placement::Objective::kMinDisplacement ? -best : best;
     std::printf(",\n  \"best\": %.6f,\n  \"values\": {", shown);

@@ -14,9 +14,9 @@
 #include "workcell/hpa/fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
+#include "workcell/hpa/sampler.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
-#include "workcell/hpa/sampler.h"
 
 #ifdef WORKCELL_HAVE_KDL
 #include <Eigen/LU>
@@ -84,8 +84,9 @@ void BM_ConditionedKernel(benchmark::State& state, const std::string& robot) {
     k += kFastBlock;
   }
   ReportNsPerSample(state, state.iterations() * kFastBlock);
-  state.counters["kept"] = benchmark::Counter(
-      static_cast<double>(kept) / (state.iterations() * kFastBlock), benchmark::Counter::kAvgThreads);
+  state.counters["kept"] =
+      benchmark::Counter(static_cast<double>(kept) / (state.iterations() * kFastBlock),
+                         benchmark::Counter::kAvgThreads);
 }
 
 // `workcell hpa --tool-axis 0,0,-1` minus process start and files: the unconditioned HPA (two
@@ -122,8 +123,8 @@ KDL::Chain ToKdlChain(const robot::RobotModel& model) {
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), ToKdl(model.joints[0].X_PJ)));
   for (int i = 0; i < model.num_joints(); ++i) {
     const Eigen::Vector3d a = model.joints[i].axis_J;
-    const Eigen::Isometry3d next = i + 1 < model.num_joints() ? model.joints[i + 1].X_PJ
-                                                               : model.X_NF * model.X_FT;
+    const Eigen::Isometry3d next =
+        i + 1 < model.num_joints() ? model.joints[i + 1].X_PJ : model.X_NF * model.X_FT;
     chain.addSegment(KDL::Segment(
         KDL::Joint("j", KDL::Vector::Zero(), KDL::Vector(a.x(), a.y(), a.z()), KDL::Joint::RotAxis),
         ToKdl(next)));
@@ -162,7 +163,8 @@ void BM_KdlKernel(benchmark::State& state, const std::string& robot) {
     for (std::uint64_t k = 0; k < 100; ++k) {
       const double w = sampler.Evaluate(1, k, &pose);
       SampleJoints(Model(robot), 1, k, &q);
-      const SamplePoint ref = EvaluateSample(Model(robot), robot::PerformanceIndex::kYoshikawa, q, &data);
+      const SamplePoint ref =
+          EvaluateSample(Model(robot), robot::PerformanceIndex::kYoshikawa, q, &data);
       const Eigen::Vector3d p(pose.p.x(), pose.p.y(), pose.p.z());
       if ((p - ref.p_BT).norm() > 1e-12 || std::abs(w - ref.index) > 1e-9 * (ref.index + 1e-6)) {
         state.SkipWithError("KDL disagrees with the reference kernel");
@@ -213,8 +215,7 @@ void BM_WholeJobWorkcell(benchmark::State& state, SamplingKernel kernel) {
   options.samples = state.range(0);
   options.thresholds = {0.5};
   options.kernel = kernel;
-  const std::string out =
-      (std::filesystem::temp_directory_path() / "workcell_bench_hpa").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "workcell_bench_hpa").string();
   for (auto _ : state) {
     const HpaResult result = ComputeHpa(model, options);
     io::OutputSet set(out);
@@ -227,12 +228,20 @@ void BM_WholeJobWorkcell(benchmark::State& state, SamplingKernel kernel) {
 const int kAllThreads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
 BENCHMARK_CAPTURE(BM_ReferenceKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ReferenceKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReferenceKernel, mh12, std::string("mh12"))
+    ->Threads(kAllThreads)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ConditionedKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ConditionedKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
-BENCHMARK(BM_ProcessHpa)->Arg(7'600'000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConditionedKernel, mh12, std::string("mh12"))
+    ->Threads(kAllThreads)
+    ->UseRealTime();
+BENCHMARK(BM_ProcessHpa)
+    ->Arg(7'600'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_ReferenceKernel, ur5, std::string("ur5"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, ur5, std::string("ur5"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_FastKernel, ur5, std::string("ur5"))->Threads(kAllThreads)->UseRealTime();
@@ -240,14 +249,27 @@ BENCHMARK_CAPTURE(BM_FastKernel, ur5, std::string("ur5"))->Threads(kAllThreads)-
 BENCHMARK_CAPTURE(BM_KdlKernel, mh12, std::string("mh12"))->Threads(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_KdlKernel, mh12, std::string("mh12"))->Threads(kAllThreads)->UseRealTime();
 BENCHMARK_CAPTURE(BM_KdlKernel, ur5, std::string("ur5"))->Threads(1)->UseRealTime();
-BENCHMARK(BM_WholeJobKdl)->Arg(5'000'000)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_WholeJobKdl)
+    ->Arg(5'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 #endif
 BENCHMARK_CAPTURE(BM_WholeJobWorkcell, fast, SamplingKernel::kFast)
-    ->Arg(5'000'000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+    ->Arg(5'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_WholeJobWorkcell, reference, SamplingKernel::kReference)
-    ->Arg(5'000'000)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+    ->Arg(5'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_WholeJobWorkcell, fast, SamplingKernel::kFast)
-    ->Arg(50'000'000)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+    ->Arg(50'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace workcell::hpa

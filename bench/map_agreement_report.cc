@@ -22,11 +22,14 @@ int main(int argc, char** argv) {
   const int bins = argc > 4 ? std::atoi(argv[4]) : 16;
   const bool centre = argc > 5 && std::string(argv[5]) == "centre";
   std::vector<std::string> models;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(WORKCELL_SOURCE_DIR) + "/models")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(WORKCELL_SOURCE_DIR) + "/models")) {
     if (e.path().extension() == ".yaml") models.push_back(e.path().string());
   }
   std::sort(models.begin(), models.end());
-  std::printf("| model | points | agree | both pass | both fail | map only | IK only | of those near h |\n");
+  std::printf(
+      "| model | points | agree | both pass | both fail | map only | IK only | of those near h "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : models) {
     const robot::RobotModel model = io::LoadRobotModel(path);

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "workcell/hpa/hpa.h"
-#include "workcell/io/model_file.h"
 #include "workcell/io/hpa_json.h"
+#include "workcell/io/model_file.h"
 #include "workcell/placement/region.h"
 
 namespace workcell::placement {

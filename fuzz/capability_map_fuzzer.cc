@@ -2,8 +2,8 @@
 // hpa_cmap.bin. An InputError is the expected outcome of bad bytes; a map read back that does
 // not write back to the same bytes, or whose lattice disagrees with its header, is a finding.
 // The harness rewrites the last 8 bytes as the checksum of the rest (when the last byte is
-// even: half the inputs keep theirs), so that mutated headers and cells reach the parser rather than all failing the
-// checksum (which the unit tests cover).
+// even: half the inputs keep theirs), so that mutated headers and cells reach the parser rather
+// than all failing the checksum (which the unit tests cover).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int k = 0; k < 8; ++k) bytes[size - 8 + k] = static_cast<char>((h >> (8 * k)) & 0xff);
   }
   fuzz::ExpectOnlyInputErrors([&] {
-    const workcell::io::CapabilityMapFile file = workcell::io::ParseCapabilityMap(bytes, "hpa_cmap.bin");
+    const workcell::io::CapabilityMapFile file =
+        workcell::io::ParseCapabilityMap(bytes, "hpa_cmap.bin");
     if (file.map.half_rows() != file.header.half_rows ||
         file.map.bins().per_side() != file.header.bins_per_side) {
       fuzz::Broken("hpa_cmap.bin: the map's lattice is not its header's");

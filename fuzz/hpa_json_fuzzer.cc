@@ -14,7 +14,8 @@ namespace {
 void RequireUsableLoops(const workcell::placement::Loops& loops, const char* what) {
   for (const auto& loop : loops) {
     for (const auto& p : loop) {
-      if (!p.allFinite()) workcell::fuzz::Broken(std::string("hpa.json: non-finite point in ") + what);
+      if (!p.allFinite())
+        workcell::fuzz::Broken(std::string("hpa.json: non-finite point in ") + what);
     }
   }
 }
@@ -27,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::ExpectOnlyInputErrors([&] {
     const workcell::placement::HpaProfileSet set = workcell::io::ReadHpaProfile(path, 0.5);
     if (!(set.cell > 0.0) || !std::isfinite(set.cell)) fuzz::Broken("hpa.json: cell is not > 0");
-    if (!std::isfinite(set.h) || !std::isfinite(set.index_max)) fuzz::Broken("hpa.json: h, index_max");
+    if (!std::isfinite(set.h) || !std::isfinite(set.index_max))
+      fuzz::Broken("hpa.json: h, index_max");
     RequireUsableLoops(set.folded, "smoothed");
     RequireUsableLoops(set.front, "front");
     RequireUsableLoops(set.back, "back");

@@ -9,6 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = workcell::fuzz;
   const std::string path = fuzz::WriteInput(data, size, "model.yaml");
-  fuzz::ExpectOnlyInputErrors([&] { fuzz::RequireUsableModel(workcell::io::LoadRobotModel(path)); });
+  fuzz::ExpectOnlyInputErrors(
+      [&] { fuzz::RequireUsableModel(workcell::io::LoadRobotModel(path)); });
   return 0;
 }

@@ -10,6 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = workcell::fuzz;
   const std::string path = fuzz::WriteInput(data, size, "paths.obj");
-  fuzz::ExpectOnlyInputErrors([&] { fuzz::RequireUsablePaths(workcell::io::LoadPaths(path, 1.0)); });
+  fuzz::ExpectOnlyInputErrors(
+      [&] { fuzz::RequireUsablePaths(workcell::io::LoadPaths(path, 1.0)); });
   return 0;
 }

@@ -31,8 +31,9 @@ packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libnlop
           libcli11-dev)
 # The tests (GoogleTest) and the benchmarks (Google Benchmark, KDL as the kernel baseline).
 if [ "$tests" -eq 1 ]; then
-  # python3 (xml.dom.minidom): the figures test's second, independent XML parser.
-  packages+=(libgtest-dev libbenchmark-dev liborocos-kdl-dev python3)
+  # python3 (xml.dom.minidom): the figures test's second, independent XML parser; clang-format:
+  # scripts/check-format.sh.
+  packages+=(libgtest-dev libbenchmark-dev liborocos-kdl-dev python3 clang-format)
 fi
 # The fuzzers: clang 14 and libclang-rt-14-dev, which holds libFuzzer and clang's ASan and UBSan
 # runtimes (GCC's sanitizers, scripts/sanitize.sh, come with build-essential).

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds workcell with its tests and benchmarks and runs the whole test suite: installs the
-# missing packages first (scripts/install-deps.sh --tests, apt-get), configures a Release build
+# missing packages first (scripts/install-deps.sh --tests, apt-get), checks the sources'
+# formatting (scripts/check-format.sh), configures a Release build
 # in ./build with the tests and benchmarks on, builds with every core, runs ctest, then names
 # every skipped test case with its reason, from the GoogleTest XML in build/test-results/.
 # With CI set (CI=true) and ../shared present, a skipped test fails the run: nothing that
@@ -31,6 +32,7 @@ step() {
 }
 
 step install-deps scripts/install-deps.sh --tests
+step format scripts/check-format.sh
 step configure cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
   -DWORKCELL_BUILD_TESTS=ON -DWORKCELL_BUILD_BENCHMARKS=ON
 step build cmake --build build -j"$(nproc)"

@@ -42,7 +42,9 @@ std::string ToolFlag(const placement::Scene& scene) {
   for (int k = 0; k < 6; ++k) {
     char number[32];
     std::snprintf(number, sizeof(number), "%.10g", k < 3 ? xyz[k] : rpy[k - 3]);
-    flag += (k > 0 ? "," : "") + std::string(number);
+    // Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on "," + number.
+    if (k > 0) flag += ',';
+    flag += number;
   }
   return flag;
 }
@@ -64,11 +66,11 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
         std::string what;  // one line, the differences joined
         for (const std::string& d : differences) what += (what.empty() ? " " : "; ") + d;
         throw InputError(scene.path + ": hpa.file: " + scene.hpa.file + " was computed for " +
-                         "another chain or tool ('" + saved.robot + "', chain " +
-                         saved.chain.hash + "; the scene's robot '" + scene.robot.name +
-                         "' is " + robot.hash + "); here = the scene's robot, there = the " +
-                         "file:" + what + "; compute the HPA for this robot (workcell hpa " +
-                         scene.model_path + ToolFlag(scene) + ")");
+                         "another chain or tool ('" + saved.robot + "', chain " + saved.chain.hash +
+                         "; the scene's robot '" + scene.robot.name + "' is " + robot.hash +
+                         "); here = the scene's robot, there = the " + "file:" + what +
+                         "; compute the HPA for this robot (workcell hpa " + scene.model_path +
+                         ToolFlag(scene) + ")");
       }
     }
     return io::ReadHpaProfile(saved, scene.hpa.file, scene.hpa.threshold);
@@ -77,9 +79,9 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
   if (with_placement && placement::HasOrientation(scene)) {
     // The search's orientation preference: a capability map from the same samples. Coarse
     // (40 mm cells, 256 bins), so that a scene's 2,000,000 samples fill it: measured against
-    // inverse kinematics as the search asks it (centres in the cone; docs/benchmarks.md) it agrees on 90.8
-    // to 95.7 % of random points and axes and misses what inverse kinematics reaches on 1.3 to
-    // 3.6 % of them, which is why the search ranks by it rather than requiring it.
+    // inverse kinematics as the search asks it (centres in the cone; docs/benchmarks.md) it agrees
+    // on 90.8 to 95.7 % of random points and axes and misses what inverse kinematics reaches on 1.3
+    // to 3.6 % of them, which is why the search ranks by it rather than requiring it.
     options.map_bins = kPlacementMapBins;
     options.map_cell = kPlacementMapCell;
   }
@@ -95,8 +97,7 @@ placement::HpaProfileSet SceneProfiles(const placement::Scene& scene,
 // (the message naming the flag), refusing one for a computed HPA beside hpa.file.
 class OverrideArchive {
  public:
-  OverrideArchive(const CellOverrides& o, const placement::Scene& scene)
-      : o_(o), scene_(scene) {}
+  OverrideArchive(const CellOverrides& o, const placement::Scene& scene) : o_(o), scene_(scene) {}
 
   template <typename T>
   void Visit(const io::Setting& s, T* field) {
@@ -212,8 +213,7 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
       if (std::find(names.begin(), names.end(), name) != names.end()) continue;
       std::string list;
       for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(name + ": expected the name of a setting this command takes (" + list +
-                       ")");
+      throw InputError(name + ": expected the name of a setting this command takes (" + list + ")");
     }
   }
   if (!saved) {
@@ -243,8 +243,9 @@ io::RunSettings ApplyOverrides(const CellOverrides& o, bool with_placement,
   if (!saved) {
     if (const std::optional<hpa::ToolCone>& cone = hpa.options.tool_cone) {
       // The region is the process HPA of this cone.
-      add("hpa.tool_axis", FormatNumber(cone->axis_H.x()) + "," + FormatNumber(cone->axis_H.y()) +
-                               "," + FormatNumber(cone->axis_H.z()),
+      add("hpa.tool_axis",
+          FormatNumber(cone->axis_H.x()) + "," + FormatNumber(cone->axis_H.y()) + "," +
+              FormatNumber(cone->axis_H.z()),
           o.process_hpa, "--process-hpa");
       add("hpa.tilt_deg", cone->tilt * 180.0 / std::numbers::pi, o.process_hpa, "--process-hpa");
       add("hpa.cone_sampling", std::string(hpa::ToString(hpa.options.cone_sampling)), false, "");
@@ -319,9 +320,9 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
   std::string coverage_warning;
   placement::HpaProfileSet profiles = [&] {
     try {
-      return SceneProfiles(
-          scene, sampling ? sampling(scene.hpa.options.samples) : hpa::ProgressCallback(),
-          &coverage_warning, with_placement);
+      return SceneProfiles(scene,
+                           sampling ? sampling(scene.hpa.options.samples) : hpa::ProgressCallback(),
+                           &coverage_warning, with_placement);
     } catch (const InputError& e) {
       // hpa::ComputeHpa names its option (InputError::key, "cell"): the flag when the value
       // came from the command line, else the scene key.
@@ -348,8 +349,8 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
     }
     io::RunSetting s;
     s.key = io::kPlacementObjective.Name();
-    s.value = std::string(placement::ToString(p.objective)) +
-              (p.objective_given ? "" : " (default)");
+    s.value =
+        std::string(placement::ToString(p.objective)) + (p.objective_given ? "" : " (default)");
     settings.push_back(std::move(s));
   }
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);

@@ -8,7 +8,8 @@ namespace workcell::cell {
 
 bool PlaceOptions::IsValid(std::string* error) const {
   if (candidates < 1 || candidates > 1000) {
-    *error = "candidates: expected a whole number in [1, 1000], found " + std::to_string(candidates);
+    *error =
+        "candidates: expected a whole number in [1, 1000], found " + std::to_string(candidates);
     return false;
   }
   return true;

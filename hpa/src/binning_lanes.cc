@@ -32,8 +32,8 @@ void CapabilityEntries(const CapabilityLattice& lattice, const double* x, const 
   }
 }
 
-void GridCells(double inv_cell, double z0, double n_r, double n_z, const double* x,
-               const double* y, const double* z, int n, long long* cell) {
+void GridCells(double inv_cell, double z0, double n_r, double n_z, const double* x, const double* y,
+               const double* z, int n, long long* cell) {
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     const double r = __builtin_sqrt(x[l] * x[l] + y[l] * y[l]);

@@ -2,17 +2,17 @@
 
 // Binning a block of samples into the performance grid's cells and the capability map's
 // entries, in vector registers (binning_lanes.cc, the kernel's vector flags), and the direction
-// bin arithmetic (DirectionBins::Bin) it shares with capability_map.cc (baseline CPU). Internal linkage
-// (static) so that each unit keeps its own copy for its own CPU target; no Eigen, so that no
-// Eigen code is compiled for the vector target. ISO C++ (no -ffp-contract=fast, no FMA
+// bin arithmetic (DirectionBins::Bin) it shares with capability_map.cc (baseline CPU). Internal
+// linkage (static) so that each unit keeps its own copy for its own CPU target; no Eigen, so that
+// no Eigen code is compiled for the vector target. ISO C++ (no -ffp-contract=fast, no FMA
 // contraction): the same IEEE operations in the same order give the same bin in both units.
 namespace workcell::hpa::internal {
 
 /// Abramowitz and Stegun 4.4.49: atan(x) for x in [0, 1] within 1.2e-5 rad (7-digit coefficients).
 static inline double AtanUnitPoly(double x) {
   const double x2 = x * x;
-  return x * (0.9998660 +
-              x2 * (-0.3302995 + x2 * (0.1801410 + x2 * (-0.0851330 + x2 * 0.0208351))));
+  return x *
+         (0.9998660 + x2 * (-0.3302995 + x2 * (0.1801410 + x2 * (-0.0851330 + x2 * 0.0208351))));
 }
 
 /// The bin j * n + i (as a double) of unit direction (x, y, z) on an n x n octahedral
@@ -85,7 +85,7 @@ void CapabilityEntries(const CapabilityLattice& lattice, const double* x, const 
 
 /// Per lane l < n: the flat cell of PerformanceGrid (half, row j, column i) that point
 /// (x, y, z) falls in, as PerformanceGrid::Add computes it, or -1 outside the lattice.
-void GridCells(double inv_cell, double z0, double n_r, double n_z, const double* x,
-               const double* y, const double* z, int n, long long* cell);
+void GridCells(double inv_cell, double z0, double n_r, double n_z, const double* x, const double* y,
+               const double* z, int n, long long* cell);
 
 }  // namespace workcell::hpa::internal

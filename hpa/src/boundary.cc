@@ -14,7 +14,7 @@ std::vector<RowExtent> SweepRows(const Occupancy& occupancy) {
         break;
       }
     }
-    if (first < 0) continue;  // no coloured cell: the row is abandoned
+    if (first < 0) continue;                            // no coloured cell: the row is abandoned
     for (int i = occupancy.n_r - 1; i >= first; --i) {  // Eq. 12
       if (occupancy.at(i, j)) {
         last = i;

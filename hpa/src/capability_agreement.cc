@@ -1,11 +1,10 @@
 #include "workcell/hpa/capability_agreement.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include <Eigen/Geometry>
 
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
@@ -163,7 +162,8 @@ AgreementReport CompareMapWithIk(const robot::RobotModel& model, const HpaResult
         X_BT.translation() = p_B;
         robot::SolveIk(model, X_BT, ik_options, &ik);
         ++report.ik_solves;
-        for (int k = 0; k < ik.num_solutions; ++k) ik_best = std::max(ik_best, ik.solutions[k].index);
+        for (int k = 0; k < ik.num_solutions; ++k)
+          ik_best = std::max(ik_best, ik.solutions[k].index);
         if (map_pass && ik_best >= report.h) break;
       }
       if (map_pass && ik_best >= report.h) break;

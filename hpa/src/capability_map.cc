@@ -5,8 +5,8 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <limits>
+#include <new>
 #include <string>
 
 #ifdef __linux__
@@ -15,9 +15,9 @@
 
 #include <Eigen/Geometry>
 
+#include "binning_lanes.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "binning_lanes.h"
 
 namespace workcell::hpa {
 namespace {
@@ -72,9 +72,8 @@ DirectionBins::DirectionBins(int per_side) : n_(per_side) {
       double radius = 0.0;
       for (int k = 0; k <= kEdgeSamples; ++k) {
         const double f = step * k / kEdgeSamples;
-        for (const Eigen::Vector3d& d :
-             {Direction(u0 + f, v0), Direction(u0 + f, v0 + step), Direction(u0, v0 + f),
-              Direction(u0 + step, v0 + f)}) {
+        for (const Eigen::Vector3d& d : {Direction(u0 + f, v0), Direction(u0 + f, v0 + step),
+                                         Direction(u0, v0 + f), Direction(u0 + step, v0 + f)}) {
           radius = std::max(radius, AngleBetween(centers_[b], d));
         }
       }
@@ -119,8 +118,8 @@ Eigen::Vector3d DirectionBins::Direction(double u, double v) {
   const double z = lower ? -(1.0 - t * t) : 1.0 - t * t;
   const double phi = t > 0.0 ? 0.5 * kPi * b / t : 0.0;
   const double rxy = t * std::sqrt(std::max(0.0, 2.0 - t * t));  // sqrt(1 - z^2)
-  return Eigen::Vector3d(std::copysign(rxy * std::cos(phi), u), std::copysign(rxy * std::sin(phi), v),
-                         z);
+  return Eigen::Vector3d(std::copysign(rxy * std::cos(phi), u),
+                         std::copysign(rxy * std::sin(phi), v), z);
 }
 
 Eigen::Vector3d CylindricalAxis(const Eigen::Vector3d& p_H, const Eigen::Vector3d& axis_H) {
@@ -134,19 +133,19 @@ Eigen::Vector3d CylindricalAxis(const Eigen::Vector3d& p_H, const Eigen::Vector3
 }
 
 double CapabilityMap::Bytes(double cell, double reach, int bins_per_side) {
-  return PerformanceGrid::CellCount(cell, reach) * bins_per_side * bins_per_side * sizeof(IndexCode);
+  return PerformanceGrid::CellCount(cell, reach) * bins_per_side * bins_per_side *
+         sizeof(IndexCode);
 }
 
-CapabilityMap::CapabilityMap(double cell, double reach, int bins_per_side)
-    : bins_(bins_per_side) {
+CapabilityMap::CapabilityMap(double cell, double reach, int bins_per_side) : bins_(bins_per_side) {
   PerformanceGrid::CheckSize(cell, reach);
   const double bytes = Bytes(cell, reach, bins_per_side);
   if (bytes > kMaxBytes) {
     throw InputError("capability map: cells of " + FormatNumber(cell) + " m and " +
                      std::to_string(bins_.size()) + " direction bins take " +
                      FormatNumber(std::round(bytes / 1e6)) + " MB for a reach of " +
-                     FormatNumber(reach) + " m; expected at most " +
-                     FormatNumber(kMaxBytes / 1e6) + " MB: choose a larger cell or fewer bins");
+                     FormatNumber(reach) + " m; expected at most " + FormatNumber(kMaxBytes / 1e6) +
+                     " MB: choose a larger cell or fewer bins");
   }
   cell_ = cell;
   inv_cell_ = 1.0 / cell;
@@ -271,9 +270,7 @@ IndexCode ConeBins::ConeMax(const IndexCode* values, const Eigen::Vector3d& axis
   return best;
 }
 
-double ConeBins::mean_candidates() const {
-  return static_cast<double>(bin_.size()) / bins_.size();
-}
+double ConeBins::mean_candidates() const { return static_cast<double>(bin_.size()) / bins_.size(); }
 
 double CapabilityAt(const CapabilityMap& map, const ConeBins& cone, Half half,
                     const Eigen::Vector3d& p_H, const Eigen::Vector3d& axis_H) {

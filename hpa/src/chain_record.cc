@@ -125,10 +125,10 @@ std::vector<std::string> ChainDifferences(const ChainRecord& a, const ChainRecor
                     Short(y.point_B) + " there");
     }
     if (std::abs(x.q_min - y.q_min) > tolerance || std::abs(x.q_max - y.q_max) > tolerance) {
-      out.push_back(joint + " limits (deg, about that axis): [" + FormatNumber(x.q_min * kDegPerRad) +
-                    ", " + FormatNumber(x.q_max * kDegPerRad) + "] here, [" +
-                    FormatNumber(y.q_min * kDegPerRad) + ", " + FormatNumber(y.q_max * kDegPerRad) +
-                    "] there");
+      out.push_back(joint + " limits (deg, about that axis): [" +
+                    FormatNumber(x.q_min * kDegPerRad) + ", " + FormatNumber(x.q_max * kDegPerRad) +
+                    "] here, [" + FormatNumber(y.q_min * kDegPerRad) + ", " +
+                    FormatNumber(y.q_max * kDegPerRad) + "] there");
     }
   }
   const Eigen::Vector3d p_a = a.X_BT0.translation(), p_b = b.X_BT0.translation();

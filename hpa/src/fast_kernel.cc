@@ -2,18 +2,17 @@
 // fast_kernel_lanes.cc (which alone is compiled for the host CPU).
 #include "workcell/hpa/fast_kernel.h"
 
-#include "fast_kernel_constants.h"
-
 #include <cmath>
-#include <numbers>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <vector>
 
-#include "wrist_solve.h"
+#include "fast_kernel_constants.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/robot/kinematics.h"
+#include "wrist_solve.h"
 
 namespace workcell::hpa {
 namespace {

@@ -16,9 +16,9 @@ struct FastKernelConstants {
     double q_min = 0.0, q_span = 0.0, offset = 0.0;
     std::array<double, 9> R_minus_C{};  // R - C, R = R_PJ, C = R a a^T
     std::array<double, 9> C{};
-    std::array<double, 9> RA{};         // R [a]x
-    std::array<double, 3> t{};          // X_PJ translation
-    std::array<double, 3> Ra{};         // R a: the joint axis in P
+    std::array<double, 9> RA{};  // R [a]x
+    std::array<double, 3> t{};   // X_PJ translation
+    std::array<double, 3> Ra{};  // R a: the joint axis in P
     // Conditioned sampling's limit test of joints 4 and 5: limited (a span below one turn),
     // cos and sin of the span's middle (offset included) and cos of its half-width.
     bool limited = false;
@@ -29,7 +29,7 @@ struct FastKernelConstants {
   // lanes work in H throughout.
   std::array<double, 9> R_HJ1{};
   std::array<double, 3> p_HJ1{};
-  std::array<double, 3> z_H{};  // joint 1's axis in H
+  std::array<double, 3> z_H{};   // joint 1's axis in H
   std::array<double, 3> t_NT{};  // tool reference point in joint 6's rotated frame
   std::array<double, 3> z_NT{};  // the tool's z axis in joint 6's rotated frame
   /// Conditioned sampling (ConeSampling::kConditioned, SampleJointsInCone): the cone in H and
@@ -52,8 +52,7 @@ struct FastKernelConstants {
 /// `spherical_wrist` selects the one-minor determinant (axes 4, 5 through joint 6's origin).
 /// `conditioned`: joints 4 and 5 solved for a tool axis drawn in constants.cone, as
 /// SampleJointsInCone does; a lane it drops gets index -1.
-void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
-                       bool conditioned, std::uint64_t seed, std::uint64_t first, int count,
-                       SampleBlock* out);
+void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist, bool conditioned,
+                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out);
 
 }  // namespace workcell::hpa

@@ -61,8 +61,8 @@ inline void SinCos(Vd x, Vd* s, Vd* c) {
 }
 
 // Philox4x32-10 (philox.h) on kWidth counters at once; 32-bit words held in 64-bit lanes.
-inline void Philox(Vu c0, Vu c1, Vu c2, Vu c3, std::uint32_t k0, std::uint32_t k1, Vu* o0,
-                   Vu* o1, Vu* o2, Vu* o3) {
+inline void Philox(Vu c0, Vu c1, Vu c2, Vu c3, std::uint32_t k0, std::uint32_t k1, Vu* o0, Vu* o1,
+                   Vu* o2, Vu* o3) {
   const std::uint64_t kLow = 0xffffffffu;
   for (int round = 0; round < 10; ++round) {
     const Vu p0 = c0 * std::uint64_t{0xD2511F53u};
@@ -101,11 +101,11 @@ struct Minor {
   int sc[3];
   double sign;
 };
-constexpr Minor kMinors[10] = {
-    {{0, 1, 2}, {3, 4, 5}, +1}, {{0, 1, 3}, {2, 4, 5}, -1}, {{0, 1, 4}, {2, 3, 5}, +1},
-    {{0, 2, 3}, {1, 4, 5}, +1}, {{0, 2, 4}, {1, 3, 5}, -1}, {{0, 3, 4}, {1, 2, 5}, +1},
-    {{1, 2, 3}, {0, 4, 5}, -1}, {{1, 2, 4}, {0, 3, 5}, +1}, {{1, 3, 4}, {0, 2, 5}, -1},
-    {{2, 3, 4}, {0, 1, 5}, +1}};
+constexpr Minor kMinors[10] = {{{0, 1, 2}, {3, 4, 5}, +1}, {{0, 1, 3}, {2, 4, 5}, -1},
+                               {{0, 1, 4}, {2, 3, 5}, +1}, {{0, 2, 3}, {1, 4, 5}, +1},
+                               {{0, 2, 4}, {1, 3, 5}, -1}, {{0, 3, 4}, {1, 2, 5}, +1},
+                               {{1, 2, 3}, {0, 4, 5}, -1}, {{1, 2, 4}, {0, 3, 5}, +1},
+                               {{1, 3, 4}, {0, 2, 5}, -1}, {{2, 3, 4}, {0, 1, 5}, +1}};
 
 inline Vd Sqrt(Vd x) {
   for (int i = 0; i < kWidth; ++i) x[i] = std::sqrt(x[i]);
@@ -157,7 +157,9 @@ inline Vl SolveWristLanes(const FastKernelConstants& kc, const Vd R[9], const Vd
     c_p4[e] = cc[e] - av * cn.a4[e];
     v_p[e] = v[e] - av * cn.a4[e];
   }
-  const auto dot = [](const Vd x[3], const Vd y[3]) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const auto dot = [](const Vd x[3], const Vd y[3]) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
   const auto axis_cross = [](const std::array<double, 3>& a, const Vd x[3], const Vd y[3]) {
     return a[0] * (x[1] * y[2] - x[2] * y[1]) + a[1] * (x[2] * y[0] - x[0] * y[2]) +
            a[2] * (x[0] * y[1] - x[1] * y[0]);
@@ -204,8 +206,8 @@ inline Vl SolveWristLanes(const FastKernelConstants& kc, const Vd R[9], const Vd
 
 // Conditioned sampling: joint 6's angle as drawn (into c_q[5], s_q[5]), its tool axis w6 in
 // joint 6's frame, and the tool axis d on the cone's cap from (u_4, u_5).
-[[gnu::always_inline]] inline void ConeDraw(const FastKernelConstants& kc, const Vd u[6],
-                                            Vd c_q[6], Vd s_q[6], Vd d[3], Vd w6[3]) {
+[[gnu::always_inline]] inline void ConeDraw(const FastKernelConstants& kc, const Vd u[6], Vd c_q[6],
+                                            Vd s_q[6], Vd d[3], Vd w6[3]) {
   const FastKernelConstants::Joint& j6 = kc.joints[5];
   SinCos((j6.q_min + u[5] * j6.q_span) + j6.offset, &s_q[5], &c_q[5]);
   Vd M6[9];
@@ -227,8 +229,8 @@ inline Vl SolveWristLanes(const FastKernelConstants& kc, const Vd R[9], const Vd
 // Conditioned sampling, joints 4 and 5: the coin's wrist solution for the axis d, and the other
 // one where that has a joint beyond its limits; the lanes where either fits.
 [[gnu::always_inline]] inline Vl ConditionedWrist(const FastKernelConstants& kc, const Vd R[9],
-                                                  const Vd d[3], const Vd w6[3], Vu coin,
-                                                  Vd c_q[6], Vd s_q[6]) {
+                                                  const Vd d[3], const Vd w6[3], Vu coin, Vd c_q[6],
+                                                  Vd s_q[6]) {
   const Vl upper = reinterpret_cast<Vl>(coin) != 0;
   Vl valid = SolveWristLanes(kc, R, d, w6, upper, &c_q[3], &s_q[3], &c_q[4], &s_q[4]);
   bool all = true;
@@ -341,9 +343,8 @@ void EvaluatePack(const FastKernelConstants& kc, std::uint64_t seed, std::uint64
 
 }  // namespace
 
-void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist,
-                       bool conditioned, std::uint64_t seed, std::uint64_t first, int count,
-                       SampleBlock* out) {
+void EvaluateFastLanes(const FastKernelConstants& constants, bool spherical_wrist, bool conditioned,
+                       std::uint64_t seed, std::uint64_t first, int count, SampleBlock* out) {
   // Whole packs; lanes past `count` compute the next samples' values, which the caller ignores.
   for (int offset = 0; offset < count; offset += kWidth) {
     const std::uint64_t k = first + static_cast<std::uint64_t>(offset);

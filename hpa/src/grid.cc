@@ -6,8 +6,8 @@
 
 #include "binning_lanes.h"
 #include "workcell/common/input_error.h"
-#include "workcell/hpa/sample_block.h"
 #include "workcell/common/number_format.h"
+#include "workcell/hpa/sample_block.h"
 
 namespace workcell::hpa {
 
@@ -19,13 +19,13 @@ double PerformanceGrid::CellCount(double cell, double reach) {
 void PerformanceGrid::CheckSize(double cell, double reach) {
   if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
     throw InputError("cell", "expected a cell size > 0 and a finite reach > 0, found cell " +
-                     FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
+                                 FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
   }
   const double cells = CellCount(cell, reach);
   if (cells > kMaxCells) {
     throw InputError("cell", FormatNumber(cell) + " m gives " + FormatNumber(cells) +
-                     " grid cells for a reach of " + FormatNumber(reach) +
-                     " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
+                                 " grid cells for a reach of " + FormatNumber(reach) +
+                                 " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
   }
 }
 
@@ -44,7 +44,7 @@ PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
 PerformanceGrid PerformanceGrid::WithHalfRows(double cell, int half_rows) {
   if (half_rows < 1) {
     throw InputError("cell", "expected a grid of at least one row each side of z = 0, found " +
-                     std::to_string(half_rows));
+                                 std::to_string(half_rows));
   }
   // reach = half_rows cells less a little gives ceil(reach / cell) = half_rows exactly.
   const double reach = (half_rows - 0.5) * cell;
@@ -53,8 +53,8 @@ PerformanceGrid PerformanceGrid::WithHalfRows(double cell, int half_rows) {
   return grid;
 }
 
-void PerformanceGrid::AddPoints(const double* x, const double* y, const double* z,
-                                const double* w, int n) {
+void PerformanceGrid::AddPoints(const double* x, const double* y, const double* z, const double* w,
+                                int n) {
   std::array<long long, kFastBlock> cell;
   for (int first = 0; first < n; first += kFastBlock) {
     const int m = std::min(kFastBlock, n - first);

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
-#include <cmath>
 #include <numbers>
 #include <thread>
 
@@ -28,8 +28,8 @@ constexpr std::int64_t kBlockSize = 1 << 14;
 
 // An IsValid's failure: "KEY: WHAT" in *error, the key in *key, what in *detail (each when not
 // null); false.
-bool Invalid(const std::string& name, const std::string& what, std::string* error,
-             std::string* key, std::string* detail) {
+bool Invalid(const std::string& name, const std::string& what, std::string* error, std::string* key,
+             std::string* detail) {
   if (error != nullptr) *error = name + ": " + what;
   if (key != nullptr) *key = name;
   if (detail != nullptr) *detail = what;
@@ -62,15 +62,18 @@ bool ToolCone::IsValid(std::string* error, std::string* key, std::string* detail
   auto fail = [&](const std::string& name, const std::string& what) {
     return Invalid(name, what, error, key, detail);
   };
-  const auto deg = [](double rad) { return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg"; };
+  const auto deg = [](double rad) {
+    return FormatFixed(rad * 180.0 / std::numbers::pi, 1) + " deg";
+  };
   if (!axis_H.allFinite() || std::abs(axis_H.norm() - 1.0) > 1e-9) {
     return fail("tool_axis", "expected a unit vector, found length " + FormatNumber(axis_H.norm()));
   }
   if (axis_H.head<2>().norm() > 1e-9) {
-    return fail("tool_axis", "the process HPA revolves about joint 1 only for a tool axis along "
+    return fail("tool_axis",
+                "the process HPA revolves about joint 1 only for a tool axis along "
                 "it (0,0,1 or 0,0,-1 in the HPA frame H); found one " +
-                deg(std::acos(std::min(1.0, std::abs(axis_H.z())))) +
-                " from it, whose cone turns with joint 1");
+                    deg(std::acos(std::min(1.0, std::abs(axis_H.z())))) +
+                    " from it, whose cone turns with joint 1");
   }
   if (!std::isfinite(tilt) || tilt < 0.0 || tilt >= 0.5 * std::numbers::pi) {
     return fail("tilt", "expected a cone half-angle in [0, 90) deg, found " + deg(tilt));
@@ -94,21 +97,23 @@ bool HpaOptions::IsValid(std::string* error, std::string* key, std::string* deta
   };
   if (samples < 1 || samples > kMaxSamples) {
     return fail("samples", "expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
-                " (about 100 s per pass on 2 cores), found " + std::to_string(samples));
+                               " (about 100 s per pass on 2 cores), found " +
+                               std::to_string(samples));
   }
   if (thresholds.empty()) return fail("threshold", "expected at least one threshold, found none");
   if (thresholds.size() > kMaxThresholds) {
     return fail("threshold", "expected at most " + std::to_string(kMaxThresholds) +
-                " thresholds, found " + std::to_string(thresholds.size()));
+                                 " thresholds, found " + std::to_string(thresholds.size()));
   }
   for (double h : thresholds) {
     if (!std::isfinite(h) || h <= 0.0) {
       return fail("threshold", "expected values > 0, found " + FormatNumber(h));
     }
     if (threshold_mode == ThresholdMode::kRelative && h >= 1.0) {
-      return fail("threshold", "a relative threshold is a fraction of index_max in (0, 1) (1 or "
+      return fail("threshold",
+                  "a relative threshold is a fraction of index_max in (0, 1) (1 or "
                   "more leaves no sample), found " +
-                  FormatNumber(h) + " (an absolute threshold mode takes index units)");
+                      FormatNumber(h) + " (an absolute threshold mode takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
@@ -116,22 +121,22 @@ bool HpaOptions::IsValid(std::string* error, std::string* key, std::string* deta
   }
   if (lists < 1 || lists > kMaxLists) {
     return fail("lists", "expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
-                std::to_string(lists));
+                             std::to_string(lists));
   }
   if (tool_cone.has_value() && !tool_cone->IsValid(error, key, detail)) return false;
   if (map_bins != 0 &&
       (map_bins < DirectionBins::kMinPerSide || map_bins > DirectionBins::kMaxPerSide)) {
     return fail("map_bins", "expected 0 (no capability map) or " +
-                std::to_string(DirectionBins::kMinPerSide) + " to " +
-                std::to_string(DirectionBins::kMaxPerSide) + " direction bins a side, found " +
-                std::to_string(map_bins));
+                                std::to_string(DirectionBins::kMinPerSide) + " to " +
+                                std::to_string(DirectionBins::kMaxPerSide) +
+                                " direction bins a side, found " + std::to_string(map_bins));
   }
   if (!std::isfinite(map_cell) || map_cell <= 0.0) {
     return fail("map_cell", "expected a cell size > 0 m, found " + FormatNumber(map_cell));
   }
   if (threads < 0 || threads > kMaxThreads) {
-    return fail("threads", "expected 0 (all cores) to " + std::to_string(kMaxThreads) +
-                ", found " + std::to_string(threads));
+    return fail("threads", "expected 0 (all cores) to " + std::to_string(kMaxThreads) + ", found " +
+                               std::to_string(threads));
   }
   return true;
 }
@@ -188,8 +193,8 @@ std::string CoverageWarning(const HpaResult& result, const HpaProfile& profile) 
   if (profile.coverage >= kMinCoverage) return "";
   return "threshold " + FormatShortest(profile.threshold) + ": " +
          FormatFixed(100.0 * profile.coverage, 1) + " % of the cells inside the boundary hold a " +
-         "sample above h (expected at least " + FormatNumber(100.0 * kMinCoverage) + " %): " +
-         std::to_string(result.options.samples) + " samples are too few for " +
+         "sample above h (expected at least " + FormatNumber(100.0 * kMinCoverage) +
+         " %): " + std::to_string(result.options.samples) + " samples are too few for " +
          FormatNumber(result.options.cell) + " m cells; the profile is speckled with empty " +
          "cells (raise the samples or the cell size)";
 }
@@ -204,11 +209,11 @@ namespace {
 // What a run of ComputeHpa does, decided (and its memory bounded) before any sampling.
 struct HpaPlan {
   int threads = 1;
-  bool fast = false;         // the fast kernel samples
-  bool process = false;      // a tool cone: the process HPA too
-  bool conditioned = false;  // ... drawn in the cone (else by rejection from the paper's)
-  bool relative = false;     // h a fraction of index_max: a second pass counts above it
-  bool with_map = false;     // the 4D capability map, from pass 1
+  bool fast = false;          // the fast kernel samples
+  bool process = false;       // a tool cone: the process HPA too
+  bool conditioned = false;   // ... drawn in the cone (else by rejection from the paper's)
+  bool relative = false;      // h a fraction of index_max: a second pass counts above it
+  bool with_map = false;      // the 4D capability map, from pass 1
   bool in_base_frame = true;  // H is B
   double grid_reach = 0.0, map_reach = 0.0;  // m
   std::int64_t n_blocks = 0;
@@ -254,8 +259,8 @@ void SizeHpa(const robot::RobotModel& model, const HpaOptions& options, HpaPlan*
   }
   if (options.cell > 0.5 * reach) {
     throw InputError("cell", "expected a cell smaller than half the robot's reach of " +
-                     FormatNumber(reach) + " m (" + model.source + "), found " +
-                     FormatNumber(options.cell) + " m");
+                                 FormatNumber(reach) + " m (" + model.source + "), found " +
+                                 FormatNumber(options.cell) + " m");
   }
   plan.grid_reach = reach * (1.0 + 1e-9) + options.cell;
   // One grid per worker and the merged one: bound their memory before any is allocated.
@@ -264,16 +269,17 @@ void SizeHpa(const robot::RobotModel& model, const HpaOptions& options, HpaPlan*
       PerformanceGrid::CellCount(options.cell, plan.grid_reach) * PerformanceGrid::kBytesPerCell;
   if (grid_bytes * (plan.threads + 1) * (plan.process ? 2 : 1) > kMaxGridBytes) {
     throw InputError("threads", std::to_string(plan.threads) + " workers with a grid of " +
-                     FormatNumber(std::round(grid_bytes / 1e6)) + " MB each (cell " +
-                     FormatNumber(options.cell) + " m) need more than " +
-                     FormatNumber(kMaxGridBytes / 1e9) + " GB: use fewer threads or a larger cell");
+                                    FormatNumber(std::round(grid_bytes / 1e6)) + " MB each (cell " +
+                                    FormatNumber(options.cell) + " m) need more than " +
+                                    FormatNumber(kMaxGridBytes / 1e9) +
+                                    " GB: use fewer threads or a larger cell");
   }
   plan.map_reach = reach * (1.0 + 1e-9) + options.map_cell;
   if (plan.with_map) {
     if (options.map_cell > 0.5 * reach) {
       throw InputError("map_cell", "expected a cell smaller than half the robot's reach of " +
-                       FormatNumber(reach) + " m (" + model.source + "), found " +
-                       FormatNumber(options.map_cell) + " m");
+                                       FormatNumber(reach) + " m (" + model.source + "), found " +
+                                       FormatNumber(options.map_cell) + " m");
     }
     try {
       PerformanceGrid::CheckSize(options.map_cell, plan.map_reach);
@@ -283,12 +289,13 @@ void SizeHpa(const robot::RobotModel& model, const HpaOptions& options, HpaPlan*
     const double map_bytes =
         CapabilityMap::Bytes(options.map_cell, plan.map_reach, options.map_bins);
     if (map_bytes * (plan.threads + 1) > kMaxGridBytes) {
-      throw InputError("threads", std::to_string(plan.threads) + " workers with a capability map of " +
-                       FormatNumber(std::round(map_bytes / 1e6)) + " MB each (map cell " +
-                       FormatNumber(options.map_cell) + " m, " +
-                       std::to_string(options.map_bins * options.map_bins) +
-                       " bins) need more than " + FormatNumber(kMaxGridBytes / 1e9) +
-                       " GB: use fewer threads, a larger map cell or fewer bins");
+      throw InputError("threads", std::to_string(plan.threads) +
+                                      " workers with a capability map of " +
+                                      FormatNumber(std::round(map_bytes / 1e6)) +
+                                      " MB each (map cell " + FormatNumber(options.map_cell) +
+                                      " m, " + std::to_string(options.map_bins * options.map_bins) +
+                                      " bins) need more than " + FormatNumber(kMaxGridBytes / 1e9) +
+                                      " GB: use fewer threads, a larger map cell or fewer bins");
     }
   }
 }
@@ -427,8 +434,7 @@ void CountAbove(const SampleBlock& block, int n, const std::vector<double>& h, T
 int KeepInCone(const ToolCone& cone, const SampleBlock& block, int n, SampleBlock* kept) {
   int m = 0;
   for (int l = 0; l < n; ++l) {
-    if (block.w[l] < 0.0 ||
-        !InCone(cone, Eigen::Vector3d(block.ax[l], block.ay[l], block.az[l]))) {
+    if (block.w[l] < 0.0 || !InCone(cone, Eigen::Vector3d(block.ax[l], block.ay[l], block.az[l]))) {
       continue;
     }
     kept->x[m] = block.x[l];
@@ -515,16 +521,18 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   // Pass 1: the performance grid and index_max (and, for absolute thresholds, the counts); under
   // rejection, the process HPA's grid from the same samples.
   const bool rejection = plan.process && !plan.conditioned;
-  passes.Run([&](int t, const SampleBlock& block, int n) {
-    AddToTally(block, n, &plain[t]);
-    if (plan.with_map) maps[t].AddBlock(block, n);
-    if (!plan.relative) CountAbove(block, n, options.thresholds, &plain[t]);
-    if (rejection) {
-      const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
-      AddToTally(kept[t], m, &cone[t]);
-      if (!plan.relative) CountAbove(kept[t], m, options.thresholds, &cone[t]);
-    }
-  }, false);
+  passes.Run(
+      [&](int t, const SampleBlock& block, int n) {
+        AddToTally(block, n, &plain[t]);
+        if (plan.with_map) maps[t].AddBlock(block, n);
+        if (!plan.relative) CountAbove(block, n, options.thresholds, &plain[t]);
+        if (rejection) {
+          const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
+          AddToTally(kept[t], m, &cone[t]);
+          if (!plan.relative) CountAbove(kept[t], m, options.thresholds, &cone[t]);
+        }
+      },
+      false);
   Tally plain_total = MergeTallies(&plain);
   if (plan.with_map) {
     maps[0].Flush();
@@ -540,21 +548,25 @@ HpaResult ComputeHpa(const robot::RobotModel& model, const HpaOptions& options,
   }
   // The conditioned samples' pass, once h is known: their grid and counts.
   if (plan.conditioned) {
-    passes.Run([&](int t, const SampleBlock& block, int n) {
-      const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
-      AddToTally(kept[t], m, &cone[t]);
-      CountAbove(kept[t], m, h, &cone[t]);
-    }, true);
+    passes.Run(
+        [&](int t, const SampleBlock& block, int n) {
+          const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
+          AddToTally(kept[t], m, &cone[t]);
+          CountAbove(kept[t], m, h, &cone[t]);
+        },
+        true);
   }
   // Pass 2 (relative thresholds): count the samples above each h.
   if (plan.relative) {
-    passes.Run([&](int t, const SampleBlock& block, int n) {
-      CountAbove(block, n, h, &plain[t]);
-      if (rejection) {
-        const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
-        CountAbove(kept[t], m, h, &cone[t]);
-      }
-    }, false);
+    passes.Run(
+        [&](int t, const SampleBlock& block, int n) {
+          CountAbove(block, n, h, &plain[t]);
+          if (rejection) {
+            const int m = KeepInCone(*options.tool_cone, block, n, &kept[t]);
+            CountAbove(kept[t], m, h, &cone[t]);
+          }
+        },
+        false);
   }
   if (progress) progress(plan.passes * options.samples, plan.passes * options.samples);
 

@@ -1,13 +1,12 @@
 #include "workcell/hpa/sampler.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
-
 #include "philox.h"
-#include "wrist_solve.h"
 #include "workcell/common/input_error.h"
+#include "wrist_solve.h"
 
 namespace workcell::hpa {
 
@@ -27,7 +26,8 @@ std::array<double, 6> SampleUniforms(std::uint64_t seed, std::uint64_t k, std::u
   return u;
 }
 
-void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k, robot::JointVector* q) {
+void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k,
+                  robot::JointVector* q) {
   const int n = model.num_joints();
   q->resize(n);
   (*q)[0] = 0.0;  // Eq. 4: q_1 = 0; the index does not depend on joint 1.
@@ -50,8 +50,8 @@ void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint6
                          static_cast<std::uint32_t>(pair), 0u},
                         key);
     }
-    const double u = (l - 1) % 2 == 0 ? UniformFromBits(bits[0], bits[1])
-                                       : UniformFromBits(bits[2], bits[3]);
+    const double u =
+        (l - 1) % 2 == 0 ? UniformFromBits(bits[0], bits[1]) : UniformFromBits(bits[2], bits[3]);
     const robot::RevoluteJoint& joint = model.joints[l];
     (*q)[l] = joint.q_min + u * (joint.q_max - joint.q_min);
   }
@@ -109,8 +109,8 @@ bool SampleJointsInCone(const robot::RobotModel& model, const ToolCone& cone,
   return false;
 }
 
-SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index, const robot::JointVector& q,
-                           robot::KinematicsData* data) {
+SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index,
+                           const robot::JointVector& q, robot::KinematicsData* data) {
   robot::ForwardKinematics(model, q, data);
   robot::Jacobian J;
   robot::GeometricJacobian(model, *data, &J);

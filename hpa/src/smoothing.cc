@@ -1,9 +1,8 @@
 #include "workcell/hpa/smoothing.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Eigenvalues>
 
 namespace workcell::hpa {
 

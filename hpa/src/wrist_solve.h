@@ -2,9 +2,8 @@
 
 // The conditioned sampler's wrist solution (SampleJointsInCone): joints 4 and 5 for a tool axis.
 // The fast kernel's lanes solve the same equations on plain arrays (fast_kernel_lanes.cc).
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "workcell/common/input_error.h"
 #include "workcell/robot/robot_model.h"
@@ -37,7 +36,8 @@ inline constexpr double kParallelWrist = 1e-12;
 inline void RequireSolvableWrist(const robot::RobotModel& model, const WristAxes& wrist) {
   const double k = wrist.a4.dot(wrist.b5);
   if (1.0 - k * k < kParallelWrist) {
-    throw InputError(model.source + ": joints 4 and 5 are parallel: the wrist cannot be solved "
+    throw InputError(model.source +
+                     ": joints 4 and 5 are parallel: the wrist cannot be solved "
                      "for a tool axis (use rejection sampling for the process HPA)");
   }
 }

@@ -1,14 +1,14 @@
 #include "assimp_read.h"
 
+#include <assimp/BaseImporter.h>
+#include <assimp/importerdesc.h>
+
 #include <cstddef>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <assimp/BaseImporter.h>
-#include <assimp/importerdesc.h>
 
 #include "file_util.h"
 #include "path_formats.h"

@@ -2,10 +2,10 @@
 
 // assimp's ReadFile behind the mesh and path loaders, after the checks that keep assimp 5.2
 // (Debian 12's libassimp 5.2.5) from reading inputs on which it writes outside its buffers.
-#include <string>
+#include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <assimp/scene.h>
+#include <string>
 
 namespace workcell::io::internal {
 

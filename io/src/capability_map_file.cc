@@ -53,7 +53,8 @@ class Reader {
   }
   double Double(const char* field) {
     const double v = std::bit_cast<double>(U(8, field));
-    if (!std::isfinite(v)) Fail(std::string(field) + ": expected a finite number, found " + FormatNumber(v));
+    if (!std::isfinite(v))
+      Fail(std::string(field) + ": expected a finite number, found " + FormatNumber(v));
     return v;
   }
   std::string Text(const char* field) {
@@ -237,13 +238,13 @@ CapabilityMapFile ParseCapabilityMap(const std::string& bytes, const std::string
   h.samples = static_cast<std::int64_t>(in.U(8, "samples"));
   h.seed = in.U(8, "seed");
   if (!(h.cell > 0.0) || half_rows < 1 || half_rows > 1'000'000) {
-    in.Fail("expected a cell > 0 m and 1 to 1000000 rows, found a cell of " +
-            FormatNumber(h.cell) + " m and " + std::to_string(half_rows) + " rows");
+    in.Fail("expected a cell > 0 m and 1 to 1000000 rows, found a cell of " + FormatNumber(h.cell) +
+            " m and " + std::to_string(half_rows) + " rows");
   }
   if (per_side < static_cast<std::uint64_t>(hpa::DirectionBins::kMinPerSide) ||
       per_side > static_cast<std::uint64_t>(hpa::DirectionBins::kMaxPerSide)) {
-    in.Fail("bins_per_side: expected " + std::to_string(hpa::DirectionBins::kMinPerSide) +
-            " to " + std::to_string(hpa::DirectionBins::kMaxPerSide) + ", found " +
+    in.Fail("bins_per_side: expected " + std::to_string(hpa::DirectionBins::kMinPerSide) + " to " +
+            std::to_string(hpa::DirectionBins::kMaxPerSide) + ", found " +
             std::to_string(per_side));
   }
   if (h.samples < 1) in.Fail("samples: expected at least 1, found " + std::to_string(h.samples));
@@ -255,9 +256,8 @@ CapabilityMapFile ParseCapabilityMap(const std::string& bytes, const std::string
   // The exact size the header and n imply, checked before the lattice is built.
   const std::size_t rest = bytes.size() - in.at();
   if (n > (rest - std::min<std::size_t>(rest, 8)) / entry || rest != n * entry + 8) {
-    in.Fail("truncated or padded: expected " + std::to_string(in.at()) + " + " +
-            std::to_string(n) + " x " + std::to_string(entry) + " + 8 bytes, found " +
-            std::to_string(bytes.size()));
+    in.Fail("truncated or padded: expected " + std::to_string(in.at()) + " + " + std::to_string(n) +
+            " x " + std::to_string(entry) + " + 8 bytes, found " + std::to_string(bytes.size()));
   }
   const std::uint64_t stored = internal::GetLittleEndian(bytes, bytes.size() - 8, 8);
   const std::string_view body = std::string_view(bytes).substr(0, bytes.size() - 8);
@@ -325,8 +325,10 @@ CapabilityMapFile ReadCapabilityMap(const std::string& path, const CapabilityMap
     // One line, the differences joined: a message a log or a terminal keeps together.
     std::string what;
     for (const std::string& d : differences) what += (what.empty() ? " " : "; ") + d;
-    throw InputError(path + ": the capability map was computed for another robot, tool or "
-                            "sampling ('" + file.header.robot + "'):" + what +
+    throw InputError(path +
+                     ": the capability map was computed for another robot, tool or "
+                     "sampling ('" +
+                     file.header.robot + "'):" + what +
                      "; compute it again for this one (workcell hpa MODEL --map)");
   }
   return file;

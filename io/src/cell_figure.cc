@@ -78,8 +78,13 @@ int StepDecimals(double step) {
 
 // Text readable over anything: a white halo under the glyphs.
 SvgAttributes Label(double x, double y, const char* anchor = "start", double size = 11) {
-  return {{"x", x},         {"y", y},          {"text-anchor", anchor}, {"font-size", size},
-          {"stroke", "white"}, {"stroke-width", 3}, {"paint-order", "stroke"}};
+  return {{"x", x},
+          {"y", y},
+          {"text-anchor", anchor},
+          {"font-size", size},
+          {"stroke", "white"},
+          {"stroke-width", 3},
+          {"paint-order", "stroke"}};
 }
 
 // A name at (x, y), moved left or right as needed to stay inside the view's frame.
@@ -95,12 +100,14 @@ void NameInView(const View& view, double x, double y, const std::string& text, S
 void Grid(const View& view, double step, double v_shift, SvgWriter* svg) {
   svg->BeginGroup({{"stroke", "#e6e6e6"}, {"stroke-width", 0.8}});
   for (double u : Ticks(view.u_lo, view.u_hi(), step)) {
-    svg->Element("line", {{"x1", view.X(u)}, {"y1", view.y0}, {"x2", view.X(u)},
-                          {"y2", view.y0 + view.h}});
+    svg->Element("line",
+                 {{"x1", view.X(u)}, {"y1", view.y0}, {"x2", view.X(u)}, {"y2", view.y0 + view.h}});
   }
   for (double v : Ticks(view.v_lo() + v_shift, view.v_hi + v_shift, step)) {
-    svg->Element("line", {{"x1", view.x0}, {"y1", view.Y(v - v_shift)},
-                          {"x2", view.x0 + view.w}, {"y2", view.Y(v - v_shift)}});
+    svg->Element("line", {{"x1", view.x0},
+                          {"y1", view.Y(v - v_shift)},
+                          {"x2", view.x0 + view.w},
+                          {"y2", view.Y(v - v_shift)}});
   }
   svg->End().Newline();
 }
@@ -114,12 +121,19 @@ void ViewAxes(const View& view, double step, double v_shift, bool grid, const st
   const std::vector<double> us = Ticks(view.u_lo, view.u_hi(), step);
   const std::vector<double> vs = Ticks(view.v_lo() + v_shift, view.v_hi + v_shift, step);
   if (grid) Grid(view, step, v_shift, svg);
-  svg->Element("rect", {{"x", view.x0}, {"y", view.y0}, {"width", view.w}, {"height", view.h},
-                        {"fill", "none"}, {"stroke", "black"}})
+  svg->Element("rect", {{"x", view.x0},
+                        {"y", view.y0},
+                        {"width", view.w},
+                        {"height", view.h},
+                        {"fill", "none"},
+                        {"stroke", "black"}})
       .Newline();
   for (double u : us) {
     svg->BeginGroup({{"class", "tick-x"}});
-    svg->Element("line", {{"x1", view.X(u)}, {"y1", bottom}, {"x2", view.X(u)}, {"y2", bottom + 4},
+    svg->Element("line", {{"x1", view.X(u)},
+                          {"y1", bottom},
+                          {"x2", view.X(u)},
+                          {"y2", bottom + 4},
                           {"stroke", "black"}});
     svg->Text({{"x", view.X(u)}, {"y", bottom + 16}, {"text-anchor", "middle"}},
               Decimals(u, decimals));
@@ -152,8 +166,11 @@ void ClipTo(const View& view, const std::string& id, SvgWriter* svg) {
 // The marker of a point outside: a cross of half-width 3.2 about (x, y).
 SvgPathData Cross(double x, double y) {
   const double a = 3.2;
-  return SvgPathData().MoveTo(x - a, y - a).LineTo(x + a, y + a).MoveTo(x - a, y + a).LineTo(
-      x + a, y - a);
+  return SvgPathData()
+      .MoveTo(x - a, y - a)
+      .LineTo(x + a, y + a)
+      .MoveTo(x - a, y + a)
+      .LineTo(x + a, y - a);
 }
 
 // A path point: a dot of the scale's colour at t with a dark rim (legible on the region's
@@ -162,8 +179,12 @@ void PointMark(double x, double y, double t, bool outside, SvgWriter* svg) {
   if (outside) {
     svg->Element("path", {{"stroke", kOutside}, {"stroke-width", 1.8}, {"d", Cross(x, y)}});
   } else {
-    svg->Element("circle", {{"cx", x}, {"cy", y}, {"r", 2.6}, {"fill", TrafficLightColour(t)},
-                            {"stroke", "#222"}, {"stroke-width", 0.5}});
+    svg->Element("circle", {{"cx", x},
+                            {"cy", y},
+                            {"r", 2.6},
+                            {"fill", TrafficLightColour(t)},
+                            {"stroke", "#222"},
+                            {"stroke-width", 0.5}});
   }
 }
 
@@ -282,15 +303,25 @@ void ColourBar(double x, double y, double width, const std::string& title,
   svg->Text({{"x", x}, {"y", y}}, title).Newline();
   constexpr int kSteps = 24;
   for (int k = 0; k < kSteps; ++k) {
-    svg->Element("rect", {{"x", x + width * k / kSteps}, {"y", y + 6},
-                          {"width", width / kSteps + 0.3}, {"height", 12},
+    svg->Element("rect", {{"x", x + width * k / kSteps},
+                          {"y", y + 6},
+                          {"width", width / kSteps + 0.3},
+                          {"height", 12},
                           {"fill", TrafficLightColour((k + 0.5) / kSteps)}});
   }
-  svg->Element("rect", {{"x", x}, {"y", y + 6}, {"width", width}, {"height", 12}, {"fill", "none"},
-                        {"stroke", "#333"}, {"stroke-width", 0.6}});
+  svg->Element("rect", {{"x", x},
+                        {"y", y + 6},
+                        {"width", width},
+                        {"height", 12},
+                        {"fill", "none"},
+                        {"stroke", "#333"},
+                        {"stroke-width", 0.6}});
   for (const auto& [f, label] : ticks) {
-    svg->Element("line", {{"x1", x + f * width}, {"y1", y + 18}, {"x2", x + f * width},
-                          {"y2", y + 22}, {"stroke", "black"}});
+    svg->Element("line", {{"x1", x + f * width},
+                          {"y1", y + 18},
+                          {"x2", x + f * width},
+                          {"y2", y + 22},
+                          {"stroke", "black"}});
     svg->Text({{"x", x + f * width}, {"y", y + 33}, {"text-anchor", "middle"}}, label);
   }
   svg->End().Newline();
@@ -320,8 +351,13 @@ placement::ExecutionFailureReason FailureAt(const placement::CheckResult& result
 
 // A point where its path fails to execute: a ring about its mark, the reason as its tooltip.
 void FailingMark(double x, double y, placement::ExecutionFailureReason reason, SvgWriter* svg) {
-  svg->Begin("circle", {{"class", "failing-point"}, {"cx", x}, {"cy", y}, {"r", 5.5},
-                        {"fill", "none"}, {"stroke", kOutside}, {"stroke-width", 1.4}});
+  svg->Begin("circle", {{"class", "failing-point"},
+                        {"cx", x},
+                        {"cy", y},
+                        {"r", 5.5},
+                        {"fill", "none"},
+                        {"stroke", kOutside},
+                        {"stroke-width", 1.4}});
   svg->Title(std::string(placement::ToString(reason))).End();
 }
 
@@ -335,7 +371,8 @@ void PathPoints(const placement::CheckResult& result, double margin_top, At at, 
       const Vector2d xy = at(p);
       PointMark(xy.x(), xy.y(), p.margin / margin_top, !p.inside, svg);
       const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
-      if (reason != placement::ExecutionFailureReason::kNone) FailingMark(xy.x(), xy.y(), reason, svg);
+      if (reason != placement::ExecutionFailureReason::kNone)
+        FailingMark(xy.x(), xy.y(), reason, svg);
     }
   }
 }
@@ -462,9 +499,9 @@ std::pair<Vector2d, Vector2d> SideViewExtent(const placement::CheckResult& resul
 // the floor's first, then each body's once, by its outline facing the paths when it has one.
 // `boxes` are the outlines' boxes in SVG units; (x_b, y_b) the base's mark.
 void SideViewNames(const View& view, const std::vector<Outline>& outlines,
-                   const std::vector<std::pair<Vector2d, Vector2d>>& boxes, double x_b,
-                   double y_b, const std::string& base, double y_floor, bool floor,
-                   LabelLayout* layout, SvgWriter* svg) {
+                   const std::vector<std::pair<Vector2d, Vector2d>>& boxes, double x_b, double y_b,
+                   const std::string& base, double y_floor, bool floor, LabelLayout* layout,
+                   SvgWriter* svg) {
   LabelLayout& labels = *layout;
   const double w_base = TextWidth(base);
   const Vector2d at_base = labels.Place(base, {{x_b + 10, y_b + 15},
@@ -474,8 +511,8 @@ void SideViewNames(const View& view, const std::vector<Outline>& outlines,
   svg->Text(Label(at_base.x(), at_base.y()), base).Newline();
   if (floor) {
     const double w = TextWidth("floor");
-    const Vector2d at = labels.Place("floor", {{view.x0 + view.w - 6 - w, y_floor + 14},
-                                               {view.x0 + 6, y_floor + 14}});
+    const Vector2d at = labels.Place(
+        "floor", {{view.x0 + view.w - 6 - w, y_floor + 14}, {view.x0 + 6, y_floor + 14}});
     svg->Text(Label(at.x(), at.y()), "floor").Newline();
   }
   std::vector<const placement::PlacedBody*> named;
@@ -525,11 +562,18 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
   // The region is cut at the floor (the robot cannot reach into it), the bodies are not (what
   // stands below the floor is there).
   if (floor) {
-    svg->Element("rect", {{"class", "floor"}, {"x", view.x0}, {"y", y_floor}, {"width", view.w},
+    svg->Element("rect", {{"class", "floor"},
+                          {"x", view.x0},
+                          {"y", y_floor},
+                          {"width", view.w},
                           {"height", std::max(0.0, view.y0 + view.h - y_floor)},
                           {"fill", kFloorFill}});
-    svg->Element("line", {{"x1", view.x0}, {"y1", y_floor}, {"x2", view.x0 + view.w},
-                          {"y2", y_floor}, {"stroke", "#7a6a4f"}, {"stroke-width", 1.4}})
+    svg->Element("line", {{"x1", view.x0},
+                          {"y1", y_floor},
+                          {"x2", view.x0 + view.w},
+                          {"y2", y_floor},
+                          {"stroke", "#7a6a4f"},
+                          {"stroke-width", 1.4}})
         .Newline();
   }
   for (const Section& section : sections) {
@@ -539,14 +583,19 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
         xy.emplace_back(view.X(section.sign * v.x()), view.Y(v.y()));
       }
       if (xy.size() < 3) continue;
-      svg->Element("polygon", {{"class", section.cls}, {"fill", section.fill},
-                               {"stroke", section.stroke}, {"points", SvgPoints(xy)}})
+      svg->Element("polygon", {{"class", section.cls},
+                               {"fill", section.fill},
+                               {"stroke", section.stroke},
+                               {"points", SvgPoints(xy)}})
           .Newline();
     }
   }
   // Joint 1's axis.
-  svg->Element("line", {{"x1", view.X(0)}, {"y1", view.y0}, {"x2", view.X(0)},
-                        {"y2", view.y0 + view.h}, {"stroke", "#555"},
+  svg->Element("line", {{"x1", view.X(0)},
+                        {"y1", view.y0},
+                        {"x2", view.X(0)},
+                        {"y2", view.y0 + view.h},
+                        {"stroke", "#555"},
                         {"stroke-dasharray", "8 3 2 3"}})
       .Newline();
   std::vector<std::pair<Vector2d, Vector2d>> boxes;  // of each outline, SVG units
@@ -571,21 +620,22 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
   const Vector3d p_HBo = X_HW * cell.X_WB.translation();
   const double x_b = view.X(std::hypot(p_HBo.x(), p_HBo.y())), y_b = view.Y(p_HBo.z());
   svg->Element("path", {{"d", SvgPathData().MoveTo(x_b - 7, y_b).LineTo(x_b + 7, y_b)},
-                        {"stroke", "black"}, {"stroke-width", 2}});
-  PathPoints(result, margin_top,
-             [&](const placement::CheckedPoint& p) { return Vector2d(view.X(p.r), view.Y(p.z)); },
-             svg);
+                        {"stroke", "black"},
+                        {"stroke-width", 2}});
+  PathPoints(
+      result, margin_top,
+      [&](const placement::CheckedPoint& p) { return Vector2d(view.X(p.r), view.Y(p.z)); }, svg);
   svg->Newline().End().Newline();
 
   const double base_height = cell.X_WB.translation().z();
   LabelLayout labels(view.x0, view.y0, view.w, view.h);
-  AvoidPoints(result, [&](const placement::CheckedPoint& p) {
-    return Vector2d(view.X(p.r), view.Y(p.z));
-  }, &labels);
-  SideViewNames(view, outlines, boxes, x_b, y_b,
-                floor && base_height > 0.005 ? "base B, " + FormatFixed(base_height, 3) + " m up"
-                                             : "base B",
-                y_floor, floor, &labels, svg);
+  AvoidPoints(
+      result, [&](const placement::CheckedPoint& p) { return Vector2d(view.X(p.r), view.Y(p.z)); },
+      &labels);
+  SideViewNames(
+      view, outlines, boxes, x_b, y_b,
+      floor && base_height > 0.005 ? "base B, " + FormatFixed(base_height, 3) + " m up" : "base B",
+      y_floor, floor, &labels, svg);
   ViewAxes(view, step, floor ? -z_floor : 0.0, false,
            "u: from joint 1's axis towards the paths (behind it < 0) [m]",
            floor ? "height above the floor [m]" : "z along joint 1's axis, from the HPA frame [m]",
@@ -595,7 +645,9 @@ void SideView(const placement::CheckResult& result, const placement::HpaRegion& 
   const std::string wedge_words =
       facing.full() ? "every azimuth"
                     : "azimuths " + FormatFixed(a0, 0) + " to " + FormatFixed(a1, 0) + " deg of H";
-  svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 50}, {"text-anchor", "middle"},
+  svg->Text({{"x", view.x0 + view.w / 2},
+             {"y", view.y0 + view.h + 50},
+             {"text-anchor", "middle"},
              {"font-weight", "bold"}},
             "side view: the vertical plane through joint 1 and the paths")
       .Newline();
@@ -656,7 +708,9 @@ void FloorPlanRegion(const placement::HpaRegion& region, const CellDrawing& cell
                 {&region.back(), &region.back_sector(), kBackFill, kBackStroke, "region-back"}};
   for (const auto& half : halves) {
     for (const auto& [r0, r1] : Cut(*half.loops, z_cut)) {
-      svg->Element("path", {{"class", half.cls}, {"fill", half.fill}, {"stroke", half.stroke},
+      svg->Element("path", {{"class", half.cls},
+                            {"fill", half.fill},
+                            {"stroke", half.stroke},
                             {"fill-rule", "evenodd"},
                             {"d", Annulus(view, cell.X_WH, *half.sector, r0, r1, z_cut)}})
           .Newline();
@@ -678,19 +732,27 @@ void FloorPlanRobot(const CellDrawing& cell, const AzimuthWedge& facing, const V
   const Vector3d o_W = cell.X_WH.translation();
   const Vector3d b_W = cell.X_WB.translation();
   const Vector3d x_W = b_W + 0.25 * cell.X_WB.rotation().col(0);
-  svg->Element("line", {{"x1", view.X(b_W.x())}, {"y1", view.Y(b_W.y())}, {"x2", view.X(x_W.x())},
-                        {"y2", view.Y(x_W.y())}, {"stroke", "black"}, {"stroke-width", 1.6}});
-  svg->Element("circle", {{"cx", view.X(o_W.x())}, {"cy", view.Y(o_W.y())}, {"r", 3.5},
-                          {"fill", "black"}})
+  svg->Element("line", {{"x1", view.X(b_W.x())},
+                        {"y1", view.Y(b_W.y())},
+                        {"x2", view.X(x_W.x())},
+                        {"y2", view.Y(x_W.y())},
+                        {"stroke", "black"},
+                        {"stroke-width", 1.6}});
+  svg->Element("circle",
+               {{"cx", view.X(o_W.x())}, {"cy", view.Y(o_W.y())}, {"r", 3.5}, {"fill", "black"}})
       .Newline();
-  const Vector3d d_W = cell.X_WH.rotation() *
-                       Vector3d(std::cos(facing.centre), std::sin(facing.centre), 0.0);
+  const Vector3d d_W =
+      cell.X_WH.rotation() * Vector3d(std::cos(facing.centre), std::sin(facing.centre), 0.0);
   if (d_W.head<2>().norm() > 1e-6) {
     const Vector2d d = d_W.head<2>().normalized() * (view.w + view.h) / view.scale;
-    svg->Element("line", {{"class", "elevation-plane"}, {"x1", view.X(o_W.x() - d.x())},
-                          {"y1", view.Y(o_W.y() - d.y())}, {"x2", view.X(o_W.x() + d.x())},
-                          {"y2", view.Y(o_W.y() + d.y())}, {"stroke", "#555"},
-                          {"stroke-width", 0.9}, {"stroke-dasharray", "6 4"}})
+    svg->Element("line", {{"class", "elevation-plane"},
+                          {"x1", view.X(o_W.x() - d.x())},
+                          {"y1", view.Y(o_W.y() - d.y())},
+                          {"x2", view.X(o_W.x() + d.x())},
+                          {"y2", view.Y(o_W.y() + d.y())},
+                          {"stroke", "#555"},
+                          {"stroke-width", 0.9},
+                          {"stroke-dasharray", "6 4"}})
         .Newline();
   }
 }
@@ -699,13 +761,15 @@ void FloorPlanRobot(const CellDrawing& cell, const AzimuthWedge& facing, const V
 // the points and the scale bar at (bx, by)): the workpiece's and the footprint's at their
 // centroids, an obstacle's inside its top-left corner (the part stands on one: their centroids
 // meet), each moved to a free spot when that one is taken; "robot" by joint 1 without a footprint.
-void FloorPlanNames(const placement::CheckResult& result, const CellDrawing& cell,
-                    const View& view, double scale_bar_width, double bx, double by,
-                    SvgWriter* svg) {
+void FloorPlanNames(const placement::CheckResult& result, const CellDrawing& cell, const View& view,
+                    double scale_bar_width, double bx, double by, SvgWriter* svg) {
   LabelLayout labels(view.x0, view.y0, view.w, view.h);
-  AvoidPoints(result, [&](const placement::CheckedPoint& p) {
-    return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
-  }, &labels);
+  AvoidPoints(
+      result,
+      [&](const placement::CheckedPoint& p) {
+        return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
+      },
+      &labels);
   labels.Avoid({bx, by - 16, bx + scale_bar_width + 30, by + 2});
   bool footprint = false;
   for (const placement::PlacedBody& body : cell.bodies) {
@@ -745,7 +809,9 @@ void ScaleBar(double bx, double by, double width, double step, SvgWriter* svg) {
                                   .LineTo(bx, by)
                                   .LineTo(bx + width, by)
                                   .LineTo(bx + width, by - 4)},
-                        {"fill", "none"}, {"stroke", "black"}, {"stroke-width", 1.6}});
+                        {"fill", "none"},
+                        {"stroke", "black"},
+                        {"stroke-width", 1.6}});
   svg->Text(Label(bx + width / 2, by - 6, "middle"), Decimals(step, StepDecimals(step)) + " m");
   svg->End().Newline();
 }
@@ -753,8 +819,8 @@ void ScaleBar(double bx, double by, double width, double step, SvgWriter* svg) {
 // The floor plan: W from above, the region cut at the paths' median height, the bodies, the
 // robot, the points, a scale bar.
 void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion& region,
-               const CellDrawing& cell, const AzimuthWedge& facing, double top,
-               double margin_top, SvgWriter* svg) {
+               const CellDrawing& cell, const AzimuthWedge& facing, double top, double margin_top,
+               SvgWriter* svg) {
   const bool upright = cell.X_WH.rotation()(2, 2) > 1.0 - 1e-9;
   const bool floor = cell.floor && upright;
   const double z_cut = MedianHeight(result);
@@ -771,16 +837,20 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
     if (hull.size() < 3) continue;
     std::vector<Vector2d> drawn;
     for (const Vector2d& v : hull) drawn.emplace_back(view.X(v.x()), view.Y(v.y()));
-    svg->Begin("polygon", {{"class", "body"}, {"fill", body.colour}, {"fill-opacity", 0.45},
-                           {"stroke", "#333"}, {"points", SvgPoints(drawn)}});
+    svg->Begin("polygon", {{"class", "body"},
+                           {"fill", body.colour},
+                           {"fill-opacity", 0.45},
+                           {"stroke", "#333"},
+                           {"points", SvgPoints(drawn)}});
     svg->Title(body.name).End().Newline();
   }
   FloorPlanRobot(cell, facing, view, svg);
-  PathPoints(result, margin_top,
-             [&](const placement::CheckedPoint& p) {
-               return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
-             },
-             svg);
+  PathPoints(
+      result, margin_top,
+      [&](const placement::CheckedPoint& p) {
+        return Vector2d(view.X(p.p_W.x()), view.Y(p.p_W.y()));
+      },
+      svg);
   svg->Newline();
   svg->End().Newline();
   const double bx = view.x0 + 14, by = view.y0 + view.h - 16;  // the scale bar, bottom left
@@ -788,7 +858,9 @@ void FloorPlan(const placement::CheckResult& result, const placement::HpaRegion&
   ScaleBar(bx, by, step * view.scale, step, svg);
   ViewAxes(view, step, 0.0, false, "x [m], world frame W", "y [m], world frame W", svg);
   const double cut_height = floor ? z_cut + cell.X_WH.translation().z() : z_cut;
-  svg->Text({{"x", view.x0 + view.w / 2}, {"y", view.y0 + view.h + 50}, {"text-anchor", "middle"},
+  svg->Text({{"x", view.x0 + view.w / 2},
+             {"y", view.y0 + view.h + 50},
+             {"text-anchor", "middle"},
              {"font-weight", "bold"}},
             "floor plan: the region at the paths' height, " + FormatFixed(cut_height, 2) + " m" +
                 (floor ? "" : " in H"))
@@ -810,14 +882,15 @@ void PartOutline(const CellDrawing& cell, const std::vector<Vector2d>& mesh_hull
         const Vector3d& v = cell.workpiece_P.vertices[t[e]];
         q[e] = Vector2d(view.X(v.x()), view.Y(v.y()));
       }
-      const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+      const double area =
+          (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
       if (std::abs(area) < 1e-9) continue;
       if (area > 0) std::swap(q[1], q[2]);
       d.MoveTo(q[0].x(), q[0].y()).LineTo(q[1].x(), q[1].y()).LineTo(q[2].x(), q[2].y()).Close();
     }
     if (!d.str().empty()) {
-      svg->Element("path", {{"class", "workpiece"}, {"fill", "#9467bd"}, {"fill-opacity", 0.22},
-                            {"d", d}})
+      svg->Element("path",
+                   {{"class", "workpiece"}, {"fill", "#9467bd"}, {"fill-opacity", 0.22}, {"d", d}})
           .Newline();
     }
   }
@@ -836,8 +909,11 @@ void PartPath(const placement::CheckResult& result, std::size_t k, int panel, do
               const std::vector<Vector2d>& line, SvgWriter* svg) {
   const placement::CheckedPath& path = result.paths[k];
   const placement::PathExecution* execution = panel == 1 ? ExecutionOf(result, k) : nullptr;
-  svg->Begin("polyline", {{"class", "path"}, {"fill", "none"}, {"stroke", "#555"},
-                          {"stroke-width", 1}, {"points", SvgPoints(line)}});
+  svg->Begin("polyline", {{"class", "path"},
+                          {"fill", "none"},
+                          {"stroke", "#555"},
+                          {"stroke-width", 1},
+                          {"points", SvgPoints(line)}});
   svg->Title(path.name).End();
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const placement::CheckedPoint& p = path.points[i];
@@ -847,8 +923,11 @@ void PartPath(const placement::CheckResult& result, std::size_t k, int panel, do
       const placement::ExecutedPoint& e = execution->points[i];
       PointMark(line[i].x(), line[i].y(), e.index, e.index < execution->min_index, svg);
     } else {
-      svg->Element("circle", {{"cx", line[i].x()}, {"cy", line[i].y()}, {"r", 2.6},
-                              {"fill", "white"}, {"stroke", "#888"}});
+      svg->Element("circle", {{"cx", line[i].x()},
+                              {"cy", line[i].y()},
+                              {"r", 2.6},
+                              {"fill", "white"},
+                              {"stroke", "#888"}});
     }
     const placement::ExecutionFailureReason reason = FailureAt(result, k, i);
     if (reason != placement::ExecutionFailureReason::kNone) {
@@ -881,10 +960,12 @@ double PathList(const placement::CheckResult& result, bool any_index, double y0,
     const double x = kLeft + kPanel + kGap;
     ColourBar(x, y, 240, "path point: the index of its joint solution / index_max",
               {{0.0, "0"}, {0.5, "0.5"}, {1.0, "1"}}, svg);
-    svg->Element("path", {{"stroke", kOutside}, {"stroke-width", 1.8}, {"d", Cross(x + 6, y + 50)}});
+    svg->Element("path",
+                 {{"stroke", kOutside}, {"stroke-width", 1.8}, {"d", Cross(x + 6, y + 50)}});
     svg->Text({{"x", x + 16}, {"y", y + 54}}, "below the path's min_index").Newline();
-    svg->Element("circle", {{"cx", x + 6}, {"cy", y + 68}, {"r", 2.6}, {"fill", "white"},
-                            {"stroke", "#888"}});
+    svg->Element(
+        "circle",
+        {{"cx", x + 6}, {"cy", y + 68}, {"r", 2.6}, {"fill", "white"}, {"stroke", "#888"}});
     svg->Text({{"x", x + 16}, {"y", y + 72}}, "no joint solution, or not searched").Newline();
     y += 80;
   }
@@ -921,7 +1002,8 @@ double PartView(const placement::CheckResult& result, const CellDrawing& cell, d
   const Vector2d span = hi - lo;
   const double frame_h = std::clamp(kPanel * span.y() / span.x(), 160.0, 320.0);
   bool any_index = false;
-  for (std::size_t k = 0; k < result.paths.size(); ++k) any_index |= ExecutionOf(result, k) != nullptr;
+  for (std::size_t k = 0; k < result.paths.size(); ++k)
+    any_index |= ExecutionOf(result, k) != nullptr;
   const double title_h = 30.0;
   const double step = NiceStep(std::max(span.x(), span.y()), 6.0);
   for (int panel = 0; panel < (any_index ? 2 : 1); ++panel) {
@@ -965,7 +1047,11 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
   double y = top;
   const double x = kLeft;
   auto swatch = [&](double sx, double sy, const char* fill, const char* stroke) {
-    svg->Element("rect", {{"x", sx}, {"y", sy - 10}, {"width", 14}, {"height", 12}, {"fill", fill},
+    svg->Element("rect", {{"x", sx},
+                          {"y", sy - 10},
+                          {"width", 14},
+                          {"height", 12},
+                          {"fill", fill},
                           {"stroke", stroke}});
   };
   svg->BeginGroup({{"class", "legend"}}).Newline();
@@ -983,15 +1069,21 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
     const std::string words = body.name == "robot footprint" ? "robot footprint"
                               : body.name == "workpiece"     ? "workpiece"
                                                              : "obstacle";
-    if (std::none_of(kinds.begin(), kinds.end(), [&](const auto& k) { return k.second == words; })) {
+    if (std::none_of(kinds.begin(), kinds.end(),
+                     [&](const auto& k) { return k.second == words; })) {
       kinds.emplace_back(body.colour, words);
     }
   }
   if (!kinds.empty()) {
     double sx = x;
     for (const auto& [colour, words] : kinds) {
-      svg->Element("rect", {{"x", sx}, {"y", y - 10}, {"width", 14}, {"height", 12},
-                            {"fill", colour}, {"fill-opacity", 0.45}, {"stroke", "#333"}});
+      svg->Element("rect", {{"x", sx},
+                            {"y", y - 10},
+                            {"width", 14},
+                            {"height", 12},
+                            {"fill", colour},
+                            {"fill-opacity", 0.45},
+                            {"stroke", "#333"}});
       svg->Text({{"x", sx + 20}, {"y", y}}, words);
       sx += 30 + 7.0 * words.size();
     }
@@ -1008,10 +1100,11 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
   const double mm = 1000.0 * margin_top;
   ColourBar(rx, top, 240, "path point: its margin, how far inside the HPA region",
             {{0.0, "0"}, {0.5, FormatFixed(mm / 2, 1)}, {1.0, FormatFixed(mm, 1) + " mm"}}, svg);
-  svg->Element("path", {{"stroke", kOutside}, {"stroke-width", 1.8}, {"d", Cross(rx + 6, top + 50)}});
-  svg->Text({{"x", rx + 16}, {"y", top + 54}},
-            "path point outside the HPA region (" + std::to_string(result.outside) + " of " +
-                std::to_string(result.points) + ")")
+  svg->Element("path",
+               {{"stroke", kOutside}, {"stroke-width", 1.8}, {"d", Cross(rx + 6, top + 50)}});
+  svg->Text({{"x", rx + 16}, {"y", top + 54}}, "path point outside the HPA region (" +
+                                                   std::to_string(result.outside) + " of " +
+                                                   std::to_string(result.points) + ")")
       .Newline();
   double bottom = 62.0;
   if (result.execution && result.execution->checked) {
@@ -1021,11 +1114,15 @@ double Legend(const placement::CheckResult& result, const CellDrawing& cell, dou
         failing += FailureAt(result, k, i) != placement::ExecutionFailureReason::kNone ? 1 : 0;
       }
     }
-    svg->Element("circle", {{"cx", rx + 6}, {"cy", top + 68}, {"r", 5.5}, {"fill", "none"},
-                            {"stroke", kOutside}, {"stroke-width", 1.4}});
-    svg->Text({{"x", rx + 16}, {"y", top + 72}},
-              "where a path fails to execute, in every view (" + std::to_string(failing) +
-                  (failing == 1 ? " point)" : " points)"))
+    svg->Element("circle", {{"cx", rx + 6},
+                            {"cy", top + 68},
+                            {"r", 5.5},
+                            {"fill", "none"},
+                            {"stroke", kOutside},
+                            {"stroke-width", 1.4}});
+    svg->Text({{"x", rx + 16}, {"y", top + 72}}, "where a path fails to execute, in every view (" +
+                                                     std::to_string(failing) +
+                                                     (failing == 1 ? " point)" : " points)"))
         .Newline();
     bottom = 80.0;
   }
@@ -1108,9 +1205,9 @@ std::string CheckSvg(const placement::Scene& scene, const placement::CheckResult
                             : "; " + std::to_string(failing) + " of " + std::to_string(checked) +
                                   " paths do not execute";
   }
-  cell.heading = {"Path check: " + result.scene, summary,
-                  "workpiece at " + PoseText(scene.X_WP) + "; robot base at " +
-                      PoseText(scene.X_WB)};
+  cell.heading = {
+      "Path check: " + result.scene, summary,
+      "workpiece at " + PoseText(scene.X_WP) + "; robot base at " + PoseText(scene.X_WB)};
   return CheckSvg(result, region, cell, &scene.robot);
 }
 
@@ -1141,9 +1238,9 @@ std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementRe
     line += "; least clearance " + FormatFixed(1000 * result.min_clearance, 1) + " mm (" +
             result.clearance_pair + ")";
   }
-  cell.heading = {status + ": " + scene.path, line,
-                  "workpiece at " + PoseText(result.X_WP) + "; robot base at " +
-                      PoseText(result.X_WB)};
+  cell.heading = {
+      status + ": " + scene.path, line,
+      "workpiece at " + PoseText(result.X_WP) + "; robot base at " + PoseText(result.X_WB)};
   return CheckSvg(check, region, cell, &scene.robot);
 }
 

@@ -2,9 +2,8 @@
 
 // A direction given as three numbers (a tool axis in a scene or per CSV row): any finite,
 // non-zero vector has one, however large or small its components.
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 namespace workcell::io {
 

@@ -68,8 +68,7 @@ AzimuthWedge OppositeWedge(const AzimuthWedge& wedge) {
 
 std::vector<Vector2d> WedgeSilhouette(const std::vector<Vector3d>& v_H,
                                       const std::vector<Eigen::Vector3i>& triangles,
-                                      const AzimuthWedge& wedge, bool holds_axis,
-                                      int edge_steps) {
+                                      const AzimuthWedge& wedge, bool holds_axis, int edge_steps) {
   // Pieces no wider than a quarter turn, each the meet of its two half-planes through the axis.
   const double width = 2 * std::min(wedge.half_width, kPi);
   const int pieces = std::max(1, static_cast<int>(std::ceil(width / (kPi / 2) - 1e-12)));

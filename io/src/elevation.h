@@ -2,9 +2,8 @@
 // The side view's geometry (cell_figure.cc): the vertical plane through joint 1 and the paths,
 // and the parts of bodies within the paths' azimuths, turned about joint 1 into that plane.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace workcell::io {
 

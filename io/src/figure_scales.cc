@@ -30,11 +30,8 @@ std::string TrafficLightColour(double t) {
 }
 
 std::string ViridisColour(double t) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {{{68, 1, 84},
-                                                                   {59, 82, 139},
-                                                                   {33, 145, 140},
-                                                                   {94, 201, 98},
-                                                                   {253, 231, 37}}};
+  static constexpr std::array<std::array<double, 3>, 5> kStops = {
+      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
   t = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, 1.0) * (kStops.size() - 1);
   const int k = std::min(static_cast<int>(t), static_cast<int>(kStops.size()) - 2);
   const double f = t - k;

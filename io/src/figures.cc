@@ -77,7 +77,8 @@ void HpaCells(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg)
     int run_start = 0;
     for (int i = 0; i <= grid.n_r(); ++i) {
       std::string colour;
-      if (i < grid.n_r() && grid.count(hpa::Half::kFront, i, j) + grid.count(hpa::Half::kBack, i, j) > 0) {
+      if (i < grid.n_r() &&
+          grid.count(hpa::Half::kFront, i, j) + grid.count(hpa::Half::kBack, i, j) > 0) {
         const double w = colour_grid.folded_max_index(i, j);
         colour = w > h_low ? ViridisColour(std::round(32.0 * w / w_max) / 32.0) : "#e4e4e4";
       }
@@ -154,7 +155,10 @@ void HpaAxes(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg) 
         .Newline();
   }
   for (double z = std::ceil(plot.z_lo / step) * step; z <= plot.z_hi + 1e-12; z += step) {
-    svg->Element("line", {{"x1", left - 5}, {"y1", plot.Y(z)}, {"x2", left}, {"y2", plot.Y(z)},
+    svg->Element("line", {{"x1", left - 5},
+                          {"y1", plot.Y(z)},
+                          {"x2", left},
+                          {"y2", plot.Y(z)},
                           {"stroke", "black"}});
     svg->Text({{"x", left - 8}, {"y", plot.Y(z) + 4}, {"text-anchor", "end"}},
               Decimals(std::abs(z) < 1e-12 ? 0.0 : z, 2))
@@ -163,8 +167,8 @@ void HpaAxes(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg) 
   svg->Text({{"x", left + plot_w / 2}, {"y", top + plot_h + 40}, {"text-anchor", "middle"}},
             "r: distance from the joint-1 axis [m]")
       .Newline();
-  svg->Text({{"transform", "translate(" + SvgNumber(left - 48) + "," +
-                               SvgNumber(top + plot_h / 2) + ") rotate(-90)"},
+  svg->Text({{"transform", "translate(" + SvgNumber(left - 48) + "," + SvgNumber(top + plot_h / 2) +
+                               ") rotate(-90)"},
              {"text-anchor", "middle"}},
             result.X_BH.matrix() == Eigen::Matrix4d::Identity()
                 ? "z: height along the joint-1 axis, 0 at the base frame B [m]"
@@ -189,8 +193,9 @@ void HpaLegend(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg
   for (std::size_t k = 0; k < result.profiles.size(); ++k) {
     const hpa::HpaProfile& p = result.profiles[k];
     legend_line(kLineColours[k % kLineColours.size()], {"stroke-width", 2.2});
-    std::string label = "h = " + FormatShortest(p.threshold) +
-                        (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "");
+    std::string label =
+        "h = " + FormatShortest(p.threshold) +
+        (result.options.threshold_mode == hpa::ThresholdMode::kRelative ? " w_max" : "");
     if (process == nullptr) {
       label += p.empty() ? " (empty)" : ", " + area(p);
     } else {
@@ -205,8 +210,13 @@ void HpaLegend(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg
     legend_line("black", {"stroke-width", 2.2});
     svg->Text({{"x", lx + 36}, {"y", ly + 4}}, "boundary, smoothed").Newline();
     ly += 20;
-    svg->Element("line", {{"x1", lx}, {"y1", ly}, {"x2", lx + 28}, {"y2", ly}, {"stroke", "black"},
-                          {"stroke-width", 0.9}, {"stroke-dasharray", "1.5 2.5"}});
+    svg->Element("line", {{"x1", lx},
+                          {"y1", ly},
+                          {"x2", lx + 28},
+                          {"y2", ly},
+                          {"stroke", "black"},
+                          {"stroke-width", 0.9},
+                          {"stroke-dasharray", "1.5 2.5"}});
     svg->Text({{"x", lx + 36}, {"y", ly + 4}}, "boundary through the cell centres").Newline();
   } else {
     const double tilt = process->cone.tilt * 180.0 / std::numbers::pi;
@@ -225,7 +235,10 @@ void HpaLegend(const hpa::HpaResult& result, const HpaPlot& plot, SvgWriter* svg
       .Newline();
   ly += 10;
   for (int k = 0; k <= 20; ++k) {
-    svg->Element("rect", {{"x", lx + k * 9}, {"y", ly}, {"width", 9}, {"height", 14},
+    svg->Element("rect", {{"x", lx + k * 9},
+                          {"y", ly},
+                          {"width", 9},
+                          {"height", 14},
                           {"fill", ViridisColour(k / 20.0)}});
   }
   svg->Newline();

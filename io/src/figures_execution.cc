@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "figure_scales.h"
-#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::io {
 namespace {

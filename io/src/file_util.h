@@ -1,11 +1,11 @@
 #pragma once
 
 // Private helpers of the mesh and path loaders.
-#include <string>
+#include <assimp/matrix4x4.h>
 
 #include <Eigen/Core>
 #include <assimp/Importer.hpp>
-#include <assimp/matrix4x4.h>
+#include <string>
 
 namespace workcell::io::internal {
 

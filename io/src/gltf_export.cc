@@ -1,18 +1,18 @@
 #include "workcell/io/gltf_export.h"
 
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
 #include <algorithm>
 #include <array>
+#include <assimp/Exporter.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <tuple>
-#include <string>
-#include <vector>
-
-#include <assimp/Exporter.hpp>
-#include <assimp/material.h>
-#include <assimp/scene.h>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "figure_scales.h"
 #include "little_endian.h"
@@ -35,15 +35,16 @@ aiMesh* ToAiMesh(const placement::TriangleMesh& mesh, unsigned material) {
   out->mVertices = new aiVector3D[out->mNumVertices];
   for (unsigned k = 0; k < out->mNumVertices; ++k) {
     const Eigen::Vector3d& v = mesh.vertices[k];
-    out->mVertices[k] = aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()),
-                                   static_cast<float>(v.z()));
+    out->mVertices[k] =
+        aiVector3D(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
   }
   out->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
   out->mFaces = new aiFace[out->mNumFaces];
   for (unsigned k = 0; k < out->mNumFaces; ++k) {
     out->mFaces[k].mNumIndices = 3;
     out->mFaces[k].mIndices = new unsigned[3];
-    for (int c = 0; c < 3; ++c) out->mFaces[k].mIndices[c] = static_cast<unsigned>(mesh.triangles[k][c]);
+    for (int c = 0; c < 3; ++c)
+      out->mFaces[k].mIndices[c] = static_cast<unsigned>(mesh.triangles[k][c]);
   }
   return out;
 }
@@ -122,8 +123,8 @@ struct ColourScale {
 // The robot's nodes and their motion: each drawn in its link's frame J (the tool in the last
 // link's), posed by X_WJ at each time of the executed paths (its first at the static pose).
 struct RobotMotion {
-  std::vector<unsigned> meshes;                  // the glTF mesh of each robot node
-  std::vector<float> times;                      // s, one per executed point
+  std::vector<unsigned> meshes;                      // the glTF mesh of each robot node
+  std::vector<float> times;                          // s, one per executed point
   std::vector<std::vector<Eigen::Isometry3d>> X_WJ;  // per node, per time
 };
 
@@ -151,8 +152,10 @@ int AddAccessor(const std::vector<float>& floats, const char* type, int width, b
   for (const float f : floats) PutF32(bin, f);
   nlohmann::json& views = (*gltf)["bufferViews"];
   views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", 4 * floats.size()}});
-  nlohmann::json accessor = {{"bufferView", views.size() - 1}, {"componentType", 5126},
-                             {"count", floats.size() / width}, {"type", type}};
+  nlohmann::json accessor = {{"bufferView", views.size() - 1},
+                             {"componentType", 5126},
+                             {"count", floats.size() / width},
+                             {"type", type}};
   if (min_max) {  // glTF asks them of an animation's input
     accessor["min"] = {*std::min_element(floats.begin(), floats.end())};
     accessor["max"] = {*std::max_element(floats.begin(), floats.end())};
@@ -169,9 +172,8 @@ void AddRobotMotion(const RobotMotion& motion, nlohmann::json* gltf, std::string
                     const Malformed& malformed) {
   if (motion.meshes.empty() || motion.times.empty()) return;
   nlohmann::json channels = nlohmann::json::array(), samplers = nlohmann::json::array();
-  const int input = motion.times.size() > 1
-                        ? AddAccessor(motion.times, "SCALAR", 1, true, gltf, bin)
-                        : -1;
+  const int input =
+      motion.times.size() > 1 ? AddAccessor(motion.times, "SCALAR", 1, true, gltf, bin) : -1;
   for (std::size_t k = 0; k < motion.meshes.size(); ++k) {
     int node = -1;
     for (std::size_t i = 0; i < (*gltf)["nodes"].size(); ++i) {
@@ -184,7 +186,8 @@ void AddRobotMotion(const RobotMotion& motion, nlohmann::json* gltf, std::string
     for (const Eigen::Isometry3d& X : motion.X_WJ[k]) {
       const Eigen::Quaterniond r(X.linear());
       for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(X.translation()[c]));
-      for (const double c : {r.x(), r.y(), r.z(), r.w()}) rotations.push_back(static_cast<float>(c));
+      for (const double c : {r.x(), r.y(), r.z(), r.w()})
+        rotations.push_back(static_cast<float>(c));
     }
     nlohmann::json& n = (*gltf)["nodes"][node];
     n.erase("matrix");
@@ -196,11 +199,13 @@ void AddRobotMotion(const RobotMotion& motion, nlohmann::json* gltf, std::string
           std::tuple{&rotations, "rotation", "VEC4", 4}}) {
       const int output = AddAccessor(*values, type, width, false, gltf, bin);
       samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
-      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", what}}}});
+      channels.push_back(
+          {{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", what}}}});
     }
   }
   if (input >= 0) {
-    (*gltf)["animations"] = {{{"name", "execution"}, {"channels", channels}, {"samplers", samplers}}};
+    (*gltf)["animations"] = {
+        {{"name", "execution"}, {"channels", channels}, {"samplers", samplers}}};
   }
 }
 
@@ -211,8 +216,9 @@ std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale
                            const std::string& robot_meshes, const RobotMotion& motion,
                            const std::string& path) {
   const auto malformed = [&] {
-    return InputError(path + ": cannot write the 3D cell: assimp's GLB is not as glTF 2.0 lays "
-                             "it out");
+    return InputError(path +
+                      ": cannot write the 3D cell: assimp's GLB is not as glTF 2.0 lays "
+                      "it out");
   };
   if (glb.size() < 20 || glb.compare(0, 4, "glTF") != 0 || Le32(glb, 4) != 2 ||
       glb.compare(16, 4, "JSON") != 0) {
@@ -230,12 +236,12 @@ std::string WithPathExtras(const std::string& glb, const std::vector<ColourScale
     const std::string name = node.value("name", "");
     for (const ColourScale& c : scales) {
       if (name != c.node) continue;
-      node["extras"] = {
-          {"colour_by", "margin: how far inside the HPA region (m)"},
-          {"scale", {{{"value", 0.0}, {"rgb", {1, 0, 0}}},
-                     {{"value", 0.5 * c.full}, {"rgb", {1, 1, 0}}},
-                     {{"value", c.full}, {"rgb", {0, 1, 0}}}}},
-          {"worst_margin", c.worst_margin}};
+      node["extras"] = {{"colour_by", "margin: how far inside the HPA region (m)"},
+                        {"scale",
+                         {{{"value", 0.0}, {"rgb", {1, 0, 0}}},
+                          {{"value", 0.5 * c.full}, {"rgb", {1, 1, 0}}},
+                          {{"value", c.full}, {"rgb", {0, 1, 0}}}}},
+                        {"worst_margin", c.worst_margin}};
     }
   }
   // The BIN chunk: its length, "BIN\0", the buffer's bytes (4-byte aligned).
@@ -303,8 +309,8 @@ void AddRobot(const placement::Scene& looks, const placement::PlacementResult& r
 
 }  // namespace
 
-void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementResult& result, const placement::HpaRegion& region,
-                      const std::string& path) {
+void ExportPlacedCell(const placement::Scene& scene, const placement::PlacementResult& result,
+                      const placement::HpaRegion& region, const std::string& path) {
   placement::Scene placed = scene;
   placed.X_WB = result.X_WB;
   placed.X_WP = result.X_WP;

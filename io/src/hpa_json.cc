@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <string_view>
 
 #include "file_util.h"
@@ -38,12 +38,9 @@ constexpr int kMaxDepth = 32;
 // The decimals of hpa.json's floats; the others (index_max, cell, threshold, h) are written in
 // shortest round-trip form.
 const JsonNumbers& HpaNumbers() {
-  static const JsonNumbers numbers{{"rough", kLengthDecimals},
-                                   {"smoothed", kLengthDecimals},
-                                   {"area_m2", kAreaDecimals},
-                                   {"xyz", kLengthDecimals + 3},
-                                   {"rpy", kAngleDecimals},
-                                   {"rpy_deg", kAngleDecimals},
+  static const JsonNumbers numbers{{"rough", kLengthDecimals},     {"smoothed", kLengthDecimals},
+                                   {"area_m2", kAreaDecimals},     {"xyz", kLengthDecimals + 3},
+                                   {"rpy", kAngleDecimals},        {"rpy_deg", kAngleDecimals},
                                    {"coverage", kCoverageDecimals}};
   return numbers;
 }
@@ -87,7 +84,9 @@ void WriteLoops(OrderedJson* out, const std::vector<hpa::HpaLoop>& loops, bool w
   }
 }
 
-OrderedJson Vector3Json(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
+OrderedJson Vector3Json(const Eigen::Vector3d& v) {
+  return OrderedJson::array({v.x(), v.y(), v.z()});
+}
 
 // A pose of the chain record: xyz_m and R exactly (shortest round-trip numbers, so a file read
 // back writes the same bytes), rpy_deg for people, derived from R.
@@ -111,7 +110,8 @@ OrderedJson ChainJson(const hpa::ChainRecord& chain) {
   out["hash"] = chain.hash;
   out["X_FT"] = ExactPose(chain.X_FT);
   OrderedJson limits = OrderedJson::array();
-  for (const Eigen::Vector2d& l : chain.limits) limits.push_back(OrderedJson::array({l.x(), l.y()}));
+  for (const Eigen::Vector2d& l : chain.limits)
+    limits.push_back(OrderedJson::array({l.x(), l.y()}));
   out["limits_rad"] = std::move(limits);
   OrderedJson joints = OrderedJson::array();
   for (const hpa::ChainJointRecord& j : chain.joints) {
@@ -410,7 +410,8 @@ hpa::CapabilityMap ReadCapability(const Node& node, const std::string& path,
   // What this file states of the map besides: its bin count, and a lattice of the reach the
   // performance map's implies (each has ceil(reach / cell) half rows: reach lies in
   // ((h - 1) cell, h cell] for both).
-  if (const std::optional<Node> bins = node.Find("bins"); bins && bins->Int(1) != map.bins().size()) {
+  if (const std::optional<Node> bins = node.Find("bins");
+      bins && bins->Int(1) != map.bins().size()) {
     bins->Fail("expected " + std::to_string(map.bins().size()) + " (" +
                std::to_string(map.bins().per_side()) + " bins a side, squared), found " +
                std::to_string(bins->Int(1)));
@@ -420,11 +421,11 @@ hpa::CapabilityMap ReadCapability(const Node& node, const std::string& path,
     const double cg = result.grid.cell(), cm = map.cell();
     const double lo = std::max((hg - 1) * cg, (hm - 1) * cm), hi = std::min(hg * cg, hm * cm);
     if (!(lo < hi + 1e-9)) {
-      node.Fail("the capability map " + map_path + " has " + std::to_string(hm) +
-                " half rows of " + FormatShortest(cm) + " m, which no reach within " +
-                FormatShortest((hg - 1) * cg) + " and " + FormatShortest(hg * cg) +
-                " m (the performance map's " + std::to_string(hg) + " half rows of " +
-                FormatShortest(cg) + " m) gives: compute the HPA again");
+      node.Fail("the capability map " + map_path + " has " + std::to_string(hm) + " half rows of " +
+                FormatShortest(cm) + " m, which no reach within " + FormatShortest((hg - 1) * cg) +
+                " and " + FormatShortest(hg * cg) + " m (the performance map's " +
+                std::to_string(hg) + " half rows of " + FormatShortest(cg) +
+                " m) gives: compute the HPA again");
     }
   }
   return map;
@@ -531,8 +532,9 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
   // is told to be computed again rather than read without what the region was made for.
   const std::optional<Node> chain = root.Find("chain");
   if (!chain) {
-    root.Fail("no \"chain\" (the robot, tool and limits it was computed for): the file predates "
-              "them; compute it again with workcell hpa");
+    root.Fail(
+        "no \"chain\" (the robot, tool and limits it was computed for): the file predates "
+        "them; compute it again with workcell hpa");
   }
   result.chain = ReadChain(*chain);
   if (const std::optional<Node> map = root.Find("performance_map")) {
@@ -556,8 +558,8 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
     process.cone.tilt = (*node)["tilt_deg"].Number(0.0) / kDegPerRad;
     std::string why;
     if (!process.cone.IsValid(&why)) (*node).Fail(why);
-    process.sampling = (*node)["sampling"].Name(hpa::ConeSamplingFromString,
-                                                "conditioned or rejection");
+    process.sampling =
+        (*node)["sampling"].Name(hpa::ConeSamplingFromString, "conditioned or rejection");
     process.drawn = (*node)["drawn"].Integer(1, std::numeric_limits<std::int64_t>::max());
     process.accepted = (*node)["accepted"].Integer(0, process.drawn);
     process.index_max = (*node)["index_max"].Number(0.0);

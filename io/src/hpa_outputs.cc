@@ -17,7 +17,8 @@ std::string ThresholdLabel(double threshold) { return FormatShortest(threshold);
 void WriteHpaOutputs(const hpa::HpaResult& result, OutputSet* set) {
   set->Write("hpa.json", HpaJson(result));
   // hpa.json names it and holds its size and checksum (PerformanceMapBytes).
-  if (result.has_grid()) set->Write(std::string(kPerformanceMapFile), PerformanceMapBytes(result.grid));
+  if (result.has_grid())
+    set->Write(std::string(kPerformanceMapFile), PerformanceMapBytes(result.grid));
   if (result.capability.has_value()) {
     set->Write(std::string(kCapabilityMapFile),
                CapabilityMapBytes(HeaderOf(result), *result.capability));

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::io {
 namespace {

@@ -1,10 +1,9 @@
 #pragma once
 // Names in a figure's view placed so that none overprints another (cell_figure.cc).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace workcell::io {
 

@@ -16,9 +16,7 @@ inline void PutLittleEndian(std::string* out, std::uint64_t v, int bytes) {
 }
 inline void PutU32(std::string* out, std::uint32_t v) { PutLittleEndian(out, v, 4); }
 inline void PutU64(std::string* out, std::uint64_t v) { PutLittleEndian(out, v, 8); }
-inline void PutDouble(std::string* out, double x) {
-  PutU64(out, std::bit_cast<std::uint64_t>(x));
-}
+inline void PutDouble(std::string* out, double x) { PutU64(out, std::bit_cast<std::uint64_t>(x)); }
 
 /// The `bytes` bytes of `in` at `at`, least significant first (the caller checks the size).
 inline std::uint64_t GetLittleEndian(std::string_view in, std::size_t at, int bytes) {

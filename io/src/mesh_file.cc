@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>  // determinant()
 #include <algorithm>
-#include <numbers>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -26,8 +26,8 @@
 
 #include "assimp_read.h"
 #include "file_util.h"
-#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::io {
 namespace {
@@ -130,9 +130,11 @@ Eigen::Matrix4d ColladaUpAxis(const std::string& path, const std::string& ext) {
   if (tag == std::string::npos) return T;
   const std::string axis = head.substr(tag + 9, 4);
   if (axis == "Y_UP") {
-    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).matrix();
+    T.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).matrix();
   } else if (axis == "X_UP") {
-    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).matrix();
+    T.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(-0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).matrix();
   }
   return T;
 }
@@ -160,9 +162,9 @@ placement::TriangleMesh LoadMesh(const std::string& path, double length_scale) {
   }
   // COLLADA: assimp applies <unit> itself; the up axis is applied below (ColladaUpAxis).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      ReadAssimpScene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                          aiProcess_ValidateDataStructure);
+  const aiScene* scene = ReadAssimpScene(
+      importer, path,
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     const std::string why = importer.GetErrorString();
     // aiProcess_ValidateDataStructure turns the empty scene that bytes which are no mesh give
@@ -219,7 +221,8 @@ std::vector<placement::TriangleMesh> LoadLinkMeshes(const robot::RobotModel& mod
       // A mirroring scale (an odd number of negative factors) turns the faces inside out.
       const bool mirrored = mesh.scale.prod() < 0.0;
       for (const Eigen::Vector3i& t : it->second.triangles) {
-        link.triangles.push_back(mirrored ? Eigen::Vector3i(t[0], t[2], t[1]) + Eigen::Vector3i::Constant(offset)
+        link.triangles.push_back(mirrored ? Eigen::Vector3i(t[0], t[2], t[1]) +
+                                                Eigen::Vector3i::Constant(offset)
                                           : t + Eigen::Vector3i::Constant(offset));
       }
     }

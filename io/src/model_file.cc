@@ -6,18 +6,18 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <fstream>
 #include <initializer_list>
+#include <numbers>
 #include <string>
 
+#include "input_limits.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "input_limits.h"
-#include "yaml_reader.h"
+#include "workcell/io/urdf_file.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
-#include "workcell/io/urdf_file.h"
+#include "yaml_reader.h"
 
 namespace workcell::io {
 namespace {
@@ -31,12 +31,10 @@ std::string LowerExtension(const std::string& path) {
   return extension;
 }
 
-bool IsUrdfPath(const std::string& path) {
-  return LowerExtension(path) == ".urdf";
-}
+bool IsUrdfPath(const std::string& path) { return LowerExtension(path) == ".urdf"; }
 
 // What a model file may say: bounds on finite-but-absurd values (the limits in docs/commands.md).
-constexpr double kMaxLinkLength = kMaxRobotLength;  // m, per DH length and tool offset
+constexpr double kMaxLinkLength = kMaxRobotLength;        // m, per DH length and tool offset
 constexpr double kMaxJointAngle = 20 * std::numbers::pi;  // rad: 10 turns
 
 // A DH model file, read key by key with the checks on its lengths, limits and poses.
@@ -47,7 +45,8 @@ class ModelReader {
       throw InputError(path + ": expected a mapping with keys name, units, convention, joints, " +
                        "found " + YamlReader::Found(root()));
     }
-    in_.RequireMap(root(), "", {"name", "units", "convention", "joints", "flange", "tool", "links"});
+    in_.RequireMap(root(), "",
+                   {"name", "units", "convention", "joints", "flange", "tool", "links"});
     units_ = in_.ReadUnits(root());
   }
 
@@ -91,12 +90,13 @@ class ModelReader {
   YAML::Node Joints() const {
     const YAML::Node joints = in_.Required(root(), "joints", "joints");
     if (!joints.IsSequence() || joints.size() == 0) {
-      in_.Fail(joints, "joints", "expected a non-empty list of joint rows, found " +
-                                     YamlReader::Found(joints));
+      in_.Fail(joints, "joints",
+               "expected a non-empty list of joint rows, found " + YamlReader::Found(joints));
     }
     if (joints.size() > static_cast<std::size_t>(robot::kMaxJoints)) {
-      in_.Fail(joints, "joints", "expected at most " + std::to_string(robot::kMaxJoints) +
-                                     " joint rows, found " + std::to_string(joints.size()));
+      in_.Fail(joints, "joints",
+               "expected at most " + std::to_string(robot::kMaxJoints) + " joint rows, found " +
+                   std::to_string(joints.size()));
     }
     return joints;
   }
@@ -112,12 +112,14 @@ class ModelReader {
       row.alpha =
           units_.angle * in_.Number(in_.Required(j, "alpha", key + ".alpha"), key + ".alpha");
       row.d = LinkLength(in_.Required(j, "d", key + ".d"), key + ".d");
-      if (j["offset"].IsDefined()) row.offset = units_.angle * in_.Number(j["offset"], key + ".offset");
+      if (j["offset"].IsDefined())
+        row.offset = units_.angle * in_.Number(j["offset"], key + ".offset");
       row.q_min = JointLimit(in_.Required(j, "min", key + ".min"), key + ".min");
       row.q_max = JointLimit(in_.Required(j, "max", key + ".max"), key + ".max");
       if (row.q_min > row.q_max) {
-        in_.Fail(j, key, "expected min <= max, found min " + j["min"].Scalar() + " > max " +
-                             j["max"].Scalar());
+        in_.Fail(
+            j, key,
+            "expected min <= max, found min " + j["min"].Scalar() + " > max " + j["max"].Scalar());
       }
       rows.push_back(row);
     }
@@ -128,12 +130,13 @@ class ModelReader {
   double LinkLength(const YAML::Node& node, const std::string& key) const {
     const double value = units_.length * in_.Number(node, key);
     if (std::abs(value) > kMaxLinkLength) {
-      in_.Fail(node, key, "expected a length within " + FormatNumber(kMaxLinkLength) +
-                              " m, found " + FormatNumber(value) + " m" +
-                              (root()["units"].IsDefined()
-                                   ? std::string()
-                                   : " (the file gives no units: a model in millimetres needs "
-                                     "`units: {length: mm}`)"));
+      in_.Fail(node, key,
+               "expected a length within " + FormatNumber(kMaxLinkLength) + " m, found " +
+                   FormatNumber(value) + " m" +
+                   (root()["units"].IsDefined()
+                        ? std::string()
+                        : " (the file gives no units: a model in millimetres needs "
+                          "`units: {length: mm}`)"));
     }
     return value;
   }
@@ -141,9 +144,10 @@ class ModelReader {
   double JointLimit(const YAML::Node& node, const std::string& key) const {
     const double value = units_.angle * in_.Number(node, key);
     if (std::abs(value) > kMaxJointAngle) {
-      in_.Fail(node, key, "expected a joint limit within 10 turns (" +
-                              FormatNumber(kMaxJointAngle / units_.angle) +
-                              " in the file's unit), found " + node.Scalar());
+      in_.Fail(node, key,
+               "expected a joint limit within 10 turns (" +
+                   FormatNumber(kMaxJointAngle / units_.angle) + " in the file's unit), found " +
+                   node.Scalar());
     }
     return value;
   }
@@ -174,9 +178,9 @@ class ModelReader {
     for (std::size_t i = 0; i < links.size(); ++i) {
       const std::string key = "links[" + std::to_string(i) + "]";
       in_.RequireMap(links[i], key, {"radius"});
-      const double radius = units_.length * in_.Number(in_.Required(links[i], "radius",
-                                                                    key + ".radius"),
-                                                       key + ".radius");
+      const double radius =
+          units_.length *
+          in_.Number(in_.Required(links[i], "radius", key + ".radius"), key + ".radius");
       if (radius <= 0.0) {
         in_.Fail(links[i]["radius"], key + ".radius",
                  "expected a radius > 0, found " + YamlReader::Found(links[i]["radius"]));
@@ -199,13 +203,14 @@ robot::RobotModel LoadRobotModel(const std::string& path, const ModelLoadOptions
   if (IsUrdfPath(path)) return LoadUrdfModel(path, options);
   if (LowerExtension(path) == ".xacro") {
     const std::string stem = std::filesystem::path(path).stem().string();
-    const std::string urdf = stem.size() > 5 && LowerExtension(stem) == ".urdf" ? stem : stem + ".urdf";
+    const std::string urdf =
+        stem.size() > 5 && LowerExtension(stem) == ".urdf" ? stem : stem + ".urdf";
     throw InputError(path + ": xacro is not supported: expand it with `xacro " + path + " > " +
                      urdf + "` and give the .urdf");
   }
   if (!options.base_link.empty() || !options.tip_link.empty()) {
-    const std::string given =
-        options.base_link.empty() ? "tip link " + options.tip_link : "base link " + options.base_link;
+    const std::string given = options.base_link.empty() ? "tip link " + options.tip_link
+                                                        : "base link " + options.base_link;
     throw InputError(path + ": " + given +
                      ": base and tip links apply to URDF models (.urdf) only; a DH model file's "
                      "chain is its joint table");

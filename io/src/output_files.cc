@@ -126,7 +126,8 @@ int LockFile(const fs::path& lock, const fs::path& dir) {
       ::close(fd);
       return -1;
     }
-    struct stat held {}, at_path {};
+    struct stat held {
+    }, at_path{};
     if (::fstat(fd, &held) == 0 && ::stat(lock.c_str(), &at_path) == 0 &&
         held.st_dev == at_path.st_dev && held.st_ino == at_path.st_ino) {
       return fd;
@@ -164,7 +165,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
   if (dir_.empty() || dir_ == "." || dir_ == "..") dir_ = fs::absolute(dir_, ec).lexically_normal();
   if (dir_.filename().empty()) dir_ = dir_.parent_path();  // "out/" -> "out"
   if (dir_.filename().empty()) {  // "/": no folder beside which to stage and swap
-    throw InputError(dir_.string() + ": cannot write outputs to the root folder (a set replaces "
+    throw InputError(dir_.string() +
+                     ": cannot write outputs to the root folder (a set replaces "
                      "its folder whole); choose a folder inside it");
   }
   fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
@@ -177,7 +179,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
   // One name for the folder, so that every name of it takes the same lock: the parent's real
   // path, and a symbolic link's target (the set is written there; the link stays).
   parent = fs::canonical(parent, ec);
-  if (ec) throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
   if (fs::is_symlink(fs::symlink_status(parent / name, ec))) {
     const fs::path target = fs::canonical(parent / name, ec);
     if (ec || !fs::is_directory(target, ec)) {
@@ -186,7 +189,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
                        ", which is not an existing folder: give the folder itself");
     }
     if (target.filename().empty()) {
-      throw InputError(dir_.string() + ": a symbolic link to the root folder: choose a folder "
+      throw InputError(dir_.string() +
+                       ": a symbolic link to the root folder: choose a folder "
                        "inside it");
     }
     dir_ = target;
@@ -200,7 +204,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
     throw InputError(dir_.string() + ": cannot create output directory (" + ec.message() + ")");
   }
   if (fs::exists(status) && !fs::is_directory(status)) {
-    throw InputError(dir_.string() + ": cannot create output directory (a file of that name "
+    throw InputError(dir_.string() +
+                     ": cannot create output directory (a file of that name "
                      "exists)");
   }
   lock_ = parent / ("." + name + ".lock");
@@ -211,7 +216,8 @@ OutputSet::OutputSet(const std::string& dir) : dir_(fs::path(dir).lexically_norm
   }
   if (fs::is_directory(target_, ec) && !OnlyOurFiles(target_)) {
     Unlock();
-    throw InputError(dir_.string() + ": holds files workcell did not write there; outputs "
+    throw InputError(dir_.string() +
+                     ": holds files workcell did not write there; outputs "
                      "replace their folder whole, so choose a new or empty output folder");
   }
   RemoveStaleStaging(parent, name);
@@ -289,8 +295,7 @@ void OutputSet::Commit() {
   } else {
     fs::rename(staging_, target_, ec);
     if (ec) {
-      throw InputError(dir_.string() + ": cannot put the outputs in place (" + ec.message() +
-                       ")");
+      throw InputError(dir_.string() + ": cannot put the outputs in place (" + ec.message() + ")");
     }
   }
   committed_ = true;

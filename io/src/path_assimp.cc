@@ -1,17 +1,16 @@
-#include "path_formats.h"
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include "assimp_read.h"
 #include "file_util.h"
+#include "path_formats.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io::internal {
@@ -111,14 +110,14 @@ struct AssimpPathWalk {
 
 }  // namespace
 
-std::vector<placement::Polyline> LoadAssimpPaths(Assimp::Importer& importer, const std::string& path,
-                                             double length_scale) {
+std::vector<placement::Polyline> LoadAssimpPaths(Assimp::Importer& importer,
+                                                 const std::string& path, double length_scale) {
   // Keep a COLLADA file's own axes, as for OBJ and STL: the part frame is the file's frame.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // No aiProcess_Triangulate or SortByPType: line elements must stay 2-index faces, and
   // JoinIdenticalVertices makes consecutive segments share their vertex index.
-  const aiScene* scene =
-      ReadAssimpScene(importer, path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+  const aiScene* scene = ReadAssimpScene(
+      importer, path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     const std::string why = importer.GetErrorString();
     // aiProcess_ValidateDataStructure turns the empty scene that bytes which are no mesh give

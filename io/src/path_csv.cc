@@ -1,5 +1,4 @@
-#include "path_formats.h"
-
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -9,10 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "workcell/common/input_error.h"
 #include "direction.h"
+#include "path_formats.h"
+#include "workcell/common/input_error.h"
 
 namespace workcell::io::internal {
 namespace {

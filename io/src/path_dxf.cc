@@ -1,7 +1,10 @@
-#include "path_formats.h"
+#include <dxflib/dl_creationadapter.h>
+#include <dxflib/dl_dxf.h>
 
-#include <charconv>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,11 +17,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <dxflib/dl_creationadapter.h>
-#include <dxflib/dl_dxf.h>
-
+#include "path_formats.h"
 #include "workcell/common/input_error.h"
 
 namespace workcell::io::internal {
@@ -252,8 +251,9 @@ class DxfReader : public DL_CreationAdapter {
       if (errno == ERANGE || count < 0 || count > kMaxDeclaredCount) {
         throw InputError(path_ + ": line " + std::to_string(line) + ": " + dxflib_kind_ +
                          " starting at line " + std::to_string(dxflib_kind_line_) +
-                         ": group code " + std::to_string(code) + " (" + what + "): expected 0 to " +
-                         std::to_string(kMaxDeclaredCount) + " per entity, found " + Quote(value));
+                         ": group code " + std::to_string(code) + " (" + what +
+                         "): expected 0 to " + std::to_string(kMaxDeclaredCount) +
+                         " per entity, found " + Quote(value));
       }
     }
   }

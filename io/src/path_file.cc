@@ -1,16 +1,15 @@
 #include "workcell/io/path_file.h"
 
+#include <assimp/Importer.hpp>
 #include <charconv>
 #include <cmath>
 #include <string>
 #include <system_error>
 
-#include <assimp/Importer.hpp>
-
 #include "file_util.h"
 #include "path_formats.h"
-#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::io {
 namespace internal {

@@ -2,11 +2,10 @@
 
 // The path readers behind io::LoadPaths (path_file.h), one file per format, and the text helpers
 // they share. Private to workcell::io.
+#include <assimp/Importer.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <assimp/Importer.hpp>
 
 #include "workcell/placement/polyline.h"
 

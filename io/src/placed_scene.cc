@@ -1,5 +1,7 @@
 #include "workcell/io/placed_scene.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,8 +9,6 @@
 #include <numbers>
 #include <sstream>
 #include <variant>
-
-#include <yaml-cpp/yaml.h>
 
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
@@ -340,8 +340,8 @@ void PlaceFiles(const placement::Scene& scene, const fs::path& out, PlacedEdit* 
       for (const auto& member : entry) {
         if (member.first.Scalar() == "file") indent.assign(member.first.Mark().column, ' ');
       }
-      edit->InsertAfter(file, (flow ? ", name: " : "\n" + indent + "name: ") +
-                                  ScalarText(file.Scalar()));
+      edit->InsertAfter(file,
+                        (flow ? ", name: " : "\n" + indent + "name: ") + ScalarText(file.Scalar()));
     }
   }
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {

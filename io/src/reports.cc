@@ -161,7 +161,8 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
     const placement::CheckedPath& path = result.paths[k];
     const placement::PathExecution* executed =
         execution && k < execution->paths.size() && execution->paths[k].checked
-            ? &execution->paths[k] : nullptr;
+            ? &execution->paths[k]
+            : nullptr;
     OrderedJson p;
     p["name"] = path.name;
     p["outside"] = path.outside;
@@ -226,15 +227,23 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
     }
     json["collisions"] = std::move(collisions);
   }
-  static const JsonNumbers numbers{{"worst_margin", kLengthDecimals}, {"spacing", kLengthDecimals},
-                                   {"clearance", kLengthDecimals},    {"distance", kLengthDecimals},
-                                   {"gap", kLengthDecimals},          {"footprint_inside", kLengthDecimals},
+  static const JsonNumbers numbers{{"worst_margin", kLengthDecimals},
+                                   {"spacing", kLengthDecimals},
+                                   {"clearance", kLengthDecimals},
+                                   {"distance", kLengthDecimals},
+                                   {"gap", kLengthDecimals},
+                                   {"footprint_inside", kLengthDecimals},
                                    {"inset", kLengthDecimals},
-                                   {"p_W", kLengthDecimals},          {"r", kLengthDecimals},
-                                   {"z", kLengthDecimals},            {"margin", kLengthDecimals},
-                                   {"joints", kJointDecimals},        {"index", kIndexDecimals},
-                                   {"worst_index", kIndexDecimals},   {"min_index", kIndexDecimals},
-                                   {"max_joint_step", kJointDecimals}, {"value", kJointDecimals},
+                                   {"p_W", kLengthDecimals},
+                                   {"r", kLengthDecimals},
+                                   {"z", kLengthDecimals},
+                                   {"margin", kLengthDecimals},
+                                   {"joints", kJointDecimals},
+                                   {"index", kIndexDecimals},
+                                   {"worst_index", kIndexDecimals},
+                                   {"min_index", kIndexDecimals},
+                                   {"max_joint_step", kJointDecimals},
+                                   {"value", kJointDecimals},
                                    {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
 }
@@ -274,8 +283,9 @@ std::string CheckSummary(const placement::CheckResult& result) {
   std::snprintf(line, sizeof line, "%-48s %7d %8d %17.1f\n", "all paths", result.points,
                 result.outside, 1000.0 * result.worst_margin);
   out += line;
-  out += result.inside ? "every path point lies in the HPA region\n"
-                       : std::to_string(result.outside) + " path point(s) lie outside the HPA region\n";
+  out += result.inside
+             ? "every path point lies in the HPA region\n"
+             : std::to_string(result.outside) + " path point(s) lie outside the HPA region\n";
   if (result.execution && result.execution->checked) {
     for (const placement::PathExecution& path : result.execution->paths) {
       if (!path.checked) {
@@ -445,16 +455,29 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
     json["phase_seconds"] = std::move(phase_seconds);
   }
   // Lengths to the micrometre (rpy to 1e-6 deg), the time to the millisecond.
-  static const JsonNumbers numbers{{"value", 6},         {"xyz", 6},       {"rpy", 6},
-                                   {"search_value", 6},  {"executed_index", kIndexDecimals},
+  static const JsonNumbers numbers{{"value", 6},
+                                   {"xyz", 6},
+                                   {"rpy", 6},
+                                   {"search_value", 6},
+                                   {"executed_index", kIndexDecimals},
                                    {"refinement", 3},
-                                   {"min_margin", 6},    {"min_clearance", 6},
-                                   {"min_index", 6},     {"violation", 6}, {"seconds", 3},
-                                   {"footprint_inside", 6},         {"min_capability", 6},
-                                   {"map_index", kIndexDecimals},     {"r", kLengthDecimals},
-                                   {"global", 3}, {"local", 3}, {"exact", 3}, {"execution", 3},
-                                   {"worst_index", kIndexDecimals},   {"p_W", kLengthDecimals},
-                                   {"max_joint_step", kJointDecimals}, {"limit", kJointDecimals}};
+                                   {"min_margin", 6},
+                                   {"min_clearance", 6},
+                                   {"min_index", 6},
+                                   {"violation", 6},
+                                   {"seconds", 3},
+                                   {"footprint_inside", 6},
+                                   {"min_capability", 6},
+                                   {"map_index", kIndexDecimals},
+                                   {"r", kLengthDecimals},
+                                   {"global", 3},
+                                   {"local", 3},
+                                   {"exact", 3},
+                                   {"execution", 3},
+                                   {"worst_index", kIndexDecimals},
+                                   {"p_W", kLengthDecimals},
+                                   {"max_joint_step", kJointDecimals},
+                                   {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
 }
 
@@ -466,18 +489,16 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
     return std::string(text);
   };
   const std::string value = placement::ObjectiveOf(result.objective).Format(result.value);
-  const std::string margins = "min margin " + fixed(1000.0 * result.min_margin, 1, "mm") +
-                              ", min clearance " +
-                              (std::isfinite(result.min_clearance)
-                                   ? fixed(1000.0 * result.min_clearance, 1, "mm")
-                                   : std::string("none"));
-  const std::string tail = std::to_string(result.evaluations) + " evaluations, " +
-                           fixed(result.seconds, 2, "s");
-  const std::string placed = std::string(placement::ToString(result.objective)) + " " + value +
-                             ", " + margins + " (" +
-                             (result.clearance_pair.empty() ? std::string("no bodies")
-                                                            : result.clearance_pair) +
-                             "), " + tail;
+  const std::string margins =
+      "min margin " + fixed(1000.0 * result.min_margin, 1, "mm") + ", min clearance " +
+      (std::isfinite(result.min_clearance) ? fixed(1000.0 * result.min_clearance, 1, "mm")
+                                           : std::string("none"));
+  const std::string tail =
+      std::to_string(result.evaluations) + " evaluations, " + fixed(result.seconds, 2, "s");
+  const std::string placed =
+      std::string(placement::ToString(result.objective)) + " " + value + ", " + margins + " (" +
+      (result.clearance_pair.empty() ? std::string("no bodies") : result.clearance_pair) + "), " +
+      tail;
   // The refinement's executions are counted apart: its points are not alternatives.
   int refined = 0;
   for (const placement::PlacementResult::Phase& phase : result.phases) {
@@ -487,11 +508,11 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
       result.alternatives.size() -
       (!result.alternatives.empty() && result.alternatives.front().refined ? 1 : 0);
   const std::string verified =
-      std::to_string(result.candidates_verified - refined) + " of " +
-      std::to_string(alternatives) + (alternatives == 1 ? " candidate" : " candidates") +
-      (refined > 0 ? ", then " + std::to_string(refined) + " refinement step" +
-                         (refined == 1 ? "" : "s")
-                   : std::string());
+      std::to_string(result.candidates_verified - refined) + " of " + std::to_string(alternatives) +
+      (alternatives == 1 ? " candidate" : " candidates") +
+      (refined > 0
+           ? ", then " + std::to_string(refined) + " refinement step" + (refined == 1 ? "" : "s")
+           : std::string());
   std::string orientation;
   if (result.orientation_points > 0) {
     char line[512];
@@ -505,10 +526,11 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
     // The stretches the map rejects, the first three of them.
     for (std::size_t k = 0; k < result.map_shortfalls.size() && k < 3; ++k) {
       const placement::MapShortfall& m = result.map_shortfalls[k];
-      std::snprintf(line, sizeof line,
-                    "%s %s points %d-%d (r %.2f-%.2f m): the map's best index %.3f < min_index %.3f",
-                    k == 0 ? ":" : ";", m.name.c_str(), m.first_point, m.last_point, m.r_min,
-                    m.r_max, m.value, m.min_index);
+      std::snprintf(
+          line, sizeof line,
+          "%s %s points %d-%d (r %.2f-%.2f m): the map's best index %.3f < min_index %.3f",
+          k == 0 ? ":" : ";", m.name.c_str(), m.first_point, m.last_point, m.r_min, m.r_max,
+          m.value, m.min_index);
       orientation += line;
     }
     if (result.map_shortfalls.size() > 3) {
@@ -548,7 +570,8 @@ std::string PlacementSummary(const placement::PlacementResult& result) {
            ApartOrOverlapping(result.min_clearance) + ", closer than the clearance (" +
            fixed(1000.0 * (result.min_clearance + result.violation), 1, "mm") +
            "), and nothing that varies can separate them: allow the contact (allowed_contacts) "
-           "or move one of them; no search was run" + also;
+           "or move one of them; no search was run" +
+           also;
   }
   return "infeasible: no placement found; at the best point " + result.violated +
          " is violated by " + placement::FormatViolation(result.violation) + " (" + margins +
@@ -582,8 +605,10 @@ std::string FkJson(const std::string& robot, const Eigen::VectorXd& q, bool degr
   json["indices"]["inverse_condition"] = indices.inverse_condition;
   json["indices"]["min_singular"] = indices.min_singular;
   // The pose and the Jacobian to 9 decimals; the indices in shortest round-trip form.
-  static const JsonNumbers numbers{{"xyz", kFkDecimals}, {"rpy", kFkDecimals},
-                                   {"joints", kFkDecimals}, {"jacobian", kFkDecimals}};
+  static const JsonNumbers numbers{{"xyz", kFkDecimals},
+                                   {"rpy", kFkDecimals},
+                                   {"joints", kFkDecimals},
+                                   {"jacobian", kFkDecimals}};
   return WriteJson(json, numbers);
 }
 

@@ -139,8 +139,7 @@ std::optional<std::string> PackageResolver::Resolve(const std::string& uri, std:
       return fail("package " + Quote(name) +
                   " not found: no folder holding a package.xml that names it among the URDF's "
                   "ancestor folders (from " +
-                  urdf_dir_.string() +
-                  " up), in the package paths or in ROS_PACKAGE_PATH");
+                  urdf_dir_.string() + " up), in the package paths or in ROS_PACKAGE_PATH");
     }
     file = *package / rest.substr(slash + 1);
   } else if (uri.rfind(kFile, 0) == 0) {

@@ -11,17 +11,17 @@
 #include <type_traits>
 #include <vector>
 
-#include "workcell/robot/pose.h"
+#include "direction.h"
+#include "file_util.h"
+#include "input_limits.h"
+#include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/path_file.h"
 #include "workcell/io/scene_settings.h"
-#include "workcell/common/input_error.h"
-#include "workcell/common/number_format.h"
 #include "workcell/placement/support.h"
-#include "direction.h"
-#include "input_limits.h"
-#include "file_util.h"
+#include "workcell/robot/pose.h"
 #include "yaml_reader.h"
 
 namespace workcell::io {
@@ -51,11 +51,13 @@ class SceneReader {
   placement::Scene Read() {
     const YAML::Node& root = in_.root();
     if (!root.IsMap()) {
-      in_.Fail(root, "", "expected a mapping with keys robot, hpa, workpiece, found " +
-                             YamlReader::Found(root));
+      in_.Fail(
+          root, "",
+          "expected a mapping with keys robot, hpa, workpiece, found " + YamlReader::Found(root));
     }
-    in_.RequireMap(root, "", {"units", "robot", "hpa", "process", "workpiece", "obstacles",
-                                "allowed_contacts", "placement"});
+    in_.RequireMap(root, "",
+                   {"units", "robot", "hpa", "process", "workpiece", "obstacles",
+                    "allowed_contacts", "placement"});
     units_ = in_.ReadUnits(root);
     placement::Scene scene;
     scene.path = in_.path();
@@ -75,21 +77,23 @@ class SceneReader {
         const std::string key = "obstacles[" + std::to_string(k) + "]";
         placement::Obstacle obstacle = ReadObstacle(obstacles[k], key, scene.obstacles.size());
         // Names are how supports, allowed contacts and reports refer to bodies: one each.
-        const YAML::Node where = obstacles[k]["name"].IsDefined() ? obstacles[k]["name"] : obstacles[k];
-        for (std::string_view reserved : {placement::kWorkpieceBody, placement::kFootprintBody,
-                                          placement::kPathsBody}) {
+        const YAML::Node where =
+            obstacles[k]["name"].IsDefined() ? obstacles[k]["name"] : obstacles[k];
+        for (std::string_view reserved :
+             {placement::kWorkpieceBody, placement::kFootprintBody, placement::kPathsBody}) {
           if (obstacle.name == reserved) {
-            in_.Fail(where, key + ".name", "'" + obstacle.name + "' names the " +
-                                               (reserved == placement::kPathsBody
-                                                    ? std::string("path points")
-                                                    : std::string(reserved)) +
-                                               " in allowed contacts and reports: expected another name");
+            in_.Fail(where, key + ".name",
+                     "'" + obstacle.name + "' names the " +
+                         (reserved == placement::kPathsBody ? std::string("path points")
+                                                            : std::string(reserved)) +
+                         " in allowed contacts and reports: expected another name");
           }
         }
         for (const placement::Obstacle& other : scene.obstacles) {
           if (other.name == obstacle.name) {
-            in_.Fail(where, key + ".name", "expected a name of its own, found '" + obstacle.name +
-                                               "', which an earlier obstacle has");
+            in_.Fail(where, key + ".name",
+                     "expected a name of its own, found '" + obstacle.name +
+                         "', which an earlier obstacle has");
           }
         }
         scene.obstacles.push_back(std::move(obstacle));
@@ -118,8 +122,9 @@ class SceneReader {
   // A cell fits in a square kilometre: a finite but absurd length (1e9 m) is an input error,
   // not hours of figure drawing and a 59 TB distance table.
   [[noreturn]] void Beyond(const YAML::Node& node, const std::string& key, double value) const {
-    in_.Fail(node, key, "expected a length within " + FormatNumber(kMaxExtent) + " m, found " +
-                            FormatNumber(value) + " m");
+    in_.Fail(node, key,
+             "expected a length within " + FormatNumber(kMaxExtent) + " m, found " +
+                 FormatNumber(value) + " m");
   }
   Eigen::Vector3d Position(const YAML::Node& node, const std::string& key) const {
     const Eigen::Vector3d xyz = in_.Vector3(node, key, units_.length);
@@ -154,14 +159,15 @@ class SceneReader {
       if (scale == units_.length && std::abs(v[k]) > kMaxExtent) Beyond(node[k], key, v[k]);
     }
     if (v[0] > v[1]) {
-      in_.Fail(node, key, "expected [min, max] with min <= max, found " + node[0].Scalar() + " > " +
-                              node[1].Scalar());
+      in_.Fail(node, key,
+               "expected [min, max] with min <= max, found " + node[0].Scalar() + " > " +
+                   node[1].Scalar());
     }
     return std::make_pair(v[0], v[1]);
   }
 
   placement::Bounds ReadBounds(const YAML::Node& node, const std::string& key,
-                    std::initializer_list<const char*> allowed) const {
+                               std::initializer_list<const char*> allowed) const {
     in_.RequireMap(node, key, allowed);
     placement::Bounds b;
     if (node["x"].IsDefined()) b.x = Range(node["x"], key + ".x", units_.length);
@@ -174,8 +180,7 @@ class SceneReader {
   // A shape given by one of box: [x, y, z], cylinder: {radius, height}, mesh: FILE. A mesh file
   // is checked here and read after the whole scene (Read): `where` finds the shape again then.
   using ShapeOf = std::function<placement::Shape&(placement::Scene&)>;
-  placement::Shape ReadShape(const YAML::Node& node, const std::string& key,
-                             ShapeOf where) const {
+  placement::Shape ReadShape(const YAML::Node& node, const std::string& key, ShapeOf where) const {
     placement::Shape shape;
     int kinds = 0;
     if (const YAML::Node box = node["box"]; box.IsDefined()) {
@@ -221,8 +226,8 @@ class SceneReader {
       });
     }
     if (kinds != 1) {
-      in_.Fail(node, key, "expected exactly one of box, cylinder, mesh, found " +
-                              std::to_string(kinds));
+      in_.Fail(node, key,
+               "expected exactly one of box, cylinder, mesh, found " + std::to_string(kinds));
     }
     return shape;
   }
@@ -238,8 +243,9 @@ class SceneReader {
     if (scale.IsDefined()) {
       const double v = in_.Number(scale, key + ".scale");
       if (!(v > 0.0 && v <= 1e3)) {
-        in_.Fail(scale, key + ".scale", "expected metres per file unit, > 0 and <= 1000, found " +
-                                            YamlReader::Found(scale));
+        in_.Fail(
+            scale, key + ".scale",
+            "expected metres per file unit, > 0 and <= 1000, found " + YamlReader::Found(scale));
       }
       return v;
     }
@@ -247,13 +253,15 @@ class SceneReader {
   }
 
   void ReadRobot(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "robot", {"model", "base", "footprint", "tool", "bounds", "base_link",
-                                   "tip_link", "package_path"});
+    in_.RequireMap(
+        node, "robot",
+        {"model", "base", "footprint", "tool", "bounds", "base_link", "tip_link", "package_path"});
     const YAML::Node model = in_.Required(node, "model", "robot.model");
     scene->model_path = Resolve(in_.path(), in_.Text(model, "robot.model"));
     // URDF robots: which links bound the chain, and where package:// folders are.
     ModelLoadOptions load;
-    if (node["base_link"].IsDefined()) load.base_link = in_.Text(node["base_link"], "robot.base_link");
+    if (node["base_link"].IsDefined())
+      load.base_link = in_.Text(node["base_link"], "robot.base_link");
     if (node["tip_link"].IsDefined()) load.tip_link = in_.Text(node["tip_link"], "robot.tip_link");
     if (const YAML::Node packages = node["package_path"]; packages.IsDefined()) {
       if (packages.IsSequence()) {
@@ -285,8 +293,9 @@ class SceneReader {
     if (node["base"].IsDefined()) scene->X_WB = Pose(node["base"], "robot.base");
     if (const YAML::Node footprint = node["footprint"]; footprint.IsDefined()) {
       in_.RequireMap(footprint, "robot.footprint", {"box", "cylinder", "mesh", "xyz", "rpy"});
-      scene->footprint = ReadShape(footprint, "robot.footprint",
-                                   [](placement::Scene& s) -> placement::Shape& { return s.footprint; });
+      scene->footprint =
+          ReadShape(footprint, "robot.footprint",
+                    [](placement::Scene& s) -> placement::Shape& { return s.footprint; });
       scene->X_BFoot = PoseOf(footprint, "robot.footprint");
     }
     if (const YAML::Node tool = node["tool"]; tool.IsDefined()) ReadTool(tool, scene);
@@ -295,7 +304,8 @@ class SceneReader {
       if (scene->robot_bounds.z) RequirePedestal(node, *scene);
     }
     // Without a footprint a URDF robot brings its base link's collision mesh.
-    if (scene->footprint.kind == placement::Shape::Kind::kNone && !scene->robot.base_meshes.empty()) {
+    if (scene->footprint.kind == placement::Shape::Kind::kNone &&
+        !scene->robot.base_meshes.empty()) {
       const robot::LinkMesh& mesh = scene->robot.base_meshes.front();
       scene->footprint.kind = placement::Shape::Kind::kMesh;
       scene->footprint.mesh_file = mesh.file;
@@ -319,15 +329,17 @@ class SceneReader {
       const std::string k = key + ".tool_axis";
       if (axis.IsScalar()) {
         if (axis.Scalar() != "normal") {
-          in_.Fail(axis, k, "expected [x, y, z] (a direction in the part frame) or normal, found " +
-                                YamlReader::Found(axis));
+          in_.Fail(axis, k,
+                   "expected [x, y, z] (a direction in the part frame) or normal, found " +
+                       YamlReader::Found(axis));
         }
         p->tool_axis.kind = placement::ToolAxis::Kind::kNormal;
       } else {
         const std::optional<Eigen::Vector3d> unit = UnitDirection(in_.Vector3(axis, k, 1.0));
         if (!unit) {
-          in_.Fail(axis, k, "expected a non-zero direction [x, y, z], found [" + axis[0].Scalar() +
-                                ", " + axis[1].Scalar() + ", " + axis[2].Scalar() + "]");
+          in_.Fail(axis, k,
+                   "expected a non-zero direction [x, y, z], found [" + axis[0].Scalar() + ", " +
+                       axis[1].Scalar() + ", " + axis[2].Scalar() + "]");
         }
         p->tool_axis.kind = placement::ToolAxis::Kind::kDirection;
         p->tool_axis.direction_P = *unit;
@@ -341,12 +353,14 @@ class SceneReader {
       } else if (spin.IsSequence()) {
         p->spin = Range(spin, key + ".spin", units_.angle);
         if (p->spin->second - p->spin->first > 360.0 * kDeg) {
-          in_.Fail(spin, key + ".spin", "expected [min, max] at most 360 deg apart (or free), found " +
-                                            spin[0].Scalar() + " to " + spin[1].Scalar());
+          in_.Fail(spin, key + ".spin",
+                   "expected [min, max] at most 360 deg apart (or free), found " +
+                       spin[0].Scalar() + " to " + spin[1].Scalar());
         }
       } else {
-        in_.Fail(spin, key + ".spin", "expected free or [min, max] (deg from the path direction), found " +
-                                          YamlReader::Found(spin));
+        in_.Fail(spin, key + ".spin",
+                 "expected free or [min, max] (deg from the path direction), found " +
+                     YamlReader::Found(spin));
       }
     }
   }
@@ -461,7 +475,8 @@ class SceneReader {
       h.file = Resolve(in_.path(), in_.Text(node["file"], "hpa.file"));
       // Here, where the scene's line is known: the hpa.json reader would name only the folder.
       if (std::error_code ec; fs::is_directory(h.file, ec)) {
-        in_.Fail(node["file"], "hpa.file", "expected a hpa.json file, found a directory: " + h.file);
+        in_.Fail(node["file"], "hpa.file",
+                 "expected a hpa.json file, found a directory: " + h.file);
       }
       KeyList computed{{}, &node};
       VisitHpaSettings(&h, &computed);
@@ -470,7 +485,8 @@ class SceneReader {
       }
       if (!computed.keys.empty()) {
         const std::string& key = computed.keys.front();
-        in_.Fail(node[key], "hpa." + key, "applies to a computed HPA, not to one read from hpa.file");
+        in_.Fail(node[key], "hpa." + key,
+                 "applies to a computed HPA, not to one read from hpa.file");
       }
     }
     SettingReader reader{*this, node};
@@ -478,7 +494,8 @@ class SceneReader {
     if (!h.file.empty()) {
       // Before any mesh is read (the file itself is read after the scene).
       if (std::string why; !internal::IsRegularFile(h.file, &why)) {
-        in_.Fail(node["file"], "hpa.file", "cannot open hpa.json file " + h.file + " (" + why + ")");
+        in_.Fail(node["file"], "hpa.file",
+                 "cannot open hpa.json file " + h.file + " (" + why + ")");
       }
       return;
     }
@@ -504,7 +521,8 @@ class SceneReader {
     const Eigen::Vector3d v = in_.Vector3(axis, "hpa.tool_axis", 1.0);
     const std::optional<Eigen::Vector3d> unit = UnitDirection(v);
     if (!unit) {
-      in_.Fail(axis, "hpa.tool_axis", "expected a direction, found length " + FormatNumber(v.norm()));
+      in_.Fail(axis, "hpa.tool_axis",
+               "expected a direction, found length " + FormatNumber(v.norm()));
     }
     hpa::ToolCone cone;
     cone.axis_H = *unit;
@@ -527,18 +545,21 @@ class SceneReader {
   }
 
   void ReadWorkpiece(const YAML::Node& node, placement::Scene* scene) const {
-    in_.RequireMap(node, "workpiece", {"mesh", "box", "cylinder", "paths", "pose", "bounds",
-                                       "support", "support_inset"});
+    in_.RequireMap(
+        node, "workpiece",
+        {"mesh", "box", "cylinder", "paths", "pose", "bounds", "support", "support_inset"});
     // The part's shape: a mesh, or a box or cylinder centred on the part frame (as obstacles).
     if (node["mesh"].IsDefined() || node["box"].IsDefined() || node["cylinder"].IsDefined()) {
-      scene->workpiece_mesh = ReadShape(
-          node, "workpiece", [](placement::Scene& s) -> placement::Shape& { return s.workpiece_mesh; });
+      scene->workpiece_mesh =
+          ReadShape(node, "workpiece",
+                    [](placement::Scene& s) -> placement::Shape& { return s.workpiece_mesh; });
     }
-    if (process_node_.IsDefined()) RequireMeshForNormal(scene->process, process_node_, "process", *scene);
+    if (process_node_.IsDefined())
+      RequireMeshForNormal(scene->process, process_node_, "process", *scene);
     const YAML::Node paths = in_.Required(node, "paths", "workpiece.paths");
     if (!paths.IsSequence() || paths.size() == 0) {
-      in_.Fail(paths, "workpiece.paths", "expected a non-empty list of {file: ...}, found " +
-                                             YamlReader::Found(paths));
+      in_.Fail(paths, "workpiece.paths",
+               "expected a non-empty list of {file: ...}, found " + YamlReader::Found(paths));
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const std::string key = "workpiece.paths[" + std::to_string(k) + "]";
@@ -565,7 +586,8 @@ class SceneReader {
     }
     if (node["pose"].IsDefined()) scene->X_WP = Pose(node["pose"], "workpiece.pose");
     if (node["bounds"].IsDefined()) {
-      scene->workpiece_bounds = ReadBounds(node["bounds"], "workpiece.bounds", {"x", "y", "z", "yaw"});
+      scene->workpiece_bounds =
+          ReadBounds(node["bounds"], "workpiece.bounds", {"x", "y", "z", "yaw"});
     }
   }
 
@@ -621,7 +643,8 @@ class SceneReader {
       } else if (to != "world") {
         in_.Fail(attach, key + ".attach",
                  "expected workpiece (posed in the part frame, moving with the part), robot "
-                 "(posed in the base frame, moving with the base) or world, found '" + to + "'");
+                 "(posed in the base frame, moving with the base) or world, found '" +
+                     to + "'");
       }
     }
     if (node["pose"].IsDefined()) obstacle.X_AO = Pose(node["pose"], key + ".pose");
@@ -632,12 +655,13 @@ class SceneReader {
   void ReadSupport(const YAML::Node& workpiece, placement::Scene* scene) const {
     if (const YAML::Node inset = workpiece["support_inset"]; inset.IsDefined()) {
       if (!workpiece["support"].IsDefined()) {
-        in_.Fail(inset, "workpiece.support_inset", "applies to workpiece.support, which is not given");
+        in_.Fail(inset, "workpiece.support_inset",
+                 "applies to workpiece.support, which is not given");
       }
       scene->support_inset = Length(inset, "workpiece.support_inset");
       if (scene->support_inset < 0.0) {
-        in_.Fail(inset, "workpiece.support_inset", "expected a length >= 0, found " +
-                                                      YamlReader::Found(inset));
+        in_.Fail(inset, "workpiece.support_inset",
+                 "expected a length >= 0, found " + YamlReader::Found(inset));
       }
     }
     const YAML::Node support = workpiece["support"];
@@ -647,8 +671,9 @@ class SceneReader {
       if (scene->obstacles[k].name == name) scene->support = static_cast<int>(k);
     }
     if (scene->support < 0) {
-      in_.Fail(support, "workpiece.support", "expected the name of an obstacle, found '" + name +
-                                                 "' (obstacles: " + ObstacleNames(*scene) + ")");
+      in_.Fail(support, "workpiece.support",
+               "expected the name of an obstacle, found '" + name +
+                   "' (obstacles: " + ObstacleNames(*scene) + ")");
     }
     placement::SupportGeometry geometry;
     std::string why;
@@ -663,42 +688,47 @@ class SceneReader {
     const YAML::Node z = robot["bounds"]["z"];
     const Eigen::Matrix3d& R_WB = scene.X_WB.linear();
     if (R_WB.col(2).head<2>().norm() > 1e-6) {
-      in_.Fail(z, "robot.bounds.z", "a pedestal of adjustable height needs an upright base "
-                                   "(robot.base rpy with roll and pitch 0)");
+      in_.Fail(z, "robot.bounds.z",
+               "a pedestal of adjustable height needs an upright base "
+               "(robot.base rpy with roll and pitch 0)");
     }
     const placement::Shape& f = scene.footprint;
     if (placement::VerticalAxis(f, scene.X_BFoot.linear()) < 0) {
-      in_.Fail(z, "robot.bounds.z", "a pedestal of adjustable height is the footprint grown from "
-                                   "the floor to the base: expected robot.footprint a box or a "
-                                   "cylinder with a vertical axis, found " +
-                                   std::string(f.kind == placement::Shape::Kind::kNone ? "none"
-                                               : f.kind == placement::Shape::Kind::kMesh ? "a mesh"
-                                                                                          : "a tilted one"));
+      in_.Fail(z, "robot.bounds.z",
+               "a pedestal of adjustable height is the footprint grown from "
+               "the floor to the base: expected robot.footprint a box or a "
+               "cylinder with a vertical axis, found " +
+                   std::string(f.kind == placement::Shape::Kind::kNone   ? "none"
+                               : f.kind == placement::Shape::Kind::kMesh ? "a mesh"
+                                                                         : "a tilted one"));
     }
     // 0: the base on the floor, the pedestal only what the footprint holds above B.
     if (scene.robot_bounds.z->first < 0.0) {
-      in_.Fail(z, "robot.bounds.z", "expected heights at or above the floor (z = 0), found a minimum of " +
-                                       FormatNumber(scene.robot_bounds.z->first) + " m");
+      in_.Fail(z, "robot.bounds.z",
+               "expected heights at or above the floor (z = 0), found a minimum of " +
+                   FormatNumber(scene.robot_bounds.z->first) + " m");
     }
   }
 
   static std::string ObstacleNames(const placement::Scene& scene) {
     std::string names;
-    for (const placement::Obstacle& o : scene.obstacles) names += (names.empty() ? "" : ", ") + o.name;
+    for (const placement::Obstacle& o : scene.obstacles)
+      names += (names.empty() ? "" : ", ") + o.name;
     return names.empty() ? std::string("none") : names;
   }
 
   // allowed_contacts: [[A, B], ...], each a body the scene has.
   void ReadAllowedContacts(const YAML::Node& node, placement::Scene* scene) const {
     if (!node.IsSequence()) {
-      in_.Fail(node, "allowed_contacts", "expected a list of pairs [A, B], found " +
-                                             YamlReader::Found(node));
+      in_.Fail(node, "allowed_contacts",
+               "expected a list of pairs [A, B], found " + YamlReader::Found(node));
     }
     for (std::size_t k = 0; k < node.size(); ++k) {
       const std::string key = "allowed_contacts[" + std::to_string(k) + "]";
       const YAML::Node pair = node[k];
       if (!pair.IsSequence() || pair.size() != 2) {
-        in_.Fail(pair, key, "expected a pair [A, B] of body names, found " + YamlReader::Found(pair));
+        in_.Fail(pair, key,
+                 "expected a pair [A, B] of body names, found " + YamlReader::Found(pair));
       }
       std::string names[2];
       for (int i = 0; i < 2; ++i) {
@@ -738,13 +768,15 @@ class SceneReader {
           }
           bool& seen = word == "workpiece" ? workpiece : base;
           if (seen) {
-            in_.Fail(vary[k], key, "expected each of workpiece and base at most once, found '" +
-                                       word + "' twice");
+            in_.Fail(
+                vary[k], key,
+                "expected each of workpiece and base at most once, found '" + word + "' twice");
           }
           seen = true;
         }
         if (!workpiece && !base) {
-          in_.Fail(vary, "placement.vary", "expected [workpiece], [base] or [workpiece, base], found []");
+          in_.Fail(vary, "placement.vary",
+                   "expected [workpiece], [base] or [workpiece, base], found []");
         }
         p->vary = workpiece && base ? placement::Vary::kBoth
                   : workpiece       ? placement::Vary::kWorkpiece

@@ -51,9 +51,9 @@ std::string Setting::Expected() const {
     case SettingKind::kWord:
       return std::string(words);
     case SettingKind::kWhole:
-      return std::isfinite(max) && stated_max ? "a whole number from " + FormatNumber(min) + " to " +
-                                      FormatNumber(max)
-                                : "a whole number >= " + FormatNumber(min);
+      return std::isfinite(max) && stated_max
+                 ? "a whole number from " + FormatNumber(min) + " to " + FormatNumber(max)
+                 : "a whole number >= " + FormatNumber(min);
     case SettingKind::kLength:
       if (above) return "a length > " + FormatNumber(min);
       return std::isfinite(min) ? "a length >= " + FormatNumber(min) : "a length";
@@ -83,10 +83,12 @@ std::string SceneSettingsMarkdown() {
     if (section == 1) VisitProcessSettings(&scene.process, &rows);
     if (section == 2) VisitPlacementSettings(&scene.placement, &rows);
     text += std::string(section > 0 ? "\n" : "") + titles[section] + "\n\n" +
-            "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n" + rows.section_rows;
+            "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n" +
+            rows.section_rows;
   }
-  text += "\n`placement.objective` (placement/objective.h, a row each)\n\n"
-          "| objective | what it measures | printed in |\n|---|---|---|\n";
+  text +=
+      "\n`placement.objective` (placement/objective.h, a row each)\n\n"
+      "| objective | what it measures | printed in |\n|---|---|---|\n";
   for (const placement::ObjectiveDef& def : placement::Objectives()) {
     text += "| `" + std::string(def.name) + "` | " + std::string(def.measures) + " | " +
             std::string(def.unit) + " |\n";

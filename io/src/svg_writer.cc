@@ -2,8 +2,8 @@
 
 #include <cstdint>
 
-#include "workcell/common/precondition.h"
 #include "workcell/common/number_format.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::io {
 namespace {
@@ -25,10 +25,16 @@ bool IsPlainName(std::string_view name) {
 
 void AppendAscii(std::string& out, char c, bool attribute) {
   switch (c) {
-    case '&': out += "&amp;"; return;
-    case '<': out += "&lt;"; return;
+    case '&':
+      out += "&amp;";
+      return;
+    case '<':
+      out += "&lt;";
+      return;
     // Only "]]>" needs it in text, but escaping every one is simpler and what the figures did.
-    case '>': out += "&gt;"; return;
+    case '>':
+      out += "&gt;";
+      return;
     case '"':
       out += attribute ? "&quot;" : "\"";
       return;

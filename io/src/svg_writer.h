@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace workcell::io {
 

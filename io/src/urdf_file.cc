@@ -3,8 +3,6 @@
 // meshes' files and poses as plain data.
 #include "workcell/io/urdf_file.h"
 
-#include "workcell/io/ros_package.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -21,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "workcell/io/ros_package.h"
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 #pragma GCC diagnostic ignored "-Wunused-parameter"
@@ -28,11 +28,12 @@
 #include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
+
 #include <numbers>
 #pragma GCC diagnostic pop
 
-#include "workcell/robot/kinematics.h"
 #include "workcell/common/input_error.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::io {
 namespace {
@@ -161,8 +162,8 @@ XmlFacts ScanXml(const std::string& path, const std::string& text) {
       if (!inserted) {
         throw InputError(path + ": link " + Quote(child_link) + " is the child of two joints, " +
                          Quote(JointName(first->second)) + " (line " +
-                         std::to_string(first->second->Row()) + ") and " +
-                         Quote(JointName(joint)) + " (line " + std::to_string(joint->Row()) +
+                         std::to_string(first->second->Row()) + ") and " + Quote(JointName(joint)) +
+                         " (line " + std::to_string(joint->Row()) +
                          "): the links of a URDF form a tree, each with one parent joint at most");
       }
     }

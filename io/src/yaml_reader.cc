@@ -102,7 +102,8 @@ bool YamlReader::Bool(const YAML::Node& node, const std::string& key) const {
 std::vector<double> YamlReader::Numbers(const YAML::Node& node, const std::string& key,
                                         std::size_t size, double scale) const {
   if (!node.IsSequence() || node.size() != size) {
-    Fail(node, key, "expected a list of " + std::to_string(size) + " numbers, found " + Found(node));
+    Fail(node, key,
+         "expected a list of " + std::to_string(size) + " numbers, found " + Found(node));
   }
   std::vector<double> values(size);
   for (std::size_t k = 0; k < size; ++k) {

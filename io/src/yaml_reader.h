@@ -1,19 +1,19 @@
 #pragma once
 
-#include <initializer_list>
-#include <string>
-#include <vector>
+#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
+#include <initializer_list>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace workcell::io {
 
 /// Lengths and angles of a file's `units: {length: m|cm|mm, angle: deg|rad}` block, as the
 /// factors that convert the file's numbers to metres and radians.
 struct Units {
-  double length = 1.0;                          ///< metres by default
+  double length = 1.0;                    ///< metres by default
   double angle = std::numbers::pi / 180;  ///< degrees by default
 };
 

@@ -7,10 +7,9 @@
 #include <string>
 #include <utility>
 
-#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-
+#include "workcell/common/precondition.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/placement/support.h"
 
@@ -25,7 +24,9 @@ HpaRegion SceneRegion(const Scene& scene, const HpaProfileSet& profiles) {
   return HpaRegion(profiles.front, profiles.back, joint1.q_min, joint1.q_max);
 }
 
-Eigen::Isometry3d SceneHpaPose(const Scene& scene) { return scene.X_WB * hpa::HpaFrame(scene.robot); }
+Eigen::Isometry3d SceneHpaPose(const Scene& scene) {
+  return scene.X_WB * hpa::HpaFrame(scene.robot);
+}
 
 hpa::ToolCone ProcessCone(const Scene& scene) {
   constexpr double kAlong = 1e-9;  // ToolCone's own tolerance on the axis's x and y in H
@@ -34,8 +35,9 @@ hpa::ToolCone ProcessCone(const Scene& scene) {
   };
   const Eigen::Isometry3d X_WH = SceneHpaPose(scene);
   if (std::abs(X_WH.rotation()(2, 2)) < 1.0 - kAlong) {
-    fail("joint 1's axis is not vertical in the world (robot.base's roll or pitch), so a yaw "
-         "of the part or the base would turn a path's tool axis away from it");
+    fail(
+        "joint 1's axis is not vertical in the world (robot.base's roll or pitch), so a yaw "
+        "of the part or the base would turn a path's tool axis away from it");
   }
   if (scene.paths.empty()) fail("the scene has no path");
   const Eigen::Matrix3d R_HP = X_WH.rotation().transpose() * scene.X_WP.rotation();
@@ -46,13 +48,15 @@ hpa::ToolCone ProcessCone(const Scene& scene) {
     const std::string name = "path " + path.name;
     if (!path.axes_P.empty()) fail(name + " gives per-point tool axes");
     if (process.tool_axis.kind == ToolAxis::Kind::kNormal) {
-      fail(name + ": tool_axis is `normal` (it follows the surface): expected a direction [x, y, z]");
+      fail(name +
+           ": tool_axis is `normal` (it follows the surface): expected a direction [x, y, z]");
     }
     if (process.tool_axis.kind != ToolAxis::Kind::kDirection) fail(name + " gives no tool_axis");
     const Eigen::Vector3d a_H = R_HP * process.tool_axis.direction_P;
     if (std::abs(a_H.x()) > kAlong || std::abs(a_H.y()) > kAlong) {
       fail(name + ": tool_axis [" + FormatNumber(a_H.x()) + ", " + FormatNumber(a_H.y()) + ", " +
-           FormatNumber(a_H.z()) + "] in H at the scene's poses: expected it along joint 1's "
+           FormatNumber(a_H.z()) +
+           "] in H at the scene's poses: expected it along joint 1's "
            "axis, [0, 0, -1] or [0, 0, 1]");
     }
     const Eigen::Vector3d axis(0.0, 0.0, a_H.z() < 0 ? -1.0 : 1.0);
@@ -134,9 +138,8 @@ CollisionCheck CheckCollisions(const Scene& scene, double spacing) {
     check.support = support.name;
     // An adjustable support rises to the part wherever its z bounds allow.
     const double z = scene.X_WP.translation().z();
-    check.support_gap = !support.adjustable ? z - support.SupportedZ()
-                        : z < scene.workpiece_bounds.z->first
-                            ? z - scene.workpiece_bounds.z->first
+    check.support_gap = !support.adjustable                   ? z - support.SupportedZ()
+                        : z < scene.workpiece_bounds.z->first ? z - scene.workpiece_bounds.z->first
                         : z > scene.workpiece_bounds.z->second
                             ? z - scene.workpiece_bounds.z->second
                             : 0.0;

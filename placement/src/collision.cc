@@ -1,24 +1,23 @@
 // The only file that knows FCL.
 #include "workcell/placement/collision.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
 #include "link_segment.h"
 #include "mesh_cache.h"
 #include "triangle_bvh.h"
 #include "workcell/placement/support.h"
 #include "workcell/placement/tessellation.h"
 
-#include <algorithm>
-#include <cmath>
-#include <optional>
-#include <limits>
-#include <vector>
-
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 #pragma GCC diagnostic ignored "-Wunused-parameter"
 #include <fcl/fcl.h>
 #pragma GCC diagnostic pop
-
 
 namespace workcell::placement {
 namespace {
@@ -57,8 +56,9 @@ Body MakeBody(const std::string& name, const Shape& shape, const Eigen::Isometry
   body.mesh = shape.kind == Shape::Kind::kMesh;
   body.X_FrameBody = X;
   if (body.geometry) {
-    body.object = body.mesh ? internal::MakeCollisionObject(body.geometry, X)
-                            : std::make_unique<fcl::CollisionObjectd>(body.geometry, fcl::Transform3d(X));
+    body.object = body.mesh
+                      ? internal::MakeCollisionObject(body.geometry, X)
+                      : std::make_unique<fcl::CollisionObjectd>(body.geometry, fcl::Transform3d(X));
   }
   return body;
 }
@@ -127,7 +127,8 @@ double GapBound(const fcl::AABBd& a, const fcl::AABBd& b) {
 template <class Evaluate>
 void LeastFirst(const std::vector<double>& bounds, Evaluate evaluate) {
   if (bounds.empty()) return;
-  const int first = static_cast<int>(std::min_element(bounds.begin(), bounds.end()) - bounds.begin());
+  const int first =
+      static_cast<int>(std::min_element(bounds.begin(), bounds.end()) - bounds.begin());
   double least = evaluate(first);
   std::vector<int> rest;
   for (int c = 0; c < static_cast<int>(bounds.size()); ++c) {
@@ -192,10 +193,12 @@ struct CollisionWorld::Impl {
       const Eigen::Vector3i& tri = bvh.triangle(t);
       double d = 0.0;
       const bool apart = shape.kind == Shape::Kind::kBox
-          ? solver.shapeTriangleDistance(static_cast<const fcl::Boxd&>(*shape.body.geometry), tf,
-                                         bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d)
-          : solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*shape.body.geometry), tf,
-                                         bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d);
+                             ? solver.shapeTriangleDistance(
+                                   static_cast<const fcl::Boxd&>(*shape.body.geometry), tf,
+                                   bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d)
+                             : solver.shapeTriangleDistance(
+                                   static_cast<const fcl::Cylinderd&>(*shape.body.geometry), tf,
+                                   bvh.vertex(tri[0]), bvh.vertex(tri[1]), bvh.vertex(tri[2]), &d);
       return apart ? std::max(0.0, d) : 0.0;
     };
     return bvh.Least(bound, exact);
@@ -233,7 +236,7 @@ struct CollisionWorld::Impl {
   // Per obstacle: whether path points are checked against it, and whether that pair moves.
   std::vector<bool> point_checked, point_moving;
   std::unique_ptr<fcl::CollisionObjectd> probe;  // a tiny sphere, for points against meshes
-  bool has_points = false;                        // the scene has paths
+  bool has_points = false;                       // the scene has paths
   // Bodies whose shape follows the poses: a support of adjustable height (its riser) and a
   // footprint on a pedestal of adjustable height (support.h), rebuilt per query.
   const Scene* scene = nullptr;
@@ -313,9 +316,7 @@ struct CollisionWorld::Impl {
     return depth > kFurnitureTolerance ? depth : 0.0;
   }
 
-  Clearance OfPair(const Pair& p) const {
-    return OfPair(p, Distance(bodies[p.a], bodies[p.b]));
-  }
+  Clearance OfPair(const Pair& p) const { return OfPair(p, Distance(bodies[p.a], bodies[p.b])); }
   Clearance OfPair(const Pair& p, double distance) const {
     return {distance, bodies[p.a].body.name + "/" + bodies[p.b].body.name, -1};
   }
@@ -328,8 +329,7 @@ struct CollisionWorld::Impl {
       if (depth > 0.0) return OfPair(p, -depth);
       return std::nullopt;
     }
-    if (GapBound(bodies[p.a].box, bodies[p.b].box) >=
-        clearance) {
+    if (GapBound(bodies[p.a].box, bodies[p.b].box) >= clearance) {
       return std::nullopt;
     }
     if (Clearance c = OfPair(p); c.distance < clearance) return c;
@@ -416,8 +416,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     const Impl::Entry& e = impl_->bodies[k];
     impl_->point_checked.push_back(e.body.object != nullptr &&
                                    !scene.ContactAllowed(kPathsBody, e.body.name));
-    impl_->point_moving.push_back(e.frame != Frame::kWorkpiece &&
-                                  (part_varies || varies(e.frame)));
+    impl_->point_moving.push_back(e.frame != Frame::kWorkpiece && (part_varies || varies(e.frame)));
   }
   impl_->probe = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(1e-9));
   impl_->has_points = !scene.paths.empty();
@@ -441,7 +440,8 @@ bool CollisionWorld::empty() const {
   return true;
 }
 
-Clearance CollisionWorld::Query(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_WB) const {
+Clearance CollisionWorld::Query(const Eigen::Isometry3d& X_WP,
+                                const Eigen::Isometry3d& X_WB) const {
   impl_->Pose(X_WP, X_WB);
   return impl_->Least(/*moving=*/true);
 }
@@ -482,8 +482,9 @@ std::vector<Clearance> CollisionWorld::FixedViolations(const std::vector<Eigen::
     for (std::size_t i = 0; i < points_P.size(); ++i) {
       const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
       if (d < nearest.distance) {
-        nearest = {d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
-                   static_cast<int>(i)};
+        nearest = {
+            d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
+            static_cast<int>(i)};
       }
     }
     if (nearest.distance < clearance) out.push_back(nearest);
@@ -514,7 +515,8 @@ Clearance CollisionWorld::QueryPoints(const std::vector<Eigen::Vector3d>& points
     for (std::size_t i = 0; i < points_P.size(); ++i) {
       const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
       if (d < least.distance || (d == least.distance && k < least_k)) {
-        least = {d, std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
+        least = {d,
+                 std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name,
                  static_cast<int>(i)};
         least_k = k;
       }
@@ -546,7 +548,8 @@ std::vector<Clearance> CollisionWorld::PointViolations(const std::vector<Eigen::
       const double d = impl_->PointDistance(X_WP * points_P[i], Impl::kFirstObstacle + k);
       if (d < nearest.distance) {
         nearest.distance = d;
-        nearest.pair = std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name;
+        nearest.pair =
+            std::string(kPathsBody) + "/" + impl_->bodies[Impl::kFirstObstacle + k].body.name;
       }
     }
     if (nearest.distance < clearance) out.push_back(nearest);
@@ -584,7 +587,8 @@ bool ShapeTouchesMesh(const ShapeT& shape, const fcl::Transform3d& X_WS,
   constexpr double kSlack = 1e-6;  // m: nodes this near are opened (GJK's own tolerance)
   return bvh.AnyNear(
       [&](const Eigen::Vector3d& centre_M, double r) { return signed_S(X_SM * centre_M) - r; },
-      kSlack, [&](int t) {
+      kSlack,
+      [&](int t) {
         const Eigen::Vector3i& tri = bvh.triangle(t);
         return solver.shapeTriangleIntersect(shape, X_WS, bvh.vertex(tri[0]), bvh.vertex(tri[1]),
                                              bvh.vertex(tri[2]), X_WM);
@@ -644,7 +648,6 @@ TriangleMesh ClipMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double
   return out;
 }
 
-
 // What of a body fixed to the TCP may not touch the workpiece: the body in frame S (posed by
 // X_AS in a frame A that also holds the TCP, X_AT) with the slab within `contact` behind the
 // TCP along its z axis, and everything beyond, cut away. A box or cylinder with an axis along
@@ -653,18 +656,24 @@ TriangleMesh ClipMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double
 Body TrimmedBody(const std::string& name, const Shape& shape, const Eigen::Isometry3d& X_AS,
                  const Eigen::Isometry3d& X_AT, double contact) {
   const Eigen::Isometry3d X_ST = X_AS.inverse() * X_AT;
-  const Eigen::Vector3d n_S = X_ST.linear().col(2);                  // the TCP's z, in S
-  const double c = n_S.dot(X_ST.translation()) - contact;           // keep n_S . p <= c
+  const Eigen::Vector3d n_S = X_ST.linear().col(2);        // the TCP's z, in S
+  const double c = n_S.dot(X_ST.translation()) - contact;  // keep n_S . p <= c
   constexpr double kParallel = 1e-9;
   auto shortened = [&](int axis, double half) -> std::optional<Body> {
     const double sigma = n_S[axis];
     if (std::abs(std::abs(sigma) - 1.0) > kParallel) return std::nullopt;
     // Along the axis t in [-half, half], kept where sigma t <= c.
     double lo = -half, hi = half;
-    if (sigma > 0.0) hi = std::min(hi, c); else lo = std::max(lo, -c);
+    if (sigma > 0.0)
+      hi = std::min(hi, c);
+    else
+      lo = std::max(lo, -c);
     if (!(hi > lo)) return MakeBody(name, Shape{}, Eigen::Isometry3d::Identity());
     Shape cut = shape;
-    if (shape.kind == Shape::Kind::kBox) cut.box_size[axis] = hi - lo; else cut.height = hi - lo;
+    if (shape.kind == Shape::Kind::kBox)
+      cut.box_size[axis] = hi - lo;
+    else
+      cut.height = hi - lo;
     Eigen::Isometry3d X_SC = Eigen::Isometry3d::Identity();
     X_SC.translation()[axis] = 0.5 * (lo + hi);
     return MakeBody(name, cut, X_AS * X_SC);
@@ -728,9 +737,9 @@ struct ArmCollisionWorld::Impl {
     return mesh.bvh->Touches(X_MW * s_W.a, X_MW * s_W.b, s_W.radius);
   }
   std::vector<int> indices;  // the user data of the tree's objects
-  Body workpiece;               // in W (posed once)
-  Body tool;                    // in F (X_FS), posed per query
-  Body tool_near_part;          // the tool without its last `contact` (in F), against the workpiece
+  Body workpiece;            // in W (posed once)
+  Body tool;                 // in F (X_FS), posed per query
+  Body tool_near_part;       // the tool without its last `contact` (in F), against the workpiece
   // URDF robots: link i's collision meshes in J_i, and the last one's without the part within
   // `contact` of the TCP (the flange face of a robot without a tool), against the workpiece.
   std::vector<Body> links;
@@ -777,13 +786,13 @@ ArmCollisionWorld::ArmCollisionWorld(const Scene& scene, const Eigen::Isometry3d
       shape.kind = Shape::Kind::kMesh;
       shape.mesh = scene.link_meshes[i];
     }
-    impl_->links.push_back(MakeBody("link " + std::to_string(i + 1), shape,
-                                    Eigen::Isometry3d::Identity()));
+    impl_->links.push_back(
+        MakeBody("link " + std::to_string(i + 1), shape, Eigen::Isometry3d::Identity()));
     if (i + 1 == scene.robot.num_joints()) {
       // The TCP in the last joint's frame N: X_NF X_FT.
-      impl_->last_link_near_part = TrimmedBody(impl_->links.back().name, shape,
-                                               Eigen::Isometry3d::Identity(),
-                                               scene.robot.X_NF * scene.robot.X_FT, contact);
+      impl_->last_link_near_part =
+          TrimmedBody(impl_->links.back().name, shape, Eigen::Isometry3d::Identity(),
+                      scene.robot.X_NF * scene.robot.X_FT, contact);
     }
   }
   impl_->X_WB = X_WB;

@@ -1,26 +1,25 @@
 #include "workcell/placement/execution.h"
 
-#include "mesh_cache.h"
-#include "triangle_bvh.h"
-#include "workcell/placement/tessellation.h"
-
 #include <algorithm>
 #include <atomic>
 #include <barrier>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <span>
-#include <exception>
-#include <mutex>
 #include <thread>
 #include <type_traits>
 
-#include "workcell/common/precondition.h"
+#include "mesh_cache.h"
+#include "triangle_bvh.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/common/precondition.h"
 #include "workcell/placement/collision.h"
+#include "workcell/placement/tessellation.h"
 #include "workcell/robot/inverse_kinematics.h"
 
 namespace workcell::placement {
@@ -122,8 +121,9 @@ std::vector<OrientationParameters> CoarseOrientations(const ProcessSettings& pro
     for (int k = first; k <= last; ++k) {
       const double alpha = spacing * k;
       const int azimuths =
-          k == 0 ? 1
-                 : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / spacing - 1e-9)));
+          k == 0
+              ? 1
+              : std::max(1, static_cast<int>(std::ceil(kTwoPi * std::sin(alpha) / spacing - 1e-9)));
       for (int m = 0; m < azimuths; ++m) {
         const double phi = kTwoPi * m / azimuths;
         for (const double psi : spins) {
@@ -214,8 +214,8 @@ double LargestMove(const JointSpace& space, const A& a, const B& b) {
 }
 
 // Whether every joint moves at most `step` from a to b; the motion (sum of |dq|) in *motion.
-bool Within(const JointSpace& space, const std::array<double, 6>& a,
-            const std::array<double, 6>& b, double step, double* motion) {
+bool Within(const JointSpace& space, const std::array<double, 6>& a, const std::array<double, 6>& b,
+            double step, double* motion) {
   double sum = 0.0;
   for (int j = 0; j < 6; ++j) {
     const double d = std::abs(Difference(space, j, a[j], b[j]));
@@ -238,9 +238,9 @@ struct SortedLayer {
   bool wrapped = false, bin_wrapped = false;  // wide joints: values wrapped to [-pi, pi]
   double bin_lo = 0.0, bin_width = 1.0;
   int bins = 1;
-  std::vector<int> starts;     // bin b holds order[starts[b], starts[b + 1])
-  std::vector<int> order;      // node indices by bin, then by q[key]
-  std::vector<double> values;  // q[key] in that order
+  std::vector<int> starts;               // bin b holds order[starts[b], starts[b + 1])
+  std::vector<int> order;                // node indices by bin, then by q[key]
+  std::vector<double> values;            // q[key] in that order
   std::vector<std::array<double, 6>> q;  // the nodes' joints in that order (read in sequence)
 };
 
@@ -257,7 +257,8 @@ int BinOf(const SortedLayer& s, const Node& node) {
 // the fewest pairs (the joint of largest spread may still bunch the nodes: a shoulder's two
 // branches half a turn apart, each branch's nodes within a few degrees).
 template <typename Keep>
-SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double step, Keep&& keep) {
+SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double step,
+                 Keep&& keep) {
   SortedLayer s;
   for (int k = 0; k < static_cast<int>(layer.size()); ++k) {
     if (keep(k)) s.order.push_back(k);
@@ -281,7 +282,8 @@ SortedLayer Sort(const JointSpace& space, const std::vector<Node>& layer, double
       ++count[std::min(kBins - 1, static_cast<int>((v - lo[j]) / width))];
     }
     for (int b = 0; b < kBins; ++b) {
-      pairs[j] += static_cast<long long>(count[b]) * (count[b] + (b + 1 < kBins ? count[b + 1] : 0));
+      pairs[j] +=
+          static_cast<long long>(count[b]) * (count[b] + (b + 1 < kBins ? count[b + 1] : 0));
     }
   }
   std::array<int, 6> joints{0, 1, 2, 3, 4, 5};
@@ -327,9 +329,9 @@ double Gap(const SortedLayer& sorted, double a, double b) {
   return sorted.wrapped && d > kPi ? kTwoPi - d : d;
 }
 
-// Calls f(m, motion) for every node m of the sorted layer within step of `node` but those skip(w, gap)
-// passes over (w: m's place in sorted.order, gap: the two nodes' Gap on the sorted joint; asked
-// first, as it costs less than the joints' test); callers break ties by m, so the order does
+// Calls f(m, motion) for every node m of the sorted layer within step of `node` but those skip(w,
+// gap) passes over (w: m's place in sorted.order, gap: the two nodes' Gap on the sorted joint;
+// asked first, as it costs less than the joints' test); callers break ties by m, so the order does
 // not matter. Windows of a wrapped joint continue across +-pi. An f that returns bool ends
 // the scan by returning true.
 template <typename Skip, typename F>
@@ -394,8 +396,8 @@ void ForEachPredecessor(const JointSpace& space, const SortedLayer& sorted, cons
 template <typename F>
 void ForEachPredecessor(const JointSpace& space, const SortedLayer& sorted, const Node& node,
                         double step, F&& f) {
-  ForEachPredecessor(space, sorted, node, step, [](int, double) { return false; },
-                     std::forward<F>(f));
+  ForEachPredecessor(
+      space, sorted, node, step, [](int, double) { return false; }, std::forward<F>(f));
 }
 
 // Which joint keeps an out-of-limit solution out, for the failure message: solutions of the
@@ -425,7 +427,8 @@ void DiagnoseLimits(const robot::RobotModel& model, const std::vector<Eigen::Iso
         double excess = std::numeric_limits<double>::infinity(), value = q[j], limit = 0.0;
         for (int k = -2; k <= 2; ++k) {
           const double c = q[j] + kTwoPi * k;
-          const double e = c < joint.q_min ? joint.q_min - c : (c > joint.q_max ? c - joint.q_max : 0.0);
+          const double e =
+              c < joint.q_min ? joint.q_min - c : (c > joint.q_max ? c - joint.q_max : 0.0);
           if (e < excess) {
             excess = e;
             value = c;
@@ -475,12 +478,18 @@ bool ExecutionOptions::IsValid(std::string* error) const {
 
 std::string_view ToString(ExecutionFailureReason reason) {
   switch (reason) {
-    case ExecutionFailureReason::kNone: return "none";
-    case ExecutionFailureReason::kNoIk: return "no_ik";
-    case ExecutionFailureReason::kJointLimit: return "joint_limit";
-    case ExecutionFailureReason::kIndexBelowMin: return "index_below_min";
-    case ExecutionFailureReason::kJointJump: return "joint_jump";
-    case ExecutionFailureReason::kCollision: return "collision";
+    case ExecutionFailureReason::kNone:
+      return "none";
+    case ExecutionFailureReason::kNoIk:
+      return "no_ik";
+    case ExecutionFailureReason::kJointLimit:
+      return "joint_limit";
+    case ExecutionFailureReason::kIndexBelowMin:
+      return "index_below_min";
+    case ExecutionFailureReason::kJointJump:
+      return "joint_jump";
+    case ExecutionFailureReason::kCollision:
+      return "collision";
   }
   return "none";
 }
@@ -495,7 +504,9 @@ std::vector<Eigen::Vector3d> SurfaceNormalAxes(const TriangleMesh& mesh,
   auto distance_to = [&](const Eigen::Vector3d& p, int t) {
     const Eigen::Vector3i& tri = mesh.triangles[t];
     return (ClosestOnTriangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
-                              mesh.vertices[tri[2]]) - p).norm();
+                              mesh.vertices[tri[2]]) -
+            p)
+        .norm();
   };
   std::vector<int> near;
   std::vector<Eigen::Vector3d> normals;
@@ -655,7 +666,8 @@ class Reachability {
         }
       }
       if (!any) {
-        LeastJump(space_, *prev_, [&](int m) { return reached_[m] != 0; }, layer, point - 1, chain);
+        LeastJump(
+            space_, *prev_, [&](int m) { return reached_[m] != 0; }, layer, point - 1, chain);
       }
     }
     prev_ = &layer;
@@ -689,7 +701,8 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
     const std::vector<Node>& prev = layers[i - 1];
     // Only the reached nodes can be predecessors; a node's value is capped by its own index,
     // so the scan ends at the first predecessor that reaches it.
-    const SortedLayer sorted = Sort(space, prev, step, [&](int m) { return best[i - 1][m] >= 0.0; });
+    const SortedLayer sorted =
+        Sort(space, prev, step, [&](int m) { return best[i - 1][m] >= 0.0; });
     sorted_best.clear();
     for (const int m : sorted.order) sorted_best.push_back(best[i - 1][m]);
     const Counterparts likely(prev);
@@ -717,8 +730,8 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
       }
     }
     if (!any) {
-      LeastJump(space, prev, [&](int m) { return best[i - 1][m] >= 0.0; }, layers[i], i - 1,
-                &chain);
+      LeastJump(
+          space, prev, [&](int m) { return best[i - 1][m] >= 0.0; }, layers[i], i - 1, &chain);
       return chain;
     }
   }
@@ -736,7 +749,8 @@ Chain ChooseChain(const JointSpace& space, const std::vector<std::vector<Node>>&
   for (int i = 1; i < n; ++i) {
     const std::vector<Node>& prev = layers[i - 1];
     // Only nodes on some chain at the bottleneck can be predecessors.
-    const SortedLayer sorted = Sort(space, prev, step, [&](int m) { return cost[i - 1][m] < kInf; });
+    const SortedLayer sorted =
+        Sort(space, prev, step, [&](int m) { return cost[i - 1][m] < kInf; });
     sorted_cost.clear();
     for (const int m : sorted.order) sorted_cost.push_back(cost[i - 1][m]);
     const Counterparts likely(prev);
@@ -831,8 +845,12 @@ class OrientationSearch {
   OrientationSearch(const Scene& scene, const ProcessSettings& process,
                     const ExecutionOptions& options, const JointSpace& space,
                     const robot::IkOptions& ik_options, robot::IkData* ik)
-      : scene_(scene), process_(process), options_(options), space_(space),
-        ik_options_(ik_options), ik_(ik) {
+      : scene_(scene),
+        process_(process),
+        options_(options),
+        space_(space),
+        ik_options_(ik_options),
+        ik_(ik) {
     const int rings = CoarseRings(process, options);
     tilt_step_ = rings > 0 ? 0.5 * process.tilt / rings : 0.0;
     const bool spins = !process.spin || process.spin->second > process.spin->first;
@@ -841,7 +859,9 @@ class OrientationSearch {
 
   /// The arm's collisions (so that a refined node is not one the graph loses to a collision);
   /// none when null or empty.
-  void SetCollisions(const ArmCollisionWorld* arm) { arm_ = arm != nullptr && !arm->empty() ? arm : nullptr; }
+  void SetCollisions(const ArmCollisionWorld* arm) {
+    arm_ = arm != nullptr && !arm->empty() ? arm : nullptr;
+  }
 
   /// Whether there is anything to refine (a cone or a spin range).
   bool active() const { return options_.refine && (tilt_step_ > 0.0 || spin_step_ > 0.0); }
@@ -1088,9 +1108,10 @@ void RefineLayer(OrientationSearch* search, const std::vector<Node>& previous,
       kTracksPerBranch);
 }
 
-PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const ProcessSettings& process,
-                         const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_WP,
-                         double spacing, const ExecutionOptions& options, robot::IkData* ik,
+PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline,
+                         const ProcessSettings& process, const Eigen::Isometry3d& X_BP,
+                         const Eigen::Isometry3d& X_WP, double spacing,
+                         const ExecutionOptions& options, robot::IkData* ik,
                          const ArmCollisionWorld* arm, bool modular,
                          std::span<const Eigen::Vector3d> tangents = {},
                          PointCounter* counter = nullptr) {
@@ -1125,7 +1146,7 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     failure.p_W = X_WP * points[point];
   };
   robot::KinematicsData kinematics;
-  std::vector<ArmContact> contacts(n);  // the last contact that removed a node, per point
+  std::vector<ArmContact> contacts(n);    // the last contact that removed a node, per point
   std::vector<ArmContact> tool_contacts;  // the distinct contacts of the tool, Node::tool
   // The tool's contacts at node k of point i, for it and the nodes of its coarse orientation
   // (the same TCP pose: their tool poses differ by the inverse kinematics' round-off).
@@ -1134,9 +1155,9 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     const ArmContact contact = arm->Query(scene.robot, kinematics, ArmCollisionWorld::Parts::kTool);
     int state = kToolClear;
     if (contact.hit()) {
-      auto known = std::find_if(tool_contacts.begin(), tool_contacts.end(), [&](const ArmContact& c) {
-        return c.body == contact.body && c.other == contact.other;
-      });
+      auto known = std::find_if(
+          tool_contacts.begin(), tool_contacts.end(),
+          [&](const ArmContact& c) { return c.body == contact.body && c.other == contact.other; });
       state = static_cast<int>(known - tool_contacts.begin());
       if (known == tool_contacts.end()) tool_contacts.push_back(contact);
     }
@@ -1347,7 +1368,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
                         tangents);
     }
     if (chain.nodes.empty() && arm != nullptr && !arm->empty() && !all_checked &&
-        std::any_of(contacts.begin(), contacts.end(), [](const ArmContact& c) { return c.hit(); })) {
+        std::any_of(contacts.begin(), contacts.end(),
+                    [](const ArmContact& c) { return c.hit(); })) {
       if (options.stop_when_one_fails) {
         // A yes or no is asked: removing colliding nodes never makes a chain, so there is
         // none; the failure names the first point where a collision removed a node, not
@@ -1407,8 +1429,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
   if (!std::isfinite(result.worst_index)) result.worst_index = 0.0;
   const int i = failure.point;
   const std::string where = PointName(i) + " at [" + FormatFixed(failure.p_W.x(), 3) + ", " +
-                            FormatFixed(failure.p_W.y(), 3) + ", " + FormatFixed(failure.p_W.z(), 3) +
-                            "] m";
+                            FormatFixed(failure.p_W.y(), 3) + ", " +
+                            FormatFixed(failure.p_W.z(), 3) + "] m";
   switch (failure.reason) {
     case ExecutionFailureReason::kNoIk:
       failure.message = where + ": no inverse kinematics with the orientation (" +
@@ -1433,8 +1455,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
     case ExecutionFailureReason::kJointJump:
       failure.message = "joint jump needed between points " + std::to_string(i) + " and " +
                         std::to_string(i + 1) + " (" + where + "): joint " +
-                        std::to_string(failure.joint) + " must move at least " + Deg(failure.value) +
-                        ", max_joint_step " + Deg(failure.limit);
+                        std::to_string(failure.joint) + " must move at least " +
+                        Deg(failure.value) + ", max_joint_step " + Deg(failure.limit);
       for (const int k : {i, i + 1}) {
         if (k < n && contacts[k].hit()) {
           failure.message += "; solutions at point " + std::to_string(k) + " were dropped as " +
@@ -1443,8 +1465,8 @@ PathExecution ExecuteOne(const Scene& scene, const Polyline& polyline, const Pro
       }
       break;
     case ExecutionFailureReason::kCollision:
-      failure.message = where + ": " + failure.body + " hits " + failure.other +
-                        " in every remaining solution";
+      failure.message =
+          where + ": " + failure.body + " hits " + failure.other + " in every remaining solution";
       break;
     case ExecutionFailureReason::kNone:
       break;
@@ -1473,10 +1495,13 @@ std::vector<Eigen::Vector3d> RequiredAxes(const Scene& scene, const Polyline& po
   std::vector<Eigen::Vector3d> axes = DensifyAxes(polyline, spacing);
   if (!axes.empty()) return axes;
   switch (process.tool_axis.kind) {
-    case ToolAxis::Kind::kNone: return {};
+    case ToolAxis::Kind::kNone:
+      return {};
     // A box or cylinder part as triangles (ShapeMesh), a mesh as loaded.
-    case ToolAxis::Kind::kNormal: return SurfaceNormalAxes(ShapeMesh(scene.workpiece_mesh), points_P);
-    case ToolAxis::Kind::kDirection: break;
+    case ToolAxis::Kind::kNormal:
+      return SurfaceNormalAxes(ShapeMesh(scene.workpiece_mesh), points_P);
+    case ToolAxis::Kind::kDirection:
+      break;
   }
   return std::vector<Eigen::Vector3d>(points_P.size(), process.tool_axis.direction_P);
 }
@@ -1495,18 +1520,18 @@ bool HasOrientation(const Scene& scene) {
 void RequireExecutableSize(const Scene& scene, double spacing) {
   for (std::size_t k = 0; k < scene.paths.size(); ++k) {
     const Polyline& path = scene.paths[k];
-    const bool oriented = !path.axes_P.empty() ||
-                          (k < scene.path_process.size() &&
-                           scene.path_process[k].tool_axis.kind != ToolAxis::Kind::kNone);
+    const bool oriented =
+        !path.axes_P.empty() || (k < scene.path_process.size() &&
+                                 scene.path_process[k].tool_axis.kind != ToolAxis::Kind::kNone);
     if (!oriented) continue;
     // The vertices alone may already be too many: no densifying needed to say so.
     std::int64_t n = static_cast<std::int64_t>(path.points_P.size());
     if (n <= kMaxExecutedPathPoints) n = static_cast<std::int64_t>(DensifiedSize(path, spacing));
     if (n <= kMaxExecutedPathPoints) continue;
     throw InputError(path.name + ": " + std::to_string(n) + " points to execute (" +
-                     std::to_string(path.points_P.size()) +
-                     " in the file, at most " + FormatFixed(1e3 * spacing, 3) +
-                     " mm apart): expected at most " + std::to_string(kMaxExecutedPathPoints) +
+                     std::to_string(path.points_P.size()) + " in the file, at most " +
+                     FormatFixed(1e3 * spacing, 3) + " mm apart): expected at most " +
+                     std::to_string(kMaxExecutedPathPoints) +
                      " points a path (the execution's memory grows with them); split the path "
                      "or give its points farther apart");
   }
@@ -1557,7 +1582,8 @@ ExecutionResult ExecutePaths(const Scene& scene, const Eigen::Isometry3d& X_WB,
   // Paths are independent: each thread owns its IK scratch and collision objects and takes
   // every threads-th path, so the result does not depend on the thread count.
   const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
+  const int threads =
+      std::clamp(options.threads > 0 ? options.threads : hardware, 1, std::max(paths, 1));
   std::vector<std::exception_ptr> errors(threads);
   std::atomic<bool> one_failed{false};
   // Each path's densified points (the progress's total, the order of the work).

@@ -27,14 +27,18 @@ class Lookahead {
   using Plan = std::function<std::optional<double>(int j)>;
   /// Runs job j with `key`; `current` when j's turn has come (the one run that may report
   /// progress); *cancel turns true when the result will not be used.
-  using Run = std::function<Result(int j, double key, bool current, const std::atomic<bool>* cancel)>;
+  using Run =
+      std::function<Result(int j, double key, bool current, const std::atomic<bool>* cancel)>;
 
   /// `workers` threads run the jobs of the next `window` turns (>= 1); with none, each job runs
   /// at its turn on the thread that takes it. With `lower_key_serves`, a result run with a key
   /// no higher than its turn's serves the turn (keys as bars a result must reach, which the
   /// caller checks the result against).
   Lookahead(int n, int workers, int window, Plan plan, Run run, bool lower_key_serves = false)
-      : slots_(n), window_(std::max(1, window)), plan_(std::move(plan)), run_(std::move(run)),
+      : slots_(n),
+        window_(std::max(1, window)),
+        plan_(std::move(plan)),
+        run_(std::move(run)),
         lower_key_serves_(lower_key_serves) {
     for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
   }

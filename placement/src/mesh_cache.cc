@@ -1,13 +1,13 @@
 #include "mesh_cache.h"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision_object.h>
+
 #include <cstdint>
 #include <cstring>
 #include <deque>
 #include <mutex>
 #include <unordered_map>
-
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision_object.h>
 
 namespace workcell::placement::internal {
 namespace {

@@ -4,10 +4,10 @@
 // every execution build collision worlds per candidate and thread, and each built FCL's model
 // (an OBBRSS fit per node) and the box tree of every mesh anew: 10 to 20 ms for a CAD part of
 // 25,000 triangles, a quarter of a door cell's `place`.
-#include <memory>
-
 #include <fcl/geometry/collision_geometry.h>
 #include <fcl/narrowphase/collision_object.h>
+
+#include <memory>
 
 #include "triangle_bvh.h"
 #include "workcell/placement/triangle_mesh.h"

@@ -2,31 +2,29 @@
 // from the scene's own pose). The only file that knows NLopt.
 #include "workcell/placement/optimizer.h"
 
-#include "workcell/placement/objective.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <nlopt.hpp>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <thread>
 
-#include <nlopt.hpp>
-
-#include "workcell/hpa/capability_map.h"
-#include "workcell/hpa/hpa_frame.h"
-#include "workcell/robot/pose.h"
-#include "workcell/common/precondition.h"
-#include "workcell/common/input_error.h"
-#include "workcell/placement/check.h"
-#include "workcell/placement/collision.h"
-#include "workcell/placement/support.h"
 #include "lookahead.h"
 #include "speculation.h"
+#include "workcell/common/input_error.h"
+#include "workcell/common/precondition.h"
+#include "workcell/hpa/capability_map.h"
+#include "workcell/hpa/hpa_frame.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/collision.h"
+#include "workcell/placement/objective.h"
+#include "workcell/placement/support.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::placement {
 namespace {
@@ -211,9 +209,11 @@ class Problem {
     }
     if (objective_.executed_index_decides) {
       if (!profiles.grid) {
-        throw InputError(scene.path + ": placement.objective: max_index needs the performance "
-                         "map: the hpa.file has none (no performance_map, or an hpa.json older than it): "
-                         "compute it again with workcell hpa, or let the scene compute the HPA");
+        throw InputError(
+            scene.path +
+            ": placement.objective: max_index needs the performance "
+            "map: the hpa.file has none (no performance_map, or an hpa.json older than it): "
+            "compute it again with workcell hpa, or let the scene compute the HPA");
       }
       grid_ = &*profiles.grid;
     }
@@ -242,14 +242,30 @@ class Problem {
     for (int k = 0; k < dim(); ++k) {
       const double value = Value(k, u);
       switch (variables_[k].which) {
-        case Var::kPx: X_WP->translation().x() = value; break;
-        case Var::kPy: X_WP->translation().y() = value; break;
-        case Var::kPz: X_WP->translation().z() = value; break;
-        case Var::kPyaw: *X_WP = WithYaw(*X_WP, value); break;
-        case Var::kBx: X_WB->translation().x() = value; break;
-        case Var::kBy: X_WB->translation().y() = value; break;
-        case Var::kBz: X_WB->translation().z() = value; break;
-        case Var::kByaw: *X_WB = WithYaw(*X_WB, value); break;
+        case Var::kPx:
+          X_WP->translation().x() = value;
+          break;
+        case Var::kPy:
+          X_WP->translation().y() = value;
+          break;
+        case Var::kPz:
+          X_WP->translation().z() = value;
+          break;
+        case Var::kPyaw:
+          *X_WP = WithYaw(*X_WP, value);
+          break;
+        case Var::kBx:
+          X_WB->translation().x() = value;
+          break;
+        case Var::kBy:
+          X_WB->translation().y() = value;
+          break;
+        case Var::kBz:
+          X_WB->translation().z() = value;
+          break;
+        case Var::kByaw:
+          *X_WB = WithYaw(*X_WB, value);
+          break;
       }
     }
   }
@@ -343,8 +359,8 @@ class Problem {
     e.min_index = kInf;
     for (const Eigen::Vector3d& p_P : points_P_) {
       const Eigen::Vector3d p_H = X_HP * p_P;
-      e.min_margin = std::min(e.min_margin, exact ? region_.SignedDistance(p_H)
-                                                  : Table().SignedDistance(p_H));
+      e.min_margin =
+          std::min(e.min_margin, exact ? region_.SignedDistance(p_H) : Table().SignedDistance(p_H));
       if (grid_ != nullptr) e.min_index = std::min(e.min_index, IndexAt(p_H));
     }
     if (grid_ == nullptr) e.min_index = 0.0;
@@ -393,10 +409,12 @@ class Problem {
   double IndexAt(const Eigen::Vector3d& p_H) const {
     const double r = std::sqrt(p_H.x() * p_H.x() + p_H.y() * p_H.y());
     const double fr = r / grid_->cell() - 0.5, fz = (p_H.z() - grid_->z0()) / grid_->cell() - 0.5;
-    return BilinearAtCentres(fr, fz, [&](int i, int j) {
-             if (i < 0 || j < 0 || i >= grid_->n_r() || j >= grid_->n_z()) return 0.0;
-             return std::max(0.0, grid_->folded_max_index(i, j));
-           }) /
+    return BilinearAtCentres(fr, fz,
+                             [&](int i, int j) {
+                               if (i < 0 || j < 0 || i >= grid_->n_r() || j >= grid_->n_z())
+                                 return 0.0;
+                               return std::max(0.0, grid_->folded_max_index(i, j));
+                             }) /
            index_max_;
   }
 
@@ -416,20 +434,21 @@ class Problem {
           half == hpa::Half::kFront ? region_.front_sector() : region_.back_sector();
       if (!sector.Contains(p_H.x(), p_H.y())) continue;
       best = std::max(best, BilinearAtCentres(fr, fz, [&](int i, int j) {
-        const long c =
-            map.CellAt(half, (i + 0.5) * map.cell(), map.z0() + (j + 0.5) * map.cell());
-        if (c < 0) return 0.0;
-        const hpa::IndexCode code = cone.ConeMax(map.values(static_cast<std::size_t>(c)), axis_c);
-        return std::max(0.0, hpa::DecodeIndex(code));
-      }));
+                        const long c = map.CellAt(half, (i + 0.5) * map.cell(),
+                                                  map.z0() + (j + 0.5) * map.cell());
+                        if (c < 0) return 0.0;
+                        const hpa::IndexCode code =
+                            cone.ConeMax(map.values(static_cast<std::size_t>(c)), axis_c);
+                        return std::max(0.0, hpa::DecodeIndex(code));
+                      }));
     }
     return best / index_max_;
   }
 
   struct OrientationTarget {
-    Eigen::Vector3d p_P;  // densified path point in P (m)
-    Eigen::Vector3d a_P;  // the required tool axis there, travel angle applied (unit, in P)
-    int cone = 0;         // into cones_
+    Eigen::Vector3d p_P;     // densified path point in P (m)
+    Eigen::Vector3d a_P;     // the required tool axis there, travel angle applied (unit, in P)
+    int cone = 0;            // into cones_
     double min_index = 0.0;  // fraction of index_max
     int path = 0;            // into scene.paths
     int point = 0;           // among the path's densified points
@@ -590,7 +609,8 @@ bool Better(const Evaluation& a, const Evaluation& b) {
   if (a.feasible() != b.feasible()) return a.feasible();
   if (a.feasible()) {
     if (a.oriented() != b.oriented()) return a.oriented();
-    if (!a.oriented() && a.g_orientation != b.g_orientation) return a.g_orientation < b.g_orientation;
+    if (!a.oriented() && a.g_orientation != b.g_orientation)
+      return a.g_orientation < b.g_orientation;
     return a.objective < b.objective;
   }
   if (a.violation() != b.violation()) return a.violation() < b.violation();
@@ -640,8 +660,7 @@ std::vector<Candidate> Refine(Problem* problem, const Subspace& subspace,
   if (context.best && context.best->u != u) {
     const Evaluation& b = context.best->e;
     const Evaluation& end = out.front().e;
-    if ((b.feasible() && !end.feasible()) ||
-        (b.feasible() && b.oriented() && !end.oriented()) ||
+    if ((b.feasible() && !end.feasible()) || (b.feasible() && b.oriented() && !end.oriented()) ||
         (b.feasible() && Better(b, end) && b.objective < end.objective - kObjectiveTie)) {
       out.push_back(std::move(*context.best));
     }
@@ -698,8 +717,10 @@ bool PlacementOptions::IsValid(std::string* error) const {
   if (starts < 0) return fail("starts: expected >= 0");
   if (local_evaluations < 1) return fail("local_evaluations: expected >= 1");
   if (!(spacing >= 0.0) || !std::isfinite(spacing)) return fail("spacing: expected >= 0 m");
-  if (!(table_step >= 0.0) || !std::isfinite(table_step)) return fail("table_step: expected >= 0 m");
-  if (!std::isfinite(boundary_allowance)) return fail("boundary_allowance: expected a finite length");
+  if (!(table_step >= 0.0) || !std::isfinite(table_step))
+    return fail("table_step: expected >= 0 m");
+  if (!std::isfinite(boundary_allowance))
+    return fail("boundary_allowance: expected a finite length");
   if (alternatives < 1) return fail("alternatives: expected >= 1");
   if (execution_refinements < 0) return fail("execution_refinements: expected >= 0");
   if (execution && !execution->IsValid(error)) {
@@ -714,10 +735,14 @@ bool PlacementOptions::IsValid(std::string* error) const {
 
 std::string_view ToString(PlacementStatus status) {
   switch (status) {
-    case PlacementStatus::kFeasible: return "feasible";
-    case PlacementStatus::kInfeasible: return "infeasible";
-    case PlacementStatus::kNotExecutable: return "not_executable";
-    case PlacementStatus::kFixedCollision: return "fixed_collision";
+    case PlacementStatus::kFeasible:
+      return "feasible";
+    case PlacementStatus::kInfeasible:
+      return "infeasible";
+    case PlacementStatus::kNotExecutable:
+      return "not_executable";
+    case PlacementStatus::kFixedCollision:
+      return "fixed_collision";
   }
   return "?";
 }
@@ -740,12 +765,12 @@ std::string PlacementResult::BriefReport() const {
     return line;
   }
   if (feasible()) {
-    std::snprintf(line, sizeof line,
-                  "feasible: %s %.4g, min margin %.1f mm, min clearance %.1f mm (%s), %d "
-                  "evaluations, %.2f s",
-                  std::string(ToString(objective)).c_str(), value, 1000 * min_margin, 1000 * min_clearance,
-                  clearance_pair.empty() ? "no bodies" : clearance_pair.c_str(), evaluations,
-                  seconds);
+    std::snprintf(
+        line, sizeof line,
+        "feasible: %s %.4g, min margin %.1f mm, min clearance %.1f mm (%s), %d "
+        "evaluations, %.2f s",
+        std::string(ToString(objective)).c_str(), value, 1000 * min_margin, 1000 * min_clearance,
+        clearance_pair.empty() ? "no bodies" : clearance_pair.c_str(), evaluations, seconds);
   } else {
     std::snprintf(line, sizeof line,
                   "infeasible: no placement found; at the best point %s is violated by %s "
@@ -799,8 +824,8 @@ ExecutionOptions RunOptions(ExecutionOptions options, int at_once, bool current,
 // The execution reported at a placement: the paths' own min_index (the chain a raised bar
 // found, with the settings as asked).
 ExecutionResult ReportedExecution(const Scene& scene, double spacing,
-                                  const ExecutionOptions& execution,
-                                  const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WP) {
+                                  const ExecutionOptions& execution, const Eigen::Isometry3d& X_WB,
+                                  const Eigen::Isometry3d& X_WP) {
   ExecutionOptions options = execution;
   options.stop_when_one_fails = true;
   return ExecutePaths(scene, X_WB, X_WP, spacing, options);
@@ -1009,8 +1034,7 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
   const int at_once = ExecutionsAtOnce(scene, execution);
   internal::Speculation<ExecutionResult> runs(
       LookaheadWorkers(at_once),
-      [&](const std::vector<double>& u, double bar, bool current,
-          const std::atomic<bool>* cancel) {
+      [&](const std::vector<double>& u, double bar, bool current, const std::atomic<bool>* cancel) {
         Eigen::Isometry3d X_WP, X_WB;
         problem->Poses(u, &X_WP, &X_WB);
         return ExecutePaths(*raised_to(bar), X_WB, X_WP, spacing,
@@ -1030,11 +1054,11 @@ std::optional<Refined> RefineByExecution(Problem* problem, const Scene& scene, d
         std::vector<double> u = from.u;
         u[d] = std::clamp(u[d] + sign * step, 0.0, 1.0);
         if (u[d] == from.u[d]) continue;
-        const Evaluation e = count ? problem->Evaluate(u, /*exact=*/true)
-                                   : problem->Preview(u, /*exact=*/true);
+        const Evaluation e =
+            count ? problem->Evaluate(u, /*exact=*/true) : problem->Preview(u, /*exact=*/true);
         Poll poll{Candidate{u, e, from.subspace}, false};
-        poll.viable = e.feasible() &&
-                      std::min(e.min_index, e.capability_index) + kPollEstimateSlack > index;
+        poll.viable =
+            e.feasible() && std::min(e.min_index, e.capability_index) + kPollEstimateSlack > index;
         polls.push_back(std::move(poll));
       }
     }
@@ -1273,8 +1297,7 @@ void ReportViolation(const Evaluation& e, const Scene& scene, PlacementResult* r
   const double margin_violation = std::max(0.0, e.g_margin);
   const double clearance_violation = std::max(0.0, e.g_clearance);
   const double support_violation = std::max(0.0, e.g_support);
-  result->violated = margin_violation >= std::max(clearance_violation, support_violation)
-                         ? "margin"
+  result->violated = margin_violation >= std::max(clearance_violation, support_violation) ? "margin"
                      : clearance_violation >= support_violation
                          ? "clearance (" + e.pair + ")"
                          : "support (the part's footprint leaves " +
@@ -1303,9 +1326,9 @@ bool RefineExecuted(Problem* problem, const Scene& scene, double spacing,
       if (from < 0 || executed[j] > executed[from]) from = static_cast<int>(j);
     }
     if (from < 0) continue;
-    std::optional<Refined> r = RefineByExecution(
-        problem, scene, spacing, *options.execution, subspaces[s], kept[from], executed[from],
-        options.execution_refinements, &spent, reported);
+    std::optional<Refined> r =
+        RefineByExecution(problem, scene, spacing, *options.execution, subspaces[s], kept[from],
+                          executed[from], options.execution_refinements, &spent, reported);
     if (r && r->index > result->executed_index && (!best || r->index > best->index)) {
       best = std::move(r);
     }
@@ -1387,13 +1410,13 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
     const double spacing = options.spacing > 0 ? options.spacing : 0.5 * profiles.cell;
     std::vector<double> executed;
     bool report_later = false;  // the chosen candidate's run for the report, unless refined
-    const int k = ExecuteCandidates(scene, spacing, *options.execution, &result,
-                                    execution_progress, &executed, &report_later);
+    const int k = ExecuteCandidates(scene, spacing, *options.execution, &result, execution_progress,
+                                    &executed, &report_later);
     if (k >= 0) answer = exact.kept[k].u;
     if (k >= 0 && ObjectiveOf(result.objective).executed_index_decides &&
         options.execution_refinements > 0 &&
-        RefineExecuted(&problem, scene, spacing, options, subspaces, exact.kept, executed,
-                       &result, &answer)) {
+        RefineExecuted(&problem, scene, spacing, options, subspaces, exact.kept, executed, &result,
+                       &answer)) {
       report_later = false;
     }
     if (report_later) {

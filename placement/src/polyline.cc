@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "workcell/common/precondition.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/common/precondition.h"
 
 namespace workcell::placement {
 
@@ -31,7 +31,8 @@ void Subdivide(const Polyline& polyline, double max_spacing, Emit&& emit) {
     const double pieces = std::ceil((b - a).norm() / max_spacing);
     if (!std::isfinite(pieces) || pieces > kMaxPointsPerSegment) {
       throw InputError(polyline.name + ": segment " + std::to_string(i + 1) + " is " +
-                       FormatNumber((b - a).norm()) + " m long: more than 10000000 points at a spacing of " +
+                       FormatNumber((b - a).norm()) +
+                       " m long: more than 10000000 points at a spacing of " +
                        FormatNumber(max_spacing) + " m");
     }
     const auto k = static_cast<std::size_t>(std::max(pieces, 1.0));
@@ -77,7 +78,8 @@ std::vector<Eigen::Vector3d> DensifyAxes(const Polyline& polyline, double max_sp
     const Eigen::Vector3d v = (1.0 - t) * a[i] + t * a[(i + 1) % a.size()];
     // Opposite axes have no mean direction: keep the nearer vertex's.
     const double norm = v.norm();
-    out.push_back(norm > 1e-9 ? Eigen::Vector3d(v / norm) : (t < 0.5 ? a[i] : a[(i + 1) % a.size()]));
+    out.push_back(norm > 1e-9 ? Eigen::Vector3d(v / norm)
+                              : (t < 0.5 ? a[i] : a[(i + 1) % a.size()]));
   });
   return out;
 }

@@ -109,10 +109,10 @@ bool HpaRegion::Contains(const Eigen::Vector3d& p_H) const {
 
 double HpaRegion::SignedDistance(const Eigen::Vector3d& p_H) const {
   const Eigen::Vector2d rz(std::hypot(p_H.x(), p_H.y()), p_H.z());
-  const double front = std::min(SignedDistanceToLoops(front_, rz),
-                                front_sector_.SignedDistance(p_H.x(), p_H.y()));
-  const double back = std::min(SignedDistanceToLoops(back_, rz),
-                               back_sector_.SignedDistance(p_H.x(), p_H.y()));
+  const double front =
+      std::min(SignedDistanceToLoops(front_, rz), front_sector_.SignedDistance(p_H.x(), p_H.y()));
+  const double back =
+      std::min(SignedDistanceToLoops(back_, rz), back_sector_.SignedDistance(p_H.x(), p_H.y()));
   return std::max(front, back);
 }
 

@@ -50,7 +50,8 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   g.name = support.name;
   g.inset = scene.support_inset;
   if (support.attach != Frame::kWorld) {
-    return fail("'" + support.name + "' is attached to the " + std::string(ToString(support.attach)) +
+    return fail("'" + support.name + "' is attached to the " +
+                std::string(ToString(support.attach)) +
                 ": a support stands in the world (attach a fixture to the workpiece, and support "
                 "the part by what it stands on)");
   }
@@ -74,8 +75,10 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
     g.half_y = 0.5 * support.shape.box_size[ay];
   } else if (support.shape.kind == Shape::Kind::kCylinder) {
     if (VerticalAxis(support.shape, X_WS.linear()) < 0) {
-      return fail("'" + support.name + "' is a cylinder whose axis is not vertical (on its side): "
-                  "it has no top face" + top_face);
+      return fail("'" + support.name +
+                  "' is a cylinder whose axis is not vertical (on its side): "
+                  "it has no top face" +
+                  top_face);
     }
     g.disc = true;
     g.top_z = X_WS.translation().z() + 0.5 * support.shape.height;
@@ -83,13 +86,15 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
     g.centre = X_WS.translation().head<2>();
     g.radius = support.shape.radius;
   } else {
-    return fail("'" + support.name + "' is a mesh: expected a box or a cylinder, whose top face "
-                "is known" + top_face);
+    return fail("'" + support.name +
+                "' is a mesh: expected a box or a cylinder, whose top face "
+                "is known" +
+                top_face);
   }
   const double inner = g.disc ? g.radius : std::min(g.half_x, g.half_y);
   if (!(g.inset < inner)) {
-    return fail("support_inset " + FormatNumber(g.inset) + " m leaves nothing of '" +
-                support.name + "''s top face, " + FormatNumber(2 * inner) + " m across");
+    return fail("support_inset " + FormatNumber(g.inset) + " m leaves nothing of '" + support.name +
+                "''s top face, " + FormatNumber(2 * inner) + " m across");
   }
   const Shape& part = scene.workpiece_mesh;
   if (part.kind == Shape::Kind::kNone) {
@@ -98,7 +103,8 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   const Eigen::Matrix3d R0 = WithoutYaw(scene.X_WP.linear());
   const TriangleMesh mesh = ShapeMesh(part);
   g.part_bottom = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& v : mesh.vertices) g.part_bottom = std::min(g.part_bottom, (R0 * v).z());
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    g.part_bottom = std::min(g.part_bottom, (R0 * v).z());
   std::vector<Eigen::Vector2d> low;
   for (const Eigen::Vector3d& v : mesh.vertices) {
     const Eigen::Vector3d r = R0 * v;
@@ -111,8 +117,8 @@ bool SupportGeometry::Make(const Scene& scene, SupportGeometry* out, std::string
   // The part's lowest point on the floor itself is a riser of no height (kMinHeight in Placed).
   if (g.adjustable && !(scene.workpiece_bounds.z->first + g.part_bottom >= g.bottom_z)) {
     return fail("workpiece.bounds.z from " + FormatNumber(scene.workpiece_bounds.z->first) +
-                " m puts the part's lowest point below the floor under '" + support.name +
-                "' (" + FormatNumber(g.bottom_z) + " m), where its riser stands");
+                " m puts the part's lowest point below the floor under '" + support.name + "' (" +
+                FormatNumber(g.bottom_z) + " m), where its riser stands");
   }
   *out = std::move(g);
   return true;
@@ -187,8 +193,9 @@ double SupportGeometry::FootprintInside(const Eigen::Isometry3d& X_WP) const {
     } else {
       const double ex = std::abs(d.dot(axis_x)) - half_x, ey = std::abs(d.dot(axis_y)) - half_y;
       // Inside: the nearer edge; outside: the distance to the rectangle.
-      inside = (ex <= 0.0 && ey <= 0.0) ? -std::max(ex, ey)
-                                        : -Eigen::Vector2d(std::max(ex, 0.0), std::max(ey, 0.0)).norm();
+      inside = (ex <= 0.0 && ey <= 0.0)
+                   ? -std::max(ex, ey)
+                   : -Eigen::Vector2d(std::max(ex, 0.0), std::max(ey, 0.0)).norm();
     }
     least = std::min(least, inside);
   }

@@ -1,14 +1,13 @@
 #include "workcell/placement/tessellation.h"
 
-#include "link_segment.h"
-#include "workcell/placement/support.h"
-
-#include "workcell/common/precondition.h"
-#include "workcell/robot/kinematics.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "link_segment.h"
+#include "workcell/common/precondition.h"
+#include "workcell/placement/support.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::placement {
 namespace {
@@ -216,14 +215,14 @@ std::vector<PlacedBody> ArmBodies(const Scene& scene, const Eigen::Isometry3d& X
     const double length = (seg.b - seg.a).norm();
     Eigen::Isometry3d X_BC = CapsulePose(seg);
     if (length < 1e-9) X_BC.linear() = data.X_BJ[i].linear();
-    bodies.push_back({name, posed(CapsuleMesh(seg.radius, length < 1e-9 ? 0.0 : length, 24),
-                                  X_WB * X_BC),
+    bodies.push_back({name,
+                      posed(CapsuleMesh(seg.radius, length < 1e-9 ? 0.0 : length, 24), X_WB * X_BC),
                       kRobotColour, i});
   }
   if (scene.tool.shape.kind != Shape::Kind::kNone) {
     const Eigen::Isometry3d X_WF = X_WB * data.X_BJ[n - 1] * model.X_NF;
-    bodies.push_back({"tool", posed(ShapeMesh(scene.tool.shape, 24), X_WF * scene.tool.X_FS),
-                      "#59a14f", n - 1});
+    bodies.push_back(
+        {"tool", posed(ShapeMesh(scene.tool.shape, 24), X_WF * scene.tool.X_FS), "#59a14f", n - 1});
   }
   return bodies;
 }
@@ -245,8 +244,7 @@ bool SameLoops(const Loops& a, const Loops& b) {
 
 }  // namespace
 
-TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH,
-                        RegionHalf half) {
+TriangleMesh RegionMesh(const HpaRegion& region, const Eigen::Isometry3d& X_WH, RegionHalf half) {
   TriangleMesh mesh;
   // A point on joint 1's axis (r below this) is one vertex for every azimuth.
   constexpr double kOnAxis = 1e-9;

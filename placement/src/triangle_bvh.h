@@ -4,13 +4,12 @@
 // FCL tests a capsule against each triangle it reaches with libccd's MPR (several microseconds a
 // triangle), and a link passing close over a CAD part of tens of thousands of triangles reaches
 // hundreds of them.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <limits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "workcell/placement/triangle_mesh.h"
 
@@ -64,8 +63,8 @@ class TriangleBvh {
  private:
   struct Node {
     Eigen::Vector3d lo, hi;
-    int first = 0, count = 0;  // a leaf's triangles in order_[first, first + count)
-    int left = -1, right = -1; // children of an inner node
+    int first = 0, count = 0;   // a leaf's triangles in order_[first, first + count)
+    int left = -1, right = -1;  // children of an inner node
   };
   int Build(int first, int count);
 
@@ -116,7 +115,8 @@ bool TriangleBvh::AnyNear(Bound bound, double limit, Test test) const {
   stack[size++] = 0;
   while (size > 0) {
     const Node& node = nodes_[stack[--size]];
-    if (bound(Eigen::Vector3d(0.5 * (node.lo + node.hi)), 0.5 * (node.hi - node.lo).norm()) > limit) {
+    if (bound(Eigen::Vector3d(0.5 * (node.lo + node.hi)), 0.5 * (node.hi - node.lo).norm()) >
+        limit) {
       continue;
     }
     if (node.left < 0) {

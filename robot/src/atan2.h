@@ -21,12 +21,23 @@
 namespace workcell::robot::internal {
 
 /// atan(k / 16), k = 0..16, correctly rounded.
-inline constexpr std::array<double, 17> kAtanSixteenths = {
-    0x0.0p+0,               0x1.ff55bb72cfdeap-5, 0x1.fd5ba9aac2f6ep-4, 0x1.7b97b4bce5b02p-3,
-    0x1.f5b75f92c80ddp-3,   0x1.362773707ebccp-2, 0x1.6f61941e4def1p-2, 0x1.a64eec3cc23fdp-2,
-    0x1.dac670561bb4fp-2,   0x1.0657e94db30d0p-1, 0x1.1e00babdefeb4p-1, 0x1.345f01cce37bbp-1,
-    0x1.4978fa3269ee1p-1,   0x1.5d58987169b18p-1, 0x1.700a7c5784634p-1, 0x1.819d0b7158a4dp-1,
-    0x1.921fb54442d18p-1};
+inline constexpr std::array<double, 17> kAtanSixteenths = {0x0.0p+0,
+                                                           0x1.ff55bb72cfdeap-5,
+                                                           0x1.fd5ba9aac2f6ep-4,
+                                                           0x1.7b97b4bce5b02p-3,
+                                                           0x1.f5b75f92c80ddp-3,
+                                                           0x1.362773707ebccp-2,
+                                                           0x1.6f61941e4def1p-2,
+                                                           0x1.a64eec3cc23fdp-2,
+                                                           0x1.dac670561bb4fp-2,
+                                                           0x1.0657e94db30d0p-1,
+                                                           0x1.1e00babdefeb4p-1,
+                                                           0x1.345f01cce37bbp-1,
+                                                           0x1.4978fa3269ee1p-1,
+                                                           0x1.5d58987169b18p-1,
+                                                           0x1.700a7c5784634p-1,
+                                                           0x1.819d0b7158a4dp-1,
+                                                           0x1.921fb54442d18p-1};
 
 /// The angle of (x, y) in [-pi, pi], as std::atan2(y, x) to within 5e-16 rad.
 inline double Atan2(double y, double x) {

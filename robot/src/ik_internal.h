@@ -4,10 +4,9 @@
 // tolerances of the chain detection and the subproblems, an angle carried as (cos, sin),
 // Rodrigues' rotation, Paden-Kahan subproblem 1, and the bookkeeping of branches and their 2 pi
 // copies. Internal to the robot library.
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Core>
 
 #include "atan2.h"
 #include "workcell/robot/inverse_kinematics.h"
@@ -35,7 +34,7 @@ inline constexpr double kMaxDamping = 1e10;
 // Gauss-Newton steps after convergence, while they lower the error.
 inline constexpr int kPolishSteps = 3;
 
-inline double Wrap(double angle) {                                                  // to (-pi, pi]
+inline double Wrap(double angle) {                                           // to (-pi, pi]
   if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the usual case
   // One turn off (a wrist flipped by pi): x -+ 2 pi is exact there (Sterbenz), as remainder is.
   if (angle > std::numbers::pi && angle <= 3.0 * std::numbers::pi) return angle - kTwoPi;
@@ -80,8 +79,8 @@ inline Eigen::Vector3d RotateVector(const Eigen::Vector3d& w, const Angle& a,
 
 // Paden-Kahan subproblem 1: the rotation about the unit axis w taking p to q (as directions).
 // When p or q lies on the axis any angle does: false, and *a is left as it was (the fallback).
-inline bool Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p, const Eigen::Vector3d& q,
-                 Angle* a) {
+inline bool Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& p,
+                        const Eigen::Vector3d& q, Angle* a) {
   const Eigen::Vector3d pp = p - w * w.dot(p);
   const Eigen::Vector3d qp = q - w * w.dot(q);
   constexpr double kTol2 = kSingularTolerance * kSingularTolerance;
@@ -110,14 +109,13 @@ inline bool Fits(const IkData& data, int j, double q) {
 }
 
 // options.index at q, by forward kinematics and the Jacobian (data->kinematics is overwritten).
-double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index,
-               IkData* data);
+double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex index, IkData* data);
 
 // The end of a closed-form solve: the status from the branches found (none: unreachable, or
 // outside the limits when some failed only there), the other indices by IndexAt, the 2 pi
 // copies (IkSummary::num_truncated adds `overflow`, the branches that did not fit).
-IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options,
-                           bool outside_limits, int overflow, IkData* data);
+IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options, bool outside_limits,
+                           int overflow, IkData* data);
 
 // The three-parallel class (ik_three_parallel.cc): detection at q = 0 (an empty string when the
 // chain qualifies, else why not), the closed-form solve, and the branch flags of a solution.

@@ -298,8 +298,8 @@ Eigen::Isometry3d AfterJoint1(const IkData& d, const Angle& x, const Eigen::Isom
 // plane) times the 3 x 3 minor of (w . e1, w . e2, moment about h from o_2) of joints 1, 5 and
 // 6, in the frame turned by -q_0 about axis 1 (det J depends on neither the frame nor the
 // reference point). The minor does not depend on the elbow; the area does. Gx = E_0^-1 G.
-double WristMinor(const IkData& d, const Eigen::Isometry3d& Gx, const Pair& pair,
-                  const Angle& a6, const Angle& theta) {
+double WristMinor(const IkData& d, const Eigen::Isometry3d& Gx, const Pair& pair, const Angle& a6,
+                  const Angle& theta) {
   const IkData::ThreeParallel& t = d.three_parallel;
   const Eigen::Vector3d w5 = RotateVector(t.h, theta, d.w[4]);
   const Eigen::Vector3d w6 = RotateVector(t.h, theta, RotateVector(d.w[4], pair.y, d.w[5]));
@@ -360,13 +360,12 @@ int SolveCandidates(const IkData& d, const Eigen::Isometry3d& G, const IkOptions
     Subproblem1(d.w[5], Gx_T_h, RotateVector(d.w[4], pair.y.Inverse(), t.h), &sh.a6);
     // theta = q_1 + s3 q_2 + s4 q_3: R(h, theta) = R_0^T R_G R_5^T R_4^T, on e1.
     const Eigen::Vector3d m =
-        Gx.linear() * RotateVector(d.w[5], sh.a6.Inverse(),
-                                   RotateVector(d.w[4], pair.y.Inverse(), t.e1));
+        Gx.linear() *
+        RotateVector(d.w[5], sh.a6.Inverse(), RotateVector(d.w[4], pair.y.Inverse(), t.e1));
     // m lies in the plane normal to h (R(h, theta) e1) but for round-off.
     sh.theta = Angle::UnitDirection(t.e1.dot(m), t.e2.dot(m));
     // Joints 2 and 3: o_3 (joint 4's axis) is where E_1 E_2 take it: E_0^-1 G E_5^-1 E_4^-1 o_3.
-    const Eigen::Vector3d p3 =
-        Gx * InverseMotion(d, 5, sh.a6, InverseMotion(d, 4, pair.y, d.o[3]));
+    const Eigen::Vector3d p3 = Gx * InverseMotion(d, 5, sh.a6, InverseMotion(d, 4, pair.y, d.o[3]));
     const std::array<double, 2> D = Planar(t, p3 - d.o[1]);
     // |D|^2 = |l2 + e^{i phi} l3|^2: cos(phi + beta) = kappa, beta = arg(conj(l2) l3).
     const double kappa = (D[0] * D[0] + D[1] * D[1] - t.l2_2 - t.l3_2) * t.inverse_2g_abs;
@@ -496,8 +495,7 @@ IkSummary SolveThreeParallel(const RobotModel& model, const Eigen::Isometry3d& X
     if (!sh.used) continue;
     // psi = theta - q_1 - phi with phi = +-elbow - beta.
     const double phi = Wrap((c.up == 0 ? sh.elbow : -sh.elbow) - t.beta);
-    q << pair.q0, c.q1, t.s3 * phi, t.s4 * Wrap(sh.theta_angle - c.q1 - phi),
-        pair.q4, sh.q5;
+    q << pair.q0, c.q1, t.s3 * phi, t.s4 * Wrap(sh.theta_angle - c.q1 - phi), pair.q4, sh.q5;
     if (!Fits(*d, 1, q[1]) || !Fits(*d, 2, q[2]) || !Fits(*d, 3, q[3]) || !Fits(*d, 5, q[5])) {
       outside_limits = true;
       continue;

@@ -1,11 +1,10 @@
 #include "workcell/robot/inverse_kinematics.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
-
-#include <Eigen/Cholesky>
 
 #include "atan2.h"
 #include "ik_internal.h"
@@ -14,7 +13,6 @@
 namespace workcell::robot {
 namespace internal {
 namespace {
-
 
 struct SplitMix64 {  // the same sequence on every platform, unlike std::uniform_real_distribution
   std::uint64_t state;
@@ -121,8 +119,8 @@ int ExpandWithinLimits(bool enumerate_turns, IkData* data) {
     for (int j = 0; j < 6; ++j) {
       const double lo = data->q_min[j] - kLimitTolerance, hi = data->q_max[j] + kLimitTolerance;
       const double value = base.q[j];
-      if (value >= lo && value <= hi && (!enumerate_turns || (value - kTwoPi < lo &&
-                                                              value + kTwoPi > hi))) {
+      if (value >= lo && value <= hi &&
+          (!enumerate_turns || (value - kTwoPi < lo && value + kTwoPi > hi))) {
         // The usual case, without floor and ceil (library calls on baseline x86-64): the
         // wrapped value fits and is the only copy asked for or the only one that fits.
         first[j] = value;
@@ -199,8 +197,8 @@ double IndexAt(const RobotModel& model, const JointVector& q, PerformanceIndex i
   return EvaluateIndex(index, J);
 }
 
-IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options,
-                           bool outside_limits, int overflow, IkData* d) {
+IkSummary FinishClosedForm(const RobotModel& model, const IkOptions& options, bool outside_limits,
+                           int overflow, IkData* d) {
   IkSummary summary;
   summary.method = IkMethod::kClosedForm;
   summary.num_branches = d->num_branches;

@@ -1,9 +1,8 @@
 #include "workcell/robot/performance_index.h"
 
-#include <cmath>
-
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cmath>
 
 namespace workcell::robot {
 

@@ -21,10 +21,14 @@ std::optional<std::pair<double, double>> QuarterTurnCosSin(double angle) {
     return std::nullopt;
   }
   switch (static_cast<int>(std::fmod(std::fmod(k, 4.0) + 4.0, 4.0))) {
-    case 0: return std::pair{1.0, 0.0};
-    case 1: return std::pair{0.0, 1.0};
-    case 2: return std::pair{-1.0, 0.0};
-    default: return std::pair{0.0, -1.0};
+    case 0:
+      return std::pair{1.0, 0.0};
+    case 1:
+      return std::pair{0.0, 1.0};
+    case 2:
+      return std::pair{-1.0, 0.0};
+    default:
+      return std::pair{0.0, -1.0};
   }
 }
 

@@ -25,6 +25,7 @@
 //   absent: NAME          after the run, it does not
 //   timeout: S            seconds before the run is stopped (default 60; exit 124 then)
 //   known: WHY            today's behaviour is wrong (a bug): the test fails with this label
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -36,8 +37,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace workcell {
 namespace {
@@ -261,8 +260,8 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
   };
   for (const std::string& setup : c.setups) {
     const std::string args = Substitute(setup, names);
-    ASSERT_EQ(run(args), 0) << "case " << c.name << ": setup workcell " << args << "\nstderr: "
-                            << Slurp(dir / ".stderr");
+    ASSERT_EQ(run(args), 0) << "case " << c.name << ": setup workcell " << args
+                            << "\nstderr: " << Slurp(dir / ".stderr");
   }
   for (const CatalogueReplace& r : c.replaces) {
     std::string text = Slurp(dir / r.file);
@@ -280,8 +279,8 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
   const std::string where = "case " + c.name + " (catalogue.txt line " + std::to_string(c.line) +
                             "): workcell " + args + "\nstderr: " + err;
   if (!c.known.empty()) {
-    ADD_FAILURE() << "KNOWN BUG (" << c.name << "): " << c.known << "\n" << where
-                  << "exit code today: " << exit_code;
+    ADD_FAILURE() << "KNOWN BUG (" << c.name << "): " << c.known << "\n"
+                  << where << "exit code today: " << exit_code;
   }
   EXPECT_EQ(exit_code, c.exit_code)
       << where << (exit_code == 124 ? "(timed out after " + std::to_string(c.timeout) + " s)" : "")
@@ -315,9 +314,8 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputCatalogueTest, ::testing::ValuesIn(LoadCatalogue()),
                          [](const ::testing::TestParamInfo<CatalogueCase>& info) {
-                           return info.param.bad_name
-                                      ? "malformed_" + std::to_string(info.index)
-                                      : info.param.name;
+                           return info.param.bad_name ? "malformed_" + std::to_string(info.index)
+                                                      : info.param.name;
                          });
 
 }  // namespace

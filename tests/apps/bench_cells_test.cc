@@ -3,13 +3,13 @@
 // finds an executable placement where the grid found one, its objective within 2 % of the
 // grid's best or better, and says not_executable where the grid found none. The other half's
 // region meshes are checked without their search.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/region_mesh_defects.h"
 #include "apps/run_workcell.h"
@@ -85,8 +85,8 @@ TEST(BenchCellsTest, TheOtherCellsRegionMeshesAreClosed) {
       scene = out / "scene.yaml";
       std::ofstream(scene) << text;
     }
-    const test::RunResult r = RunWorkcell("place " + scene.string() +
-                                          " --no-execution --quiet --out " + (out / "place").string());
+    const test::RunResult r = RunWorkcell(
+        "place " + scene.string() + " --no-execution --quiet --out " + (out / "place").string());
     ASSERT_TRUE(fs::exists(out / "place" / "cell.glb")) << cell << ": " << r.out << r.err;
     EXPECT_EQ(test::RegionMeshDefects(out / "place" / "cell.glb"), "") << cell;
   }

@@ -4,8 +4,9 @@
 // flat-coloured by its node's name. The screenshot must show the table seen from the side as a
 // thin level bar (the image's up is the cell's up), the robot above it and the HPA region.
 // A second glb, the same file with its root node's Z-up to Y-up matrix removed, must fail the
-// first of these: the check can tell a cell lying on its side. Skipped, with the reason, where Chromium is
-// absent (scripts/install-deps.sh --browser installs it) or three.js cannot be fetched.
+// first of these: the check can tell a cell lying on its side. Skipped, with the reason, where
+// Chromium is absent (scripts/install-deps.sh --browser installs it) or three.js cannot be fetched.
+#include <gtest/gtest.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -15,12 +16,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/run_workcell.h"
 
@@ -33,7 +32,8 @@ namespace fs = std::filesystem;
 constexpr int kWidth = 1200, kHeight = 600;
 
 std::string ChromiumPath() {
-  if (const char* env = std::getenv("WORKCELL_CHROMIUM"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("WORKCELL_CHROMIUM"); env != nullptr && *env != '\0')
+    return env;
   for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
     if (fs::exists(path)) return path;
   }
@@ -70,7 +70,8 @@ bool DecodePng(const std::string& bytes, Image* image, std::string* error) {
     if (type == "IHDR" && length >= 13) {
       image->width = static_cast<int>(BigEndian32(data, 0));
       image->height = static_cast<int>(BigEndian32(data, 4));
-      const int depth = static_cast<std::uint8_t>(data[8]), colour = static_cast<std::uint8_t>(data[9]);
+      const int depth = static_cast<std::uint8_t>(data[8]),
+                colour = static_cast<std::uint8_t>(data[9]);
       if (depth != 8 || (colour != 2 && colour != 6) || data[12] != 0) {
         *error = "PNG of depth " + std::to_string(depth) + ", colour type " +
                  std::to_string(colour) + ": only 8-bit RGB or RGBA, not interlaced, is read";
@@ -107,10 +108,18 @@ bool DecodePng(const std::string& bytes, Image* image, std::string* error) {
       const int c = i >= static_cast<std::size_t>(channels) ? previous[i - channels] : 0;
       int predictor = 0;
       switch (filter) {
-        case 0: predictor = 0; break;
-        case 1: predictor = a; break;
-        case 2: predictor = b; break;
-        case 3: predictor = (a + b) / 2; break;
+        case 0:
+          predictor = 0;
+          break;
+        case 1:
+          predictor = a;
+          break;
+        case 2:
+          predictor = b;
+          break;
+        case 3:
+          predictor = (a + b) / 2;
+          break;
         case 4: {
           const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
           predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
@@ -176,8 +185,8 @@ Verdict Judge(const Image& image) {
   Verdict v;
   std::ostringstream detail;
   detail << "table " << table.count << " px, box x " << table.x0 << ".." << table.x1 << " y "
-         << table.y0 << ".." << table.y1 << "; robot " << robot.count << " px, top row "
-         << robot.y0 << "; region " << region.count << " px of " << half * image.height;
+         << table.y0 << ".." << table.y1 << "; robot " << robot.count << " px, top row " << robot.y0
+         << "; region " << region.count << " px of " << half * image.height;
   if (table.count >= 200) {
     const int w = table.x1 - table.x0 + 1, h = table.y1 - table.y0 + 1;
     std::vector<int> tops;
@@ -187,8 +196,8 @@ Verdict Judge(const Image& image) {
     std::vector<int> sorted = tops;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const int median = sorted[sorted.size() / 2];
-    const auto level = std::count_if(tops.begin(), tops.end(),
-                                     [&](int y) { return std::abs(y - median) <= 2; });
+    const auto level =
+        std::count_if(tops.begin(), tops.end(), [&](int y) { return std::abs(y - median) <= 2; });
     // The table is 1.2 m by 5 cm seen from the side; from above (a cell on its side) 1.2 by 0.8.
     v.table_level = w >= 8 * h && level >= 0.9 * tops.size();
     detail << "; table " << w << " x " << h << " px, " << level << " of " << tops.size()
@@ -250,8 +259,9 @@ class BrowserGlbTest : public ::testing::Test {
     dir_ = ScratchDir("browser_glb");
     // three.js in a cache beside the scratch folders, fetched once.
     const fs::path cache = fs::temp_directory_path() / "workcell_three";
-    const std::string fetch = std::string("'") + WORKCELL_SOURCE_DIR + "/scripts/fetch-three.sh' '" +
-                              cache.string() + "' > '" + (dir_ / "fetch.log").string() + "' 2>&1";
+    const std::string fetch = std::string("'") + WORKCELL_SOURCE_DIR +
+                              "/scripts/fetch-three.sh' '" + cache.string() + "' > '" +
+                              (dir_ / "fetch.log").string() + "' 2>&1";
     if (std::system(fetch.c_str()) != 0) {
       GTEST_SKIP() << "three.js could not be fetched from the npm registry: "
                    << Slurp(dir_ / "fetch.log");
@@ -271,8 +281,9 @@ class BrowserGlbTest : public ::testing::Test {
     const std::string flags =
         " --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
         " --allow-file-access-from-files --hide-scrollbars --no-first-run"
-        " --user-data-dir='" + (dir_ / "profile").string() + "' --window-size=" +
-        std::to_string(kWidth) + "," + std::to_string(kHeight) + " --virtual-time-budget=20000 ";
+        " --user-data-dir='" +
+        (dir_ / "profile").string() + "' --window-size=" + std::to_string(kWidth) + "," +
+        std::to_string(kHeight) + " --virtual-time-budget=20000 ";
     const std::string page = "'file://" + (dir_ / "view.html").string() + hash + "'";
     const std::string command = "timeout 120 '" + chromium_ + "'" + flags + "--screenshot='" +
                                 shot.string() + "' " + page + " > '" +
@@ -295,7 +306,8 @@ class BrowserGlbTest : public ::testing::Test {
     const std::string command = "timeout 120 '" + chromium_ +
                                 "' --headless=new --no-sandbox --use-angle=swiftshader "
                                 "--enable-unsafe-swiftshader --allow-file-access-from-files "
-                                "--user-data-dir='" + (dir_ / "profile").string() +
+                                "--user-data-dir='" +
+                                (dir_ / "profile").string() +
                                 "' --virtual-time-budget=20000 --dump-dom 'file://" +
                                 (dir_ / "view.html").string() + hash + "' 2>/dev/null";
     std::string dom;
@@ -354,12 +366,14 @@ TEST_F(BrowserGlbTest, TheAnimationTakesTheTorchFromTheFirstPathPointToTheLast) 
   const RunResult placed = RunWorkcell("place scenes/weld_bracket/scene.yaml --quiet --out '" +
                                        (dir_ / "place").string() + "'");
   ASSERT_EQ(placed.exit_code, 0) << placed.err;
-  const RunResult checked = RunWorkcell("check '" + (dir_ / "place" / "scene.placed.yaml").string() +
-                                        "' --quiet --out '" + (dir_ / "check").string() + "'");
+  const RunResult checked =
+      RunWorkcell("check '" + (dir_ / "place" / "scene.placed.yaml").string() +
+                  "' --quiet --out '" + (dir_ / "check").string() + "'");
   ASSERT_EQ(checked.exit_code, 0) << checked.err;
   const nlohmann::json check = nlohmann::json::parse(Slurp(dir_ / "check" / "check.json"));
   const nlohmann::json& paths = check["paths"];
-  const std::vector<double> first = paths.front()["points"].front()["p_W"].get<std::vector<double>>();
+  const std::vector<double> first =
+      paths.front()["points"].front()["p_W"].get<std::vector<double>>();
   const std::vector<double> last = paths.back()["points"].back()["p_W"].get<std::vector<double>>();
   const fs::path glb = dir_ / "place" / "cell.glb";
   // The table of scenes/weld_bracket: 1.2 m along x centred at x = 1.0, its top at z = 0.325.

@@ -1,5 +1,7 @@
 // End-to-end tests of LoadCell's saved HPA (apps/cell.cc): a `hpa: {file: ...}` is matched to
 // the scene's robot by its chain and tool, and keeps the performance map `max_index` needs.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -7,8 +9,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "apps/run_workcell.h"
 
@@ -82,8 +82,9 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
   EXPECT_EQ(robot.exit_code, 2) << robot.err;
   EXPECT_TRUE(Has(robot.err, "hpa.file: " + mh12.string() + " was computed for another chain"))
       << robot.err;
-  EXPECT_TRUE(Has(robot.err, "joint 2 axis position (m, in B at q = 0): [0.26, 0, 0.675] here, "
-                             "[0.155, 0, 0] there"))
+  EXPECT_TRUE(Has(robot.err,
+                  "joint 2 axis position (m, in B at q = 0): [0.26, 0, 0.675] here, "
+                  "[0.155, 0, 0] there"))
       << robot.err;
   // One line, however many things differ.
   EXPECT_EQ(std::count(robot.err.begin(), robot.err.end(), '\n'), 1) << robot.err;
@@ -99,8 +100,8 @@ TEST_F(CellTest, AnotherRobotOrToolIsRefusedSayingWhatDiffers) {
   EXPECT_EQ(tool.exit_code, 2) << tool.err;
   EXPECT_TRUE(Has(tool.err, "reference point (TCP) at q = 0")) << tool.err;
   // The same robot as computed: accepted.
-  const RunResult same = Run("check " + Scene("mh12", kMh12, mh12).string() +
-                             " --quiet --out " + (dir_ / "c3").string());
+  const RunResult same = Run("check " + Scene("mh12", kMh12, mh12).string() + " --quiet --out " +
+                             (dir_ / "c3").string());
   EXPECT_NE(same.exit_code, 2) << same.err;
 }
 
@@ -123,17 +124,20 @@ TEST_F(CellTest, TheMismatchMessagesCommandMakesTheHpaOfTheScenesTool) {
   const std::string command = "workcell hpa " + kMh12 + " --tool 0.02,0,0.35,0,30,0)";
   ASSERT_TRUE(Has(refused.err, command)) << refused.err;
   const fs::path out = dir_ / "mh12_torch_hpa";
-  const RunResult made = Run("hpa " + kMh12 + " --tool 0.02,0,0.35,0,30,0 --samples 100000 "
-                             "--cell 0.02 --quiet --out " + out.string());
+  const RunResult made = Run("hpa " + kMh12 +
+                             " --tool 0.02,0,0.35,0,30,0 --samples 100000 "
+                             "--cell 0.02 --quiet --out " +
+                             out.string());
   ASSERT_EQ(made.exit_code, 0) << made.err;
-  const RunResult served = Run("check " + with_tool("mh12_torch_served", out / "hpa.json").string() +
-                               " --quiet --no-execution --out " + (dir_ / "t2").string());
+  const RunResult served =
+      Run("check " + with_tool("mh12_torch_served", out / "hpa.json").string() +
+          " --quiet --no-execution --out " + (dir_ / "t2").string());
   EXPECT_NE(served.exit_code, 2) << served.err;
   EXPECT_FALSE(Has(served.err, "another chain")) << served.err;
   EXPECT_TRUE(fs::is_regular_file(dir_ / "t2" / "check.json"));
   // Not six numbers: refused, naming the flag.
-  const RunResult five = Run("hpa " + kMh12 + " --tool 0,0,0.35,0,30 --quiet --out " +
-                             (dir_ / "five").string());
+  const RunResult five =
+      Run("hpa " + kMh12 + " --tool 0,0,0.35,0,30 --quiet --out " + (dir_ / "five").string());
   EXPECT_EQ(five.exit_code, 2);
   EXPECT_TRUE(Has(five.err, "--tool: expected 6 numbers X,Y,Z,ROLL,PITCH,YAW (m, deg), found 5"))
       << five.err;
@@ -151,8 +155,8 @@ TEST_F(CellTest, MaxIndexWorksWithASavedHpaAndNeedsItsMap) {
   const RunResult missing =
       Run("place " + scene.string() + " --quiet --out " + (dir_ / "p2").string());
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_TRUE(Has(missing.err, "the performance map " + (hpa.parent_path() / "hpa_map.bin").string() +
-                                   " is missing"))
+  EXPECT_TRUE(Has(missing.err, "the performance map " +
+                                   (hpa.parent_path() / "hpa_map.bin").string() + " is missing"))
       << missing.err;
 }
 
@@ -168,14 +172,15 @@ TEST_F(CellTest, TheProcessHpaIsTheRegionComputedOrSaved) {
   const auto scene = [&](const std::string& name, const std::string& hpa) {
     const fs::path path = dir_ / (name + ".yaml");
     std::ofstream(path) << "robot:\n  model: " << kMh12 << "\n  base: {xyz: [0, 0, 0.45]}\n"
-                        << "hpa: " << hpa << "\nworkpiece:\n  paths: [{file: " << WORKCELL_SOURCE_DIR
+                        << "hpa: " << hpa
+                        << "\nworkpiece:\n  paths: [{file: " << WORKCELL_SOURCE_DIR
                         << "/scenes/weld_bracket/bead.csv}]\n"
                         << "  pose: {xyz: [1.0, 0.1, 0.35], rpy: [0, 0, 30]}\n";
     return path;
   };
   const auto margin = [&](const fs::path& path, const std::string& out) {
-    const RunResult r = Run("check " + path.string() + " --quiet --no-execution --out " +
-                            (dir_ / out).string());
+    const RunResult r =
+        Run("check " + path.string() + " --quiet --no-execution --out " + (dir_ / out).string());
     EXPECT_NE(r.exit_code, 2) << r.err;
     return WorstMargin(Slurp(dir_ / out / "check.json"));
   };
@@ -188,8 +193,10 @@ TEST_F(CellTest, TheProcessHpaIsTheRegionComputedOrSaved) {
   EXPECT_TRUE(Has(Slurp(dir_ / "process" / "check.json"), "\"hpa.tool_axis\""));
   // The same process HPA computed by `workcell hpa` and read from its file: the same margin.
   const fs::path saved = dir_ / "process_hpa";
-  const RunResult hpa = Run("hpa " + kMh12 + " --samples 500000 --cell 0.02 --seed 3 --tool-axis "
-                            "0,0,-1 --tilt 10 --quiet --out " + saved.string());
+  const RunResult hpa = Run("hpa " + kMh12 +
+                            " --samples 500000 --cell 0.02 --seed 3 --tool-axis "
+                            "0,0,-1 --tilt 10 --quiet --out " +
+                            saved.string());
   ASSERT_EQ(hpa.exit_code, 0) << hpa.err;
   const double from_file =
       margin(scene("process_file", "{file: " + (saved / "hpa.json").string() + ", threshold: 0.5}"),
@@ -210,8 +217,7 @@ std::vector<std::string> PathNames(const std::string& json) {
 
 TEST_F(CellTest, ThePlacedSceneChecksWithTheOriginalsPathNames) {
   const fs::path out = dir_ / "placed";
-  const RunResult place =
-      Run("place scenes/weld_bracket/scene.yaml --quiet --out " + out.string());
+  const RunResult place = Run("place scenes/weld_bracket/scene.yaml --quiet --out " + out.string());
   ASSERT_EQ(place.exit_code, 0) << place.err;
   const std::string placed = Slurp(out / "scene.placed.yaml");
   // The original's comments survive.
@@ -222,7 +228,8 @@ TEST_F(CellTest, ThePlacedSceneChecksWithTheOriginalsPathNames) {
                           (dir_ / "check_placed").string());
   ASSERT_NE(a.exit_code, 2) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;  // placed: every point inside
-  const std::vector<std::string> original = PathNames(Slurp(dir_ / "check_original" / "check.json"));
+  const std::vector<std::string> original =
+      PathNames(Slurp(dir_ / "check_original" / "check.json"));
   const std::vector<std::string> names = PathNames(Slurp(dir_ / "check_placed" / "check.json"));
   ASSERT_EQ(original.size(), 5u);  // part.obj's two seams, seams.dxf's two layers, bead.csv
   EXPECT_EQ(names, original);

@@ -3,6 +3,7 @@
 // never a mix, and the next run to the folder goes ahead (the dead run's lock and staging folder
 // do not stop it, nor stay behind).
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,8 +20,6 @@
 #include <thread>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "apps/run_workcell.h"
 
@@ -131,8 +130,8 @@ void KillRunsInto(const std::string& name, const std::string& args_a, const std:
   };
   std::vector<Case> cases;
   for (std::size_t k = 0; k <= files; ++k) {
-    cases.push_back({"after file " + std::to_string(k), {{"WORKCELL_TEST_KILL_AFTER_FILE",
-                                                          std::to_string(k)}}});
+    cases.push_back({"after file " + std::to_string(k),
+                     {{"WORKCELL_TEST_KILL_AFTER_FILE", std::to_string(k)}}});
   }
   cases.push_back({"before the swap", {{"WORKCELL_TEST_KILL_BEFORE_COMMIT", "1"}}});
   // Chosen moments through the run, the last ones around its writing and its swap.

@@ -1,15 +1,15 @@
 #pragma once
 
 // cell.glb's region meshes as a viewer reads them, for the apps tests.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <utility>
-
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 namespace workcell::test {
 
@@ -30,7 +30,8 @@ inline std::string MeshDefects(const aiMesh* region) {
       ++edges[{std::min(i, j), std::max(i, j)}];
     }
   }
-  const auto open = std::count_if(edges.begin(), edges.end(), [](const auto& e) { return e.second != 2; });
+  const auto open =
+      std::count_if(edges.begin(), edges.end(), [](const auto& e) { return e.second != 2; });
   if (zero_area == 0 && open == 0) return "";
   return std::to_string(zero_area) + " zero-area triangles, " + std::to_string(open) +
          " edges not shared by two triangles";
@@ -48,7 +49,8 @@ inline std::string RegionMeshDefects(const std::filesystem::path& glb) {
     const std::string name = scene->mMeshes[k]->mName.C_Str();
     if (name.rfind("HPA region", 0) != 0) continue;
     ++regions;
-    if (const std::string d = MeshDefects(scene->mMeshes[k]); !d.empty()) defects += name + ": " + d + "; ";
+    if (const std::string d = MeshDefects(scene->mMeshes[k]); !d.empty())
+      defects += name + ": " + d + "; ";
   }
   return regions > 0 ? defects : "no mesh named HPA region";
 }

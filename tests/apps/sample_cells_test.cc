@@ -1,19 +1,19 @@
 // The sample cells of scenes/, end to end: each places and executes its real process (the
 // torch, the nozzle, the spindle), and its placed scene checks, every trajectory row re-checked
 // by forward kinematics.
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <assimp/Importer.hpp>
-#include <assimp/scene.h>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/region_mesh_defects.h"
 #include "apps/run_workcell.h"
@@ -76,7 +76,8 @@ void ExpectTrajectoryHolds(const fs::path& scene_file, const fs::path& check_dir
     const std::vector<double> p_W = p["points"][point]["p_W"].get<std::vector<double>>();
     const Eigen::Vector3d p_B = X_BW * Eigen::Vector3d(p_W[0], p_W[1], p_W[2]);
     // check.json's p_W carries 6 decimals: half a micrometre per coordinate on top.
-    EXPECT_LT((data.X_BT.translation() - p_B).norm(), kPositionTol + 1e-6) << p["name"] << " " << row;
+    EXPECT_LT((data.X_BT.translation() - p_B).norm(), kPositionTol + 1e-6)
+        << p["name"] << " " << row;
     EXPECT_GE(v[8], p["min_index"].get<double>() - kIndexTol) << p["name"] << " " << row;
     previous = v;
     ++counts[path];
@@ -199,7 +200,8 @@ TEST_P(SampleCellTest, PlacesExecutesAndThePlacedSceneChecks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SampleCellTest,
-                         ::testing::Values("first_cell", "weld_bracket", "glue_panel", "deburr_casting"));
+                         ::testing::Values("first_cell", "weld_bracket", "glue_panel",
+                                           "deburr_casting"));
 
 // The tutorial's scene is scenes/first_cell/scene.yaml, byte for byte: the yaml block after
 // its marker line.
@@ -230,10 +232,14 @@ TEST(SampleCellsTest, TheGluePanelAsDrawnIsInsideButNotExecutable) {
   EXPECT_TRUE(Has(check.out, "bead.dxf:bead: not executable: point 0 at")) << check.out;
   EXPECT_TRUE(Has(check.out, "no inverse kinematics with the orientation")) << check.out;
 
-  const test::RunResult one = RunWorkcell("place scenes/glue_panel/scene.yaml --candidates 1 "
-                                          "--quiet --out " + (out / "one").string());
+  const test::RunResult one = RunWorkcell(
+      "place scenes/glue_panel/scene.yaml --candidates 1 "
+      "--quiet --out " +
+      (out / "one").string());
   EXPECT_EQ(one.exit_code, 1) << one.err << one.out;
-  EXPECT_TRUE(Has(one.out, "not executable: region and clearance hold at 2 candidates, none of which")) << one.out;
+  EXPECT_TRUE(
+      Has(one.out, "not executable: region and clearance hold at 2 candidates, none of which"))
+      << one.out;
   const nlohmann::json json = nlohmann::json::parse(Slurp(out / "one" / "placement.json"));
   EXPECT_EQ(json["feasible"], false);
   EXPECT_EQ(json["status"], "not_executable");
@@ -245,14 +251,16 @@ TEST(SampleCellsTest, TheGluePanelAsDrawnIsInsideButNotExecutable) {
   EXPECT_TRUE(path["failure"]["point"].is_number_integer());
   EXPECT_FALSE(json.contains("violated"));  // region and clearance hold
 
-  const test::RunResult all = RunWorkcell("place scenes/glue_panel/scene.yaml --quiet --out " +
-                                          (out / "all").string());
+  const test::RunResult all =
+      RunWorkcell("place scenes/glue_panel/scene.yaml --quiet --out " + (out / "all").string());
   EXPECT_EQ(all.exit_code, 0) << all.err << all.out;
   const nlohmann::json found = nlohmann::json::parse(Slurp(out / "all" / "placement.json"));
   EXPECT_GT(found["execution"]["candidates_verified"].get<int>(), 1);
   // Region-only, the best candidate is the answer, as before execution was checked.
-  const test::RunResult region = RunWorkcell("place scenes/glue_panel/scene.yaml --no-execution "
-                                             "--quiet --out " + (out / "region").string());
+  const test::RunResult region = RunWorkcell(
+      "place scenes/glue_panel/scene.yaml --no-execution "
+      "--quiet --out " +
+      (out / "region").string());
   EXPECT_EQ(region.exit_code, 0) << region.err << region.out;
   const nlohmann::json r = nlohmann::json::parse(Slurp(out / "region" / "placement.json"));
   EXPECT_EQ(r["execution"], "not checked: --no-execution");

@@ -1,15 +1,15 @@
 // End-to-end tests of the `workcell` command: exit codes, messages and files.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/run_workcell.h"
 #include "workcell/io/model_file.h"
@@ -74,19 +74,22 @@ TEST(WorkcellTest, HelpOnEveryCommand) {
 TEST(WorkcellTest, UsageLinesListEveryOption) {
   const std::map<std::string, std::vector<std::string>> expected = {
       {"hpa",
-       {"--threshold", "--threshold-mode", "--samples", "--cell", "--lists", "--seed", "--index",
-        "--fit", "--kernel", "--threads", "--out", "--tool", "--tool-axis", "--tilt", "--cone-sampling",
-        "--map", "--map-bins", "--map-cell", "--json", "--quiet", "--verbose", "--base",
-        "--tip", "--package-path", "--help", "--version"}},
-      {"fk", {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
-              "--version"}},
+       {"--threshold", "--threshold-mode", "--samples",   "--cell",         "--lists",
+        "--seed",      "--index",          "--fit",       "--kernel",       "--threads",
+        "--out",       "--tool",           "--tool-axis", "--tilt",         "--cone-sampling",
+        "--map",       "--map-bins",       "--map-cell",  "--json",         "--quiet",
+        "--verbose",   "--base",           "--tip",       "--package-path", "--help",
+        "--version"}},
+      {"fk",
+       {"--joints", "--deg", "--verbose", "--base", "--tip", "--package-path", "--help",
+        "--version"}},
       {"check",
        {"--threshold", "--samples", "--cell", "--seed", "--process-hpa", "--out", "--json",
         "--no-execution", "--continue", "--quiet", "--verbose", "--help", "--version"}},
       {"place",
-       {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin", "--clearance",
-        "--seed", "--out", "--json", "--candidates", "--no-execution", "--quiet", "--verbose", "--help",
-        "--version"}},
+       {"--threshold", "--samples", "--cell", "--hpa-seed", "--process-hpa", "--margin",
+        "--clearance", "--seed", "--out", "--json", "--candidates", "--no-execution", "--quiet",
+        "--verbose", "--help", "--version"}},
   };
   for (const auto& [command, options] : expected) {
     const RunResult r = RunWorkcell(command + " --help");
@@ -97,7 +100,8 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
     for (const std::string& option : options) {
       EXPECT_TRUE(Has(usage, "[" + option + "]") || Has(usage, "[" + option + " ") ||
                   Has(usage, " " + option + " "))
-          << command << ": " << option << " missing from\n" << usage;
+          << command << ": " << option << " missing from\n"
+          << usage;
     }
     std::istringstream lines(r.out);
     for (std::string line; std::getline(lines, line);) {
@@ -134,15 +138,15 @@ TEST(WorkcellTest, HpaWritesItsFilesAndIsThreadCountIndependent) {
     EXPECT_EQ(Slurp(one / name), Slurp(two / name)) << name;
   }
   const std::string json = Slurp(one / "hpa.json");
-  for (const char* key : {"\"robot\": \"Motoman MH12 (paper, Table 1)\"", "\"index\": \"yoshikawa\"",
-                          "\"threshold_mode\": \"relative\"", "\"index_max\": ", "\"samples\": 60000",
-                          "\"seed\": 2", "\"cell\": 0.02", "\"lists\": 40", "\"rough\": [",
-                          "\"smoothed\": [", "\"area_m2\": "}) {
+  for (const char* key :
+       {"\"robot\": \"Motoman MH12 (paper, Table 1)\"", "\"index\": \"yoshikawa\"",
+        "\"threshold_mode\": \"relative\"", "\"index_max\": ", "\"samples\": 60000", "\"seed\": 2",
+        "\"cell\": 0.02", "\"lists\": 40", "\"rough\": [", "\"smoothed\": [", "\"area_m2\": "}) {
     EXPECT_TRUE(Has(json, key)) << key;
   }
   EXPECT_TRUE(Has(Slurp(one / "hpa.svg"), "<svg"));
   EXPECT_TRUE(Has(Slurp(one / "boundary_h0.5.csv"), "loop,kind,index,r,z\n0,rough,0,"));
-  EXPECT_TRUE(Has(r1.err, "sampling"));  // progress on stderr
+  EXPECT_TRUE(Has(r1.err, "sampling"));   // progress on stderr
   EXPECT_TRUE(Has(r1.out, "threshold"));  // summary table on stdout
 }
 
@@ -152,7 +156,8 @@ TEST(WorkcellTest, HpaMapIsWrittenReadBackAndRefusedForAnotherRobotOrTruncated) 
   const std::filesystem::path dir = ScratchDir("cmap");
   const std::string mh12 = (dir / "mh12").string();
   const std::string kuka = (dir / "kuka").string();
-  RunResult r = RunWorkcell("hpa models/motoman_mh12.yaml --map-bins 8 --samples 200000 -q -o " + mh12);
+  RunResult r =
+      RunWorkcell("hpa models/motoman_mh12.yaml --map-bins 8 --samples 200000 -q -o " + mh12);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Has(r.out, "capability map: ")) << r.out;
   EXPECT_TRUE(Has(r.out, "64 direction bins of 0.1963 sr each")) << r.out;
@@ -163,10 +168,15 @@ TEST(WorkcellTest, HpaMapIsWrittenReadBackAndRefusedForAnotherRobotOrTruncated) 
   // A scene reading the MH12's hpa.json reads its map.
   std::ofstream(dir / "hpa_scene.yaml")
       << "units: {length: m, angle: deg}\n"
-         "robot:\n  model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml\n"
+         "robot:\n  model: "
+      << WORKCELL_SOURCE_DIR
+      << "/models/motoman_mh12.yaml\n"
          "  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}\n"
-         "hpa: {file: " << (dir / "mh12" / "hpa.json").string() << ", threshold: 0.5}\n"
-         "workpiece:\n  paths:\n    - {file: " << WORKCELL_SOURCE_DIR
+         "hpa: {file: "
+      << (dir / "mh12" / "hpa.json").string()
+      << ", threshold: 0.5}\n"
+         "workpiece:\n  paths:\n    - {file: "
+      << WORKCELL_SOURCE_DIR
       << "/scenes/weld_bracket/bead.csv}\n  pose: {xyz: [1.0, 0, 0.3], rpy: [0, 0, 0]}\n";
   r = RunWorkcell("check " + (dir / "hpa_scene.yaml").string() + " -q -o " + (dir / "c").string());
   EXPECT_NE(r.exit_code, 2) << r.err;
@@ -192,16 +202,17 @@ TEST(WorkcellTest, HpaMapIsWrittenReadBackAndRefusedForAnotherRobotOrTruncated) 
 TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
   const fs::path out = ScratchDir("coverage");
   for (const std::string command : {"check", "place"}) {
-    const RunResult sparse =
-        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --samples 20000 --cell 0.01 -q --no-execution --out " +
-                    (out / (command + "_sparse")).string());
+    const RunResult sparse = RunWorkcell(
+        command +
+        " scenes/weld_bracket/scene.yaml --samples 20000 --cell 0.01 -q --no-execution --out " +
+        (out / (command + "_sparse")).string());
     EXPECT_TRUE(sparse.exit_code == 0 || sparse.exit_code == 1) << sparse.err;
     EXPECT_TRUE(Has(sparse.err, "workcell " + command + ": warning: threshold 0.5")) << sparse.err;
     EXPECT_TRUE(Has(sparse.err, "of the cells inside the boundary hold a")) << sparse.err;
     // 20 mm cells at 2,000,000 samples: every cell inside the boundary holds samples.
-    const RunResult dense =
-        RunWorkcell(command + " scenes/weld_bracket/scene.yaml --cell 0.02 -q --no-execution --out " +
-                    (out / (command + "_dense")).string());
+    const RunResult dense = RunWorkcell(
+        command + " scenes/weld_bracket/scene.yaml --cell 0.02 -q --no-execution --out " +
+        (out / (command + "_dense")).string());
     EXPECT_EQ(dense.exit_code, 0) << dense.err;
     EXPECT_FALSE(Has(dense.err, "warning")) << dense.err;
   }
@@ -211,24 +222,31 @@ TEST(WorkcellTest, CheckAndPlaceWarnOfTooFewSamples) {
 // robot's reach; one within the reach says nothing. Both with the coverage warning's cheap run.
 TEST(WorkcellTest, ALengthBeyondTheReachWarnsThatLengthsAreInMetres) {
   const fs::path out = ScratchDir("length_warning");
-  const RunResult large = RunWorkcell("place scenes/deburr_casting/scene.yaml --margin 30 "
-                                      "--clearance 2.5 -q --no-execution --out " +
-                                      (out / "large").string());
+  const RunResult large = RunWorkcell(
+      "place scenes/deburr_casting/scene.yaml --margin 30 "
+      "--clearance 2.5 -q --no-execution --out " +
+      (out / "large").string());
   EXPECT_EQ(large.exit_code, 1) << large.err << large.out;
-  EXPECT_TRUE(Has(large.err, "workcell place: warning: --margin 30 m is larger than the robot's "
-                             "reach ")) << large.err;
+  EXPECT_TRUE(Has(large.err,
+                  "workcell place: warning: --margin 30 m is larger than the robot's "
+                  "reach "))
+      << large.err;
   EXPECT_TRUE(Has(large.err, "warning: --clearance 2.5 m is larger than the robot's reach"))
       << large.err;
   EXPECT_TRUE(Has(large.err, " m: lengths are in metres")) << large.err;
-  const RunResult fine = RunWorkcell("place scenes/deburr_casting/scene.yaml --margin 0.03 -q "
-                                     "--no-execution --out " + (out / "fine").string());
+  const RunResult fine = RunWorkcell(
+      "place scenes/deburr_casting/scene.yaml --margin 0.03 -q "
+      "--no-execution --out " +
+      (out / "fine").string());
   EXPECT_FALSE(Has(fine.err, "warning")) << fine.err;
 }
 
 TEST(WorkcellTest, EmptyProfileIsAResultWithExitZero) {
   const fs::path out = ScratchDir("empty");
-  const RunResult r =
-      RunWorkcell("hpa models/puma560.yaml --samples 5000 --threshold-mode absolute --threshold 10 --quiet --out " + out.string());
+  const RunResult r = RunWorkcell(
+      "hpa models/puma560.yaml --samples 5000 --threshold-mode absolute --threshold 10 --quiet "
+      "--out " +
+      out.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Has(r.err, "profile is empty")) << r.err;
   EXPECT_TRUE(Has(Slurp(out / "hpa.json"), "\"status\": \"empty\""));
@@ -242,15 +260,16 @@ TEST(WorkcellTest, FkPrintsPumaReferenceValues) {
   EXPECT_TRUE(Has(r.out, "\"inverse_condition\"") && Has(r.out, "\"min_singular\""));
   // q3 = 180 deg lies outside the Toolbox's limits: a warning, not an error.
   EXPECT_TRUE(Has(r.err, "outside its limits")) << r.err;
-  const RunResult radians = RunWorkcell("fk models/puma560.yaml --joints 0,0.785398163397,3.14159265359,"
-                                "0,0.785398163397,0");
+  const RunResult radians = RunWorkcell(
+      "fk models/puma560.yaml --joints 0,0.785398163397,3.14159265359,"
+      "0,0.785398163397,0");
   EXPECT_TRUE(Has(radians.out, "\"yoshikawa\": 0.0786")) << radians.out;
 }
 
 TEST(WorkcellTest, CheckOnTheSampleCellExitsZero) {
   const fs::path out = ScratchDir("check_sample");
-  const RunResult r = RunWorkcell("check scenes/weld_bracket/scene.yaml --quiet --out " +
-                                  out.string());
+  const RunResult r =
+      RunWorkcell("check scenes/weld_bracket/scene.yaml --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(Has(r.out, "every path point lies in the HPA region")) << r.out;
   EXPECT_TRUE(Has(r.out, "seams.dxf:stitch")) << r.out;
@@ -305,16 +324,25 @@ TEST(WorkcellTest, CheckExecutionFailsWithTheFixedAxisAndPassesWithATiltCone) {
   const std::string fixed = "{tool_axis: [-1, 0, 0], min_index: 0}";
   const std::string cone = "{tool_axis: [-1, 0, 0], min_index: 0, tilt: 30}";
   const fs::path a = ProcessScene("exec_fixed0", fixed);
-  ASSERT_EQ(RunWorkcell("check " + (a / "scene.yaml").string() + " --quiet --out " + (a / "out").string()).exit_code, 0);
+  ASSERT_EQ(
+      RunWorkcell("check " + (a / "scene.yaml").string() + " --quiet --out " + (a / "out").string())
+          .exit_code,
+      0);
   const fs::path b = ProcessScene("exec_cone0", cone);
-  ASSERT_EQ(RunWorkcell("check " + (b / "scene.yaml").string() + " --quiet --out " + (b / "out").string()).exit_code, 0);
+  ASSERT_EQ(
+      RunWorkcell("check " + (b / "scene.yaml").string() + " --quiet --out " + (b / "out").string())
+          .exit_code,
+      0);
   const double w_fixed = WorstIndex(a / "out" / "check.json");
   const double w_cone = WorstIndex(b / "out" / "check.json");
-  ASSERT_GT(w_cone, w_fixed + 0.01) << "the cone should let the wrist bend away from the singularity";
+  ASSERT_GT(w_cone, w_fixed + 0.01)
+      << "the cone should let the wrist bend away from the singularity";
   // A min_index between the two: inside the HPA, not executable with the fixed axis ...
   const double min_index = 0.5 * (w_fixed + w_cone);
-  const fs::path c = ProcessScene("exec_fixed", "{tool_axis: [-1, 0, 0], min_index: " + std::to_string(min_index) + "}");
-  const RunResult r = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " + (c / "out").string());
+  const fs::path c = ProcessScene(
+      "exec_fixed", "{tool_axis: [-1, 0, 0], min_index: " + std::to_string(min_index) + "}");
+  const RunResult r = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " +
+                                  (c / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   EXPECT_TRUE(Has(r.out, "every path point lies in the HPA region")) << r.out;
   EXPECT_TRUE(Has(r.out, "line.csv: not executable: point 0 at [1, -0.05, 0] m: index")) << r.out;
@@ -328,8 +356,10 @@ TEST(WorkcellTest, CheckExecutionFailsWithTheFixedAxisAndPassesWithATiltCone) {
   EXPECT_EQ(Count(failed_svg, "class=\"execution-path\""), 1u);
   EXPECT_TRUE(Has(failed_svg, ">point 0: index_below_min<"));
   // ... executable with a 30 deg tilt tolerance, every trajectory row re-checked by FK.
-  const fs::path d = ProcessScene("exec_cone", "{tool_axis: [-1, 0, 0], tilt: 30, min_index: " + std::to_string(min_index) + "}");
-  const RunResult ok = RunWorkcell("check " + (d / "scene.yaml").string() + " --quiet --out " + (d / "out").string());
+  const fs::path d = ProcessScene("exec_cone", "{tool_axis: [-1, 0, 0], tilt: 30, min_index: " +
+                                                   std::to_string(min_index) + "}");
+  const RunResult ok = RunWorkcell("check " + (d / "scene.yaml").string() + " --quiet --out " +
+                                   (d / "out").string());
   EXPECT_EQ(ok.exit_code, 0) << ok.err << ok.out;
   const nlohmann::json json = nlohmann::json::parse(Slurp(d / "out" / "check.json"));
   EXPECT_EQ(json["executable"], true);
@@ -367,7 +397,9 @@ TEST(WorkcellTest, CheckExecutionFailsWithTheFixedAxisAndPassesWithATiltCone) {
     }
     robot::ForwardKinematics(model, q, &data);
     const std::vector<double> p_W = points[count]["p_W"].get<std::vector<double>>();
-    EXPECT_LT((data.X_BT.translation() - Eigen::Vector3d(p_W[0], p_W[1], p_W[2])).norm(), kPositionTol) << row;
+    EXPECT_LT((data.X_BT.translation() - Eigen::Vector3d(p_W[0], p_W[1], p_W[2])).norm(),
+              kPositionTol)
+        << row;
     const double cos_angle = data.X_BT.linear().col(2).dot(-Eigen::Vector3d::UnitX());
     EXPECT_GE(cos_angle, std::cos(30 * kDeg) - 1e-9) << row;
     EXPECT_GE(v[8], min_index - 1e-9) << row;
@@ -389,31 +421,35 @@ TEST(WorkcellTest, CheckWithoutOrientationOrWithNoExecutionSaysSo) {
       << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
       << "hpa: {samples: 300000}\n"
       << "workpiece: {paths: [{file: line.csv}]}\n";
-  const RunResult r = RunWorkcell("check " + (dir / "scene.yaml").string() + " --quiet --out " + (dir / "out").string());
+  const RunResult r = RunWorkcell("check " + (dir / "scene.yaml").string() + " --quiet --out " +
+                                  (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Has(r.out, "execution not checked: no orientation given")) << r.out;
-  EXPECT_TRUE(Has(Slurp(dir / "out" / "check.json"), "\"execution\": \"not checked: no orientation given"));
+  EXPECT_TRUE(
+      Has(Slurp(dir / "out" / "check.json"), "\"execution\": \"not checked: no orientation given"));
   EXPECT_FALSE(fs::exists(dir / "out" / "trajectory.csv"));
   EXPECT_FALSE(Has(Slurp(dir / "out" / "check.svg"), "execution-path"));
   const fs::path c = ProcessScene("exec_off", "{tool_axis: [-1, 0, 0], min_index: 1}");
-  const RunResult off = RunWorkcell("check " + (c / "scene.yaml").string() + " --no-execution --quiet --out " + (c / "out").string());
+  const RunResult off = RunWorkcell("check " + (c / "scene.yaml").string() +
+                                    " --no-execution --quiet --out " + (c / "out").string());
   EXPECT_EQ(off.exit_code, 0) << off.err;
   EXPECT_TRUE(Has(off.out, "execution not checked: --no-execution")) << off.out;
   EXPECT_FALSE(Has(Slurp(c / "out" / "check.svg"), "execution-path"));
-  const RunResult on = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " + (c / "out2").string());
+  const RunResult on = RunWorkcell("check " + (c / "scene.yaml").string() + " --quiet --out " +
+                                   (c / "out2").string());
   EXPECT_EQ(on.exit_code, 1) << on.err << on.out;
 }
 
 TEST(WorkcellTest, PlaceWritesItsFilesAndThePlacedSceneChecks) {
   const fs::path out = ScratchDir("place_deburr");
-  const RunResult r = RunWorkcell("place scenes/deburr_casting/scene.yaml --quiet --out " +
-                                  out.string());
+  const RunResult r =
+      RunWorkcell("place scenes/deburr_casting/scene.yaml --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(Has(r.out, "feasible: min_displacement")) << r.out;
   const std::string json = Slurp(out / "placement.json");
-  for (const char* key : {"\"feasible\": true", "\"objective\": \"min_displacement\"", "\"X_WP\"",
-                          "\"X_WB\"", "\"min_margin\"", "\"min_clearance\"", "\"evaluations\"",
-                          "\"seconds\"", "\"robot.x\""}) {
+  for (const char* key :
+       {"\"feasible\": true", "\"objective\": \"min_displacement\"", "\"X_WP\"", "\"X_WB\"",
+        "\"min_margin\"", "\"min_clearance\"", "\"evaluations\"", "\"seconds\"", "\"robot.x\""}) {
     EXPECT_TRUE(Has(json, key)) << key;
   }
   EXPECT_TRUE(Has(Slurp(out / "place.svg"), "<svg"));
@@ -453,7 +489,8 @@ TEST(WorkcellTest, FixedCollisionExitsOneBeforeAnySearch) {
                                      "f 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\n"
                                      "f 4 1 5\nf 4 5 8\n";
   const std::string scene =
-      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml,\n"
+      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) +
+      "/models/motoman_mh12.yaml,\n"
       "        bounds: {x: [-0.3, 0.3], y: [-0.3, 0.3]}}\n"
       "hpa: {samples: 300000}\n"
       "workpiece: {mesh: part.obj, paths: [{file: seam.csv}], pose: {xyz: [0.9, 0, 0.3]}}\n"
@@ -465,8 +502,9 @@ TEST(WorkcellTest, FixedCollisionExitsOneBeforeAnySearch) {
                                   (dir / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   EXPECT_TRUE(Has(r.out, "fixed collision: workpiece/vise")) << r.out;
-  EXPECT_TRUE(Has(r.out, "nothing that varies can separate them: allow the contact "
-                         "(allowed_contacts) or move one of them; no search was run"))
+  EXPECT_TRUE(Has(r.out,
+                  "nothing that varies can separate them: allow the contact "
+                  "(allowed_contacts) or move one of them; no search was run"))
       << r.out;
   const std::string json = Slurp(dir / "out" / "placement.json");
   EXPECT_TRUE(Has(json, "\"status\": \"fixed_collision\"")) << json;
@@ -540,14 +578,16 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--cell abc", "--cell: expected a number > 0, found 'abc'"},
       {puma + "--cell -1", "--cell: expected a number > 0, found -1"},
       {puma + "--cell 0.00001 --samples 10", "--cell: 0.00001 m gives"},
-      {puma + "--threshold 0.5,x", "--threshold: expected comma-separated numbers, found 'x' in "
-                                   "'0.5,x'"},
+      {puma + "--threshold 0.5,x",
+       "--threshold: expected comma-separated numbers, found 'x' in "
+       "'0.5,x'"},
       {puma + "--threshold 2", "--threshold: a relative threshold is a fraction of index_max"},
       {puma + "--threshold 60", "in (0, 1) (1 or more leaves no sample), found 60 ("},
       {puma + "--index foo",
        "--index: expected yoshikawa, inverse_condition or min_singular, found 'foo'"},
       {puma + "--fit foo", "--fit: expected tls or ols, found 'foo'"},
-      {puma + "--threshold-mode foo", "--threshold-mode: expected relative or absolute, found 'foo'"},
+      {puma + "--threshold-mode foo",
+       "--threshold-mode: expected relative or absolute, found 'foo'"},
       {puma + "--kernel foo", "--kernel: expected fast or reference, found 'foo'"},
       {puma + "--out ''", "--out: expected a folder, found ''"},
       {puma + "--base ''", "--base: expected a link name, found ''"},
@@ -692,7 +732,8 @@ TEST(WorkcellOutputsTest, OutputsReplaceTheirFolderWholeAndNeverAForeignOne) {
 TEST(WorkcellOutputsTest, WithoutOutTheFolderIsNamedAfterTheInput) {
   const fs::path cwd = ScratchDir("default_out");
   const std::string command = "cd '" + cwd.string() + "' && '" + WORKCELL_BINARY + "' hpa '" +
-                              WORKCELL_SOURCE_DIR + "/models/puma560.yaml' --samples 5000 -q "
+                              WORKCELL_SOURCE_DIR +
+                              "/models/puma560.yaml' --samples 5000 -q "
                               ">/dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_TRUE(fs::exists(cwd / "puma560_hpa" / "hpa.json"));
@@ -731,8 +772,8 @@ fs::path SmallCell(const std::string& name, const std::string& units, const std:
       << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
       << "hpa: " << hpa << "\n"
       << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [" << 0.95 * k << ", 0, 0]}, "
-      << "bounds: {x: [" << 0.8 * k << ", " << 1.1 * k << "], y: [" << -0.2 * k << ", "
-      << 0.2 * k << "]}}\n"
+      << "bounds: {x: [" << 0.8 * k << ", " << 1.1 * k << "], y: [" << -0.2 * k << ", " << 0.2 * k
+      << "]}}\n"
       << (placement.empty() ? "" : "placement: " + placement + "\n");
   return dir;
 }
@@ -749,30 +790,33 @@ TEST(WorkcellSettingsTest, CheckFlagsStandForTheSceneKeysAndAreRecorded) {
       RunWorkcell("check " + (flags / "scene.yaml").string() +
                   " --samples 200000 --cell 0.02 --seed 3 -q --out " + (flags / "out").string());
   ASSERT_EQ(by_flags.exit_code, 0) << by_flags.err;
-  const RunResult by_keys = RunWorkcell("check " + (keys / "scene.yaml").string() +
-                                        " -q --out " + (keys / "out").string());
+  const RunResult by_keys = RunWorkcell("check " + (keys / "scene.yaml").string() + " -q --out " +
+                                        (keys / "out").string());
   ASSERT_EQ(by_keys.exit_code, 0) << by_keys.err;
   const std::string flags_json = Slurp(flags / "out" / "check.json");
   const std::string keys_json = Slurp(keys / "out" / "check.json");
   // The same HPA, so the same points and margins; the 0.02 m cell spaces them 0.01 m apart.
   EXPECT_EQ(Findings(flags_json), Findings(keys_json));
   EXPECT_TRUE(Has(flags_json, "\"spacing\": 0.01,")) << flags_json;
-  EXPECT_TRUE(Has(flags_json, "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
-                              "\"command line\",\n      \"flag\": \"--samples\""))
+  EXPECT_TRUE(Has(flags_json,
+                  "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
+                  "\"command line\",\n      \"flag\": \"--samples\""))
       << flags_json;
-  EXPECT_TRUE(Has(flags_json, "\"hpa.cell\": {\n      \"value\": 0.02,\n      \"unit\": \"m\",\n"
-                              "      \"from\": \"command line\""))
+  EXPECT_TRUE(Has(flags_json,
+                  "\"hpa.cell\": {\n      \"value\": 0.02,\n      \"unit\": \"m\",\n"
+                  "      \"from\": \"command line\""))
       << flags_json;
-  EXPECT_TRUE(Has(flags_json, "\"hpa.threshold\": {\n      \"value\": 0.5,\n      \"from\": "
-                              "\"scene\""))
+  EXPECT_TRUE(Has(flags_json,
+                  "\"hpa.threshold\": {\n      \"value\": 0.5,\n      \"from\": "
+                  "\"scene\""))
       << flags_json;
-  EXPECT_TRUE(Has(keys_json, "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
-                             "\"scene\""))
+  EXPECT_TRUE(Has(keys_json,
+                  "\"hpa.samples\": {\n      \"value\": 200000,\n      \"from\": "
+                  "\"scene\""))
       << keys_json;
   EXPECT_FALSE(Has(keys_json, "command line")) << keys_json;
   // The chain's inverse-kinematics class is recorded with the settings.
-  EXPECT_TRUE(Has(keys_json, "\"robot.ik\": {\n      \"value\": \"spherical_wrist\""))
-      << keys_json;
+  EXPECT_TRUE(Has(keys_json, "\"robot.ik\": {\n      \"value\": \"spherical_wrist\"")) << keys_json;
 
   // A threshold above the seam's index: the flag changes the result, not only the record.
   const RunResult high = RunWorkcell("check " + (keys / "scene.yaml").string() +
@@ -785,14 +829,14 @@ TEST(WorkcellSettingsTest, ProcessHpaFlagIsTheConeOfProcessAsTheHpaKeysWouldSetI
   const std::string process = "process: {tool_axis: [0, 0, -1], tilt: 10, travel_angle: 5}\n";
   const fs::path flag = SmallCell("process_flag", "m", "{samples: 300000, cell: 0.04}");
   std::ofstream(flag / "scene.yaml", std::ios::app) << process;
-  const fs::path keys = SmallCell(
-      "process_keys", "m", "{samples: 300000, cell: 0.04, tool_axis: [0, 0, -1], tilt: 15}");
+  const fs::path keys = SmallCell("process_keys", "m",
+                                  "{samples: 300000, cell: 0.04, tool_axis: [0, 0, -1], tilt: 15}");
   std::ofstream(keys / "scene.yaml", std::ios::app) << process;
   const RunResult plain = RunWorkcell("check " + (flag / "scene.yaml").string() +
                                       " --no-execution -q --out " + (flag / "plain").string());
-  const RunResult by_flag = RunWorkcell("check " + (flag / "scene.yaml").string() +
-                                        " --process-hpa --no-execution -q --out " +
-                                        (flag / "out").string());
+  const RunResult by_flag =
+      RunWorkcell("check " + (flag / "scene.yaml").string() +
+                  " --process-hpa --no-execution -q --out " + (flag / "out").string());
   const RunResult by_keys = RunWorkcell("check " + (keys / "scene.yaml").string() +
                                         " --no-execution -q --out " + (keys / "out").string());
   ASSERT_NE(plain.exit_code, 2) << plain.err;
@@ -805,18 +849,20 @@ TEST(WorkcellSettingsTest, ProcessHpaFlagIsTheConeOfProcessAsTheHpaKeysWouldSetI
   EXPECT_EQ(Findings(flag_json), Findings(keys_json));
   EXPECT_LT(NumberAfter(flag_json, "\"worst_margin\": "),
             NumberAfter(plain_json, "\"worst_margin\": "));
-  EXPECT_TRUE(Has(flag_json, "\"hpa.tool_axis\": {\n      \"value\": \"0,0,-1\",\n      \"from\": "
-                             "\"command line\",\n      \"flag\": \"--process-hpa\""))
+  EXPECT_TRUE(Has(flag_json,
+                  "\"hpa.tool_axis\": {\n      \"value\": \"0,0,-1\",\n      \"from\": "
+                  "\"command line\",\n      \"flag\": \"--process-hpa\""))
       << flag_json;
-  EXPECT_TRUE(Has(flag_json, "\"hpa.tilt_deg\": {\n      \"value\": 15,\n      \"from\": "
-                             "\"command line\",\n      \"flag\": \"--process-hpa\""))
+  EXPECT_TRUE(Has(flag_json,
+                  "\"hpa.tilt_deg\": {\n      \"value\": 15,\n      \"from\": "
+                  "\"command line\",\n      \"flag\": \"--process-hpa\""))
       << flag_json;
   EXPECT_FALSE(Has(plain_json, "hpa.tool_axis")) << plain_json;
 
   // place writes the cone into the placed scene's hpa: keys, which reproduce the region.
-  const RunResult placed = RunWorkcell("place " + (flag / "scene.yaml").string() +
-                                       " --process-hpa --no-execution -q --out " +
-                                       (flag / "placed").string());
+  const RunResult placed =
+      RunWorkcell("place " + (flag / "scene.yaml").string() +
+                  " --process-hpa --no-execution -q --out " + (flag / "placed").string());
   ASSERT_NE(placed.exit_code, 2) << placed.err;
   const std::string yaml = Slurp(flag / "placed" / "scene.placed.yaml");
   EXPECT_TRUE(Has(yaml, "tool_axis: [0, 0, -1], tilt: 15}")) << yaml;
@@ -830,25 +876,28 @@ TEST(WorkcellSettingsTest, ProcessHpaFlagIsTheConeOfProcessAsTheHpaKeysWouldSetI
 
 TEST(WorkcellSettingsTest, PlaceFlagsInMetresAndThePlacedSceneKeepsThemInItsUnits) {
   // A scene in millimetres; --margin is in metres whatever the scene's units.
-  const fs::path dir = SmallCell("settings_place", "mm", "{samples: 300000}",
-                                 "{margin: 5, clearance: 1}");
+  const fs::path dir =
+      SmallCell("settings_place", "mm", "{samples: 300000}", "{margin: 5, clearance: 1}");
   const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() +
                                   " --margin 0.05 --hpa-seed 4 -q --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const std::string json = Slurp(dir / "out" / "placement.json");
   const double kTol = 1e-6;  // placement.json's lengths are written to the micrometre
   EXPECT_GE(NumberAfter(json, "\"min_margin\": "), 0.05 - kTol) << json;
-  EXPECT_TRUE(Has(json, "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": \"m\",\n"
-                        "      \"from\": \"command line\",\n      \"flag\": \"--margin\""))
+  EXPECT_TRUE(Has(json,
+                  "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": \"m\",\n"
+                  "      \"from\": \"command line\",\n      \"flag\": \"--margin\""))
       << json;
-  EXPECT_TRUE(Has(json, "\"placement.clearance\": {\n      \"value\": 0.001,\n      \"unit\": "
-                        "\"m\",\n      \"from\": \"scene\""))
+  EXPECT_TRUE(Has(json,
+                  "\"placement.clearance\": {\n      \"value\": 0.001,\n      \"unit\": "
+                  "\"m\",\n      \"from\": \"scene\""))
       << json;
   EXPECT_TRUE(Has(json, "\"hpa.seed\": {\n      \"value\": 4,\n      \"from\": \"command line\""))
       << json;
   const std::string placed = Slurp(dir / "out" / "scene.placed.yaml");
-  EXPECT_TRUE(Has(placed, "# From the command line: hpa.seed (--hpa-seed), placement.margin "
-                          "(--margin)\n"))
+  EXPECT_TRUE(Has(placed,
+                  "# From the command line: hpa.seed (--hpa-seed), placement.margin "
+                  "(--margin)\n"))
       << placed;
   EXPECT_TRUE(Has(placed, "margin: 50")) << placed;  // mm, the file's unit
   EXPECT_TRUE(Has(placed, "seed: 4")) << placed;
@@ -857,8 +906,9 @@ TEST(WorkcellSettingsTest, PlaceFlagsInMetresAndThePlacedSceneKeepsThemInItsUnit
                                       " -q --out " + (dir / "again").string());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const std::string json2 = Slurp(dir / "again" / "placement.json");
-  EXPECT_TRUE(Has(json2, "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": "
-                         "\"m\",\n      \"from\": \"scene\""))
+  EXPECT_TRUE(Has(json2,
+                  "\"placement.margin\": {\n      \"value\": 0.05,\n      \"unit\": "
+                  "\"m\",\n      \"from\": \"scene\""))
       << json2;
   EXPECT_TRUE(Has(json2, "\"hpa.seed\": {\n      \"value\": 4,\n      \"from\": \"scene\""))
       << json2;
@@ -874,15 +924,16 @@ TEST(WorkcellSettingsTest, AnOverrideThatDoesNotApplyIsAnError) {
       << "robot: {model: " << WORKCELL_SOURCE_DIR << "/models/motoman_mh12.yaml}\n"
       << "hpa: {file: hpa/hpa.json, threshold: 0.5}\n"
       << "workpiece: {paths: [{file: seam.csv}], pose: {xyz: [0.95, 0, 0]}}\n";
-  const std::string check = "check " + (dir / "saved.yaml").string() + " -q --out " +
-                            (dir / "out").string();
+  const std::string check =
+      "check " + (dir / "saved.yaml").string() + " -q --out " + (dir / "out").string();
   for (const char* flag : {"--samples 1000", "--cell 0.02", "--seed 2"}) {
     const RunResult r = RunWorkcell(check + " " + flag);
     EXPECT_EQ(r.exit_code, 2) << flag;
     const std::string name = std::string(flag).substr(0, std::string(flag).find(' '));
-    EXPECT_TRUE(Has(r.err, "workcell check: error: " + name + ": applies to an HPA computed "
-                           "from the scene's hpa: settings, but " +
-                           (dir / "saved.yaml").string() + " reads its HPA from hpa.file"))
+    EXPECT_TRUE(Has(r.err, "workcell check: error: " + name +
+                               ": applies to an HPA computed "
+                               "from the scene's hpa: settings, but " +
+                               (dir / "saved.yaml").string() + " reads its HPA from hpa.file"))
         << r.err;
   }
   // --threshold applies to a saved HPA: it picks another of its profiles.
@@ -930,8 +981,7 @@ TEST(WorkcellJsonTest, OutDashWritesTheJsonToStdoutAndNoFolder) {
   EXPECT_TRUE(Has(hpa.err, "threshold  h")) << hpa.err;  // the table on stderr
   EXPECT_FALSE(fs::exists(fs::path(WORKCELL_SOURCE_DIR) / "puma560_hpa"));
 
-  const RunResult place =
-      RunWorkcell("place " + scene + " -q --json -o " + (dir / "p").string());
+  const RunResult place = RunWorkcell("place " + scene + " -q --json -o " + (dir / "p").string());
   ASSERT_EQ(place.exit_code, 0) << place.err;
   EXPECT_EQ(place.out, Slurp(dir / "p" / "placement.json"));
   EXPECT_TRUE(Has(place.err, "feasible: max_margin ")) << place.err;
@@ -970,15 +1020,16 @@ TEST(WorkcellUnitsTest, FkJsonInTheAngleUnitOfJoints) {
 
 TEST(WorkcellUnitsTest, PlaceSummaryCarriesUnitsAndTheSearchBarEndsAtTheEvaluations) {
   const fs::path dir = SmallCell("units_place", "m", "{samples: 200000}");
-  const RunResult r = RunWorkcell("place " + (dir / "scene.yaml").string() + " -o " +
-                                  (dir / "out").string());
+  const RunResult r =
+      RunWorkcell("place " + (dir / "scene.yaml").string() + " -o " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // "feasible: max_margin 123.4 mm, min margin 123.4 mm, min clearance none (no bodies), ..."
   const double value = NumberAfter(r.out, "feasible: max_margin ");
   EXPECT_GT(value, 0.0) << r.out;
-  EXPECT_TRUE(Has(r.out, "max_margin " + std::string(r.out.substr(
-                                             r.out.find("max_margin ") + 11,
-                                             r.out.find(" mm, min margin") - r.out.find("max_margin ") - 11)) +
+  EXPECT_TRUE(Has(r.out, "max_margin " +
+                             std::string(r.out.substr(
+                                 r.out.find("max_margin ") + 11,
+                                 r.out.find(" mm, min margin") - r.out.find("max_margin ") - 11)) +
                              " mm, min margin "))
       << r.out;
   const std::string json = Slurp(dir / "out" / "placement.json");
@@ -986,8 +1037,8 @@ TEST(WorkcellUnitsTest, PlaceSummaryCarriesUnitsAndTheSearchBarEndsAtTheEvaluati
   EXPECT_NEAR(value, 1000.0 * NumberAfter(json, "\"min_margin\": "), kMm) << r.out;
   const int evaluations = static_cast<int>(NumberAfter(json, "\"evaluations\": "));
   EXPECT_GT(evaluations, 0);
-  EXPECT_TRUE(Has(r.err, "placement search: done, " + std::to_string(evaluations) +
-                             " evaluations (at most "))
+  EXPECT_TRUE(Has(
+      r.err, "placement search: done, " + std::to_string(evaluations) + " evaluations (at most "))
       << r.err;
   EXPECT_TRUE(Has(r.out, ", " + std::to_string(evaluations) + " evaluations, ")) << r.out;
   // The HPA sampling: one bar a pass, each of the samples asked for.
@@ -1008,8 +1059,10 @@ namespace {
 // scene gains the section and reproduces the run.
 TEST(WorkcellTest, AFlagForASectionTheSceneLacksIsWrittenIntoThePlacedScene) {
   const fs::path out = ScratchDir("flag_new_section");
-  const RunResult place = RunWorkcell("place scenes/first_cell/scene.yaml --samples 300000 "
-                                      "--no-execution --quiet --out " + (out / "place").string());
+  const RunResult place = RunWorkcell(
+      "place scenes/first_cell/scene.yaml --samples 300000 "
+      "--no-execution --quiet --out " +
+      (out / "place").string());
   ASSERT_EQ(place.exit_code, 0) << place.err << place.out;
   const std::string placed = Slurp(out / "place" / "scene.placed.yaml");
   EXPECT_TRUE(Has(placed, "# From the command line: hpa.samples (--samples)")) << placed;
@@ -1064,7 +1117,8 @@ TEST(WorkcellTest, OverlappingFurnitureIsAFixedCollisionAndEveryFailingPairIsLis
   const fs::path dir = ScratchDir("furniture");
   std::ofstream(dir / "seam.csv") << "0,0,0.05\n0.1,0,0.05\n";
   const std::string scene =
-      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml,\n"
+      "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) +
+      "/models/motoman_mh12.yaml,\n"
       "        bounds: {x: [-0.3, 0.3], y: [-0.3, 0.3]}}\n"
       "hpa: {samples: 300000}\n"
       "workpiece: {box: [0.3, 0.2, 0.05], paths: [{file: seam.csv}], pose: {xyz: [0.9, 0, 0.3]}}\n"
@@ -1075,8 +1129,8 @@ TEST(WorkcellTest, OverlappingFurnitureIsAFixedCollisionAndEveryFailingPairIsLis
       "  - {name: fixture, box: [0.3, 0.1, 0.1], pose: {xyz: [-1.2, 1.0, 0.5]}}\n"
       "placement: {vary: base, margin: 0.0, clearance: 0.005}\n";
   std::ofstream(dir / "scene.yaml") << scene;
-  const RunResult place = RunWorkcell("place " + (dir / "scene.yaml").string() +
-                                      " --quiet --out " + (dir / "out").string());
+  const RunResult place = RunWorkcell("place " + (dir / "scene.yaml").string() + " --quiet --out " +
+                                      (dir / "out").string());
   EXPECT_EQ(place.exit_code, 1) << place.err << place.out;
   EXPECT_TRUE(Has(place.out, "fixed collision: pillar/fixture overlapping by 50 mm")) << place.out;
   EXPECT_TRUE(Has(place.out, "; also workpiece/vise overlapping by")) << place.out;
@@ -1089,7 +1143,8 @@ TEST(WorkcellTest, OverlappingFurnitureIsAFixedCollisionAndEveryFailingPairIsLis
   EXPECT_EQ(check.exit_code, 1) << check.err << check.out;
   EXPECT_TRUE(Has(check.out, "pillar/fixture overlapping by 50")) << check.out;
 
-  std::ofstream(dir / "allowed.yaml") << scene << "allowed_contacts: [[fixture, pillar], [workpiece, vise]]\n";
+  std::ofstream(dir / "allowed.yaml")
+      << scene << "allowed_contacts: [[fixture, pillar], [workpiece, vise]]\n";
   const RunResult allowed = RunWorkcell("place " + (dir / "allowed.yaml").string() +
                                         " --quiet --no-execution --out " + (dir / "out2").string());
   EXPECT_FALSE(Has(allowed.out, "fixed collision")) << allowed.out;

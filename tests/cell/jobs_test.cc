@@ -1,22 +1,23 @@
 // The cell library's jobs: a cell loaded with overrides, checked and placed as the commands do,
 // and the options' checks.
-#include "workcell/cell/cell.h"
-#include "workcell/cell/check_job.h"
-#include "workcell/cell/place_job.h"
+#include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "workcell/cell/cell.h"
+#include "workcell/cell/check_job.h"
+#include "workcell/cell/place_job.h"
 #include "workcell/common/input_error.h"
 #include "workcell/placement/check.h"
 
 namespace workcell::cell {
 namespace {
 
-std::string FirstCell() { return std::string(WORKCELL_SOURCE_DIR) + "/scenes/first_cell/scene.yaml"; }
+std::string FirstCell() {
+  return std::string(WORKCELL_SOURCE_DIR) + "/scenes/first_cell/scene.yaml";
+}
 
 // The tutorial's cell with a smaller HPA (the run's own 2,000,000 samples take longer).
 Cell Load(bool with_placement) {
@@ -79,7 +80,8 @@ TEST(JobsTest, CheckRunsEveryStepAndExecutesThePaths) {
     total = all;
   };
   const placement::CheckResult result = Check(cell, options);
-  EXPECT_EQ(steps, (std::vector<std::string>{"check paths", "check collisions", "check execution"}));
+  EXPECT_EQ(steps,
+            (std::vector<std::string>{"check paths", "check collisions", "check execution"}));
   EXPECT_GT(result.points, 0);
   ASSERT_TRUE(result.collisions.has_value());
   ASSERT_TRUE(result.execution.has_value());

@@ -1,8 +1,8 @@
 #include "workcell/common/input_error.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace workcell {
 namespace {
@@ -28,7 +28,8 @@ TEST(InputErrorTest, AnErrorInAFileCarriesTheFileLineAndKey) {
   EXPECT_EQ(at.key(), "obstacles[0].name");
   EXPECT_EQ(at.detail(), "expected a non-empty name, found ''");
   // Line and key unknown: the file alone.
-  EXPECT_EQ(std::string(InputError("part.obj", 0, "", "empty mesh").what()), "part.obj: empty mesh");
+  EXPECT_EQ(std::string(InputError("part.obj", 0, "", "empty mesh").what()),
+            "part.obj: empty mesh");
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "workcell/common/number_format.h"
 
-#include <limits>
-
 #include <gtest/gtest.h>
+
+#include <limits>
 
 namespace workcell {
 namespace {

@@ -1,9 +1,9 @@
 #include "workcell/common/precondition.h"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "workcell/common/input_error.h"
 

@@ -3,14 +3,13 @@
 // every dependency the package promises. Exit 0 when every check holds, 1 otherwise.
 //
 // usage: workcell_consumer REPO_DIR WORK_DIR   (models and scenes are read from REPO_DIR)
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "workcell/cell/cell.h"
 #include "workcell/cell/check_job.h"
@@ -107,7 +106,8 @@ int main(int argc, char** argv) {
 
     // io (yaml-cpp, assimp, dxflib): a scene with OBJ, DXF and CSV paths and an OBJ mesh;
     // placement (FCL, NLopt): its check, clearance and a short placement search.
-    const placement::Scene scene = io::LoadScene((repo / "scenes/weld_bracket/scene.yaml").string());
+    const placement::Scene scene =
+        io::LoadScene((repo / "scenes/weld_bracket/scene.yaml").string());
     Expect(scene.paths.size() >= 3, "the scene's paths are loaded");
     Expect(!scene.workpiece_mesh.mesh.triangles.empty(), "the scene's mesh is loaded");
     hpa::HpaOptions scene_options = SmallHpa(scene.hpa.options);
@@ -134,21 +134,19 @@ int main(int argc, char** argv) {
     // The cell library: the tutorial's cell loaded (its HPA computed) and checked as given.
     cell::CellOverrides fewer;
     fewer.values[io::kHpaSamples.Name()] = 200000;
-    const cell::Cell first = cell::LoadCell(
-        (repo / "scenes/first_cell/scene.yaml").string(), fewer,
-        /*with_placement=*/false);
+    const cell::Cell first = cell::LoadCell((repo / "scenes/first_cell/scene.yaml").string(), fewer,
+                                            /*with_placement=*/false);
     cell::CheckOptions check_options;
     check_options.execute = false;
     const placement::CheckResult first_check = cell::Check(first, check_options);
     Expect(first_check.points > 0 && first_check.collisions.has_value(),
            "the cell library checks a cell");
 
-    std::cout << "workcell_consumer: puma560 HPA " << FormatFixed(profile.area_m2, 3)
-              << " m^2 (" << profile.loops.size() << " loop(s)), deepest "
-              << FormatFixed(deepest, 3) << " m; weld_bracket: " << check.points
-              << " points, " << check.outside << " outside, clearance "
-              << FormatFixed(clearance.distance, 3) << " m (" << clearance.pair << "), "
-              << placed.BriefReport() << "\n";
+    std::cout << "workcell_consumer: puma560 HPA " << FormatFixed(profile.area_m2, 3) << " m^2 ("
+              << profile.loops.size() << " loop(s)), deepest " << FormatFixed(deepest, 3)
+              << " m; weld_bracket: " << check.points << " points, " << check.outside
+              << " outside, clearance " << FormatFixed(clearance.distance, 3) << " m ("
+              << clearance.pair << "), " << placed.BriefReport() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "workcell_consumer: " << e.what() << "\n";
     return 1;

@@ -1,14 +1,14 @@
 #include "workcell/hpa/boundary.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 #include <numbers>
+#include <vector>
 
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"

@@ -2,10 +2,10 @@
 // agreement, and the map's kinds of disagreement kept to the expected sides.
 #include "workcell/hpa/capability_agreement.h"
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cstdio>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -16,8 +16,9 @@ namespace workcell::hpa {
 namespace {
 
 // Measured at these settings (5 M samples, 20 mm cells, 256 bins, 10 deg cone, h = 0.5):
-// 92.0 to 96.0 % agreement, map-only 14 to 32 of 400, inverse-kinematics-only 0 to 2 (docs/benchmarks.md,
-// "Capability map"). The floors leave room for the points' spread, not for a regression.
+// 92.0 to 96.0 % agreement, map-only 14 to 32 of 400, inverse-kinematics-only 0 to 2
+// (docs/benchmarks.md, "Capability map"). The floors leave room for the points' spread, not for a
+// regression.
 const double kAgreementFloor = 0.88;
 const double kIkOnlyCeiling = 0.02;  // the map rarely misses what inverse kinematics reaches
 

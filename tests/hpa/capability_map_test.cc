@@ -2,13 +2,13 @@
 // unchanged, the map built in the sampling pass, and the cone query held to a brute force.
 #include "workcell/hpa/capability_map.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -20,9 +20,9 @@
 namespace workcell::hpa {
 namespace {
 
-const double kAtanTol = 1.2e-5;   // rad, A&S 4.4.49 with its 7-digit coefficients
-const double kUnitTol = 1e-12;    // |Direction(u, v)| - 1
-const double kFrameTol = 1e-9;    // the cylindrical axis at q1 and at q1 + delta
+const double kAtanTol = 1.2e-5;         // rad, A&S 4.4.49 with its 7-digit coefficients
+const double kUnitTol = 1e-12;          // |Direction(u, v)| - 1
+const double kFrameTol = 1e-9;          // the cylindrical axis at q1 and at q1 + delta
 const double kCodeStep = 1.0 / 2048.0;  // IndexCode's relative step
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -61,7 +61,7 @@ TEST(CapabilityMapTest, IndexCodesAreOrderedTruncatedAndExactOnTheirValues) {
     const double back = DecodeIndex(code);
     ASSERT_LE(back, w);
     ASSERT_GT(back, w * (1.0 - kCodeStep)) << w;
-    ASSERT_EQ(EncodeIndex(back), code);  // a code's own value encodes to it
+    ASSERT_EQ(EncodeIndex(back), code);                  // a code's own value encodes to it
     if (w > previous_w) ASSERT_GE(code, previous) << w;  // ordered as the values
     previous = code;
     previous_w = w;
@@ -80,9 +80,9 @@ TEST(CapabilityMapTest, DirectionAndBinAreInverse) {
     EXPECT_LT(bins.Radius(b), 20.0 * kDeg) << "bin " << b;
   }
   // The poles and the axes land somewhere valid (the folds' and signs' edge cases).
-  for (const Eigen::Vector3d& d : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1),
-                                   Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
-                                   Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
+  for (const Eigen::Vector3d& d :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0),
+        Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
     const int b = bins.Bin(d.x(), d.y(), d.z());
     ASSERT_GE(b, 0);
     ASSERT_LT(b, bins.size());

@@ -1,10 +1,10 @@
 #include "workcell/hpa/chain_record.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/io/model_file.h"
@@ -116,7 +116,7 @@ TEST(ChainRecordTest, AnotherToolOrLimitOrRobotIsNamed) {
   const ChainRecord mh12 =
       RecordChain(io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml")));
   EXPECT_NE(mh12.hash, base.hash);
-  EXPECT_TRUE(Has(ChainDifferences(mh12, base), "joint 2 axis position")) ;
+  EXPECT_TRUE(Has(ChainDifferences(mh12, base), "joint 2 axis position"));
   // A change below the rounding is no change.
   robot::RobotModel tiny = model;
   tiny.joints[0].q_max += 1e-13;

@@ -1,20 +1,20 @@
 #include "workcell/hpa/fast_kernel.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-#include <numbers>
-
 #include "test_models.h"
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/io/hpa_outputs.h"
-#include "workcell/common/input_error.h"
-#include "workcell/robot/pose.h"
-#include "workcell/io/model_file.h"
 #include "workcell/hpa/sampler.h"
+#include "workcell/io/hpa_outputs.h"
+#include "workcell/io/model_file.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::hpa {
 namespace {
@@ -29,7 +29,8 @@ struct Worst {
 
 // Largest deviations of the fast kernel from the reference kernel over `n` samples. The fast
 // kernel's points are in the HPA frame H: the reference points are taken there, p_H = X_HB p_BT.
-Worst CompareKernels(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t first, int n) {
+Worst CompareKernels(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t first,
+                     int n) {
   const FastKernel fast(model, robot::PerformanceIndex::kYoshikawa);
   const Eigen::Isometry3d X_HB = HpaFrame(model).inverse();
   SampleBlock block;
@@ -47,8 +48,8 @@ Worst CompareKernels(const robot::RobotModel& model, std::uint64_t seed, std::ui
       // Relative to the index, floored at 1e-6 m^3 (about 1e-6 of these arms' largest index):
       // near a singularity |det J| is a difference of large terms, so both kernels carry an
       // absolute rounding error there (seen: 1.9e-9 relative at w = 3.7e-8 m^3 on the IRB 2400).
-      worst.index = std::max(worst.index, std::abs(block.w[l] - ref.index) /
-                                              std::max(ref.index, 1e-6));
+      worst.index =
+          std::max(worst.index, std::abs(block.w[l] - ref.index) / std::max(ref.index, 1e-6));
     }
   }
   return worst;
@@ -80,14 +81,17 @@ TEST(FastKernelTest, MatchesOnRandomChainsWithArbitraryAxes) {
     model.name = "random";
     model.joints.resize(6);
     for (robot::RevoluteJoint& joint : model.joints) {
-      joint.X_PJ = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+      joint.X_PJ =
+          robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
       joint.axis_J = Eigen::Vector3d(len(rng), len(rng), len(rng)).normalized();
       joint.offset = ang(rng);
       joint.q_min = -std::abs(ang(rng)) - 0.1;
       joint.q_max = std::abs(ang(rng)) + 0.1;
     }
-    model.X_NF = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
-    model.X_FT = robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    model.X_NF =
+        robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
+    model.X_FT =
+        robot::PoseFromXyzRpy({len(rng), len(rng), len(rng)}, {ang(rng), ang(rng), ang(rng)});
     EXPECT_FALSE(FastKernel(model, robot::PerformanceIndex::kYoshikawa).spherical_wrist());
     const Worst worst = CompareKernels(model, 7 + trial, 0, 2000);
     EXPECT_LT(worst.position, kPositionTol) << "trial " << trial;
@@ -109,7 +113,8 @@ TEST(FastKernelTest, MatchesTheReferenceKernelOnTheUrdfModels) {
     const Worst worst = CompareKernels(model, 3, 500, 20000);
     EXPECT_LT(worst.position, kPositionTol) << file;
     EXPECT_LT(worst.index, kIndexRelTol) << file;
-    EXPECT_EQ(FastKernel(model, robot::PerformanceIndex::kYoshikawa).spherical_wrist(), spherical) << file;
+    EXPECT_EQ(FastKernel(model, robot::PerformanceIndex::kYoshikawa).spherical_wrist(), spherical)
+        << file;
     // And the wrist-centre form agrees with the general determinant at joint 6's origin.
     const FastKernel special(model, robot::PerformanceIndex::kYoshikawa);
     const FastKernel general(model, robot::PerformanceIndex::kYoshikawa, false);
@@ -147,7 +152,8 @@ TEST(FastKernelTest, WorksInTheHpaFrame) {
 
 TEST(FastKernelTest, DetectsSphericalWrists) {
   auto spherical = [](const char* file) {
-    return FastKernel(io::LoadRobotModel(test::SourcePath(file)), robot::PerformanceIndex::kYoshikawa)
+    return FastKernel(io::LoadRobotModel(test::SourcePath(file)),
+                      robot::PerformanceIndex::kYoshikawa)
         .spherical_wrist();
   };
   EXPECT_TRUE(spherical("models/motoman_mh12.yaml"));
@@ -158,8 +164,8 @@ TEST(FastKernelTest, DetectsSphericalWrists) {
 
 TEST(FastKernelTest, SphericalWristFormEqualsTheGeneralDeterminant) {
   // The one-minor form is a special path: it must give what the 10-minor expansion gives.
-  for (const char* file : {"models/motoman_mh12.yaml", "models/puma560.yaml",
-                           "models/abb_irb2400.yaml"}) {
+  for (const char* file :
+       {"models/motoman_mh12.yaml", "models/puma560.yaml", "models/abb_irb2400.yaml"}) {
     const robot::RobotModel model = io::LoadRobotModel(test::SourcePath(file));
     const FastKernel special(model, robot::PerformanceIndex::kYoshikawa);
     const FastKernel general(model, robot::PerformanceIndex::kYoshikawa, false);

@@ -1,12 +1,12 @@
 #include "workcell/hpa/grid.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "workcell/common/input_error.h"
 

@@ -1,8 +1,8 @@
 #include "workcell/hpa/hpa_frame.h"
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "test_models.h"
 #include "workcell/io/model_file.h"
@@ -14,7 +14,9 @@ namespace {
 constexpr double kTol = 1e-12;
 constexpr double kPi = std::numbers::pi;
 
-robot::RobotModel Mh12() { return io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml")); }
+robot::RobotModel Mh12() {
+  return io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
+}
 
 TEST(HpaFrameTest, DhModelsUseTheirBaseFrame) {
   for (const std::string& path : test::ShippedModels()) {
@@ -35,7 +37,8 @@ TEST(HpaFrameTest, AnAxisOffTheOriginGivesAFrameOnIt) {
   // Joint 1 turned upside down and moved sideways: H sits on joint 1's axis, z along it, and x
   // points from the axis towards joint 2's origin at q1 = 0.
   robot::RobotModel model = Mh12();
-  model.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0.1}, {kPi, 0, 0}) * model.joints[0].X_PJ;
+  model.joints[0].X_PJ =
+      robot::PoseFromXyzRpy({0.3, -0.2, 0.1}, {kPi, 0, 0}) * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(model);
   const Eigen::Vector3d z_B = model.joints[0].X_PJ.linear() * model.joints[0].axis_J;
   EXPECT_TRUE((X_BH.linear().col(2)).isApprox(z_B, kTol));
@@ -44,8 +47,7 @@ TEST(HpaFrameTest, AnAxisOffTheOriginGivesAFrameOnIt) {
   const Eigen::Vector3d nearest = on_axis - z_B * z_B.dot(on_axis);
   EXPECT_TRUE(X_BH.translation().isApprox(nearest, kTol));
   // Joint 2's origin at q = 0 lies in H's x-z half-plane with x > 0.
-  const Eigen::Vector3d p_B2 =
-      (model.joints[0].X_PJ * model.joints[1].X_PJ).translation();
+  const Eigen::Vector3d p_B2 = (model.joints[0].X_PJ * model.joints[1].X_PJ).translation();
   const Eigen::Vector3d p_H2 = X_BH.inverse() * p_B2;
   EXPECT_NEAR(p_H2.y(), 0.0, kTol);
   EXPECT_GT(p_H2.x(), 0.0);

@@ -1,20 +1,20 @@
-#include "workcell/io/hpa_json.h"
 #include "workcell/hpa/hpa.h"
-
-#include <algorithm>
-#include <numbers>
-#include <cmath>
-#include <limits>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include "test_models.h"
-#include "workcell/hpa/hpa_frame.h"
-#include "workcell/io/hpa_outputs.h"
-#include "workcell/hpa/sampler.h"
 #include "workcell/common/input_error.h"
-#include "workcell/robot/pose.h"
+#include "workcell/hpa/hpa_frame.h"
+#include "workcell/hpa/sampler.h"
+#include "workcell/io/hpa_json.h"
+#include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::hpa {
 namespace {
@@ -144,13 +144,16 @@ TEST(HpaTest, InvalidOptionsAreRejectedWithTheOptionNamed) {
        "samples"},
       {[](HpaOptions* o) { o->samples = std::numeric_limits<std::int64_t>::max(); }, "samples",
        "samples"},
-      {[](HpaOptions* o) { o->threads = kMaxThreads + 1; }, "threads: expected 0 (all cores) to 256",
-       "threads"},
+      {[](HpaOptions* o) { o->threads = kMaxThreads + 1; },
+       "threads: expected 0 (all cores) to 256", "threads"},
       {[](HpaOptions* o) { o->lists = kMaxLists + 1; }, "lists", "lists"},
       {[](HpaOptions* o) { o->thresholds = std::vector<double>(101, 0.5); }, "at most 100",
        "threshold"},
-      {[](HpaOptions* o) { o->map_cell = -1.0; }, "map_cell: expected a cell size > 0 m", "map_cell"},
-      {[](HpaOptions* o) { o->tool_cone = ToolCone{Eigen::Vector3d(0, 0, 1), 2.0}; },
+      {[](HpaOptions* o) { o->map_cell = -1.0; }, "map_cell: expected a cell size > 0 m",
+       "map_cell"},
+      {[](HpaOptions* o) {
+         o->tool_cone = ToolCone{Eigen::Vector3d(0, 0, 1), 2.0};
+       },
        "tilt: expected a cone half-angle", "tilt"},
   };
   for (const Case& c : cases) {
@@ -235,7 +238,8 @@ TEST(HpaTest, TheHpaIsTakenAboutJointOnesAxis) {
   // model's, with either kernel; hpa.json says where H is.
   const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   robot::RobotModel turned = model;
-  turned.joints[0].X_PJ = robot::PoseFromXyzRpy({0.3, -0.2, 0}, {std::numbers::pi, 0, 0}) * model.joints[0].X_PJ;
+  turned.joints[0].X_PJ =
+      robot::PoseFromXyzRpy({0.3, -0.2, 0}, {std::numbers::pi, 0, 0}) * model.joints[0].X_PJ;
   const Eigen::Isometry3d X_BH = HpaFrame(turned);
   EXPECT_TRUE(X_BH.translation().isApprox(Eigen::Vector3d(0.3, -0.2, 0), 1e-12));
   EXPECT_TRUE((X_BH.linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ()));

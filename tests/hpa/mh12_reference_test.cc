@@ -9,18 +9,18 @@
 // point (r, z) is in the HPA of threshold h when the elbow-up or elbow-down solution, at
 // x = +r or x = -r, is within the joint limits and has g > h. Rasterising that predicate gives
 // the true region; the sweep of (q2, q3) gives the true index maximum.
-#include <cmath>
-#include <optional>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
-#include "workcell/robot/kinematics.h"
-#include "workcell/robot/performance_index.h"
 #include "workcell/hpa/polygon.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
 
 namespace workcell::hpa {
 namespace {
@@ -101,8 +101,8 @@ TEST(Mh12ReferenceTest, ClosedFormAgreesWithTheLibrarysKinematics) {
       EXPECT_NEAR(data.X_BT.translation().x(), p.x(), 1e-12);
       EXPECT_NEAR(data.X_BT.translation().y(), 0.0, 1e-12);
       EXPECT_NEAR(data.X_BT.translation().z(), p.y(), 1e-12);
-      EXPECT_NEAR(robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J), ref.Index(p, ref.Elbow(q2)),
-                  1e-12);
+      EXPECT_NEAR(robot::EvaluateIndex(robot::PerformanceIndex::kYoshikawa, J),
+                  ref.Index(p, ref.Elbow(q2)), 1e-12);
       // The inverse solution finds at least this configuration's index.
       EXPECT_GE(ref.BestIndexAt(p), ref.Index(p, ref.Elbow(q2)) - 1e-9);
     }

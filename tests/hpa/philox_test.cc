@@ -1,8 +1,8 @@
 #include "philox.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace workcell::hpa {
 namespace {

@@ -1,8 +1,8 @@
 #include "workcell/hpa/sampler.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "test_models.h"
 #include "workcell/io/model_file.h"

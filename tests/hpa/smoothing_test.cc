@@ -1,13 +1,13 @@
 #include "workcell/hpa/smoothing.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 #include <numbers>
+#include <vector>
 
 #include "workcell/hpa/boundary.h"
 #include "workcell/hpa/grid.h"

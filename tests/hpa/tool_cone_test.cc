@@ -2,11 +2,11 @@
 // and the process profiles held to the unconditioned ones and to rejection sampling.
 #include "workcell/hpa/tool_cone.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -20,9 +20,9 @@
 namespace workcell::hpa {
 namespace {
 
-const double kAxisTol = 1e-9;       // rad, the solved tool axis against the drawn one
-const double kPositionTol = 1e-9;   // m, fast lanes against the reference
-const double kIndexRelTol = 1e-9;   // floored at 1e-6 m^3, as in fast_kernel_test
+const double kAxisTol = 1e-9;      // rad, the solved tool axis against the drawn one
+const double kPositionTol = 1e-9;  // m, fast lanes against the reference
+const double kIndexRelTol = 1e-9;  // floored at 1e-6 m^3, as in fast_kernel_test
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 ToolCone Cone(double z, double tilt_deg) {
@@ -102,12 +102,15 @@ TEST(ToolConeTest, FastLanesMatchTheReferenceConditionedSampler) {
         }
         if (!ref_kept) continue;
         ++kept;
-        const SamplePoint ref = EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data);
-        position = std::max(position, (Eigen::Vector3d(block.x[l], block.y[l], block.z[l]) -
-                                       X_HB * ref.p_BT).norm());
+        const SamplePoint ref =
+            EvaluateSample(model, robot::PerformanceIndex::kYoshikawa, q, &data);
+        position = std::max(
+            position,
+            (Eigen::Vector3d(block.x[l], block.y[l], block.z[l]) - X_HB * ref.p_BT).norm());
         index = std::max(index, std::abs(block.w[l] - ref.index) / std::max(ref.index, 1e-6));
         axis = std::max(axis, (Eigen::Vector3d(block.ax[l], block.ay[l], block.az[l]) -
-                               X_HB.linear() * ref.z_BT).norm());
+                               X_HB.linear() * ref.z_BT)
+                                  .norm());
       }
     }
     EXPECT_GT(kept, n / 4) << path;
@@ -229,7 +232,8 @@ TEST(ToolConeTest, ProcessProfilesLieInsideTheUnconditionedOnesAtEveryThreshold)
 TEST(ToolConeTest, ConditionedSamplingGivesRejectionsProfileWithinTheGrid) {
   const robot::RobotModel model = io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml"));
   // Rejection keeps (1 - cos 20 deg) / 2 = 3 % of the paper's samples: 30 times as many drawn.
-  const HpaResult rejection = ComputeHpa(model, ProcessOptions(ConeSampling::kRejection, 20, 30'000'000));
+  const HpaResult rejection =
+      ComputeHpa(model, ProcessOptions(ConeSampling::kRejection, 20, 30'000'000));
   const HpaResult conditioned =
       ComputeHpa(model, ProcessOptions(ConeSampling::kConditioned, 20, 2'000'000));
   for (std::size_t k = 0; k < rejection.profiles.size(); ++k) {
@@ -239,10 +243,11 @@ TEST(ToolConeTest, ConditionedSamplingGivesRejectionsProfileWithinTheGrid) {
     // perimeter x cell.
     const double tolerance = 0.5 * Perimeter(r.loops) * 0.02;
     EXPECT_NEAR(c.area_m2, r.area_m2, tolerance) << r.threshold;
-    std::printf("threshold %.1f: conditioned %.4f m^2 (%lld kept of 2e6), rejection %.4f m^2 "
-                "(%lld kept of 3e7), within %.4f\n",
-                r.threshold, c.area_m2, static_cast<long long>(conditioned.process->accepted),
-                r.area_m2, static_cast<long long>(rejection.process->accepted), tolerance);
+    std::printf(
+        "threshold %.1f: conditioned %.4f m^2 (%lld kept of 2e6), rejection %.4f m^2 "
+        "(%lld kept of 3e7), within %.4f\n",
+        r.threshold, c.area_m2, static_cast<long long>(conditioned.process->accepted), r.area_m2,
+        static_cast<long long>(rejection.process->accepted), tolerance);
   }
 }
 

@@ -2,12 +2,12 @@
 // scene expects, and every kind of broken file named.
 #include "workcell/io/capability_map_file.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -113,7 +113,8 @@ TEST(CapabilityMapFileTest, BrokenFilesAreNamed) {
   std::string huge = bytes;
   for (int k = 0; k < 4; ++k) huge[rows_at + k] = static_cast<char>((100000u >> (8 * k)) & 0xff);
   const std::uint64_t sum = Fnv1a64(std::string_view(huge).substr(0, huge.size() - 8));
-  for (int k = 0; k < 8; ++k) huge[huge.size() - 8 + k] = static_cast<char>((sum >> (8 * k)) & 0xff);
+  for (int k = 0; k < 8; ++k)
+    huge[huge.size() - 8 + k] = static_cast<char>((sum >> (8 * k)) & 0xff);
   ExpectError(huge, "out of proportion to the file's");
 }
 
@@ -168,8 +169,8 @@ namespace {
 // robot's reach gives (its half rows changed, as an edited file would have them), and an
 // hpa.json whose bin count is not its bins a side squared: both refused, naming what differs.
 TEST(CapabilityMapFileTest, HalfRowsAndBinCountsAreCheckedAgainstTheHpaJson) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("workcell_cmap_rows_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("workcell_cmap_rows_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   {
     OutputSet set(dir.string());
@@ -190,7 +191,8 @@ TEST(CapabilityMapFileTest, HalfRowsAndBinCountsAreCheckedAgainstTheHpaJson) {
     ADD_FAILURE() << "expected a map of " << header.half_rows << " half rows to be refused";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("has " + std::to_string(header.half_rows) + " half rows"), std::string::npos)
+    EXPECT_NE(what.find("has " + std::to_string(header.half_rows) + " half rows"),
+              std::string::npos)
         << what;
   }
   // The right map back, and the bin count in hpa.json changed.
@@ -210,7 +212,8 @@ TEST(CapabilityMapFileTest, HalfRowsAndBinCountsAreCheckedAgainstTheHpaJson) {
     ADD_FAILURE() << "expected a bin count of 65 to be refused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("expected 64 (8 bins a side, squared), found 65"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   std::filesystem::remove_all(dir);
 }

@@ -98,8 +98,8 @@ class CellFigureTest : public ::testing::Test {
   }
 
   placement::CheckResult Check(const placement::Scene& scene) const {
-    placement::CheckResult result = placement::CheckPaths(
-        region_, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.01);
+    placement::CheckResult result = placement::CheckPaths(region_, placement::SceneHpaPose(scene),
+                                                          scene.X_WP, scene.paths, 0.01);
     result.scene = scene.path;
     return result;
   }
@@ -176,8 +176,8 @@ std::pair<double, double> RectangleRange(double x0, double x1, double y0, double
 }
 
 TEST_F(CellFigureTest, SideViewPutsTheFloorAtZeroAndEachSilhouetteAtItsHeightAndDistance) {
-  const std::vector<std::vector<Tag>> sides = Elements(Tags(CheckSvg(scene_, result_, region_)),
-                                                       "side-view");
+  const std::vector<std::vector<Tag>> sides =
+      Elements(Tags(CheckSvg(scene_, result_, region_)), "side-view");
   ASSERT_EQ(sides.size(), 1u);
   const std::vector<Tag>& side = sides[0];
   const Scale r = StatedScale(side, "tick-x");
@@ -254,8 +254,8 @@ TEST_F(CellFigureTest, SideViewIsAnElevationOfWhatFacesThePathsAndWhatStandsBehi
   // A region reaching 0.6 m below the floor (z = -0.45 in H), as a sampled HPA does.
   const placement::HpaRegion region({Rectangle(0.6, 1.4, -1.05, 0.9)},
                                     {Rectangle(0.5, 0.8, -0.3, 0.9)}, -170 * kDeg, 170 * kDeg);
-  const placement::CheckResult result = placement::CheckPaths(
-      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.01);
+  const placement::CheckResult result =
+      placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.01);
   const std::vector<Tag> tags = Tags(CheckSvg(scene, result, region));
   const std::vector<Tag> side = Elements(tags, "side-view").at(0);
   const Scale u = StatedScale(side, "tick-x");
@@ -375,7 +375,8 @@ TEST_F(CellFigureTest, WithACheckedExecutionThePartViewShowsEachPointsIndex) {
     execution.paths.push_back(e);
   }
   result.execution = execution;
-  const std::vector<Tag> tags = Tags(CheckSvg(result, region_, SceneDrawing(scene_, scene_.X_WP, scene_.X_WB)));
+  const std::vector<Tag> tags =
+      Tags(CheckSvg(result, region_, SceneDrawing(scene_, scene_.X_WP, scene_.X_WB)));
   const std::vector<std::vector<Tag>> views = Elements(tags, "part-index");
   ASSERT_EQ(views.size(), 1u);
   const std::vector<const Tag*> dots = Dots(views[0]);
@@ -390,8 +391,8 @@ TEST_F(CellFigureTest, WithACheckedExecutionThePartViewShowsEachPointsIndex) {
         continue;
       }
       ASSERT_LT(k, dots.size());
-      EXPECT_EQ(dots[k++]->Attribute("fill"), p.candidates > 0 ? TrafficLightColour(p.index)
-                                                               : std::string("white"));
+      EXPECT_EQ(dots[k++]->Attribute("fill"),
+                p.candidates > 0 ? TrafficLightColour(p.index) : std::string("white"));
     }
   }
   EXPECT_EQ(k, dots.size());
@@ -402,9 +403,10 @@ TEST_F(CellFigureTest, WithACheckedExecutionThePartViewShowsEachPointsIndex) {
 TEST_F(CellFigureTest, HeadingGivesTheScenePosesAndTheSummary) {
   const std::string svg = CheckSvg(scene_, result_, region_);
   EXPECT_NE(svg.find(">Path check: " + scene_.path + "</text>"), std::string::npos);
-  EXPECT_NE(svg.find(">" + std::to_string(result_.points) + " path points, 0 outside the HPA "
-                     "region, worst margin " + FormatFixed(1000 * result_.worst_margin, 1) +
-                     " mm</text>"),
+  EXPECT_NE(svg.find(">" + std::to_string(result_.points) +
+                     " path points, 0 outside the HPA "
+                     "region, worst margin " +
+                     FormatFixed(1000 * result_.worst_margin, 1) + " mm</text>"),
             std::string::npos);
   EXPECT_NE(svg.find(">workpiece at xyz [1, 0.1, 0.325] m, rpy [0, 0, 30] deg; robot base at "
                      "xyz [0, 0, 0.45] m, rpy [0, 0, 0] deg</text>"),

@@ -96,17 +96,18 @@ TEST(ElevationTest, ABodysSilhouetteIsItsPartWithinTheWedge) {
   EXPECT_NEAR(near.z_min, 0.0, kTol);
   EXPECT_NEAR(near.z_max, 0.5, kTol);
   // The whole box within +-60 deg (three pieces of the wedge): its far corners, sqrt(5) m.
-  const Extent whole = ExtentOf(
-      WedgeSilhouette(box.vertices, box.triangles, {0.0, 60 * kDeg}, false, 64));
+  const Extent whole =
+      ExtentOf(WedgeSilhouette(box.vertices, box.triangles, {0.0, 60 * kDeg}, false, 64));
   EXPECT_NEAR(whole.r_max, std::sqrt(5.0), kSampledTol);
   // Facing away, nothing of it.
-  EXPECT_LT(WedgeSilhouette(box.vertices, box.triangles, {kPi / 2, 20 * kDeg}, false, 8).size(), 3u);
+  EXPECT_LT(WedgeSilhouette(box.vertices, box.triangles, {kPi / 2, 20 * kDeg}, false, 8).size(),
+            3u);
   EXPECT_LT(WedgeSilhouette(box.vertices, box.triangles, {kPi, 80 * kDeg}, false, 8).size(), 3u);
   // A pillar about the axis reaches r = 0 over its heights, and its radius on every side.
   const placement::TriangleMesh pillar = Box({-0.3, -0.3, 0.0}, {0.3, 0.3, 1.0});
   for (const double centre : {0.0, 2.0, -2.5}) {
-    const Extent e = ExtentOf(
-        WedgeSilhouette(pillar.vertices, pillar.triangles, {centre, 5 * kDeg}, true, 64));
+    const Extent e =
+        ExtentOf(WedgeSilhouette(pillar.vertices, pillar.triangles, {centre, 5 * kDeg}, true, 64));
     EXPECT_EQ(e.r_min, 0.0);
     EXPECT_GE(e.r_max, 0.3 - kTol);
     EXPECT_LE(e.r_max, 0.3 * std::sqrt(2.0) + kTol);

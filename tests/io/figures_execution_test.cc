@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "svg_tags.h"
 #include "workcell/io/figures.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/execution.h"
-#include "svg_tags.h"
 #include "xml_well_formed.h"
 
 // The execution panels of check.svg (io/src/figures_execution.cc), through CheckSvg.
@@ -131,7 +131,7 @@ TEST(ExecutionPanelsTest, WithoutACheckedExecutionTheFigureIsUnchanged) {
   const robot::RobotModel robot = TestRobot();
   const std::string plain = CheckSvg(result, region);
   EXPECT_EQ(Figure(result, region, robot), plain);  // no execution
-  result.execution = placement::ExecutionResult{};    // ran, nothing had an orientation
+  result.execution = placement::ExecutionResult{};  // ran, nothing had an orientation
   result.execution->paths.push_back({});
   result.execution->paths.back().name = "unchecked";
   EXPECT_EQ(Figure(result, region, robot), plain);

@@ -1,12 +1,12 @@
 #include "workcell/io/figures.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/hpa/hpa.h"
@@ -69,18 +69,18 @@ TEST(XmlCheckTest, RejectsBrokenDocuments) {
   for (const char* doc : {
            "",
            "text",
-           "<text>R&D</text>",                    // a bare ampersand, as names used to give
+           "<text>R&D</text>",  // a bare ampersand, as names used to give
            "<text>a < b</text>",
-           "<title>caf\xE9</title>",              // a Latin-1 byte
-           "<title>bell\x07</title>",             // a control character
-           "<title>&#1;</title>",                 // a reference to one
-           "<title>&nbsp;</title>",               // an entity XML does not predefine
-           "<title>&#xD800;</title>",             // a surrogate
+           "<title>caf\xE9</title>",   // a Latin-1 byte
+           "<title>bell\x07</title>",  // a control character
+           "<title>&#1;</title>",      // a reference to one
+           "<title>&nbsp;</title>",    // an entity XML does not predefine
+           "<title>&#xD800;</title>",  // a surrogate
            "<t>]]></t>",
-           "<polygon fill=\"#a\"b\"/>",           // a quote inside a value
+           "<polygon fill=\"#a\"b\"/>",  // a quote inside a value
            "<polygon fill=\"a<b\"/>",
            "<polygon fill=red/>",
-           "<polygon fill=\"a\"stroke=\"b\"/>",   // no space between attributes
+           "<polygon fill=\"a\"stroke=\"b\"/>",  // no space between attributes
            "<polygon fill=\"a\" fill=\"b\"/>",
            "<g><rect></g></rect>",
            "<g>",

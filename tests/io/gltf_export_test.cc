@@ -1,24 +1,23 @@
 #include "workcell/io/gltf_export.h"
 
-#include <algorithm>
-#include <array>
-#include <cstdio>
-#include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <iterator>
-#include <filesystem>
-#include <map>
-#include <utility>
-#include <string>
-#include <vector>
-
-#include <Eigen/Geometry>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
-#include <assimp/scene.h>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -26,8 +25,8 @@
 #include "workcell/io/scene_file.h"
 #include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
-#include "workcell/robot/kinematics.h"
 #include "workcell/placement/tessellation.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::io {
 namespace {
@@ -41,7 +40,8 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
   result.X_WB = scene.X_WB;
   const placement::Loops ring = {{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}};
   const placement::HpaRegion region(ring, {}, -2.9, 2.9);
-  const fs::path path = fs::temp_directory_path() / ("gltf_export_test_" + std::to_string(::getpid()) + ".glb");
+  const fs::path path =
+      fs::temp_directory_path() / ("gltf_export_test_" + std::to_string(::getpid()) + ".glb");
   ExportPlacedCell(scene, result, region, path.string());
   const placement::TriangleMesh cell = LoadMesh(path.string(), 1.0);
   std::size_t expected = 0;
@@ -68,14 +68,20 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
     names.push_back(root->mChildren[k]->mName.C_Str());
     EXPECT_EQ(root->mChildren[k]->mNumMeshes, 1u) << names.back();
   }
-  const std::vector<std::string> expected_names = {
-      "table", "fence", "robot footprint", "workpiece", "path part.obj:seam_front",
-      "path part.obj:seam_back", "path seams.dxf:stitch", "path seams.dxf:tack", "path bead.csv",
-      "HPA region, arm reaching out"};
+  const std::vector<std::string> expected_names = {"table",
+                                                   "fence",
+                                                   "robot footprint",
+                                                   "workpiece",
+                                                   "path part.obj:seam_front",
+                                                   "path part.obj:seam_back",
+                                                   "path seams.dxf:stitch",
+                                                   "path seams.dxf:tack",
+                                                   "path bead.csv",
+                                                   "HPA region, arm reaching out"};
   EXPECT_EQ(names, expected_names);
   // Each path a line primitive through its checked points, coloured per vertex by margin.
-  const placement::CheckResult check = placement::CheckPaths(
-      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
+  const placement::CheckResult check =
+      placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
   ASSERT_EQ(check.paths.size(), 5u);
   for (unsigned k = 0; k < 5; ++k) {
     const aiMesh* line = read->mMeshes[root->mChildren[4 + k]->mMeshes[0]];
@@ -99,8 +105,10 @@ TEST(GltfExportTest, TheCellReadsBackWithEveryBodyAndTheRegion) {
     const unsigned* i = shell->mFaces[f].mIndices;
     for (int c = 0; c < 3; ++c) ++edges[{i[c], i[(c + 1) % 3]}];
     const aiVector3D a = shell->mVertices[i[0]];
-    smallest = std::min(smallest, 0.5 * static_cast<double>(((shell->mVertices[i[1]] - a) ^
-                                                               (shell->mVertices[i[2]] - a)).Length()));
+    smallest =
+        std::min(smallest,
+                 0.5 * static_cast<double>(
+                           ((shell->mVertices[i[1]] - a) ^ (shell->mVertices[i[2]] - a)).Length()));
   }
   int open = 0;
   for (const auto& [edge, count] : edges) {
@@ -147,8 +155,8 @@ TEST(GltfExportTest, EachPathNodeGivesItsColourScaleInItsExtras) {
   fs::remove(path);
   const nlohmann::json gltf = GlbJson(glb);
   EXPECT_EQ(gltf["scenes"][0]["extras"]["units"], "m");
-  const placement::CheckResult check = placement::CheckPaths(
-      region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
+  const placement::CheckResult check =
+      placement::CheckPaths(region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
   double full = 0.0;
   for (const placement::CheckedPath& p : check.paths) {
     for (const placement::CheckedPoint& q : p.points) full = std::max(full, q.margin);
@@ -207,8 +215,10 @@ std::string GlbWithTheRobot(const placement::Scene& scene, const placement::HpaR
 
 TEST(GltfExportTest, TheRobotStandsAtTheFirstExecutedPoint) {
   const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
-  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
-  const fs::path file = fs::temp_directory_path() / ("gltf_robot_" + std::to_string(::getpid()) + ".glb");
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9,
+                                    2.9);
+  const fs::path file =
+      fs::temp_directory_path() / ("gltf_robot_" + std::to_string(::getpid()) + ".glb");
   GlbWithTheRobot(scene, region, file);
   Assimp::Importer importer;
   const aiScene* read = importer.ReadFile(file.string(), 0);
@@ -260,8 +270,10 @@ std::vector<float> AccessorFloats(const nlohmann::json& gltf, const std::string&
 // (the tool's node at the flange's frame); its first keys are the nodes' static pose.
 TEST(GltfExportTest, TheExecutedPathPlaysAsTheRobotsAnimation) {
   const placement::Scene scene = LoadScene(test::SourcePath("scenes/weld_bracket/scene.yaml"));
-  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
-  const fs::path file = fs::temp_directory_path() / ("gltf_anim_" + std::to_string(::getpid()) + ".glb");
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9,
+                                    2.9);
+  const fs::path file =
+      fs::temp_directory_path() / ("gltf_anim_" + std::to_string(::getpid()) + ".glb");
   placement::PlacementResult result;
   result.X_WP = scene.X_WP;
   result.X_WB = scene.X_WB;
@@ -331,7 +343,8 @@ TEST(GltfExportTest, TheExecutedPathPlaysAsTheRobotsAnimation) {
 TEST(GltfExportTest, AnUnreadableVisualMeshIsNamedAsTheVisualOne) {
   const fs::path robot = fs::path(WORKCELL_SHARED_DIR) / "data" / "robots" / "motoman_mh12";
   if (!fs::exists(robot)) GTEST_SKIP() << "no " << robot << " (../shared is absent)";
-  const fs::path dir = fs::temp_directory_path() / ("gltf_bad_visual_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gltf_bad_visual_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy(robot, dir / "motoman_mh12", fs::copy_options::recursive);
@@ -342,7 +355,8 @@ TEST(GltfExportTest, AnUnreadableVisualMeshIsNamedAsTheVisualOne) {
       << "robot: {model: " << (dir / "motoman_mh12" / "urdf" / "mh12.urdf").string() << "}\n"
       << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
   const placement::Scene scene = LoadScene((dir / "scene.yaml").string());
-  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9,
+                                    2.9);
   const std::string glb = GlbWithTheRobot(scene, region, dir / "cell.glb");
   const std::string looks = GlbJson(glb)["scenes"][0]["extras"]["robot_meshes"];
   EXPECT_EQ(looks.rfind("collision meshes (visual meshes: ", 0), 0u) << looks;
@@ -361,14 +375,15 @@ TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {
       fs::temp_directory_path() / ("gltf_urdf_robot_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "probe.csv") << "0,0,0\n0.002,0,0\n";
-  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9, 2.9);
+  const placement::HpaRegion region({{{0.6, 0.0}, {1.2, 0.0}, {1.2, 0.8}, {0.6, 0.8}}}, {}, -2.9,
+                                    2.9);
   struct Case {
     const char* urdf;
     bool visual;
   };
-  for (const Case& c : {Case{"kuka_kr16_2/urdf/kr16_2.urdf", true},
-                        Case{"motoman_mh12/urdf/mh12.urdf", true},
-                        Case{"abb_irb2400/urdf/irb2400.urdf", false}}) {
+  for (const Case& c :
+       {Case{"kuka_kr16_2/urdf/kr16_2.urdf", true}, Case{"motoman_mh12/urdf/mh12.urdf", true},
+        Case{"abb_irb2400/urdf/irb2400.urdf", false}}) {
     std::ofstream(dir / "scene.yaml")
         << "robot: {model: " << (robots / c.urdf).string() << "}\n"
         << "workpiece: {paths: [{file: probe.csv}], pose: {xyz: [1, 0, 0.5]}}\n";
@@ -383,12 +398,14 @@ TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {
     const aiScene* read = importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb");
     ASSERT_NE(read, nullptr) << importer.GetErrorString();
     const aiNode* root = read->mRootNode;
-    while (root->mNumChildren == 1 && root->mNumMeshes == 0 && root->mChildren[0]->mNumChildren > 0) {
+    while (root->mNumChildren == 1 && root->mNumMeshes == 0 &&
+           root->mChildren[0]->mNumChildren > 0) {
       root = root->mChildren[0];
     }
     std::map<std::string, unsigned> drawn;
     for (unsigned k = 0; k < root->mNumChildren; ++k) {
-      drawn[root->mChildren[k]->mName.C_Str()] = read->mMeshes[root->mChildren[k]->mMeshes[0]]->mNumFaces;
+      drawn[root->mChildren[k]->mName.C_Str()] =
+          read->mMeshes[root->mChildren[k]->mMeshes[0]]->mNumFaces;
     }
     if (c.visual) {
       EXPECT_EQ(looks, "visual meshes") << c.urdf;
@@ -407,10 +424,12 @@ TEST(GltfExportTest, AUrdfRobotWearsItsVisualMeshesWhereItHasThem) {
         Eigen::AlignedBox3d v, k;
         for (const Eigen::Vector3d& p : meshes[i].vertices) v.extend(p);
         for (const Eigen::Vector3d& p : scene.link_meshes[i].vertices) k.extend(p);
-        std::printf("%s link %zu: visual box centre %.3f m from the collision box's, size %.3f / %.3f m\n",
-                    c.urdf, i + 1, (v.center() - k.center()).norm(), v.sizes().norm(), k.sizes().norm());
+        std::printf(
+            "%s link %zu: visual box centre %.3f m from the collision box's, size %.3f / %.3f m\n",
+            c.urdf, i + 1, (v.center() - k.center()).norm(), v.sizes().norm(), k.sizes().norm());
         EXPECT_LT((v.center() - k.center()).norm(), 0.05) << c.urdf << " link " << i + 1;
-        EXPECT_NEAR(v.sizes().norm(), k.sizes().norm(), 0.1 * k.sizes().norm()) << c.urdf << " link " << i + 1;
+        EXPECT_NEAR(v.sizes().norm(), k.sizes().norm(), 0.1 * k.sizes().norm())
+            << c.urdf << " link " << i + 1;
       }
     } else {
       EXPECT_EQ(looks.rfind("collision meshes (visual meshes: ", 0), 0u) << looks;

@@ -258,7 +258,8 @@ TEST_F(HpaJsonTest, AFileWithoutItsChainIsRefusedAsOlder) {
               ": profiles[0].coverage: expected a share in [0, 1]");
   ExpectError("hash_number.json", Edited("\"hash\": \"", "\"hash\": 7, \"x\": \""),
               ": chain.hash: expected a string, found 7");
-  ExpectError("rotation.json", Edited("\"R\": [\n", "\"R\": [[2, 0, 0], [0, 1, 0], [0, 0, 1]], \"x\": [\n"),
+  ExpectError("rotation.json",
+              Edited("\"R\": [\n", "\"R\": [[2, 0, 0], [0, 1, 0], [0, 0, 1]], \"x\": [\n"),
               ": chain.X_FT.R: expected a rotation matrix");
 }
 
@@ -389,12 +390,13 @@ TEST_F(HpaJsonTest, TheProcessHpaSurvivesTheRoundTripAndABadConeIsNamed) {
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? t : t.replace(at, from.size(), to);
   };
-  ExpectError("process/sideways.json", edited("\"tool_axis\": [0, 0, -1]", "\"tool_axis\": [1, 0, 0]"),
+  ExpectError("process/sideways.json",
+              edited("\"tool_axis\": [0, 0, -1]", "\"tool_axis\": [1, 0, 0]"),
               "tool_axis: the process HPA revolves about joint 1 only for a tool axis along it");
-  ExpectError("process/sampling.json", edited("\"sampling\": \"conditioned\"", "\"sampling\": \"guess\""),
+  ExpectError("process/sampling.json",
+              edited("\"sampling\": \"conditioned\"", "\"sampling\": \"guess\""),
               "conditioned or rejection");
-  ExpectError("process/accepted.json",
-              edited("\"drawn\": 40000", "\"drawn\": 1"), "accepted");
+  ExpectError("process/accepted.json", edited("\"drawn\": 40000", "\"drawn\": 1"), "accepted");
 }
 
 TEST_F(HpaJsonTest, InvalidJsonIsNamed) {

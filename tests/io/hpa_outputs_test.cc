@@ -1,9 +1,9 @@
 #include "workcell/io/hpa_outputs.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/io/model_file.h"
@@ -22,7 +22,8 @@ TEST(HpaOutputsTest, OneSetOfJsonSvgAndACsvPerThreshold) {
   options.cell = 0.05;
   const hpa::HpaResult result =
       hpa::ComputeHpa(LoadRobotModel(test::SourcePath("models/puma560.yaml")), options);
-  const fs::path out = fs::temp_directory_path() / ("hpa_outputs_test_" + std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("hpa_outputs_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
   {
     OutputSet set(out.string());

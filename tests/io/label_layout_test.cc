@@ -35,7 +35,8 @@ TEST(LabelLayoutTest, WhereEverySpotIsTakenTheLeastOverlapWinsAndAvoidedBoxesCou
   std::vector<TextBox> boxes;
   for (int k = 0; k < 4; ++k) {
     const std::string name = "body " + std::to_string(k);
-    boxes.push_back(BoxOf(name, layout.Place(name, {{200, 200}, {200, 186}, {200, 214}, {200, 228}})));
+    boxes.push_back(
+        BoxOf(name, layout.Place(name, {{200, 200}, {200, 186}, {200, 214}, {200, 228}})));
   }
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     for (std::size_t j = i + 1; j < boxes.size(); ++j) EXPECT_EQ(boxes[i].Overlap(boxes[j]), 0.0);

@@ -213,7 +213,8 @@ TEST_F(MeshTest, AsciiStl) {
 }
 
 TEST_F(MeshTest, BinaryStl) {
-  const placement::TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("binary tetrahedron")), 2.0);
+  const placement::TriangleMesh mesh =
+      LoadMesh(Write("tetra.stl", BinaryStl("binary tetrahedron")), 2.0);
   EXPECT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(SignedVolume(mesh), 8.0 / 6.0, 1e-12);  // scale 2: volume times 8
@@ -221,7 +222,8 @@ TEST_F(MeshTest, BinaryStl) {
 
 TEST_F(MeshTest, BinaryStlWhoseHeaderBeginsWithSolid) {
   // Exporters do write "solid ..." into binary headers: the size decides, not the prefix.
-  const placement::TriangleMesh mesh = LoadMesh(Write("tetra.stl", BinaryStl("solid tetra binary")), 1.0);
+  const placement::TriangleMesh mesh =
+      LoadMesh(Write("tetra.stl", BinaryStl("solid tetra binary")), 1.0);
   EXPECT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(SignedVolume(mesh), 1.0 / 6.0, 1e-12);
@@ -274,9 +276,12 @@ TEST_F(MeshTest, ColladaUpAxisIsHonouredAsInRos) {
   // The triangle (1,0,0) (2,0,0) (1,1,0): in a Y_UP file its +y is up, so (1,1,0) becomes
   // (1,0,1); in an X_UP file +x is up, so (2,0,0) becomes (0,0,2).
   const std::string identity = "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1";
-  const placement::TriangleMesh y_up = LoadMesh(Write("y.dae", ColladaTriangle(identity, "1", "Y_UP")), 1.0);
-  const placement::TriangleMesh x_up = LoadMesh(Write("x.dae", ColladaTriangle(identity, "1", "X_UP")), 1.0);
-  const placement::TriangleMesh z_up = LoadMesh(Write("z.dae", ColladaTriangle(identity, "1", "Z_UP")), 1.0);
+  const placement::TriangleMesh y_up =
+      LoadMesh(Write("y.dae", ColladaTriangle(identity, "1", "Y_UP")), 1.0);
+  const placement::TriangleMesh x_up =
+      LoadMesh(Write("x.dae", ColladaTriangle(identity, "1", "X_UP")), 1.0);
+  const placement::TriangleMesh z_up =
+      LoadMesh(Write("z.dae", ColladaTriangle(identity, "1", "Z_UP")), 1.0);
   auto has = [](const placement::TriangleMesh& m, const Eigen::Vector3d& p) {
     for (const auto& v : m.vertices) {
       if ((v - p).norm() < 1e-6) return true;
@@ -356,7 +361,8 @@ TEST_F(MeshTest, FileBeyondTheSizeLimitIsRefusedBeforeItIsRead) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path + ": the mesh file is " + std::to_string(kMaxMeshFileBytes + 1) +
                         " bytes: expected at most " + std::to_string(kMaxMeshFileBytes)),
-              std::string::npos) << what;
+              std::string::npos)
+        << what;
   }
 }
 

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-#include <numbers>
 
 #include "workcell/common/input_error.h"
 #include "workcell/io/mesh_file.h"
@@ -335,7 +335,8 @@ TEST_F(RobotModelLoaderTest, AbsurdFiniteValuesAreRejected) {
   EXPECT_TRUE(Contains(msg, path + ":8: joints[2].min: expected a joint limit within 10 turns"));
   EXPECT_TRUE(Contains(msg, "found -1e300"));
   msg = WriteAndLoadError(Replace(kGoodModel, "a: 614,", "a: 61400000,"), &path);
-  EXPECT_TRUE(Contains(msg, path + ":8: joints[2].a: expected a length within 20 m, found 61400 m"));
+  EXPECT_TRUE(
+      Contains(msg, path + ":8: joints[2].a: expected a length within 20 m, found 61400 m"));
   msg = WriteAndLoadError(Replace(kGoodModel, "tool: {xyz: [0, 0, 100]", "tool: {xyz: [0, 0, 1e9]"),
                           &path);
   EXPECT_TRUE(Contains(msg, "tool.xyz: expected a tool within 20 m"));
@@ -351,10 +352,11 @@ TEST_F(RobotModelLoaderTest, AbsurdFiniteValuesAreRejected) {
 }
 
 TEST_F(RobotModelLoaderTest, XacroFilesSayHowToExpandThem) {
-  const std::string path = Write("arm.urdf.xacro", "<robot xmlns:xacro='http://ros.org/wiki/xacro'/>");
+  const std::string path =
+      Write("arm.urdf.xacro", "<robot xmlns:xacro='http://ros.org/wiki/xacro'/>");
   const std::string msg = LoadError(path);
-  EXPECT_TRUE(Contains(msg, path + ": xacro is not supported: expand it with `xacro " + path +
-                                " > arm.urdf`"));
+  EXPECT_TRUE(Contains(
+      msg, path + ": xacro is not supported: expand it with `xacro " + path + " > arm.urdf`"));
 }
 
 TEST_F(RobotModelLoaderTest, MinEqualToMaxIsAllowed) {
@@ -461,15 +463,23 @@ TEST_F(RobotModelLoaderTest, ShippedCapsulesCoverTheUrdfCollisionMeshes) {
     std::vector<double> sign, offset;  // q_DH = sign q_URDF + offset, per joint (model files)
     Eigen::Vector3d p_BuBd;            // the DH base B in the URDF's base_link
   };
-  const std::vector<Arm> arms = {
-      {"motoman_mh12.yaml", "/motoman_mh12/urdf/mh12.urdf", {1, 1, 1, 1, 1, 1},
-       {0, -90 * kDeg, 0, 0, 0, 0}, {0, 0, 0.45}},
-      {"kuka_kr16_2.yaml", "/kuka_kr16_2/urdf/kr16_2.urdf", {-1, 1, 1, -1, 1, -1},
-       {0, 0, 0, 0, 0, 0}, {0, 0, 0}},
-      {"abb_irb2400.yaml", "/abb_irb2400/urdf/irb2400.urdf", {1, 1, 1, 1, 1, 1},
-       {0, 0, 0, 0, 0, 0}, {0, 0, 0}}};
-  const double kFlangeTol = 1e-5;   // m: the tables round the URDFs' lengths to 1 um or better
-  const double kCoverTol = 1e-6;    // m
+  const std::vector<Arm> arms = {{"motoman_mh12.yaml",
+                                  "/motoman_mh12/urdf/mh12.urdf",
+                                  {1, 1, 1, 1, 1, 1},
+                                  {0, -90 * kDeg, 0, 0, 0, 0},
+                                  {0, 0, 0.45}},
+                                 {"kuka_kr16_2.yaml",
+                                  "/kuka_kr16_2/urdf/kr16_2.urdf",
+                                  {-1, 1, 1, -1, 1, -1},
+                                  {0, 0, 0, 0, 0, 0},
+                                  {0, 0, 0}},
+                                 {"abb_irb2400.yaml",
+                                  "/abb_irb2400/urdf/irb2400.urdf",
+                                  {1, 1, 1, 1, 1, 1},
+                                  {0, 0, 0, 0, 0, 0},
+                                  {0, 0, 0}}};
+  const double kFlangeTol = 1e-5;  // m: the tables round the URDFs' lengths to 1 um or better
+  const double kCoverTol = 1e-6;   // m
   // The radius is the median distance over 200 joint vectors, rounded up: over these 10 others
   // the share within it comes out a few percent either side of half.
   const double kMedianShare = 0.45;
@@ -537,7 +547,8 @@ TEST_F(RobotModelLoaderTest, ShippedCapsulesCoverTheUrdfCollisionMeshes) {
 
 TEST_F(RobotModelLoaderTest, UnitConversion) {
   const double kTol = 1e-12;
-  const robot::RobotModel mm_deg = LoadRobotModel(Write("mm_deg.yaml", R"(units: {length: mm, angle: deg}
+  const robot::RobotModel mm_deg =
+      LoadRobotModel(Write("mm_deg.yaml", R"(units: {length: mm, angle: deg}
 convention: standard_dh
 joints:
   - {a: 100, alpha: -90, d: 615, offset: 0,   min: -180, max: 180}
@@ -547,7 +558,8 @@ joints:
   - {a: 0,   alpha: -90, d: 0,   offset: 0,   min: -120, max: 120}
   - {a: 0,   alpha: 0,   d: 85,  offset: 0,   min: -400, max: 400}
 )"));
-  const robot::RobotModel m_rad = LoadRobotModel(Write("m_rad.yaml", R"(units: {length: m, angle: rad}
+  const robot::RobotModel m_rad =
+      LoadRobotModel(Write("m_rad.yaml", R"(units: {length: m, angle: rad}
 convention: standard_dh
 joints:
   - {a: 0.1,   alpha: -1.5707963267948966, d: 0.615, offset: 0, min: -3.141592653589793,
@@ -609,7 +621,8 @@ links: [{radius: 0.05}, {radius: 0.04}]
   EXPECT_NEAR(dut.links[1].radius, 0.04, kTol);
 
   // A units block that names only one unit keeps the default for the other.
-  const robot::RobotModel only_length = LoadRobotModel(Write("only_length.yaml", R"(units: {length: mm}
+  const robot::RobotModel only_length =
+      LoadRobotModel(Write("only_length.yaml", R"(units: {length: mm}
 convention: modified_dh
 joints:
   - {a: 0, alpha: 0, d: 250, offset: 0, min: -90, max: 45}

@@ -1,5 +1,6 @@
 #include "workcell/io/output_files.h"
 
+#include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,8 +11,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "workcell/common/input_error.h"
 
@@ -245,8 +244,7 @@ TEST_F(OutputSetTest, AFolderOfOtherFilesIsNotReplaced) {
 TEST_F(OutputSetTest, AFullDiskSaysSoAndLeavesNoPartialFile) {
   const fs::path mount = dir_ / "small";
   fs::create_directories(mount);
-  if (::geteuid() != 0 ||
-      ::mount("tmpfs", mount.c_str(), "tmpfs", 0, "size=64k") != 0) {
+  if (::geteuid() != 0 || ::mount("tmpfs", mount.c_str(), "tmpfs", 0, "size=64k") != 0) {
     GTEST_SKIP() << "cannot mount a 64 KB tmpfs here (needs root and mount(2)): the disk-full "
                     "case is not checked";
   }

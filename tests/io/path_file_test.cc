@@ -176,7 +176,8 @@ TEST_F(PathsTest, CsvLastRowRepeatingTheFirstClosesTheLoop) {
 }
 
 TEST_F(PathsTest, CsvSixColumnsCarryAUnitAxisPerPointAndKeepItOnALoop) {
-  const std::string path = Write("axes.csv", "x,y,z,ax,ay,az\n0,0,0,0,0,-2\n1,0,0,3,0,4\n1,1,0,0,1,0\n0,0,0,0,0,-2\n");
+  const std::string path =
+      Write("axes.csv", "x,y,z,ax,ay,az\n0,0,0,0,0,-2\n1,0,0,3,0,4\n1,1,0,0,1,0\n0,0,0,0,0,-2\n");
   const std::vector<placement::Polyline> polylines = LoadPaths(path, 0.001);
   ASSERT_EQ(polylines.size(), 1u);
   EXPECT_TRUE(polylines[0].closed);
@@ -445,27 +446,30 @@ TEST_F(PathsTest, DxfCountsBeyondTheLimitAreRejectedBeforeDxflibAllocates) {
   Groups loop = LwPolyline();
   loop[2].second = "1073741825";
   const std::string path = Write("huge.dxf", Dxf(EntitiesSection(loop)));
-  EXPECT_TRUE(Contains(LoadError(path), {path, "line 10", "LWPOLYLINE starting at line 5",
-                                         "group code 90 (vertex count)",
-                                         "expected 0 to 10000000 per entity",
-                                         "found '1073741825'"}));
+  EXPECT_TRUE(
+      Contains(LoadError(path),
+               {path, "line 10", "LWPOLYLINE starting at line 5", "group code 90 (vertex count)",
+                "expected 0 to 10000000 per entity", "found '1073741825'"}));
   // Counts of entities that are not paths too: a SPLINE's control points (3 * count doubles), a
   // LEADER's vertices, whose 22147483647 dxflib's int keeps as 672647167; negative counts.
-  for (const auto& [kind, code, value] :
-       std::vector<std::tuple<std::string, int, std::string>>{
-           {"SPLINE", 73, "1431655766"}, {"SPLINE", 72, "10000001"},
-           {"LEADER", 76, "22147483647"}, {"POLYLINE", 71, "99999999999999999999"},
+  for (const auto& [kind, code, value] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"SPLINE", 73, "1431655766"},
+           {"SPLINE", 72, "10000001"},
+           {"LEADER", 76, "22147483647"},
+           {"POLYLINE", 71, "99999999999999999999"},
            {"LWPOLYLINE", 90, "-1"}}) {
     const Groups entity = {{0, kind}, {8, "layer"}, {code, value}};
     const std::string file =
         Write(kind + std::to_string(code) + ".dxf", Dxf(EntitiesSection(Concat({entity, Line()}))));
-    EXPECT_TRUE(Contains(LoadError(file), {file, kind + " starting at line 5",
-                                           "group code " + std::to_string(code), "'" + value + "'"}));
+    EXPECT_TRUE(
+        Contains(LoadError(file), {file, kind + " starting at line 5",
+                                   "group code " + std::to_string(code), "'" + value + "'"}));
   }
   // dxflib also switches entity kind at a group 9 (a header variable's name).
-  const Groups header = {{0, "SECTION"}, {2, "HEADER"}, {9, "LWPOLYLINE"}, {90, "1073741825"},
-                         {0, "ENDSEC"}};
-  const std::string variable = Write("variable.dxf", Dxf(Concat({header, EntitiesSection(Line())})));
+  const Groups header = {
+      {0, "SECTION"}, {2, "HEADER"}, {9, "LWPOLYLINE"}, {90, "1073741825"}, {0, "ENDSEC"}};
+  const std::string variable =
+      Write("variable.dxf", Dxf(Concat({header, EntitiesSection(Line())})));
   EXPECT_TRUE(Contains(LoadError(variable), {variable, "group code 90 (vertex count)"}));
   // The limit itself is a count dxflib may allocate.
   loop = LwPolyline();
@@ -642,8 +646,8 @@ TEST_F(PathsTest, ObjLineOfOneVertexIsRejectedBeforeAssimpReadsIt) {
   // Texture-only references ("/2") are no vertices; the keyword may be glued to more letters.
   EXPECT_TRUE(Contains(LoadError(Write("slash.obj", vertices + "l 1 2\nlx 3 /2\n")),
                        {"line 5:", "found 1"}));
-  EXPECT_TRUE(Contains(LoadError(Write("empty.obj", vertices + "l 1 2\nl\n")),
-                       {"line 5:", "found 0"}));
+  EXPECT_TRUE(
+      Contains(LoadError(Write("empty.obj", vertices + "l 1 2\nl\n")), {"line 5:", "found 0"}));
   // A continuation ('\\' before the line end) joins the next line to the statement, so that
   // "l 1 \\" + "2" is a line of two vertices, and a continued line's first byte starts
   // nothing.
@@ -660,8 +664,10 @@ TEST_F(PathsTest, ObjLineOfOneVertexIsRejectedBeforeAssimpReadsIt) {
 // them to every reader, the OBJ reader among them, which would read these as OBJ.
 TEST_F(PathsTest, GltfThatNoGltfReaderRecognisesIsNotHandedToOtherReaders) {
   const std::string path = Write("paths.gltf", "v 1 1 1\nv 2 2 2\nl 1 2\n");
-  EXPECT_TRUE(Contains(LoadError(path), {path, "expected a .gltf file that one of assimp's "
-                                               "readers of the extension (", "glTF"}));
+  EXPECT_TRUE(Contains(LoadError(path), {path,
+                                         "expected a .gltf file that one of assimp's "
+                                         "readers of the extension (",
+                                         "glTF"}));
 }
 
 TEST_F(PathsTest, TextFileNamedStl) {

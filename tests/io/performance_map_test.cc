@@ -1,8 +1,8 @@
 #include "workcell/io/performance_map.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "workcell/common/input_error.h"
 

@@ -1,12 +1,12 @@
 #include "workcell/io/placed_scene.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/io/scene_file.h"
@@ -45,7 +45,8 @@ TEST_F(PlacedSceneTest, ThePlacedPosesAreWrittenAndTheSceneLoadsFromItsNewFolder
   for (std::size_t k = 0; k < placed.paths.size(); ++k) {
     EXPECT_EQ(placed.paths[k].points_P, scene.paths[k].points_P) << k;
   }
-  EXPECT_EQ(placed.workpiece_mesh.mesh.triangles.size(), scene.workpiece_mesh.mesh.triangles.size());
+  EXPECT_EQ(placed.workpiece_mesh.mesh.triangles.size(),
+            scene.workpiece_mesh.mesh.triangles.size());
 }
 
 TEST_F(PlacedSceneTest, AWorkpiecePoseAliasingTheBasesIsWrittenAsItsOwn) {
@@ -114,13 +115,16 @@ TEST_F(PlacedSceneTest, CommentsStayAndOnlyThePlacedPoseAndPathsChange) {
   EXPECT_NE(text.find("placement: {vary: workpiece}  # keep\n"), std::string::npos) << text;
   EXPECT_NE(text.find("  model: ../mh12.yaml\n"), std::string::npos) << text;
   EXPECT_NE(text.find("    - {file: ../paths/bead.csv, name: paths/bead.csv}   # the bead\n"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("    - file: ../paths/bead.csv\n      name: paths/bead.csv\n"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   // The pose in the file's millimetres and degrees (0.5 rad = 28.647890 deg), its comment
   // kept; the base (not varied) as written.
   EXPECT_NE(text.find("  pose: {xyz: [1250, -300, 400], rpy: [0, 0, 28.64789]}  # start\n"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("  base: {xyz: [0, 0, 450], rpy: [0, 0, 0]}\n"), std::string::npos);
   EXPECT_EQ(text.find("re-written by yaml-cpp"), std::string::npos) << text;
   std::ofstream(dir / "scene.placed.yaml") << text;
@@ -147,7 +151,8 @@ TEST_F(PlacedSceneTest, PathsClimbingToTheRootAreWrittenAbsolute) {
       *std::next(fs::weakly_canonical(dir).begin()) !=
           *std::next(fs::weakly_canonical(test::SourcePath("models")).begin())) {
     EXPECT_NE(text.find("  model: " + fs::weakly_canonical(scene.model_path).generic_string()),
-              std::string::npos) << text;
+              std::string::npos)
+        << text;
     EXPECT_EQ(text.find("../"), std::string::npos) << text;
   }
   EXPECT_NE(text.find("# Welding the seams of a bracket"), std::string::npos) << text;

@@ -127,7 +127,8 @@ placement::CheckResult SmallExecutedCheck(bool executable) {
     path.failure.joint = 5;
     path.failure.value = 100 * kDeg;
     path.failure.limit = 90 * kDeg;
-    path.failure.message = "point 1 at [1, 0.25, 0] m: joint 5 beyond its limit (100 deg, limit 90 deg)";
+    path.failure.message =
+        "point 1 at [1, 0.25, 0] m: joint 5 beyond its limit (100 deg, limit 90 deg)";
   }
   execution.paths = {path};
   result.execution = execution;
@@ -140,7 +141,8 @@ TEST(ReportsTest, CheckJsonCarriesTheExecutionInDegreesAndTheFailure) {
   EXPECT_EQ(ok["execution"], "checked");
   EXPECT_EQ(ok["paths"][0]["executable"], true);
   EXPECT_FALSE(ok["paths"][0].contains("failure"));
-  const std::vector<double> joints = ok["paths"][0]["points"][1]["joints"].get<std::vector<double>>();
+  const std::vector<double> joints =
+      ok["paths"][0]["points"][1]["joints"].get<std::vector<double>>();
   const std::vector<double> expected = {0, 10, -20, 30, 45, -90};
   ASSERT_EQ(joints.size(), expected.size());
   for (std::size_t j = 0; j < joints.size(); ++j) EXPECT_NEAR(joints[j], expected[j], 1e-9);
@@ -156,7 +158,8 @@ TEST(ReportsTest, CheckJsonCarriesTheExecutionInDegreesAndTheFailure) {
   EXPECT_NEAR(failure["limit"].get<double>(), 90.0, 1e-9);
   EXPECT_EQ(failed["paths"][0]["points"][1]["executable"], false);
   const std::string summary = CheckSummary(SmallExecutedCheck(false));
-  EXPECT_TRUE(Contains(summary, "seam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5")) << summary;
+  EXPECT_TRUE(Contains(summary, "seam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5"))
+      << summary;
 }
 
 // A point never solved (past the failure that ended its path) has null joints and index, not
@@ -178,7 +181,8 @@ TEST(ReportsTest, UnsolvedPointsAreNullAndFailingStretchesAreListed) {
   EXPECT_FALSE(Contains(CheckSummary(result), "failing points")) << CheckSummary(result);
   path.points[1].solved = true;
   path.points[1].failure = placement::ExecutionFailureReason::kNoIk;
-  EXPECT_TRUE(Contains(CheckSummary(result), "  failing points: 0-1 no_ik\n")) << CheckSummary(result);
+  EXPECT_TRUE(Contains(CheckSummary(result), "  failing points: 0-1 no_ik\n"))
+      << CheckSummary(result);
   path.points[1].failure = placement::ExecutionFailureReason::kCollision;
   EXPECT_TRUE(Contains(CheckSummary(result), "  failing points: 0 no_ik, 1 collision\n"))
       << CheckSummary(result);
@@ -201,7 +205,8 @@ TEST(ReportsTest, TrajectoryCsvHasTheRowsOfExecutablePathsOnly) {
             "path,point,q1,q2,q3,q4,q5,q6,index\n"
             "0,0,0,10,-20,30,45,-90,0.75\n"
             "0,1,0,10,-20,30,45,-90,0.75\n");
-  EXPECT_EQ(TrajectoryCsv(*SmallExecutedCheck(false).execution), "path,point,q1,q2,q3,q4,q5,q6,index\n");
+  EXPECT_EQ(TrajectoryCsv(*SmallExecutedCheck(false).execution),
+            "path,point,q1,q2,q3,q4,q5,q6,index\n");
 }
 
 placement::PlacementResult SmallPlacement() {
@@ -270,7 +275,8 @@ TEST(ReportsTest, PlacementJsonCarriesTheOrientationAndThePhasesTimesLast) {
     {
       "name": "global",
       "evaluations": 512
-    },)")) << json;
+    },)"))
+      << json;
   EXPECT_TRUE(Contains(json, R"("seconds": 0.912,
   "phase_seconds": {
     "global": 0.321,
@@ -306,7 +312,8 @@ TEST(ReportsTest, PlacementJsonCarriesTheOrientationAndThePhasesTimesLast) {
         "min_index": 0.5,
         "r": [1.44, 1.52]
       }
-    ])")) << PlacementJson(result, "x");
+    ])"))
+      << PlacementJson(result, "x");
   EXPECT_TRUE(Contains(PlacementSummary(result),
                        "falls short (least margin -0.010 of index_max): hem_bead points 212-260 "
                        "(r 1.44-1.52 m): the map's best index 0.410 < min_index 0.500"))
@@ -321,8 +328,8 @@ TEST(ReportsTest, ViolationsAreNeverPrintedAsZero) {
   result.status = placement::PlacementStatus::kInfeasible;
   result.violated = "clearance (footprint/guard_n)";
   result.violation = 1.2e-5;
-  EXPECT_TRUE(Contains(PlacementSummary(result),
-                       "clearance (footprint/guard_n) is violated by 0.012 mm"))
+  EXPECT_TRUE(
+      Contains(PlacementSummary(result), "clearance (footprint/guard_n) is violated by 0.012 mm"))
       << PlacementSummary(result);
   EXPECT_TRUE(Contains(result.BriefReport(), "is violated by 0.012 mm")) << result.BriefReport();
 }
@@ -364,8 +371,9 @@ TEST(ReportsTest, PlacementJsonOfANotExecutablePlacementNamesThePathPointAndReas
   EXPECT_NEAR(failure["value"].get<double>(), 100.0, 1e-6);
   EXPECT_NEAR(failure["limit"].get<double>(), 90.0, 1e-6);
   const std::string summary = PlacementSummary(result);
-  EXPECT_TRUE(Contains(summary, "not executable: region and clearance hold at 3 candidates, none "
-                                "of which executes its paths; the best: max_margin 61.2 mm"))
+  EXPECT_TRUE(Contains(summary,
+                       "not executable: region and clearance hold at 3 candidates, none "
+                       "of which executes its paths; the best: max_margin 61.2 mm"))
       << summary;
   EXPECT_TRUE(Contains(summary, "\nseam \"a\": not executable: point 1 at [1, 0.25, 0] m: joint 5"))
       << summary;
@@ -434,7 +442,7 @@ TEST(ReportsTest, SettingsSayWhereEachValueCameFrom) {
                        "      \"unit\": \"m\",\n      \"from\": \"scene\"\n    }\n  },\n"
                        "  \"feasible\": "))
       << json;
-  EXPECT_TRUE(Contains(CheckJson(SmallCheck(), settings), "\"settings\": {")) ;
+  EXPECT_TRUE(Contains(CheckJson(SmallCheck(), settings), "\"settings\": {"));
   EXPECT_FALSE(Contains(CheckJson(SmallCheck()), "settings"));
 }
 

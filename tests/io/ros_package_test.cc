@@ -1,11 +1,11 @@
 #include "workcell/io/ros_package.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace workcell::io {
 namespace {
@@ -19,8 +19,9 @@ bool Contains(const std::string& text, const std::string& part) {
 class RosPackageTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ros_package_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    dir_ =
+        fs::temp_directory_path() /
+        ("ros_package_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
     fs::remove_all(dir_);
     ::unsetenv("ROS_PACKAGE_PATH");
     // A package whose folder name differs from its package.xml's <name>, two levels deep.
@@ -73,7 +74,8 @@ TEST_F(RosPackageTest, AncestorsThenPackagePathsThenRosPackagePath) {
 
 TEST_F(RosPackageTest, FileUrisAndPlainNames) {
   std::string why;
-  EXPECT_EQ(ResolveMeshUri("local.stl", urdf_, {}, &why), Normal("work/arm_support/urdf/local.stl"));
+  EXPECT_EQ(ResolveMeshUri("local.stl", urdf_, {}, &why),
+            Normal("work/arm_support/urdf/local.stl"));
   EXPECT_EQ(ResolveMeshUri("file://" + Normal("work/arm_support/meshes/l1.stl"), urdf_, {}, &why),
             Normal("work/arm_support/meshes/l1.stl"));
   EXPECT_EQ(ResolveMeshUri("../meshes/l1.stl", urdf_, {}, &why),

@@ -1,14 +1,14 @@
 #include "workcell/io/scene_file.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <utility>
-
-#include <gtest/gtest.h>
-#include <numbers>
 
 #include "workcell/common/input_error.h"
 #include "workcell/io/mesh_file.h"
@@ -26,9 +26,8 @@ class SceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("workcell_scene_" + std::string(::testing::UnitTest::GetInstance()
-                                                ->current_test_info()
-                                                ->name()));
+           ("workcell_scene_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "parts");
     Write("parts/bead.csv", "x,y,z\n0,0,0\n100,0,0\n100,50,0\n");
@@ -43,7 +42,9 @@ class SceneTest : public ::testing::Test {
   std::string SceneText(const std::string& robot_extra = "", const std::string& extra = "") {
     return "units: {length: mm, angle: deg}\n"
            "robot:\n"
-           "  model: " + std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml\n"
+           "  model: " +
+           std::string(WORKCELL_SOURCE_DIR) +
+           "/models/motoman_mh12.yaml\n"
            "  base: {xyz: [100, 200, 450], rpy: [0, 0, 90]}\n"
            "  footprint: {cylinder: {radius: 300, height: 450}, xyz: [0, 0, -225]}\n" +
            robot_extra +
@@ -150,8 +151,9 @@ TEST_F(SceneTest, ReadsEverySectionInSiUnits) {
 }
 
 TEST_F(SceneTest, DefaultsWhenOptionalSectionsAreAbsent) {
-  Write("minimal.yaml", "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) +
-                            "/models/puma560.yaml}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
+  Write("minimal.yaml",
+        "robot: {model: " + std::string(WORKCELL_SOURCE_DIR) +
+            "/models/puma560.yaml}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
   const placement::Scene s = LoadScene((dir_ / "minimal.yaml").string());
   EXPECT_EQ(s.hpa.threshold, 0.5);
   EXPECT_TRUE(s.hpa.file.empty());
@@ -223,53 +225,70 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
        {"workpiece.paths[0].file", "cannot open path file", "missing.csv"}},
       {"robot: {model: " + model + "}\nworkpiece: {paths: []}\n",
        {"workpiece.paths: expected a non-empty list"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
-       "pose: {xyz: [1e9, 0, 0]}}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
+           "pose: {xyz: [1e9, 0, 0]}}\n",
        {"workpiece.pose.xyz: expected a length within 1000 m, found 1000000000 m"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
-       "bounds: {x: [-1, 5000]}}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}], "
+           "bounds: {x: [-1, 5000]}}\n",
        {"workpiece.bounds.x: expected a length within 1000 m, found 5000 m"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "obstacles: [{name: wall, box: [1, 1e7, 1]}]\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "obstacles: [{name: wall, box: [1, 1e7, 1]}]\n",
        {"obstacles[0].box: expected a length within 1000 m"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "placement: {vary: base, vary: workpiece}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "placement: {vary: base, vary: workpiece}\n",
        {"placement.vary: duplicate key"}},
-      {"robot: {model: " + model + ", base: {xyz: [0, 0]}}\nworkpiece: {paths: [{file: "
-       "parts/bead.csv}]}\n",
+      {"robot: {model: " + model +
+           ", base: {xyz: [0, 0]}}\nworkpiece: {paths: [{file: "
+           "parts/bead.csv}]}\n",
        {"robot.base.xyz: expected a list of 3 numbers, found a list of 2"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], bounds: "
-       "{x: [2, 1]}}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}], bounds: "
+           "{x: [2, 1]}}\n",
        {"workpiece.bounds.x", "min <= max"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "obstacles: [{box: [1, 1, 1], cylinder: {radius: 1, height: 1}}]\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "obstacles: [{box: [1, 1, 1], cylinder: {radius: 1, height: 1}}]\n",
        {"obstacles[0]: expected exactly one of box, cylinder, mesh, found 2"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "obstacles: [{box: [1, -1, 1]}]\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "obstacles: [{box: [1, -1, 1]}]\n",
        {"obstacles[0].box: expected three edge lengths > 0"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "placement: {vary: table}\n",
-       {"placement.vary: expected workpiece, base or both (or a list of workpiece and base), found 'table'"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "placement: {objective: fastest}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "placement: {vary: table}\n",
+       {"placement.vary: expected workpiece, base or both (or a list of workpiece and base), found "
+        "'table'"}},
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "placement: {objective: fastest}\n",
        {"placement.objective"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "hpa: {file: hpa.json, samples: 100}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "hpa: {file: hpa.json, samples: 100}\n",
        {"hpa.samples: applies to a computed HPA"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "hpa: {cell: -1}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "hpa: {cell: -1}\n",
        {"hpa.cell: expected a length > 0"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "hpa: {samples: 2.5}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "hpa: {samples: 2.5}\n",
        {"hpa.samples: expected a whole number"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
-       "hpa: {threshold: 1.5}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n"
+           "hpa: {threshold: 1.5}\n",
        {"hpa:", "fraction of index_max"}},
-      {"robot: {model: " + model + "}\nworkpiece: {paths: [{file: parts/bead.csv}], pose: "
-       "{xyz: [0, 0, .nan]}}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {paths: [{file: parts/bead.csv}], pose: "
+           "{xyz: [0, 0, .nan]}}\n",
        {"workpiece.pose.xyz[2]: expected a finite number"}},
-      {"robot: {model: " + model + "}\nworkpiece: {mesh: nope.stl, paths: [{file: "
-       "parts/bead.csv}]}\n",
+      {"robot: {model: " + model +
+           "}\nworkpiece: {mesh: nope.stl, paths: [{file: "
+           "parts/bead.csv}]}\n",
        {"workpiece.mesh: cannot open mesh file"}},
       {"[1, 2]\n", {"expected a mapping"}},
   };
@@ -278,8 +297,8 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
     ASSERT_FALSE(message.empty()) << c.text;
     EXPECT_NE(message.find((dir_ / "scene.yaml").string()), std::string::npos) << message;
     for (const std::string& part : c.message) {
-      EXPECT_NE(message.find(part), std::string::npos) << "missing '" << part << "' in: "
-                                                       << message;
+      EXPECT_NE(message.find(part), std::string::npos)
+          << "missing '" << part << "' in: " << message;
     }
   }
 }
@@ -287,12 +306,15 @@ TEST_F(SceneTest, BadScenesNameTheKeyAndWhatWasFound) {
 // workpiece.support, attach, allowed_contacts and placement.vary as a list (issue 12).
 TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
   const std::string model = std::string(WORKCELL_SOURCE_DIR) + "/models/motoman_mh12.yaml";
-  const std::string head = "units: {length: mm, angle: deg}\n"
-                           "robot: {model: " + model + "}\n"
-                           "workpiece:\n"
-                           "  mesh: parts/part.obj\n"
-                           "  paths: [{file: parts/bead.csv}]\n"
-                           "  pose: {xyz: [1000, 0, 125]}\n";
+  const std::string head =
+      "units: {length: mm, angle: deg}\n"
+      "robot: {model: " +
+      model +
+      "}\n"
+      "workpiece:\n"
+      "  mesh: parts/part.obj\n"
+      "  paths: [{file: parts/bead.csv}]\n"
+      "  pose: {xyz: [1000, 0, 125]}\n";
   const std::string obstacles =
       "obstacles:\n"
       "  - {name: table, box: [1200, 800, 50], pose: {xyz: [1000, 0, 100]}}\n"
@@ -317,7 +339,8 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
   EXPECT_EQ(s.placement.vary, placement::Vary::kBoth);
   // Attached obstacles are posed by their frame.
   const Eigen::Isometry3d X_WP = Eigen::Isometry3d(Eigen::Translation3d(1, 2, 3));
-  EXPECT_TRUE(s.obstacles[1].PoseInWorld(X_WP, Eigen::Isometry3d::Identity())
+  EXPECT_TRUE(s.obstacles[1]
+                  .PoseInWorld(X_WP, Eigen::Isometry3d::Identity())
                   .translation()
                   .isApprox(Eigen::Vector3d(1.05, 2, 3.02), kTol));
   for (const auto& [vary, expected] :
@@ -338,7 +361,8 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
         "(obstacles: table, clamp, cabinet, post)"}},
       {head + "  support: roller\n" + obstacles +
            "  - {name: roller, cylinder: {radius: 50, height: 1000}, pose: {rpy: [90, 0, 0]}}\n",
-       {"scene.yaml:7: workpiece.support: 'roller' is a cylinder whose axis is not vertical (on its "
+       {"scene.yaml:7: workpiece.support: 'roller' is a cylinder whose axis is not vertical (on "
+        "its "
         "side): it has no top face (a top face is a horizontal face at the top of the body"}},
       {head + "  support: clamp\n" + obstacles,
        {"workpiece.support: 'clamp' is attached to the workpiece: a support stands in the world"}},
@@ -354,7 +378,8 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
       {"units: {length: mm, angle: deg}\nrobot: {model: " + model +
            ", footprint: {box: [500, 500, 450]}, bounds: {z: [-100, 900]}}\n"
            "workpiece: {paths: [{file: parts/bead.csv}]}\n",
-       {"robot.bounds.z: expected heights at or above the floor (z = 0), found a minimum of -0.1 m"}},
+       {"robot.bounds.z: expected heights at or above the floor (z = 0), found a minimum of -0.1 "
+        "m"}},
       {head + obstacles + "  - {name: fixture, box: [1, 1, 1], attach: part}\n",
        {"obstacles[4].attach: expected workpiece (posed in the part frame, moving with the part), "
         "robot (posed in the base frame, moving with the base) or world, found 'part'"}},
@@ -380,7 +405,8 @@ TEST_F(SceneTest, SupportsAttachmentsAllowedContactsAndVaryAsAList) {
   for (const Case& c : cases) {
     const std::string message = Load(c.text);
     for (const std::string& part : c.message) {
-      EXPECT_NE(message.find(part), std::string::npos) << "missing '" << part << "' in: " << message;
+      EXPECT_NE(message.find(part), std::string::npos)
+          << "missing '" << part << "' in: " << message;
     }
   }
 }
@@ -402,8 +428,9 @@ TEST_F(SceneTest, PerFileUnitsAndScaleAndABoxWorkpiece) {
   EXPECT_NEAR(s.paths[1].points_P[1].x(), 2.54, kTol);
   EXPECT_NEAR(s.workpiece_mesh.mesh.vertices[1].x(), 0.1, kTol);
   EXPECT_NEAR(s.obstacles[0].shape.mesh.vertices[1].x(), 1.0, kTol);
-  Write("scene.yaml", head + "workpiece: {box: [0.4, 0.2, 0.1], paths: [{file: parts/bead.csv, "
-                             "units: mm, tool_axis: normal}]}\n");
+  Write("scene.yaml", head +
+                          "workpiece: {box: [0.4, 0.2, 0.1], paths: [{file: parts/bead.csv, "
+                          "units: mm, tool_axis: normal}]}\n");
   const placement::Scene box = LoadScene((dir_ / "scene.yaml").string());
   EXPECT_EQ(box.workpiece_mesh.kind, placement::Shape::Kind::kBox);
   EXPECT_NEAR(box.workpiece_mesh.box_size.y(), 0.2, kTol);
@@ -423,12 +450,14 @@ TEST_F(SceneTest, PerFileUnitsAndScaleAndABoxWorkpiece) {
        "workpiece.mesh.file: missing required key"},
       {head + "workpiece: {mesh: {file: parts/none.obj}, paths: [{file: parts/bead.csv}]}\n",
        "workpiece.mesh.file: cannot open mesh file"},
-      {head + "workpiece: {box: [1, 1, 1], mesh: parts/part.obj, paths: [{file: parts/bead.csv}]}\n",
+      {head +
+           "workpiece: {box: [1, 1, 1], mesh: parts/part.obj, paths: [{file: parts/bead.csv}]}\n",
        "workpiece: expected exactly one of box, cylinder, mesh, found 2"},
   };
   for (const Case& c : cases) {
     const std::string message = Load(c.text);
-    EXPECT_NE(message.find(c.message), std::string::npos) << "missing '" << c.message << "' in: " << message;
+    EXPECT_NE(message.find(c.message), std::string::npos)
+        << "missing '" << c.message << "' in: " << message;
   }
 }
 
@@ -441,7 +470,6 @@ TEST_F(SceneTest, ErrorsCarryTheLine) {
       << message;
 }
 
-
 // The scene text with its one path entry replaced by `entry` (a flow mapping's inner keys).
 std::string WithPathEntry(std::string text, const std::string& entry) {
   const std::string from = "    - {file: parts/bead.csv}\n";
@@ -450,9 +478,10 @@ std::string WithPathEntry(std::string text, const std::string& entry) {
 }
 
 TEST_F(SceneTest, ProcessDefaultsAndPerPathOverridesInSiUnits) {
-  Write("scene.yaml", WithPathEntry(SceneText("", "process: {tool_axis: [0, 0, -2], tilt: 15, "
-                                                  "spin: [-30, 30], min_index: 0.4, "
-                                                  "max_joint_step: 10, travel_angle: 5}\n"),
+  Write("scene.yaml", WithPathEntry(SceneText("",
+                                              "process: {tool_axis: [0, 0, -2], tilt: 15, "
+                                              "spin: [-30, 30], min_index: 0.4, "
+                                              "max_joint_step: 10, travel_angle: 5}\n"),
                                     ", tool_axis: normal, tilt: 5, spin: free"));
   const placement::Scene s = LoadScene((dir_ / "scene.yaml").string());
   EXPECT_EQ(s.process.tool_axis.kind, placement::ToolAxis::Kind::kDirection);
@@ -491,7 +520,8 @@ TEST_F(SceneTest, CsvRowsWithAnAxisGiveUnitAxesPerPoint) {
   ASSERT_EQ(s.paths[0].axes_P.size(), 2u);
   EXPECT_LT((s.paths[0].axes_P[0] - Eigen::Vector3d(0, 0, -1)).norm(), kTol);
   EXPECT_LT((s.paths[0].axes_P[1] - Eigen::Vector3d(1, 0, -1).normalized()).norm(), kTol);
-  EXPECT_LT((s.paths[0].points_P[1] - Eigen::Vector3d(0.1, 0, 0)).norm(), kTol);  // mm, axes unit-free
+  EXPECT_LT((s.paths[0].points_P[1] - Eigen::Vector3d(0.1, 0, 0)).norm(),
+            kTol);  // mm, axes unit-free
 }
 
 TEST_F(SceneTest, BadProcessValuesNameTheKeyAndLine) {
@@ -529,7 +559,8 @@ TEST_F(SceneTest, NormalNeedsTheWorkpieceMesh) {
   EXPECT_NE(error.find("process.tool_axis"), std::string::npos) << error;
   EXPECT_NE(error.find("workpiece.mesh"), std::string::npos) << error;
   std::string entry = WithPathEntry(SceneText(), ", tool_axis: normal");
-  entry.erase(entry.find("  mesh: parts/part.obj\n"), std::string("  mesh: parts/part.obj\n").size());
+  entry.erase(entry.find("  mesh: parts/part.obj\n"),
+              std::string("  mesh: parts/part.obj\n").size());
   const std::string per_path = Load(entry);
   EXPECT_NE(per_path.find("workpiece.paths[0].tool_axis"), std::string::npos) << per_path;
 }
@@ -539,7 +570,8 @@ TEST_F(SceneTest, UrdfRobotBringsItsLinkMeshesDhRobotNone) {
   EXPECT_TRUE(LoadScene((dir_ / "scene.yaml").string()).link_meshes.empty());
   const std::string urdf = WORKCELL_SHARED_DIR "/data/robots/kuka_kr16_2/urdf/kr16_2.urdf";
   if (!fs::exists(urdf)) GTEST_SKIP() << urdf << " is absent: the URDFs are read from ../shared";
-  Write("urdf.yaml", "robot: {model: " + urdf + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
+  Write("urdf.yaml",
+        "robot: {model: " + urdf + "}\nworkpiece: {paths: [{file: parts/bead.csv}]}\n");
   const placement::Scene scene = LoadScene((dir_ / "urdf.yaml").string());
   ASSERT_EQ(scene.link_meshes.size(), 6u);
   ASSERT_EQ(scene.robot.link_meshes.size(), 6u);
@@ -565,11 +597,12 @@ TEST_F(SceneTest, UrdfRobotBringsItsLinkMeshesDhRobotNone) {
 TEST_F(SceneTest, UnreadableLinkMeshNamesTheFileAndTheJoint) {
   // A two-link URDF whose moving link's collision mesh is no mesh.
   Write("junk.stl", "this is not a mesh\n");
-  Write("arm.urdf",
-        "<robot name='arm'><link name='base'/>"
-        "<link name='arm'><collision><geometry><mesh filename='junk.stl'/></geometry></collision>"
-        "</link><joint name='j1' type='revolute'><parent link='base'/><child link='arm'/>"
-        "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>\n");
+  Write(
+      "arm.urdf",
+      "<robot name='arm'><link name='base'/>"
+      "<link name='arm'><collision><geometry><mesh filename='junk.stl'/></geometry></collision>"
+      "</link><joint name='j1' type='revolute'><parent link='base'/><child link='arm'/>"
+      "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>\n");
   // LoadLinkMeshes is what the scene loader calls; here straight on the one-joint model.
   const robot::RobotModel model = LoadRobotModel((dir_ / "arm.urdf").string());
   ASSERT_EQ(model.link_meshes.size(), 1u);

@@ -4,6 +4,7 @@
 #include "workcell/io/scene_settings.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,6 @@
 #include <type_traits>
 #include <vector>
 
-#include <unistd.h>
-
 #include "workcell/common/input_error.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/objective.h"
@@ -26,7 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kBegin = "<!-- settings: generated from io/include/workcell/io/scene_settings.h -->\n";
+const char* const kBegin =
+    "<!-- settings: generated from io/include/workcell/io/scene_settings.h -->\n";
 const char* const kEnd = "<!-- settings: end -->\n";
 
 std::string Slurp(const fs::path& path) {
@@ -96,8 +96,9 @@ class SceneSettingsTest : public ::testing::Test {
                         << "hpa: {" << hpa << "}\n"
                         << "process: {tool_axis: [0, 0, -1]" << (process.empty() ? "" : ", ")
                         << process << "}\n"
-                        << "workpiece: {paths: [{file: seam.csv" << (path_process.empty() ? "" : ", ")
-                        << path_process << "}], pose: {xyz: [1, 0, 0.5]}}\n"
+                        << "workpiece: {paths: [{file: seam.csv"
+                        << (path_process.empty() ? "" : ", ") << path_process
+                        << "}], pose: {xyz: [1, 0, 0.5]}}\n"
                         << "placement: {" << placement << "}\n";
     return path.string();
   }
@@ -109,9 +110,10 @@ class SceneSettingsTest : public ::testing::Test {
 // rest as their declaration words it.
 void ExpectRefusedAsDeclared(const Setting& s, const InputError& e) {
   const bool bounded = std::isfinite(s.min) || std::isfinite(s.max);
-  const std::string expected = s.kind == SettingKind::kNumber && !bounded ? "expected a finite number"
-                               : s.Expected() == "a length"              ? "expected a length within"
-                                                            : "expected " + s.Expected() + ", found";
+  const std::string expected =
+      s.kind == SettingKind::kNumber && !bounded ? "expected a finite number"
+      : s.Expected() == "a length"               ? "expected a length within"
+                                                 : "expected " + s.Expected() + ", found";
   EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
 }
 
@@ -157,7 +159,6 @@ TEST_F(SceneSettingsTest, TheReaderTakesEveryDeclaredSettingAndRefusesWhatItsBou
     } catch (const InputError& e) {
       EXPECT_EQ(e.key(), "workpiece.paths[0]." + std::string(s.key)) << e.what();
       ExpectRefusedAsDeclared(s, e);
-
     }
   });
 }

@@ -1,13 +1,13 @@
 #pragma once
 // A reader of the figures' SVG for tests: tags, elements by class, the scale an axis states.
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace workcell::test {
 
@@ -69,7 +69,8 @@ inline std::vector<Tag> Tags(const std::string& doc) {
 }
 
 // The tags of every element of class `cls`, each with its content (for a <g>: up to its </g>).
-inline std::vector<std::vector<Tag>> Elements(const std::vector<Tag>& tags, const std::string& cls) {
+inline std::vector<std::vector<Tag>> Elements(const std::vector<Tag>& tags,
+                                              const std::string& cls) {
   std::vector<std::vector<Tag>> out;
   for (std::size_t k = 0; k < tags.size(); ++k) {
     if (tags[k].closing || tags[k].Attribute("class") != cls) continue;

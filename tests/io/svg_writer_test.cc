@@ -1,10 +1,10 @@
 #include "svg_writer.h"
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "xml_well_formed.h"
 
@@ -28,19 +28,26 @@ TEST(SvgWriterTest, RepairsUtf8AsUnicodeRecommends) {
   // A Latin-1 byte, as a name read from a Latin-1 file would bring.
   EXPECT_EQ(XmlEscape("caf\xE9", false), "caf" + kFffd);
   // One replacement per maximal invalid subsequence (what Python's "replace" gives too).
-  EXPECT_EQ(XmlEscape("\xC0\xAF", false), kFffd + kFffd);                  // overlong '/'
-  EXPECT_EQ(XmlEscape("\xED\xA0\x80", false), kFffd + kFffd + kFffd);      // a surrogate
+  EXPECT_EQ(XmlEscape("\xC0\xAF", false), kFffd + kFffd);                          // overlong '/'
+  EXPECT_EQ(XmlEscape("\xED\xA0\x80", false), kFffd + kFffd + kFffd);              // a surrogate
   EXPECT_EQ(XmlEscape("\xF4\x90\x80\x80", false), kFffd + kFffd + kFffd + kFffd);  // > U+10FFFF
-  EXPECT_EQ(XmlEscape("\xE2\x82" "A", false), kFffd + "A");                // truncated, then ASCII
-  EXPECT_EQ(XmlEscape("x\xF0\x9F\x98", false), "x" + kFffd);               // truncated at the end
+  EXPECT_EQ(XmlEscape("\xE2\x82"
+                      "A",
+                      false),
+            kFffd + "A");                                     // truncated, then ASCII
+  EXPECT_EQ(XmlEscape("x\xF0\x9F\x98", false), "x" + kFffd);  // truncated at the end
   EXPECT_EQ(XmlEscape("\xFF\xFE", false), kFffd + kFffd);
-  EXPECT_EQ(XmlEscape("\x80", false), kFffd);                              // lone continuation
+  EXPECT_EQ(XmlEscape("\x80", false), kFffd);  // lone continuation
   // U+FFFE and U+FFFF are valid UTF-8 but not XML characters.
   EXPECT_EQ(XmlEscape("\xEF\xBF\xBE\xEF\xBF\xBF", false), kFffd + kFffd);
 }
 
 TEST(SvgWriterTest, DropsControlCharacters) {
-  EXPECT_EQ(XmlEscape(std::string("a\x01\x1F\x7F" "b\tc\nd\re", 11), false), "ab\tc\nde");
+  EXPECT_EQ(XmlEscape(std::string("a\x01\x1F\x7F"
+                                  "b\tc\nd\re",
+                                  11),
+                      false),
+            "ab\tc\nde");
   EXPECT_EQ(XmlEscape(std::string("nul\0!", 5), true), "nul!");
   EXPECT_EQ(XmlEscape("next\xC2\x85line", false), "nextline");  // U+0085, a C1 control
   EXPECT_EQ(XmlEscape("\xC2\xA0", false), "\xC2\xA0");          // U+00A0 is text
@@ -114,7 +121,8 @@ TEST(SvgWriterTest, AnyBytesGiveWellFormedXml) {
     svg.Element("rect", {{"fill", text}});
     svg.Text({{"font-family", text}}, text);
     const std::string doc = svg.Finish();
-    ASSERT_EQ(test::XmlWellFormedError(doc), "") << "input bytes: " << ::testing::PrintToString(text);
+    ASSERT_EQ(test::XmlWellFormedError(doc), "")
+        << "input bytes: " << ::testing::PrintToString(text);
   }
 }
 

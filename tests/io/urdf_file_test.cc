@@ -1,4 +1,3 @@
-#include "workcell/io/hpa_json.h"
 #include "workcell/io/urdf_file.h"
 
 #include <gtest/gtest.h>
@@ -9,21 +8,22 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <numbers>
 
 #include "test_models.h"
+#include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
+#include "workcell/io/hpa_json.h"
 #include "workcell/io/hpa_outputs.h"
+#include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
-#include "workcell/io/model_file.h"
-#include "workcell/common/input_error.h"
 
 namespace workcell::io {
 namespace {
@@ -561,7 +561,8 @@ TEST_F(UrdfFileTest, AxesInAnyDirectionAreNormalised) {
 }
 
 TEST_F(UrdfFileTest, ContinuousJointsTurnFully) {
-  const robot::RobotModel dut = LoadRobotModel(Write("continuous.urdf", TwoJointArm("continuous", "")));
+  const robot::RobotModel dut =
+      LoadRobotModel(Write("continuous.urdf", TwoJointArm("continuous", "")));
   ASSERT_EQ(dut.num_joints(), 2);
   EXPECT_DOUBLE_EQ(dut.joints[1].q_min, -kPi);
   EXPECT_DOUBLE_EQ(dut.joints[1].q_max, kPi);
@@ -725,10 +726,9 @@ TEST_F(UrdfFileTest, TheLinksMustFormATree) {
   // l1 is the child of j1 and of j3: urdfdom links it under base and under l2, so the walk down
   // from base for the default tip would never end.
   const std::string two_parents =
-      Write("two_parents.urdf", Robot(Link("base") + Link("l1") + Link("l2") +
-                                      Joint("j1", "revolute", "base", "l1") +
-                                      Joint("j2", "revolute", "l1", "l2") +
-                                      Joint("j3", "revolute", "l2", "l1")));
+      Write("two_parents.urdf",
+            Robot(Link("base") + Link("l1") + Link("l2") + Joint("j1", "revolute", "base", "l1") +
+                  Joint("j2", "revolute", "l1", "l2") + Joint("j3", "revolute", "l2", "l1")));
   EXPECT_TRUE(Contains(LoadError(two_parents),
                        two_parents + ": link 'l1' is the child of two joints, 'j1' (line 6) and "
                                      "'j3' (line 20)"));
@@ -738,10 +738,10 @@ TEST_F(UrdfFileTest, TheLinksMustFormATree) {
       Write("self.urdf", Robot(Link("base") + Link("l1") + Joint("j1", "revolute", "base", "l1") +
                                Joint("weld", "fixed", "l1", "l1")));
   EXPECT_TRUE(Contains(LoadError(self), self + ": link 'l1' is the child of two joints"));
-  const std::string loop =
-      Write("loop.urdf", Robot(Link("base") + Link("l1") + Link("a") + Link("b") +
-                               Joint("j1", "revolute", "base", "l1") +
-                               Joint("ja", "revolute", "a", "b") + Joint("jb", "revolute", "b", "a")));
+  const std::string loop = Write(
+      "loop.urdf", Robot(Link("base") + Link("l1") + Link("a") + Link("b") +
+                         Joint("j1", "revolute", "base", "l1") + Joint("ja", "revolute", "a", "b") +
+                         Joint("jb", "revolute", "b", "a")));
   EXPECT_TRUE(Contains(LoadError(loop), loop + ": the joints form a loop through link 'a'"));
 }
 
@@ -750,13 +750,14 @@ TEST_F(UrdfFileTest, DeeplyNestedXmlIsRejectedBeforeTinyXmlRecurses) {
   for (int k = 0; k < 100000; ++k) deep += "<a>";
   for (int k = 0; k < 100000; ++k) deep += "</a>";
   const std::string path = Write("deep.urdf", deep + "</robot>\n");
-  EXPECT_TRUE(Contains(LoadError(path), path + ": line 2: XML elements nested more than 1000 deep"));
+  EXPECT_TRUE(
+      Contains(LoadError(path), path + ": line 2: XML elements nested more than 1000 deep"));
   // Comments, CDATA, quoted '>' and empty elements do not count as nesting.
   std::string flat = "<!-- <a><a><a> -->";
   for (int k = 0; k < 2000; ++k) flat += "<gazebo reference=\"x>" + std::to_string(k) + "\"/>";
-  const std::string shallow = Write(
-      "shallow.urdf", Robot(flat + "<![CDATA[<a><a>]]>" + Link("base") + Link("l1") +
-                            Joint("j1", "revolute", "base", "l1")));
+  const std::string shallow =
+      Write("shallow.urdf", Robot(flat + "<![CDATA[<a><a>]]>" + Link("base") + Link("l1") +
+                                  Joint("j1", "revolute", "base", "l1")));
   EXPECT_EQ(LoadRobotModel(shallow).num_joints(), 1);
 }
 
@@ -808,14 +809,19 @@ TEST(UrdfLoaderTest, DhModelsFlangeIsTheUrdfsTool0) {
   SKIP_WITHOUT_SHARED_ROBOTS();
   // mh12.urdf's tool0 rpy is (3.1415926, -1.570796, 0): 3e-7 rad from the half and quarter turns.
   const std::vector<FlangeCase> cases = {
-      {"models/motoman_mh12.yaml", kMh12Urdf,
+      {"models/motoman_mh12.yaml",
+       kMh12Urdf,
        [](const std::vector<double>& q) {
          return std::vector<double>{q[0], q[1] - 90 * kDeg, q[2], q[3], q[4], q[5]};
        },
-       {0, 0, 0.450}, 1e-6},
+       {0, 0, 0.450},
+       1e-6},
       {"models/kuka_kr16_2.yaml", kKukaUrdf, KukaDhJoints, {0, 0, 0}, 1e-9},
-      {"models/abb_irb2400.yaml", kAbbUrdf, [](const std::vector<double>& q) { return q; },
-       {0, 0, 0}, 1e-9},
+      {"models/abb_irb2400.yaml",
+       kAbbUrdf,
+       [](const std::vector<double>& q) { return q; },
+       {0, 0, 0},
+       1e-9},
   };
   const double kPositionTol = 1e-9;  // m: the URDFs and the models give the same lengths
   for (const FlangeCase& c : cases) {

@@ -244,8 +244,7 @@ inline std::string XmlWellFormedError(std::string_view doc) {
 
 /// Whether python3 with xml.dom.minidom can be run, for a second opinion.
 inline bool HavePythonXml() {
-  static const bool have =
-      std::system("python3 -c 'import xml.dom.minidom' > /dev/null 2>&1") == 0;
+  static const bool have = std::system("python3 -c 'import xml.dom.minidom' > /dev/null 2>&1") == 0;
   return have;
 }
 

@@ -1,11 +1,11 @@
 #include "yaml_reader.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "workcell/common/input_error.h"
 
@@ -17,8 +17,9 @@ namespace fs = std::filesystem;
 class YamlReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("yaml_reader_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    dir_ =
+        fs::temp_directory_path() /
+        ("yaml_reader_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }

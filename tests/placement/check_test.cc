@@ -1,18 +1,18 @@
-#include "workcell/io/figures.h"
-#include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <numbers>
 
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/robot/pose.h"
+#include "workcell/io/figures.h"
 #include "workcell/io/model_file.h"
+#include "workcell/io/scene_file.h"
+#include "workcell/robot/pose.h"
 
 namespace workcell::placement {
 namespace {
@@ -21,7 +21,6 @@ namespace {
 HpaProfileSet SceneProfiles(const Scene& scene) {
   return ProfileSetFromResult(hpa::ComputeHpa(scene.robot, scene.hpa.options), scene.hpa.threshold);
 }
-
 
 namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
@@ -38,9 +37,9 @@ struct Probe {
 const Probe kProbes[] = {
     {"front", 0, 1.0, 0.0, true},
     {"front_side", 120, 1.2, 0.2, true},
-    {"dead_sector", 180, 1.3, 0.0, false},   // in the front profile, but joint 1 cannot turn there
+    {"dead_sector", 180, 1.3, 0.0, false},  // in the front profile, but joint 1 cannot turn there
     {"dead_sector_edge", -176, 1.2, 0.0, false},
-    {"back_only", 180, 0.95, 0.0, true},     // only the back profile accepts it
+    {"back_only", 180, 0.95, 0.0, true},  // only the back profile accepts it
     {"too_close", 0, 0.3, 0.0, false},
     {"too_high", 30, 1.0, 1.3, false},
     {"too_far", -60, 1.7, 0.0, false},
@@ -74,9 +73,9 @@ class CheckTest : public ::testing::Test {
         << "  base: {xyz: [0.5, 0.2, 0.45], rpy: [" << rpy_B.x() << ", " << rpy_B.y() << ", "
         << rpy_B.z() << "]}\n"
         << "hpa: {threshold: 0.5, samples: 400000, cell: 0.01, seed: 1}\n"
-        << "workpiece:\n  paths:\n" << paths
-        << "  pose: {xyz: [1.2, -0.3, 0.6], rpy: [" << rpy_P.x() << ", " << rpy_P.y() << ", "
-        << rpy_P.z() << "]}\n";
+        << "workpiece:\n  paths:\n"
+        << paths << "  pose: {xyz: [1.2, -0.3, 0.6], rpy: [" << rpy_P.x() << ", " << rpy_P.y()
+        << ", " << rpy_P.z() << "]}\n";
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
@@ -90,7 +89,8 @@ TEST_F(CheckTest, ClassifiesEveryProbeThroughRotatedFrames) {
   const Scene scene = io::LoadScene((dir_ / "scene.yaml").string());
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
-  const CheckResult result = CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
+  const CheckResult result =
+      CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths, 0.005);
   ASSERT_EQ(result.paths.size(), std::size(kProbes));
   int expected_outside = 0;
   for (std::size_t k = 0; k < result.paths.size(); ++k) {
@@ -124,7 +124,8 @@ TEST_F(CheckTest, DensifiesSoThatAPathLeavingBetweenVerticesIsCaught) {
   ASSERT_TRUE(region.Contains(across.points_P[1]));
   const CheckResult result = CheckPaths(region, I, I, {across}, 0.005);
   EXPECT_GT(result.outside, 0);
-  EXPECT_GE(result.points, static_cast<int>(std::ceil((across.points_P[1] - across.points_P[0]).norm() / 0.005)));
+  EXPECT_GE(result.points,
+            static_cast<int>(std::ceil((across.points_P[1] - across.points_P[0]).norm() / 0.005)));
 }
 
 TEST(SceneRegionTest, AJointOneAboutMinusZTurnsTheArmTheOtherWay) {
@@ -159,7 +160,8 @@ TEST(UrdfSceneTest, KukaFromItsUrdfWithItsBaseMeshAsFootprint) {
       << "workpiece: {paths: [{file: probe.csv}]}\n";
   Scene scene = io::LoadScene((dir / "scene.yaml").string());
   EXPECT_EQ(scene.footprint.kind, Shape::Kind::kMesh);
-  EXPECT_NE(scene.footprint.mesh_file.find("base_link"), std::string::npos) << scene.footprint.mesh_file;
+  EXPECT_NE(scene.footprint.mesh_file.find("base_link"), std::string::npos)
+      << scene.footprint.mesh_file;
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   ASSERT_FALSE(profiles.front.empty());

@@ -1,21 +1,20 @@
 #include "workcell/placement/collision.h"
-#include "workcell/placement/tessellation.h"
-
-#include "workcell/io/mesh_file.h"
-#include "workcell/io/model_file.h"
-#include "workcell/robot/kinematics.h"
-
-#include <filesystem>
-#include <fstream>
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-#include <random>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
 #include "test_models.h"
+#include "workcell/io/mesh_file.h"
+#include "workcell/io/model_file.h"
+#include "workcell/placement/tessellation.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::placement {
 namespace {
@@ -169,7 +168,8 @@ TEST_F(CollisionTest, PathPointsAgainstObstacles) {
   post.X_AO = At(0, 0.5, 0);
   scene_.obstacles.push_back(post);
   const CollisionWorld dut(scene_);
-  const std::vector<Eigen::Vector3d> points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0)};
+  const std::vector<Eigen::Vector3d> points = {Eigen::Vector3d(0, 0, 0),
+                                               Eigen::Vector3d(0.1, 0, 0)};
   // The part at x = 0.35: point 2 at x = 0.45 lies 0.05 inside the box (from 0.4).
   const Clearance inside = dut.QueryPoints(points, At(0.35, 0, 0), At(-1, 0, 0), true);
   EXPECT_NEAR(inside.distance, -0.05, 1e-12);
@@ -224,8 +224,8 @@ TEST(ArmCollisionWorldTest, UrdfForearmMeshThroughAWallNamesTheLinkAndTheWall) {
   wall.name = "wall";
   wall.shape.kind = Shape::Kind::kBox;
   wall.shape.box_size = Eigen::Vector3d(kSide, kSide, kThickness);
-  wall.X_AO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_B)
-                           .toRotationMatrix();
+  wall.X_AO.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_B).toRotationMatrix();
   wall.X_AO.translation() = p_BWall;
   // Independent of the code under test: the forearm's vertices lie on both sides of the wall's
   // plane within its square, no vertex of links 1 to 3 comes within 0.05 m of the wall's box, and
@@ -243,15 +243,15 @@ TEST(ArmCollisionWorldTest, UrdfForearmMeshThroughAWallNamesTheLinkAndTheWall) {
   for (int i = 0; i < 3; ++i) {
     for (const Eigen::Vector3d& v : scene.link_meshes[i].vertices) {
       const Eigen::Vector3d p_O = X_OB * (data.X_BJ[i] * v);
-      const Eigen::Vector3d outside =
-          (p_O.cwiseAbs() - 0.5 * wall.shape.box_size).cwiseMax(0.0);
+      const Eigen::Vector3d outside = (p_O.cwiseAbs() - 0.5 * wall.shape.box_size).cwiseMax(0.0);
       ASSERT_GT(outside.norm(), kAway) << "link " << i + 1 << " is near the wall";
     }
   }
   EXPECT_GT((X_OB * data.X_BT.translation()).norm(), 0.2);
   scene.obstacles.push_back(wall);
   {
-    const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+    const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(),
+                                Eigen::Isometry3d::Identity());
     EXPECT_FALSE(dut.empty());
     const ArmContact contact = dut.Query(scene.robot, data);
     EXPECT_EQ(contact.body, "link 4");
@@ -309,13 +309,13 @@ TEST_F(ToolContactTest, ToolBodyAcrossThePartIsCaughtForPrimitiveAndMeshTools) {
   Scene tilted = scene_;
   Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();
   // F's z along +x: the tool from x = -0.2 to the TCP at x = 0.1, at the cube's top face height.
-  X_BF.linear() = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitY())
-                      .toRotationMatrix();
+  X_BF.linear() =
+      Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitY()).toRotationMatrix();
   X_BF.translation() = Eigen::Vector3d(-0.2, 0, 0.045);
   data_.X_BJ[5] = X_BF;
   {
-    const ArmCollisionWorld dut(tilted, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
-                                kContact);
+    const ArmCollisionWorld dut(tilted, Eigen::Isometry3d::Identity(),
+                                Eigen::Isometry3d::Identity(), kContact);
     const ArmContact contact = dut.Query(tilted.robot, data_);
     EXPECT_EQ(contact.body, "tool");
     EXPECT_EQ(contact.other, "workpiece");
@@ -365,7 +365,7 @@ TEST_F(ToolContactTest, AmongManyObstaclesTheFirstTouchedInSceneOrderIsNamed) {
       scene.obstacles.push_back(o);
     }
     const int first = reversed ? 300 : 100, second = reversed ? 100 : 300;
-    scene.obstacles[first].X_AO = At(0, 0, 1.1);   // across the tool's body
+    scene.obstacles[first].X_AO = At(0, 0, 1.1);  // across the tool's body
     scene.obstacles[second].X_AO = At(0, 0, 1.2);
     const ArmCollisionWorld dut(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
                                 kContact);
@@ -419,7 +419,8 @@ TEST_F(CollisionTest, ManyObstaclesLeastDistanceIsTheLeastOfEveryPair) {
     // other, furniture, are reported too and left out here).
     std::vector<Clearance> all;
     for (const Clearance& c : dut.Violations(X_WP, X_WB, kInfinite)) {
-      if (c.pair.rfind("workpiece/", 0) == 0 || c.pair.rfind("footprint/", 0) == 0) all.push_back(c);
+      if (c.pair.rfind("workpiece/", 0) == 0 || c.pair.rfind("footprint/", 0) == 0)
+        all.push_back(c);
     }
     ASSERT_EQ(all.size(), 2u * 300u + 1u);
     const Clearance least = dut.Query(X_WP, X_WB);
@@ -427,8 +428,7 @@ TEST_F(CollisionTest, ManyObstaclesLeastDistanceIsTheLeastOfEveryPair) {
     EXPECT_EQ(least.pair, all[0].pair) << trial;
     overlapping += least.distance < 0.0;
 
-    const std::vector<Clearance> points =
-        dut.PointViolations(path.points_P, X_WP, X_WB, kInfinite);
+    const std::vector<Clearance> points = dut.PointViolations(path.points_P, X_WP, X_WB, kInfinite);
     ASSERT_EQ(points.size(), path.points_P.size());
     Clearance nearest{kInfinite, "", -1};
     for (const Clearance& c : points) {
@@ -512,8 +512,9 @@ TEST(ArmCollisionWorldTest, LinkCapsulesAgainstAMeshMatchTheSampledSurface) {
     bool ambiguous = false;
     for (int i = 0; i < 6 && expected.empty() && !ambiguous; ++i) {
       Eigen::Vector3d s0 = data.X_BJ[i].translation();
-      Eigen::Vector3d s1 = i + 1 < 6 ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
-                                     : Eigen::Vector3d((data.X_BJ[5] * scene.robot.X_NF).translation());
+      Eigen::Vector3d s1 = i + 1 < 6
+                               ? Eigen::Vector3d(data.X_BJ[i + 1].translation())
+                               : Eigen::Vector3d((data.X_BJ[5] * scene.robot.X_NF).translation());
       double least2 = std::numeric_limits<double>::infinity();
       const Eigen::Vector3d d = s1 - s0;
       const double length2 = d.squaredNorm();
@@ -573,7 +574,8 @@ TEST_F(CollisionTest, MeshAgainstBoxAndCylinderMatchesTheSampledSurface) {
   constexpr double kSpacing = 0.002;  // m
   std::vector<Eigen::Vector3d> samples_P;
   for (const Eigen::Vector3i& t : sheet.triangles) {
-    const Eigen::Vector3d a = sheet.vertices[t[0]], b = sheet.vertices[t[1]], c = sheet.vertices[t[2]];
+    const Eigen::Vector3d a = sheet.vertices[t[0]], b = sheet.vertices[t[1]],
+                          c = sheet.vertices[t[2]];
     const int n = static_cast<int>(std::ceil(std::max((b - a).norm(), (c - a).norm()) / kSpacing));
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {

@@ -3,12 +3,12 @@
 // needs, every 15 deg of spin, no refinement): on the sample cells at their placed poses, and on
 // the UR5 benchmark cell, every path the lattice executes still executes and its worst index is
 // the same or higher.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/io/scene_file.h"
@@ -79,13 +79,19 @@ void ExpectNoWorse(const Case& c) {
 // spindle's holder grazes the casting, is not yet among them: there the lattice's chain reaches
 // 0.6135 and the search's 0.6114, its refinement stopping at the collision's boundary.)
 TEST(ExecutionSearchTest, NoWorseThanTheFineLatticeOnTheWeldingCell) {
-  ExpectNoWorse({"scenes/weld_bracket/scene.yaml", {1.053594204, 0.08714136, 0.325},
-                 {0, 0, -160.128947}, {0, 0, 0.45}, {0, 0, 0}});
+  ExpectNoWorse({"scenes/weld_bracket/scene.yaml",
+                 {1.053594204, 0.08714136, 0.325},
+                 {0, 0, -160.128947},
+                 {0, 0, 0.45},
+                 {0, 0, 0}});
 }
 
 TEST(ExecutionSearchTest, NoWorseThanTheFineLatticeOnTheUr5Cell) {
-  ExpectNoWorse({"bench/cells/ur5_weld_bracket/scene.yaml", {0.45, 0.05, 0.325}, {0, 0, 30},
-                 {0, 0, 0.3}, {0, 0, 0}});
+  ExpectNoWorse({"bench/cells/ur5_weld_bracket/scene.yaml",
+                 {0.45, 0.05, 0.325},
+                 {0, 0, 30},
+                 {0, 0, 0.3},
+                 {0, 0, 0}});
 }
 
 }  // namespace

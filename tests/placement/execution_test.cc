@@ -1,15 +1,14 @@
 #include "workcell/placement/execution.h"
 
-#include "workcell/common/input_error.h"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "test_models.h"
+#include "workcell/common/input_error.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/inverse_kinematics.h"
 #include "workcell/robot/kinematics.h"
@@ -68,8 +67,8 @@ class ExecutionTest : public ::testing::Test {
       }
       robot::ForwardKinematics(scene_.robot, q, &data);
       EXPECT_LT((data.X_BT.translation() - points[i]).norm(), kPositionTol) << "point " << i;
-      const double angle = std::acos(std::clamp(
-          data.X_BT.linear().col(2).dot(process.tool_axis.direction_P), -1.0, 1.0));
+      const double angle = std::acos(
+          std::clamp(data.X_BT.linear().col(2).dot(process.tool_axis.direction_P), -1.0, 1.0));
       EXPECT_LE(angle, process.tilt + 1e-6) << "point " << i;
       robot::GeometricJacobian(scene_.robot, data, &J);
       const double index =
@@ -78,7 +77,8 @@ class ExecutionTest : public ::testing::Test {
       EXPECT_GE(index, path.min_index - kIndexTol) << "point " << i;
       if (i > 0) {
         for (int j = 0; j < 6; ++j) {
-          EXPECT_LE(std::abs(point.q[j] - path.points[i - 1].q[j]), process.max_joint_step + kAngleTol)
+          EXPECT_LE(std::abs(point.q[j] - path.points[i - 1].q[j]),
+                    process.max_joint_step + kAngleTol)
               << "point " << i << " joint " << j + 1;
         }
       }
@@ -251,7 +251,8 @@ TEST_F(ExecutionTest, JointOneOutsideItsNarrowedRangeIsNamedWithItsValue) {
   EXPECT_NEAR(failure.value, std::atan2(-0.15, 0.9), 1e-9);
   EXPECT_NEAR(failure.limit, 10 * kDeg, 1e-12);
   EXPECT_NE(failure.message.find("joint 1 beyond its limit (-9.5 deg, limit 10 deg)"),
-            std::string::npos) << failure.message;
+            std::string::npos)
+      << failure.message;
 }
 
 TEST_F(ExecutionTest, ForearmThroughAWallIsNotExecutableAndNamesTheLinkAndTheWall) {
@@ -342,7 +343,8 @@ TEST_F(ExecutionTest, ToolBodyThroughTheWorkpieceNamesTheToolAndTheWorkpiece) {
   EXPECT_EQ(failure.body, "tool");
   EXPECT_EQ(failure.other, "workpiece");
   EXPECT_NE(failure.message.find("tool hits workpiece in every remaining solution"),
-            std::string::npos) << failure.message;
+            std::string::npos)
+      << failure.message;
 }
 
 TEST_F(ExecutionTest, SameResultForAnyThreadCount) {
@@ -465,7 +467,8 @@ TEST(ExecutableSizeTest, PathsBeyondTheLimitAreInputErrorsNamingThePathAndTheLim
     Polyline path;
     path.name = "line.csv";
     for (std::int64_t i = 0; i < n; ++i) {
-      path.points_P.emplace_back(length * static_cast<double>(i) / static_cast<double>(n - 1), 0, 0);
+      path.points_P.emplace_back(length * static_cast<double>(i) / static_cast<double>(n - 1), 0,
+                                 0);
     }
     return path;
   };
@@ -486,14 +489,16 @@ TEST(ExecutableSizeTest, PathsBeyondTheLimitAreInputErrorsNamingThePathAndTheLim
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("line.csv: " + std::to_string(limit + 1) + " points to execute"),
-              std::string::npos) << what;
+              std::string::npos)
+        << what;
     EXPECT_NE(what.find("at most " + std::to_string(limit) + " points a path"), std::string::npos)
         << what;
   }
   // Two vertices 1 km apart at 10 mm: 100,001 points once densified.
   EXPECT_THROW(RequireExecutableSize(scene_of(line(2, 1000.0), oriented), kSpacing), InputError);
   // No orientation: not executed, not refused.
-  EXPECT_NO_THROW(RequireExecutableSize(scene_of(line(limit + 1, 0.1), ProcessSettings{}), kSpacing));
+  EXPECT_NO_THROW(
+      RequireExecutableSize(scene_of(line(limit + 1, 0.1), ProcessSettings{}), kSpacing));
 }
 
 }  // namespace

@@ -3,13 +3,13 @@
 // error comes back at its turn; runs no turn takes end.
 #include "lookahead.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace workcell::placement::internal {
 namespace {

@@ -1,9 +1,9 @@
 #include "mesh_cache.h"
 
+#include <gtest/gtest.h>
+
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "workcell/placement/tessellation.h"
 

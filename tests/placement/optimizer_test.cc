@@ -1,25 +1,24 @@
-#include "workcell/io/scene_file.h"
 #include "workcell/placement/optimizer.h"
-#include "workcell/placement/support.h"
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <gtest/gtest.h>
-
-#include "test_models.h"
 #include <numbers>
 
-#include "workcell/hpa/hpa_frame.h"
+#include "test_models.h"
 #include "workcell/common/input_error.h"
-#include "workcell/placement/check.h"
+#include "workcell/hpa/hpa_frame.h"
+#include "workcell/io/figures.h"
+#include "workcell/io/gltf_export.h"
 #include "workcell/io/mesh_file.h"
 #include "workcell/io/placed_scene.h"
-#include "workcell/io/gltf_export.h"
-#include "workcell/io/figures.h"
+#include "workcell/io/scene_file.h"
+#include "workcell/placement/check.h"
+#include "workcell/placement/support.h"
 
 namespace workcell::placement {
 namespace {
@@ -28,7 +27,6 @@ namespace {
 HpaProfileSet SceneProfiles(const Scene& scene) {
   return ProfileSetFromResult(hpa::ComputeHpa(scene.robot, scene.hpa.options), scene.hpa.threshold);
 }
-
 
 namespace fs = std::filesystem;
 
@@ -98,13 +96,15 @@ TriangleMesh ReferenceShapeMesh(const Shape& shape) {
 }
 
 // Signed distance from p (in W) to a posed box or cylinder (negative inside).
-double DistanceToPrimitive(const Shape& shape, const Eigen::Isometry3d& X_W, const Eigen::Vector3d& p_W) {
+double DistanceToPrimitive(const Shape& shape, const Eigen::Isometry3d& X_W,
+                           const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p = X_W.inverse() * p_W;
   if (shape.kind == Shape::Kind::kBox) {
     const Eigen::Vector3d q = p.cwiseAbs() - 0.5 * shape.box_size;
     return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
   }
-  const Eigen::Vector2d q(std::hypot(p.x(), p.y()) - shape.radius, std::abs(p.z()) - 0.5 * shape.height);
+  const Eigen::Vector2d q(std::hypot(p.x(), p.y()) - shape.radius,
+                          std::abs(p.z()) - 0.5 * shape.height);
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
 }
 
@@ -143,8 +143,10 @@ double IndependentMinClearance(const Scene& scene, const PlacementResult& result
     std::vector<double> reach(mesh.triangles.size());
     for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
       const Eigen::Vector3i& f = mesh.triangles[t];
-      const Eigen::Vector3d c = a.X_W * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0);
-      for (int k = 0; k < 3; ++k) reach[t] = std::max(reach[t], (a.X_W * mesh.vertices[f[k]] - c).norm());
+      const Eigen::Vector3d c =
+          a.X_W * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0);
+      for (int k = 0; k < 3; ++k)
+        reach[t] = std::max(reach[t], (a.X_W * mesh.vertices[f[k]] - c).norm());
       order.emplace_back(DistanceToPrimitive(b.shape, b.X_W, c), t);
     }
     std::sort(order.begin(), order.end());
@@ -174,7 +176,8 @@ Resting RestingOn(const Scene& scene, const Eigen::Isometry3d& X_WP) {
   EXPECT_EQ(support.shape.kind, Shape::Kind::kBox);
   EXPECT_TRUE(support.X_AO.linear().col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
   double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& v : scene.workpiece_mesh.mesh.vertices) lowest = std::min(lowest, (X_WP * v).z());
+  for (const Eigen::Vector3d& v : scene.workpiece_mesh.mesh.vertices)
+    lowest = std::min(lowest, (X_WP * v).z());
   Resting r;
   r.gap = lowest - (support.X_AO.translation().z() + 0.5 * support.shape.box_size.z());
   r.inside = std::numeric_limits<double>::infinity();
@@ -255,21 +258,28 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   const double kFeasibilityTol = 1e-6;  // m: a constraint this near its bound is met (optimizer.cc)
   for (std::size_t a = 0; a < result.alternatives.size(); ++a) {
     const PlacementCandidate& c = result.alternatives[a];
-    EXPECT_GE(c.min_margin, scene.placement.margin - kFeasibilityTol) << GetParam() << " alternative " << a;
-    EXPECT_GE(c.min_clearance, scene.placement.clearance - kFeasibilityTol) << GetParam() << " alternative " << a;
+    EXPECT_GE(c.min_margin, scene.placement.margin - kFeasibilityTol)
+        << GetParam() << " alternative " << a;
+    EXPECT_GE(c.min_clearance, scene.placement.clearance - kFeasibilityTol)
+        << GetParam() << " alternative " << a;
     ASSERT_EQ(c.values.size(), result.varied.size());
     for (std::size_t b = 0; b < a; ++b) {
       if (c.initial || result.alternatives[b].initial) continue;  // kept however near
       double apart = 0.0;  // the largest difference, as a fraction of the bound range
       for (std::size_t v = 0; v < c.values.size(); ++v) {
         const std::string& name = result.varied[v];
-        const Bounds& bounds = name.rfind("robot.", 0) == 0 ? scene.robot_bounds : scene.workpiece_bounds;
+        const Bounds& bounds =
+            name.rfind("robot.", 0) == 0 ? scene.robot_bounds : scene.workpiece_bounds;
         const char axis = name.back();
-        const auto& range = axis == 'x' ? bounds.x : axis == 'y' ? bounds.y : axis == 'z' ? bounds.z : bounds.yaw;
+        const auto& range = axis == 'x'   ? bounds.x
+                            : axis == 'y' ? bounds.y
+                            : axis == 'z' ? bounds.z
+                                          : bounds.yaw;
         apart = std::max(apart, std::abs(c.values[v] - result.alternatives[b].values[v]) /
                                     (range->second - range->first));
       }
-      EXPECT_GT(apart, options.alternative_separation) << GetParam() << " alternatives " << b << ", " << a;
+      EXPECT_GT(apart, options.alternative_separation)
+          << GetParam() << " alternatives " << b << ", " << a;
     }
   }
 
@@ -294,7 +304,8 @@ TEST_P(SampleCellTest, PlacesFeasiblyAndTheResultChecksOut) {
   io::ExportPlacedCell(scene, result, region, (out / "cell.glb").string());
   const TriangleMesh cell = io::LoadMesh((out / "cell.glb").string(), 1.0);
   std::size_t body_triangles = 0;
-  for (const Obstacle& o : scene.obstacles) body_triangles += ReferenceShapeMesh(o.shape).triangles.size();
+  for (const Obstacle& o : scene.obstacles)
+    body_triangles += ReferenceShapeMesh(o.shape).triangles.size();
   EXPECT_GT(cell.triangles.size(), body_triangles + 1000);  // the region adds thousands
   Eigen::Vector3d lo = cell.vertices[0], hi = cell.vertices[0];
   for (const Eigen::Vector3d& v : cell.vertices) {
@@ -424,7 +435,8 @@ TEST(OptimizerTest, VerificationKeepsTheCandidateOfHighestExecutedIndex) {
     if (e.executable) EXPECT_LE(e.paths[0].worst_index, verified.value) << j;
   }
   EXPECT_GE(executed_again, 1);
-  const ExecutionResult again = ExecutePaths(scene, verified.X_WB, verified.X_WP, spacing, execution);
+  const ExecutionResult again =
+      ExecutePaths(scene, verified.X_WB, verified.X_WP, spacing, execution);
   EXPECT_TRUE(again.executable);
   EXPECT_EQ(again.paths[0].worst_index, verified.execution->paths[0].worst_index);
 
@@ -493,7 +505,6 @@ TEST(OptimizerTest, BadSearchSetupsAreInputErrors) {
   EXPECT_THROW(OptimizePlacement(scene, region, profiles, bad), InputError);
 }
 
-
 // A part on a long table next to a wall, drawn at the table's far end out of the arm's reach:
 // it must slide along the table to bring its seams into the region. Placed feasibly, resting on
 // the table, inside its edge, clear of the wall.
@@ -514,8 +525,8 @@ TEST(OptimizerTest, PartOnATableNextToAWallSlidesAlongItIntoTheRegion) {
   scene.workpiece_bounds.y = std::make_pair(-0.5, 2.5);
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
-  const CheckResult drawn = CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths,
-                                       0.5 * profiles.cell);
+  const CheckResult drawn =
+      CheckPaths(region, SceneHpaPose(scene), scene.X_WP, scene.paths, 0.5 * profiles.cell);
   EXPECT_FALSE(drawn.inside);
   EXPECT_EQ(drawn.outside, drawn.points);  // 2.5 m out: nothing reaches
   PlacementOptions options;
@@ -531,11 +542,10 @@ TEST(OptimizerTest, PartOnATableNextToAWallSlidesAlongItIntoTheRegion) {
   EXPECT_GE(PathPointClearance(scene, result.X_WP, result.X_WB, 0.5 * profiles.cell, &nearest),
             scene.placement.clearance - 1e-6)
       << nearest;
-  const CheckResult placed = CheckPaths(region, SceneHpaPose(scene), result.X_WP, scene.paths,
-                                        0.5 * profiles.cell);
+  const CheckResult placed =
+      CheckPaths(region, SceneHpaPose(scene), result.X_WP, scene.paths, 0.5 * profiles.cell);
   EXPECT_TRUE(placed.inside);
 }
-
 
 // An adjustable fixture (workpiece.bounds.z with a support): the part's height is searched and
 // the support rises to it; a pedestal (robot.bounds.z): the base's height is searched and the
@@ -590,15 +600,15 @@ ExecutionOptions SceneExecution(const Scene& scene, const HpaProfileSet& profile
 // (four floor guards around the footprint), and its east edge lets link 1 hit a guard. Every
 // seed finds a base in the pocket that executes, clear of the guards by an independent check.
 TEST(OptimizerTest, ABaseInANarrowPocketIsFoundWithEverySeed) {
-  Scene scene = io::LoadScene(std::string(WORKCELL_SOURCE_DIR) +
-                              "/bench/cells/pocket_kr16/scene.yaml");
+  Scene scene =
+      io::LoadScene(std::string(WORKCELL_SOURCE_DIR) + "/bench/cells/pocket_kr16/scene.yaml");
   const HpaProfileSet profiles = SceneProfiles(scene);
   const HpaRegion region = SceneRegion(scene, profiles);
   PlacementOptions options;
   options.execution = SceneExecution(scene, profiles);
   // Under the sanitizers (each execution 80 times slower) one seed.
-  for (const std::uint64_t seed : test::Sanitized() ? std::vector<std::uint64_t>{1}
-                                                    : std::vector<std::uint64_t>{1, 2, 3}) {
+  for (const std::uint64_t seed :
+       test::Sanitized() ? std::vector<std::uint64_t>{1} : std::vector<std::uint64_t>{1, 2, 3}) {
     options.seed = seed;
     const PlacementResult result = OptimizePlacement(scene, region, profiles, options);
     ASSERT_TRUE(result.feasible()) << "seed " << seed << ": " << result.BriefReport();
@@ -606,8 +616,8 @@ TEST(OptimizerTest, ABaseInANarrowPocketIsFoundWithEverySeed) {
     EXPECT_LE(std::abs(p_WB.x()), 0.035 + 1e-6) << seed;
     EXPECT_LE(std::abs(p_WB.y()), 0.035 + 1e-6) << seed;
     EXPECT_GE(IndependentMinClearance(scene, result), scene.placement.clearance - 1e-3) << seed;
-    const ExecutionResult again = ExecutePaths(scene, result.X_WB, result.X_WP,
-                                               0.5 * profiles.cell, *options.execution);
+    const ExecutionResult again =
+        ExecutePaths(scene, result.X_WB, result.X_WP, 0.5 * profiles.cell, *options.execution);
     EXPECT_TRUE(again.executable) << seed;
     EXPECT_EQ(again.paths[0].worst_index, result.executed_index) << seed;
     EXPECT_EQ(result.value, result.executed_index) << seed;

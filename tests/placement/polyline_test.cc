@@ -1,12 +1,12 @@
 #include "workcell/placement/polyline.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "workcell/common/input_error.h"
 

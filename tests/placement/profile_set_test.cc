@@ -1,8 +1,8 @@
 #include "workcell/placement/profile_set.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
@@ -17,8 +17,7 @@ hpa::HpaResult SmallHpa() {
   options.thresholds = {0.5, 0.7};
   options.cell = 0.02;
   options.lists = 40;
-  return hpa::ComputeHpa(io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml")),
-                         options);
+  return hpa::ComputeHpa(io::LoadRobotModel(test::SourcePath("models/motoman_mh12.yaml")), options);
 }
 
 TEST(ProfileSetTest, PicksTheThresholdsSmoothedLoopsAndKeepsTheMap) {

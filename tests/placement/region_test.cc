@@ -1,10 +1,10 @@
 #include "workcell/placement/region.h"
 
-#include <cmath>
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <numbers>
+#include <random>
 
 namespace workcell::placement {
 namespace {
@@ -46,10 +46,10 @@ TEST(AzimuthSectorTest, MembershipAndDistance) {
   const AzimuthSector dut(-170 * kDeg, 170 * kDeg);
   EXPECT_FALSE(dut.full());
   EXPECT_TRUE(dut.Contains(1, 0));
-  EXPECT_FALSE(dut.Contains(-1, 0));        // 180 deg: the dead sector
-  EXPECT_FALSE(dut.Contains(-1, -0.1));     // -174 deg
-  EXPECT_FALSE(dut.Contains(-1, 0.15));     // 171.5 deg
-  EXPECT_TRUE(dut.Contains(-1, 0.2));       // 168.7 deg
+  EXPECT_FALSE(dut.Contains(-1, 0));     // 180 deg: the dead sector
+  EXPECT_FALSE(dut.Contains(-1, -0.1));  // -174 deg
+  EXPECT_FALSE(dut.Contains(-1, 0.15));  // 171.5 deg
+  EXPECT_TRUE(dut.Contains(-1, 0.2));    // 168.7 deg
   EXPECT_TRUE(dut.Contains(0, 1));
   // Inside, far from both edges (both more than 90 deg away): the distance to the axis.
   EXPECT_NEAR(dut.SignedDistance(2, 0), 2.0, kTol);

@@ -3,14 +3,14 @@
 // whatever it expected; a cancelled run is never an answer; a run's error comes back when asked.
 #include "speculation.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace workcell::placement::internal {
 namespace {
@@ -51,8 +51,8 @@ std::vector<double> Walk(int workers, std::atomic<int>* runs, bool* incomplete_s
   double best = 0.0;
   std::vector<double> decisions;
   for (int k = 0; k < 40; ++k) {
-    speculation.Expect({{point(k), best}, {point(k + 1), best}, {{0.99, 0.99}, best},
-                        {point(k + 2), best}});
+    speculation.Expect(
+        {{point(k), best}, {point(k + 1), best}, {{0.99, 0.99}, best}, {point(k + 2), best}});
     const Outcome o = speculation.Get(point(k), best);
     if (!o.complete) *incomplete_seen = true;
     const bool improves = o.reached && o.value > best;

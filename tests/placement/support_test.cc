@@ -1,10 +1,10 @@
 #include "workcell/placement/support.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "workcell/robot/pose.h"
 
@@ -73,8 +73,8 @@ TEST(SupportTest, TiltedPartAndTurnedTable) {
   EXPECT_NEAR(g.part_bottom, -0.1, 1e-12);
   EXPECT_NEAR(g.SupportedZ(), 0.425, 1e-12);
   // Yaw does not change the lowest height.
-  EXPECT_NEAR(g.FootprintInside(Pose(1.0, 0.0, 0.425, 90 * kDeg, 0, 30 * kDeg)),
-              0.4 - 0.05, 1e-9);  // the footprint's 0.1 across along the table's 0.8
+  EXPECT_NEAR(g.FootprintInside(Pose(1.0, 0.0, 0.425, 90 * kDeg, 0, 30 * kDeg)), 0.4 - 0.05,
+              1e-9);  // the footprint's 0.1 across along the table's 0.8
   scene.obstacles[0].X_AO = Pose(1.0, 0.0, 0.3, 90 * kDeg, 0, 0);
   ASSERT_TRUE(SupportGeometry::Make(scene, &g, nullptr));
   EXPECT_NEAR(g.top_z, 0.3 + 0.4, 1e-12);  // its 0.8 edge vertical
@@ -109,7 +109,8 @@ TEST(SupportTest, WhatCannotSupport) {
   Scene tilted = TableScene();
   tilted.obstacles[0].X_AO = Pose(1.0, 0.0, 0.3, 10 * kDeg, 0, 0);
   EXPECT_FALSE(SupportGeometry::Make(tilted, &g, &why));
-  EXPECT_NE(why.find("is a box with no vertical edge: it has no top face"), std::string::npos) << why;
+  EXPECT_NE(why.find("is a box with no vertical edge: it has no top face"), std::string::npos)
+      << why;
   Scene attached = TableScene();
   attached.obstacles[0].attach = Frame::kRobot;
   EXPECT_FALSE(SupportGeometry::Make(attached, &g, &why));

@@ -1,12 +1,12 @@
 #include "workcell/placement/tessellation.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 namespace workcell::placement {
 namespace {
@@ -81,8 +81,8 @@ TEST(TessellationTest, CapsulesAreClosedWithTheirRoundEnds) {
 }
 
 TEST(TessellationTest, ConvexHullDropsInteriorPoints) {
-  const std::vector<Eigen::Vector2d> points = {{0, 0}, {1, 0}, {0.5, 0.5}, {1, 1}, {0, 1},
-                                               {0.2, 0.8}, {1, 0}};
+  const std::vector<Eigen::Vector2d> points = {{0, 0}, {1, 0},     {0.5, 0.5}, {1, 1},
+                                               {0, 1}, {0.2, 0.8}, {1, 0}};
   const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
   ASSERT_EQ(hull.size(), 4u);
   double area = 0.0;
@@ -106,7 +106,8 @@ TEST(TessellationTest, PlacedBodiesArePosedInTheWorld) {
   const std::vector<PlacedBody> bodies = PlacedBodies(scene, result);
   ASSERT_EQ(bodies.size(), 1u);  // no footprint, no workpiece mesh
   EXPECT_EQ(bodies[0].name, "table");
-  for (const Eigen::Vector3d& v : bodies[0].mesh_W.vertices) EXPECT_NEAR(std::abs(v.x() - 2), 0.5, 1e-15);
+  for (const Eigen::Vector3d& v : bodies[0].mesh_W.vertices)
+    EXPECT_NEAR(std::abs(v.x() - 2), 0.5, 1e-15);
 }
 
 TEST(TessellationTest, RegionMeshSweepsEachLoopOverItsSector) {
@@ -135,8 +136,8 @@ double SmallestArea(const TriangleMesh& mesh) {
   double smallest = 1e300;
   for (const Eigen::Vector3i& t : mesh.triangles) {
     const Eigen::Vector3d& a = mesh.vertices[t[0]];
-    smallest = std::min(smallest,
-                        0.5 * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm());
+    smallest =
+        std::min(smallest, 0.5 * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm());
   }
   return smallest;
 }
@@ -146,7 +147,8 @@ TEST(TessellationTest, RegionMeshIsClosedForAFullTurnASectorAndALoopOnTheAxis) {
   const Loops l_shape = {{{0.0, 0.0}, {0.0, 0.6}, {0.2, 0.6}, {0.2, 0.2}, {0.7, 0.2}, {0.7, 0.0}}};
   const Loops back = {{{0.4, -0.5}, {0.9, -0.5}, {0.9, -0.2}}};
   const double kMinArea = 1e-9;  // m^2: no degenerate triangle
-  for (const auto& [q_min, q_max] : {std::pair{-kPi, kPi}, std::pair{-2.9, 2.9}, std::pair{-1.0, 0.5}}) {
+  for (const auto& [q_min, q_max] :
+       {std::pair{-kPi, kPi}, std::pair{-2.9, 2.9}, std::pair{-1.0, 0.5}}) {
     const HpaRegion region(l_shape, back, q_min, q_max);
     const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());
     EXPECT_TRUE(ClosedAndOriented(mesh)) << q_min << " " << q_max;
@@ -178,8 +180,8 @@ TEST(TessellationTest, RegionMeshOfTwoFullTurnsOfTheSameLoopsIsOneSurface) {
 // and closes on its first point: the region drops the repeats, and its mesh has no ring of
 // zero-area triangles.
 TEST(TessellationTest, RegionMeshOfAProfileRepeatingAPointIsClosedWithoutZeroAreaTriangles) {
-  const Loops repeating = {{{0.4, 0.0}, {0.9, 0.0}, {0.9, 1e-15}, {0.9, 0.5}, {0.4, 0.5},
-                            {0.4, 0.0}}};
+  const Loops repeating = {
+      {{0.4, 0.0}, {0.9, 0.0}, {0.9, 1e-15}, {0.9, 0.5}, {0.4, 0.5}, {0.4, 0.0}}};
   for (const auto& [q_min, q_max] : {std::pair{-kPi, kPi}, std::pair{-1.0, 0.5}}) {
     const HpaRegion region(repeating, {}, q_min, q_max);
     const TriangleMesh mesh = RegionMesh(region, Eigen::Isometry3d::Identity());

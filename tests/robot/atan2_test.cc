@@ -1,11 +1,11 @@
 #include "atan2.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace workcell::robot::internal {
 namespace {
@@ -59,10 +59,10 @@ TEST(Atan2Test, MatchesStdAtan2AtAnyScaleAndAtTheTableBreakpoints) {
 
 TEST(Atan2Test, AxesSignedZerosAndNonFiniteAreStdAtan2s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double cases[][2] = {{0.0, 1.0},   {1.0, 0.0},   {0.0, -1.0}, {-0.0, -1.0}, {-1.0, 0.0},
-                             {-0.0, 1.0},  {0.0, 0.0},   {-0.0, 0.0}, {0.0, -0.0},  {1.0, 1.0},
-                             {-1.0, -1.0}, {kInf, 1.0},  {1.0, kInf}, {kInf, kInf}, {-kInf, -kInf},
-                             {1.0, -kInf}, {1e-310, 1.0}, {1.0, 1e-310}};
+  const double cases[][2] = {
+      {0.0, 1.0},  {1.0, 0.0},   {0.0, -1.0},    {-0.0, -1.0}, {-1.0, 0.0},   {-0.0, 1.0},
+      {0.0, 0.0},  {-0.0, 0.0},  {0.0, -0.0},    {1.0, 1.0},   {-1.0, -1.0},  {kInf, 1.0},
+      {1.0, kInf}, {kInf, kInf}, {-kInf, -kInf}, {1.0, -kInf}, {1e-310, 1.0}, {1.0, 1e-310}};
   for (const auto& [y, x] : cases) {
     EXPECT_NEAR(Atan2(y, x), std::atan2(y, x), kTol) << "y = " << y << ", x = " << x;
     EXPECT_EQ(std::signbit(Atan2(y, x)), std::signbit(std::atan2(y, x)))

@@ -245,8 +245,8 @@ TEST(InverseKinematicsTest, IndexIsTheModelsIndexAtEverySolution) {
 
 TEST(InverseKinematicsTest, ClosedFormBranchesMatchTheNumericalSolvers) {
   std::mt19937_64 rng(17);
-  for (const char* file : {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml",
-                           "ur5.yaml"}) {
+  for (const char* file :
+       {"motoman_mh12.yaml", "kuka_kr16_2.yaml", "abb_irb2400.yaml", "ur5.yaml"}) {
     const RobotModel model = Load(file);
     IkData closed(model), numerical(model);
     IkOptions numerical_options;
@@ -384,8 +384,8 @@ TEST(InverseKinematicsTest, HundredThousandRoundTripsOnEveryShippedModel) {
 
 TEST(InverseKinematicsTest, OnlyBranchGivesThatBranchsSolutionsAlone) {
   std::mt19937_64 rng(53);
-  for (const RobotModel& model : {Load("motoman_mh12.yaml"), Load("kuka_kr16_2.yaml"),
-                                  Load("ur5.yaml"), OffsetWristUr5()}) {
+  for (const RobotModel& model :
+       {Load("motoman_mh12.yaml"), Load("kuka_kr16_2.yaml"), Load("ur5.yaml"), OffsetWristUr5()}) {
     IkData all(model), one(model);
     int compared = 0;
     for (int t = 0; t < 50; ++t) {

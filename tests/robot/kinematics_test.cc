@@ -1,16 +1,16 @@
 #include "workcell/robot/kinematics.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
 #include <numbers>
+#include <random>
 
 #include "test_models.h"
+#include "workcell/io/model_file.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/pose.h"
-#include "workcell/io/model_file.h"
 
 namespace workcell::robot {
 namespace {

@@ -1,11 +1,11 @@
 #include "workcell/robot/performance_index.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "test_models.h"
 #include "workcell/io/model_file.h"
@@ -44,7 +44,7 @@ TEST(PerformanceIndexTest, IndicesAgreeWithEachOther) {
     EXPECT_LE(all.inverse_condition, 1.0);
     // sigma_min^2 is the smallest eigenvalue of J^T J.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(square.transpose() *
-                                                                          square);
+                                                                         square);
     EXPECT_NEAR(all.min_singular, std::sqrt(std::max(0.0, eig.eigenvalues()(0))), 1e-8);
   }
 }

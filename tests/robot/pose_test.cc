@@ -1,9 +1,9 @@
 #include "workcell/robot/pose.h"
 
-#include <random>
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
 
 namespace workcell::robot {
 namespace {

@@ -4,13 +4,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-#include <numbers>
 
-#include "workcell/robot/kinematics.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::robot {
 namespace {

@@ -78,8 +78,8 @@ using SamplingProgress = std::function<hpa::ProgressCallback(std::int64_t sample
 /// chosen, and a computed HPA carries the capability map the search ranks by.
 /// @throws InputError for a bad scene or override, or an override that does not apply (--samples,
 ///         --cell, the HPA seed with hpa.file), naming the flag.
-Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides,
-              bool with_placement, const SamplingProgress& sampling = {});
+Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,
+              const SamplingProgress& sampling = {});
 
 /// The message of `error` with its key (InputError::key), when that is one of `keys`, named as
 /// the key's flag ("--cell: expected ..."; a key's underscores are the flag's dashes): for the

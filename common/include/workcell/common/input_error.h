@@ -23,8 +23,11 @@ class InputError : public std::runtime_error {
   /// Bad input at `line` (from 1; 0 when not known) of `file`, of the key `key` (may be empty):
   /// the message is "FILE:LINE: KEY: DETAIL" (without the parts not known).
   InputError(std::string file, int line, std::string key, const std::string& detail)
-      : std::runtime_error(Located(file, line, key, detail)), key_(std::move(key)),
-        detail_(detail), file_(std::move(file)), line_(line) {}
+      : std::runtime_error(Located(file, line, key, detail)),
+        key_(std::move(key)),
+        detail_(detail),
+        file_(std::move(file)),
+        line_(line) {}
 
   /// The setting the error is about; empty when the message alone names it.
   const std::string& key() const { return key_; }

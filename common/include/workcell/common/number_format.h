@@ -50,7 +50,8 @@ inline std::string FormatNumber(double value) {
   const double magnitude = std::abs(value);
   if (value == 0.0 || magnitude < 1e-5 || magnitude >= 1e16) return FormatShortest(value);
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
   if (result.ec != std::errc()) return FormatShortest(value);
   return std::string(buffer, result.ptr);
 }

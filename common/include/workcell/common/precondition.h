@@ -8,9 +8,9 @@
 /// always on and throws std::logic_error naming the condition, the file and the line; `workcell`
 /// reports it as an internal error (exit 3). Bad input is never checked this way: that is an
 /// InputError (input_error.h) with a message the user can act on.
-#define WORKCELL_CHECK(condition)                                                           \
-  do {                                                                                      \
-    if (!(condition)) ::workcell::internal::CheckFailed(#condition, __FILE__, __LINE__);    \
+#define WORKCELL_CHECK(condition)                                                        \
+  do {                                                                                   \
+    if (!(condition)) ::workcell::internal::CheckFailed(#condition, __FILE__, __LINE__); \
   } while (false)
 
 namespace workcell::internal {

@@ -4,12 +4,11 @@
 // axis, the largest index value sampled. The tool axis is expressed in the cylindrical frame at
 // the sample's own reference point (radial, tangential, vertical: RM4D's reduction), where it
 // does not change when joint 1 turns, so one q1 = 0 sampling pass serves every azimuth.
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/sample_block.h"
@@ -58,7 +57,6 @@ class DirectionBins {
   std::vector<double> radii_;
 };
 
-
 /// The axis (unit, in H) in the cylindrical frame at reference point p_H: components along the
 /// radial direction (p's projection on H's x-y plane, normalised; H's x axis on the z axis),
 /// the tangential one (z cross radial) and H's z.
@@ -81,7 +79,9 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(AllocateHugePages(n * sizeof(T))); }
   void deallocate(T* p, std::size_t) noexcept { FreeHugePages(p); }
   template <typename U>
-  bool operator==(const HugePageAllocator<U>&) const { return true; }
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
 };
 }  // namespace internal
 

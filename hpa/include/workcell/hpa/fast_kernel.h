@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <memory>
 #include <optional>
 
@@ -47,7 +46,9 @@ class FastKernel {
   ~FastKernel();
 
   /// Whether the fast kernel computes `index` (only Yoshikawa).
-  static bool Supports(robot::PerformanceIndex index) { return index == robot::PerformanceIndex::kYoshikawa; }
+  static bool Supports(robot::PerformanceIndex index) {
+    return index == robot::PerformanceIndex::kYoshikawa;
+  }
 
   /// Evaluates samples first, ..., first + count - 1 (count <= kFastBlock) of seed `seed`:
   /// reference points in H (m), Yoshikawa index (m^3 for a 6R arm).

@@ -26,7 +26,8 @@ class PerformanceGrid {
  public:
   PerformanceGrid() = default;
   /// A grid of square cells of side `cell` (m) covering r in [0, reach] and z in [-reach, reach].
-  /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 100 million cells (1.2 GB).
+  /// @throws InputError if cell <= 0, reach <= 0, or the grid would exceed 100 million cells (1.2
+  /// GB).
   PerformanceGrid(double cell, double reach);
 
   /// The lattice PerformanceGrid(cell, reach) builds for ceil(reach / cell) = half_rows, with
@@ -56,8 +57,8 @@ class PerformanceGrid {
       ++dropped_;
       return;
     }
-    const std::size_t c = Index(x >= 0.0 ? Half::kFront : Half::kBack, static_cast<int>(i),
-                                static_cast<int>(j));
+    const std::size_t c =
+        Index(x >= 0.0 ? Half::kFront : Half::kBack, static_cast<int>(i), static_cast<int>(j));
     ++count_[c];
     if (w > max_index_[c]) max_index_[c] = w;
   }

@@ -1,22 +1,21 @@
 #pragma once
 
-#include <cstdint>
-#include <functional>
-#include <string>
-#include <string_view>
-#include <optional>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/chain_record.h"
 #include "workcell/hpa/grid.h"
-#include "workcell/robot/performance_index.h"
-#include "workcell/robot/robot_model.h"
 #include "workcell/hpa/smoothing.h"
 #include "workcell/hpa/tool_cone.h"
+#include "workcell/robot/performance_index.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::hpa {
 
@@ -25,7 +24,7 @@ enum class ThresholdMode {
   kRelative,  ///< h is a fraction of the largest index value sampled (index_max), in (0, 1].
   kAbsolute,  ///< h is in the index's own units (m^3 for Yoshikawa on a 6R arm).
 };
-std::string_view ToString(ThresholdMode mode);                          ///< "relative" | "absolute"
+std::string_view ToString(ThresholdMode mode);  ///< "relative" | "absolute"
 std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s);  ///< inverse
 
 /// Which implementation evaluates the samples. Both compute the same samples; they agree to
@@ -34,7 +33,7 @@ enum class SamplingKernel {
   kFast,       ///< FastKernel: SIMD blocks; Yoshikawa index only (others use the reference).
   kReference,  ///< SampleJoints + EvaluateSample, one sample at a time: plain and readable.
 };
-std::string_view ToString(SamplingKernel kernel);                           ///< "fast" | "reference"
+std::string_view ToString(SamplingKernel kernel);  ///< "fast" | "reference"
 std::optional<SamplingKernel> SamplingKernelFromString(std::string_view s);  ///< inverse
 
 /// What one computation may ask for: bounds that keep a run within what a machine can do (about
@@ -82,8 +81,7 @@ struct HpaOptions {
   /// True when every field is usable and within the bounds above; otherwise false with a
   /// message "KEY: what was expected and found" in *error, the option's key (`samples`,
   /// `cell`, ...) in *key and what was expected and found in *detail (each when not null).
-  bool IsValid(std::string* error, std::string* key = nullptr,
-               std::string* detail = nullptr) const;
+  bool IsValid(std::string* error, std::string* key = nullptr, std::string* detail = nullptr) const;
   /// @throws InputError with the failing option's key (InputError::key) unless IsValid.
   void RequireValid() const;
 };
@@ -147,7 +145,7 @@ struct ProcessHpa {
 /// Everything one computation produced.
 struct HpaResult {
   std::string robot;
-  HpaOptions options;  ///< with threads resolved and the kernel actually used
+  HpaOptions options;      ///< with threads resolved and the kernel actually used
   double index_max = 0.0;  ///< the largest index value sampled
   /// The HPA frame H in the robot's base frame B (HpaFrame): the grid's and the profiles'
   /// (r, z) are H's cylindrical coordinates. Identity for DH models.

@@ -1,14 +1,13 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 
-#include <Eigen/Core>
-
+#include "workcell/hpa/tool_cone.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
 #include "workcell/robot/robot_model.h"
-#include "workcell/hpa/tool_cone.h"
 
 namespace workcell::hpa {
 
@@ -16,7 +15,8 @@ namespace workcell::hpa {
 /// q_l = q_l,low + u_l (q_l,up - q_l,low) with u_l in [0, 1) from Philox4x32-10 keyed by `seed`,
 /// counter (k, l / 2). A pure function of (model limits, seed, k): no stream state, so blocks of
 /// samples can be drawn in any order on any thread.
-void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k, robot::JointVector* q);
+void SampleJoints(const robot::RobotModel& model, std::uint64_t seed, std::uint64_t k,
+                  robot::JointVector* q);
 
 /// The uniforms of sample `k` that SampleJoints maps to joints 2 to 6 (u[1] .. u[5]; u[0] = 0),
 /// and the spare 32-bit word of the third Philox block (`spare`), which the conditioned sampler
@@ -34,8 +34,8 @@ std::array<double, 6> SampleUniforms(std::uint64_t seed, std::uint64_t k, std::u
 /// 4 or 5 beyond its limits. Joint angles are taken into their limits by whole turns, the
 /// lowest copy within them.
 /// Returns false (q undefined) when d cannot be reached at these joints 2, 3, 6, or neither
-/// solution has joints 4 and 5 within their limits, and always when joints 4 and 5 are parallel (no wrist
-/// to solve: ComputeHpa refuses that model for conditioned sampling). `R_BH`: the HPA frame's
+/// solution has joints 4 and 5 within their limits, and always when joints 4 and 5 are parallel (no
+/// wrist to solve: ComputeHpa refuses that model for conditioned sampling). `R_BH`: the HPA frame's
 /// rotation in B (HpaFrame). @throws InputError unless the model has 6 joints.
 bool SampleJointsInCone(const robot::RobotModel& model, const ToolCone& cone,
                         const Eigen::Matrix3d& R_BH, std::uint64_t seed, std::uint64_t k,
@@ -54,7 +54,7 @@ struct SamplePoint {
 
 /// The plain reference kernel, one sample at a time: FK (Eq. 5), Jacobian (Eq. 3) and the index
 /// (Eq. 1-2). Readable rather than fast; faster kernels are held to it in tests.
-SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index, const robot::JointVector& q,
-                           robot::KinematicsData* data);
+SamplePoint EvaluateSample(const robot::RobotModel& model, robot::PerformanceIndex index,
+                           const robot::JointVector& q, robot::KinematicsData* data);
 
 }  // namespace workcell::hpa

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace workcell::hpa {
 
@@ -19,7 +18,7 @@ enum class LineFit {
   kOrdinaryLeastSquares,
 };
 
-std::string_view ToString(LineFit fit);                       ///< "tls" | "ols"
+std::string_view ToString(LineFit fit);                        ///< "tls" | "ols"
 std::optional<LineFit> LineFitFromString(std::string_view s);  ///< inverse of ToString
 
 /// A fitted line: a point on it and a unit direction.

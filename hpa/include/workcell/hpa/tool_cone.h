@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace workcell::hpa {
 
@@ -24,15 +23,15 @@ struct ToolCone {
   /// 1e-9 in its x, y components), and tilt is in [0, pi/2); otherwise false with a message
   /// naming the key (`tool_axis`, `tilt`), what was expected and what was found (angles in deg),
   /// the key alone in *key and the rest of the message in *detail (each when not null).
-  bool IsValid(std::string* error, std::string* key = nullptr,
-               std::string* detail = nullptr) const;
+  bool IsValid(std::string* error, std::string* key = nullptr, std::string* detail = nullptr) const;
 };
 
 /// How the process HPA draws samples whose tool axis lies in the cone.
 enum class ConeSampling {
   /// Joints 2, 3 and 6 as the paper's Eq. 4, the tool axis uniform (by area) on the cone's cap
   /// and joints 4 and 5 solved for it (one of the two wrist solutions by a fair coin, the other
-  /// when that one is beyond the limits); a sample with neither within them is dropped. Every configuration with the
+  /// when that one is beyond the limits); a sample with neither within them is dropped. Every
+  /// configuration with the
   /// axis in the cone has positive density (except a null set at the wrist singularity), so each
   /// cell's largest index converges to the same value as under rejection, from far fewer
   /// samples; the sample counts per cell follow another measure (uniform on the cap rather than

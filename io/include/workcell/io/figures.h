@@ -1,10 +1,9 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/placement/check.h"
@@ -53,9 +52,10 @@ CellDrawing SceneDrawing(const placement::Scene& scene, const Eigen::Isometry3d&
 /// robot's joint-1 axis and its x direction, ticks in metres and a scale bar), path points
 /// coloured by their margin (red 0, yellow half, green the figure's largest; outside: red
 /// crosses; ringed in red in every view where their path fails to execute) with a colour bar
-/// and a plain-words legend; names placed so that none covers another; then a part view: the workpiece from above in P with each path numbered
-/// at one end and listed under it with its worst margin (and worst index), coloured by margin, and, when result.execution was checked, beside it by
-/// the index of each point's joint solution (fraction of index_max, min_index marked). Then,
+/// and a plain-words legend; names placed so that none covers another; then a part view: the
+/// workpiece from above in P with each path numbered at one end and listed under it with its worst
+/// margin (and worst index), coloured by margin, and, when result.execution was checked, beside it
+/// by the index of each point's joint solution (fraction of index_max, min_index marked). Then,
 /// when result.execution was checked and `robot` is given, below the views a block per checked
 /// path, titled with its name, of two plots against the point number along the (densified)
 /// path: the index of each point's solution with a dashed line at min_index, a red marker on
@@ -73,8 +73,8 @@ std::string CheckSvg(const placement::Scene& scene, const placement::CheckResult
                      const placement::HpaRegion& region);
 
 /// place.svg: CheckSvg of the placed cell (the paths checked at the placement, at the spacing of
-/// its execution when VerifyPlacementByExecution ran, else at 5 mm), the heading giving the status, the objective
-/// and its value, the least clearance, and the placed poses of what was varied.
+/// its execution when VerifyPlacementByExecution ran, else at 5 mm), the heading giving the status,
+/// the objective and its value, the least clearance, and the placed poses of what was varied.
 std::string PlaceSvg(const placement::Scene& scene, const placement::PlacementResult& result,
                      const placement::HpaRegion& region);
 

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
-
-#include <cstdint>
 
 #include "workcell/placement/triangle_mesh.h"
 #include "workcell/robot/robot_model.h"

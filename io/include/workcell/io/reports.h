@@ -1,15 +1,14 @@
 #pragma once
 
-#include <string>
-
 #include <Eigen/Geometry>
+#include <string>
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
-#include "workcell/robot/kinematics.h"
-#include "workcell/robot/performance_index.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/optimizer.h"
+#include "workcell/robot/kinematics.h"
+#include "workcell/robot/performance_index.h"
 
 namespace workcell::io {
 
@@ -28,8 +27,8 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
 std::string CheckSummary(const placement::CheckResult& result);
 
 /// trajectory.csv: `path,point,q1,...,q6,index` rows (path and point from 0, as in check.json;
-/// joints in deg rounded to 9 decimals, trailing zeros dropped; index as a fraction of index_max) of the chosen solutions of
-/// every executable path; the header alone when there is none.
+/// joints in deg rounded to 9 decimals, trailing zeros dropped; index as a fraction of index_max)
+/// of the chosen solutions of every executable path; the header alone when there is none.
 std::string TrajectoryCsv(const placement::ExecutionResult& execution);
 
 /// placement.json (design schema; lengths in m, rpy in deg), with the status, the variables

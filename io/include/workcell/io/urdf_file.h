@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "workcell/robot/robot_model.h"
 #include "workcell/io/model_file.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::io {
 

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "workcell/hpa/tool_cone.h"
 #include "workcell/placement/collision.h"
@@ -50,9 +49,9 @@ struct CheckedPath {
 
 /// A path point closer than the clearance to an obstacle.
 struct PointContact {
-  std::string path;      ///< the path's name
-  int point = 0;         ///< 1-based, along the densified path
-  std::string obstacle;  ///< the obstacle's name
+  std::string path;       ///< the path's name
+  int point = 0;          ///< 1-based, along the densified path
+  std::string obstacle;   ///< the obstacle's name
   double distance = 0.0;  ///< signed (m, negative inside)
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
 };

@@ -1,14 +1,13 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
-#include "workcell/robot/kinematics.h"
 #include "workcell/placement/scene.h"
+#include "workcell/robot/kinematics.h"
 
 namespace workcell::placement {
 
@@ -35,10 +34,11 @@ struct Clearance {
 /// the scene allows (Scene::ContactAllowed: allowed_contacts, the part and its support). Two
 /// obstacles in the same frame (the cell's own furniture, which may touch: a column on its base
 /// plate) are checked for overlap only: FCL's penetration depth over 1 mm for two primitives,
-/// any crossing where a mesh is involved; never against the clearance, never in Query. A pair is *moving* when placement.vary moves one of its frames and not the other
-/// frame with it (P with `workpiece`, B with `base`, W never), else *fixed*: the search can
-/// change only the moving pairs; the fixed ones are checked once, before it.
-/// Path points (in P) are checked against every obstacle but the allowed ones (a pair
+/// any crossing where a mesh is involved; never against the clearance, never in Query. A pair is
+/// *moving* when placement.vary moves one of its frames and not the other frame with it (P with
+/// `workpiece`, B with `base`, W never), else *fixed*: the search can change only the moving pairs;
+/// the fixed ones are checked once, before it. Path points (in P) are checked against every
+/// obstacle but the allowed ones (a pair
 /// `[paths, NAME]`): a point's distance to a box or cylinder is exact and signed (negative
 /// inside); to a mesh it is the distance to its triangles (0 on them; a point inside a closed
 /// mesh is not seen).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -9,12 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Geometry>
-
-#include "workcell/robot/performance_index.h"
 #include "workcell/placement/polyline.h"
 #include "workcell/placement/process.h"
 #include "workcell/placement/scene.h"
+#include "workcell/robot/performance_index.h"
 
 namespace workcell::placement {
 
@@ -30,10 +29,11 @@ namespace workcell::placement {
 /// max_rings * ring_step adds the inner rings (alpha_k, k < n) of the cone half as wide, and so
 /// on while that one is: a wide cone keeps orientations near the axis (at tilt 75 the welding
 /// cell's stitch seam needed a joint jump with the 2 rings of 37.5 and 75 deg alone). The count
-/// does not grow with the cone: at most 2 more rings of at most 7 axes below 90 deg. Then (refine) each branch's best solution, and each solution refined at the
-/// point before, is refined by a compass search over the tilt and the spin that maximises its
-/// branch's index, from half the coarse spacing down to 0.25 deg (tilt) and 0.5 deg (spin).
-/// The layered graph takes the coarse and the refined solutions.
+/// does not grow with the cone: at most 2 more rings of at most 7 axes below 90 deg. Then (refine)
+/// each branch's best solution, and each solution refined at the point before, is refined by a
+/// compass search over the tilt and the spin that maximises its branch's index, from half the
+/// coarse spacing down to 0.25 deg (tilt) and 0.5 deg (spin). The layered graph takes the coarse
+/// and the refined solutions.
 struct ExecutionOptions {
   /// Spacing of the coarse pass's rings and of the axes along a ring (rad), for cones up to
   /// max_rings * ring_step; wider cones spread max_rings rings. Default 5 deg.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -7,8 +8,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "workcell/placement/collision.h"
 #include "workcell/placement/execution.h"
@@ -78,7 +77,7 @@ struct PlacementCandidate {
   double min_margin = 0.0;     ///< smallest path-point margin (m), exact region distance
   double min_clearance = 0.0;  ///< least distance between bodies that must not touch (m)
   std::string clearance_pair;
-  double min_index = 0.0;      ///< smallest performance-map value along the paths / index_max
+  double min_index = 0.0;  ///< smallest performance-map value along the paths / index_max
   /// With a support: how far the part's footprint lies inside the support's top face edge (m),
   /// else infinity.
   double footprint_inside = std::numeric_limits<double>::infinity();
@@ -105,8 +104,8 @@ struct PlacementCandidate {
 /// A stretch of one path's points where the capability map says the tool's axis cannot be held
 /// at min_index: consecutive densified points `first_point` to `last_point` (from 0).
 struct MapShortfall {
-  int path = 0;          ///< into Scene::paths
-  std::string name;      ///< the path's name
+  int path = 0;      ///< into Scene::paths
+  std::string name;  ///< the path's name
   int first_point = 0, last_point = 0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< the stretch's worst point, world (m)
   double value = 0.0;      ///< the map's best index there with the axis in the cone (/ index_max)
@@ -210,9 +209,10 @@ PlacementResult OptimizePlacement(const Scene& scene, const HpaRegion& region,
 /// (every alternative is executed, highest PlacementCandidate::index_bound first, each against
 /// the best executed so far), its value that index. When none executes, the result
 /// is the alternative executed first (the best, or with max_index the highest index_bound)
-/// with status kNotExecutable, its execution naming the failing path, point and reason. Sets result->execution and candidates_verified. Does nothing for an
-/// infeasible result or a scene whose paths give no orientation (HasOrientation). `progress` is called with the candidates executed and their
-/// number. Deterministic.
+/// with status kNotExecutable, its execution naming the failing path, point and reason. Sets
+/// result->execution and candidates_verified. Does nothing for an infeasible result or a scene
+/// whose paths give no orientation (HasOrientation). `progress` is called with the candidates
+/// executed and their number. Deterministic.
 /// @throws std::logic_error for invalid execution options.
 void VerifyPlacementByExecution(const Scene& scene, double spacing,
                                 const ExecutionOptions& execution, PlacementResult* result,

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <numbers>
 #include <optional>
 #include <utility>
-
-#include <Eigen/Core>
 
 namespace workcell::placement {
 

@@ -14,8 +14,8 @@ namespace workcell::placement {
 struct HpaProfileSet {
   std::string robot;
   double threshold = 0.0;
-  double h = 0.0;       ///< absolute threshold applied
-  double cell = 0.0;    ///< grid cell of the computation (m)
+  double h = 0.0;     ///< absolute threshold applied
+  double cell = 0.0;  ///< grid cell of the computation (m)
   double index_max = 0.0;
   Loops folded;  ///< the paper's profile (front and back folded onto r >= 0)
   Loops front;

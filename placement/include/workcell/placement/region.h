@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace workcell::placement {
 
@@ -17,8 +16,8 @@ double MaxR(const Loops& loops);
 /// inside (even-odd rule over all loops), negative outside, m. -infinity for no loops.
 double SignedDistanceToLoops(const Loops& loops, const Eigen::Vector2d& rz);
 
-/// The azimuths joint 1 can turn a half-profile to: phi in [begin, end] (rad) about H's z axis (joint 1's axis).
-/// A sector of 2 pi or more is the full turn.
+/// The azimuths joint 1 can turn a half-profile to: phi in [begin, end] (rad) about H's z axis
+/// (joint 1's axis). A sector of 2 pi or more is the full turn.
 class AzimuthSector {
  public:
   AzimuthSector() = default;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -7,13 +8,11 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "workcell/hpa/hpa.h"
-#include "workcell/robot/robot_model.h"
 #include "workcell/placement/polyline.h"
 #include "workcell/placement/process.h"
 #include "workcell/placement/triangle_mesh.h"
+#include "workcell/robot/robot_model.h"
 
 namespace workcell::placement {
 
@@ -99,20 +98,21 @@ enum class Objective {
   kMaxIndex,         ///< the smallest performance-map value along the paths, maximised
   kMinDisplacement,  ///< the distance from the scene's own poses, minimised
 };
-std::string_view ToString(Objective objective);  ///< "max_margin" | "max_index" | "min_displacement"
+std::string_view ToString(
+    Objective objective);  ///< "max_margin" | "max_index" | "min_displacement"
 std::optional<Objective> ObjectiveFromString(std::string_view s);  ///< inverse
 
 /// What `placement:` asks of the optimiser.
 struct PlacementSettings {
   Vary vary = Vary::kWorkpiece;
-  double margin = 0.0;             ///< m
-  double clearance = 0.0;          ///< m
+  double margin = 0.0;     ///< m
+  double clearance = 0.0;  ///< m
   /// When the scene names none (objective_given false), the command line's cell loader takes
   /// max_index where the paths give an orientation and the HPA has a performance map (the
   /// executed worst index, margin a constraint), else max_margin.
   Objective objective = Objective::kMaxMargin;
   bool objective_given = false;  ///< placement.objective was in the scene
-  std::uint64_t seed = 1;  ///< seed of the search's global phase
+  std::uint64_t seed = 1;        ///< seed of the search's global phase
 };
 
 /// A work cell as its scene file describes it (design notes), in SI units, every path resolved

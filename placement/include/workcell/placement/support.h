@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "workcell/placement/scene.h"
 
@@ -22,11 +21,11 @@ struct SupportGeometry {
   std::string name;    ///< the support's name
   double top_z = 0.0;  ///< height of the face in W (m)
   bool disc = false;   ///< a cylinder's end (else a box's top rectangle)
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< of the face, in W's xy (m)
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();   ///< of the face, in W's xy (m)
   Eigen::Vector2d axis_x = Eigen::Vector2d::UnitX();  ///< rectangle: unit direction of its half_x
   double half_x = 0.0, half_y = 0.0;                  ///< rectangle: half edge lengths (m)
   double radius = 0.0;                                ///< disc
-  double inset = 0.0;  ///< Scene::support_inset (m)
+  double inset = 0.0;                                 ///< Scene::support_inset (m)
   /// A fixture of adjustable height (workpiece.bounds.z with the support): the part's z varies
   /// and the support's top follows its lowest point, as a riser from the floor.
   bool adjustable = false;

@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/performance_index.h"
@@ -167,7 +166,7 @@ struct IkData {
   bool wrist_flip_by_pi = false;  ///< axis 5 normal to axis 4, axis 6 = +-axis 4 at q = 0
   // Three-parallel class (IkChainClass::kThreeParallel), in B at q = 0 unless stated.
   struct ThreeParallel {
-    Eigen::Vector3d h = Eigen::Vector3d::UnitZ();   ///< axis 2 (axes 3, 4 = s3 h, s4 h)
+    Eigen::Vector3d h = Eigen::Vector3d::UnitZ();  ///< axis 2 (axes 3, 4 = s3 h, s4 h)
     double s3 = 1.0, s4 = 1.0;
     Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();  ///< the plane normal to h: e1, e2 = h x e1
     Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();
@@ -175,15 +174,15 @@ struct IkData {
     /// A (positions along h, m) and B (directions along h).
     Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
     Eigen::Vector2d rhs0 = Eigen::Vector2d::Zero();  ///< the constant terms of Q's side
-    int q_rank = 0;               ///< 1: axes 5 and 6 meet (closed form), 2: a quartic
-    Eigen::Vector2d u, v;         ///< rank 1: Q = u v^T, |v| = 1
-    Eigen::Matrix2d Q_inverse;    ///< rank 2
+    int q_rank = 0;                    ///< 1: axes 5 and 6 meet (closed form), 2: a quartic
+    Eigen::Vector2d u, v;              ///< rank 1: Q = u v^T, |v| = 1
+    Eigen::Matrix2d Q_inverse;         ///< rank 2
     std::array<double, 2> l2{}, l3{};  ///< planar links in (e1, e2): o3 - o2, o4 - o3
     /// |l2|^2, |l3|^2, g = conj(l2) l3 as (re, im), |g|, and beta = arg(g) as (cos, sin).
     double l2_2 = 0.0, l3_2 = 0.0, g_re = 0.0, g_im = 0.0, g_abs = 0.0;
     double cos_beta = 1.0, sin_beta = 0.0;
-    double beta = 0.0;             ///< arg(g), rad
-    double inverse_2g_abs = 0.0;   ///< 1 / (2 |g|), 1/m^2
+    double beta = 0.0;                                        ///< arg(g), rad
+    double inverse_2g_abs = 0.0;                              ///< 1 / (2 |g|), 1/m^2
     Eigen::Isometry3d X_T0B = Eigen::Isometry3d::Identity();  ///< (X_BT at q = 0)^-1
   } three_parallel;
   // Scratch of one solve.

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "workcell/robot/robot_model.h"
 
