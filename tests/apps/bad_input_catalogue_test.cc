@@ -12,8 +12,9 @@
 //   dir: NAME             an empty folder in the case's folder
 //   link: NAME -> TARGET  a symbolic link NAME in the case's folder to TARGET (as written)
 //   setup: ARGS           `workcell ARGS` run before `run:`, which must exit 0 (any number)
-//   replace: NAME: A => B after the setups, every A in the case's file NAME becomes B (A must
-//                         occur)
+//   copy: FROM -> TO      after the setups, the case's file FROM copied over TO
+//   replace: NAME: A => B after the setups (and copies), every A in the case's file NAME
+//                         becomes B (A must occur)
 //   run: ARGS             `workcell ARGS`; {NAME} is replaced by the path of the case's file or
 //                         folder NAME, {dir} by the case's folder, {src} by the source directory
 //                         ({dir} and {src} are replaced in file bodies too)
@@ -23,6 +24,8 @@
 //   lines: N              stderr holds exactly N lines
 //   exists: NAME          after the run, the case's folder holds NAME (not followed if a link)
 //   absent: NAME          after the run, it does not
+//   contains: NAME: TEXT  after the run, the case's file NAME holds TEXT (its bytes, a binary
+//                         file's too)
 //   timeout: S            seconds before the run is stopped (default 60; exit 124 then)
 //   known: WHY            today's behaviour is wrong (a bug): the test fails with this label
 #include <gtest/gtest.h>
@@ -62,6 +65,7 @@ struct CatalogueCase {
   std::vector<std::string> setups;
   std::vector<CatalogueReplace> replaces;
   std::vector<std::string> exists, absent;
+  std::vector<std::pair<std::string, std::string>> copies, contains;  // from/to, file/text
   int lines = -1;  // of stderr; -1: any number
   std::string run;
   int exit_code = -1;
@@ -167,6 +171,20 @@ std::vector<CatalogueCase> LoadCatalogue() {
         continue;
       }
       c.links.emplace_back(value.substr(0, arrow), value.substr(arrow + 4));
+    } else if (key == "copy") {
+      const std::size_t arrow = value.find(" -> ");
+      if (arrow == std::string::npos) {
+        fail("expected 'copy: FROM -> TO', found '" + value + "'");
+        continue;
+      }
+      c.copies.emplace_back(value.substr(0, arrow), value.substr(arrow + 4));
+    } else if (key == "contains") {
+      const std::size_t colon2 = value.find(": ");
+      if (colon2 == std::string::npos) {
+        fail("expected 'contains: NAME: TEXT', found '" + value + "'");
+        continue;
+      }
+      c.contains.emplace_back(value.substr(0, colon2), value.substr(colon2 + 2));
     } else if (key == "setup") {
       c.setups.push_back(value);
     } else if (key == "replace") {
@@ -263,6 +281,9 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
     ASSERT_EQ(run(args), 0) << "case " << c.name << ": setup workcell " << args
                             << "\nstderr: " << Slurp(dir / ".stderr");
   }
+  for (const auto& [from, to] : c.copies) {
+    fs::copy_file(dir / from, dir / to, fs::copy_options::overwrite_existing);
+  }
   for (const CatalogueReplace& r : c.replaces) {
     std::string text = Slurp(dir / r.file);
     ASSERT_NE(text.find(r.from), std::string::npos)
@@ -297,6 +318,10 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
   }
   if (c.lines >= 0) {
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), c.lines) << where;
+  }
+  for (const auto& [name, text] : c.contains) {
+    EXPECT_NE(Slurp(dir / name).find(Substitute(text, names)), std::string::npos)
+        << "expected in " << name << ": " << text << "\n" << where;
   }
   for (const std::string& name : c.exists) {
     EXPECT_TRUE(fs::exists(fs::symlink_status(dir / name))) << "expected " << name << "\n" << where;
