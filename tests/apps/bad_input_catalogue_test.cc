@@ -66,7 +66,7 @@ struct CatalogueCase {
   std::vector<CatalogueReplace> replaces;
   std::vector<std::string> exists, absent;
   std::vector<std::pair<std::string, std::string>> copies, contains;  // from/to, file/text
-  int lines = -1;  // of stderr; -1: any number
+  int lines = -1;                                                     // of stderr; -1: any number
   std::string run;
   int exit_code = -1;
   int timeout = 60;  // seconds
@@ -321,7 +321,8 @@ TEST_P(BadInputCatalogueTest, ExitsWithAMessage) {
   }
   for (const auto& [name, text] : c.contains) {
     EXPECT_NE(Slurp(dir / name).find(Substitute(text, names)), std::string::npos)
-        << "expected in " << name << ": " << text << "\n" << where;
+        << "expected in " << name << ": " << text << "\n"
+        << where;
   }
   for (const std::string& name : c.exists) {
     EXPECT_TRUE(fs::exists(fs::symlink_status(dir / name))) << "expected " << name << "\n" << where;
