@@ -3,6 +3,8 @@
 add_executable(hpa_kernel_bench hpa_kernel_bench.cc)
 target_link_libraries(hpa_kernel_bench PRIVATE workcell::hpa workcell::io benchmark::benchmark Threads::Threads)
 target_compile_definitions(hpa_kernel_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# hpa's private headers (its kernels, sampler and agreement report).
+target_include_directories(hpa_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
   target_include_directories(hpa_kernel_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -28,11 +30,15 @@ target_compile_definitions(arm_collision_bench PRIVATE WORKCELL_SOURCE_DIR="${PR
 add_executable(capability_map_bench capability_map_bench.cc)
 target_link_libraries(capability_map_bench PRIVATE workcell::hpa workcell::io benchmark::benchmark)
 target_compile_definitions(capability_map_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# hpa's private headers (its kernels, sampler and agreement report).
+target_include_directories(capability_map_bench PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
 # Not a benchmark: docs/benchmarks.md's table of the capability map against inverse kinematics.
 add_executable(map_agreement_report map_agreement_report.cc)
 target_link_libraries(map_agreement_report PRIVATE workcell::hpa workcell::io)
 target_compile_definitions(map_agreement_report PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# hpa's private headers (its kernels, sampler and agreement report).
+target_include_directories(map_agreement_report PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
 # Not a benchmark: a placement cell's ground truth by exhaustive grid (bench/cells/*/truth.json).
 add_executable(grid_truth grid_truth.cc)

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "workcell/hpa/capability_map.h"
-#include "workcell/hpa/fast_kernel.h"
+#include "fast_kernel.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"

@@ -11,10 +11,10 @@
 #include <thread>
 #include <vector>
 
-#include "workcell/hpa/fast_kernel.h"
+#include "fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
-#include "workcell/hpa/sampler.h"
+#include "sampler.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "workcell/hpa/capability_agreement.h"
+#include "capability_agreement.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/inverse_kinematics.h"

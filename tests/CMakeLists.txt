@@ -13,10 +13,9 @@ target_include_directories(robot_atan2_test PRIVATE ${PROJECT_SOURCE_DIR}/robot/
 foreach(name IN ITEMS boundary capability_agreement capability_map chain_record fast_kernel grid hpa hpa_frame mh12_reference philox polygon sampler tool_cone
                       smoothing)
   workcell_add_test(hpa_${name}_test hpa/${name}_test.cc LIBS workcell::hpa workcell::io)
+  # hpa's private headers: the sampler, the kernels, the boundary, the generator.
+  target_include_directories(hpa_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 endforeach()
-# The kernel's and the generator's internal headers.
-target_include_directories(hpa_philox_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
-target_include_directories(hpa_fast_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/hpa/src)
 
 foreach(name IN ITEMS check collision execution execution_search optimizer polyline profile_set region scene support
                       tessellation)

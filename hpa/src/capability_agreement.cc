@@ -1,4 +1,4 @@
-#include "workcell/hpa/capability_agreement.h"
+#include "capability_agreement.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,6 +1,6 @@
 // FastKernel's set-up: the model compiled into plain constants for the vectorised lanes of
 // fast_kernel_lanes.cc (which alone is compiled for the host CPU).
-#include "workcell/hpa/fast_kernel.h"
+#include "fast_kernel.h"
 
 #include <cmath>
 #include <memory>

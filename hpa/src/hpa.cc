@@ -12,11 +12,11 @@
 
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "workcell/hpa/boundary.h"
-#include "workcell/hpa/fast_kernel.h"
+#include "boundary.h"
+#include "fast_kernel.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/polygon.h"
-#include "workcell/hpa/sampler.h"
+#include "sampler.h"
 #include "wrist_solve.h"
 
 namespace workcell::hpa {

@@ -1,4 +1,4 @@
-#include "workcell/hpa/sampler.h"
+#include "sampler.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

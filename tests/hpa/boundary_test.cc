@@ -1,4 +1,4 @@
-#include "workcell/hpa/boundary.h"
+#include "boundary.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The capability map's verdict held to inverse kinematics on every shipped model: a floor on the
 // agreement, and the map's kinds of disagreement kept to the expected sides.
-#include "workcell/hpa/capability_agreement.h"
+#include "capability_agreement.h"
 
 #include <gtest/gtest.h>
 

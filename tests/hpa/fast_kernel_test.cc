@@ -1,4 +1,4 @@
-#include "workcell/hpa/fast_kernel.h"
+#include "fast_kernel.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/sampler.h"
+#include "sampler.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/pose.h"

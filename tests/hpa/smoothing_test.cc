@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "workcell/hpa/boundary.h"
+#include "boundary.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/polygon.h"
 

@@ -10,11 +10,11 @@
 
 #include "test_models.h"
 #include "workcell/common/input_error.h"
-#include "workcell/hpa/fast_kernel.h"
+#include "fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "workcell/hpa/sampler.h"
+#include "sampler.h"
 #include "workcell/io/model_file.h"
 
 namespace workcell::hpa {
