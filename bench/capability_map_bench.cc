@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "workcell/hpa/capability_map.h"
 #include "fast_kernel.h"
+#include "workcell/hpa/capability_map.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "fast_kernel.h"
+#include "sampler.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
-#include "sampler.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 

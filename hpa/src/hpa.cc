@@ -10,13 +10,13 @@
 #include <numbers>
 #include <thread>
 
-#include "workcell/common/input_error.h"
-#include "workcell/common/number_format.h"
 #include "boundary.h"
 #include "fast_kernel.h"
+#include "sampler.h"
+#include "workcell/common/input_error.h"
+#include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/hpa/polygon.h"
-#include "sampler.h"
 #include "wrist_solve.h"
 
 namespace workcell::hpa {

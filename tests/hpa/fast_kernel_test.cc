@@ -7,11 +7,11 @@
 #include <numbers>
 #include <random>
 
+#include "sampler.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "sampler.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/pose.h"

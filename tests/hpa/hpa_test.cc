@@ -7,10 +7,10 @@
 #include <limits>
 #include <numbers>
 
+#include "sampler.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "sampler.h"
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"

@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <numbers>
 
+#include "fast_kernel.h"
+#include "sampler.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
-#include "fast_kernel.h"
 #include "workcell/hpa/grid.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_frame.h"
-#include "sampler.h"
 #include "workcell/io/model_file.h"
 
 namespace workcell::hpa {
