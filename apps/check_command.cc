@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,7 +10,7 @@
 #include "progress_bar.h"
 #include "verbose_log.h"
 #include "workcell/cell/check_job.h"
-#include "workcell/io/figures.h"
+#include "workcell/cell/job_outputs.h"
 #include "workcell/io/output_files.h"
 #include "workcell/io/reports.h"
 #include "workcell/placement/check.h"
@@ -47,7 +46,6 @@ int RunCheck(const CheckArgs& a) {
   }
   log.Settings(cell::DescribeSettings(cell.settings));
   log.Step("load scene and HPA");
-  const placement::Scene& scene = cell.scene;
   ProgressBar bar("execution check", "points", !a.quiet);
   std::int64_t last = 0, all = 0;  // written under ExecutePaths' lock, read after it returns
   cell::CheckOptions options;
@@ -63,15 +61,10 @@ int RunCheck(const CheckArgs& a) {
     log.Step(std::string(step));
   };
   placement::CheckResult result = cell::Check(cell, options);
-  result.scene = a.scene;
   if (a.no_execution) result.execution_skipped = "--no-execution";
-  const bool executed = result.execution && result.execution->checked;
-
-  const std::string json = io::CheckJson(result, cell.settings);
+  const std::string json = cell::CheckJson(cell, result);
   if (outputs) {
-    outputs->Write("check.json", json);
-    outputs->Write("check.svg", io::CheckSvg(scene, result, cell.region));
-    if (executed) outputs->Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
+    cell::WriteCheckOutputs(cell, result, &*outputs);
     outputs->Commit();
     log.Step("write outputs");
   }
@@ -79,14 +72,8 @@ int RunCheck(const CheckArgs& a) {
   std::ostream& text = a.json || to_stdout ? std::cerr : std::cout;
   if (a.json || to_stdout) std::cout << json << std::flush;
   text << io::CheckSummary(result);
-  if (outputs) {
-    const std::filesystem::path out = outputs->dir();
-    text << "wrote " << (out / "check.json").string()
-         << (executed ? ", check.svg and trajectory.csv\n" : " and check.svg\n");
-  }
-  return result.inside && (!executed || result.execution->executable) && result.collisions->ok()
-             ? 0
-             : 1;
+  if (outputs) text << "wrote " << outputs->Listing() << "\n";
+  return cell::Passed(result) ? 0 : 1;
 }
 
 }  // namespace

@@ -19,6 +19,8 @@
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
+#include "workcell/io/reports.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::cli {
@@ -29,9 +31,15 @@ constexpr std::int64_t kMaxThreads = hpa::kMaxThreads;
 
 // The keys of hpa::HpaOptions that are flags of this command: a library message naming one
 // (HpaOptions::IsValid, the grid) names the flag instead.
-const std::vector<std::string> kFlagKeys = {"samples", "threshold", "cell",
-                                            "lists",   "threads",   "tool_axis",
-                                            "tilt",    "map_bins",  "map_cell"};
+const std::vector<std::string> kFlagKeys = {std::string(io::kHpaSamples.key),
+                                            std::string(io::kHpaThreshold.key),
+                                            std::string(io::kHpaCell.key),
+                                            std::string(io::kHpaLists.key),
+                                            "threads",
+                                            "tool_axis",
+                                            "tilt",
+                                            "map_bins",
+                                            "map_cell"};
 
 struct HpaArgs {
   std::string model;
@@ -171,64 +179,11 @@ int RunHpa(const HpaArgs& input) {
                model.name.c_str(), static_cast<long long>(options.samples), seconds,
                result.options.threads, std::string(ToString(result.options.kernel)).c_str(),
                FormatShortest(result.index_max).c_str());
-  std::fprintf(text, "%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]",
-               "loops", "status");
-  for (const hpa::HpaProfile& p : result.profiles) {
-    std::fprintf(text, "%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
-                 FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(),
-                 p.empty() ? "empty" : "ok");
-    if (p.empty()) {
-      std::fprintf(stderr,
-                   "threshold %s: no sample has an index above h = %s: the profile is empty "
-                   "(lower the threshold)\n",
-                   FormatShortest(p.threshold).c_str(), FormatShortest(p.h).c_str());
-    } else if (p.loops.size() > 1) {
-      std::fprintf(stderr,
-                   "threshold %s: rows without cells split the region into %zu loops (largest "
-                   "in 'rough'/'smoothed', the rest in 'other_loops')\n",
-                   FormatShortest(p.threshold).c_str(), p.loops.size());
-    }
-    // A warning, not an error: the profile is still the paper's method on these samples.
-    if (const std::string warning = hpa::CoverageWarning(result, p); !warning.empty()) {
-      std::fprintf(stderr, "workcell hpa: warning: %s\n", warning.c_str());
-    }
+  std::fputs(io::HpaTable(result).c_str(), text);
+  for (const std::string& note : io::HpaNotes(result)) {
+    std::fprintf(stderr, "workcell hpa: %s\n", note.c_str());
   }
-  if (result.process) {
-    const hpa::ProcessHpa& process = *result.process;
-    std::fprintf(text,
-                 "process HPA (tool axis within %s deg of %s, %s sampling): %lld of %lld samples "
-                 "kept, index_max %s\n",
-                 FormatNumber(process.cone.tilt * 180.0 / std::numbers::pi).c_str(),
-                 process.cone.axis_H.z() < 0 ? "down" : "up",
-                 std::string(ToString(process.sampling)).c_str(),
-                 static_cast<long long>(process.accepted), static_cast<long long>(process.drawn),
-                 FormatShortest(process.index_max).c_str());
-    std::fprintf(text, "%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]",
-                 "loops", "share of the HPA");
-    for (std::size_t k = 0; k < process.profiles.size(); ++k) {
-      const hpa::HpaProfile& p = process.profiles[k];
-      const double all = result.profiles[k].area_m2;
-      char share[32] = "-";
-      if (all > 0.0) std::snprintf(share, sizeof share, "%.1f %%", 100.0 * p.area_m2 / all);
-      std::fprintf(text, "%-10s %-12s %8d %10.4f %6zu  %s\n", FormatShortest(p.threshold).c_str(),
-                   FormatFixed(p.h, 6).c_str(), p.cells, p.area_m2, p.loops.size(), share);
-    }
-  }
-  if (result.capability) {
-    const hpa::CapabilityMap& map = *result.capability;
-    std::size_t reached = 0;
-    for (std::size_t c = 0; c < map.num_cells(); ++c) reached += map.reached(c) ? 1 : 0;
-    std::fprintf(
-        text, "capability map: %zu cells of %s m reached, %d direction bins of %.4f sr each\n",
-        reached, FormatNumber(map.cell()).c_str(), map.bins().size(), map.bins().bin_area_sr());
-  }
-  if (outputs) {
-    const std::string out = outputs->dir().string();
-    std::fprintf(
-        text, "wrote %s/hpa.json, %s/hpa_map.bin%s, %s/hpa.svg and %zu boundary CSV file(s)\n",
-        out.c_str(), out.c_str(), result.capability ? (", " + out + "/hpa_cmap.bin").c_str() : "",
-        out.c_str(), result.profiles.size());
-  }
+  if (outputs) std::fprintf(text, "wrote %s\n", outputs->Listing().c_str());
   return 0;
 }
 

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -11,11 +10,9 @@
 #include "interrupt.h"
 #include "progress_bar.h"
 #include "verbose_log.h"
+#include "workcell/cell/job_outputs.h"
 #include "workcell/cell/place_job.h"
-#include "workcell/io/figures.h"
-#include "workcell/io/gltf_export.h"
 #include "workcell/io/output_files.h"
-#include "workcell/io/placed_scene.h"
 #include "workcell/io/reports.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/optimizer.h"
@@ -49,14 +46,6 @@ int RunPlace(const PlaceArgs& a) {
     std::fprintf(stderr, "workcell place: warning: %s\n", warning.c_str());
   }
   const placement::Scene& scene = cell.scene;
-  const placement::HpaRegion& region = cell.region;
-  if (scene.placement.vary != placement::Vary::kBase &&
-      scene.workpiece_mesh.kind == placement::Shape::Kind::kNone) {
-    std::fprintf(stderr,
-                 "workcell place: warning: %s: the workpiece has no mesh: the part itself "
-                 "is not collision-checked (its paths are)\n",
-                 a.scene.c_str());
-  }
   log.Settings("scene " + a.scene + ", vary " + std::string(ToString(scene.placement.vary)) +
                ", objective " + std::string(ToString(scene.placement.objective)) + ", seed " +
                std::to_string(scene.placement.seed) +
@@ -107,17 +96,9 @@ int RunPlace(const PlaceArgs& a) {
     executing.Finish(result.candidates_verified, result.candidates_verified);
   }
 
-  const std::string json = io::PlacementJson(result, a.scene, cell.settings);
+  const std::string json = cell::PlacementJson(cell, result);
   if (outputs) {
-    const std::filesystem::path out = outputs->dir();
-    outputs->Write("placement.json", json);
-    outputs->Write("scene.placed.yaml",
-                   io::PlacedSceneYaml(scene, result, out.string(), cell.settings));
-    outputs->Write("place.svg", io::PlaceSvg(scene, result, region));
-    io::ExportPlacedCell(scene, result, region, outputs->Path("cell.glb").string());
-    if (result.execution && result.execution->checked) {
-      outputs->Write("trajectory.csv", io::TrajectoryCsv(*result.execution));
-    }
+    cell::WritePlaceOutputs(cell, result, &*outputs);
     outputs->Commit();
     log.Step("write outputs");
   }
@@ -125,11 +106,7 @@ int RunPlace(const PlaceArgs& a) {
   std::ostream& text = a.json || to_stdout ? std::cerr : std::cout;
   if (a.json || to_stdout) std::cout << json << std::flush;
   text << io::PlacementSummary(result) << "\n";
-  if (outputs) {
-    text << "wrote " << (outputs->dir() / "placement.json").string()
-         << ", scene.placed.yaml, place.svg, cell.glb"
-         << (result.execution && result.execution->checked ? " and trajectory.csv\n" : "\n");
-  }
+  if (outputs) text << "wrote " << outputs->Listing() << "\n";
   return result.feasible() ? 0 : 1;
 }
 

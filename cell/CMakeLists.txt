@@ -4,5 +4,6 @@
 workcell_add_library(cell
   src/cell.cc
   src/check_job.cc
+  src/job_outputs.cc
   src/place_job.cc)
 target_link_libraries(workcell_cell PUBLIC workcell::io)

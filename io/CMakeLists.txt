@@ -32,6 +32,7 @@ workcell_add_library(io
   src/capability_map_file.cc
   src/placed_scene.cc
   src/ros_package.cc
+  src/hpa_report.cc
   src/reports.cc
   src/svg_writer.cc
   src/scene_file.cc

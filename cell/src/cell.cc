@@ -356,8 +356,14 @@ Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, boo
   placement::HpaRegion region = placement::SceneRegion(scene, profiles);
   std::vector<std::string> warnings = LengthWarnings(overrides, scene.robot);
   if (!coverage_warning.empty()) warnings.push_back(std::move(coverage_warning));
-  return Cell{std::move(scene), std::move(profiles), std::move(region), std::move(settings),
-              std::move(warnings)};
+  if (with_placement && scene.placement.vary != placement::Vary::kBase &&
+      scene.workpiece_mesh.kind == placement::Shape::Kind::kNone) {
+    warnings.push_back(scene_path +
+                       ": the workpiece has no mesh: the part itself is not collision-checked "
+                       "(its paths are)");
+  }
+  return Cell{scene_path,        std::move(scene),    std::move(profiles),
+              std::move(region), std::move(settings), std::move(warnings)};
 }
 
 placement::ExecutionOptions ExecutionOptionsFor(const Cell& cell) {

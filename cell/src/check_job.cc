@@ -24,6 +24,7 @@ placement::CheckResult Check(const Cell& cell, const CheckOptions& options) {
   placement::CheckResult result =
       placement::CheckPaths(cell.region, placement::SceneHpaPose(scene), scene.X_WP, scene.paths,
                             0.5 * cell.profiles.cell);
+  result.scene = cell.scene_path;
   step("check paths");
   result.collisions = placement::CheckCollisions(scene, result.spacing);
   step("check collisions");
@@ -39,6 +40,12 @@ placement::CheckResult Check(const Cell& cell, const CheckOptions& options) {
       placement::ExecutePaths(scene, scene.X_WB, scene.X_WP, result.spacing, execution);
   step("check execution");
   return result;
+}
+
+bool Passed(const placement::CheckResult& result) {
+  const bool executed = result.execution && result.execution->checked;
+  return result.inside && (!executed || result.execution->executable) &&
+         (!result.collisions || result.collisions->ok());
 }
 
 }  // namespace workcell::cell

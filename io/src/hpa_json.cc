@@ -17,6 +17,7 @@
 #include "workcell/common/number_format.h"
 #include "workcell/io/capability_map_file.h"
 #include "workcell/io/performance_map.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
@@ -34,6 +35,10 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // hpa.json nests 8 lists and objects deep (the root, profiles, a profile, front, other_loops,
 // a loop, rough, a point); anything much deeper is not one, and is refused while parsing.
 constexpr int kMaxDepth = 32;
+
+// hpa.json names the sampling's options as a scene's hpa: section does (io/scene_settings.h);
+// the declarations' keys are string literals, so their data is terminated.
+const char* Key(const Setting& setting) { return setting.key.data(); }
 
 // The decimals of hpa.json's floats; the others (index_max, cell, threshold, h) are written in
 // shortest round-trip form.
@@ -495,16 +500,16 @@ hpa::HpaResult ReadResult(const Json& json, const std::string& path) {
   hpa::HpaResult result;
   hpa::HpaOptions& o = result.options;
   result.robot = root["robot"].String();
-  o.index = root["index"].Name(robot::PerformanceIndexFromString,
-                               "yoshikawa, inverse_condition or min_singular");
+  o.index = root[Key(kHpaIndex)].Name(robot::PerformanceIndexFromString,
+                                      "yoshikawa, inverse_condition or min_singular");
   o.threshold_mode =
-      root["threshold_mode"].Name(hpa::ThresholdModeFromString, "relative or absolute");
+      root[Key(kHpaThresholdMode)].Name(hpa::ThresholdModeFromString, "relative or absolute");
   result.index_max = root["index_max"].Number(0.0);
-  o.samples = root["samples"].Integer(1, std::numeric_limits<std::int64_t>::max());
-  o.seed = root["seed"].Unsigned();
-  o.cell = root["cell"].Positive();
-  o.lists = root["lists"].Int(1);
-  if (const std::optional<Node> fit = root.Find("fit")) {
+  o.samples = root[Key(kHpaSamples)].Integer(1, std::numeric_limits<std::int64_t>::max());
+  o.seed = root[Key(kHpaSeed)].Unsigned();
+  o.cell = root[Key(kHpaCell)].Positive();
+  o.lists = root[Key(kHpaLists)].Int(1);
+  if (const std::optional<Node> fit = root.Find(Key(kHpaFit))) {
     o.fit = fit->Name(hpa::LineFitFromString, "tls or ols");
   }
   if (const std::optional<Node> kernel = root.Find("kernel")) {
@@ -611,14 +616,14 @@ std::string HpaJson(const hpa::HpaResult& result) {
   const hpa::HpaOptions& o = result.options;
   OrderedJson json;
   json["robot"] = result.robot;
-  json["index"] = ToString(o.index);
-  json["threshold_mode"] = ToString(o.threshold_mode);
+  json[Key(kHpaIndex)] = ToString(o.index);
+  json[Key(kHpaThresholdMode)] = ToString(o.threshold_mode);
   json["index_max"] = result.index_max;
-  json["samples"] = o.samples;
-  json["seed"] = o.seed;
-  json["cell"] = o.cell;
-  json["lists"] = o.lists;
-  json["fit"] = ToString(o.fit);
+  json[Key(kHpaSamples)] = o.samples;
+  json[Key(kHpaSeed)] = o.seed;
+  json[Key(kHpaCell)] = o.cell;
+  json[Key(kHpaLists)] = o.lists;
+  json[Key(kHpaFit)] = ToString(o.fit);
   json["kernel"] = ToString(o.kernel);
   if (result.X_BH.matrix() != Eigen::Matrix4d::Identity()) {
     // The (r, z) plane is the HPA frame H's, not B's: say where H is (absent when H = B).

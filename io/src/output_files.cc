@@ -275,6 +275,15 @@ void OutputSet::Write(const std::string& name, const std::string& text) {
   KillHookAfterFiles(names_.size());
 }
 
+std::string OutputSet::Listing() const {
+  std::string text;
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    text += k == 0 ? (dir_ / names_[k]).string()
+                   : (k + 1 == names_.size() ? " and " : ", ") + names_[k];
+  }
+  return text;
+}
+
 void OutputSet::Commit() {
   KillHookAfterFiles(names_.size());  // the last file was a Path() one
   std::string manifest;

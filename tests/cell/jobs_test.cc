@@ -1,19 +1,43 @@
 // The cell library's jobs: a cell loaded with overrides, checked and placed as the commands do,
 // and the options' checks.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "workcell/cell/cell.h"
 #include "workcell/cell/check_job.h"
+#include "workcell/cell/job_outputs.h"
 #include "workcell/cell/place_job.h"
 #include "workcell/common/input_error.h"
+#include "workcell/io/output_files.h"
+#include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 
 namespace workcell::cell {
 namespace {
+
+namespace fs = std::filesystem;
+
+// A folder for one test's output set, emptied first.
+fs::path OutDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("jobs_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 std::string FirstCell() {
   return std::string(WORKCELL_SOURCE_DIR) + "/scenes/first_cell/scene.yaml";
@@ -100,6 +124,27 @@ TEST(JobsTest, CheckRunsEveryStepAndExecutesThePaths) {
   EXPECT_EQ(alone.outside, result.outside);
   EXPECT_FALSE(alone.execution.has_value());
   EXPECT_TRUE(alone.execution_skipped.empty());
+  EXPECT_EQ(result.scene, FirstCell());  // as LoadCell was given it
+
+  // The set: check.json as CheckJson gives it, the figure, the trajectory of the execution.
+  const fs::path out = OutDir("check");
+  {
+    io::OutputSet outputs(out.string());
+    WriteCheckOutputs(cell, result, &outputs);
+    EXPECT_EQ(outputs.Listing(), (out / "check.json").string() + ", check.svg and trajectory.csv");
+    outputs.Commit();
+  }
+  EXPECT_EQ(Slurp(out / "check.json"), CheckJson(cell, result));
+  EXPECT_EQ(Passed(result),
+            result.inside && result.execution->executable && result.collisions->ok());
+  placement::CheckResult outside = result;
+  outside.inside = false;
+  EXPECT_FALSE(Passed(outside));
+  {
+    io::OutputSet outputs(out.string());
+    WriteCheckOutputs(cell, alone, &outputs);  // not executed: no trajectory
+    EXPECT_EQ(outputs.Listing(), (out / "check.json").string() + " and check.svg");
+  }
 }
 
 TEST(JobsTest, PlaceFindsTheFirstCellsPlacementAndItExecutes) {
@@ -112,6 +157,19 @@ TEST(JobsTest, PlaceFindsTheFirstCellsPlacementAndItExecutes) {
   ASSERT_TRUE(result.execution.has_value());
   EXPECT_TRUE(result.execution->executable);
   EXPECT_GT(executions, 0);
+
+  const fs::path out = OutDir("place");
+  {
+    io::OutputSet outputs(out.string());
+    WritePlaceOutputs(cell, result, &outputs);
+    EXPECT_EQ(outputs.Listing(), (out / "placement.json").string() +
+                                     ", scene.placed.yaml, place.svg, cell.glb and trajectory.csv");
+    outputs.Commit();
+  }
+  EXPECT_EQ(Slurp(out / "placement.json"), PlacementJson(cell, result));
+  // The placed scene is a scene: it loads, with the placed workpiece pose.
+  const placement::Scene placed = io::LoadScene((out / "scene.placed.yaml").string());
+  EXPECT_LT((placed.X_WP.translation() - result.X_WP.translation()).norm(), 1e-5);
 
   PlaceOptions search_only;
   search_only.execute = false;

@@ -7,6 +7,8 @@
 # - every installed header compiles on its own with only its library linked (so it includes
 #   nothing that is not installed: a private header, a PRIVATE dependency's header);
 # - a program using robot, hpa, placement, io and cell links and runs (ctest: workcell_consumer);
+# - a program linking only workcell::cell checks and places a sample cell with the same output
+#   sets as the installed command's `check` and `place` (ctest: cell_consumer);
 # - the installed command runs (ctest: installed_workcell_fk).
 cmake_minimum_required(VERSION 3.22)
 project(workcell_consumer LANGUAGES CXX)
@@ -77,7 +79,14 @@ endforeach()
 add_executable(workcell_consumer main.cc)
 target_link_libraries(workcell_consumer PRIVATE workcell::placement workcell::io workcell::cell)
 
+# The cell library alone: its check and placement of a sample cell against the installed command's.
+add_executable(cell_consumer cell_consumer.cc)
+target_link_libraries(cell_consumer PRIVATE workcell::cell)
+
 enable_testing()
+add_test(NAME cell_consumer
+  COMMAND cell_consumer "${WORKCELL_REPO_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cell_out"
+          $<TARGET_FILE:workcell::workcell>)
 add_test(NAME workcell_consumer
   COMMAND workcell_consumer "${WORKCELL_REPO_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/out")
 add_test(NAME installed_workcell_fk

@@ -90,6 +90,21 @@ TEST_F(OutputSetTest, ACommittedSetReplacesThePreviousOneWhole) {
   }
 }
 
+TEST_F(OutputSetTest, TheListingNamesTheFilesInTheOrderTheyWereWritten) {
+  const fs::path out = dir_ / "out";
+  OutputSet set(out.string());
+  set.Write("a.json", "{}\n");
+  std::ofstream(set.Path("c.glb")) << "glTF";
+  set.Write("b.svg", "<svg/>\n");
+  const std::string listing = (out / "a.json").string() + ", c.glb and b.svg";
+  EXPECT_EQ(set.Listing(), listing);
+  set.Commit();
+  EXPECT_EQ(set.Listing(), listing);
+  OutputSet one((dir_ / "one").string());
+  one.Write("hpa.json", "{}\n");
+  EXPECT_EQ(one.Listing(), (dir_ / "one" / "hpa.json").string());
+}
+
 TEST_F(OutputSetTest, ARunThatFailsLeavesThePreviousSetUntouched) {
   const fs::path out = dir_ / "out";
   WriteSet(out, "old");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "workcell/robot/pose.h"
 
@@ -484,6 +485,36 @@ TEST(ReportsTest, BoundaryCsvListsRoughThenSmoothedPerLoop) {
             "0,rough,0,0.705,-0.005\n0,rough,1,0.715,0.005\n0,smoothed,0,0.701235,0\n"
             "1,rough,0,0.705,-0.005\n1,rough,1,0.715,0.005\n1,smoothed,0,0.701235,0\n");
   EXPECT_EQ(BoundaryCsv(hpa::HpaProfile()), "loop,kind,index,r,z\n");
+}
+
+TEST(ReportsTest, HpaTableHasARowPerThresholdAndTheNotesNameTheEmptyAndSplitProfiles) {
+  hpa::HpaResult result;
+  hpa::HpaProfile one, empty, split;
+  one.threshold = 0.5;
+  one.h = 0.025;
+  one.cells = 120;
+  one.area_m2 = 0.012;
+  one.loops.resize(1);
+  empty.threshold = 0.95;
+  empty.h = 0.0475;
+  split = one;
+  split.threshold = 0.7;
+  split.loops.resize(2);
+  result.profiles = {one, split, empty};
+  const std::string table = HpaTable(result);
+  EXPECT_EQ(table,
+            "threshold  h               cells area [m^2]  loops  status\n"
+            "0.5        0.025             120     0.0120      1  ok\n"
+            "0.7        0.025             120     0.0120      2  ok\n"
+            "0.95       0.0475              0     0.0000      0  empty\n");
+  const std::vector<std::string> notes = HpaNotes(result);
+  ASSERT_GE(notes.size(), 2u);
+  EXPECT_EQ(notes[0],
+            "threshold 0.7: rows without cells split the region into 2 loops (largest in "
+            "'rough'/'smoothed', the rest in 'other_loops')");
+  EXPECT_EQ(notes.back(),
+            "threshold 0.95: no sample has an index above h = 0.0475: the profile is empty "
+            "(lower the threshold)");
 }
 
 }  // namespace

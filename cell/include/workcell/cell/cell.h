@@ -46,6 +46,8 @@ struct CellOverrides {
 
 /// What `check` and `place` start from: the scene, its HPA profile set and the revolved region.
 struct Cell {
+  /// The scene file as LoadCell was given it (as the user named it): the reports name it so.
+  std::string scene_path;
   placement::Scene scene;  ///< with the overrides applied
   placement::HpaProfileSet profiles;
   placement::HpaRegion region;  ///< in the HPA frame H of the scene's robot
@@ -56,7 +58,8 @@ struct Cell {
   /// What the commands print as warnings, in order: a length flag beyond the robot's reach
   /// ("--margin 30 m is larger than the robot's reach 1.6 m: lengths are in metres"), then
   /// hpa::CoverageWarning of the computed HPA at the scene's threshold (too few samples for the
-  /// cell size), as `workcell hpa` does.
+  /// cell size), as `workcell hpa` does; then, when placing the workpiece, that it has no mesh
+  /// (the part itself is not collision-checked, its paths are).
   std::vector<std::string> warnings;
 };
 

@@ -37,4 +37,8 @@ struct CheckOptions {
 /// @throws std::invalid_argument for options that are not IsValid.
 placement::CheckResult Check(const Cell& cell, const CheckOptions& options);
 
+/// Whether the check passes, as `workcell check` exits 0: every path point inside the region, no
+/// collision in the scene as given, and the paths executable where they were executed.
+bool Passed(const placement::CheckResult& result);
+
 }  // namespace workcell::cell

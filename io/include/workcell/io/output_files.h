@@ -48,6 +48,9 @@ class OutputSet {
 
   /// The output folder, as given (a symbolic link's target where the link was given).
   const std::filesystem::path& dir() const { return dir_; }
+  /// The set's files in the order they were written: "DIR/check.json, check.svg and
+  /// trajectory.csv" (the first with the folder), for a run's last line.
+  std::string Listing() const;
 
  private:
   // Records `name` as one of the set's files; returns its path in the staging folder.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/run_settings.h"
@@ -14,6 +15,16 @@ namespace workcell::io {
 
 // The JSON texts below are pretty-printed with stable number formatting (equal values, equal
 // bytes) and are valid UTF-8: an ill-formed byte in a name (a Latin-1 file name) becomes U+FFFD.
+
+/// `workcell hpa`'s table, each line ending in a newline: per threshold h, its cells, area,
+/// loops and status; the process HPA's profiles with their share of the HPA's; the capability
+/// map's cells reached and direction bins.
+std::string HpaTable(const hpa::HpaResult& result);
+
+/// What a reader of the HPA should know, one line each (no newline): a profile that is empty (no
+/// sample above h), one whose region is split into loops, and "warning: " with
+/// hpa::CoverageWarning where the cell size asks for more samples.
+std::vector<std::string> HpaNotes(const hpa::HpaResult& result);
 
 /// One profile's boundaries as CSV: `loop,kind,index,r,z` rows, kind rough or smoothed (m).
 std::string BoundaryCsv(const hpa::HpaProfile& profile);
