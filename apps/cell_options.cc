@@ -1,10 +1,13 @@
 #include "cell_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "command_line.h"
+#include "workcell/common/number_format.h"
 #include "workcell/io/scene_settings.h"
 
 namespace workcell::cli {
@@ -33,7 +36,54 @@ void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides
   }
 }
 
+// The default as --help says it: the declaration's text, or the default-constructed field's.
+template <typename T>
+std::string DefaultOf(const io::Setting& s, const T& value) {
+  if (!s.default_text.empty()) return std::string(s.default_text);
+  if constexpr (std::is_enum_v<T>) {
+    return std::string(io::SettingWords<T>::Name(value));
+  } else if constexpr (std::is_integral_v<T>) {
+    return std::to_string(value);
+  } else {
+    return FormatNumber(value) + (s.kind == io::SettingKind::kLength ? " m" : "");
+  }
+}
+
+// Visits the hpa: settings, adding each as a flag bound to its field.
+struct HpaFlagArchive {
+  CLI::App* command;
+
+  template <typename T>
+  void Visit(const io::Setting& s, T* field) {
+    if (&s == &io::kHpaThreshold) return;  // a list: --threshold H1,H2,..
+    std::string flag = "--" + std::string(s.key);
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    const std::string default_is = "default " + DefaultOf(s, *field) + ")";
+    const std::string help = std::string(s.doc) + " (" + default_is;
+    if constexpr (std::is_enum_v<T>) {
+      AddChoice(command, flag, field, &io::SettingWords<T>::Parse, std::string(s.words), "NAME",
+                std::string(s.doc) + " (" + std::string(s.words) + "; " + default_is);
+    } else if constexpr (std::is_integral_v<T>) {
+      const std::int64_t max = std::isfinite(s.max) && s.stated_max
+                                   ? static_cast<std::int64_t>(s.max)
+                                   : std::numeric_limits<std::int64_t>::max();
+      AddWholeNumber(command, flag, field, static_cast<std::int64_t>(s.min), max,
+                     std::string(s.metavar.empty() ? "N" : s.metavar), help);
+    } else {
+      // The one number here, hpa.cell, is a length > 0.
+      static_assert(std::is_same_v<T, double>);
+      AddPositiveNumber(command, flag, field, std::string(s.metavar.empty() ? "M" : s.metavar),
+                        help);
+    }
+  }
+};
+
 }  // namespace
+
+void AddHpaSettingFlags(CLI::App* command, placement::SceneHpa* hpa) {
+  HpaFlagArchive archive{command};
+  io::VisitHpaSettings(hpa, &archive);
+}
 
 void AddCellOptions(CLI::App* command, cell::CellOverrides* o, bool placement) {
   io::ForEachSetting(

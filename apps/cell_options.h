@@ -1,6 +1,7 @@
 #pragma once
 
 #include "workcell/cell/cell.h"
+#include "workcell/placement/scene.h"
 
 namespace CLI {
 class App;
@@ -13,5 +14,10 @@ namespace workcell::cli {
 /// `overrides->flags` renames them, into `overrides->values`; and --process-hpa. Lengths in
 /// metres.
 void AddCellOptions(CLI::App* command, cell::CellOverrides* overrides, bool placement);
+
+/// `workcell hpa`'s flags for the scene's hpa: settings, --KEY (a key's underscores as dashes:
+/// --threshold-mode), bound to the fields of *hpa with the declarations' bounds, words, metavars
+/// and docs; all but hpa.threshold, of which the command takes a list.
+void AddHpaSettingFlags(CLI::App* command, placement::SceneHpa* hpa);
 
 }  // namespace workcell::cli

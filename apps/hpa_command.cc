@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "cell_options.h"
 #include "command_line.h"
 #include "commands.h"
 #include "interrupt.h"
@@ -44,7 +45,7 @@ const std::vector<std::string> kFlagKeys = {std::string(io::kHpaSamples.key),
 struct HpaArgs {
   std::string model;
   io::ModelLoadOptions model_options;
-  hpa::HpaOptions options;
+  placement::SceneHpa hpa;  ///< its options; the threshold is the list in hpa.hpa.options
   std::string out;
   bool json = false;
   bool quiet = false;
@@ -107,7 +108,7 @@ std::optional<hpa::ToolCone> ConeFromFlags(const HpaArgs& a) {
 }
 
 std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
-  const hpa::HpaOptions& o = a.options;
+  const hpa::HpaOptions& o = a.hpa.options;
   std::string thresholds;
   for (double h : o.thresholds) thresholds += (thresholds.empty() ? "" : ",") + FormatNumber(h);
   std::string text = "model " + a.model + " ('" + model.name + "')";
@@ -130,11 +131,11 @@ std::string Settings(const HpaArgs& a, const robot::RobotModel& model) {
 
 int RunHpa(const HpaArgs& input) {
   HpaArgs a = input;
-  a.options.tool_cone = ConeFromFlags(a);
+  a.hpa.options.tool_cone = ConeFromFlags(a);
   if (a.map || a.map_bins || a.map_cell_given) {
-    a.options.map_bins = a.map_bins.value_or(hpa::DirectionBins::kDefaultPerSide);
+    a.hpa.options.map_bins = a.map_bins.value_or(hpa::DirectionBins::kDefaultPerSide);
   }
-  const hpa::HpaOptions& options = a.options;
+  const hpa::HpaOptions& options = a.hpa.options;
   try {
     options.RequireValid();
   } catch (const InputError& e) {
@@ -215,33 +216,13 @@ Command AddHpaCommand(CLI::App* workcell) {
       "any direction.\n"
       "Exit 0: done (an empty profile too); 2: bad input.");
   AddInput(app, "MODEL", &a->model, "robot model file: models/*.yaml (a DH table) or a URDF");
-  AddNumberList(app, "--threshold", &a->options.thresholds, "H1,H2,..",
+  AddNumberList(app, "--threshold", &a->hpa.options.thresholds, "H1,H2,..",
                 "thresholds h of Eq. 6 (default 0.5); fractions of index_max");
-  AddChoice(app, "--threshold-mode", &a->options.threshold_mode, &hpa::ThresholdModeFromString,
-            "relative or absolute", "MODE",
-            "relative (default: h is a fraction of index_max) | absolute");
-  AddWholeNumber(
-      app, "--samples", &a->options.samples, 1, std::numeric_limits<std::int64_t>::max(), "N",
-      "Monte Carlo joint samples, Eq. 4 (default " + std::to_string(defaults.samples) + ")");
-  AddPositiveNumber(
-      app, "--cell", &a->options.cell, "M",
-      "grid cell side in metres, Eq. 9 (default " + FormatNumber(defaults.cell) + ")");
-  AddWholeNumber(app, "--lists", &a->options.lists, 1, std::numeric_limits<int>::max(), "N",
-                 "point lists N_l of the smoothing, Section 2.5 (default " +
-                     std::to_string(defaults.lists) + ")");
-  // hpa.json writes the seed as a signed 64-bit integer.
-  AddWholeNumber(
-      app, "--seed", &a->options.seed, 0, std::numeric_limits<std::int64_t>::max(), "S",
-      "seed of the counter-based generator (default " + std::to_string(defaults.seed) + ")");
-  AddChoice(app, "--index", &a->options.index, &robot::PerformanceIndexFromString,
-            "yoshikawa, inverse_condition or min_singular", "NAME",
-            "yoshikawa (default) | inverse_condition | min_singular");
-  AddChoice(app, "--fit", &a->options.fit, &hpa::LineFitFromString, "tls or ols", "NAME",
-            "line fit of the smoothing: tls (default, orthogonal) | ols (Eq. 15)");
-  AddChoice(app, "--kernel", &a->options.kernel, &hpa::SamplingKernelFromString,
+  AddHpaSettingFlags(app, &a->hpa);
+  AddChoice(app, "--kernel", &a->hpa.options.kernel, &hpa::SamplingKernelFromString,
             "fast or reference", "NAME",
             "sampling kernel: fast (default, SIMD) | reference (plain, one at a time)");
-  AddWholeNumber(app, "--threads", &a->options.threads, 0, kMaxThreads, "N",
+  AddWholeNumber(app, "--threads", &a->hpa.options.threads, 0, kMaxThreads, "N",
                  "worker threads <= " + std::to_string(kMaxThreads) +
                      " (default 0: one per core); the result is the same");
   AddText(app, "-o,--out", &a->out, "a folder", "DIR",
@@ -256,7 +237,7 @@ Command AddHpaCommand(CLI::App* workcell) {
   AddNumber(app, "--tilt", &a->tilt_deg, "DEG",
             "half-angle of the tool axis's cone in degrees, in [0, 90) (default 0: exactly)");
   CLI::Option* sampling = AddChoice(
-      app, "--cone-sampling", &a->options.cone_sampling, &hpa::ConeSamplingFromString,
+      app, "--cone-sampling", &a->hpa.options.cone_sampling, &hpa::ConeSamplingFromString,
       "conditioned or rejection", "NAME",
       "process HPA samples: conditioned (default: the tool axis drawn in the cone, joints 4 and "
       "5 solved for it) | rejection (the paper's samples whose axis falls in the cone)");
@@ -267,7 +248,7 @@ Command AddHpaCommand(CLI::App* workcell) {
       hpa::DirectionBins::kMaxPerSide, "N",
       "the map's direction bins a side: N^2 equal-area bins (default 16; implies --map)");
   CLI::Option* map_cell =
-      AddPositiveNumber(app, "--map-cell", &a->options.map_cell, "M",
+      AddPositiveNumber(app, "--map-cell", &a->hpa.options.map_cell, "M",
                         "the map's cell side in metres (default " +
                             FormatNumber(defaults.map_cell) + "; implies --map)");
   AddFlag(app, "--json", &a->json, "also write hpa.json to stdout (the table goes to stderr)");

@@ -25,6 +25,7 @@ target_compile_definitions(ik_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURC
 
 add_executable(arm_collision_bench arm_collision_bench.cc)
 target_link_libraries(arm_collision_bench PRIVATE workcell::placement workcell::io benchmark::benchmark)
+target_include_directories(arm_collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/io/src)  # mesh_file.h
 target_compile_definitions(arm_collision_bench PRIVATE WORKCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(capability_map_bench capability_map_bench.cc)

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "workcell/io/mesh_file.h"
+#include "mesh_file.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/collision.h"

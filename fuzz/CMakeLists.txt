@@ -11,6 +11,8 @@ workcell_fuzz_coverage(workcell_fuzz_support)
 foreach(name IN ITEMS model_yaml urdf scene dxf csv obj hpa_json capability_map)
   add_executable(fuzz_${name} ${name}_fuzzer.cc)
   target_link_libraries(fuzz_${name} PRIVATE workcell_fuzz_support)
+  # The readers' private headers (path_file.h, capability_map_file.h).
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${name} PRIVATE

@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "capability_map_file.h"
 #include "fuzz_support.h"
-#include "workcell/io/capability_map_file.h"
-#include "workcell/io/performance_map.h"
+#include "performance_map.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = workcell::fuzz;

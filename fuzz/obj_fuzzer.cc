@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "workcell/io/path_file.h"
+#include "path_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = workcell::fuzz;

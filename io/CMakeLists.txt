@@ -10,17 +10,13 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 workcell_add_library(io
   src/assimp_read.cc
-  src/cell_figure.cc
-  src/elevation.cc
-  src/figure_scales.cc
-  src/figures.cc
-  src/figures_execution.cc
+  src/capability_map_file.cc
   src/file_util.cc
   src/gltf_export.cc
   src/hpa_json.cc
   src/hpa_outputs.cc
+  src/hpa_report.cc
   src/json.cc
-  src/label_layout.cc
   src/mesh_file.cc
   src/model_file.cc
   src/output_files.cc
@@ -29,16 +25,20 @@ workcell_add_library(io
   src/path_dxf.cc
   src/path_file.cc
   src/performance_map.cc
-  src/capability_map_file.cc
   src/placed_scene.cc
-  src/ros_package.cc
-  src/hpa_report.cc
   src/reports.cc
-  src/svg_writer.cc
+  src/ros_package.cc
   src/scene_file.cc
   src/scene_settings.cc
   src/urdf_file.cc
-  src/yaml_reader.cc)
+  src/yaml_reader.cc
+  src/figures/cell_figure.cc
+  src/figures/elevation.cc
+  src/figures/figure_scales.cc
+  src/figures/figures.cc
+  src/figures/figures_execution.cc
+  src/figures/label_layout.cc
+  src/figures/svg_writer.cc)
 # urdfdom 3.0's config gives urdfdom::urdfdom_model, which brings console_bridge and tinyxml,
 # both used directly by urdf_file.cc.
 target_link_libraries(workcell_io

@@ -22,6 +22,10 @@ foreach(name IN ITEMS check collision execution execution_search optimizer polyl
   workcell_add_test(placement_${name}_test placement/${name}_test.cc LIBS workcell::placement workcell::io)
 endforeach()
 # The objectives' table, which links nothing else.
+# Meshes read through io's mesh reader (a private header).
+foreach(name IN ITEMS collision optimizer)
+  target_include_directories(placement_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
+endforeach()
 workcell_add_test(placement_objective_test placement/objective_test.cc LIBS workcell::placement)
 # The mesh cache, an internal header over FCL's types.
 workcell_add_test(placement_mesh_cache_test placement/mesh_cache_test.cc LIBS workcell::placement)
@@ -44,8 +48,11 @@ foreach(name IN ITEMS capability_map_file cell_figure elevation figures figures_
                       yaml_reader)
   workcell_add_test(io_${name}_test io/${name}_test.cc LIBS workcell::io)
 endforeach()
-# Tests of io's private headers, and nlohmann_json to parse what the serializer writes.
-foreach(name IN ITEMS cell_figure elevation json label_layout svg_writer yaml_reader)
+# Tests of io's private headers (the file formats no other library reads), and nlohmann_json to
+# parse what the serializer writes.
+foreach(name IN ITEMS capability_map_file cell_figure elevation gltf_export hpa_json json label_layout
+                      mesh_file model_file path_file performance_map ros_package scene_file svg_writer
+                      urdf_file yaml_reader)
   target_include_directories(io_${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 endforeach()
 target_link_libraries(io_yaml_reader_test PRIVATE yaml-cpp)

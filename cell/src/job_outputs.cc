@@ -28,8 +28,8 @@ void WritePlaceOutputs(const Cell& cell, const placement::PlacementResult& resul
                        io::OutputSet* outputs) {
   outputs->Write("placement.json", PlacementJson(cell, result));
   // The placed scene names its files relative to the folder it is written to.
-  outputs->Write("scene.placed.yaml", io::PlacedSceneYaml(cell.scene, result,
-                                                          outputs->dir().string(), cell.settings));
+  outputs->Write("scene.placed.yaml",
+                 io::PlacedSceneYaml(cell.scene, result, outputs->dir().string(), cell.settings));
   outputs->Write("place.svg", io::PlaceSvg(cell.scene, result, cell.region));
   io::ExportPlacedCell(cell.scene, result, cell.region, outputs->Path("cell.glb").string());
   if (result.execution && result.execution->checked) {

@@ -1,4 +1,4 @@
-#include "workcell/io/capability_map_file.h"
+#include "capability_map_file.h"
 
 #include <bit>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "file_util.h"
 #include "little_endian.h"
+#include "performance_map.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "workcell/io/performance_map.h"
 #include "workcell/robot/performance_index.h"
 
 namespace workcell::io {

@@ -14,12 +14,12 @@
 #include <tuple>
 #include <vector>
 
-#include "figure_scales.h"
+#include "figures/figure_scales.h"
 #include "little_endian.h"
+#include "mesh_file.h"
+#include "urdf_file.h"
 #include "workcell/common/input_error.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/io/output_files.h"
-#include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
 #include "workcell/robot/kinematics.h"

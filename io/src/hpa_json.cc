@@ -11,12 +11,12 @@
 #include <sstream>
 #include <string_view>
 
+#include "capability_map_file.h"
 #include "file_util.h"
 #include "json.h"
+#include "performance_map.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "workcell/io/capability_map_file.h"
-#include "workcell/io/performance_map.h"
 #include "workcell/io/scene_settings.h"
 #include "workcell/robot/pose.h"
 
@@ -649,7 +649,7 @@ std::string HpaJson(const hpa::HpaResult& result) {
     json["performance_map"]["fnv1a64"] = Fnv1a64Hex(map);
   }
   if (result.capability.has_value()) {
-    // The 4D capability map (io/capability_map_file.h): a binary file beside, with a header of
+    // The 4D capability map (io/src/capability_map_file.h): a binary file beside, with a header of
     // its own that reading checks against this file's chain and sampling.
     const hpa::CapabilityMap& map = *result.capability;
     OrderedJson& c = json["capability_map"];

@@ -2,12 +2,12 @@
 
 #include <filesystem>
 
+#include "capability_map_file.h"
+#include "performance_map.h"
 #include "workcell/common/number_format.h"
-#include "workcell/io/capability_map_file.h"
 #include "workcell/io/figures.h"
 #include "workcell/io/hpa_json.h"
 #include "workcell/io/output_files.h"
-#include "workcell/io/performance_map.h"
 #include "workcell/io/reports.h"
 
 namespace workcell::io {

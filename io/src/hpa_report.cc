@@ -20,8 +20,8 @@ std::string Line(const char* format, auto... values) {
 
 std::string ProfileRows(const std::vector<hpa::HpaProfile>& profiles, const char* last,
                         const std::vector<hpa::HpaProfile>* whole) {
-  std::string text =
-      Line("%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]", "loops", last);
+  std::string text = Line("%-10s %-12s %8s %10s %6s  %s\n", "threshold", "h", "cells", "area [m^2]",
+                          "loops", last);
   for (std::size_t k = 0; k < profiles.size(); ++k) {
     const hpa::HpaProfile& p = profiles[k];
     std::string status = p.empty() ? "empty" : "ok";

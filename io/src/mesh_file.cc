@@ -1,4 +1,4 @@
-#include "workcell/io/mesh_file.h"
+#include "mesh_file.h"
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "input_limits.h"
+#include "urdf_file.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
-#include "workcell/io/urdf_file.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
 #include "yaml_reader.h"

@@ -78,6 +78,19 @@ void KillHookAfterFiles(std::size_t written) {
   if (*end == '\0' && k == written) ::raise(SIGKILL);
 }
 
+// Removes a set's folder (a staging folder, or the previous set after the swap) with its
+// marker and manifest last, so that a run killed while removing it leaves a folder that
+// RemoveStaleStaging still knows as the tool's own (marked, or empty).
+void RemoveSetFolder(const fs::path& dir, std::error_code& ec) {
+  std::vector<fs::path> rest;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file != kManifest && file != kStagingMarker) rest.push_back(entry.path());
+  }
+  for (const fs::path& p : rest) fs::remove_all(p, ec);
+  fs::remove_all(dir, ec);
+}
+
 // Removes the staging folders `.NAME.staging-PID` that runs killed before or during their commit
 // left beside `dir` (a kill after the swap leaves the previous set there): folders, not links,
 // holding the staging marker or a set's manifest, or empty (a run killed between making its
@@ -96,20 +109,8 @@ void RemoveStaleStaging(const fs::path& parent, const std::string& name) {
       stale.push_back(p);
     }
   }
-  for (const fs::path& p : stale) fs::remove_all(p, ec);
-}
-
-// Removes a set's folder (a staging folder, or the previous set after the swap) with its
-// marker and manifest last, so that a run killed while removing it leaves a folder that
-// RemoveStaleStaging still knows as the tool's own (marked, or empty).
-void RemoveSetFolder(const fs::path& dir, std::error_code& ec) {
-  std::vector<fs::path> rest;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string file = entry.path().filename().string();
-    if (file != kManifest && file != kStagingMarker) rest.push_back(entry.path());
-  }
-  for (const fs::path& p : rest) fs::remove_all(p, ec);
-  fs::remove_all(dir, ec);
+  // Marker and manifest last: a run killed while removing one leaves it known as stale still.
+  for (const fs::path& p : stale) RemoveSetFolder(p, ec);
 }
 
 // Opens and locks `lock` (created if missing): the descriptor, or -1 when another run holds it.

@@ -1,4 +1,4 @@
-#include "workcell/io/path_file.h"
+#include "path_file.h"
 
 #include <assimp/Importer.hpp>
 #include <charconv>

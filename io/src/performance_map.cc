@@ -1,4 +1,4 @@
-#include "workcell/io/performance_map.h"
+#include "performance_map.h"
 
 #include <bit>
 #include <cmath>

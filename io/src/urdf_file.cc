@@ -1,7 +1,7 @@
 // The URDF reader (urdfdom, and tinyxml for what urdfdom does not say):
 // the chain from the base link to the tip link compiled into RevoluteJoints, and the collision
 // meshes' files and poses as plain data.
-#include "workcell/io/urdf_file.h"
+#include "urdf_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "workcell/io/ros_package.h"
+#include "ros_package.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"

@@ -567,8 +567,8 @@ TEST(WorkcellTest, BadInputExitsTwoWithAMessage) {
       {puma + "--threads 100000", "--threads: expected a whole number from 0 to 256, found 100000"},
       {puma + "--threads 1.5", "--threads: expected a whole number from 0 to 256, found '1.5'"},
       {puma + "--lists 4294967297",
-       "--lists: expected a whole number from 1 to 2147483647, found 4294967297"},
-      {puma + "--seed -1", "--seed: expected a whole number >= 0, found -1"},
+       "--lists: expected a whole number from 1 to 100000, found 4294967297"},
+      {puma + "--seed -1", "--seed: expected a whole number from 0 to 9000000000000000, found -1"},
       // placement.seed's bounds, as the scene's and check's --seed (hpa.seed) have them.
       {"place " + weld + " --seed -1",
        "--seed: expected a whole number from 0 to 9000000000000000, found -1"},

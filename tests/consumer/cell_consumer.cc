@@ -5,13 +5,14 @@
 // file agrees, 1 otherwise.
 //
 // usage: cell_consumer REPO_DIR WORK_DIR WORKCELL   (WORKCELL: the installed command)
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <sys/wait.h>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,9 @@ std::string Slurp(const fs::path& path) {
 }
 
 // placement.json up to its wall times, which the JSON writes last.
-std::string WithoutTimes(const std::string& json) { return json.substr(0, json.find("\"seconds\"")); }
+std::string WithoutTimes(const std::string& json) {
+  return json.substr(0, json.find("\"seconds\""));
+}
 
 void Compare(const fs::path& library, const fs::path& command, const std::string& name,
              bool without_times = false) {

@@ -16,9 +16,9 @@
 #include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/io/hpa_json.h"
+#include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/output_files.h"
-#include "workcell/io/performance_map.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/collision.h"
@@ -94,8 +94,7 @@ int main(int argc, char** argv) {
 
     // io (nlohmann_json): hpa.json and the performance map it names, written and read back.
     io::OutputSet outputs((work / "hpa").string());
-    outputs.Write("hpa.json", io::HpaJson(result));
-    outputs.Write(std::string(io::kPerformanceMapFile), io::PerformanceMapBytes(result.grid));
+    io::WriteHpaOutputs(result, &outputs);
     outputs.Commit();
     const fs::path dir = outputs.dir();
     const placement::HpaProfileSet read = io::ReadHpaProfile((dir / "hpa.json").string(), 0.5);

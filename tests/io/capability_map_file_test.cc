@@ -1,6 +1,6 @@
 // The capability map file: bytes read back into the same map, its header compared with what a
 // scene expects, and every kind of broken file named.
-#include "workcell/io/capability_map_file.h"
+#include "capability_map_file.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <iterator>
 #include <string>
 
+#include "performance_map.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa.h"
@@ -16,7 +17,6 @@
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
 #include "workcell/io/output_files.h"
-#include "workcell/io/performance_map.h"
 
 namespace workcell::io {
 namespace {

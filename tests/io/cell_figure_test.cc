@@ -1,5 +1,5 @@
-// check.svg's and place.svg's views of the cell (io/src/cell_figure.cc): what each view states
-// (its ticks) must put every body, the floor and every point where the cell has them.
+// check.svg's and place.svg's views of the cell (io/src/figures/cell_figure.cc): what each view
+// states (its ticks) must put every body, the floor and every point where the cell has them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "figure_scales.h"
+#include "figures/figure_scales.h"
 #include "svg_tags.h"
 #include "test_models.h"
 #include "workcell/common/number_format.h"

@@ -1,6 +1,6 @@
-// The side view's geometry (io/src/elevation.cc): the paths' wedge of azimuths, the wedge
+// The side view's geometry (io/src/figures/elevation.cc): the paths' wedge of azimuths, the wedge
 // behind, and the parts of bodies within a wedge turned into the (r, z) plane.
-#include "elevation.h"
+#include "figures/elevation.h"
 
 #include <gtest/gtest.h>
 

@@ -16,7 +16,7 @@
 #include "workcell/placement/execution.h"
 #include "xml_well_formed.h"
 
-// The execution panels of check.svg (io/src/figures_execution.cc), through CheckSvg.
+// The execution panels of check.svg (io/src/figures/figures_execution.cc), through CheckSvg.
 namespace workcell::io {
 namespace {
 

@@ -19,11 +19,11 @@
 #include <utility>
 #include <vector>
 
+#include "mesh_file.h"
 #include "test_models.h"
+#include "urdf_file.h"
 #include "workcell/common/input_error.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/io/scene_file.h"
-#include "workcell/io/urdf_file.h"
 #include "workcell/placement/check.h"
 #include "workcell/placement/tessellation.h"
 #include "workcell/robot/kinematics.h"

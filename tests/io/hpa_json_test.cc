@@ -11,11 +11,11 @@
 #include <sstream>
 #include <string>
 
+#include "performance_map.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
 #include "workcell/io/hpa_outputs.h"
 #include "workcell/io/model_file.h"
-#include "workcell/io/performance_map.h"
 #include "workcell/placement/profile_set.h"
 #include "workcell/robot/pose.h"
 

@@ -1,5 +1,5 @@
-// Names placed without overprinting one another (io/src/label_layout.cc).
-#include "label_layout.h"
+// Names placed without overprinting one another (io/src/figures/label_layout.cc).
+#include "figures/label_layout.h"
 
 #include <gtest/gtest.h>
 

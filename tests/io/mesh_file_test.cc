@@ -1,4 +1,4 @@
-#include "workcell/io/mesh_file.h"
+#include "mesh_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh_file.h"
 #include "workcell/common/input_error.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/robot/kinematics.h"
 #include "workcell/robot/pose.h"
 #include "workcell/robot/robot_model.h"

@@ -1,4 +1,4 @@
-#include "workcell/io/ros_package.h"
+#include "ros_package.h"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "mesh_file.h"
 #include "workcell/common/input_error.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/io/model_file.h"
 #include "workcell/robot/kinematics.h"
 

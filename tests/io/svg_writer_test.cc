@@ -1,4 +1,4 @@
-#include "svg_writer.h"
+#include "figures/svg_writer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "workcell/io/urdf_file.h"
+#include "urdf_file.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // A strict XML 1.0 well-formedness check for tests of the SVG figures, independent of the
-// writer under test (it shares no code with io/src/svg_writer.cc).
+// writer under test (it shares no code with io/src/figures/svg_writer.cc).
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>

@@ -10,8 +10,8 @@
 #include <limits>
 #include <random>
 
+#include "mesh_file.h"
 #include "test_models.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/io/model_file.h"
 #include "workcell/placement/tessellation.h"
 #include "workcell/robot/kinematics.h"

@@ -9,12 +9,12 @@
 #include <limits>
 #include <numbers>
 
+#include "mesh_file.h"
 #include "test_models.h"
 #include "workcell/common/input_error.h"
 #include "workcell/hpa/hpa_frame.h"
 #include "workcell/io/figures.h"
 #include "workcell/io/gltf_export.h"
-#include "workcell/io/mesh_file.h"
 #include "workcell/io/placed_scene.h"
 #include "workcell/io/scene_file.h"
 #include "workcell/placement/check.h"

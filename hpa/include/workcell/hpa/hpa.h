@@ -154,7 +154,7 @@ struct HpaResult {
   int joint1_sense = 1;
   /// The performance grid over H's (r, z) plane; front/back is x_H >= 0 / x_H < 0 at q1 = 0.
   /// Empty (a default PerformanceGrid, n_r() == 0: see has_grid()) in a result read from an
-  /// hpa.json without a performance_map (io/performance_map.h).
+  /// hpa.json without a performance_map (io/src/performance_map.h).
   PerformanceGrid grid;
   std::vector<HpaProfile> profiles;  ///< in the order of options.thresholds
   /// What the region was computed for: the chain, its tool (X_FT), limits and hash.

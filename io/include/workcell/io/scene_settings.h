@@ -143,7 +143,7 @@ inline constexpr Setting kHpaLists{
     .key = "lists",
     .kind = SettingKind::kWhole,
     .min = 1,
-    .max = 1e6,
+    .max = hpa::kMaxLists,
     .computed_only = true,
     .doc = "the point lists N_l of the boundary's smoothing (Section 2.5)"};
 inline constexpr Setting kHpaSeed{
