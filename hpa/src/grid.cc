@@ -7,6 +7,7 @@
 #include "binning_lanes.h"
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
+#include "workcell/hpa/hpa_settings.h"
 #include "workcell/hpa/sample_block.h"
 
 namespace workcell::hpa {
@@ -18,14 +19,16 @@ double PerformanceGrid::CellCount(double cell, double reach) {
 
 void PerformanceGrid::CheckSize(double cell, double reach) {
   if (!(cell > 0.0) || !(reach > 0.0) || !std::isfinite(cell) || !std::isfinite(reach)) {
-    throw InputError("cell", "expected a cell size > 0 and a finite reach > 0, found cell " +
-                                 FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
+    throw InputError(std::string(kHpaCell.key),
+                     "expected a cell size > 0 and a finite reach > 0, found cell " +
+                         FormatNumber(cell) + " m, reach " + FormatNumber(reach) + " m");
   }
   const double cells = CellCount(cell, reach);
   if (cells > kMaxCells) {
-    throw InputError("cell", FormatNumber(cell) + " m gives " + FormatNumber(cells) +
-                                 " grid cells for a reach of " + FormatNumber(reach) +
-                                 " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
+    throw InputError(std::string(kHpaCell.key),
+                     FormatNumber(cell) + " m gives " + FormatNumber(cells) +
+                         " grid cells for a reach of " + FormatNumber(reach) +
+                         " m; expected at most 100000000 (1.2 GB: choose a larger cell)");
   }
 }
 
@@ -43,13 +46,15 @@ PerformanceGrid::PerformanceGrid(double cell, double reach) : cell_(cell) {
 
 PerformanceGrid PerformanceGrid::WithHalfRows(double cell, int half_rows) {
   if (half_rows < 1) {
-    throw InputError("cell", "expected a grid of at least one row each side of z = 0, found " +
-                                 std::to_string(half_rows));
+    throw InputError(std::string(kHpaCell.key),
+                     "expected a grid of at least one row each side of z = 0, found " +
+                         std::to_string(half_rows));
   }
   // reach = half_rows cells less a little gives ceil(reach / cell) = half_rows exactly.
   const double reach = (half_rows - 0.5) * cell;
   PerformanceGrid grid(cell, reach);
-  if (grid.n_r_ != half_rows + 1) throw InputError("cell", "cannot rebuild a grid of that lattice");
+  if (grid.n_r_ != half_rows + 1)
+    throw InputError(std::string(kHpaCell.key), "cannot rebuild a grid of that lattice");
   return grid;
 }
 

@@ -16,6 +16,7 @@
 #include "workcell/common/input_error.h"
 #include "workcell/common/number_format.h"
 #include "workcell/hpa/hpa_frame.h"
+#include "workcell/hpa/hpa_settings.h"
 #include "workcell/hpa/polygon.h"
 #include "wrist_solve.h"
 
@@ -91,37 +92,43 @@ std::optional<ThresholdMode> ThresholdModeFromString(std::string_view s) {
   return std::nullopt;
 }
 
+namespace {
+// The option's name in messages: its setting's key (hpa_settings.h).
+std::string Key(const Setting& setting) { return std::string(setting.key); }
+}  // namespace
+
 bool HpaOptions::IsValid(std::string* error, std::string* key, std::string* detail) const {
   auto fail = [&](const std::string& name, const std::string& what) {
     return Invalid(name, what, error, key, detail);
   };
   if (samples < 1 || samples > kMaxSamples) {
-    return fail("samples", "expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
-                               " (about 100 s per pass on 2 cores), found " +
-                               std::to_string(samples));
+    return fail(Key(kHpaSamples),
+                "expected a count from 1 to " + FormatNumber(double(kMaxSamples)) +
+                    " (about 100 s per pass on 2 cores), found " + std::to_string(samples));
   }
-  if (thresholds.empty()) return fail("threshold", "expected at least one threshold, found none");
+  if (thresholds.empty())
+    return fail(Key(kHpaThreshold), "expected at least one threshold, found none");
   if (thresholds.size() > kMaxThresholds) {
-    return fail("threshold", "expected at most " + std::to_string(kMaxThresholds) +
-                                 " thresholds, found " + std::to_string(thresholds.size()));
+    return fail(Key(kHpaThreshold), "expected at most " + std::to_string(kMaxThresholds) +
+                                        " thresholds, found " + std::to_string(thresholds.size()));
   }
   for (double h : thresholds) {
     if (!std::isfinite(h) || h <= 0.0) {
-      return fail("threshold", "expected values > 0, found " + FormatNumber(h));
+      return fail(Key(kHpaThreshold), "expected values > 0, found " + FormatNumber(h));
     }
     if (threshold_mode == ThresholdMode::kRelative && h >= 1.0) {
-      return fail("threshold",
+      return fail(Key(kHpaThreshold),
                   "a relative threshold is a fraction of index_max in (0, 1) (1 or "
                   "more leaves no sample), found " +
                       FormatNumber(h) + " (an absolute threshold mode takes index units)");
     }
   }
   if (!std::isfinite(cell) || cell <= 0.0) {
-    return fail("cell", "expected a cell size > 0 m, found " + FormatNumber(cell));
+    return fail(Key(kHpaCell), "expected a cell size > 0 m, found " + FormatNumber(cell));
   }
   if (lists < 1 || lists > kMaxLists) {
-    return fail("lists", "expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
-                             std::to_string(lists));
+    return fail(Key(kHpaLists), "expected N_l from 1 to " + std::to_string(kMaxLists) + ", found " +
+                                    std::to_string(lists));
   }
   if (tool_cone.has_value() && !tool_cone->IsValid(error, key, detail)) return false;
   if (map_bins != 0 &&
@@ -258,9 +265,9 @@ void SizeHpa(const robot::RobotModel& model, const HpaOptions& options, HpaPlan*
                      " m; expected a robot within " + FormatNumber(kMaxReach) + " m");
   }
   if (options.cell > 0.5 * reach) {
-    throw InputError("cell", "expected a cell smaller than half the robot's reach of " +
-                                 FormatNumber(reach) + " m (" + model.source + "), found " +
-                                 FormatNumber(options.cell) + " m");
+    throw InputError(Key(kHpaCell), "expected a cell smaller than half the robot's reach of " +
+                                        FormatNumber(reach) + " m (" + model.source + "), found " +
+                                        FormatNumber(options.cell) + " m");
   }
   plan.grid_reach = reach * (1.0 + 1e-9) + options.cell;
   // One grid per worker and the merged one: bound their memory before any is allocated.

@@ -36,7 +36,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // a loop, rough, a point); anything much deeper is not one, and is refused while parsing.
 constexpr int kMaxDepth = 32;
 
-// hpa.json names the sampling's options as a scene's hpa: section does (io/scene_settings.h);
+// hpa.json names the sampling's options as a scene's hpa: section does (hpa/hpa_settings.h);
 // the declarations' keys are string literals, so their data is terminated.
 const char* Key(const Setting& setting) { return setting.key.data(); }
 

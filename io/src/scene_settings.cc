@@ -43,35 +43,6 @@ struct DefaultText {
 
 }  // namespace
 
-std::string Setting::Name() const { return std::string(section) + "." + std::string(key); }
-
-std::string Setting::Expected() const {
-  if (!expected_text.empty()) return std::string(expected_text);
-  switch (kind) {
-    case SettingKind::kWord:
-      return std::string(words);
-    case SettingKind::kWhole:
-      return std::isfinite(max) && stated_max
-                 ? "a whole number from " + FormatNumber(min) + " to " + FormatNumber(max)
-                 : "a whole number >= " + FormatNumber(min);
-    case SettingKind::kLength:
-      if (above) return "a length > " + FormatNumber(min);
-      return std::isfinite(min) ? "a length >= " + FormatNumber(min) : "a length";
-    case SettingKind::kAngle:
-      return "an angle";
-    case SettingKind::kNumber:
-      break;
-  }
-  return "a number";
-}
-
-bool Setting::Accepts(double value) const {
-  if (!std::isfinite(value)) return false;
-  if (kind == SettingKind::kWhole && value != std::floor(value)) return false;
-  if (above ? !(value > min) : !(value >= min)) return false;
-  return below ? value < max : value <= max;
-}
-
 std::string SceneSettingsMarkdown() {
   placement::Scene scene;
   std::string text;

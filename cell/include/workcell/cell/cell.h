@@ -29,7 +29,7 @@ constexpr std::int64_t kMaxSceneSeed = 9'000'000'000'000'000;
 /// scene's.
 struct CellOverrides {
   /// By the setting's name (io::Setting::Name: "hpa.samples", "placement.margin"; the settings
-  /// io/scene_settings.h declares, numbers only), in SI units whatever the scene's `units:` say,
+  /// hpa/hpa_settings.h and placement/placement_settings.h declare, numbers only), in SI units whatever the scene's `units:` say,
   /// a whole number as a double (exact to 2^53). Each is checked as the scene's key is (the same
   /// bounds), with messages naming its flag.
   std::map<std::string, double> values;

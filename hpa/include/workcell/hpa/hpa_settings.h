@@ -1,0 +1,85 @@
+#pragma once
+
+// The settings of a scene's `hpa:` section, declared once (workcell/common/setting.h): their keys
+// name hpa::HpaOptions' fields in its messages (HpaOptions::IsValid), in hpa.json and on the
+// command line; io/scene_settings.h visits them with the fields they set.
+#include "workcell/common/setting.h"
+#include "workcell/hpa/hpa.h"
+
+namespace workcell::hpa {
+
+inline constexpr Setting kHpaThreshold{
+    .section = "hpa",
+    .key = "threshold",
+    .kind = SettingKind::kNumber,
+    .flag = "--threshold",
+    .metavar = "H",
+    .recorded = true,
+    .doc =
+        "the threshold h of the HPA (Eq. 6): a fraction of index_max, or an index value with "
+        "threshold_mode absolute"};
+inline constexpr Setting kHpaThresholdMode{
+    .section = "hpa",
+    .key = "threshold_mode",
+    .kind = SettingKind::kWord,
+    .words = "relative or absolute",
+    .computed_only = true,
+    .doc = "relative: threshold is a fraction of index_max; absolute: an index value"};
+inline constexpr Setting kHpaSamples{
+    .section = "hpa",
+    .key = "samples",
+    .kind = SettingKind::kWhole,
+    .min = 1,
+    .max = 1e12,
+    .stated_max = false,
+    .flag = "--samples",
+    .metavar = "N",
+    .computed_only = true,
+    .recorded = true,
+    .doc =
+        "Monte Carlo joint samples (Eq. 4), at most 10,000,000,000 (about 100 s a pass on 2 "
+        "cores)"};
+inline constexpr Setting kHpaCell{.section = "hpa",
+                                  .key = "cell",
+                                  .kind = SettingKind::kLength,
+                                  .min = 0,
+                                  .above = true,
+                                  .flag = "--cell",
+                                  .metavar = "M",
+                                  .computed_only = true,
+                                  .recorded = true,
+                                  .doc = "the side of the (r, z) grid's square cells (Eq. 9)"};
+inline constexpr Setting kHpaLists{
+    .section = "hpa",
+    .key = "lists",
+    .kind = SettingKind::kWhole,
+    .min = 1,
+    .max = hpa::kMaxLists,
+    .computed_only = true,
+    .doc = "the point lists N_l of the boundary's smoothing (Section 2.5)"};
+inline constexpr Setting kHpaSeed{
+    .section = "hpa",
+    .key = "seed",
+    .kind = SettingKind::kWhole,
+    .min = 0,
+    .max = 9e15,
+    .flag = "--hpa-seed",
+    .metavar = "S",
+    .computed_only = true,
+    .recorded = true,
+    .doc = "the seed of the sampling's counter-based generator (same seed, same HPA)"};
+inline constexpr Setting kHpaIndex{.section = "hpa",
+                                   .key = "index",
+                                   .kind = SettingKind::kWord,
+                                   .words = "yoshikawa, inverse_condition or min_singular",
+                                   .computed_only = true,
+                                   .doc = "the performance index"};
+inline constexpr Setting kHpaFit{
+    .section = "hpa",
+    .key = "fit",
+    .kind = SettingKind::kWord,
+    .words = "tls or ols",
+    .computed_only = true,
+    .doc = "the smoothing's line fit: tls (orthogonal) or ols (Eq. 15)"};
+
+}  // namespace workcell::hpa
