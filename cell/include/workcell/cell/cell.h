@@ -29,9 +29,9 @@ constexpr std::int64_t kMaxSceneSeed = 9'000'000'000'000'000;
 /// scene's.
 struct CellOverrides {
   /// By the setting's name (io::Setting::Name: "hpa.samples", "placement.margin"; the settings
-  /// hpa/hpa_settings.h and placement/placement_settings.h declare, numbers only), in SI units whatever the scene's `units:` say,
-  /// a whole number as a double (exact to 2^53). Each is checked as the scene's key is (the same
-  /// bounds), with messages naming its flag.
+  /// hpa/hpa_settings.h and placement/placement_settings.h declare, numbers only), in SI units
+  /// whatever the scene's `units:` say, a whole number as a double (exact to 2^53). Each is checked
+  /// as the scene's key is (the same bounds), with messages naming its flag.
   std::map<std::string, double> values;
   /// A command's own flag for a setting where it differs from the declaration's, by the
   /// setting's name (check's --seed for hpa.seed).
