@@ -8,11 +8,16 @@
 
 #include "json.h"
 #include "workcell/common/number_format.h"
+#include "workcell/io/scene_settings.h"
 #include "workcell/placement/objective.h"
 #include "workcell/robot/pose.h"
 
 namespace workcell::io {
 namespace {
+
+// The process settings a path ran with, named as the scene names them.
+std::string MinIndexKey() { return std::string(kProcessMinIndex.key); }
+std::string MaxJointStepKey() { return std::string(kProcessMaxJointStep.key); }
 
 // Coordinates are written to the micrometre: far below any cell size, and stable bytes.
 constexpr int kLengthDecimals = 6;
@@ -68,8 +73,8 @@ std::string FailingStretches(const placement::PathExecution& path) {
 void AddExecution(const placement::PathExecution& path, OrderedJson* p) {
   (*p)["executable"] = path.executable;
   (*p)["worst_index"] = path.worst_index;
-  (*p)["min_index"] = path.min_index;
-  (*p)["max_joint_step"] = path.max_joint_step / kDeg;
+  (*p)[MinIndexKey()] = path.min_index;
+  (*p)[MaxJointStepKey()] = path.max_joint_step / kDeg;
   (*p)["orientations"] = path.orientations;
   if (path.executable) return;
   const placement::ExecutionFailure& f = path.failure;
@@ -241,8 +246,8 @@ std::string CheckJson(const placement::CheckResult& result, const RunSettings& s
                                    {"joints", kJointDecimals},
                                    {"index", kIndexDecimals},
                                    {"worst_index", kIndexDecimals},
-                                   {"min_index", kIndexDecimals},
-                                   {"max_joint_step", kJointDecimals},
+                                   {kProcessMinIndex.key, kIndexDecimals},
+                                   {kProcessMaxJointStep.key, kJointDecimals},
                                    {"value", kJointDecimals},
                                    {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
@@ -374,7 +379,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
   json["min_margin"] = result.min_margin;
   json["min_clearance"] = result.min_clearance;
   json["clearance_pair"] = result.clearance_pair;
-  json["min_index"] = result.min_index;
+  json[MinIndexKey()] = result.min_index;
   json["varied"] = result.varied;
   if (std::isfinite(result.footprint_inside)) json["footprint_inside"] = result.footprint_inside;
   if (result.status == placement::PlacementStatus::kInfeasible ||
@@ -430,7 +435,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
       f["points"] = {m.first_point, m.last_point};
       f["p_W"] = {m.p_W.x(), m.p_W.y(), m.p_W.z()};
       f["map_index"] = m.value;
-      f["min_index"] = m.min_index;
+      f[MinIndexKey()] = m.min_index;
       f["r"] = {m.r_min, m.r_max};
       shortfalls.push_back(std::move(f));
     }
@@ -463,7 +468,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
                                    {"refinement", 3},
                                    {"min_margin", 6},
                                    {"min_clearance", 6},
-                                   {"min_index", 6},
+                                   {kProcessMinIndex.key, 6},
                                    {"violation", 6},
                                    {"seconds", 3},
                                    {"footprint_inside", 6},
@@ -476,7 +481,7 @@ std::string PlacementJson(const placement::PlacementResult& result, const std::s
                                    {"execution", 3},
                                    {"worst_index", kIndexDecimals},
                                    {"p_W", kLengthDecimals},
-                                   {"max_joint_step", kJointDecimals},
+                                   {kProcessMaxJointStep.key, kJointDecimals},
                                    {"limit", kJointDecimals}};
   return WriteJson(json, numbers);
 }
