@@ -115,6 +115,22 @@ TEST(WorkcellTest, UsageLinesListEveryOption) {
   }
 }
 
+// docs/commands.md opens with the usage lines of every command as --help prints them.
+TEST(WorkcellTest, TheDocsUsageLinesAreTheCommandsOwn) {
+  std::string usage;
+  for (const char* command : {"", "hpa ", "fk ", "check ", "place "}) {
+    const RunResult r = RunWorkcell(std::string(command) + "--help");
+    ASSERT_EQ(r.exit_code, 0) << command;
+    usage += r.out.substr(0, r.out.find("\n\n") + 1);
+  }
+  std::ifstream in(std::string(WORKCELL_SOURCE_DIR) + "/docs/commands.md");
+  std::stringstream docs;
+  docs << in.rdbuf();
+  EXPECT_TRUE(Has(docs.str(), "```\n" + usage + "```\n"))
+      << "docs/commands.md's usage block differs from --help's; it should read:\n"
+      << usage;
+}
+
 TEST(WorkcellTest, VersionOnEveryCommand) {
   for (const char* args : {"--version", "hpa --version", "fk --version", "check --version",
                            "place --version", "hpa models/puma560.yaml --version"}) {
