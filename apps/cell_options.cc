@@ -1,17 +1,22 @@
 #include "cell_options.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <type_traits>
 
 #include "command_line.h"
-#include "workcell/common/number_format.h"
 #include "workcell/io/scene_settings.h"
 
 namespace workcell::cli {
 namespace {
+
+// A whole-number flag's upper bound: the declaration's; a cap the messages do not state is left
+// to the options' own check.
+std::int64_t WholeMax(const io::Setting& s) {
+  return std::isfinite(s.max) && s.stated_max ? static_cast<std::int64_t>(s.max)
+                                              : std::numeric_limits<std::int64_t>::max();
+}
 
 // The flag of one declared setting, into overrides->values: a whole number within its bounds,
 // or any number (the bounds are the scene key's, checked with the scene).
@@ -22,12 +27,8 @@ void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides
                            (s.computed_only ? "; a computed HPA only)" : ")");
   const std::string name = s.Name();
   if (s.kind == io::SettingKind::kWhole) {
-    // A cap the messages do not state is left to the options' own check.
-    const std::int64_t max = std::isfinite(s.max) && s.stated_max
-                                 ? static_cast<std::int64_t>(s.max)
-                                 : std::numeric_limits<std::int64_t>::max();
     AddWholeNumber(
-        command, flag, static_cast<std::int64_t>(s.min), max,
+        command, flag, static_cast<std::int64_t>(s.min), WholeMax(s),
         [o, name](std::int64_t v) { o->values[name] = static_cast<double>(v); },
         std::string(s.metavar), help);
   } else {
@@ -36,17 +37,11 @@ void AddSettingFlag(CLI::App* command, const io::Setting& s, cell::CellOverrides
   }
 }
 
-// The default as --help says it: the declaration's text, or the default-constructed field's.
+// The default as --help says it, a length with its unit.
 template <typename T>
 std::string DefaultOf(const io::Setting& s, const T& value) {
-  if (!s.default_text.empty()) return std::string(s.default_text);
-  if constexpr (std::is_enum_v<T>) {
-    return std::string(io::SettingWords<T>::Name(value));
-  } else if constexpr (std::is_integral_v<T>) {
-    return std::to_string(value);
-  } else {
-    return FormatNumber(value) + (s.kind == io::SettingKind::kLength ? " m" : "");
-  }
+  const bool with_unit = s.kind == io::SettingKind::kLength && s.default_text.empty();
+  return io::DefaultValueText(s, value) + (with_unit ? " m" : "");
 }
 
 // Visits the hpa: settings, adding each as a flag bound to its field.
@@ -56,18 +51,14 @@ struct HpaFlagArchive {
   template <typename T>
   void Visit(const io::Setting& s, T* field) {
     if (&s == &io::kHpaThreshold) return;  // a list: --threshold H1,H2,..
-    std::string flag = "--" + std::string(s.key);
-    std::replace(flag.begin(), flag.end(), '_', '-');
+    const std::string flag = FlagOfKey(s.key);
     const std::string default_is = "default " + DefaultOf(s, *field) + ")";
     const std::string help = std::string(s.doc) + " (" + default_is;
     if constexpr (std::is_enum_v<T>) {
       AddChoice(command, flag, field, &io::SettingWords<T>::Parse, std::string(s.words), "NAME",
                 std::string(s.doc) + " (" + std::string(s.words) + "; " + default_is);
     } else if constexpr (std::is_integral_v<T>) {
-      const std::int64_t max = std::isfinite(s.max) && s.stated_max
-                                   ? static_cast<std::int64_t>(s.max)
-                                   : std::numeric_limits<std::int64_t>::max();
-      AddWholeNumber(command, flag, field, static_cast<std::int64_t>(s.min), max,
+      AddWholeNumber(command, flag, field, static_cast<std::int64_t>(s.min), WholeMax(s),
                      std::string(s.metavar.empty() ? "N" : s.metavar), help);
     } else {
       // The one number here, hpa.cell, is a length > 0.

@@ -45,7 +45,7 @@ const std::vector<std::string> kFlagKeys = {std::string(io::kHpaSamples.key),
 struct HpaArgs {
   std::string model;
   io::ModelLoadOptions model_options;
-  placement::SceneHpa hpa;  ///< its options; the threshold is the list in hpa.hpa.options
+  placement::SceneHpa hpa;  ///< its options (the thresholds a list: hpa.options.thresholds)
   std::string out;
   bool json = false;
   bool quiet = false;

@@ -308,9 +308,7 @@ std::string CellOverrides::FlagOf(const io::Setting& setting) const {
 
 std::string WithFlagName(const InputError& error, const std::vector<std::string>& keys) {
   if (std::find(keys.begin(), keys.end(), error.key()) == keys.end()) return error.what();
-  std::string flag = error.key();  // a key's underscores are the flag's dashes (--tool-axis)
-  for (char& c : flag) c = c == '_' ? '-' : c;
-  return "--" + flag + ": " + error.detail();
+  return FlagOfKey(error.key()) + ": " + error.detail();
 }
 
 Cell LoadCell(const std::string& scene_path, const CellOverrides& overrides, bool with_placement,

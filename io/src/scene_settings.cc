@@ -17,16 +17,7 @@ struct DefaultText {
   std::string section_rows;
   template <typename T>
   void Visit(const Setting& s, T* field) {
-    std::string value;
-    if constexpr (std::is_enum_v<T>) {
-      value = std::string(SettingWords<T>::Name(*field));
-    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
-      value = field->has_value() ? FormatNumber(**field) : "";
-    } else {
-      const double v = static_cast<double>(*field);
-      value = FormatNumber(s.kind == SettingKind::kAngle ? v / kSettingDeg : v);
-    }
-    if (!s.default_text.empty()) value = std::string(s.default_text);
+    const std::string value = DefaultValueText(s, *field);
     // "whole number from 1 to 10000000000", "length > 0", "one of: tls or ols".
     const std::string expected = s.Expected();
     const std::string type = s.kind == SettingKind::kWord ? "one of: " + std::string(s.words)

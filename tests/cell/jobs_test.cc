@@ -1,15 +1,13 @@
 // The cell library's jobs: a cell loaded with overrides, checked and placed as the commands do,
 // and the options' checks.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "apps/run_workcell.h"
 #include "workcell/cell/cell.h"
 #include "workcell/cell/check_job.h"
 #include "workcell/cell/job_outputs.h"
@@ -23,21 +21,8 @@ namespace workcell::cell {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A folder for one test's output set, emptied first.
-fs::path OutDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("jobs_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::ScratchDir;
+using test::Slurp;
 
 std::string FirstCell() {
   return std::string(WORKCELL_SOURCE_DIR) + "/scenes/first_cell/scene.yaml";
@@ -127,7 +112,7 @@ TEST(JobsTest, CheckRunsEveryStepAndExecutesThePaths) {
   EXPECT_EQ(result.scene, FirstCell());  // as LoadCell was given it
 
   // The set: check.json as CheckJson gives it, the figure, the trajectory of the execution.
-  const fs::path out = OutDir("check");
+  const fs::path out = ScratchDir("jobs_check");
   {
     io::OutputSet outputs(out.string());
     WriteCheckOutputs(cell, result, &outputs);
@@ -158,7 +143,7 @@ TEST(JobsTest, PlaceFindsTheFirstCellsPlacementAndItExecutes) {
   EXPECT_TRUE(result.execution->executable);
   EXPECT_GT(executions, 0);
 
-  const fs::path out = OutDir("place");
+  const fs::path out = ScratchDir("jobs_place");
   {
     io::OutputSet outputs(out.string());
     WritePlaceOutputs(cell, result, &outputs);

@@ -60,6 +60,14 @@ struct Setting {
   bool Accepts(double value) const;
 };
 
+/// The flag that spells a setting's key on the command line: "--" and the key, its underscores as
+/// dashes ("threshold_mode": "--threshold-mode").
+inline std::string FlagOfKey(std::string_view key) {
+  std::string flag = "--" + std::string(key);
+  for (char& c : flag) c = c == '_' ? '-' : c;
+  return flag;
+}
+
 inline std::string Setting::Name() const { return std::string(section) + "." + std::string(key); }
 
 inline std::string Setting::Expected() const {

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "workcell/common/number_format.h"
 #include "workcell/common/setting.h"
 #include "workcell/hpa/hpa.h"
 #include "workcell/hpa/hpa_settings.h"
@@ -75,6 +76,22 @@ using placement::kProcessTravelAngle;
 using placement::kSettingDeg;
 using workcell::Setting;
 using workcell::SettingKind;
+
+/// A setting's default as docs/scene.md and --help state it: the declaration's default_text, else
+/// `value` (the default-constructed field's) in the docs' units (angles in degrees), without a
+/// unit; an absent optional is "".
+template <typename T>
+std::string DefaultValueText(const Setting& s, const T& value) {
+  if (!s.default_text.empty()) return std::string(s.default_text);
+  if constexpr (std::is_enum_v<T>) {
+    return std::string(SettingWords<T>::Name(value));
+  } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+    return value.has_value() ? FormatNumber(*value) : "";
+  } else {
+    const double v = static_cast<double>(value);
+    return FormatNumber(s.kind == SettingKind::kAngle ? v / kSettingDeg : v);
+  }
+}
 
 /// Visits the scalar settings of `hpa:` as a->Visit(setting, &field), fields being double,
 /// std::int64_t, int, std::uint64_t or an enum with SettingWords, in the order docs list them.
